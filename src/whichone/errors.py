@@ -1,0 +1,56 @@
+"""Every error whichone raises on purpose, in one place.
+
+Hierarchy::
+
+    WhichoneError                 base of everything below
+    ├── InputError                the user gave us something we cannot use (CLI exit code 2)
+    │   ├── SceneError            a scene file or structure is malformed; names file and field
+    │   └── RequestError          a request or a command-line choice is unusable
+    ├── UnknownNameError          no planner (or backend) is registered under that name
+    └── PlanningError             a planner broke its own contract (a bug: CLI exit code 1)
+
+Catch `InputError` at the edges (CLI, service) to report the message; anything else
+reaching the edge is a bug and is reported as an internal error.
+"""
+
+from __future__ import annotations
+
+
+class WhichoneError(Exception):
+    """Base class of all whichone errors."""
+
+
+class InputError(WhichoneError):
+    """Input from the user that we refuse, with a message that says what to fix."""
+
+
+class SceneError(InputError):
+    """A malformed scene: `source` is the file (or '<data>'), `field` the path inside it."""
+
+    def __init__(self, source: str, field: str, problem: str) -> None:
+        self.source = source
+        self.field = field
+        self.problem = problem
+        where = f"{source}: {field}" if field else source
+        super().__init__(f"{where}: {problem}")
+
+
+class RequestError(InputError):
+    """A request, candidate list or option that cannot be used with this scene."""
+
+
+class UnknownNameError(InputError, KeyError):
+    """A planner or backend name that is not registered."""
+
+    def __init__(self, kind: str, name: str, known: list[str]) -> None:
+        self.kind = kind
+        self.name = name
+        self.known = known
+        super().__init__(f"unknown {kind} {name!r}; known: {', '.join(known) or 'none'}")
+
+    def __str__(self) -> str:  # KeyError would quote the message
+        return str(self.args[0])
+
+
+class PlanningError(WhichoneError):
+    """A planner produced a tree that breaks the rules (a leaf with two candidates...)."""

@@ -1,0 +1,126 @@
+"""The scene model: objects on a table, the requests made about them, and blockers.
+
+Values only: loading and validation live in `whichone.scene_io`. Coordinates follow
+SCENES.md: metres, x to the right, y away from the user, z up.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+
+AttributeValue = str | float | int
+"""A string is categorical; a number is ordinal (compared only relatively)."""
+
+TABLE = "table"
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object. `rests_on` is empty when it stands on the table (or only in a container)."""
+
+    id: str
+    category: str
+    position: tuple[float, float, float]
+    rests_on: tuple[str, ...] = ()
+    inside: str | None = None
+    attributes: Mapping[str, AttributeValue] = field(default_factory=dict)
+
+    @property
+    def x(self) -> float:
+        return self.position[0]
+
+    @property
+    def y(self) -> float:
+        return self.position[1]
+
+    @property
+    def z(self) -> float:
+        return self.position[2]
+
+    def categorical(self) -> dict[str, str]:
+        return {k: v for k, v in self.attributes.items() if isinstance(v, str)}
+
+    def ordinal(self) -> dict[str, float]:
+        return {k: float(v) for k, v in self.attributes.items() if not isinstance(v, str)}
+
+
+@dataclass(frozen=True)
+class Request:
+    """What the user says, and (ground truth) the ids of every object that satisfies it."""
+
+    text: str
+    targets: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A table scene. Objects keep the order of the file; ids are unique."""
+
+    name: str
+    description: str
+    objects: tuple[SceneObject, ...]
+    requests: tuple[Request, ...] = ()
+
+    @cached_property
+    def by_id(self) -> dict[str, SceneObject]:
+        return {o.id: o for o in self.objects}
+
+    def get(self, object_id: str) -> SceneObject:
+        return self.by_id[object_id]
+
+    @cached_property
+    def _resting_on(self) -> dict[str, tuple[str, ...]]:
+        """For each id, the ids of the objects resting directly on it."""
+        above: dict[str, list[str]] = {o.id: [] for o in self.objects}
+        for o in self.objects:
+            for below in o.rests_on:
+                above[below].append(o.id)
+        return {k: tuple(v) for k, v in above.items()}
+
+    def resting_on(self, object_id: str) -> tuple[str, ...]:
+        """Objects resting directly on `object_id`."""
+        return self._resting_on[object_id]
+
+    def contents(self, container_id: str) -> tuple[str, ...]:
+        return tuple(o.id for o in self.objects if o.inside == container_id)
+
+    def blockers(self, object_id: str) -> tuple[str, ...]:
+        """What must be moved away before `object_id` is delivered, topmost first.
+
+        The objects resting on it, directly or through a chain of `rests_on` links,
+        and, when it is inside a container, the blockers of that container.
+        """
+        found: set[str] = set()
+        stack = list(self._roots_to_clear(object_id))
+        while stack:
+            current = stack.pop()
+            for above in self._resting_on[current]:
+                if above not in found:
+                    found.add(above)
+                    stack.append(above)
+        return self.topmost_first(found)
+
+    def _roots_to_clear(self, object_id: str) -> Iterable[str]:
+        """The object and every container it is (transitively) inside."""
+        seen: set[str] = set()
+        current: str | None = object_id
+        while current is not None and current not in seen:
+            seen.add(current)
+            yield current
+            current = self.by_id[current].inside
+
+    def topmost_first(self, ids: Iterable[str]) -> tuple[str, ...]:
+        """Order ids so that whatever rests on another comes before it."""
+        pending = set(ids)
+        ordered: list[str] = []
+        while pending:
+            # An object is free when nothing still pending rests on it.
+            free = [i for i in pending if not any(a in pending for a in self._resting_on[i])]
+            if not free:  # only reachable through a cycle, which scene_io rejects
+                free = list(pending)
+            free.sort(key=lambda i: (-self.by_id[i].z, i))
+            ordered.append(free[0])
+            pending.discard(free[0])
+        return tuple(ordered)
