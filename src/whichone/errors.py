@@ -5,9 +5,12 @@ Hierarchy::
     WhichoneError                 base of everything below
     ├── InputError                the user gave us something we cannot use (CLI exit code 2)
     │   ├── SceneError            a scene file or structure is malformed; names file and field
-    │   └── RequestError          a request or a command-line choice is unusable
+    │   ├── RequestError          a request or a command-line choice is unusable
+    │   └── BackendConfigError    a bad `--llm` value, missing model file or package; names it
     ├── UnknownNameError          no planner (or backend) is registered under that name
-    └── PlanningError             a planner broke its own contract (a bug: CLI exit code 1)
+    ├── PlanningError             a planner broke its own contract (a bug: CLI exit code 1)
+    └── BackendError              a language-model call failed (timeout, refused, HTTP error...)
+        └── BackendRetryError     the model never gave schema-valid output within its attempts
 
 Catch `InputError` at the edges (CLI, service) to report the message; anything else
 reaching the edge is a bug and is reported as an internal error.
@@ -54,3 +57,29 @@ class UnknownNameError(InputError, KeyError):
 
 class PlanningError(WhichoneError):
     """A planner produced a tree that breaks the rules (a leaf with two candidates...)."""
+
+
+class BackendConfigError(InputError):
+    """A language-model backend that cannot be set up as asked; `value` is what was given."""
+
+    def __init__(self, value: str, problem: str) -> None:
+        self.value = value
+        self.problem = problem
+        super().__init__(f"llm backend {value!r}: {problem}")
+
+
+class BackendError(WhichoneError):
+    """A language-model call failed in transport; the message names the URL or model."""
+
+
+class BackendRetryError(BackendError):
+    """The model gave no schema-valid answer in `attempts` tries; `last_output` is its last."""
+
+    def __init__(self, attempts: int, last_output: str, last_error: str) -> None:
+        self.attempts = attempts
+        self.last_output = last_output
+        self.last_error = last_error
+        shown = last_output if len(last_output) <= 200 else last_output[:200] + "..."
+        super().__init__(
+            f"no valid answer after {attempts} attempt(s); last output {shown!r}: {last_error}"
+        )
