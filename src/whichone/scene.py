@@ -90,17 +90,33 @@ class Scene:
         """What must be moved away before `object_id` is delivered, topmost first.
 
         The objects resting on it, directly or through a chain of `rests_on` links,
-        and, when it is inside a container, the blockers of that container.
+        and, when it is inside a container, the blockers of that container. What travels
+        with it is never a blocker: the object itself, the containers holding it and its
+        contents (an egg `in` a pot that also `rests_on` the pot blocks neither).
         """
+        roots = tuple(self._roots_to_clear(object_id))
         found: set[str] = set()
-        stack = list(self._roots_to_clear(object_id))
+        stack = list(roots)
         while stack:
             current = stack.pop()
             for above in self._resting_on[current]:
                 if above not in found:
                     found.add(above)
                     stack.append(above)
+        found.difference_update(roots)
+        found.difference_update(self._held_by(object_id))
         return self.topmost_first(found)
+
+    def _held_by(self, container_id: str) -> set[str]:
+        """Everything inside `container_id`, directly or inside something inside it."""
+        held: set[str] = set()
+        stack = [container_id]
+        while stack:
+            for item in self.contents(stack.pop()):
+                if item not in held:
+                    held.add(item)
+                    stack.append(item)
+        return held
 
     def _roots_to_clear(self, object_id: str) -> Iterable[str]:
         """The object and every container it is (transitively) inside."""

@@ -34,7 +34,7 @@ class _StrictLoader(yaml.SafeLoader):
 def _construct_mapping(loader: _StrictLoader, node: yaml.MappingNode, deep: bool = False) -> Any:
     seen: dict[Any, int] = {}
     for key_node, _ in node.value:
-        key = loader.construct_object(key_node, deep=deep)  # type: ignore[no-untyped-call]
+        key = loader.construct_object(key_node, deep=deep)
         if isinstance(key, list | dict):
             continue  # unhashable: reported later as a non-string key
         if key in seen:
@@ -50,7 +50,7 @@ def _construct_mapping(loader: _StrictLoader, node: yaml.MappingNode, deep: bool
 
 _StrictLoader.add_constructor(
     yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG,
-    _construct_mapping,  # type: ignore[arg-type]
+    _construct_mapping,
 )
 
 
@@ -87,7 +87,7 @@ def parse_scene(text: str, *, source: str = "<data>", as_json: bool = False) -> 
             raise SceneError(source, "", f"not valid JSON: duplicate key {exc.key!r}") from None
     else:
         try:
-            data = yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+            data = yaml.load(text, Loader=_StrictLoader)
         except yaml.YAMLError as exc:
             raise SceneError(source, "", f"not valid YAML ({_yaml_problem(exc)})") from None
     if data is None:
@@ -366,7 +366,7 @@ class _Validator:
         cycle = _find_cycle(objects)
         if cycle:
             index = next(i for i, o in enumerate(objects) if o.id == cycle[0])
-            path = " -> ".join(cycle + [cycle[0]])
+            path = " -> ".join([*cycle, cycle[0]])
             raise self.fail(
                 f"objects[{index}] (id {cycle[0]!r}).rests_on/in",
                 f"objects support or contain each other in a cycle: {path}",

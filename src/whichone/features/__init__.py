@@ -1,0 +1,1 @@
+"""Features: what a question can be about, always relative to the candidates in play."""

@@ -1,0 +1,120 @@
+"""Questions and their options, with each option's meaning kept as data.
+
+An option's `meaning` says which objects it picks *relative to the candidates in
+play* (a colour value, a range of ranks along an axis, a relation to a named
+object), so the simulated user and the scorer can evaluate it on ground truth,
+not only on the robot's own ids.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+from whichone.features.levels import cluster_levels
+from whichone.features.values import FeatureContext
+from whichone.scene import SceneObject
+
+
+@dataclass(frozen=True)
+class ValueIn:
+    """Objects whose value of `feature` is one of `values` (category, colour, region...)."""
+
+    feature: str
+    values: tuple[str, ...]
+    kind: Literal["value_in"] = "value_in"
+
+
+@dataclass(frozen=True)
+class RankRange:
+    """Objects on levels first..last (0-based) of the `levels` levels of an ordered feature."""
+
+    feature: str
+    first: int
+    last: int
+    levels: int
+    kind: Literal["rank_range"] = "rank_range"
+
+
+@dataclass(frozen=True)
+class Related:
+    """Objects that are (holds) or are not (not holds) `relation` to `anchor`."""
+
+    relation: Literal["under", "next_to"]
+    anchor: str
+    holds: bool
+    kind: Literal["related"] = "related"
+
+
+@dataclass(frozen=True)
+class IsObject:
+    """The object pointed at (holds) or every other one; `position` lets others find it."""
+
+    object: str
+    position: tuple[float, float, float]
+    holds: bool
+    kind: Literal["is_object"] = "is_object"
+
+
+Meaning = ValueIn | RankRange | Related | IsObject
+
+
+@dataclass(frozen=True)
+class Option:
+    """One possible answer: its label, the candidates it keeps, and what it means."""
+
+    label: str
+    members: frozenset[str]
+    meaning: Meaning
+
+
+@dataclass(frozen=True)
+class Question:
+    """One feature, 2..k options that partition the candidates in play."""
+
+    feature: str
+    text: str
+    options: tuple[Option, ...]
+
+    @property
+    def candidates(self) -> frozenset[str]:
+        return frozenset().union(*(o.members for o in self.options))
+
+
+def ordered_levels(
+    objects: Sequence[SceneObject], feature: str, context: FeatureContext
+) -> list[int] | None:
+    """Level of each object along an ordered feature, or None if one lacks a value."""
+    values: list[float] = []
+    for obj in objects:
+        value = context.value(obj, feature)
+        if value is None or isinstance(value, str):
+            return None
+        values.append(value)
+    tolerance = context.tolerance if feature.startswith("axis:") else None
+    return cluster_levels(values, tolerance)
+
+
+def select(meaning: Meaning, in_play: Iterable[SceneObject], context: FeatureContext) -> frozenset[str]:
+    """The ids among `in_play` that `meaning` picks, computed relative to them."""
+    objects = list(in_play)
+    if isinstance(meaning, ValueIn):
+        wanted = set(meaning.values)
+        return frozenset(o.id for o in objects if context.value(o, meaning.feature) in wanted)
+    if isinstance(meaning, RankRange):
+        levels = ordered_levels(objects, meaning.feature, context)
+        if levels is None or max(levels, default=-1) + 1 != meaning.levels:
+            return frozenset()  # the scene in play does not have that many levels
+        return frozenset(
+            o.id for o, lv in zip(objects, levels, strict=True) if meaning.first <= lv <= meaning.last
+        )
+    if isinstance(meaning, Related):
+        if meaning.anchor not in context.scene.by_id:
+            return frozenset()
+        anchor = context.scene.get(meaning.anchor)
+        test = context.under if meaning.relation == "under" else context.next_to
+        return frozenset(o.id for o in objects if test(o, anchor) == meaning.holds)
+    if meaning.holds:
+        return frozenset(o.id for o in objects if o.id == meaning.object)
+    return frozenset(o.id for o in objects if o.id != meaning.object)

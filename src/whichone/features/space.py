@@ -1,0 +1,395 @@
+"""The question space: every question that splits a set of candidates.
+
+Planners search over candidate sets as bit masks (bit i = candidate i), so this
+module works in masks and makes cheap `Split` values; `question()` turns the one
+chosen into a `Question` with labels and meanings. Every feature is evaluated
+relative to the candidates still in play: levels are re-clustered, values re-counted.
+
+A split has 2..max_options parts, none empty and none holding every candidate.
+Families group the features so that a baseline can be restricted to its own space;
+`ALL_FAMILIES` is the union the optimal planner searches.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator, Sequence
+from functools import lru_cache
+from itertools import combinations
+from typing import NamedTuple
+
+from whichone.errors import RequestError
+from whichone.features import labels
+from whichone.features.levels import cluster_levels, contiguous_runs
+from whichone.features.naming import referring_expression
+from whichone.features.question import (
+    IsObject,
+    Meaning,
+    Option,
+    Question,
+    RankRange,
+    Related,
+    ValueIn,
+)
+from whichone.features.values import FeatureContext
+from whichone.scene import TABLE, Scene
+
+FAMILY_RANK = {
+    "category": 0, "attribute": 1, "ordinal": 2, "spatial": 3, "relation": 4,
+    "basic_color": 5, "region": 6, "pointing": 7,
+}
+ALL_FAMILIES = frozenset(FAMILY_RANK)
+SPATIAL_FEATURES = ("layer", "axis:y", "axis:x")  # the study's order: layer, row, column
+MAX_VALUES_FOR_PAIRS = 12  # beyond this many values, "other" options single out one value
+
+
+class Split(NamedTuple):
+    """A question in mask form. `spec[j]` says what option j means (values, run or flag).
+
+    A named tuple, not a dataclass: planners make hundreds of thousands of them.
+    """
+
+    feature: str
+    parts: tuple[int, ...]
+    spec: tuple[object, ...]
+    levels: int
+    rank: tuple[int, ...]
+
+
+def bits(mask: int) -> Iterator[int]:
+    """Indices of the set bits of `mask`, lowest first."""
+    while mask:
+        low = mask & -mask
+        yield low.bit_length() - 1
+        mask ^= low
+
+
+@lru_cache(maxsize=4096)
+def _runs(levels: int, max_parts: int) -> tuple[tuple[tuple[tuple[int, int], ...], tuple[int, ...], int], ...]:
+    """Each way to cut `levels` into runs, with its cut points (0, ..., levels) and the
+    number of runs spanning several levels (less natural to name)."""
+    table = []
+    for runs in contiguous_runs(levels, max_parts):
+        cuts = (0, *(last + 1 for _, last in runs))
+        table.append((runs, cuts, sum(1 for first, last in runs if last > first)))
+    return tuple(table)
+
+
+class QuestionSpace:
+    """All questions about `candidates` of `scene` with at most `max_options` options."""
+
+    CACHE_LIMIT = 200_000
+
+    def __init__(
+        self,
+        scene: Scene,
+        candidates: Sequence[str],
+        max_options: int = 3,
+        families: Iterable[str] = ALL_FAMILIES,
+        context: FeatureContext | None = None,
+    ) -> None:
+        if max_options < 2:
+            raise RequestError(f"max_options must be at least 2, got {max_options}")
+        unknown = [c for c in candidates if c not in scene.by_id]
+        if unknown:
+            raise RequestError(f"candidates not in scene {scene.name!r}: {', '.join(unknown)}")
+        if len(set(candidates)) != len(candidates):
+            raise RequestError("candidates contain duplicates")
+        self.scene = scene
+        self.context = context or FeatureContext(scene)
+        self.ids = tuple(candidates)
+        self.objects = tuple(scene.get(c) for c in candidates)
+        self.n = len(self.ids)
+        self.full = (1 << self.n) - 1
+        self.max_options = max_options
+        self.families = frozenset(families)
+        unknown_families = self.families - ALL_FAMILIES
+        if unknown_families:
+            raise RequestError(f"unknown feature families: {', '.join(sorted(unknown_families))}")
+        self._names: dict[str, str | None] = {}
+        self._categorical: list[tuple[str, int, list[str | None]]] = []
+        self._ordered: list[tuple[str, int, list[float | None]]] = []
+        self._binary: list[tuple[str, int, int, str]] = []  # feature, rank, mask, anchor name
+        self._cache: dict[int, list[Split]] = {}
+        self._prepare()
+
+    # -- preparation -------------------------------------------------------------------------
+
+    def name_of(self, object_id: str) -> str | None:
+        """A referring expression for a scene object (cached), or None."""
+        if object_id not in self._names:
+            obj = self.scene.get(object_id)
+            self._names[object_id] = referring_expression(obj, self.context)
+        return self._names[object_id]
+
+    def _prepare(self) -> None:
+        ctx, objs = self.context, self.objects
+        if "category" in self.families:
+            self._categorical.append(("category", 0, [o.category for o in objs]))
+        if "attribute" in self.families:
+            names = sorted({k for o in objs for k in o.categorical()}, key=lambda k: (k != "color", k))
+            for sub, name in enumerate(names):
+                values = [o.categorical().get(name) for o in objs]
+                self._categorical.append((f"attr:{name}", sub, values))
+        if "relation" in self.families:
+            self._categorical.append(("support", 0, [self._support(o.id) for o in objs]))
+        if "basic_color" in self.families:
+            self._categorical.append(("basic_color", 0, [ctx.value(o, "basic_color")  # type: ignore[misc]
+                                                        for o in objs]))
+        if "region" in self.families:
+            self._categorical.append(("region", 0, [ctx.region(o) for o in objs]))
+        if "ordinal" in self.families:
+            for sub, name in enumerate(sorted({k for o in objs for k in o.ordinal()})):
+                self._ordered.append((f"ordinal:{name}", sub, [o.ordinal().get(name) for o in objs]))
+        if "spatial" in self.families:
+            for sub, feature in enumerate(SPATIAL_FEATURES):
+                numbers: list[float | None] = []
+                for o in objs:
+                    value = ctx.value(o, feature)
+                    numbers.append(value if isinstance(value, float) else None)
+                self._ordered.append((feature, sub, numbers))
+        if "relation" in self.families:
+            self._prepare_relations()
+
+    def _support(self, object_id: str) -> str | None:
+        support = self.context.support(self.scene.get(object_id))
+        if support is None or support == TABLE:
+            return support
+        return support if self.name_of(support.partition(":")[2]) else None
+
+    def _prepare_relations(self) -> None:
+        ctx, objs = self.context, self.objects
+        in_play = set(self.ids)
+        for anchor in self.scene.objects:
+            under = sum(1 << i for i, o in enumerate(objs) if ctx.under(o, anchor))
+            if under and self.name_of(anchor.id):
+                self._binary.append((f"under:{anchor.id}", 0, under, self.name_of(anchor.id) or ""))
+            if anchor.id in in_play:
+                continue  # "next to the other cup" names a candidate by a candidate
+            near = sum(1 << i for i, o in enumerate(objs) if ctx.next_to(o, anchor))
+            if near and self.name_of(anchor.id):
+                self._binary.append((f"next_to:{anchor.id}", 1, near, self.name_of(anchor.id) or ""))
+
+    # -- generation --------------------------------------------------------------------------
+
+    def splits(
+        self, mask: int, size_costs: Sequence[int] | None = None, below: int | None = None
+    ) -> list[Split]:
+        """Every distinct question that splits the candidates in `mask`.
+
+        Questions that split the same way are one: the most natural is kept. With
+        `size_costs` (a cost per part size) and `below`, only splits whose
+        n + sum(size_costs[|part|]) stays below `below` are made: a search's bound
+        prunes before any split is built. Unpruned results are cached per mask.
+        """
+        pruned = size_costs is not None and below is not None
+        if not pruned:
+            cached = self._cache.get(mask)
+            if cached is not None:
+                return cached
+        if mask & (mask - 1) == 0:
+            return []
+        costs = size_costs if size_costs is not None else [0] * (self.n + 1)
+        limit = below if below is not None else 1 << 62
+        found: dict[frozenset[int], Split] = {}
+        for split in self._generate(mask, costs, limit):
+            key = frozenset(split.parts)
+            kept = found.get(key)
+            if kept is None or split.rank < kept.rank:
+                found[key] = split
+        result = list(found.values())
+        if not pruned:
+            if len(self._cache) >= self.CACHE_LIMIT:
+                self._cache.clear()
+            self._cache[mask] = result
+        return result
+
+    def _generate(self, mask: int, costs: Sequence[int], below: int) -> Iterator[Split]:
+        index = list(bits(mask))
+        n = len(index)
+        k = self.max_options
+        for feature, sub, values in self._categorical:
+            yield from self._categorical_splits(feature, sub, values, index, mask, k, costs, below)
+        for feature, sub, numbers in self._ordered:
+            yield from self._ordered_splits(feature, sub, numbers, index, k, costs, below)
+        relation = FAMILY_RANK["relation"]
+        for feature, sub, under_mask, _ in self._binary:
+            inside = under_mask & mask
+            if inside and inside != mask:
+                size = inside.bit_count()
+                if n + costs[size] + costs[n - size] < below:
+                    yield Split(feature, (inside, mask & ~inside), (True, False), 0,
+                                (relation, sub, 0, 2))
+        if "pointing" in self.families and n + costs[1] + costs[n - 1] < below:
+            rank = (FAMILY_RANK["pointing"], 0, 0, 2)
+            for i in index:
+                bit = 1 << i
+                yield Split(f"point:{self.ids[i]}", (bit, mask ^ bit), (True, False), 0, rank)
+
+    def _categorical_splits(
+        self, feature: str, sub: int, values: list[str | None], index: list[int], mask: int,
+        k: int, costs: Sequence[int], below: int,
+    ) -> Iterator[Split]:
+        groups: dict[str, int] = {}
+        for i in index:
+            value = values[i]
+            if value is None:
+                return  # the feature says nothing about one candidate: cannot ask it
+            groups[value] = groups.get(value, 0) | (1 << i)
+        m = len(groups)
+        if m < 2:
+            return
+        n = len(index)
+        family = FAMILY_RANK[_family(feature)]
+        ordered = list(groups)
+        sizes = {v: groups[v].bit_count() for v in ordered}
+        if m <= k and n + sum(costs[sizes[v]] for v in ordered) < below:
+            yield Split(feature, tuple(groups[v] for v in ordered), tuple((v,) for v in ordered), 0,
+                        (family, sub, 0, m))
+        most = min(k - 1, m - 2) if m <= MAX_VALUES_FOR_PAIRS else 1
+        for j in range(1, most + 1):
+            for chosen in combinations(ordered, j):
+                picked_size = sum(sizes[v] for v in chosen)
+                if n + sum(costs[sizes[v]] for v in chosen) + costs[n - picked_size] >= below:
+                    continue
+                picked = 0
+                for v in chosen:
+                    picked |= groups[v]
+                rest = tuple(v for v in ordered if v not in chosen)
+                yield Split(
+                    feature,
+                    (*(groups[v] for v in chosen), mask & ~picked),
+                    (*((v,) for v in chosen), rest),
+                    0,
+                    (family, sub, 1, j + 1),
+                )
+
+    def _ordered_splits(
+        self, feature: str, sub: int, numbers: list[float | None], index: list[int], k: int,
+        costs: Sequence[int], below: int,
+    ) -> Iterator[Split]:
+        present: list[float] = []
+        for i in index:
+            value = numbers[i]
+            if value is None:
+                return
+            present.append(value)
+        tolerance = self.context.tolerance if feature.startswith("axis:") else None
+        levels = cluster_levels(present, tolerance)
+        m = max(levels) + 1
+        if m < 2:
+            return
+        level_masks = [0] * m
+        for i, level in zip(index, levels, strict=True):
+            level_masks[level] |= 1 << i
+        prefix = [0]
+        for level_mask in level_masks:
+            prefix.append(prefix[-1] | level_mask)
+        count = [p.bit_count() for p in prefix]
+        n = count[m]
+        family = FAMILY_RANK[_family(feature)]
+        full = prefix[m]
+        for runs, cuts, composite in _runs(m, k):
+            if len(runs) == 2:
+                c = cuts[1]
+                if n + costs[count[c]] + costs[n - count[c]] >= below:
+                    continue
+                low = prefix[c]
+                parts: tuple[int, ...] = (low, full ^ low)
+            elif len(runs) == 3:
+                c1, c2 = cuts[1], cuts[2]
+                if n + costs[count[c1]] + costs[count[c2] - count[c1]] + costs[n - count[c2]] >= below:
+                    continue
+                low, high = prefix[c1], prefix[c2]
+                parts = (low, high ^ low, full ^ high)
+            else:
+                if n + sum(costs[count[cuts[j + 1]] - count[cuts[j]]]
+                           for j in range(len(runs))) >= below:
+                    continue
+                parts = tuple(prefix[cuts[j + 1]] ^ prefix[cuts[j]] for j in range(len(runs)))
+            yield Split(feature, parts, runs, m, (family, sub, composite, len(runs)))
+
+    # -- materialising -----------------------------------------------------------------------
+
+    def members(self, mask: int) -> frozenset[str]:
+        return frozenset(self.ids[i] for i in bits(mask))
+
+    def question(self, split: Split) -> Question:
+        """The `Question` (labels, text, meanings) for a split chosen by a planner."""
+        feature = split.feature
+        options: list[Option] = []
+        for part, spec in zip(split.parts, split.spec, strict=True):
+            label, meaning = self._label(split, part, spec)
+            options.append(Option(label=label, members=self.members(part), meaning=meaning))
+        return Question(feature=feature, text=self._text(feature, options), options=tuple(options))
+
+    def _label(self, split: Split, part: int, spec: object) -> tuple[str, Meaning]:
+        feature = split.feature
+        kind, _, rest = feature.partition(":")
+        if kind in ("under", "next_to"):
+            name = self.name_of(rest) or rest
+            word = "under" if kind == "under" else "next to"
+            holds = bool(spec)
+            relation: Meaning = Related(relation=kind, anchor=rest, holds=holds)  # type: ignore[arg-type]
+            return (f"{word} {name}" if holds else f"not {word} {name}"), relation
+        if kind == "point":
+            obj = self.scene.get(rest)
+            meaning = IsObject(object=rest, position=obj.position, holds=bool(spec))
+            return ("this one" if spec else "another one"), meaning
+        if isinstance(spec, tuple) and spec and isinstance(spec[0], int):
+            first, last = int(spec[0]), int(spec[1])
+            run = RankRange(feature=feature, first=first, last=last, levels=split.levels)
+            if kind == "ordinal":
+                return labels.ordinal_run_label(rest, first, last, split.levels), run
+            grouped = self._grouped(split, part)
+            return labels.axis_run_label(feature, first, last, split.levels, grouped), run
+        values = tuple(str(v) for v in spec) if isinstance(spec, tuple) else (str(spec),)
+        meaning_in = ValueIn(feature=feature, values=values)
+        if len(values) > 1:
+            return labels.other_label(feature), meaning_in
+        return self._value_label(feature, values[0]), meaning_in
+
+    def _grouped(self, split: Split, part: int) -> bool:
+        """Whether some level inside this option holds more than one candidate."""
+        numbers = [self.context.value(self.objects[i], split.feature) for i in bits(part)]
+        tolerance = self.context.tolerance if split.feature.startswith("axis:") else None
+        levels = cluster_levels([float(v) for v in numbers if isinstance(v, float)], tolerance)
+        return len(set(levels)) < len(levels)
+
+    def _value_label(self, feature: str, value: str) -> str:
+        if feature != "support":
+            return value
+        if value == TABLE:
+            return "on the table"
+        relation, _, anchor = value.partition(":")
+        word = "in" if relation == "in" else "on"
+        return f"{word} {self.name_of(anchor) or anchor}"
+
+    def _text(self, feature: str, options: list[Option]) -> str:
+        kind, _, name = feature.partition(":")
+        words = [o.label for o in options]
+        if kind == "category":
+            return f"Which do you mean: {labels.join_or(words)}?"
+        if kind == "attr":
+            return f"Which {name}: {labels.join_or(words)}?"
+        if kind == "basic_color":
+            return f"Which colour: {labels.join_or(words)}?"
+        if kind == "region":
+            return f"Where on the table: {labels.join_or(words)}?"
+        if kind == "support":
+            return f"Where is it: {labels.join_or(words)}?"
+        if kind == "ordinal":
+            return f"Which one by {name}: {labels.join_or(words)}?"
+        if feature in labels.QUESTION_NOUN:
+            return f"{labels.QUESTION_NOUN[feature]}: {labels.join_or(words)}?"
+        if kind in ("under", "next_to"):
+            return f"Is it the one {words[0]}?"
+        return f"Is it this one? (pointing at {name})"
+
+
+def _family(feature: str) -> str:
+    kind = feature.partition(":")[0]
+    return {
+        "category": "category", "attr": "attribute", "ordinal": "ordinal", "axis": "spatial",
+        "layer": "spatial", "support": "relation", "under": "relation", "next_to": "relation",
+        "basic_color": "basic_color", "region": "region", "point": "pointing",
+    }[kind]

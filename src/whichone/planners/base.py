@@ -1,0 +1,151 @@
+"""What a planner is, how planners are registered by name, and the shared tree builder.
+
+Planners are built by name (`make("optimal")`), as Gymnasium builds environments, so
+the CLI and the benchmark list and construct them the same way.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+from whichone.errors import RequestError, UnknownNameError
+from whichone.features.levels import DEFAULT_TOLERANCE
+from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split, bits
+from whichone.features.values import FeatureContext
+from whichone.planners.tree import Plan, PlanNode, check_plan, leaf_actions
+from whichone.scene import Scene
+
+
+@dataclass(frozen=True)
+class Problem:
+    """Which candidates of a scene the request leaves, and how questions may look."""
+
+    scene: Scene
+    candidates: tuple[str, ...]
+    max_options: int = 3
+    request: str = ""
+    time_budget: float = 2.0
+    tolerance: float = DEFAULT_TOLERANCE
+
+    def space(self, families: Iterable[str] = ALL_FAMILIES) -> QuestionSpace:
+        context = FeatureContext(self.scene, tolerance=self.tolerance)
+        return QuestionSpace(self.scene, self.candidates, self.max_options, families, context)
+
+
+class Planner(Protocol):
+    """Anything that turns a problem into a plan."""
+
+    name: str
+
+    def plan(self, problem: Problem) -> Plan: ...
+
+
+Chooser = Callable[[int], Split]
+
+
+class SplitPlanner:
+    """A planner that picks one split per candidate set; subclasses say which."""
+
+    name = "split"
+    families: frozenset[str] = ALL_FAMILIES
+
+    def plan(self, problem: Problem) -> Plan:
+        started = time.perf_counter()
+        if not problem.candidates:
+            return Plan(self.name, (), problem.max_options, None,
+                        proven_optimal=True, notes=("nothing in the scene fits the request",))
+        space = problem.space(self.families)
+        chooser, proven, notes = self.prepare(space, problem)
+        root = build_tree(space, chooser)
+        plan = Plan(
+            planner=self.name,
+            candidates=problem.candidates,
+            max_options=problem.max_options,
+            root=root,
+            proven_optimal=proven,
+            notes=tuple(notes),
+            planning_seconds=time.perf_counter() - started,
+        )
+        check_plan(plan)
+        return plan
+
+    def prepare(self, space: QuestionSpace, problem: Problem) -> tuple[Chooser, bool, list[str]]:
+        """Return the chooser, whether its tree is proven optimal, and notes."""
+        raise NotImplementedError
+
+
+def build_tree(space: QuestionSpace, choose: Chooser, mask: int | None = None) -> PlanNode:
+    """Materialise the tree that `choose` defines, from `mask` (default: all candidates).
+
+    Iterative, so that deep trees (pointing at a thousand objects) build too.
+    """
+    root = space.full if mask is None else mask
+    splits: dict[int, Split] = {}
+    order: list[int] = []
+    stack = [root]
+    while stack:
+        current = stack.pop()
+        order.append(current)
+        if current & (current - 1):
+            split = choose(current)
+            splits[current] = split
+            stack.extend(split.parts)
+    built: dict[int, PlanNode] = {}
+    for current in reversed(order):  # children before parents
+        ids = tuple(space.ids[i] for i in bits(current))
+        split_or_none = splits.get(current)
+        if split_or_none is None:
+            built[current] = PlanNode(candidates=ids, actions=leaf_actions(space.scene, ids[0]))
+        else:
+            built[current] = PlanNode(
+                candidates=ids,
+                question=space.question(split_or_none),
+                children=tuple(built[part] for part in split_or_none.parts),
+            )
+    return built[root]
+
+
+def tree_cost(choose: Chooser, mask: int) -> int:
+    """Total depth over all leaves of the tree `choose` defines (expected x n)."""
+    total = 0
+    stack = [mask]
+    while stack:
+        current = stack.pop()
+        if current & (current - 1):
+            total += current.bit_count()
+            stack.extend(choose(current).parts)
+    return total
+
+
+@dataclass(frozen=True)
+class PlannerSpec:
+    name: str
+    description: str
+    factory: Callable[..., Planner]
+
+
+_REGISTRY: dict[str, PlannerSpec] = {}
+
+
+def register(name: str, description: str, factory: Callable[..., Planner]) -> None:
+    """Make a planner buildable by name; re-registering a name replaces it."""
+    _REGISTRY[name] = PlannerSpec(name, description, factory)
+
+
+def make(name: str, **options: Any) -> Planner:
+    """Build the planner registered under `name`."""
+    spec = _REGISTRY.get(name)
+    if spec is None:
+        raise UnknownNameError("planner", name, sorted(_REGISTRY))
+    try:
+        return spec.factory(**options)
+    except TypeError as exc:
+        raise RequestError(f"planner {name!r} does not take these options: {exc}") from None
+
+
+def registered() -> list[PlannerSpec]:
+    """Every registered planner, in registration order."""
+    return list(_REGISTRY.values())

@@ -1,0 +1,190 @@
+"""Optimal: the tree with the fewest expected questions, found exactly.
+
+Cost of a candidate set S = the total depth of its leaves (expected questions x |S|,
+every candidate equally likely). Memoised branch and bound over candidate sets:
+
+- lower bound: the least total depth any tree with at most k-way questions can have
+  for |S| leaves (a complete k-ary tree), so a split whose children's bounds already
+  reach the best cost found is never explored, and a set that meets its bound stops;
+- the greedy tree's cost is the first upper bound.
+
+Among trees of equal cost it keeps, at every node, the most natural question. Past the
+time budget it stops, completes the tree greedily where the search had not finished,
+and returns the best of that and of every baseline tree, saying it is not proven.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable
+from functools import cache
+
+from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split
+from whichone.planners.attr import attr_chooser
+from whichone.planners.base import Chooser, Problem, SplitPlanner, register, tree_cost
+from whichone.planners.enumeration import pointing_chooser
+from whichone.planners.greedy import greedy_chooser
+
+
+@cache
+def min_total_depth(n: int, k: int) -> int:
+    """Least total leaf depth of a tree with n leaves and at most k children per node."""
+    if n <= 1:
+        return 0
+    depth, capacity = 0, 1
+    while capacity < n:
+        capacity *= k
+        depth += 1
+    return n * depth - (capacity - n) // (k - 1)
+
+
+class OutOfTime(Exception):
+    """Raised inside the search when the time budget is spent."""
+
+
+class ExactSearch:
+    """Branch and bound over candidate masks of one question space."""
+
+    CHECK_EVERY = 128
+
+    def __init__(self, space: QuestionSpace, deadline: float) -> None:
+        self.space = space
+        self.k = space.max_options
+        self.deadline = deadline
+        self.exact: dict[int, tuple[int, Split]] = {}
+        self.lower: dict[int, int] = {}
+        self._ordered: dict[int, tuple[int, list[tuple[int, Split]]]] = {}
+        self._ticks = 0
+        self._bounds = [min_total_depth(n, self.k) for n in range(space.n + 1)]
+
+    def bound(self, mask: int) -> int:
+        return self._bounds[mask.bit_count()]
+
+    def ordered_splits(self, mask: int, limit: int) -> list[tuple[int, Split]]:
+        """Splits whose bound is below `limit`, with their bounds, most promising first.
+
+        A set is often met again with a looser limit; the list made for the loosest
+        limit so far serves every tighter one.
+        """
+        cached = self._ordered.get(mask)
+        if cached is not None and cached[0] >= limit:
+            return cached[1]
+        n = mask.bit_count()
+        bounds = self._bounds
+        scored = []
+        for split in self.space.splits(mask, bounds, limit):
+            total = n
+            for part in split.parts:
+                total += bounds[part.bit_count()]
+            scored.append((total, split))
+        scored.sort(key=lambda item: (item[0], item[1].rank))
+        self._ordered[mask] = (limit, scored)
+        return scored
+
+    def cost(self, mask: int, limit: int) -> int:
+        """The exact cost of `mask` when it is below `limit`; otherwise a value >= limit."""
+        if mask & (mask - 1) == 0:
+            return 0
+        known = self.exact.get(mask)
+        if known is not None:
+            return known[0]
+        floor = max(self.bound(mask), self.lower.get(mask, 0))
+        if floor >= limit:
+            return floor
+        self._ticks += 1
+        if self._ticks % self.CHECK_EVERY == 0 and time.perf_counter() > self.deadline:
+            raise OutOfTime
+        best, best_split = limit, None
+        for split_bound, split in self.ordered_splits(mask, limit):
+            if split_bound >= best:
+                break
+            total = self.children_cost(split, mask.bit_count(), split_bound, best)
+            if total < best:
+                best, best_split = total, split
+                if best == floor:
+                    break
+        if best_split is None:
+            self.lower[mask] = limit
+            return limit
+        self.exact[mask] = (best, best_split)
+        return best
+
+    def children_cost(self, split: Split, n: int, split_bound: int, limit: int) -> int:
+        """n + the children's exact costs if that stays below `limit`, else >= limit."""
+        total = n
+        remaining = split_bound - n  # sum of the children's lower bounds not yet replaced
+        for part in sorted(split.parts, key=int.bit_count, reverse=True):
+            remaining -= self.bound(part)
+            total += self.cost(part, limit - total - remaining)
+            if total + remaining >= limit:
+                return limit
+        return total
+
+    def natural_chooser(self, fallback: Chooser) -> Chooser:
+        """At each set, the most natural split that reaches the optimal cost."""
+
+        @cache
+        def choose(mask: int) -> Split:
+            known = self.exact.get(mask)
+            if known is None:
+                return fallback(mask)
+            optimum, chosen = known
+            n = mask.bit_count()
+            try:
+                for split_bound, split in sorted(self.ordered_splits(mask, optimum + 1),
+                                                 key=lambda i: i[1].rank):
+                    if split is chosen:
+                        break
+                    if split_bound <= optimum and self.children_cost(
+                        split, n, split_bound, optimum + 1
+                    ) == optimum:
+                        return split
+            except OutOfTime:
+                pass
+            return chosen
+
+        return choose
+
+
+class OptimalPlanner(SplitPlanner):
+    """Exact over `families` (default: every feature), for ablations and proofs."""
+
+    name = "optimal"
+
+    def __init__(self, families: Iterable[str] = ALL_FAMILIES) -> None:
+        self.families = frozenset(families)
+
+    def prepare(self, space: QuestionSpace, problem: Problem) -> tuple[Chooser, bool, list[str]]:
+        greedy = greedy_chooser(space)
+        upper = tree_cost(greedy, space.full)
+        search = ExactSearch(space, time.perf_counter() + problem.time_budget)
+        try:
+            search.cost(space.full, upper + 1)
+        except OutOfTime:
+            return self._fallback(space, search, greedy, problem)
+        natural = search.natural_chooser(greedy)
+        return natural, True, []
+
+    def _fallback(
+        self, space: QuestionSpace, search: ExactSearch, greedy: Chooser, problem: Problem
+    ) -> tuple[Chooser, bool, list[str]]:
+        # The natural chooser may search a little more; give it a short, fresh budget.
+        search.deadline = time.perf_counter() + min(0.5, problem.time_budget / 4)
+        choices = [
+            search.natural_chooser(greedy),
+            greedy,
+            attr_chooser(problem.space(ATTR_FAMILIES)),
+            pointing_chooser(space),
+        ]
+        costs = [tree_cost(choose, space.full) for choose in choices]
+        best = min(range(len(choices)), key=lambda i: costs[i])
+        proven = costs[best] == search.bound(space.full)
+        note = (f"exact search stopped at the {problem.time_budget:g} s budget; the tree was "
+                "completed greedily and is not proven optimal")
+        return choices[best], proven, [] if proven else [note]
+
+
+ATTR_FAMILIES = frozenset({"basic_color", "region", "pointing"})
+
+register("optimal", "fewest expected questions over the whole question space, found exactly",
+         OptimalPlanner)
