@@ -12,7 +12,7 @@ requests:
 objects:
   - {id: apple-1, category: apple, position: [-0.20, 0.40, 0.04], color: red}
   - {id: toothbrush-1, category: toothbrush, position: [-0.20, 0.40, 0.09], rests_on: apple-1, color: white}
-  - {id: choc-1, category: chocolate bar, position: [-0.05, 0.38, 0.01], brand: milka}
+  - {id: choc-1, category: chocolate bar, position: [-0.09, 0.38, 0.01], brand: milka}
   - {id: choc-2, category: chocolate bar, position: [0.03, 0.38, 0.01], brand: lindt}
   - {id: cup-1, category: cup, position: [0.20, 0.42, 0.05], color: white}
   - {id: grapes-1, category: grapes, position: [0.20, 0.42, 0.06], in: cup-1, color: green}

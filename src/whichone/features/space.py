@@ -172,7 +172,8 @@ class QuestionSpace:
     # -- generation --------------------------------------------------------------------------
 
     def splits(
-        self, mask: int, size_costs: Sequence[int] | None = None, below: int | None = None
+        self, mask: int, size_costs: Sequence[int] | None = None, below: int | None = None,
+        distinct: bool = True,
     ) -> list[Split]:
         """Every distinct question that splits the candidates in `mask`.
 
@@ -180,7 +181,12 @@ class QuestionSpace:
         `size_costs` (a cost per part size) and `below`, only splits whose
         n + sum(size_costs[|part|]) stays below `below` are made: a search's bound
         prunes before any split is built. Unpruned results are cached per mask.
+        `distinct=False` keeps every question, twins included (to list them all).
         """
+        if mask & (mask - 1) == 0:
+            return []
+        if not distinct:
+            return list(self._generate(mask, [0] * (self.n + 1), 1 << 62))
         pruned = size_costs is not None and below is not None
         if not pruned:
             cached = self._cache.get(mask)

@@ -6,7 +6,7 @@ every candidate equally likely). Memoised branch and bound over candidate sets:
 - lower bound: the least total depth any tree with at most k-way questions can have
   for |S| leaves (a complete k-ary tree), so a split whose children's bounds already
   reach the best cost found is never explored, and a set that meets its bound stops;
-- the greedy tree's cost is the first upper bound.
+- splits are tried most balanced first, so the first tree found is already good.
 
 Among trees of equal cost it keeps, at every node, the most natural question. Past the
 time budget it stops, completes the tree greedily where the search had not finished,
@@ -156,10 +156,12 @@ class OptimalPlanner(SplitPlanner):
 
     def prepare(self, space: QuestionSpace, problem: Problem) -> tuple[Chooser, bool, list[str]]:
         greedy = greedy_chooser(space)
-        upper = tree_cost(greedy, space.full)
         search = ExactSearch(space, time.perf_counter() + problem.time_budget)
+        # No greedy tree as first upper bound: bound-ordered depth-first search finds a
+        # good tree at once, and building the greedy one cost more than it saved.
+        n = space.n
         try:
-            search.cost(space.full, upper + 1)
+            search.cost(space.full, n * (n + 1))
         except OutOfTime:
             return self._fallback(space, search, greedy, problem)
         natural = search.natural_chooser(greedy)

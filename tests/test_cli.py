@@ -1,0 +1,80 @@
+"""The command line, run as a user runs it: a subprocess, exit codes, output."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "examples"
+
+
+def run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "whichone.cli", *args], capture_output=True,
+                          text=True, cwd=ROOT, timeout=120, check=False)
+
+
+def test_plan_json_fields() -> None:
+    result = run("plan", str(EXAMPLES / "plum-pyramid.yaml"), "--request", "bring me a plum",
+                 "--planner", "optimal", "--max-options", "3", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert {"planner", "candidates", "expected_questions", "max_questions", "lower_bound",
+            "proven_optimal", "action_plan", "decision_tree", "nodes"} <= set(data)
+    assert data["planner"] == "optimal" and len(data["candidates"]) == 14
+    assert abs(data["expected_questions"] - 36 / 14) < 1e-6
+    for node in data["nodes"]:
+        assert {"id", "parent", "label", "question", "candidates"} <= set(node)
+        if node["question"] is None:
+            assert node["actions"][-1]["action"] == "deliver"
+
+
+def test_plan_text_by_index_with_two_options() -> None:
+    result = run("plan", str(EXAMPLES / "four-cups.yaml"), "--request-index", "0",
+                 "--max-options", "2")
+    assert result.returncode == 0, result.stderr
+    assert "2.000 expected questions, 2 at most" in result.stdout
+
+
+def test_planners_lists_every_planner() -> None:
+    result = run("planners")
+    assert result.returncode == 0
+    names = [line.split()[0] for line in result.stdout.splitlines()]
+    assert {"optimal", "greedy", "enumeration", "attr"} <= set(names)
+
+
+def test_demo_plans_every_example() -> None:
+    result = run("demo", str(EXAMPLES))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.count("== ") == sum(
+        len(__import__("whichone").load_scene(p).requests) for p in EXAMPLES.glob("*.yaml"))
+
+
+def test_bad_inputs_exit_2_with_a_message(tmp_path: Path) -> None:
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("name: x\ndescription: d\nrequests: []\nobjects: []\n")
+    cases = [
+        (["plan", str(broken), "--request-index", "0"], "broken.yaml: objects"),
+        (["plan", str(tmp_path / "missing.yaml"), "--request-index", "0"], "no such file"),
+        (["plan", str(EXAMPLES / "four-cups.yaml"), "--request", "a pony"], "no request 'a pony'"),
+        (["plan", str(EXAMPLES / "four-cups.yaml"), "--request-index", "9"], "out of range"),
+        (["plan", str(EXAMPLES / "four-cups.yaml"), "--request-index", "0", "--planner", "x"],
+         "unknown planner 'x'"),
+        (["plan", str(EXAMPLES / "four-cups.yaml"), "--request-index", "0", "--max-options", "1"],
+         "at least 2 options"),
+        (["plan", str(EXAMPLES / "four-cups.yaml")], "required"),
+    ]
+    for args, message in cases:
+        result = run(*args)
+        assert result.returncode == 2, (args, result.stderr)
+        assert message in result.stderr, (args, result.stderr)
+        assert "Traceback" not in result.stderr
+
+
+def test_dot_export(tmp_path: Path) -> None:
+    out = tmp_path / "tree.dot"
+    result = run("plan", str(EXAMPLES / "snack-table.yaml"), "--request-index", "0", "--dot", str(out))
+    assert result.returncode == 0, result.stderr
+    assert "toothbrush-1" in out.read_text()
