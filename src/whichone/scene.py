@@ -90,9 +90,10 @@ class Scene:
         """What must be moved away before `object_id` is delivered, topmost first.
 
         The objects resting on it, directly or through a chain of `rests_on` links,
-        and, when it is inside a container, the blockers of that container. What travels
-        with it is never a blocker: the object itself, the containers holding it and its
-        contents (an egg `in` a pot that also `rests_on` the pot blocks neither).
+        and, when it is inside a container, the blockers of that container. Never a
+        blocker: the object itself, what travels with it (the containers holding it, its
+        contents) and what it rests on (an egg `in` a pot that also `rests_on` the pot
+        blocks neither the pot nor an egg lying on it).
         """
         roots = tuple(self._roots_to_clear(object_id))
         found: set[str] = set()
@@ -105,7 +106,19 @@ class Scene:
                     stack.append(above)
         found.difference_update(roots)
         found.difference_update(self._held_by(object_id))
+        found.difference_update(self._supports(object_id))
         return self.topmost_first(found)
+
+    def _supports(self, object_id: str) -> set[str]:
+        """Everything `object_id` rests on, directly or through a chain of `rests_on` links."""
+        below: set[str] = set()
+        stack = [object_id]
+        while stack:
+            for item in self.by_id[stack.pop()].rests_on:
+                if item not in below:
+                    below.add(item)
+                    stack.append(item)
+        return below
 
     def _held_by(self, container_id: str) -> set[str]:
         """Everything inside `container_id`, directly or inside something inside it."""
@@ -127,13 +140,29 @@ class Scene:
             yield current
             current = self.by_id[current].inside
 
+    @cached_property
+    def _above(self) -> dict[str, frozenset[str]]:
+        """For each id, the ids resting on it directly or through a chain of links."""
+        above: dict[str, frozenset[str]] = {}
+        for start in self._resting_on:
+            seen: set[str] = set()
+            stack = [start]
+            while stack:
+                for item in self._resting_on[stack.pop()]:
+                    if item not in seen:
+                        seen.add(item)
+                        stack.append(item)
+            above[start] = frozenset(seen)
+        return above
+
     def topmost_first(self, ids: Iterable[str]) -> tuple[str, ...]:
-        """Order ids so that whatever rests on another comes before it."""
+        """Order ids so that whatever rests on another, directly or through a chain of
+        objects left out of `ids`, comes before it."""
         pending = set(ids)
         ordered: list[str] = []
         while pending:
-            # An object is free when nothing still pending rests on it.
-            free = [i for i in pending if not any(a in pending for a in self._resting_on[i])]
+            # An object is free when nothing still pending rests on it, even indirectly.
+            free = [i for i in pending if not self._above[i] & pending]
             if not free:  # only reachable through a cycle, which scene_io rejects
                 free = list(pending)
             free.sort(key=lambda i: (-self.by_id[i].z, i))
