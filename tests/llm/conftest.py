@@ -90,7 +90,7 @@ def start_llama_server(model: Path, log: Path) -> LlamaServer:
         "--host", "127.0.0.1", "--port", str(port),
         "--chat_format", "chatml",
         "--n_ctx", "2048",
-        "--n_threads", "2",
+        "--n_threads", "1",
         "--verbose", "False",
     ]  # fmt: skip
     with log.open("wb") as sink:
@@ -116,16 +116,12 @@ def server_installed(embedded_gguf: Path) -> Path:
     """The embedded GGUF, after checking the server extra is importable (else skip)."""
     missing = missing_modules(SERVER_MODULES)
     if missing:
-        pytest.skip(
-            f"llama-cpp-python[server] is not installed (no {', '.join(missing)}); {INSTALL}"
-        )
+        pytest.skip(f"llama-cpp-python[server] is not installed (no {', '.join(missing)}); {INSTALL}")
     return embedded_gguf
 
 
 @pytest.fixture(scope="module")
-def llama_server(
-    server_installed: Path, tmp_path_factory: pytest.TempPathFactory
-) -> Iterator[LlamaServer]:
+def llama_server(server_installed: Path, tmp_path_factory: pytest.TempPathFactory) -> Iterator[LlamaServer]:
     """One shared server for the module's tests."""
     server = start_llama_server(server_installed, tmp_path_factory.mktemp("llama") / "server.log")
     yield server

@@ -153,10 +153,7 @@ def test_schema_instruction_joins_the_system_message_or_comes_first() -> None:
     schema = {"type": "object"}
     joined = with_schema_instruction(QUESTION, schema)
     assert len(joined) == 2
-    assert (
-        joined[0].content.startswith("You read scenes.")
-        and '{"type":"object"}' in joined[0].content
-    )
+    assert joined[0].content.startswith("You read scenes.") and '{"type":"object"}' in joined[0].content
     added = with_schema_instruction([Message("user", "hi")], schema)
     assert [m.role for m in added] == ["system", "user"]
 

@@ -32,9 +32,7 @@ SKY = [
 ]
 
 
-def test_missing_llama_cpp_names_the_install_command(
-    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
-) -> None:
+def test_missing_llama_cpp_names_the_install_command(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
     monkeypatch.setitem(sys.modules, "llama_cpp", None)  # makes `import llama_cpp` fail
     with pytest.raises(BackendConfigError) as caught:
         import_llama_cpp()
@@ -53,9 +51,7 @@ def test_missing_model_file_is_a_config_error(tmp_path: Path) -> None:
 
 
 def test_system_messages_fold_into_the_first_user_turn() -> None:
-    folded = fold_system_messages(
-        [Message("system", "S"), Message("assistant", "A"), Message("user", "U")]
-    )
+    folded = fold_system_messages([Message("system", "S"), Message("assistant", "A"), Message("user", "U")])
     assert folded == [Message("assistant", "A"), Message("user", "S\n\nU")]
     assert fold_system_messages([Message("system", "S")]) == [Message("user", "S")]
     assert fold_system_messages([Message("user", "U")]) == [Message("user", "U")]

@@ -121,9 +121,7 @@ def test_schema_can_be_left_out_of_the_prompt(server: FakeServer) -> None:
 def test_falls_back_and_remembers_the_mode_that_works(server: FakeServer) -> None:
     refused = {"json_schema", "json_object_schema"}
     server.reply = lambda body: (
-        (422, '{"detail": "bad response_format"}')
-        if mode_of(body) in refused
-        else chat('{"answer": "blue"}')
+        (422, '{"detail": "bad response_format"}') if mode_of(body) in refused else chat('{"answer": "blue"}')
     )
     backend = openai_backend("m", server.url)
     assert backend.complete(ASK, Colour).answer == "blue"
@@ -138,9 +136,7 @@ def test_falls_back_and_remembers_the_mode_that_works(server: FakeServer) -> Non
 
 
 def test_falls_back_to_plain_prompting(server: FakeServer) -> None:
-    server.reply = lambda body: (
-        (400, "no") if "response_format" in body else chat('{"answer": "green"}')
-    )
+    server.reply = lambda body: (400, "no") if "response_format" in body else chat('{"answer": "green"}')
     backend = openai_backend("m", server.url)
     provider = backend.provider
     assert isinstance(provider, OpenAICompatProvider)
@@ -182,9 +178,7 @@ def test_unauthorized_names_the_variable_never_the_key(
         ((200, '{"object": "error"}'), "no choices[0].message"),
     ],
 )
-def test_malformed_answers_are_backend_errors(
-    server: FakeServer, reply: tuple[int, str], words: str
-) -> None:
+def test_malformed_answers_are_backend_errors(server: FakeServer, reply: tuple[int, str], words: str) -> None:
     server.reply = lambda body: reply
     with pytest.raises(BackendError, match=re.escape(words)):
         openai_backend("m", server.url).complete(ASK, Colour)

@@ -6,6 +6,7 @@ schema is an enum choice so that even this tiny model answers validly and fast.
 
 from __future__ import annotations
 
+import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -99,4 +100,19 @@ def test_server_killed_mid_run(own_llama_server: Callable[[], LlamaServer]) -> N
     with pytest.raises(BackendError) as caught:
         backend.complete(GRASS, Colour)
     assert server.base_url in str(caught.value) and "smollm2" in str(caught.value)
+    backend.close()
+
+
+def test_server_killed_during_a_request(own_llama_server: Callable[[], LlamaServer]) -> None:
+    server = own_llama_server()
+    backend = openai_backend("smollm2", server.base_url, **SETTINGS)
+    killer = threading.Timer(0.05, server.kill)  # long before the prompt is even read
+    killer.start()
+    try:
+        with pytest.raises(BackendError) as caught:
+            backend.complete(SKY, Colour)
+    finally:
+        killer.join()
+    assert server.base_url in str(caught.value)
+    assert server.process.returncode is not None
     backend.close()

@@ -100,7 +100,7 @@ def _refs(node: Any) -> set[str]:
         if isinstance(item, dict):
             ref = item.get("$ref")
             if isinstance(ref, str):
-                found.add(ref.removeprefix("#/$defs/") if ref.startswith("#/$defs/") else ref)
+                found.add(ref.removeprefix("#/$defs/"))
             stack.extend(v for k, v in item.items() if k != "$defs")
         elif isinstance(item, list):
             stack.extend(item)
@@ -160,9 +160,7 @@ def schema_instruction(json_schema: Mapping[str, Any]) -> str:
     )
 
 
-def with_schema_instruction(
-    messages: Sequence[Message], json_schema: Mapping[str, Any]
-) -> list[Message]:
+def with_schema_instruction(messages: Sequence[Message], json_schema: Mapping[str, Any]) -> list[Message]:
     """`messages` with the schema appended to the system message (or a new one first)."""
     text = schema_instruction(json_schema)
     out = list(messages)
@@ -179,8 +177,7 @@ def reask_messages(raw: str, problem: str) -> list[Message]:
         Message("assistant", raw),
         Message(
             "user",
-            f"That reply is not valid: {problem}. Reply again with only a JSON object that "
-            "matches the schema.",
+            f"That reply is not valid: {problem}. Reply again with only a JSON object that matches the schema.",
         ),
     ]
 
@@ -255,6 +252,4 @@ class SchemaBackend:
     def _key(self, messages: Sequence[Message], js: Mapping[str, Any]) -> str | None:
         if self.cache is None:
             return None
-        return cache_key(
-            self.provider.kind, self.provider.model, messages, js, self.provider.settings()
-        )
+        return cache_key(self.provider.kind, self.provider.model, messages, js, self.provider.settings())

@@ -47,9 +47,7 @@ def import_llama_cpp() -> Any:
     try:
         return importlib.import_module("llama_cpp")
     except ImportError as error:
-        raise BackendConfigError(
-            "local", f"llama-cpp-python is not installed; {INSTALL_HINT}"
-        ) from error
+        raise BackendConfigError("local", f"llama-cpp-python is not installed; {INSTALL_HINT}") from error
 
 
 def fold_system_messages(messages: Sequence[Message]) -> list[Message]:
@@ -88,7 +86,9 @@ class LlamaCppProvider:
         self.model_path = path
         self.chat_format = chat_format
         self.n_ctx = n_ctx
-        self.n_threads = n_threads if n_threads is not None else max(1, os.cpu_count() or 1)
+        # Half the cores, as llama.cpp's server does: with every core busy, llama.cpp's
+        # spinning threads slow down a hundredfold as soon as anything else runs.
+        self.n_threads = n_threads if n_threads is not None else max(1, (os.cpu_count() or 2) // 2)
         self.max_tokens = max_tokens
         self.temperature = temperature
         self.seed = seed
@@ -153,9 +153,7 @@ class LlamaCppProvider:
                     verbose=False,
                 )
             except (ValueError, RuntimeError, OSError) as error:
-                raise BackendConfigError(
-                    str(self.model_path), f"cannot load model: {error}"
-                ) from error
+                raise BackendConfigError(str(self.model_path), f"cannot load model: {error}") from error
         return self._llm
 
 

@@ -11,7 +11,8 @@ first one the server accepts for the rest of its life:
 3. ``{"type": "json_object"}``;
 4. no ``response_format``: the schema only in the system message.
 
-A mode counts as refused when the server answers 400 or 422. The API key is read from the
+A mode counts as refused when the server answers 400 or 422 (or 500 naming
+``response_format``, as llama-cpp-python's server does). The API key is read from the
 environment variable named `api_key_env` when the provider is built; it is sent as a bearer
 token and never appears in messages, reprs or errors.
 """
@@ -73,6 +74,17 @@ def response_format(mode: str, name: str, json_schema: Mapping[str, Any]) -> dic
     if mode == "json_object":
         return {"type": "json_object"}
     return None
+
+
+def _refuses_format(response: httpx.Response) -> bool:
+    """Whether the server refused the request's `response_format` (not some other fault).
+
+    400/422 are the standard answers; llama-cpp-python's server reports its request
+    validation errors as 500 with the offending field in the body.
+    """
+    if response.status_code in _REFUSED_STATUS:
+        return True
+    return response.status_code == 500 and "response_format" in response.text
 
 
 class OpenAICompatProvider:
@@ -142,10 +154,10 @@ class OpenAICompatProvider:
         for index in range(self._mode, len(MODES)):
             mode = MODES[index]
             response = self._post(self._body(mode, name, messages, json_schema))
-            if response.status_code in _REFUSED_STATUS and index + 1 < len(MODES):
+            if index + 1 < len(MODES) and _refuses_format(response):
+                self._mode = index + 1  # this server refuses that mode: never try it again
                 continue
             self._check_status(response)
-            self._mode = index
             return self._content(response)
         raise BackendError(f"{self.url} (model {self._model}) accepted no request format")
 
@@ -182,9 +194,7 @@ class OpenAICompatProvider:
         except httpx.ConnectError as error:
             raise BackendError(f"{where}: cannot connect ({error})") from error
         except httpx.TransportError as error:
-            raise BackendError(
-                f"{where}: connection failed ({type(error).__name__}: {error})"
-            ) from error
+            raise BackendError(f"{where}: connection failed ({type(error).__name__}: {error})") from error
 
     def _check_status(self, response: httpx.Response) -> None:
         if response.is_success:
@@ -193,18 +203,14 @@ class OpenAICompatProvider:
         hint = ""
         if response.status_code in (401, 403):
             hint = f" (is the API key in ${self.api_key_env} right?)"
-        raise BackendError(
-            f"{self.url} (model {self._model}): HTTP {response.status_code}{hint}: {detail}"
-        )
+        raise BackendError(f"{self.url} (model {self._model}): HTTP {response.status_code}{hint}: {detail}")
 
     def _content(self, response: httpx.Response) -> str:
         where = f"{self.url} (model {self._model})"
         try:
             data = response.json()
         except (json.JSONDecodeError, UnicodeDecodeError) as error:
-            raise BackendError(
-                f"{where}: the answer is not JSON: {response.text[:200]!r}"
-            ) from error
+            raise BackendError(f"{where}: the answer is not JSON: {response.text[:200]!r}") from error
         try:
             content = data["choices"][0]["message"]["content"]
         except (KeyError, IndexError, TypeError) as error:

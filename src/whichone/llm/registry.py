@@ -76,9 +76,7 @@ class BackendKinds:
         """The spec form of kind `name`."""
         return self._lookup(name)[1]
 
-    def make(
-        self, name: str, argument: str | None = None, options: BackendOptions | None = None
-    ) -> Backend:
+    def make(self, name: str, argument: str | None = None, options: BackendOptions | None = None) -> Backend:
         """Build a backend of kind `name`; `UnknownNameError` if there is none."""
         return self._lookup(name)[0](argument, options or BackendOptions())
 
@@ -111,9 +109,7 @@ def split_model_url(argument: str) -> tuple[str, str]:
     if not model:
         raise BackendConfigError(value, "the model name before '@' is empty")
     if not url.startswith(("http://", "https://")):
-        raise BackendConfigError(
-            value, f"the URL after '@' must start with http:// or https://, got {url!r}"
-        )
+        raise BackendConfigError(value, f"the URL after '@' must start with http:// or https://, got {url!r}")
     return model, url
 
 
@@ -196,7 +192,5 @@ def backend_from_spec(
     registry = KINDS if kinds is None else kinds
     if spec.kind not in registry.names():
         known = ", ".join(["none", *registry.names()])
-        raise BackendConfigError(
-            text, f"unknown backend kind {spec.kind!r} (known: {known}); use {SPEC_USAGE}"
-        )
+        raise BackendConfigError(text, f"unknown backend kind {spec.kind!r} (known: {known}); use {SPEC_USAGE}")
     return registry.make(spec.kind, spec.argument, options)

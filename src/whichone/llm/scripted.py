@@ -45,9 +45,7 @@ class ScriptedProvider:
     def generate(self, messages: Sequence[Message], json_schema: Mapping[str, Any]) -> str:
         used = len(self.received)
         if used >= len(self._outputs):
-            raise BackendError(
-                f"scripted backend {self._name!r} ran out after {len(self._outputs)} output(s)"
-            )
+            raise BackendError(f"scripted backend {self._name!r} ran out after {len(self._outputs)} output(s)")
         self.received.append(list(messages))
         self.schemas.append(dict(json_schema))
         return self._outputs[used]
@@ -69,9 +67,7 @@ class ScriptedBackend(SchemaBackend):
         cache: ResponseCache | None = None,
         name: str = "script",
     ) -> None:
-        super().__init__(
-            ScriptedProvider(outputs, name=name), max_attempts=max_attempts, cache=cache
-        )
+        super().__init__(ScriptedProvider(outputs, name=name), max_attempts=max_attempts, cache=cache)
 
     @property
     def received(self) -> list[list[Message]]:
