@@ -9,6 +9,7 @@ import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
+from whichone.bench import cli as bench_cli
 from whichone.errors import InputError, RequestError
 from whichone.planners import Plan, Problem, make, registered
 from whichone.render.dot import write_dot
@@ -70,6 +71,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("paths", nargs="*", default=["examples"], metavar="PATH",
                       help="scene files or folders (default: examples)")
     _planning_options(demo)
+    bench_cli.add_parser(commands)
     return parser
 
 
@@ -142,7 +144,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"plan": cmd_plan, "planners": cmd_planners, "demo": cmd_demo}
+COMMANDS = {"plan": cmd_plan, "planners": cmd_planners, "demo": cmd_demo, "bench": bench_cli.run}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,125 @@
+"""Run one episode and judge it exactly as SCENES.md says.
+
+Objects mode: the robot's ids are the ground truth's; it succeeds when it delivers the
+target (or the container holding it) with one candidate left, after moving away every
+blocker, none while something still rests on it. Text mode: the robot's objects are its
+own; the answered questions are replayed on the ground truth and must single out the
+target, and the robot must move away as many objects as the target has blockers.
+A `targets: []` request succeeds when the robot says nothing fits and delivers nothing.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from whichone.bench.episodes import Episode
+from whichone.bench.robot import Finish, Session
+from whichone.bench.users import SimulatedUser
+from whichone.features.question import select
+from whichone.features.values import FeatureContext
+from whichone.scene import Scene
+
+Mode = Literal["objects", "text"]
+MAX_TURNS = 60
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What happened in one episode."""
+
+    success: bool
+    questions: int
+    failure: str | None
+    delivered: str | None
+    moved: tuple[str, ...]
+
+
+def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode) -> Outcome:
+    """Let the simulated user answer the robot until it finishes, then judge."""
+    scene = episode.scene
+    context = FeatureContext(scene)
+    target = scene.get(episode.target) if episode.target else None
+    truth_in_play = list(episode.targets)  # text mode: replayed on the ground truth
+    questions = 0
+    for _ in range(MAX_TURNS):
+        turn = session.turn()
+        if isinstance(turn, Finish):
+            return judge(episode, turn, questions, mode, truth_in_play)
+        questions += 1
+        if target is None:
+            return Outcome(False, questions, "asked a question although nothing fits", None, ())
+        if mode == "objects":
+            in_play = [scene.get(i) for i in sorted(turn.question.candidates) if i in scene.by_id]
+        else:
+            in_play = [scene.get(i) for i in truth_in_play]
+        answer = user.answer(turn.question, in_play, target, context)
+        if answer is None:
+            return Outcome(False, questions, "no option of the question holds the target", None, ())
+        if mode == "text":
+            picked = select(turn.question.options[answer.meant].meaning, in_play, context)
+            truth_in_play = [i for i in truth_in_play if i in picked]
+        session.answer(answer.option, answer.text)
+    return Outcome(False, questions, f"no end after {MAX_TURNS} questions", None, ())
+
+
+def judge(episode: Episode, finish: Finish, questions: int, mode: Mode,
+          truth_in_play: list[str]) -> Outcome:
+    scene = episode.scene
+    moved = tuple(a.object for a in finish.actions if a.action == "move away")
+    deliveries = [a.object for a in finish.actions if a.action == "deliver"]
+    delivered = deliveries[-1] if deliveries else None
+
+    def fail(reason: str) -> Outcome:
+        return Outcome(False, questions, reason, delivered, moved)
+
+    if episode.target is None:
+        if delivered is not None:
+            return fail("delivered something although nothing fits")
+        if not finish.nothing_fits:
+            return fail("did not say that nothing fits")
+        return Outcome(True, questions, None, None, moved)
+    if finish.nothing_fits:
+        return fail("said nothing fits")
+    if delivered is None:
+        return fail("delivered nothing")
+    if len(finish.candidates) != 1:
+        return fail(f"delivered while {len(finish.candidates)} candidates remained")
+    if len(deliveries) > 1 or finish.actions[-1].action != "deliver":
+        return fail("delivery is not the last and only delivery")
+    blockers = scene.blockers(episode.target)
+    if mode == "text":
+        if truth_in_play != [episode.target]:
+            return fail(f"the answers leave {len(truth_in_play)} objects on the ground truth")
+        if len(moved) != len(blockers):
+            return fail(f"moved {len(moved)} objects; the target has {len(blockers)} blockers")
+        return Outcome(True, questions, None, delivered, moved)
+    if delivered not in _holders(scene, episode.target):
+        return fail(f"delivered {delivered}, not {episode.target}")
+    problem = _unmoved_or_out_of_order(scene, blockers, moved)
+    if problem:
+        return fail(problem)
+    return Outcome(True, questions, None, delivered, moved)
+
+
+def _holders(scene: Scene, target: str) -> set[str]:
+    """The target and every container it is inside: delivering any of them delivers it."""
+    found = {target}
+    current = scene.get(target).inside
+    while current is not None and current not in found:
+        found.add(current)
+        current = scene.get(current).inside
+    return found
+
+
+def _unmoved_or_out_of_order(scene: Scene, blockers: tuple[str, ...], moved: tuple[str, ...]) -> str:
+    missing = [b for b in blockers if b not in moved]
+    if missing:
+        return f"did not move away {', '.join(missing)}"
+    gone: set[str] = set()
+    for obj in moved:
+        still_on = [b for b in blockers if b not in gone and obj in scene.get(b).rests_on]
+        if still_on:
+            return f"moved {obj} while {', '.join(still_on)} still rested on it"
+        gone.add(obj)
+    return ""

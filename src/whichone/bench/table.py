@@ -1,0 +1,57 @@
+"""The benchmark's terminal output: the figures, the improvement table, per-scene means."""
+
+from __future__ import annotations
+
+import sys
+from typing import Any
+
+from rich.console import Console
+from rich.table import Table
+
+
+def _pct(value: float | None) -> str:
+    return "—" if value is None else f"{value:+.2f}%"
+
+
+def print_report(data: dict[str, Any], console: Console | None = None) -> None:
+    console = console or Console(width=None if sys.stdout.isatty() else 150)
+    planners = data["planners"]
+    title = (f"{data['mode']} mode, {data['answers']} answers, at most {data['max_options']} "
+             f"options, grounding: {data['grounding']}")
+    main = Table(title=title)
+    for column in ("planner", "episodes", "success", "mean q", "max q", "vs optimal",
+                   "leaf share", "s/episode", "model calls", "tokens"):
+        main.add_column(column, justify="right")
+    for name, fig in planners.items():
+        main.add_row(name, str(fig["episodes"]), f"{100 * fig['success_rate']:.1f}%",
+                     f"{fig['mean_questions']:.3f}", str(fig["max_questions"]),
+                     _pct(fig["vs_optimal_pct"]), f"{100 * fig['leaf_share']:.1f}%",
+                     f"{fig['seconds_per_episode']:.4f}", f"{fig['model_calls_per_episode']:.2f}",
+                     f"{fig['tokens_per_episode']:.0f}")
+    console.print(main)
+
+    bases = sorted({b for row in data["improvement_pct"].values() for b in row})
+    if bases:
+        table = Table(title="improvement % (fewer questions than the baseline; the study's Table 1)")
+        table.add_column("planner")
+        for base in bases:
+            table.add_column(f"vs {base}", justify="right")
+        for name, row in data["improvement_pct"].items():
+            table.add_row(name, *(_pct(row.get(base)) if base != name else "" for base in bases))
+        console.print(table)
+
+    scenes = sorted({s for fig in planners.values() for s in fig["scenes"]})
+    per_scene = Table(title="mean questions per scene (success %)")
+    per_scene.add_column("scene")
+    for name in planners:
+        per_scene.add_column(name, justify="right")
+    for scene in scenes:
+        cells = []
+        for name in planners:
+            fig = planners[name]["scenes"].get(scene)
+            cells.append("—" if fig is None else
+                         f"{fig['mean_questions']:.2f} ({100 * fig['success_rate']:.0f}%)")
+        per_scene.add_row(scene, *cells)
+    console.print(per_scene)
+    for problem in data["skipped"]:
+        console.print(f"[yellow]skipped[/yellow] {problem}")

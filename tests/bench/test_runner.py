@@ -1,0 +1,87 @@
+"""The benchmark over folders: every planner, skipped malformed files, jobs, figures."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from whichone.bench.report import to_json
+from whichone.bench.runner import BenchConfig, run_bench
+from whichone.scene_io import load_scene
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+PLANNERS = ("optimal", "greedy", "enumeration", "attr")
+
+
+def test_optimal_succeeds_everywhere_and_asks_least() -> None:
+    data = to_json(run_bench([EXAMPLES], BenchConfig(planners=PLANNERS)))
+    figures = data["planners"]
+    assert figures["optimal"]["success_rate"] == 1.0
+    for name in PLANNERS:
+        assert figures["optimal"]["mean_questions"] <= figures[name]["mean_questions"] + 1e-9
+    assert figures["optimal"]["vs_optimal_pct"] == 0.0
+    assert data["improvement_pct"]["optimal"]["enumeration"] > 0
+
+
+def test_enumeration_formula_per_request() -> None:
+    data = to_json(run_bench([EXAMPLES / "twenty-blocks.yaml"], BenchConfig(planners=("enumeration",))))
+    scene = data["planners"]["enumeration"]["scenes"]["twenty-blocks"]
+    assert abs(scene["mean_questions"] - (21 / 2 - 1 / 20)) < 1e-9
+
+
+def test_episode_count_follows_scenes_md() -> None:
+    result = run_bench([EXAMPLES / "snack-table.yaml"], BenchConfig(planners=("optimal",)))
+    scene = load_scene(EXAMPLES / "snack-table.yaml")
+    expected = sum(max(1, len(r.targets)) for r in scene.requests)
+    assert len(result.records) == expected == 6
+
+
+def test_malformed_file_is_reported_and_skipped(tmp_path: Path) -> None:
+    shutil.copy(EXAMPLES / "four-cups.yaml", tmp_path / "four-cups.yaml")
+    (tmp_path / "broken.yaml").write_text("name: broken\ndescription: x\nrequests: []\nobjects: []\n")
+    result = run_bench([tmp_path], BenchConfig(planners=("optimal", "greedy")))
+    assert len(result.skipped) == 1 and "broken.yaml: objects" in result.skipped[0]
+    assert {r.scene for r in result.records} == {"four-cups"}
+
+
+def test_jobs_give_the_same_figures() -> None:
+    config = BenchConfig(planners=PLANNERS)
+    one = to_json(run_bench([EXAMPLES], config, jobs=1))
+    two = to_json(run_bench([EXAMPLES], config, jobs=2))
+
+    def strip(data: dict) -> dict:  # type: ignore[type-arg]
+        data = json.loads(json.dumps(data))
+        for fig in data["planners"].values():
+            fig.pop("seconds_per_episode")
+        for record in data["episodes"]:
+            record.pop("seconds")
+        return data
+
+    assert strip(one) == strip(two)
+
+
+def test_cli_writes_json_and_plot(tmp_path: Path) -> None:
+    out, plot = tmp_path / "bench.json", tmp_path / "bench.png"
+    result = subprocess.run(
+        [sys.executable, "-m", "whichone.cli", "bench", str(EXAMPLES), "--planner", "optimal",
+         "enumeration", "--max-options", "3", "--json", str(out), "--plot", str(plot)],
+        capture_output=True, text=True, timeout=300, check=False, cwd=ROOT)
+    assert result.returncode == 0, result.stderr
+    assert "improvement %" in result.stdout
+    data = json.loads(out.read_text())
+    assert {"mode", "answers", "max_options", "planners"} <= set(data)
+    for fig in data["planners"].values():
+        assert {"episodes", "success_rate", "mean_questions", "max_questions", "vs_optimal_pct",
+                "scenes"} <= set(fig)
+    assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_cli_refuses_unknown_planner() -> None:
+    result = subprocess.run([sys.executable, "-m", "whichone.cli", "bench", str(EXAMPLES),
+                             "--planner", "oracle"], capture_output=True, text=True, timeout=60,
+                            check=False, cwd=ROOT)
+    assert result.returncode == 2 and "unknown planner 'oracle'" in result.stderr
