@@ -6,7 +6,8 @@ Hierarchy::
     ├── InputError                the user gave us something we cannot use (CLI exit code 2)
     │   ├── SceneError            a scene file or structure is malformed; names file and field
     │   ├── RequestError          a request or a command-line choice is unusable
-    │   └── BackendConfigError    a bad `--llm` value, missing model file or package; names it
+    │   ├── BackendConfigError    a bad `--llm` value, missing model file or package; names it
+    │   └── ContradictionError    a scene description that contradicts itself; names the phrase
     ├── UnknownNameError          no planner (or backend) is registered under that name
     ├── PlanningError             a planner broke its own contract (a bug: CLI exit code 1)
     └── BackendError              a language-model call failed (timeout, refused, HTTP error...)
@@ -83,3 +84,16 @@ class BackendRetryError(BackendError):
         super().__init__(
             f"no valid answer after {attempts} attempt(s); last output {shown!r}: {last_error}"
         )
+
+
+class ContradictionError(InputError):
+    """A description that contradicts itself ("three cups: two blue and two green").
+
+    `phrase` is the part of the description (or the group) at fault, `problem` what
+    does not add up.
+    """
+
+    def __init__(self, phrase: str, problem: str) -> None:
+        self.phrase = phrase
+        self.problem = problem
+        super().__init__(f"the description contradicts itself: {phrase!r}: {problem}")
