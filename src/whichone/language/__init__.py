@@ -1,0 +1,1 @@
+"""The language layer: reading scenes and requests from plain English."""
