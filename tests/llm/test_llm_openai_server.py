@@ -35,6 +35,7 @@ SKY = [
 ]
 GRASS = [Message("user", "What colour is fresh grass: red, green or blue?")]
 SETTINGS = {"max_tokens": 24, "timeout_s": 60.0}
+QUICK = {**SETTINGS, "schema_in_prompt": False}  # a short prompt where the answer hardly matters
 
 
 def provider_of(backend: object) -> OpenAICompatProvider:
@@ -94,7 +95,7 @@ def test_refused_connection_is_a_backend_error(closed_port_url: str) -> None:
 
 def test_server_killed_mid_run(own_llama_server: Callable[[], LlamaServer]) -> None:
     server = own_llama_server()
-    backend = openai_backend("smollm2", server.base_url, **SETTINGS)
+    backend = openai_backend("smollm2", server.base_url, **QUICK)
     assert backend.complete(SKY, Colour).answer in {"red", "green", "blue"}
     server.kill()
     with pytest.raises(BackendError) as caught:
@@ -105,7 +106,7 @@ def test_server_killed_mid_run(own_llama_server: Callable[[], LlamaServer]) -> N
 
 def test_server_killed_during_a_request(own_llama_server: Callable[[], LlamaServer]) -> None:
     server = own_llama_server()
-    backend = openai_backend("smollm2", server.base_url, **SETTINGS)
+    backend = openai_backend("smollm2", server.base_url, **QUICK)
     killer = threading.Timer(0.05, server.kill)  # long before the prompt is even read
     killer.start()
     try:
