@@ -7,7 +7,9 @@ Hierarchy::
     │   ├── SceneError            a scene file or structure is malformed; names file and field
     │   ├── RequestError          a request or a command-line choice is unusable
     │   ├── BackendConfigError    a bad `--llm` value, missing model file or package; names it
-    │   └── ContradictionError    a scene description that contradicts itself; names the phrase
+    │   ├── ContradictionError    a scene description that contradicts itself; names the phrase
+    │   ├── SessionError          a dialogue session cannot take this step (over, unknown id...)
+    │   └── NotAvailableError     a part that is not installed or not built; names how to get it
     ├── UnknownNameError          no planner (or backend) is registered under that name
     ├── PlanningError             a planner broke its own contract (a bug: CLI exit code 1)
     └── BackendError              a language-model call failed (timeout, refused, HTTP error...)
@@ -97,3 +99,11 @@ class ContradictionError(InputError):
         self.phrase = phrase
         self.problem = problem
         super().__init__(f"the description contradicts itself: {phrase!r}: {problem}")
+
+
+class SessionError(InputError):
+    """A step a dialogue session cannot take: an answer after the end, an unknown session."""
+
+
+class NotAvailableError(InputError):
+    """Something asked for needs a part that is not installed; the message says how to get it."""
