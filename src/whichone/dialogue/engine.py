@@ -1,0 +1,384 @@
+"""The session engine: ask, interpret, narrow, re-plan, until one candidate is left; then act.
+
+Pure: `Engine.start` and `Engine.answer` take and return `SessionState` values and do no
+I/O (the service stores them, the chat prints them). While the answers follow the plan the
+engine follows it, so a person answering with the option labels gets exactly the planned
+questions; when an answer settles more or less than was asked, or takes a turn the plan
+did not foresee, it re-plans from the candidates left. It never delivers while two
+candidates remain: an answer that would leave none is refused and explained, and after
+repeated dead ends the robot offers to start over (only with the person's yes).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import threading
+from collections import OrderedDict
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from whichone.dialogue import phrasing
+from whichone.dialogue.interpret import Interpretation, Interpreter, read_rules
+from whichone.dialogue.mentions import Vocabulary
+from whichone.dialogue.planning import FilteredSpace, PlanCache, node_for
+from whichone.dialogue.resolve import Constraint, Resolution
+from whichone.dialogue.state import (
+    ActionRecord,
+    ConstraintRecord,
+    Mode,
+    OptionRecord,
+    SessionState,
+    TurnRecord,
+)
+from whichone.errors import RequestError, SessionError
+from whichone.features.question import Question
+from whichone.features.values import FeatureContext
+from whichone.planners.tree import leaf_actions
+from whichone.scene import Scene, SceneObject
+from whichone.scene_io import scene_from_data, scene_to_data
+
+
+class Rephraser:
+    """Rewrites a templated question; the base class keeps it as it is."""
+
+    def rephrase(self, text: str, question: Question) -> str:
+        return text
+
+
+@dataclass(frozen=True)
+class EngineConfig:
+    """How sessions are planned and when the robot offers to start over."""
+
+    max_options: int = 3
+    planner: str = "optimal"
+    time_budget: float = 2.0
+    failures_before_restart_offer: int = 2
+
+
+@dataclass(frozen=True)
+class Loaded:
+    """A session's scene, ready to use: parsed once per process and cached by content."""
+
+    scene: Scene
+    key: str
+    context: FeatureContext
+    vocabulary: Vocabulary
+
+
+def scene_key(data: object) -> str:
+    return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:32]
+
+
+class Engine:
+    """Starts and advances sessions; safe to share between threads."""
+
+    def __init__(
+        self, interpreter: Interpreter | None = None, config: EngineConfig | None = None,
+        rephraser: Rephraser | None = None, plans: PlanCache | None = None,
+    ) -> None:
+        self.interpreter = interpreter or Interpreter()
+        self.config = config or EngineConfig()
+        self.rephraser = rephraser or Rephraser()
+        self.plans = plans or PlanCache()
+        self._scenes: OrderedDict[str, Loaded] = OrderedDict()
+        self._lock = threading.Lock()
+
+    # -- loading -----------------------------------------------------------------------------
+
+    def load(self, state: SessionState) -> Loaded:
+        key = scene_key(state.scene)
+        with self._lock:
+            found = self._scenes.get(key)
+            if found is not None:
+                self._scenes.move_to_end(key)
+                return found
+        scene = scene_from_data(state.scene, source="session scene")
+        return self._remember(scene, key)
+
+    def _remember(self, scene: Scene, key: str) -> Loaded:
+        context = FeatureContext(scene)
+        loaded = Loaded(scene, key, context, Vocabulary(scene, context))
+        with self._lock:
+            self._scenes[key] = loaded
+            while len(self._scenes) > 64:
+                self._scenes.popitem(last=False)
+        return loaded
+
+    # -- starting ----------------------------------------------------------------------------
+
+    def start(
+        self, scene: Scene, request: str, candidates: Sequence[str], *, mode: Mode = "objects",
+        grounding: str = "", unread: Sequence[str] = (), max_options: int | None = None,
+        excluded: Sequence[str] = (),
+    ) -> SessionState:
+        """A new session for `request`, whose candidates the caller (or grounding) gave."""
+        unknown = [c for c in candidates if c not in scene.by_id]
+        if unknown:
+            raise RequestError(f"candidates: not in the scene: {', '.join(unknown)}")
+        if len(set(candidates)) != len(candidates):
+            raise RequestError("candidates: contain duplicates")
+        options = self.config.max_options if max_options is None else max_options
+        if options < 2:
+            raise RequestError(f"max_options: a question needs at least 2 options, got {options}")
+        data = scene_to_data(scene)
+        loaded = self._remember(scene, scene_key(data))
+        ids = list(candidates)
+        state = SessionState(mode=mode, scene=data, request=request, initial=ids, grounding=grounding,
+                             unread=list(unread), max_options=options, planner=self.config.planner,
+                             remaining=ids, basis=ids)
+        if not ids:
+            state.status = "nothing_fits"
+            state.message = phrasing.nothing_fits(request, grounding)
+        elif len(ids) == 1:
+            self._finish(state, loaded, ids[0], "")
+        else:
+            for feature in sorted(excluded):  # features the reader assumed: not worth asking
+                self._exclude(state, loaded, feature)
+            state.basis = list(ids)
+            state.message = self._ask(state, loaded, "")
+        return state
+
+    # -- the pending question ----------------------------------------------------------------
+
+    def question(self, state: SessionState) -> Question | None:
+        """The question the session waits on (None when it is not asking)."""
+        if state.status != "asking":
+            return None
+        return self._question(state, self.load(state))
+
+    def _question(self, state: SessionState, loaded: Loaded) -> Question:
+        plan = self.plans.plan(loaded.scene, loaded.key, state.basis, state.excluded, state.max_options,
+                               state.planner, self.config.time_budget)
+        node = node_for(plan, state.remaining)
+        if node is None or node.question is None:  # the basis no longer holds what is left
+            state.basis = list(state.remaining)
+            plan = self.plans.plan(loaded.scene, loaded.key, state.basis, state.excluded,
+                                   state.max_options, state.planner, self.config.time_budget)
+            node = node_for(plan, state.remaining)
+        if node is None or node.question is None:
+            raise SessionError(f"no question splits the {len(state.remaining)} candidates left")
+        return node.question
+
+    def _ask(self, state: SessionState, loaded: Loaded, reply: str) -> str:
+        question = self._question(state, loaded)
+        text = phrasing.question_text(question, loaded.scene, state.remaining, loaded.context)
+        text = self.rephraser.rephrase(text, question)
+        return f"{reply} {text}".strip()
+
+    # -- answering ---------------------------------------------------------------------------
+
+    def answer(self, state: SessionState, text: str) -> SessionState:
+        """The session after the person said `text` (a new value; `state` is not changed)."""
+        if state.status in ("done", "nothing_fits"):
+            raise SessionError(f"the session is over ({state.status}); it takes no more answers")
+        state = state.model_copy(deep=True)
+        loaded = self.load(state)
+        asked = self._question(state, loaded) if state.status == "asking" else None
+        in_play = self._objects(loaded, state.remaining)
+        noun = phrasing.noun_for(loaded.scene, state.remaining)
+        reading = self.interpreter.interpret(text, asked, in_play, loaded.vocabulary, noun)
+        turn = TurnRecord(
+            number=len(state.turns) + 1,
+            question=state.message if state.status == "asking" else None,
+            feature=asked.feature if asked else None,
+            options=[OptionRecord(label=o.label, members=sorted(o.members)) for o in asked.options]
+            if asked else [],
+            answer=text, kind="unclear", tier=reading.tier, confidence=reading.confidence,
+            unread=list(reading.unread), note=reading.note, candidates_left=list(state.remaining),
+        )
+        if state.status == "confirm_restart":
+            if reading.kind == "restart" or (reading.affirm is True and not reading.mentions_anything):
+                self._restart(state, loaded, turn)
+            elif reading.affirm is False and not reading.mentions_anything:
+                state.status, state.failures = "asking", 0
+                turn.kind = "declined_restart"
+                state.message = self._ask(state, loaded, "All right, let's go on.")
+            else:
+                state.status = "asking"
+                return self._after_reading(state, loaded, turn, reading, self._question(state, loaded), text)
+            turn.reply = state.message
+            state.turns.append(turn)
+            return state
+        return self._after_reading(state, loaded, turn, reading, asked, text)
+
+    def _after_reading(
+        self, state: SessionState, loaded: Loaded, turn: TurnRecord, reading: Interpretation,
+        asked: Question | None, text: str,
+    ) -> SessionState:
+        kind = reading.kind
+        reply = ""
+        if kind == "restart":
+            self._restart(state, loaded, turn)
+            turn.reply = state.message
+            state.turns.append(turn)
+            return state
+        if kind == "any" and not reading.mentions_anything:
+            reply = self._narrow(state, loaded, turn, reading, asked, text)
+        elif kind == "unclear":
+            reply = phrasing.unclear(text, reading.unread)
+            if reading.note:
+                reply = f"{reply} ({reading.note})"
+        elif kind == "none_of_these":
+            turn.kind = "none_of_these"
+            state.failures += 1
+            reply = phrasing.none_of_these([o.label for o in asked.options] if asked else [])
+        elif kind == "dont_know":
+            turn.kind = "dont_know"
+            if asked is not None:
+                self._exclude(state, loaded, asked.feature)
+            reply = phrasing.dont_know()
+        else:
+            reply = self._narrow(state, loaded, turn, reading, asked, text)
+        turn.candidates_left = list(state.remaining)
+        if state.status == "asking" and len(state.remaining) == 1:
+            self._finish(state, loaded, state.remaining[0], reply)
+        elif state.status == "asking":
+            if state.failures >= self.config.failures_before_restart_offer:
+                state.status = "confirm_restart"
+                state.message = f"{reply} {phrasing.offer_restart()}".strip()
+            else:
+                state.message = self._ask(state, loaded, reply)
+        turn.reply = state.message
+        state.turns.append(turn)
+        return state
+
+    def _narrow(
+        self, state: SessionState, loaded: Loaded, turn: TurnRecord, reading: Interpretation,
+        asked: Question | None, text: str,
+    ) -> str:
+        """Apply an answer's constraints; returns the reply to say before the next question."""
+        resolution = reading.resolution
+        before = frozenset(state.remaining)
+        corrects = resolution.failed is not None or self._corrects_earlier(state, resolution)
+        if reading.correction and corrects and self._correct(state, loaded, text, turn):
+            return "Understood."
+        if resolution.failed is not None:
+            turn.kind = "contradiction"
+            turn.note = f"{resolution.failed.phrase!r} fits none of the candidates left"
+            state.failures += 1
+            earlier = [c.phrase for t in state.turns if t.in_force for c in t.constraints]
+            return phrasing.contradiction(resolution.failed.phrase, earlier)
+        if not resolution.steps and reading.kind != "any":
+            turn.kind = "unclear"
+            return phrasing.no_information(list(resolution.skipped))
+        turn.constraints = [_record(step.constraint, step.left, step.snapped) for step in resolution.steps]
+        left = resolution.left(before)
+        state.failures = 0
+        turn.kind = "option"
+        if asked is not None:
+            holding = [o for o in asked.options if left <= o.members]
+            if holding:
+                turn.option = holding[0].label
+                if left != holding[0].members:
+                    turn.kind = "narrowed"
+            else:
+                turn.kind = "narrowed"
+        reply = ""
+        if reading.kind == "any" and len(left) > 1:
+            choice = min(left, key=lambda i: (len(loaded.scene.blockers(i)), i))
+            turn.kind = "any"
+            turn.note = f"any of {len(left)}: chose {choice}, the easiest to reach"
+            reply = phrasing.any_chosen(phrasing.describe(loaded.scene, choice, state.initial, loaded.context))
+            left = frozenset({choice})
+        self._set_remaining(state, loaded, left)
+        return reply
+
+    def _set_remaining(self, state: SessionState, loaded: Loaded, left: frozenset[str]) -> None:
+        state.remaining = [i for i in state.initial if i in left]
+        if len(state.remaining) > 1:
+            plan = self.plans.plan(loaded.scene, loaded.key, state.basis, state.excluded,
+                                   state.max_options, state.planner, self.config.time_budget)
+            if node_for(plan, state.remaining) is None:
+                state.basis = list(state.remaining)
+
+    def _exclude(self, state: SessionState, loaded: Loaded, feature: str) -> None:
+        excluded = frozenset([*state.excluded, feature])
+        space = FilteredSpace(loaded.scene, state.remaining, state.max_options, context=loaded.context,
+                              excluded=excluded)
+        state.excluded = sorted(excluded) if space.splits(space.full) else []
+        state.basis = list(state.remaining)
+
+    def _restart(self, state: SessionState, loaded: Loaded, turn: TurnRecord) -> None:
+        for earlier in state.turns:
+            earlier.in_force = False
+        turn.kind, turn.in_force = "restart", False
+        state.remaining = list(state.initial)
+        state.basis = list(state.initial)
+        state.excluded, state.failures, state.status = [], 0, "asking"
+        turn.candidates_left = list(state.remaining)
+        state.message = self._ask(state, loaded, phrasing.restarted())
+
+    # -- corrections ---------------------------------------------------------------------
+
+    def _corrects_earlier(self, state: SessionState, resolution: Resolution) -> bool:
+        features = {s.constraint.feature for s in resolution.steps}
+        return any(c.feature in features for t in state.turns if t.in_force for c in t.constraints)
+
+    def _correct(self, state: SessionState, loaded: Loaded, text: str, turn: TurnRecord) -> bool:
+        """Replace the earlier answer that `text` corrects, replaying the later ones; whether done."""
+        answered = [t for t in state.turns if t.in_force and t.constraints]
+        if not answered:
+            return False
+        prefixes = [frozenset(state.initial)]
+        for earlier in answered:
+            prefixes.append(self._replay(loaded, prefixes[-1], earlier.constraints) or prefixes[-1])
+        trials: list[tuple[int, Interpretation]] = []
+        for j in range(len(answered) - 1, -1, -1):
+            reading = read_rules(text, None, self._objects(loaded, prefixes[j]), loaded.vocabulary)
+            if reading.resolution.steps and reading.resolution.failed is None:
+                trials.append((j, reading))
+        if not trials:
+            return False
+        mine = {s.constraint.feature for _, r in trials for s in r.resolution.steps}
+        matching = [(j, r) for j, r in trials if any(c.feature in mine for c in answered[j].constraints)]
+        j, reading = (matching or trials)[0]
+        answered[j].in_force = False
+        current = reading.resolution.left(prefixes[j])
+        turn.constraints = [_record(s.constraint, s.left, s.snapped) for s in reading.resolution.steps]
+        for later in answered[j + 1:]:
+            kept = self._replay(loaded, current, later.constraints)
+            if kept:
+                current = kept
+            else:
+                later.in_force = False
+        turn.kind = "correction"
+        turn.note = f"replaces turn {answered[j].number} ({answered[j].answer!r})"
+        state.failures = 0
+        state.basis = [i for i in state.initial if i in current]
+        self._set_remaining(state, loaded, current)
+        return True
+
+    def _replay(
+        self, loaded: Loaded, start: frozenset[str], records: Sequence[ConstraintRecord]
+    ) -> frozenset[str]:
+        current = start
+        for record in records:
+            constraint = Constraint.from_data(record.model_dump())
+            left = constraint.apply(self._objects(loaded, current), loaded.context)
+            if not left:
+                return frozenset()
+            current = left
+        return current
+
+    # -- the end -------------------------------------------------------------------------
+
+    def _finish(self, state: SessionState, loaded: Loaded, target: str, reply: str) -> None:
+        actions = leaf_actions(loaded.scene, target)
+        said = [phrasing.action_text(loaded.scene, a, state.initial, loaded.context) for a in actions]
+        state.actions = [ActionRecord(action=a.action, object=a.object, reason=a.reason, said=s)
+                         for a, s in zip(actions, said, strict=True)]
+        state.remaining = [target]
+        state.delivered = target
+        state.status = "done"
+        state.message = " ".join(part for part in (reply, *said) if part)
+
+    @staticmethod
+    def _objects(loaded: Loaded, ids: Sequence[str] | frozenset[str]) -> list[SceneObject]:
+        return [loaded.scene.get(i) for i in sorted(ids)]
+
+
+def _record(constraint: Constraint, left: frozenset[str], snapped: bool) -> ConstraintRecord:
+    data = constraint.to_data()
+    return ConstraintRecord(feature=data["feature"], phrase=data["phrase"], negated=data["negated"],
+                            meaning=data["meaning"], left=sorted(left), snapped=snapped)

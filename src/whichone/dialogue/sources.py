@@ -1,0 +1,108 @@
+"""Where a session's scene and candidates come from: text (read and grounded) or objects.
+
+The engine depends only on the two small protocols here; the real reader and grounder
+live in `whichone.language` and are imported when text mode is used, so objects mode
+works without them and a build without them says so plainly.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Collection, Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+from whichone.errors import NotAvailableError
+from whichone.llm.backend import Backend
+from whichone.scene import Scene
+
+
+class ReadResult(Protocol):
+    """What a scene reader made of a description."""
+
+    @property
+    def scene(self) -> Scene: ...
+
+    @property
+    def unread(self) -> Sequence[str]: ...
+
+
+class SceneReader(Protocol):
+    """Reads a scene description into objects with positions."""
+
+    def read(self, description: str) -> ReadResult: ...
+
+
+class GroundResult(Protocol):
+    """Which objects a request fits, and why."""
+
+    @property
+    def candidates(self) -> Sequence[str]: ...
+
+    @property
+    def reason(self) -> str: ...
+
+
+class RequestGrounder(Protocol):
+    """Finds the objects of a scene that satisfy a request."""
+
+    def ground(self, request: str, scene: Scene) -> GroundResult: ...
+
+
+@dataclass(frozen=True)
+class Grounded:
+    """A scene ready for a session: its candidates, how they were found, what was not read."""
+
+    scene: Scene
+    candidates: tuple[str, ...]
+    reason: str = ""
+    unread: tuple[str, ...] = ()
+    assumed_features: frozenset[str] = frozenset()
+
+
+def _language(module: str, factory: str) -> Any:
+    try:
+        found = importlib.import_module(f"whichone.language.{module}")
+    except ImportError as error:
+        raise NotAvailableError(
+            f"text mode needs whichone.language.{module}, which this build does not have ({error}); "
+            "give the objects instead (objects mode: --mode objects, or 'objects' in the service)"
+        ) from None
+    if not hasattr(found, factory):
+        raise NotAvailableError(f"whichone.language.{module} has no {factory}(); text mode is unavailable")
+    return getattr(found, factory)
+
+
+def default_reader(backend: Backend | None = None) -> SceneReader:
+    """The language layer's reader: rules by default, the model reader with a backend."""
+    make = _language("reading", "make_reader")
+    reader: SceneReader = make("model", backend) if backend is not None else make("rules")
+    return reader
+
+
+def default_grounder(backend: Backend | None = None) -> RequestGrounder:
+    """The language layer's grounder: rules by default, the model grounder with a backend."""
+    make = _language("grounding", "make_grounder")
+    grounder: RequestGrounder = make("model", backend) if backend is not None else make("rules")
+    return grounder
+
+
+def from_text(description: str, request: str, reader: SceneReader, grounder: RequestGrounder) -> Grounded:
+    """Read the description, then ground the request on what was read."""
+    read = reader.read(description)
+    found = grounder.ground(request, read.scene)
+    assumed: Collection[str] = getattr(read, "assumed_features", frozenset())
+    return Grounded(read.scene, tuple(found.candidates), found.reason,
+                    tuple(str(u) for u in read.unread), frozenset(assumed))
+
+
+def from_objects(
+    scene: Scene, request: str, candidates: Sequence[str] | None, grounder: RequestGrounder | None
+) -> Grounded:
+    """Objects mode: the caller's candidates, else grounding on the given objects."""
+    if candidates is not None:
+        return Grounded(scene, tuple(candidates), "the candidates were given")
+    if grounder is None:
+        grounder = default_grounder()
+    found = grounder.ground(request, scene)
+    return Grounded(scene, tuple(found.candidates), found.reason)

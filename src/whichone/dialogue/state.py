@@ -1,0 +1,88 @@
+"""A session as plain data: everything needed to continue it, in one JSON-able model.
+
+The scene travels as SCENES.md data and every constraint as its meaning, so a session
+stored by the service (or saved as a transcript) continues exactly after a restart. The
+pending question is not stored: it is re-derived from the candidates left and the plan
+basis, which are deterministic.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+Status = Literal["asking", "confirm_restart", "done", "nothing_fits"]
+Mode = Literal["objects", "text"]
+
+
+class ConstraintRecord(BaseModel):
+    """One thing an answer said, with what it kept."""
+
+    feature: str
+    phrase: str
+    negated: bool = False
+    meaning: dict[str, Any]
+    left: list[str] = Field(description="candidate ids left after this constraint")
+    snapped: bool = Field(default=False, description="a bare word taken to mean the whole asked option")
+
+
+class ActionRecord(BaseModel):
+    """`move away` a blocker or `deliver` the target, with the reason and the words said."""
+
+    action: Literal["move away", "deliver"]
+    object: str
+    reason: str
+    said: str = ""
+
+
+class OptionRecord(BaseModel):
+    """One option of a question: the label the person may answer with, and what it keeps."""
+
+    label: str
+    members: list[str]
+
+
+class TurnRecord(BaseModel):
+    """One exchange: what was asked, what was answered, how it was read, what was left."""
+
+    number: int
+    question: str | None = Field(description="what the robot asked (None on a restart offer)")
+    feature: str | None = None
+    options: list[OptionRecord] = Field(default_factory=list)
+    answer: str
+    kind: str = Field(description="how the answer was taken: option, narrowed, any, dont_know, "
+                                  "none_of_these, contradiction, correction, unclear, restart, "
+                                  "declined_restart")
+    tier: str = Field(description="which reader interpreted it: rules, embedding or llm")
+    confidence: float
+    option: str | None = Field(default=None, description="the asked option it picked, if it lies within one")
+    constraints: list[ConstraintRecord] = Field(default_factory=list)
+    unread: list[str] = Field(default_factory=list)
+    note: str = ""
+    candidates_left: list[str]
+    reply: str = Field(default="", description="what the robot said in return, before its next question")
+    in_force: bool = Field(default=True, description="false once a correction or restart undid this turn")
+
+
+class SessionState(BaseModel):
+    """Everything about one conversation."""
+
+    schema_version: int = 1
+    mode: Mode
+    scene: dict[str, Any] = Field(description="the scene as SCENES.md data (the robot's own objects)")
+    request: str
+    initial: list[str] = Field(description="the candidates the request left before any question")
+    grounding: str = ""
+    unread: list[str] = Field(default_factory=list, description="what the scene reader could not place")
+    max_options: int = 3
+    planner: str = "optimal"
+    remaining: list[str]
+    basis: list[str] = Field(description="the candidates the current plan was made for")
+    excluded: list[str] = Field(default_factory=list, description="features the person could not answer")
+    status: Status = "asking"
+    failures: int = 0
+    turns: list[TurnRecord] = Field(default_factory=list)
+    actions: list[ActionRecord] = Field(default_factory=list)
+    delivered: str | None = None
+    message: str = Field(default="", description="what the robot says now: its reply and next question")
