@@ -10,6 +10,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from whichone.bench import cli as bench_cli
+from whichone.dialogue import commands as chat_cli
 from whichone.errors import InputError, RequestError
 from whichone.planners import Plan, Problem, make, registered
 from whichone.render.dot import write_dot
@@ -72,6 +73,7 @@ def build_parser() -> argparse.ArgumentParser:
                       help="scene files or folders (default: examples)")
     _planning_options(demo)
     bench_cli.add_parser(commands)
+    chat_cli.add_chat_parser(commands)
     return parser
 
 
@@ -144,7 +146,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"plan": cmd_plan, "planners": cmd_planners, "demo": cmd_demo, "bench": bench_cli.run}
+COMMANDS = {"plan": cmd_plan, "planners": cmd_planners, "demo": cmd_demo, "bench": bench_cli.run,
+            "chat": chat_cli.run_chat}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

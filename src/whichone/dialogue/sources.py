@@ -73,17 +73,26 @@ def _language(module: str, factory: str) -> Any:
     return getattr(found, factory)
 
 
+def _build(module: str, factory: str, backend: Backend | None) -> Any:
+    make = _language(module, factory)
+    try:
+        return make("model", backend) if backend is not None else make("rules")
+    except ImportError as error:
+        raise NotAvailableError(
+            f"text mode needs whichone.language.{module}, which this build cannot load ({error}); "
+            "give the objects instead (objects mode)"
+        ) from None
+
+
 def default_reader(backend: Backend | None = None) -> SceneReader:
     """The language layer's reader: rules by default, the model reader with a backend."""
-    make = _language("reading", "make_reader")
-    reader: SceneReader = make("model", backend) if backend is not None else make("rules")
+    reader: SceneReader = _build("reading", "make_reader", backend)
     return reader
 
 
 def default_grounder(backend: Backend | None = None) -> RequestGrounder:
     """The language layer's grounder: rules by default, the model grounder with a backend."""
-    make = _language("grounding", "make_grounder")
-    grounder: RequestGrounder = make("model", backend) if backend is not None else make("rules")
+    grounder: RequestGrounder = _build("grounding", "make_grounder", backend)
     return grounder
 
 
