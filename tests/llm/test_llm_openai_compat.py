@@ -223,3 +223,31 @@ def test_strict_schema_closes_objects_without_changing_the_input() -> None:
     strict = strict_schema(schema)
     assert strict["additionalProperties"] is False and strict["required"] == ["answer", "note"]
     assert "additionalProperties" not in schema and schema["required"] == ["answer"]
+
+
+def test_reported_usage_is_summed_in_the_stats(server: FakeServer) -> None:
+    answers = iter(['{"answer": "pink"}', '{"answer": "red"}'])
+
+    def reply(body: dict[str, Any]) -> tuple[int, str]:
+        status, text = chat(next(answers))
+        data = json.loads(text)
+        data["usage"] = {"prompt_tokens": 40 + len(body["messages"]), "completion_tokens": 5,
+                         "total_tokens": 0}
+        return status, json.dumps(data)
+
+    server.reply = reply
+    backend = openai_backend("m", server.url)
+    backend.complete(ASK, Colour)
+    stats = backend.stats
+    # two turns (system + user), then four after the re-ask (answer + complaint added)
+    assert (stats.generations, stats.prompt_tokens, stats.completion_tokens) == (2, 42 + 44, 10)
+    assert stats.unmetered == 0 and stats.total_tokens == 96
+    provider = backend.provider
+    assert isinstance(provider, OpenAICompatProvider)
+    assert provider.last_usage is not None and provider.last_usage.prompt_tokens == 44
+
+
+def test_a_server_without_usage_is_unmetered(server: FakeServer) -> None:
+    backend = openai_backend("m", server.url)
+    backend.complete(ASK, Colour)
+    assert (backend.stats.generations, backend.stats.unmetered, backend.stats.total_tokens) == (1, 1, 0)

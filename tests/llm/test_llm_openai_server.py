@@ -54,6 +54,8 @@ def test_schema_valid_answer(llama_server: LlamaServer) -> None:
     assert provider.mode == "json_object_schema"
     backend.complete(GRASS, Colour)
     assert provider.requests_sent == 3  # the refused mode was not tried again
+    assert backend.stats.unmetered == 0 and backend.stats.prompt_tokens > 0  # the server reports usage
+    assert backend.stats.completion_tokens > 0
     backend.close()
 
 

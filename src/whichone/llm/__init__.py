@@ -12,7 +12,9 @@ from whichone.llm.backend import (
     Message,
     Provider,
     SchemaBackend,
+    TokenUsage,
     json_schema_for,
+    stats_of,
 )
 from whichone.llm.cache import DiskCache, ResponseCache, cache_key
 from whichone.llm.registry import (
@@ -39,6 +41,7 @@ __all__ = [
     "ResponseCache",
     "SchemaBackend",
     "ScriptedBackend",
+    "TokenUsage",
     "backend_from_spec",
     "cache_key",
     "json_schema_for",
@@ -46,4 +49,5 @@ __all__ = [
     "names",
     "parse_spec",
     "register",
+    "stats_of",
 ]

@@ -12,8 +12,8 @@ from __future__ import annotations
 import json
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
-from typing import Any, Literal, Protocol, TypeVar
+from dataclasses import dataclass, fields, replace
+from typing import Any, Literal, Protocol, TypeGuard, TypeVar, runtime_checkable
 
 from pydantic import BaseModel, ValidationError
 
@@ -69,13 +69,86 @@ class Provider(Protocol):
         ...
 
 
+@dataclass(frozen=True)
+class TokenUsage:
+    """Tokens one generation used, as the model reported them (OpenAI's `usage` field)."""
+
+    prompt_tokens: int
+    completion_tokens: int
+
+
+def usage_from(data: object) -> TokenUsage | None:
+    """`TokenUsage` from an OpenAI-style ``usage`` mapping, or None when absent or malformed.
+
+    OpenAI-compatible servers and llama-cpp-python's completion dict both carry
+    ``{"prompt_tokens": N, "completion_tokens": M, ...}``.
+    """
+    if not isinstance(data, Mapping):
+        return None
+    prompt, completion = data.get("prompt_tokens"), data.get("completion_tokens")
+    if _count(prompt) and _count(completion):
+        return TokenUsage(prompt, completion)
+    return None
+
+
+def _count(value: object) -> TypeGuard[int]:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
+
+
+@runtime_checkable
+class ReportsUsage(Protocol):
+    """A provider that says what its latest `generate` used (None: it did not say)."""
+
+    last_usage: TokenUsage | None
+
+
 @dataclass
 class BackendStats:
-    """What a backend has done, so benchmarks can show that reruns were free."""
+    """What a backend has done, so benchmarks can show model use and that reruns were free.
+
+    Field names (read them before and after a piece of work, or use `since`):
+
+    - ``generations``: model calls, i.e. requests that reached the model (re-asks included);
+    - ``cache_hits``: answers served from the cache (no model call, no tokens);
+    - ``retries``: re-asks after an invalid answer (each is also a generation);
+    - ``prompt_tokens`` / ``completion_tokens``: summed over the generations whose provider
+      reported usage (OpenAI-compatible ``usage``; llama-cpp-python's completion dict);
+    - ``unmetered``: generations whose provider reported no usage (their tokens are unknown,
+      not zero: the scripted backend, a server that omits ``usage``).
+    """
 
     generations: int = 0
     cache_hits: int = 0
     retries: int = 0
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    unmetered: int = 0
+
+    @property
+    def total_tokens(self) -> int:
+        return self.prompt_tokens + self.completion_tokens
+
+    def snapshot(self) -> BackendStats:
+        """A copy, to subtract later with `since`."""
+        return replace(self)
+
+    def since(self, earlier: BackendStats) -> BackendStats:
+        """What was done after `earlier` (a `snapshot` of these stats)."""
+        return BackendStats(**{f.name: getattr(self, f.name) - getattr(earlier, f.name) for f in fields(self)})
+
+    def record(self, usage: TokenUsage | None) -> None:
+        """Count one generation's tokens (or that they are unknown)."""
+        if usage is None:
+            self.unmetered += 1
+        else:
+            self.prompt_tokens += usage.prompt_tokens
+            self.completion_tokens += usage.completion_tokens
+
+
+def stats_of(backend: object) -> BackendStats | None:
+    """The `BackendStats` of a backend that keeps them (every `SchemaBackend`), else None."""
+    stats = getattr(backend, "stats", None)
+    return stats if isinstance(stats, BackendStats) else None
 
 
 def json_schema_for(schema: type[BaseModel]) -> dict[str, Any]:
@@ -229,6 +302,8 @@ class SchemaBackend:
                 conversation.extend(reask_messages(raw, problem))
             self.stats.generations += 1
             raw = self.provider.generate(conversation, js)
+            usage = self.provider.last_usage if isinstance(self.provider, ReportsUsage) else None
+            self.stats.record(usage)
             try:
                 result = schema.model_validate_json(strip_fence(raw))
             except ValidationError as error:

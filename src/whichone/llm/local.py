@@ -8,6 +8,9 @@ let the model read the descriptions. Limits of that converter: it ignores intege
 `SchemaBackend` re-asks). Chat templates matter: SmolLM2 uses ChatML (``chatml``);
 ``gemma`` drops system messages, so they are folded into the first user turn.
 
+Token counts come from the completion dict's ``usage`` (kept in `last_usage`, summed by
+`SchemaBackend.stats`).
+
 `llama_cpp` is imported when a provider is built, never at module import, so the rest of
 whichone works without it.
 """
@@ -26,6 +29,8 @@ from whichone.llm.backend import (
     DEFAULT_MAX_ATTEMPTS,
     Message,
     SchemaBackend,
+    TokenUsage,
+    usage_from,
     with_schema_instruction,
 )
 from whichone.llm.cache import ResponseCache
@@ -94,6 +99,8 @@ class LlamaCppProvider:
         self.seed = seed
         self._llm: Any = None
         self._lock = threading.Lock()
+        self.last_usage: TokenUsage | None = None
+        """Tokens of the latest generation, from the completion dict's `usage`."""
 
     @property
     def model(self) -> str:
@@ -114,6 +121,7 @@ class LlamaCppProvider:
 
     def generate(self, messages: Sequence[Message], json_schema: Mapping[str, Any]) -> str:
         """One grammar-constrained chat completion."""
+        self.last_usage = None
         shown = with_schema_instruction(messages, json_schema)
         if self.chat_format in NO_SYSTEM_FORMATS:
             shown = fold_system_messages(shown)
@@ -133,6 +141,7 @@ class LlamaCppProvider:
             content = result["choices"][0]["message"]["content"]
         except (KeyError, IndexError, TypeError) as error:
             raise BackendError(f"local model {self.model_path}: unexpected result") from error
+        self.last_usage = usage_from(result.get("usage"))
         return content if isinstance(content, str) else ""
 
     def close(self) -> None:

@@ -14,7 +14,8 @@ first one the server accepts for the rest of its life:
 A mode counts as refused when the server answers 400 or 422 (or 500 naming
 ``response_format``, as llama-cpp-python's server does). The API key is read from the
 environment variable named `api_key_env` when the provider is built; it is sent as a bearer
-token and never appears in messages, reprs or errors.
+token and never appears in messages, reprs or errors. The answer's ``usage`` (prompt and
+completion tokens) is kept in `last_usage`, which `SchemaBackend.stats` sums.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ from whichone.llm.backend import (
     DEFAULT_MAX_ATTEMPTS,
     Message,
     SchemaBackend,
+    TokenUsage,
+    usage_from,
     with_schema_instruction,
 )
 from whichone.llm.cache import ResponseCache
@@ -126,6 +129,8 @@ class OpenAICompatProvider:
         self._client = httpx.Client(headers=headers, timeout=httpx.Timeout(timeout_s))
         self._mode = 0
         self.requests_sent = 0
+        self.last_usage: TokenUsage | None = None
+        """The `usage` the server reported for the latest answer (None: it reported none)."""
 
     @property
     def model(self) -> str:
@@ -151,6 +156,7 @@ class OpenAICompatProvider:
     def generate(self, messages: Sequence[Message], json_schema: Mapping[str, Any]) -> str:
         """POST once per mode until one is accepted; remember it; return the content."""
         name = str(json_schema.get("title", "answer"))
+        self.last_usage = None
         for index in range(self._mode, len(MODES)):
             mode = MODES[index]
             response = self._post(self._body(mode, name, messages, json_schema))
@@ -215,6 +221,7 @@ class OpenAICompatProvider:
             content = data["choices"][0]["message"]["content"]
         except (KeyError, IndexError, TypeError) as error:
             raise BackendError(f"{where}: no choices[0].message in {str(data)[:200]}") from error
+        self.last_usage = usage_from(data.get("usage"))
         return content if isinstance(content, str) else ""
 
 

@@ -2,7 +2,8 @@
 
 It goes through exactly the same validate/re-ask/cache path as a real model
 (`SchemaBackend`), so a test can script an invalid answer followed by a valid one and see
-the validation error fed back. Every conversation it was sent is recorded.
+the validation error fed back. Every conversation it was sent is recorded. It reports no
+token usage (its generations count as ``unmetered``) unless a test scripts some.
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
 from whichone.errors import BackendError
-from whichone.llm.backend import DEFAULT_MAX_ATTEMPTS, Message, SchemaBackend
+from whichone.llm.backend import DEFAULT_MAX_ATTEMPTS, Message, SchemaBackend, TokenUsage
 from whichone.llm.cache import ResponseCache
 
 Scripted = str | Mapping[str, Any]
@@ -24,11 +25,20 @@ class ScriptedProvider:
 
     kind = "scripted"
 
-    def __init__(self, outputs: Iterable[Scripted], *, name: str = "script") -> None:
+    def __init__(
+        self,
+        outputs: Iterable[Scripted],
+        *,
+        name: str = "script",
+        usage: Iterable[TokenUsage | None] = (),
+    ) -> None:
         self._outputs = [o if isinstance(o, str) else json.dumps(dict(o)) for o in outputs]
         self._name = name
+        self._usage = list(usage)
         self.received: list[list[Message]] = []
         self.schemas: list[dict[str, Any]] = []
+        self.last_usage: TokenUsage | None = None
+        """The scripted usage of the latest output (`usage[i]` for output i; None past its end)."""
 
     @property
     def model(self) -> str:
@@ -48,6 +58,7 @@ class ScriptedProvider:
             raise BackendError(f"scripted backend {self._name!r} ran out after {len(self._outputs)} output(s)")
         self.received.append(list(messages))
         self.schemas.append(dict(json_schema))
+        self.last_usage = self._usage[used] if used < len(self._usage) else None
         return self._outputs[used]
 
     def close(self) -> None:
@@ -66,8 +77,10 @@ class ScriptedBackend(SchemaBackend):
         max_attempts: int = DEFAULT_MAX_ATTEMPTS,
         cache: ResponseCache | None = None,
         name: str = "script",
+        usage: Iterable[TokenUsage | None] = (),
     ) -> None:
-        super().__init__(ScriptedProvider(outputs, name=name), max_attempts=max_attempts, cache=cache)
+        provider = ScriptedProvider(outputs, name=name, usage=usage)
+        super().__init__(provider, max_attempts=max_attempts, cache=cache)
 
     @property
     def received(self) -> list[list[Message]]:
