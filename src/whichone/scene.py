@@ -6,6 +6,7 @@ SCENES.md: metres, x to the right, y away from the user, z up.
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -83,8 +84,17 @@ class Scene:
         """Objects resting directly on `object_id`."""
         return self._resting_on[object_id]
 
+    @cached_property
+    def _contents(self) -> dict[str, tuple[str, ...]]:
+        inside: dict[str, list[str]] = {o.id: [] for o in self.objects}
+        for o in self.objects:
+            if o.inside is not None:
+                inside[o.inside].append(o.id)
+        return {k: tuple(v) for k, v in inside.items()}
+
     def contents(self, container_id: str) -> tuple[str, ...]:
-        return tuple(o.id for o in self.objects if o.inside == container_id)
+        """What is directly inside `container_id`."""
+        return self._contents[container_id]
 
     def blockers(self, object_id: str) -> tuple[str, ...]:
         """What must be moved away before `object_id` is delivered, topmost first.
@@ -155,17 +165,34 @@ class Scene:
             above[start] = frozenset(seen)
         return above
 
+    @cached_property
+    def _below(self) -> dict[str, frozenset[str]]:
+        """For each id, the ids it rests on directly or through a chain of links."""
+        below: dict[str, set[str]] = {i: set() for i in self.by_id}
+        for top, above in self._above.items():
+            for item in above:
+                below[item].add(top)
+        return {k: frozenset(v) for k, v in below.items()}
+
     def topmost_first(self, ids: Iterable[str]) -> tuple[str, ...]:
         """Order ids so that whatever rests on another, directly or through a chain of
-        objects left out of `ids`, comes before it."""
+        objects left out of `ids`, comes before it; among free ones the highest first.
+
+        Kahn's algorithm over the transitive "rests on" relation, with a heap keyed by
+        (-z, id), so that large stacks and pyramids stay fast.
+        """
         pending = set(ids)
+        waiting = {i: len(self._above[i] & pending) for i in pending}
+        heap = [(-self.by_id[i].z, i) for i, count in waiting.items() if count == 0]
+        heapq.heapify(heap)
         ordered: list[str] = []
-        while pending:
-            # An object is free when nothing still pending rests on it, even indirectly.
-            free = [i for i in pending if not self._above[i] & pending]
-            if not free:  # only reachable through a cycle, which scene_io rejects
-                free = list(pending)
-            free.sort(key=lambda i: (-self.by_id[i].z, i))
-            ordered.append(free[0])
-            pending.discard(free[0])
+        while heap:
+            _, current = heapq.heappop(heap)
+            ordered.append(current)
+            for lower in self._below[current] & pending:
+                waiting[lower] -= 1
+                if waiting[lower] == 0:
+                    heapq.heappush(heap, (-self.by_id[lower].z, lower))
+        if len(ordered) < len(pending):  # only reachable through a cycle, which scene_io rejects
+            ordered.extend(sorted(pending - set(ordered)))
         return tuple(ordered)

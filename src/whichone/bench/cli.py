@@ -63,9 +63,14 @@ def run(args: argparse.Namespace) -> int:
     print_report(data)
     if args.json is not None:
         try:
+            args.json.parent.mkdir(parents=True, exist_ok=True)
             args.json.write_text(json.dumps(data, indent=2), encoding="utf-8")
         except OSError as exc:
             raise InputError(f"{args.json}: cannot write: {exc.strerror}") from None
     if args.plot is not None:
+        try:
+            args.plot.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise InputError(f"{args.plot}: cannot create its folder: {exc.strerror}") from None
         write_plot(data, args.plot)
     return 0

@@ -20,7 +20,7 @@ from typing import NamedTuple
 from whichone.errors import RequestError
 from whichone.features import labels
 from whichone.features.levels import cluster_levels, contiguous_runs
-from whichone.features.naming import referring_expression
+from whichone.features.naming import Namer
 from whichone.features.question import (
     IsObject,
     Meaning,
@@ -106,6 +106,7 @@ class QuestionSpace:
         if unknown_families:
             raise RequestError(f"unknown feature families: {', '.join(sorted(unknown_families))}")
         self._names: dict[str, str | None] = {}
+        self._namer = Namer(self.context)
         self._categorical: list[tuple[str, int, list[str | None]]] = []
         self._ordered: list[tuple[str, int, list[float | None]]] = []
         self._binary: list[tuple[str, int, int, str]] = []  # feature, rank, mask, anchor name
@@ -117,8 +118,7 @@ class QuestionSpace:
     def name_of(self, object_id: str) -> str | None:
         """A referring expression for a scene object (cached), or None."""
         if object_id not in self._names:
-            obj = self.scene.get(object_id)
-            self._names[object_id] = referring_expression(obj, self.context)
+            self._names[object_id] = self._namer.name(self.scene.get(object_id))
         return self._names[object_id]
 
     def _prepare(self) -> None:
@@ -158,11 +158,14 @@ class QuestionSpace:
 
     def _prepare_relations(self) -> None:
         ctx, objs = self.context, self.objects
+        under: dict[str, int] = {}
+        for i, obj in enumerate(objs):
+            for above in self.scene.resting_on(obj.id):  # the candidate is under `above`
+                under[above] = under.get(above, 0) | (1 << i)
         in_play = set(self.ids)
         for anchor in self.scene.objects:
-            under = sum(1 << i for i, o in enumerate(objs) if ctx.under(o, anchor))
-            if under and self.name_of(anchor.id):
-                self._binary.append((f"under:{anchor.id}", 0, under, self.name_of(anchor.id) or ""))
+            if anchor.id in under and self.name_of(anchor.id):
+                self._binary.append((f"under:{anchor.id}", 0, under[anchor.id], self.name_of(anchor.id) or ""))
             if anchor.id in in_play:
                 continue  # "next to the other cup" names a candidate by a candidate
             near = sum(1 << i for i, o in enumerate(objs) if ctx.next_to(o, anchor))
