@@ -57,7 +57,15 @@ class IsObject:
     kind: Literal["is_object"] = "is_object"
 
 
-Meaning = ValueIn | RankRange | Related | IsObject
+@dataclass(frozen=True)
+class IdsIn:
+    """Objects whose id is listed: options a language model wrote as lists of object ids."""
+
+    ids: tuple[str, ...]
+    kind: Literal["ids_in"] = "ids_in"
+
+
+Meaning = ValueIn | RankRange | Related | IsObject | IdsIn
 
 
 @dataclass(frozen=True)
@@ -115,6 +123,9 @@ def select(meaning: Meaning, in_play: Iterable[SceneObject], context: FeatureCon
         anchor = context.scene.get(meaning.anchor)
         test = context.under if meaning.relation == "under" else context.next_to
         return frozenset(o.id for o in objects if test(o, anchor) == meaning.holds)
+    if isinstance(meaning, IdsIn):
+        listed = set(meaning.ids)
+        return frozenset(o.id for o in objects if o.id in listed)
     if meaning.holds:
         return frozenset(o.id for o in objects if o.id == meaning.object)
     return frozenset(o.id for o in objects if o.id != meaning.object)
