@@ -18,6 +18,7 @@ from whichone.render.json_out import plan_to_json
 from whichone.render.text import render_text
 from whichone.scene import Request, Scene
 from whichone.scene_io import load_scene, scene_files
+from whichone.service import commands as serve_cli
 
 
 def _positive_int(text: str) -> int:
@@ -74,6 +75,7 @@ def build_parser() -> argparse.ArgumentParser:
     _planning_options(demo)
     bench_cli.add_parser(commands)
     chat_cli.add_chat_parser(commands)
+    serve_cli.add_serve_parser(commands)
     return parser
 
 
@@ -147,7 +149,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 COMMANDS = {"plan": cmd_plan, "planners": cmd_planners, "demo": cmd_demo, "bench": bench_cli.run,
-            "chat": chat_cli.run_chat}
+            "chat": chat_cli.run_chat, "serve": serve_cli.run_serve}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
