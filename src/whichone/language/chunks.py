@@ -1,0 +1,532 @@
+"""Tokens and chunks: a scene description cut into the pieces the rules reader interprets.
+
+A chunk is a noun phrase ("twenty identical red blocks", "a stack of three books"), a
+relation ("on top of", "to their right"), an arrangement ("in a row", "in a two by two
+square"), a position ("at the bottom"), a direction ("from left to right"), a pronoun, a
+clause boundary, or a word nothing here knows (kept, so the reader can say it did not
+read it). Number words become numbers with `number-parser`; "a dozen", "a pair of",
+"a couple of" are handled here, since it does not know them. Every chunk keeps its
+character span in the description, for messages.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from number_parser import parse_number
+
+from whichone.language import scene_words as w
+
+ARRANGEMENT_NOUNS = {
+    "row": "row", "rows": "row", "line": "row", "lines": "row", "column": "column", "columns": "column",
+    "stack": "stack", "stacks": "stack", "tower": "stack", "towers": "stack", "pile": "pile", "piles": "pile",
+    "heap": "pile", "heaps": "pile", "pyramid": "pyramid", "pyramids": "pyramid", "grid": "grid",
+    "grids": "grid", "square": "grid", "squares": "grid", "rectangle": "grid", "block": "grid",
+    "tray": "grid", "layer": "layer", "layers": "layer", "base": "base",
+}  # fmt: skip
+"""Nouns that name an arrangement when an arrangement can stand there ('a stack of books')."""
+
+POSITION_WORDS = {
+    "top": "top", "bottom": "bottom", "middle": "middle", "centre": "middle", "center": "middle",
+    "left": "left", "right": "right", "front": "front", "back": "back", "rear": "back",
+    "lowest": "bottom", "highest": "top", "upper": "top", "lower": "bottom", "uppermost": "top",
+    "leftmost": "left", "rightmost": "right", "first": "first", "second": "second", "third": "third",
+    "next": "next", "last": "last",
+}  # fmt: skip
+
+DETERMINERS = frozenset({"a", "an", "the", "another", "each", "every", "its", "their", "his", "her"})
+ONE_PRONOUN_BEFORE = frozenset({"a", "an", "the", "each", "every", "another", "which", "this", "that", "any"})
+PRONOUNS = {"it": 1, "its": 1, "itself": 1, "they": 2, "them": 2, "their": 2, "themselves": 2}
+BOUNDARIES = frozenset({",", ";", ":", "and", "while", "but", "whereas", "then"})
+CONTAINERS = frozenset(
+    {"bowl", "cup", "mug", "glass", "box", "basket", "pot", "pan", "jar", "carton", "can", "bottle", "bag",
+     "crate", "bucket", "vase", "drawer", "case", "tin", "container", "dish"}
+)  # fmt: skip
+COVERS = frozenset({"lid", "cover", "cap", "napkin", "cloth"})
+COLOR_NOUNS = frozenset({"orange", "lime", "olive", "mint", "lemon", "plum", "cream", "chocolate"})
+"""Colour words that also name a thing; at the end of a noun phrase they are the thing."""
+
+
+@dataclass(frozen=True)
+class Token:
+    text: str
+    start: int
+    end: int
+    capital: bool = False
+
+
+@dataclass
+class NounPhrase:
+    """'twenty identical red blocks': count 20, attrs {color: red}, head 'block'."""
+
+    count: int | None = None
+    definite: bool = False
+    vague: bool = False
+    head: str | None = None
+    plural: bool = False
+    one: bool = False  # "a red one": the head is to be borrowed
+    attrs: dict[str, str] = field(default_factory=dict)
+    different: list[str] = field(default_factory=list)
+    kinds: list[str] = field(default_factory=list)  # adjectives read by their ending only
+    each: bool = False
+    partitive: Chunk | None = None  # "two of them", "one of the cups"
+    contents: NounPhrase | None = None  # "a cup of coffee"
+    position: str | None = None  # "the bottom layer", "the left stack"
+    arrangement: str | None = None  # "a stack of three books": stack (head books)
+    units: int | None = None  # "two stacks of books": 2
+    rows: int | None = None
+    columns: int | None = None
+
+
+@dataclass
+class Chunk:
+    """One piece of a clause; `kind` says which fields matter."""
+
+    kind: str  # np pron rel arr pos dir adj diff hold with boundary other table base
+    start: int
+    end: int
+    word: str = ""
+    np: NounPhrase | None = None
+    rows: int | None = None
+    columns: int | None = None
+    count: int | None = None
+    key: str = ""
+    value: str = ""
+    target: Chunk | None = None
+
+
+_WORD = re.compile(r"\d+(?:\.\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|[,;:]")
+_TIMES = re.compile(r"(\d+)\s*[x×]\s*(\d+)")
+
+
+def sentences(text: str) -> list[tuple[int, int]]:
+    """Character spans of the sentences of `text`."""
+    spans = []
+    start = 0
+    for match in re.finditer(r"[.!?]+(?=\s|$)", text):
+        if text[start : match.start()].strip():
+            spans.append((start, match.start()))
+        start = match.end()
+    if text[start:].strip():
+        spans.append((start, len(text)))
+    return spans
+
+
+def tokens(text: str, start: int, end: int) -> list[Token]:
+    """Words, numbers and clause punctuation between `start` and `end`; '3x3' is '3 by 3'."""
+    part = _TIMES.sub(lambda m: f"{m.group(1)} by {m.group(2)}".ljust(len(m.group(0))), text[start:end])
+    part = part.replace("-", " ")
+    out = []
+    for match in _WORD.finditer(part):
+        raw = match.group(0)
+        out.append(Token(raw.lower().removesuffix("'s"), start + match.start(), start + match.end(), raw[0].isupper()))
+    return out
+
+
+class Chunker:
+    """Cuts one sentence's tokens into chunks, left to right."""
+
+    def __init__(self, toks: list[Token]) -> None:
+        self.t = toks
+        self.i = 0
+        self.out: list[Chunk] = []
+
+    # -- small helpers ----------------------------------------------------------------------
+    def word(self, k: int = 0) -> str:
+        j = self.i + k
+        return self.t[j].text if 0 <= j < len(self.t) else ""
+
+    def at(self, *words: str) -> bool:
+        return all(self.word(k) == x for k, x in enumerate(words))
+
+    def emit(self, kind: str, n: int, **fields: object) -> Chunk:
+        chunk = Chunk(kind, self.t[self.i].start, self.t[self.i + n - 1].end, **fields)  # type: ignore[arg-type]
+        self.out.append(chunk)
+        self.i += n
+        return chunk
+
+    def number(self, k: int = 0) -> tuple[int, int] | None:
+        """(value, tokens used) of a number starting `k` tokens ahead, or None."""
+        j = self.i + k
+        if j >= len(self.t):
+            return None
+        first = self.t[j].text
+        if first.isdigit():
+            return int(first), 1
+        if first == "one" and (j > 0 and (self.t[j - 1].text in ONE_PRONOUN_BEFORE or _adjective(self.t[j - 1].text))):
+            return None
+        if first in ("a", "an") and j + 1 < len(self.t) and self.t[j + 1].text == "dozen":
+            return 12, 2
+        if first == "half" and [x.text for x in self.t[j + 1 : j + 3]] == ["a", "dozen"]:
+            return 6, 3
+        if parse_number(first) is None or first in ("a", "an"):
+            return None
+        end = j + 1
+        while end < len(self.t):
+            nxt = self.t[end].text
+            if nxt == "and" and end + 1 < len(self.t) and parse_number(self.t[end + 1].text) is not None:
+                end += 2
+            elif parse_number(nxt) is not None and nxt not in ("a", "an", "one") and not nxt.isdigit():
+                end += 1
+            else:
+                break
+        value = parse_number(" ".join(x.text for x in self.t[j:end]))
+        if value is None:
+            return None
+        if end < len(self.t) and self.t[end].text in ("dozen", "dozens"):
+            return int(value) * 12, end - j + 1
+        return int(value), end - j
+
+    # -- the chunker ------------------------------------------------------------------------
+    def run(self) -> list[Chunk]:
+        while self.i < len(self.t):
+            if not (self.phrase() or self.noun_phrase()):
+                self.single()
+        return self.out
+
+    def phrase(self) -> bool:
+        """Fixed multi-word phrases: relations, arrangements, positions, directions."""
+        if self.word() in ("in", "into", "as", "within") and self.arrangement_after(1):
+            return True
+        for words, kind, fields in _PHRASES:
+            if self.at(*words):
+                if kind == "rel_pron":
+                    chunk = self.emit("rel", len(words), word=str(fields["rel"]))
+                    chunk.target = Chunk("pron", chunk.start, chunk.end, word=words[1])
+                else:
+                    self.emit(kind, len(words), **fields)
+                return True
+        dims = self.dimensions(0)
+        if dims and self.word(dims[2]) not in ARRANGEMENT_NOUNS and not self.word(dims[2]).isalpha():
+            self.emit("arr", dims[2], word="grid", rows=dims[1], columns=dims[0])
+            return True
+        if self.word() in w.FILLERS and self.word(1) in ("a", "an") and self.arrangement_after(1):
+            return True
+        if self.word() in ("with",) and self.word(1) in ("a", "an") and self.word(2) == "base":
+            self.i += 1  # "with a base of nine": the base chunk follows
+            return False
+        return False
+
+    def arrangement_after(self, skip: int) -> bool:
+        """'in a row', 'in two rows of six', 'in a 2 by 2 square'; consumes from here if so."""
+        k = skip
+        units = None
+        if self.word(k) in ("a", "an", "one", "the", "its", "their"):
+            k += 1
+        dims = self.dimensions(k)
+        if dims:
+            k += dims[2]
+        elif (n := self.number(k)) is not None:
+            units, used = n
+            k += used
+        noun = self.word(k)
+        if noun not in ARRANGEMENT_NOUNS or ARRANGEMENT_NOUNS[noun] in ("layer", "base"):
+            return False
+        if self.word(k + 1) == "of":  # "two rows of six" is an arrangement; "a square of nine plums" is not
+            n = self.number(k + 2)
+            if n is None or _nounish(self.word(k + 2 + n[1])):
+                return False
+        kind = ARRANGEMENT_NOUNS[noun]
+        if noun == "tray" and not dims:
+            return False  # "in a tray": the tray is an object
+        rows = columns = None
+        if dims:
+            columns, rows = dims[0], dims[1]
+        end = k + 1
+        if self.word(end) == "of" and (n := self.number(end + 1)) is not None:  # "two rows of six"
+            columns = n[0]
+            end += 1 + n[1]
+        if kind == "row" and units and units > 1:
+            kind, rows = "grid", units
+        chunk = self.emit("arr", end, word=kind, rows=rows, columns=columns, count=units)
+        if kind == "grid" and rows is None and columns is None:
+            chunk.count = None
+        return True
+
+    def dimensions(self, k: int) -> tuple[int, int, int] | None:
+        """(first, second, tokens) of 'three by three' starting `k` tokens ahead."""
+        a = self.number(k)
+        if a is None or self.word(k + a[1]) not in ("by", "x"):
+            return None
+        b = self.number(k + a[1] + 1)
+        if b is None:
+            return None
+        return a[0], b[0], a[1] + 1 + b[1]
+
+    def single(self) -> None:
+        word = self.word()
+        if word in BOUNDARIES:
+            self.emit("boundary", 1, word=word)
+        elif word in PRONOUNS:
+            self.emit("pron", 1, word=word)
+        elif word in w.HOLD_VERBS:
+            self.emit("hold", 1, word=word)
+        elif word == "with":
+            self.emit("with", 1, word=word)
+        elif word in w.FILLERS or word in ("of", "a", "an", "one", "all", "both", "each", "every"):
+            if word in ("all", "both", "each", "every"):
+                self.emit("each", 1, word=word)
+            else:
+                self.emit("filler", 1, word=word)
+        elif word in w.SAMENESS:
+            self.emit("same", 1, word=word)
+        elif word in w.DIFFERENCE and self.word(1) in w.ATTRIBUTE_NOUNS:
+            self.emit("diff", 2, key=w.ATTRIBUTE_NOUNS[self.word(1)])
+        elif (attribute := _adjective(word)) is not None:
+            self.emit("adj", 1, key=attribute[0], value=attribute[1])
+        elif word in _RELATIONS:
+            self.emit("rel", 1, word=_RELATIONS[word])
+        elif word in POSITION_WORDS and word not in ("first", "second", "third", "next", "last"):
+            self.emit("pos", 1, word=POSITION_WORDS[word])
+        else:
+            self.emit("other", 1, word=word)
+
+    def noun_phrase(self) -> bool:
+        start = self.i
+        np = NounPhrase()
+        k = 0
+        word = self.word()
+        if word in ("the", "its", "their"):
+            np.definite, k = True, 1
+            if self.word(1) in ("other", "others", "rest", "remaining"):
+                return False
+            if (n := self.number(1)) is not None and not self.dimensions(1):
+                np.count, k = n[0], 1 + n[1]
+        elif word in ("a", "an") and self.word(1) in ("pair", "couple") and self.word(2) == "of":
+            np.count, k = 2, 3
+        elif word in ("a", "an", "another", "single") and self.number() is None:
+            np.count, k = 1, 1
+        elif (n := self.number()) is not None and not self.dimensions(0):
+            np.count, k = n
+            if self.word(k) == "single":
+                k += 1
+        elif word in w.VAGUE_COUNTS or word == "some" or (word == "a" and self.word(1) == "few"):
+            np.vague, k = True, (2 if word == "a" else 1)
+        elif word in ("each", "every") and self.word(1) not in ("other",):
+            np.each, k = True, 1
+        elif self.dimensions(0) and self.word(self.dimensions(0)[2]) in ARRANGEMENT_NOUNS:  # type: ignore[index]
+            k = 0
+        elif not (self.word().isalpha() and (self._bare_noun_ok() or _adjective(word))):
+            return False
+        self.i = start + k
+        dims = self.dimensions(0)
+        if dims and self.word(dims[2]) in ARRANGEMENT_NOUNS:
+            np.columns, np.rows = dims[0], dims[1]
+            self.i += dims[2]
+        # "of them" / "of the cups": a part of something said before.
+        if np.count is not None and self.word() == "of" and self.word(1) in ("them", "these", "those", "the", "its"):
+            self.i += 1
+            saved = len(self.out)
+            if self.word() in PRONOUNS or self.word() in ("these", "those"):
+                target = Chunk("pron", self.t[self.i].start, self.t[self.i].end, word="them")
+                self.i += 1
+            elif self.noun_phrase():
+                target = self.out.pop()
+            else:
+                self.i = start
+                return False
+            del self.out[saved:]
+            np.partitive = target
+            self.out.append(Chunk("np", self.t[start].start, self.t[self.i - 1].end, np=np))
+            return True
+        self.modifiers(np)
+        if np.head is None and not np.one and not np.attrs and not np.different and np.count is None \
+                and np.position is None:  # fmt: skip
+            self.i = start
+            return False
+        if np.count == 2 and self.t[start].text in ("a", "an") and np.head in w.PAIRED_NOUNS:
+            np.count = 1  # a pair of scissors is one pair
+        self.out.append(Chunk("np", self.t[start].start, self.t[self.i - 1].end, np=np))
+        self.after_head(np)
+        return True
+
+    def _bare_noun_ok(self) -> bool:
+        word = self.word()
+        if word in _NOT_NOUNS or word in POSITION_WORDS or word in _RELATIONS or word in PRONOUNS:
+            return False
+        previous = self.t[self.i - 1].text if self.i > 0 else ""
+        return self.i == 0 or w.is_plural(word) or previous in ("of", "with") or previous in _RELATIONS
+
+    def modifiers(self, np: NounPhrase) -> None:
+        """Adjectives, then the head noun (one or more words); sets np fields."""
+        heads: list[str] = []
+        while self.i < len(self.t):
+            word = self.word()
+            nxt = self.word(1)
+            if heads and (word in _NOT_NOUNS or word in _RELATIONS or _adjective(word)):
+                break
+            if word in w.SAMENESS:
+                self.i += 1
+            elif word in w.DIFFERENCE and nxt in w.ATTRIBUTE_NOUNS:
+                np.different.append(w.ATTRIBUTE_NOUNS[nxt])
+                self.i += 2
+            elif word in w.COLOR_SHADES and nxt in w.COLORS:
+                np.attrs["color"] = f"{word} {nxt}"
+                self.i += 2
+            elif word in POSITION_WORDS and not heads and np.definite and (nxt in ARRANGEMENT_NOUNS or _nounish(nxt)):
+                np.position = POSITION_WORDS[word]
+                self.i += 1
+            elif word in ARRANGEMENT_NOUNS and (np.rows or nxt == "of" or not _nounish(nxt)):
+                heads.append(word)
+                self.i += 1
+                break
+            elif word == "one" and not heads:
+                np.one = True
+                self.i += 1
+                break
+            elif word == "ones" and not heads:
+                np.one, np.plural = True, True
+                self.i += 1
+                break
+            elif (attribute := _adjective(word)) is not None and not (w.is_material_noun(word) and not _nounish(nxt)):
+                np.attrs[attribute[0]] = attribute[1]
+                self.i += 1
+            elif word in w.FLAVORS and _nounish(nxt):
+                np.attrs["flavor"] = word
+                self.i += 1
+            elif _nounish(word):
+                if not heads and self.t[self.i].capital and self.i > 0 and _nounish(nxt) and np.count is not None:
+                    np.attrs["brand"] = word
+                elif not heads and w.looks_like_adjective(word) and _nounish(nxt):
+                    np.kinds.append(word)
+                else:
+                    heads.append(word)
+                self.i += 1
+                if heads and (w.is_plural(word) or word in w.PAIRED_NOUNS):
+                    break  # "four plums lie": a plural ends the noun
+            else:
+                break
+        if not heads:
+            last_word = self.t[self.i - 1].text if self.i > 0 else ""
+            if last_word in COLOR_NOUNS and np.attrs.get("color") == last_word and (np.count or np.definite):
+                del np.attrs["color"]  # "one orange at the top": the fruit
+                np.head = last_word
+            return
+        last = heads[-1]
+        if last in ARRANGEMENT_NOUNS and len(heads) == 1:
+            np.arrangement = ARRANGEMENT_NOUNS[last]
+            np.plural = w.is_plural(last)
+            np.head = last
+            return
+        np.plural = w.is_plural(last) or (last in w.PAIRED_NOUNS and np.count is None)
+        keep_plural = (last in w.PAIRED_NOUNS and (np.count or 1) == 1) or (
+            np.count is None and not np.definite and np.plural and not np.arrangement
+        )
+        heads[-1] = last if keep_plural else w.singular(last)
+        np.head = " ".join(heads)
+
+    def after_head(self, np: NounPhrase) -> None:
+        """What may follow a head: 'of three books', 'of different sizes', 'of coffee', 'each'."""
+        if np.arrangement and self.word() == "of":
+            self.i += 1
+            if self.noun_phrase():
+                inner = self.out.pop()
+                assert inner.np is not None  # noun_phrase() only emits np chunks with one
+                members = inner.np
+                members.arrangement = np.arrangement
+                members.rows, members.columns = np.rows, np.columns
+                members.units = np.count if np.plural else None
+                members.definite = np.definite
+                members.position = np.position
+                members.attrs = {**np.attrs, **members.attrs}
+                if members.head and members.plural and members.head not in w.PAIRED_NOUNS:
+                    members.head = w.singular(members.head)
+                self.out[-1] = Chunk("np", self.out[-1].start, inner.end, np=members)
+            return
+        if self.word() in ("of", "in") and self.word(1) in w.DIFFERENCE and self.word(2) in w.ATTRIBUTE_NOUNS:
+            np.different.append(w.ATTRIBUTE_NOUNS[self.word(2)])
+            self.i += 3
+        elif self.word() == "of" and _nounish(self.word(1)) and self.word(1) not in POSITION_WORDS:
+            self.i += 1
+            inner_start = self.i
+            contents = NounPhrase()
+            self.modifiers(contents)
+            if contents.head is None:
+                self.i = inner_start - 1
+            else:
+                np.contents = contents
+        if self.word() == "each" and np.count is not None:
+            np.each = True
+            self.i += 1
+        self.out[-1].end = self.t[self.i - 1].end
+
+
+def _adjective(word: str) -> tuple[str, str] | None:
+    return w.attribute_of(word)
+
+
+_NOT_NOUNS = (
+    w.FILLERS | w.HOLD_VERBS | w.SAMENESS | w.DIFFERENCE | BOUNDARIES
+    | frozenset({"of", "with", "a", "an", "the", "by", "from", "to", "at", "for", "each", "every", "all", "both",
+                 "other", "others", "rest", "remaining", "alternating", "starting", "one", "ones", "is", "not",
+                 "no", "than", "its", "their", "them", "it", "they", "side", "own", "some", "single"})
+)  # fmt: skip
+
+
+def _nounish(word: str) -> bool:
+    return (
+        bool(word) and word.isalpha() and word not in _NOT_NOUNS and word not in _RELATIONS
+        and word not in PRONOUNS and word not in POSITION_WORDS
+    )  # fmt: skip
+
+
+_RELATIONS = {
+    "on": "on", "upon": "on", "atop": "on", "onto": "on", "under": "under", "underneath": "under",
+    "beneath": "under", "below": "under", "inside": "in", "in": "in", "into": "in", "within": "in",
+    "beside": "next_to", "besides": "next_to", "alongside": "next_to", "near": "next_to", "by": "next_to",
+    "behind": "behind", "between": "between", "above": "on", "over": "on",
+}  # fmt: skip
+
+_PHRASES: list[tuple[tuple[str, ...], str, dict[str, object]]] = []
+
+
+def _add(kind: str, phrases: str, **fields: object) -> None:
+    for phrase in phrases.split("|"):
+        _PHRASES.append((tuple(phrase.split()), kind, dict(fields)))
+
+
+_add("arr", "side by side|next to each other|beside each other|next to one another|beside one another|"
+     "in a row|in a line|in one row|in one line|in line|lined up|one after another|one after the other|"
+     "in a straight line|in a single row|in a single line", word="row")  # fmt: skip
+_add("arr", "on top of each other|on top of one another|one on top of the other|one on top of another|"
+     "one on another|one upon another|stacked up|stacked|in a stack|in a tower", word="stack")  # fmt: skip
+_add("arr", "one behind the other|one behind another|in a column|in a single column", word="column")
+_add("arr", "piled up|piled|in a pile|in a heap|heaped", word="pile")
+_add("arr", "scattered|spread out|spread|strewn|here and there|loosely", word="scattered")
+_add("rel_pron", "to its left|on its left|to their left|on their left", rel="left_of")
+_add("rel_pron", "to its right|on its right|to their right|on their right", rel="right_of")
+_add("rel", "on top of|on the top of|resting on|sitting on|lying on|standing on", word="on")
+_add("rel", "in front of", word="in_front_of")
+_add("rel", "to the left of|on the left of|at the left of|left of", word="left_of")
+_add("rel", "to the right of|on the right of|at the right of|right of", word="right_of")
+_add("rel", "next to|close to|adjacent to|beside|alongside|near to|by the side of", word="next_to")
+_add("rel", "in back of|at the back of|behind", word="behind")
+_add("rel", "inside of|inside|in|into|within", word="in")
+_add("pos", "at the very top|at the top|on top|on the top|at the summit|at the peak|at the apex", word="top")
+_add("pos", "at the bottom|on the bottom|at the base|underneath it all", word="bottom")
+_add("pos", "in the middle|in the centre|in the center|in between|in the middle row|in the centre row", word="middle")
+_add("pos", "at the front left|in the front left|on the front left", word="front-left")
+_add("pos", "at the front right|in the front right|on the front right", word="front-right")
+_add("pos", "at the back left|in the back left|on the back left", word="back-left")
+_add("pos", "at the back right|in the back right|on the back right", word="back-right")
+_add("pos", "at the front|in front|in the front|in the front row|at the front row", word="front")
+_add("pos", "at the back|in the back|in the back row|at the rear|at the back row", word="back")
+_add("pos", "on the left|at the left|to the left|on the far left|at the left end", word="left")
+_add("pos", "on the right|at the right|to the right|on the far right|at the right end", word="right")
+_add("dir", "from left to right|left to right", word="x+")
+_add("dir", "from right to left|right to left", word="x-")
+_add("dir", "from front to back|front to back|from the front to the back", word="y+")
+_add("dir", "from back to front|back to front", word="y-")
+_add("dir", "from bottom to top|bottom to top|from the bottom up|from the bottom to the top", word="z+")
+_add("dir", "from top to bottom|top to bottom|from the top down|from the top to the bottom", word="z-")
+_add("table", "on the table|on a table|on the desk|on a desk|on the counter|on the tabletop|on the floor",
+     word="table")  # fmt: skip
+_add("others", "the others|the other ones|the rest|the remaining ones|the remaining|all the others|"
+     "the other", word="others")  # fmt: skip
+_PHRASES.sort(key=lambda item: -len(item[0]))
+
+
+def chunk_sentence(text: str, start: int, end: int) -> list[Chunk]:
+    """The chunks of one sentence of `text`."""
+    return Chunker(tokens(text, start, end)).run()

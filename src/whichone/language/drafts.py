@@ -1,0 +1,309 @@
+"""Drafts of object groups while the rules reader reads, and their conversion to groups.
+
+A draft may still lack its count ("two stacks of books" before the stacks are
+described), hold parts (layers of a pyramid, the books of a stack, "two of them are
+blue") and name other drafts in its relations. `finish` checks that the parts add up
+(raising `ContradictionError` when they cannot), orders them (bottom to top, left to
+right) and writes flat `ObjectGroup`s for the expander.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import get_args
+
+from whichone.errors import ContradictionError
+from whichone.language import scene_words as w
+from whichone.language.chunks import NounPhrase
+from whichone.language.groups import GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
+
+_START = frozenset({"bottom", "left", "front", "first", "front-left"})
+_END = frozenset({"top", "right", "back", "last", "back-right"})
+_PLACES = frozenset(get_args(Place))
+
+
+@dataclass
+class Part:
+    """Some of a group's objects, said apart from the rest."""
+
+    count: int | None
+    span: tuple[int, int]
+    attrs: dict[str, str] = field(default_factory=dict)
+    order: str | None = None  # bottom, top, left, middle, front, ...
+    after: int | None = None  # index of the part it lies on ("a green book on it")
+    rows: int | None = None
+    columns: int | None = None
+    category: str | None = None  # set when it differs from the group's ("six drinks: a can of cola")
+    kinds: list[str] = field(default_factory=list)
+    rest: bool = False  # "the others"
+
+
+@dataclass(eq=False)
+class Draft:
+    """A group being read; compared by identity."""
+
+    id: str
+    category: str | None
+    count: int | None
+    span: tuple[int, int]
+    arrangement: str | None = None
+    arrangement_said: bool = False
+    rows: int | None = None
+    columns: int | None = None
+    attrs: dict[str, str] = field(default_factory=dict)
+    different: list[str] = field(default_factory=list)
+    kinds: list[str] = field(default_factory=list)
+    parts: list[Part] = field(default_factory=list)
+    relations: list[tuple[str, Draft]] = field(default_factory=list)
+    place: str | None = None
+    direction: str | None = None
+    mass: bool = False
+    dropped: bool = False
+
+
+@dataclass
+class Book:
+    """Everything read so far: drafts, and what was not read or was assumed."""
+
+    text: str
+    drafts: list[Draft] = field(default_factory=list)
+    unread: list[str] = field(default_factory=list)
+    assumptions: list[str] = field(default_factory=list)
+    features: set[str] = field(default_factory=set)
+    families: list[list[Draft]] = field(default_factory=list)
+    family_next: int = 0
+    _chained: set[tuple[str, str]] = field(default_factory=set)
+
+    def phrase(self, span: tuple[int, int]) -> str:
+        return " ".join(self.text[span[0] : span[1]].split())
+
+    def new_groups(self, np: NounPhrase, span: tuple[int, int]) -> list[Draft]:
+        """The drafts a noun phrase opens: one, or one per unit ('two stacks of books')."""
+        category = np.head
+        units = np.units or 1
+        count = np.count
+        if np.vague:
+            self.unread.append(f"{self.phrase(span)} (how many was not said)")
+        made = []
+        for _ in range(units):
+            draft = Draft(f"g{len(self.drafts) + 1}", category, count, span, attrs=dict(np.attrs),
+                          different=list(np.different), kinds=list(np.kinds))  # fmt: skip
+            draft.mass = count is None and np.plural and not np.definite and not np.vague and not np.units
+            if np.arrangement:
+                draft.arrangement, draft.arrangement_said = np.arrangement, True
+                draft.rows, draft.columns = np.rows, np.columns
+            if np.definite and count is None and not np.plural:
+                draft.count = 1
+            if np.vague:
+                draft.dropped = True
+            self.drafts.append(draft)
+            made.append(draft)
+            if np.contents is not None and np.contents.head:
+                inside = Draft(f"g{len(self.drafts) + 1}", np.contents.head, 1, span, attrs=dict(np.contents.attrs))
+                inside.relations.append(("in", draft))
+                self.drafts.append(inside)
+        if units > 1:
+            self.families.append(made)
+            self.family_next = 0
+            self.chain(made, "row", None)
+        return made
+
+    def latest_family(self) -> list[Draft]:
+        return self.families[-1] if self.families else []
+
+    def add_part(self, group: Draft, part: Part) -> int:
+        group.parts.append(part)
+        return len(group.parts) - 1
+
+    def attrs_of(self, group: Draft, part: int | None) -> dict[str, str]:
+        return group.attrs if part is None else group.parts[part].attrs
+
+    def chain(self, drafts: list[Draft], arrangement: str, direction: str | None) -> None:
+        """Relations that put listed groups in a row (or column, or stack), in the order given."""
+        kind = {"row": "right_of", "column": "behind", "stack": "on", "pile": "on", "scattered": "right_of"}
+        relation = kind.get(arrangement, "right_of")
+        ordered = list(reversed(drafts)) if direction in ("x-", "y-", "z-") else list(drafts)
+        for before, after in zip(ordered, ordered[1:], strict=False):
+            if (before.id, after.id) in self._chained:
+                continue
+            self._chained.add((before.id, after.id))
+            after.relations.append((relation, before))
+
+    def drop(self, drafts: list[Draft]) -> None:
+        for draft in drafts:
+            draft.dropped = True
+
+
+def finish(book: Book) -> list[ObjectGroup]:
+    """The groups of a finished reading; `ContradictionError` when a group's numbers clash."""
+    for draft in list(book.drafts):
+        if not draft.dropped and any(p.category for p in draft.parts):
+            _split(book, draft)
+    for draft in book.drafts:
+        if not draft.dropped:
+            _settle_count(book, draft)
+    kept = [d for d in book.drafts if not d.dropped]
+    return [_group(book, d, kept) for d in kept]
+
+
+def _split(book: Book, draft: Draft) -> None:
+    """A collective with parts of other kinds ('cutlery: three forks, three knives...')."""
+    total = sum(p.count or 1 for p in draft.parts)
+    if draft.count is not None and total != draft.count:
+        raise ContradictionError(_phrase(book, draft), f"{total} objects listed for {draft.count}")
+    by_rows = draft.arrangement == "grid" and all(p.order in ("front", "middle", "back") for p in draft.parts)
+    members = []
+    for part in _ordered(draft):
+        member = Draft(f"g{len(book.drafts) + 1}", part.category or draft.category, part.count or 1, part.span,
+                       attrs={**draft.attrs, **part.attrs}, kinds=list(part.kinds))  # fmt: skip
+        if by_rows:
+            member.arrangement = "row"
+        book.drafts.append(member)
+        members.append(member)
+    book.chain(members, "column" if by_rows else draft.arrangement or "row", None)
+    members[0].relations.extend(draft.relations)
+    for other in book.drafts:
+        other.relations = [(k, members[0] if t is draft else t) for k, t in other.relations]
+    if not draft.arrangement_said and not by_rows and len(members) > 1 and draft.direction is None:
+        book.assumptions.append(f"the order of {_phrase(book, draft)} was not said: assumed as listed, left to right")
+        book.features.add("axis:x")
+    draft.dropped = True
+
+
+def _settle_count(book: Book, draft: Draft) -> None:
+    parts = draft.parts
+    known = sum(p.count or 0 for p in parts if not p.rest)
+    if draft.count is None:
+        if parts and all(p.count for p in parts if not p.rest) and not any(p.rest for p in parts):
+            draft.count = known
+        elif draft.mass and draft.category:
+            draft.count = 1
+            book.assumptions.append(f"'{draft.category}' is read as one object: how many was not said")
+        else:
+            book.unread.append(f"{_phrase(book, draft)} (how many was not said)")
+            draft.dropped = True
+            return
+    for part in parts:
+        if part.rest:
+            part.count = draft.count - known
+            if part.count < 1:
+                raise ContradictionError(_phrase(book, draft), f"no {w.plural(draft.category or 'object')} "
+                                                               "are left for 'the others'")  # fmt: skip
+    for part in parts:
+        if part.count is None and part.rows and part.columns:
+            part.count = part.rows * part.columns
+        if part.rows and part.columns and part.count != part.rows * part.columns:
+            raise ContradictionError(book.phrase(part.span), f"a {part.rows} by {part.columns} square holds "
+                                                             f"{part.rows * part.columns}, not {part.count}")  # fmt: skip
+    total = sum(p.count or 0 for p in parts)
+    many = w.plural(draft.category or "object")
+    if total > draft.count:
+        raise ContradictionError(_phrase(book, draft), f"the parts add up to {total} {many}, not {draft.count}")
+    if draft.arrangement == "pyramid" and parts and total != draft.count:
+        raise ContradictionError(_phrase(book, draft), f"the layers hold {total} {many}, not {draft.count}")
+    if any(p.count is None for p in parts):
+        book.unread.extend(f"{book.phrase(p.span)} (how many was not said)" for p in parts if p.count is None)
+        draft.parts = [p for p in parts if p.count is not None]
+
+
+def _phrase(book: Book, draft: Draft) -> str:
+    end = max([draft.span[1], *(p.span[1] for p in draft.parts)])
+    return book.phrase((draft.span[0], end))
+
+
+def _ordered(draft: Draft) -> list[Part]:
+    keys: list[tuple[int, float]] = []
+    for index, part in enumerate(draft.parts):
+        if part.after is not None and part.after < index:
+            band, at = keys[part.after]
+            keys.append((band, at + 0.5 / (index + 1)))
+        elif part.order in _START:
+            keys.append((0, index))
+        elif part.order in _END:
+            keys.append((2, index))
+        else:
+            keys.append((1, index))
+    order = sorted(range(len(draft.parts)), key=lambda i: keys[i])
+    if draft.direction in ("x-", "y-", "z-"):
+        order.reverse()
+    return [draft.parts[i] for i in order]
+
+
+def _said_in_order(draft: Draft) -> bool:
+    if draft.direction is not None or len(draft.parts) <= 1:
+        return True
+    return all(p.order is not None or p.after is not None for p in draft.parts[1:]) and (
+        draft.parts[0].order is not None or draft.arrangement in ("stack", "pile")
+    )
+
+
+def _group(book: Book, draft: Draft, kept: list[Draft]) -> ObjectGroup:
+    count = draft.count or 1
+    category = draft.category or "object"
+    arrangement = draft.arrangement
+    parts = _ordered(draft)
+    if arrangement is None:
+        if count == 1:
+            arrangement = "single"
+        elif any(p.order in ("top", "bottom") or p.after is not None for p in parts):
+            arrangement = "stack"
+        else:
+            arrangement = "row"
+            book.assumptions.append(f"how the {count} {w.plural(category)} stand was not said: assumed side by "
+                                    "side in a row")  # fmt: skip
+            book.features.add("axis:x")
+    elif arrangement == "layer":
+        arrangement = "stack"
+    layers: list[Layer] = []
+    if arrangement == "pyramid" and parts:
+        layers = [_layer_shape(p) for p in parts]
+    attributes = _attributes(draft, parts)
+    place = draft.place if draft.place in _PLACES else None
+    relations = [GroupRelation(kind=k, target=t.id) for k, t in draft.relations  # type: ignore[arg-type]
+                 if t in kept and t is not draft]  # fmt: skip
+    return ObjectGroup(
+        id=draft.id,
+        category=category,
+        count=count,
+        arrangement=arrangement,  # type: ignore[arg-type]
+        rows=draft.rows if arrangement in ("grid", "pyramid") else None,
+        columns=draft.columns if arrangement in ("grid", "pyramid") else None,
+        layers=layers,
+        attributes=attributes,
+        relations=relations,
+        place=place,  # type: ignore[arg-type]
+    )
+
+
+def _layer_shape(part: Part) -> Layer:
+    if part.rows and part.columns:
+        return Layer(rows=part.rows, columns=part.columns)
+    count = part.count or 1
+    side = math.isqrt(count)
+    if side * side == count:
+        return Layer(rows=side, columns=side)
+    return Layer(rows=1, columns=count)
+
+
+def _attributes(draft: Draft, parts: list[Part]) -> list[GroupAttribute]:
+    out: list[GroupAttribute] = []
+    part_keys = [k for p in parts for k in p.attrs]
+    keys = list(dict.fromkeys([*draft.attrs, *part_keys]))
+    in_order = _said_in_order(draft)
+    for key in keys:
+        if key in part_keys:
+            values = [p.attrs.get(key, draft.attrs.get(key, "")) for p in parts]
+            counts = [p.count or 1 for p in parts]
+            if len(set(values)) == 1 and sum(counts) == draft.count:
+                out.append(GroupAttribute(name=key, values=values[:1]))
+            else:
+                out.append(GroupAttribute(name=key, values=values, counts=counts, in_order=in_order))
+        else:
+            out.append(GroupAttribute(name=key, values=[draft.attrs[key]]))
+    for key in dict.fromkeys(draft.different):
+        if key not in keys:
+            out.append(GroupAttribute(name=key, all_different=True))
+    if draft.kinds:
+        out.append(GroupAttribute(name="kind", values=[" ".join(draft.kinds)]))
+    return out

@@ -1,0 +1,513 @@
+"""Expand object groups into objects with coordinates (SCENES.md frame, metres).
+
+Each group is laid out on its own first (a row along x, a grid of rows front to back,
+a stack up z, a pyramid of centred layers whose objects rest on those below), then the
+groups are placed: what is on or in another group goes on top of or inside it, the
+groups standing on the table go into cells of a coarse plan (left/right/behind/in
+front of one another) that become coordinates. Where the text was silent (which side
+"next to" is, which of four cups are the blue ones) a default is taken and said in
+`assumptions`, and the features it decides go into `assumed_features`.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from whichone.errors import ContradictionError
+from whichone.language.dimensions import Size, size_of
+from whichone.language.groups import (
+    GroupAttribute,
+    Layer,
+    ObjectGroup,
+    check_groups,
+    pyramid_layers,
+    repair_groups,
+)
+from whichone.language.reading import ReadScene
+from whichone.language.scene_words import ORDINAL_KEYS, ordinal_value, plural
+from whichone.scene import AttributeValue, Scene, SceneObject
+
+TABLE_Y = 0.40
+"""Metres from the near edge to the middle of the part of the table in use."""
+GROUP_GAP = 0.05
+MIN_SPACING = 0.04
+"""Centres in a row are at least this far apart, well beyond the 2 cm level tolerance."""
+PYRAMID_STEP = 0.75
+"""Height gained per pyramid layer, as a share of an object's height (round things nest)."""
+
+ORDER_WORDS = {
+    "row": "from left to right", "column": "from front to back", "grid": "front row first, left to right",
+    "stack": "from bottom to top", "pile": "from bottom to top", "pyramid": "bottom layer first",
+    "scattered": "in the order given", "single": "",
+}  # fmt: skip
+_DIRECTIONS = {
+    "right_of": (1, 0), "left_of": (-1, 0), "behind": (0, 1), "in_front_of": (0, -1), "next_to": (1, 0),
+}  # fmt: skip
+
+
+@dataclass
+class _Member:
+    local: tuple[float, float, float]
+    below: tuple[int, ...]
+    size: Size
+
+
+@dataclass
+class _Placed:
+    """One object in world coordinates while the scene is built."""
+
+    id: str
+    group: int
+    position: tuple[float, float, float]
+    size: Size
+    rests_on: tuple[str, ...] = ()
+    inside: str | None = None
+    attributes: dict[str, AttributeValue] = field(default_factory=dict)
+
+    @property
+    def top(self) -> float:
+        return self.position[2] + self.size.height / 2
+
+
+@dataclass
+class _Notes:
+    unread: list[str] = field(default_factory=list)
+    assumptions: list[str] = field(default_factory=list)
+    features: set[str] = field(default_factory=set)
+
+    def assume(self, text: str, *features: str) -> None:
+        if text not in self.assumptions:
+            self.assumptions.append(text)
+        self.features.update(features)
+
+
+def expand(
+    groups: Sequence[ObjectGroup],
+    *,
+    description: str = "",
+    name: str = "read",
+    unread: Sequence[str] = (),
+    assumptions: Sequence[str] = (),
+    assumed_features: Sequence[str] = (),
+) -> ReadScene:
+    """The objects of `groups`; `ContradictionError` when their numbers clash.
+
+    Other problems (a relation to an unknown group) drop the part at fault and are
+    reported in `unread`; `unread`, `assumptions` and `assumed_features` given by the
+    caller come first in the result.
+    """
+    notes = _Notes(list(unread), list(assumptions), set(assumed_features))
+    problems = check_groups(list(groups))
+    for problem in problems:
+        if problem.contradiction:
+            raise ContradictionError(_group_phrase(groups, problem.group), problem.message)
+    notes.unread.extend(p.message for p in problems)
+    clean = repair_groups(list(groups), problems)
+    layouts = [_layout(g, notes) for g in clean]
+    placed = _place(clean, layouts, notes)
+    objects = tuple(
+        SceneObject(
+            id=p.id,
+            category=clean[p.group].category.strip().lower(),
+            position=(_round(p.position[0]), _round(p.position[1]), _round(p.position[2])),
+            rests_on=p.rests_on,
+            inside=p.inside,
+            attributes=p.attributes,
+        )
+        for p in placed
+    )
+    scene = Scene(name=name, description=description, objects=objects)
+    return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features))
+
+
+def _round(value: float) -> float:
+    return round(value, 4) + 0.0  # + 0.0 turns -0.0 into 0.0
+
+
+def _group_phrase(groups: Sequence[ObjectGroup], group_id: str) -> str:
+    for group in groups:
+        if group.id == group_id:
+            return f"{group.count} {group.category if group.count == 1 else plural(group.category)}"
+    return group_id
+
+
+# --- one group on its own -------------------------------------------------------------------
+
+
+def _layout(group: ObjectGroup, notes: _Notes) -> list[_Member]:
+    size = size_of(group.category)
+    n = group.count
+    kind = group.arrangement
+    if kind == "pile":
+        notes.assume(f"the pile of {n} {plural(group.category)} is read as a stack, one on top of another")
+    if kind in ("stack", "pile"):
+        return [_Member((0.0, 0.0, size.height * (k + 0.5)), (k - 1,) if k else (), size) for k in range(n)]
+    if kind == "pyramid":
+        return _pyramid(group, size, notes)
+    if kind == "grid":
+        rows, columns = _grid_shape(group, notes)
+        return _block(rows, columns, n, size, 0.0)
+    if kind == "column":
+        step = max(size.depth * 1.25, size.depth + 0.01, MIN_SPACING)
+        return [_Member((0.0, (k - (n - 1) / 2) * step, size.height / 2), (), size) for k in range(n)]
+    if kind == "scattered" and n > 1:
+        notes.assume(
+            f"where each of the {n} scattered {plural(group.category)} lies was not said: assumed a row",
+            "axis:x",
+        )
+    return _block(1, n, n, size, 0.0)
+
+
+def _spacing(size: Size) -> tuple[float, float]:
+    return (
+        max(size.width * 1.25, size.width + 0.01, MIN_SPACING),
+        max(size.depth * 1.25, size.depth + 0.01, MIN_SPACING),
+    )
+
+
+def _block(rows: int, columns: int, n: int, size: Size, z: float) -> list[_Member]:
+    """`n` objects in rows front to back, each row left to right, centred on the origin."""
+    sx, sy = _spacing(size)
+    members = []
+    for k in range(n):
+        i, j = divmod(k, columns)
+        in_row = min(columns, n - i * columns)
+        x = (j - (in_row - 1) / 2) * sx
+        y = (i - (rows - 1) / 2) * sy
+        members.append(_Member((x, y, z + size.height / 2), (), size))
+    return members
+
+
+def _grid_shape(group: ObjectGroup, notes: _Notes) -> tuple[int, int]:
+    n = group.count
+    if group.rows and group.columns:
+        return group.rows, group.columns
+    if group.rows:
+        return group.rows, math.ceil(n / group.rows)
+    if group.columns:
+        return math.ceil(n / group.columns), group.columns
+    rows = max(1, math.isqrt(n))
+    while n % rows:
+        rows -= 1
+    notes.assume(f"the grid of {n} {plural(group.category)} has no rows or columns given: assumed "
+                 f"{rows} rows of {n // rows}", "axis:x", "axis:y")  # fmt: skip
+    return rows, n // rows
+
+
+def _pyramid_shape(group: ObjectGroup, notes: _Notes) -> list[Layer] | None:
+    if group.layers:
+        return list(group.layers)
+    if group.rows and group.columns:
+        return pyramid_layers(group.rows, group.columns)
+    n = group.count
+    for side in range(1, 40):
+        total = sum(k * k for k in range(1, side + 1))
+        if total == n:
+            notes.assume(f"the pyramid of {n} {plural(group.category)} has no base given: assumed a "
+                         f"square base of {side} by {side}")  # fmt: skip
+            return pyramid_layers(side, side)
+        if side * (side + 1) // 2 == n:
+            notes.assume(f"the pyramid of {n} {plural(group.category)} has no base given: assumed a flat "
+                         f"pyramid of {side} at the bottom, {side - 1} on them, and so on")  # fmt: skip
+            return pyramid_layers(1, side)
+        if total > n:
+            break
+    return None
+
+
+def _pyramid(group: ObjectGroup, size: Size, notes: _Notes) -> list[_Member]:
+    layers = _pyramid_shape(group, notes)
+    if layers is None:
+        notes.unread.append(
+            f"the pyramid of {group.count} {plural(group.category)}: its layers were not said and "
+            f"{group.count} is no pyramid number; laid out in a row instead"
+        )
+        return _block(1, group.count, group.count, size, 0.0)
+    sx, sy = _spacing(size)
+    members: list[_Member] = []
+    previous: list[int] = []
+    for k, layer in enumerate(layers):
+        z = k * size.height * PYRAMID_STEP
+        block = _block(layer.rows, layer.columns, layer.rows * layer.columns, size, z)
+        start = len(members)
+        for member in block:
+            x, y, _ = member.local
+            near = [
+                i
+                for i in previous
+                if abs(members[i].local[0] - x) <= sx / 2 + 1e-6 and abs(members[i].local[1] - y) <= sy / 2 + 1e-6
+            ]
+            if previous and not near:
+                near = [min(previous, key=lambda i: math.dist(members[i].local[:2], (x, y)))]
+            members.append(_Member(member.local, tuple(near), size))
+        previous = list(range(start, len(members)))
+    return members
+
+
+# --- attributes --------------------------------------------------------------------------------
+
+
+def _values(group: ObjectGroup, attribute: GroupAttribute, notes: _Notes) -> list[AttributeValue | None]:
+    n = group.count
+    key = attribute.name.strip().lower()
+    many = plural(group.category)
+    order = ORDER_WORDS[group.arrangement]
+    if attribute.all_different:
+        if key not in ORDINAL_KEYS:
+            notes.unread.append(f"the {n} {many} differ in {key}, but which {key}s was not said")
+            return [None] * n
+        if n > 1:
+            notes.assume(f"the {n} {many} differ in {key}, but which is which was not said: assumed "
+                         f"{key} growing {order}", f"ordinal:{key}")  # fmt: skip
+        return [k + 1 for k in range(n)]
+    texts = [v.strip().lower() for v in attribute.values]
+    if attribute.counts:
+        sequence = [t for t, c in zip(texts, attribute.counts, strict=True) for _ in range(c)]
+    elif len(texts) == 1:
+        sequence = texts * n
+    else:
+        sequence = texts
+    sequence = (sequence + [""] * n)[:n]
+    values = [_value(key, t) for t in sequence]
+    distinct = {v for v in values if v is not None}
+    if not attribute.in_order and len(distinct) > 1:
+        kind = "ordinal" if all(not isinstance(v, str) for v in distinct) else "attr"
+        shown = ", ".join(t or "?" for t in sequence)
+        notes.assume(f"which of the {n} {many} has which {key} was not said: assumed {shown} {order}".rstrip(),
+                     f"{kind}:{key}")  # fmt: skip
+    return values
+
+
+def _value(key: str, text: str) -> AttributeValue | None:
+    if not text:
+        return None
+    number = ordinal_value(key, text)
+    if number is None:
+        return text
+    return int(number) if number.is_integer() else number
+
+
+# --- placing the groups ------------------------------------------------------------------------
+
+
+def _slug(category: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", category.strip().lower()).strip("-") or "object"
+
+
+def _place(groups: list[ObjectGroup], layouts: list[list[_Member]], notes: _Notes) -> list[_Placed]:
+    index = {g.id: i for i, g in enumerate(groups)}
+    support: dict[int, tuple[str, int]] = {}
+    for i, group in enumerate(groups):
+        for relation in group.relations:
+            t = index[relation.target]
+            if relation.kind in ("on", "in") and i not in support:
+                support[i] = (relation.kind, t)
+            elif relation.kind == "under" and t not in support:
+                support[t] = ("on", i)
+    _break_cycles(groups, support, notes)
+    # Ids first, in group order, numbered per category across the scene.
+    counters: dict[str, int] = {}
+    objects: list[list[_Placed]] = []
+    for i, (group, members) in enumerate(zip(groups, layouts, strict=True)):
+        values = [_values(group, a, notes) for a in group.attributes]
+        row: list[_Placed] = []
+        for k, member in enumerate(members):
+            slug = _slug(group.category)
+            counters[slug] = counters.get(slug, 0) + 1
+            attributes = {
+                a.name.strip().lower(): v[k]
+                for a, v in zip(group.attributes, values, strict=True)
+                if v[k] is not None
+            }
+            row.append(_Placed(f"{slug}-{counters[slug]}", i, member.local, member.size, attributes=attributes))
+        for k, member in enumerate(members):
+            row[k].rests_on = tuple(row[b].id for b in member.below)
+        objects.append(row)
+    roots = [i for i in range(len(groups)) if i not in support]
+    origins = _plan_roots(groups, roots, support, layouts, notes)
+    done: set[int] = set()
+    for i in range(len(groups)):
+        _settle(i, groups, support, objects, origins, done)
+    return [p for row in objects for p in row]
+
+
+def _break_cycles(groups: list[ObjectGroup], support: dict[int, tuple[str, int]], notes: _Notes) -> None:
+    for start in list(support):
+        seen = {start}
+        current = start
+        while current in support:
+            current = support[current][1]
+            if current in seen:
+                kind, target = support.pop(start)
+                notes.unread.append(f"{groups[start].category} {kind} {groups[target].category}: a loop, left out")
+                break
+            seen.add(current)
+
+
+def _root(i: int, support: dict[int, tuple[str, int]]) -> int:
+    while i in support:
+        i = support[i][1]
+    return i
+
+
+def _plan_roots(
+    groups: list[ObjectGroup],
+    roots: list[int],
+    support: dict[int, tuple[str, int]],
+    layouts: list[list[_Member]],
+    notes: _Notes,
+) -> dict[int, tuple[float, float]]:
+    """Cells for the groups on the table, from their relations, then cells to coordinates."""
+    edges: list[tuple[int, str, int, int, int]] = []  # (a root, kind, b root, a group, b group)
+    for i, group in enumerate(groups):
+        for relation in group.relations:
+            if relation.kind in _DIRECTIONS:
+                t = next(k for k, g in enumerate(groups) if g.id == relation.target)
+                a, b = _root(i, support), _root(t, support)
+                if a != b:
+                    edges.append((a, relation.kind, b, i, t))
+                else:
+                    notes.unread.append(f"{group.category} {relation.kind} {groups[t].category}: "
+                                        "both stand on or in the same thing; not placed apart")  # fmt: skip
+    cells: dict[int, tuple[int, int]] = {}
+    taken: dict[tuple[int, int], int] = {}
+
+    def put(root: int, cell: tuple[int, int], step: tuple[int, int]) -> None:
+        while cell in taken:
+            cell = (cell[0] + step[0], cell[1] + step[1])
+        cells[root] = cell
+        taken[cell] = root
+
+    for root in roots:
+        if root in cells:
+            continue
+        if cells:
+            right = max(c[0] for c in cells.values()) + 1
+            put(root, (right, 0), (1, 0))
+            notes.assume(f"where the {_name(groups[root])} stands relative to the rest was not said: "
+                         "assumed to their right", "axis:x")  # fmt: skip
+        else:
+            put(root, (0, 0), (1, 0))
+        progress = True
+        while progress:
+            progress = False
+            for a, kind, b, ga, gb in edges:
+                if (a in cells) == (b in cells):
+                    continue
+                dx, dy = _DIRECTIONS[kind]
+                if b in cells:
+                    mover, anchor, step = a, b, (dx, dy)
+                else:
+                    mover, anchor, step = b, a, (-dx, -dy)
+                start = (cells[anchor][0] + step[0], cells[anchor][1] + step[1])
+                if kind == "next_to":
+                    free_side = start if start not in taken else (cells[anchor][0] - step[0], cells[anchor][1])
+                    start = free_side if free_side not in taken else start
+                    side = "right" if start[0] > cells[anchor][0] else "left"
+                    verb = "is" if groups[ga].count == 1 else "are"
+                    notes.assume(f"which side of the {_name(groups[gb])} the {_name(groups[ga])} {verb} on was "
+                                 f"not said: assumed its {side}", "axis:x")  # fmt: skip
+                put(mover, start, step)
+                progress = True
+    _apply_places(groups, cells)
+    return _coordinates(cells, layouts)
+
+
+def _name(group: ObjectGroup) -> str:
+    return group.category if group.count == 1 else plural(group.category)
+
+
+def _apply_places(groups: list[ObjectGroup], cells: dict[int, tuple[int, int]]) -> None:
+    for root, cell in list(cells.items()):
+        place = groups[root].place
+        others = [c for r, c in cells.items() if r != root]
+        if place is None or not others:
+            continue
+        col, row = cell
+        if "left" in place and col >= min(c[0] for c in others):
+            col = min(c[0] for c in others) - 1
+        if "right" in place and col <= max(c[0] for c in others):
+            col = max(c[0] for c in others) + 1
+        if "back" in place and row <= max(c[1] for c in others):
+            row = max(c[1] for c in others) + 1
+        if "front" in place and row >= min(c[1] for c in others):
+            row = min(c[1] for c in others) - 1
+        cells[root] = (col, row)
+
+
+def _coordinates(cells: dict[int, tuple[int, int]], layouts: list[list[_Member]]) -> dict[int, tuple[float, float]]:
+    def extent(root: int, axis: int) -> tuple[float, float]:
+        members = layouts[root]
+        span = [m.local[axis] - (m.size.width if axis == 0 else m.size.depth) / 2 for m in members]
+        end = [m.local[axis] + (m.size.width if axis == 0 else m.size.depth) / 2 for m in members]
+        return min(span), max(end)
+
+    origins: dict[int, tuple[float, float]] = {}
+    positions: list[dict[int, float]] = []
+    for axis in (0, 1):
+        lines = sorted({cell[axis] for cell in cells.values()})
+        at: dict[int, float] = {}
+        edge = 0.0
+        for line in lines:
+            members = [r for r, c in cells.items() if c[axis] == line]
+            low = min(extent(r, axis)[0] for r in members)
+            high = max(extent(r, axis)[1] for r in members)
+            at[line] = edge - low
+            edge += high - low + GROUP_GAP
+        middle = (edge - GROUP_GAP) / 2
+        positions.append({line: value - middle for line, value in at.items()})
+    for root, (col, row) in cells.items():
+        origins[root] = (positions[0][col], TABLE_Y + positions[1][row])
+    return origins
+
+
+def _settle(
+    i: int,
+    groups: list[ObjectGroup],
+    support: dict[int, tuple[str, int]],
+    objects: list[list[_Placed]],
+    origins: dict[int, tuple[float, float]],
+    done: set[int],
+) -> None:
+    """World coordinates of group `i` (after whatever it stands on or in)."""
+    if i in done:
+        return
+    done.add(i)
+    row = objects[i]
+    if i not in support:
+        ox, oy = origins[i]
+        for p in row:
+            p.position = (ox + p.position[0], oy + p.position[1], p.position[2])
+        return
+    kind, t = support[i]
+    _settle(t, groups, support, objects, origins, done)
+    below = objects[t]
+    if kind == "on":
+        top = max(p.top for p in below)
+        bases = [p for p in below if p.top >= top - 1e-6]
+    else:
+        bases = below
+    cx = sum(p.position[0] for p in bases) / len(bases)
+    cy = sum(p.position[1] for p in bases) / len(bases)
+    one_each = len(row) == len(bases) > 1 and not any(p.rests_on for p in row)
+    for k, p in enumerate(row):
+        if one_each:  # three lids on three pots: one on each
+            x, y, z = bases[k].position[0], bases[k].position[1], p.size.height / 2
+            nearest = bases[k]
+        else:
+            x, y, z = cx + p.position[0], cy + p.position[1], p.position[2]
+            nearest = min(bases, key=lambda b: math.dist(b.position[:2], (x, y)))
+        if kind == "on":
+            p.position = (x, y, top + z)
+            if not p.rests_on:
+                under = [b for b in bases if abs(b.position[0] - x) <= b.size.width / 2 and
+                         abs(b.position[1] - y) <= b.size.depth / 2]  # fmt: skip
+                p.rests_on = (nearest.id,) if one_each else tuple(b.id for b in under) or (nearest.id,)
+        else:
+            floor = nearest.position[2] - nearest.size.height / 2
+            p.position = (x, y, floor + z)
+            if not p.rests_on:
+                p.inside = nearest.id
