@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from whichone.scene_io import load_scene
+
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 
@@ -45,11 +47,38 @@ def test_planners_lists_every_planner() -> None:
     assert {"optimal", "greedy", "enumeration", "attr"} <= set(names)
 
 
-def test_demo_plans_every_example() -> None:
+def test_demo_plans_every_example_from_text() -> None:
     result = run("demo", str(EXAMPLES))
     assert result.returncode == 0, result.stderr
-    assert result.stdout.count("== ") == sum(
-        len(__import__("whichone").load_scene(p).requests) for p in EXAMPLES.glob("*.yaml"))
+    scenes = [load_scene(p) for p in sorted(EXAMPLES.glob("*.yaml"))]
+    assert result.stdout.count("== ") == len(scenes)
+    assert result.stdout.count("Request: ") == sum(len(s.requests) for s in scenes)
+    assert result.stdout.count("Description: ") == len(scenes)
+
+
+def test_demo_objects_mode() -> None:
+    result = run("demo", str(EXAMPLES / "plum-pyramid.yaml"), "--mode", "objects")
+    assert result.returncode == 0, result.stderr
+    assert "2.571 expected questions" in result.stdout
+
+
+def test_plan_text_mode_json_adds_scene_and_unread() -> None:
+    result = run("plan", "--description", "Three red apples lie in a row on the table.",
+                 "--request", "give me an apple", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert len(data["scene"]) == 3 and {o["category"] for o in data["scene"]} == {"apple"}
+    assert isinstance(data["unread"], list)
+    assert sorted(data["candidates"]) == sorted(o["id"] for o in data["scene"])
+    assert data["expected_questions"] > 0
+
+
+def test_plan_scene_file_in_text_mode_reads_only_the_words() -> None:
+    result = run("plan", str(EXAMPLES / "plum-pyramid.yaml"), "--mode", "text", "--request-index",
+                 "0", "--show-scene")
+    assert result.returncode == 0, result.stderr
+    assert "Read 14 objects" in result.stdout
+    assert "p-b-00" not in result.stdout  # the file's own ids are ground truth: never read
 
 
 def test_bad_inputs_exit_2_with_a_message(tmp_path: Path) -> None:
@@ -64,7 +93,9 @@ def test_bad_inputs_exit_2_with_a_message(tmp_path: Path) -> None:
          "unknown planner 'x'"),
         (["plan", str(EXAMPLES / "four-cups.yaml"), "--request-index", "0", "--max-options", "1"],
          "at least 2 options"),
-        (["plan", str(EXAMPLES / "four-cups.yaml")], "required"),
+        (["plan", str(EXAMPLES / "four-cups.yaml")], "--request"),
+        (["plan", "--description", "two cups"], "--description needs --request"),
+        (["plan"], "SCENE_FILE or --description"),
     ]
     for args, message in cases:
         result = run(*args)

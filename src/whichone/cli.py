@@ -8,16 +8,21 @@ import sys
 import traceback
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from whichone.bench import cli as bench_cli
 from whichone.dialogue import commands as chat_cli
 from whichone.errors import InputError, RequestError
+from whichone.pipeline import GroundedPlan, PlanSettings, plan_from_text
 from whichone.planners import Plan, Problem, make, registered
 from whichone.render.dot import write_dot
 from whichone.render.json_out import plan_to_json
 from whichone.render.text import render_text
 from whichone.scene import Request, Scene
-from whichone.scene_io import load_scene, scene_files
+from whichone.scene_io import load_scene, object_to_data, scene_files
+
+if TYPE_CHECKING:
+    from whichone.llm.backend import Backend
 from whichone.service import commands as serve_cli
 
 
@@ -56,23 +61,38 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--debug", action="store_true", help="show tracebacks of internal errors")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    plan = commands.add_parser("plan", help="plan the questions for one request of a scene file")
-    plan.add_argument("scene", metavar="SCENE_FILE", help="a scene file (.yaml, .yml or .json)")
-    which = plan.add_mutually_exclusive_group(required=True)
-    which.add_argument("--request", metavar="TEXT", help="the request, as written in the file")
+    plan = commands.add_parser(
+        "plan", help="plan the questions for a request: of a scene file, or of a description")
+    plan.add_argument("scene", nargs="?", metavar="SCENE_FILE",
+                      help="a scene file (.yaml, .yml or .json)")
+    plan.add_argument("--description", metavar="TEXT",
+                      help="the scene in words, instead of a scene file (text mode)")
+    which = plan.add_mutually_exclusive_group()
+    which.add_argument("--request", metavar="TEXT", help="what the person asks for")
     which.add_argument("--request-index", metavar="N", type=_positive_int,
-                       help="the request's position in the file, from 0")
+                       help="the request's position in the scene file, from 0")
+    plan.add_argument("--mode", choices=("objects", "text"), default=None,
+                      help="objects: plan over the file's objects and the request's targets; "
+                           "text: read only the description and the request (default: objects for "
+                           "a scene file, text for --description)")
+    plan.add_argument("--show-scene", action="store_true", help="print the objects as read")
     _planning_options(plan)
+    _language_options(plan)
     plan.add_argument("--format", choices=("text", "json"), default="text")
     plan.add_argument("--dot", metavar="FILE", type=Path,
                       help="also write the tree as Graphviz (.dot; .svg/.png/.pdf when 'dot' exists)")
 
     commands.add_parser("planners", help="list the registered planners")
 
-    demo = commands.add_parser("demo", help="plan every request of every scene file given")
+    demo = commands.add_parser(
+        "demo", help="read every scene file's description, ground each request and plan")
     demo.add_argument("paths", nargs="*", default=["examples"], metavar="PATH",
                       help="scene files or folders (default: examples)")
+    demo.add_argument("--mode", choices=("objects", "text"), default="text",
+                      help="text (default): from the description and request words only; "
+                           "objects: over the file's objects and targets")
     _planning_options(demo)
+    _language_options(demo)
     bench_cli.add_parser(commands)
     chat_cli.add_chat_parser(commands)
     serve_cli.add_serve_parser(commands)
@@ -107,23 +127,113 @@ def find_request(scene: Scene, source: str, text: str | None, index: int | None)
     )
 
 
-def plan_request(scene: Scene, request: Request, args: argparse.Namespace) -> Plan:
+def _language_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--llm", default="none", metavar="SPEC",
+                        help="language model: none | local[:PATH] | openai:MODEL@URL (default: none)")
+    parser.add_argument("--reader", choices=("rules", "model"), default=None,
+                        help="who reads descriptions (default: model with --llm, else rules)")
+    parser.add_argument("--grounding", choices=("rules", "model"), default=None,
+                        help="who decides what fits a request (default: model with --llm, else rules)")
+
+
+def _settings(args: argparse.Namespace) -> PlanSettings:
+    default = "rules" if args.llm == "none" else "model"
+    return PlanSettings(planner=args.planner, max_options=args.max_options,
+                        time_budget=args.time_budget, reader=args.reader or default,
+                        grounder=args.grounding or default)
+
+
+def _backend(args: argparse.Namespace) -> Backend | None:
+    from whichone.llm.cache import DiskCache
+    from whichone.llm.registry import BackendOptions, backend_from_spec
+
+    return backend_from_spec(args.llm, BackendOptions(cache=DiskCache()))
+
+
+def plan_request(scene: Scene, request: Request, args: argparse.Namespace,
+                 backend: Backend | None = None) -> Plan:
+    """Objects mode: the request's targets from the file are the candidates."""
+    options = {"backend": backend} if args.planner.startswith("llm-") else {}
     problem = Problem(scene=scene, candidates=request.targets, max_options=args.max_options,
                       request=request.text, time_budget=args.time_budget)
-    return make(args.planner).plan(problem)
+    return make(args.planner, **options).plan(problem)
+
+
+def _text_plan(description: str, request: str, args: argparse.Namespace,
+               backend: Backend | None) -> GroundedPlan:
+    return plan_from_text(description, request, _settings(args), backend)
+
+
+def _show_scene(grounded: GroundedPlan) -> str:
+    lines = [f"Read {len(grounded.scene.objects)} objects:"]
+    for obj in grounded.scene.objects:
+        where = f" on {', '.join(obj.rests_on)}" if obj.rests_on else ""
+        where += f" in {obj.inside}" if obj.inside else ""
+        attributes = ", ".join(f"{k}={v}" for k, v in obj.attributes.items())
+        position = ", ".join(f"{v:.2f}" for v in obj.position)
+        lines.append(f"  {obj.id}: {obj.category} at ({position}){where}"
+                     + (f" [{attributes}]" if attributes else ""))
+    read = grounded.read
+    if read is not None:
+        lines.extend(f"  not read: {item}" for item in read.unread)
+        lines.extend(f"  assumed: {item}" for item in read.assumptions)
+    lines.append(f"Grounding: {', '.join(grounded.grounding.candidates) or 'nothing fits'} "
+                 f"({grounded.grounding.reason})")
+    return "\n".join(lines)
+
+
+def _text_json(grounded: GroundedPlan, request: str) -> dict[str, object]:
+    data = plan_to_json(grounded.plan, request)
+    data["scene"] = [object_to_data(o) for o in grounded.scene.objects]
+    data["unread"] = list(grounded.read.unread) if grounded.read else []
+    data["assumptions"] = list(grounded.read.assumptions) if grounded.read else []
+    data["grounding"] = {"reason": grounded.grounding.reason,
+                         "unresolved": list(grounded.grounding.unresolved),
+                         "confident": grounded.grounding.confident}
+    return data
 
 
 def cmd_plan(args: argparse.Namespace) -> int:
-    scene = load_scene(args.scene)
-    request = find_request(scene, args.scene, args.request, args.request_index)
-    plan = plan_request(scene, request, args)
-    if args.dot is not None:
-        write_dot(plan, args.dot, request.text)
-    if args.format == "json":
-        print(json.dumps(plan_to_json(plan, request.text), indent=2))
+    if args.scene is None and args.description is None:
+        raise RequestError("plan needs a SCENE_FILE or --description TEXT")
+    if args.scene is not None and args.description is not None:
+        raise RequestError("give either a SCENE_FILE or --description, not both")
+    mode = args.mode or ("objects" if args.scene else "text")
+    if args.description is not None:
+        if mode == "objects":
+            raise RequestError("--mode objects needs a scene file; a description is read in text mode")
+        if args.request is None:
+            raise RequestError("--description needs --request TEXT")
+        description, request_text = args.description, args.request
     else:
-        print(render_text(plan, request.text))
+        scene = load_scene(args.scene)
+        if args.request is None and args.request_index is None:
+            raise RequestError("give --request TEXT or --request-index N")
+        if mode == "text":
+            request_text = (args.request if args.request is not None
+                            else find_request(scene, args.scene, None, args.request_index).text)
+            description = scene.description
+        else:
+            request = find_request(scene, args.scene, args.request, args.request_index)
+            plan = plan_request(scene, request, args, _backend(args))
+            _print_plan(plan, request.text, args, None)
+            return 0
+    grounded = _text_plan(description, request_text, args, _backend(args))
+    _print_plan(grounded.plan, request_text, args, grounded)
     return 0
+
+
+def _print_plan(plan: Plan, request: str, args: argparse.Namespace,
+                grounded: GroundedPlan | None) -> None:
+    if args.dot is not None:
+        write_dot(plan, args.dot, request)
+    if args.format == "json":
+        data = _text_json(grounded, request) if grounded else plan_to_json(plan, request)
+        print(json.dumps(data, indent=2))
+        return
+    if grounded is not None and args.show_scene:
+        print(_show_scene(grounded))
+    print(render_text(plan, request))
 
 
 def cmd_planners(args: argparse.Namespace) -> int:
@@ -138,12 +248,19 @@ def cmd_demo(args: argparse.Namespace) -> int:
     files = scene_files(args.paths)
     if not files:
         raise InputError(f"no scene files in {', '.join(args.paths)}")
+    backend = _backend(args)
     for path in files:
         scene = load_scene(path)
+        print(f"== {scene.name} ({path})")
+        if args.mode == "text":
+            print(f"Description: {scene.description}")
         for request in scene.requests:
-            plan = plan_request(scene, request, args)
-            print(f"== {scene.name} ({path})")
-            print(render_text(plan, request.text))
+            if args.mode == "text":
+                grounded = _text_plan(scene.description, request.text, args, backend)
+                print(f"Grounding: {', '.join(grounded.grounding.candidates) or 'nothing fits'}")
+                print(render_text(grounded.plan, request.text))
+            else:
+                print(render_text(plan_request(scene, request, args, backend), request.text))
             print()
     return 0
 

@@ -103,6 +103,8 @@ def ordinal_run_label(attribute: str, first: int, last: int, levels: int) -> str
         return f"one of the {span} {low3}"
     if last == levels - 1:
         return f"one of the {span} {high3}"
+    if first == levels - 1 - last:
+        return f"one of the middle {span}"
     return f"{ordinal(first + 1)} to {ordinal(last + 1)} {low3}"
 
 

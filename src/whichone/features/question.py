@@ -49,11 +49,16 @@ class Related:
 
 @dataclass(frozen=True)
 class IsObject:
-    """The object pointed at (holds) or every other one; `position` lets others find it."""
+    """The object pointed at (holds) or every other one.
+
+    Where the id means nothing (the robot read the scene from text, the truth has other
+    ids), `ranks` finds it: its level along x, y and layer among the candidates in play.
+    """
 
     object: str
     position: tuple[float, float, float]
     holds: bool
+    ranks: tuple[int, int, int] | None = None
     kind: Literal["is_object"] = "is_object"
 
 
@@ -126,6 +131,21 @@ def select(meaning: Meaning, in_play: Iterable[SceneObject], context: FeatureCon
     if isinstance(meaning, IdsIn):
         listed = set(meaning.ids)
         return frozenset(o.id for o in objects if o.id in listed)
+    pointed = {o.id for o in objects if o.id == meaning.object}
+    if not pointed and meaning.ranks is not None:
+        pointed = {o.id for o, ranks in zip(objects, point_ranks(objects, context), strict=True)
+                   if ranks == meaning.ranks}
+        if len(pointed) != 1:
+            pointed = set()  # the place pointed at holds no single object here
     if meaning.holds:
-        return frozenset(o.id for o in objects if o.id == meaning.object)
-    return frozenset(o.id for o in objects if o.id != meaning.object)
+        return frozenset(pointed)
+    return frozenset(o.id for o in objects if o.id not in pointed) if pointed else frozenset()
+
+
+POINT_AXES = ("axis:x", "axis:y", "layer")
+
+
+def point_ranks(objects: Sequence[SceneObject], context: FeatureContext) -> list[tuple[int, int, int]]:
+    """Each object's level along x, y and layer among `objects`: where it stands."""
+    columns = [ordered_levels(objects, axis, context) or [0] * len(objects) for axis in POINT_AXES]
+    return [(x, y, z) for x, y, z in zip(*columns, strict=True)]

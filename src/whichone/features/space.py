@@ -29,6 +29,7 @@ from whichone.features.question import (
     RankRange,
     Related,
     ValueIn,
+    point_ranks,
 )
 from whichone.features.values import FeatureContext
 from whichone.scene import TABLE, Scene
@@ -86,6 +87,7 @@ class QuestionSpace:
         max_options: int = 3,
         families: Iterable[str] = ALL_FAMILIES,
         context: FeatureContext | None = None,
+        avoid: Iterable[str] = (),
     ) -> None:
         if max_options < 2:
             raise RequestError(f"max_options must be at least 2, got {max_options}")
@@ -105,6 +107,7 @@ class QuestionSpace:
         unknown_families = self.families - ALL_FAMILIES
         if unknown_families:
             raise RequestError(f"unknown feature families: {', '.join(sorted(unknown_families))}")
+        self.avoid = frozenset(avoid)  # features whose per-object values were assumed, not read
         self._names: dict[str, str | None] = {}
         self._namer = Namer(self.context)
         self._categorical: list[tuple[str, int, list[str | None]]] = []
@@ -149,6 +152,9 @@ class QuestionSpace:
                 self._ordered.append((feature, sub, numbers))
         if "relation" in self.families:
             self._prepare_relations()
+        if self.avoid:
+            self._categorical = [c for c in self._categorical if c[0] not in self.avoid]
+            self._ordered = [c for c in self._ordered if c[0] not in self.avoid]
 
     def _support(self, object_id: str) -> str | None:
         support = self.context.support(self.scene.get(object_id))
@@ -342,7 +348,9 @@ class QuestionSpace:
             return (f"{word} {name}" if holds else f"not {word} {name}"), relation
         if kind == "point":
             obj = self.scene.get(rest)
-            meaning = IsObject(object=rest, position=obj.position, holds=bool(spec))
+            in_play = [self.objects[i] for i in bits(sum(split.parts))]
+            ranks = point_ranks(in_play, self.context)[[o.id for o in in_play].index(rest)]
+            meaning = IsObject(object=rest, position=obj.position, holds=bool(spec), ranks=ranks)
             return ("this one" if spec else "another one"), meaning
         if isinstance(spec, tuple) and spec and isinstance(spec[0], int):
             first, last = int(spec[0]), int(spec[1])

@@ -29,10 +29,14 @@ class Problem:
     request: str = ""
     time_budget: float = 2.0
     tolerance: float = DEFAULT_TOLERANCE
+    avoid: frozenset[str] = frozenset()
+    """Features not to ask about: in text mode, those whose per-object values the reader
+    assumed (which cups are blue was not said), so an answer could not be trusted."""
 
     def space(self, families: Iterable[str] = ALL_FAMILIES) -> QuestionSpace:
         context = FeatureContext(self.scene, tolerance=self.tolerance)
-        return QuestionSpace(self.scene, self.candidates, self.max_options, families, context)
+        return QuestionSpace(self.scene, self.candidates, self.max_options, families, context,
+                             avoid=self.avoid)
 
 
 class Planner(Protocol):

@@ -1,0 +1,71 @@
+"""From words to a plan: read the scene, ground the request, plan the questions.
+
+The one path that the CLI, the benchmark's text mode and the Python API share, so that
+they read, ground and plan the same way. Objects mode skips the reading.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from whichone.planners import Plan, Problem, make
+from whichone.scene import Scene
+
+if TYPE_CHECKING:
+    from whichone.language.grounding import Grounding
+    from whichone.language.reading import ReadScene
+    from whichone.llm.backend import Backend
+
+
+@dataclass(frozen=True)
+class PlanSettings:
+    """How to read, ground and plan; the defaults need no model and no network."""
+
+    planner: str = "optimal"
+    max_options: int = 3
+    time_budget: float = 2.0
+    reader: str = "rules"
+    grounder: str = "rules"
+
+
+@dataclass(frozen=True)
+class GroundedPlan:
+    """A plan with what it stands on: the scene (read or given) and the grounding."""
+
+    scene: Scene
+    grounding: Grounding
+    plan: Plan
+    read: ReadScene | None = None  # None in objects mode
+
+
+def read_scene(description: str, settings: PlanSettings, backend: Backend | None = None) -> ReadScene:
+    from whichone.language.reading import make_reader
+
+    return make_reader(settings.reader, backend).read(description)
+
+
+def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backend | None = None,
+             read: ReadScene | None = None) -> GroundedPlan:
+    """Ground `request` on `scene`'s objects and plan over the candidates found."""
+    from whichone.language.grounding import make_grounder
+
+    grounding = make_grounder(settings.grounder, backend).ground(request, scene)
+    options = {"backend": backend} if settings.planner.startswith("llm-") else {}
+    problem = Problem(
+        scene=scene,
+        candidates=grounding.candidates,
+        max_options=settings.max_options,
+        request=request,
+        time_budget=settings.time_budget,
+        avoid=read.assumed_features if read else frozenset(),
+    )
+    return GroundedPlan(scene, grounding, make(settings.planner, **options).plan(problem), read)
+
+
+def plan_from_text(description: str, request: str, settings: PlanSettings | None = None,
+                   backend: Backend | None = None) -> GroundedPlan:
+    """Text mode: only the description and the request, never any ground truth."""
+    settings = settings or PlanSettings()
+    read = read_scene(description, settings, backend)
+    return plan_for(read.scene, request, settings, backend, read)
