@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from number_parser import parse_number
+from number_parser import parse_number  # type: ignore[import-untyped]
 
 from whichone.language import scene_words as w
 
@@ -120,7 +120,9 @@ def tokens(text: str, start: int, end: int) -> list[Token]:
     out = []
     for match in _WORD.finditer(part):
         raw = match.group(0)
-        out.append(Token(raw.lower().removesuffix("'s"), start + match.start(), start + match.end(), raw[0].isupper()))
+        out.append(
+            Token(raw.lower().removesuffix("'s"), start + match.start(), start + match.end(), raw[0].isupper())
+        )
     return out
 
 
@@ -154,7 +156,9 @@ class Chunker:
         first = self.t[j].text
         if first.isdigit():
             return int(first), 1
-        if first == "one" and (j > 0 and (self.t[j - 1].text in ONE_PRONOUN_BEFORE or _adjective(self.t[j - 1].text))):
+        if first == "one" and (
+            j > 0 and (self.t[j - 1].text in ONE_PRONOUN_BEFORE or _adjective(self.t[j - 1].text))
+        ):
             return None
         if first in ("a", "an") and j + 1 < len(self.t) and self.t[j + 1].text == "dozen":
             return 12, 2
@@ -315,7 +319,11 @@ class Chunker:
             np.columns, np.rows = dims[0], dims[1]
             self.i += dims[2]
         # "of them" / "of the cups": a part of something said before.
-        if np.count is not None and self.word() == "of" and self.word(1) in ("them", "these", "those", "the", "its"):
+        if (
+            np.count is not None
+            and self.word() == "of"
+            and self.word(1) in ("them", "these", "those", "the", "its")
+        ):
             self.i += 1
             saved = len(self.out)
             if self.word() in PRONOUNS or self.word() in ("these", "those"):
@@ -335,8 +343,13 @@ class Chunker:
                 and np.position is None:  # fmt: skip
             self.i = start
             return False
-        if np.count == 2 and self.t[start].text in ("a", "an") and np.head in w.PAIRED_NOUNS:
-            np.count = 1  # a pair of scissors is one pair
+        if np.count == 2 and self.t[start].text == "a" and self.t[start + 1].text == "pair" and np.head:
+            last = np.head.rsplit(" ", 1)[-1]
+            if w.plural(last) in w.PAIRED_NOUNS or last in w.PAIRED_NOUNS:  # a pair of scissors is one object
+                np.count, np.head = (
+                    1,
+                    np.head[: len(np.head) - len(last)] + (last if last in w.PAIRED_NOUNS else w.plural(last)),
+                )
         self.out.append(Chunk("np", self.t[start].start, self.t[self.i - 1].end, np=np))
         self.after_head(np)
         return True
@@ -364,7 +377,12 @@ class Chunker:
             elif word in w.COLOR_SHADES and nxt in w.COLORS:
                 np.attrs["color"] = f"{word} {nxt}"
                 self.i += 2
-            elif word in POSITION_WORDS and not heads and np.definite and (nxt in ARRANGEMENT_NOUNS or _nounish(nxt)):
+            elif (
+                word in POSITION_WORDS
+                and not heads
+                and np.definite
+                and (nxt in ARRANGEMENT_NOUNS or _nounish(nxt) or nxt in ("one", "ones"))
+            ):
                 np.position = POSITION_WORDS[word]
                 self.i += 1
             elif word in ARRANGEMENT_NOUNS and (np.rows or nxt == "of" or not _nounish(nxt)):
@@ -379,14 +397,22 @@ class Chunker:
                 np.one, np.plural = True, True
                 self.i += 1
                 break
-            elif (attribute := _adjective(word)) is not None and not (w.is_material_noun(word) and not _nounish(nxt)):
+            elif (attribute := _adjective(word)) is not None and not (
+                w.is_material_noun(word) and not _nounish(nxt)
+            ):
                 np.attrs[attribute[0]] = attribute[1]
                 self.i += 1
             elif word in w.FLAVORS and _nounish(nxt):
                 np.attrs["flavor"] = word
                 self.i += 1
             elif _nounish(word):
-                if not heads and self.t[self.i].capital and self.i > 0 and _nounish(nxt) and np.count is not None:
+                if (
+                    not heads
+                    and self.t[self.i].capital
+                    and self.i > 0
+                    and _nounish(nxt)
+                    and np.count is not None
+                ):
                     np.attrs["brand"] = word
                 elif not heads and w.looks_like_adjective(word) and _nounish(nxt):
                     np.kinds.append(word)
@@ -458,7 +484,8 @@ def _adjective(word: str) -> tuple[str, str] | None:
 
 _NOT_NOUNS = (
     w.FILLERS | w.HOLD_VERBS | w.SAMENESS | w.DIFFERENCE | BOUNDARIES
-    | frozenset({"of", "with", "a", "an", "the", "by", "from", "to", "at", "for", "each", "every", "all", "both",
+    | frozenset({"of", "with", "a", "an", "the", "by", "from", "to", "at", "for", "each", "every", "all",
+                 "both",
                  "other", "others", "rest", "remaining", "alternating", "starting", "one", "ones", "is", "not",
                  "no", "than", "its", "their", "them", "it", "they", "side", "own", "some", "single"})
 )  # fmt: skip
@@ -505,7 +532,11 @@ _add("rel", "in back of|at the back of|behind", word="behind")
 _add("rel", "inside of|inside|in|into|within", word="in")
 _add("pos", "at the very top|at the top|on top|on the top|at the summit|at the peak|at the apex", word="top")
 _add("pos", "at the bottom|on the bottom|at the base|underneath it all", word="bottom")
-_add("pos", "in the middle|in the centre|in the center|in between|in the middle row|in the centre row", word="middle")
+_add(
+    "pos",
+    "in the middle|in the centre|in the center|in between|in the middle row|in the centre row",
+    word="middle",
+)
 _add("pos", "at the front left|in the front left|on the front left", word="front-left")
 _add("pos", "at the front right|in the front right|on the front right", word="front-right")
 _add("pos", "at the back left|in the back left|on the back left", word="back-left")

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from itertools import pairwise
 from typing import get_args
 
 from whichone.errors import ContradictionError
@@ -37,6 +38,7 @@ class Part:
     category: str | None = None  # set when it differs from the group's ("six drinks: a can of cola")
     kinds: list[str] = field(default_factory=list)
     rest: bool = False  # "the others"
+    contents: list[Draft] = field(default_factory=list)  # "a red pot of soup": the soup
 
 
 @dataclass(eq=False)
@@ -60,6 +62,7 @@ class Draft:
     direction: str | None = None
     mass: bool = False
     dropped: bool = False
+    in_part: Part | None = None  # it is inside the objects of this part of its container group
 
 
 @dataclass
@@ -100,14 +103,19 @@ class Book:
             self.drafts.append(draft)
             made.append(draft)
             if np.contents is not None and np.contents.head:
-                inside = Draft(f"g{len(self.drafts) + 1}", np.contents.head, 1, span, attrs=dict(np.contents.attrs))
-                inside.relations.append(("in", draft))
-                self.drafts.append(inside)
+                self.contents(np.contents, draft, span)
         if units > 1:
             self.families.append(made)
             self.family_next = 0
             self.chain(made, "row", None)
         return made
+
+    def contents(self, np: NounPhrase, container: Draft, span: tuple[int, int]) -> Draft:
+        """A draft for what 'a pot of soup' holds, inside its container."""
+        inside = Draft(f"g{len(self.drafts) + 1}", np.head, 1, span, attrs=dict(np.attrs))
+        inside.relations.append(("in", container))
+        self.drafts.append(inside)
+        return inside
 
     def latest_family(self) -> list[Draft]:
         return self.families[-1] if self.families else []
@@ -124,7 +132,7 @@ class Book:
         kind = {"row": "right_of", "column": "behind", "stack": "on", "pile": "on", "scattered": "right_of"}
         relation = kind.get(arrangement, "right_of")
         ordered = list(reversed(drafts)) if direction in ("x-", "y-", "z-") else list(drafts)
-        for before, after in zip(ordered, ordered[1:], strict=False):
+        for before, after in pairwise(ordered):
             if (before.id, after.id) in self._chained:
                 continue
             self._chained.add((before.id, after.id))
@@ -138,7 +146,8 @@ class Book:
 def finish(book: Book) -> list[ObjectGroup]:
     """The groups of a finished reading; `ContradictionError` when a group's numbers clash."""
     for draft in list(book.drafts):
-        if not draft.dropped and any(p.category for p in draft.parts):
+        placed = draft.arrangement == "scattered" and draft.parts and all(p.order for p in draft.parts)
+        if not draft.dropped and (any(p.category for p in draft.parts) or placed):
             _split(book, draft)
     for draft in book.drafts:
         if not draft.dropped:
@@ -154,19 +163,34 @@ def _split(book: Book, draft: Draft) -> None:
         raise ContradictionError(_phrase(book, draft), f"{total} objects listed for {draft.count}")
     by_rows = draft.arrangement == "grid" and all(p.order in ("front", "middle", "back") for p in draft.parts)
     members = []
+    scattered = draft.arrangement == "scattered"
     for part in _ordered(draft):
         member = Draft(f"g{len(book.drafts) + 1}", part.category or draft.category, part.count or 1, part.span,
                        attrs={**draft.attrs, **part.attrs}, kinds=list(part.kinds))  # fmt: skip
         if by_rows:
             member.arrangement = "row"
+        if scattered:
+            member.place = part.order
         book.drafts.append(member)
         members.append(member)
-    book.chain(members, "column" if by_rows else draft.arrangement or "row", None)
+        for inside in part.contents:
+            inside.relations = [("in", member)]
+            inside.in_part = None
+    if not scattered:
+        book.chain(members, "column" if by_rows else draft.arrangement or "row", None)
     members[0].relations.extend(draft.relations)
     for other in book.drafts:
         other.relations = [(k, members[0] if t is draft else t) for k, t in other.relations]
-    if not draft.arrangement_said and not by_rows and len(members) > 1 and draft.direction is None:
-        book.assumptions.append(f"the order of {_phrase(book, draft)} was not said: assumed as listed, left to right")
+    if (
+        not draft.arrangement_said
+        and not by_rows
+        and not scattered
+        and len(members) > 1
+        and draft.direction is None
+    ):
+        book.assumptions.append(
+            f"the order of {_phrase(book, draft)} was not said: assumed as listed, left to right"
+        )
         book.features.add("axis:x")
     draft.dropped = True
 
@@ -194,8 +218,9 @@ def _settle_count(book: Book, draft: Draft) -> None:
         if part.count is None and part.rows and part.columns:
             part.count = part.rows * part.columns
         if part.rows and part.columns and part.count != part.rows * part.columns:
-            raise ContradictionError(book.phrase(part.span), f"a {part.rows} by {part.columns} square holds "
-                                                             f"{part.rows * part.columns}, not {part.count}")  # fmt: skip
+            holds = part.rows * part.columns
+            problem = f"a {part.rows} by {part.columns} square holds {holds}, not {part.count}"
+            raise ContradictionError(book.phrase(part.span), problem)
     total = sum(p.count or 0 for p in parts)
     many = w.plural(draft.category or "object")
     if total > draft.count:
@@ -248,6 +273,8 @@ def _group(book: Book, draft: Draft, kept: list[Draft]) -> ObjectGroup:
             arrangement = "single"
         elif any(p.order in ("top", "bottom") or p.after is not None for p in parts):
             arrangement = "stack"
+        elif any(k in ("on", "in") and t.count == count for k, t in draft.relations):
+            arrangement = "row"  # one on (or in) each of as many objects: placed with them
         else:
             arrangement = "row"
             book.assumptions.append(f"how the {count} {w.plural(category)} stand was not said: assumed side by "
@@ -260,8 +287,8 @@ def _group(book: Book, draft: Draft, kept: list[Draft]) -> ObjectGroup:
         layers = [_layer_shape(p) for p in parts]
     attributes = _attributes(draft, parts)
     place = draft.place if draft.place in _PLACES else None
-    relations = [GroupRelation(kind=k, target=t.id) for k, t in draft.relations  # type: ignore[arg-type]
-                 if t in kept and t is not draft]  # fmt: skip
+    relations = [GroupRelation(kind=k, target=t.id, index=_index_in(t, draft.in_part))  # type: ignore[arg-type]
+                 for k, t in draft.relations if t in kept and t is not draft]  # fmt: skip
     return ObjectGroup(
         id=draft.id,
         category=category,
@@ -274,6 +301,18 @@ def _group(book: Book, draft: Draft, kept: list[Draft]) -> ObjectGroup:
         relations=relations,
         place=place,  # type: ignore[arg-type]
     )
+
+
+def _index_in(container: Draft, part: Part | None) -> int | None:
+    """The number (from 1) of the first object of `part` in its group's order, if it is one of its parts."""
+    if part is None:
+        return None
+    index = 1
+    for other in _ordered(container):
+        if other is part:
+            return index
+        index += other.count or 1
+    return None
 
 
 def _layer_shape(part: Part) -> Layer:

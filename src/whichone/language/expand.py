@@ -238,7 +238,8 @@ def _pyramid(group: ObjectGroup, size: Size, notes: _Notes) -> list[_Member]:
             near = [
                 i
                 for i in previous
-                if abs(members[i].local[0] - x) <= sx / 2 + 1e-6 and abs(members[i].local[1] - y) <= sy / 2 + 1e-6
+                if abs(members[i].local[0] - x) <= sx / 2 + 1e-6
+                and abs(members[i].local[1] - y) <= sy / 2 + 1e-6
             ]
             if previous and not near:
                 near = [min(previous, key=lambda i: math.dist(members[i].local[:2], (x, y)))]
@@ -300,11 +301,14 @@ def _slug(category: str) -> str:
 def _place(groups: list[ObjectGroup], layouts: list[list[_Member]], notes: _Notes) -> list[_Placed]:
     index = {g.id: i for i, g in enumerate(groups)}
     support: dict[int, tuple[str, int]] = {}
+    which: dict[int, int] = {}  # group -> the one object of its support it stands on or in (0-based)
     for i, group in enumerate(groups):
         for relation in group.relations:
             t = index[relation.target]
             if relation.kind in ("on", "in") and i not in support:
                 support[i] = (relation.kind, t)
+                if relation.index is not None:
+                    which[i] = relation.index - 1
             elif relation.kind == "under" and t not in support:
                 support[t] = ("on", i)
     _break_cycles(groups, support, notes)
@@ -317,11 +321,11 @@ def _place(groups: list[ObjectGroup], layouts: list[list[_Member]], notes: _Note
         for k, member in enumerate(members):
             slug = _slug(group.category)
             counters[slug] = counters.get(slug, 0) + 1
-            attributes = {
-                a.name.strip().lower(): v[k]
-                for a, v in zip(group.attributes, values, strict=True)
-                if v[k] is not None
-            }
+            attributes: dict[str, AttributeValue] = {}
+            for a, v in zip(group.attributes, values, strict=True):
+                value = v[k]
+                if value is not None:
+                    attributes[a.name.strip().lower()] = value
             row.append(_Placed(f"{slug}-{counters[slug]}", i, member.local, member.size, attributes=attributes))
         for k, member in enumerate(members):
             row[k].rests_on = tuple(row[b].id for b in member.below)
@@ -330,7 +334,7 @@ def _place(groups: list[ObjectGroup], layouts: list[list[_Member]], notes: _Note
     origins = _plan_roots(groups, roots, support, layouts, notes)
     done: set[int] = set()
     for i in range(len(groups)):
-        _settle(i, groups, support, objects, origins, done)
+        _settle(i, groups, support, which, objects, origins, done)
     return [p for row in objects for p in row]
 
 
@@ -342,7 +346,9 @@ def _break_cycles(groups: list[ObjectGroup], support: dict[int, tuple[str, int]]
             current = support[current][1]
             if current in seen:
                 kind, target = support.pop(start)
-                notes.unread.append(f"{groups[start].category} {kind} {groups[target].category}: a loop, left out")
+                notes.unread.append(
+                    f"{groups[start].category} {kind} {groups[target].category}: a loop, left out"
+                )
                 break
             seen.add(current)
 
@@ -438,7 +444,9 @@ def _apply_places(groups: list[ObjectGroup], cells: dict[int, tuple[int, int]]) 
         cells[root] = (col, row)
 
 
-def _coordinates(cells: dict[int, tuple[int, int]], layouts: list[list[_Member]]) -> dict[int, tuple[float, float]]:
+def _coordinates(
+    cells: dict[int, tuple[int, int]], layouts: list[list[_Member]]
+) -> dict[int, tuple[float, float]]:
     def extent(root: int, axis: int) -> tuple[float, float]:
         members = layouts[root]
         span = [m.local[axis] - (m.size.width if axis == 0 else m.size.depth) / 2 for m in members]
@@ -468,6 +476,7 @@ def _settle(
     i: int,
     groups: list[ObjectGroup],
     support: dict[int, tuple[str, int]],
+    which: dict[int, int],
     objects: list[list[_Placed]],
     origins: dict[int, tuple[float, float]],
     done: set[int],
@@ -483,8 +492,8 @@ def _settle(
             p.position = (ox + p.position[0], oy + p.position[1], p.position[2])
         return
     kind, t = support[i]
-    _settle(t, groups, support, objects, origins, done)
-    below = objects[t]
+    _settle(t, groups, support, which, objects, origins, done)
+    below = objects[t] if i not in which else [objects[t][which[i]]]
     if kind == "on":
         top = max(p.top for p in below)
         bases = [p for p in below if p.top >= top - 1e-6]

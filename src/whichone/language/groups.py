@@ -73,6 +73,13 @@ class GroupRelation(BaseModel):
         "next_to, left_of, right_of, behind (further from the viewer), in_front_of (nearer)"
     )
     target: str = Field(min_length=1, max_length=40, description="id of the other group")
+    index: int | None = Field(
+        default=None,
+        ge=1,
+        le=MAX_COUNT,
+        description="only one object of the target group: its number in that group's order, from 1; "
+        "empty = the group as a whole",
+    )
 
 
 class ObjectGroup(BaseModel):
@@ -137,6 +144,7 @@ def check_groups(groups: list[ObjectGroup]) -> list[GroupProblem]:
     """Every problem of the groups, in order; [] when they can be expanded as they are."""
     problems: list[GroupProblem] = []
     seen: set[str] = set()
+    counts = {g.id: g.count for g in groups}
     for group in groups:
         if group.id in seen:
             problems.append(GroupProblem(group.id, "id", f"group id {group.id!r} is used twice", False))
@@ -152,7 +160,15 @@ def check_groups(groups: list[ObjectGroup]) -> list[GroupProblem]:
                 message = f"group {group.id!r} has a relation {relation.kind!r} to itself"
                 problems.append(GroupProblem(group.id, f"relations.{index}", message, False))
             elif relation.target not in seen:
-                message = f"group {group.id!r}: relation {relation.kind!r} names unknown group {relation.target!r}"
+                message = (
+                    f"group {group.id!r}: relation {relation.kind!r} names unknown group {relation.target!r}"
+                )
+                problems.append(GroupProblem(group.id, f"relations.{index}", message, False))
+            elif relation.index is not None and relation.index > counts[relation.target]:
+                message = (
+                    f"group {group.id!r}: relation {relation.kind!r} names object {relation.index} of group "
+                    f"{relation.target!r}, which has {counts[relation.target]}"
+                )
                 problems.append(GroupProblem(group.id, f"relations.{index}", message, False))
     return problems
 
@@ -160,7 +176,12 @@ def check_groups(groups: list[ObjectGroup]) -> list[GroupProblem]:
 def _check_shape(group: ObjectGroup) -> list[GroupProblem]:
     out: list[GroupProblem] = []
     name = f"group {group.id!r} ({group.count} {group.category})"
-    if group.arrangement == "grid" and group.rows and group.columns and group.rows * group.columns != group.count:
+    if (
+        group.arrangement == "grid"
+        and group.rows
+        and group.columns
+        and group.rows * group.columns != group.count
+    ):
         message = f"{name}: a {group.rows} by {group.columns} grid holds {group.rows * group.columns}"
         out.append(GroupProblem(group.id, "grid", message, True))
     if group.layers:

@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from whichone.language import scene_words as w
-from whichone.language.chunks import COVERS, CONTAINERS, Chunk, NounPhrase, chunk_sentence, sentences
+from whichone.language.chunks import CONTAINERS, COVERS, Chunk, NounPhrase, chunk_sentence, sentences
 from whichone.language.drafts import Book, Draft, Part, finish
 from whichone.language.expand import expand
 from whichone.language.reading import ReadScene
@@ -81,7 +81,7 @@ class _Reading:
     def unread(self, chunks: list[Chunk]) -> None:
         """Report the text of chunks no rule used, one phrase per contiguous run."""
         run: list[Chunk] = []
-        for chunk in chunks + [Chunk("end", 0, 0)]:
+        for chunk in [*chunks, Chunk("end", 0, 0)]:
             if chunk.kind not in ("end", "filler", "boundary", "same"):
                 run.append(chunk)
                 continue
@@ -104,6 +104,9 @@ class _Reading:
             self.fronted_relation(chunks)
         elif first.kind == "pos" and len(chunks) > 1 and chunks[1].kind == "np":
             subjects, rest = self.subjects(chunks[1:])
+            if subjects is None:
+                self.unread(chunks)
+                return
             self.subject = subjects
             self.predicate(subjects, [first, *rest])
         elif first.kind in ("np", "pron", "others", "each"):
@@ -125,7 +128,11 @@ class _Reading:
             rest = rest[1:]
         else:
             target = self.resolve(relation.target, exclude=None)
-        rest = [c for c in rest if c.kind not in ("dir", "filler", "table") or c.kind == "dir" and self._set_direction(c)]
+        rest = [
+            c
+            for c in rest
+            if c.kind not in ("dir", "filler", "table") or (c.kind == "dir" and self._set_direction(c))
+        ]
         if target is None or not rest or rest[0].kind not in ("np", "pron"):
             self.unread(chunks)
             return
@@ -152,10 +159,11 @@ class _Reading:
                 continue
             phrases.append(chunks[k])
             k += 1
-            if phrases[-1].kind != "np" or (phrases[-1].np is not None and not _is_adjectives(phrases[-1].np)):
-                if k < len(chunks) and chunks[k].kind == "np" and chunks[k].np is not None and \
-                        _is_adjectives(chunks[k].np):  # fmt: skip
-                    break
+            last = phrases[-1].np
+            complete = phrases[-1].kind != "np" or (last is not None and not _is_adjectives(last))
+            following = chunks[k].np if k < len(chunks) and chunks[k].kind == "np" else None
+            if complete and following is not None and _is_adjectives(following):
+                break
         phrases = [p for p in phrases if not (p.np is not None and _is_adjectives(p.np) and len(phrases) > 1)]
         if not phrases:
             return None, chunks
@@ -208,20 +216,22 @@ class _Reading:
             whole = self.resolve(np.partitive, exclude=None)
             if whole is None or whole.single is None:
                 return None
-            group = whole.single
-            part = self.book.add_part(group, Part(count=np.count, attrs=dict(np.attrs), span=span))
-            return self._ref(Entity([group], part))
+            whole_group = whole.single
+            index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
+            return self._ref(Entity([whole_group], index))
+        if np.one and np.definite:
+            return None  # "the right one": one object of a group, which the rules cannot pick
         if np.head is None or np.one:
-            group = self.focus()
-            if group is None:
+            focus = self.focus()
+            if focus is None:
                 return None
-            if np.head is None and np.one and group.category is not None:
-                np.head = group.category
+            if np.head is None and np.one and focus.category is not None:
+                np.head = focus.category
             if np.head is None:
                 if np.count is None and not np.definite:
                     return None  # bare adjectives: a predicate, not a subject
-                part = self.book.add_part(group, Part(count=np.count, attrs=dict(np.attrs), span=span))
-                return self._ref(Entity([group], part))
+                index = self.book.add_part(focus, Part(count=np.count, attrs=dict(np.attrs), span=span))
+                return self._ref(Entity([focus], index))
         if np.arrangement and np.head in ("layer", "stack", "tower", "row", "line", "pile", "base") \
                 and np.count in (None, 1) and not np.units:  # fmt: skip
             return self.arrangement_ref(np, span)
@@ -240,6 +250,10 @@ class _Reading:
             other = None if _same_kind(np.head or "", group) else np.head
             part = Part(count=np.count if np.count is not None else 1, attrs=dict(np.attrs), span=span,
                         category=other, kinds=list(np.kinds))  # fmt: skip
+            if np.contents is not None and np.contents.head:
+                inside = self.book.contents(np.contents, group, span)
+                inside.in_part = part
+                part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
 
@@ -444,6 +458,8 @@ class _Reading:
         if group is not None and chunk.word not in ("top", "bottom", "middle"):
             group.place = chunk.word
             return
+        if group is not None and any(group in family for family in self.book.families):
+            return  # "a green tower in the middle": its place among its family is known
         self.unread([chunk])
 
     def hold(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
@@ -457,21 +473,41 @@ class _Reading:
         if np.different and np.head is None:
             group.different.extend(np.different)
             return k + 1
-        if group.arrangement in ("stack", "pyramid", "pile") and (group.category is None or _same_kind(np.head or "",
-                                                                                                       group)):
+        if group.arrangement in ("stack", "pyramid", "pile") and (
+            group.category is None or _same_kind(np.head or "", group)
+        ):
             self.part_group = group
             self.clause(chunks[k:])
             return len(chunks)
-        objects = self.noun_entity(chunks[k], np)
+        kind = "on" if (np.head or "") in COVERS else "in"
+        existing = next((d for d in self.book.drafts if d.category == np.head and any(
+            t is group for _, t in d.relations)), None)  # fmt: skip
+        if existing is not None:  # "three pots with lids ... each pot has a lid"
+            objects: Entity | None = self._ref(Entity([existing]))
+            rest = chunks[k + 1 :]
+        else:
+            saved, self.part_group = self.part_group, None
+            objects, rest = self.subjects(chunks[k:])
+            self.part_group = saved
+            if objects is not None:
+                for draft in objects.drafts:
+                    draft.relations.append((kind, group))
         if objects is None:
             self.unread(chunks[k : k + 1])
             return k + 1
-        kind = "on" if (np.head or "") in COVERS else "in"
-        for draft in objects.drafts:
-            draft.relations.append((kind, group))
+        rest = [c for c in rest if c.kind != "filler"]
+        if (
+            len(rest) >= 3
+            and rest[0].kind == "pron"
+            and rest[1].word == "own"
+            and rest[2].word in w.ATTRIBUTE_NOUNS
+        ):
+            if objects.single is not None:
+                _copy_attribute(group, objects.single, w.ATTRIBUTE_NOUNS[rest[2].word])
+            rest = rest[3:]
         self.subject = objects
         self.part_group = objects.single
-        self.predicate(objects, chunks[k + 1 :])
+        self.predicate(objects, rest)
         return len(chunks)
 
     def with_phrase(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
@@ -514,7 +550,9 @@ class _Reading:
         elif owner.category in CONTAINERS:
             self.relate(objects, "in", Entity([owner]))
         else:
-            self.book.unread.append(self.text[chunks[k - 2].start : chunks[k - 1].end] + " (where was not said)")
+            self.book.unread.append(
+                self.text[chunks[k - 2].start : chunks[k - 1].end] + " (where was not said)"
+            )
             self.book.drop(objects.drafts)
         return k
 
@@ -522,7 +560,7 @@ class _Reading:
 def _clauses(chunks: list[Chunk]) -> list[tuple[str, list[Chunk]]]:
     """Split at boundaries; a clause that is only a noun phrase joins the next (a list)."""
     out: list[tuple[str, list[Chunk]]] = []
-    boundary, current = "", []
+    boundary, current = "", list[Chunk]()
     for chunk in chunks:
         if chunk.kind == "boundary":
             if current:
@@ -537,8 +575,15 @@ def _clauses(chunks: list[Chunk]) -> list[tuple[str, list[Chunk]]]:
         out.append((boundary, current))
     merged: list[tuple[str, list[Chunk]]] = []
     for boundary, clause in out:
-        if merged and _only_phrases(merged[-1][1]) and boundary != ":" and clause[0].kind == "np" \
-                and not (merged[-1][0] == ":" and not _only_phrases(clause)):  # fmt: skip
+        joins = (
+            merged
+            and boundary != ":"
+            and (
+                (_only_phrases(merged[-1][1]) and clause[0].kind == "np" and merged[-1][0] != ":")
+                or (_only_phrases(clause) and _ends_with_phrase(merged[-1][1]))
+            )
+        )
+        if joins:
             merged[-1] = (merged[-1][0], merged[-1][1] + clause)
         else:
             merged.append((boundary, clause))
@@ -548,6 +593,33 @@ def _clauses(chunks: list[Chunk]) -> list[tuple[str, list[Chunk]]]:
 def _only_phrases(chunks: list[Chunk]) -> bool:
     """Noun phrases and nothing else: one item of a list ('a red apple, a pear and ...')."""
     return all(c.kind == "np" and c.np is not None and not _is_adjectives(c.np) for c in chunks)
+
+
+def _ends_with_phrase(chunks: list[Chunk]) -> bool:
+    """'Behind them are a green notebook' (+ 'and a black stapler'): the list goes on."""
+    last = chunks[-1]
+    return (
+        last.kind == "np" and last.np is not None and not _is_adjectives(last.np) and len(chunks) > 1
+        and chunks[-2].kind in ("np", "filler", "hold")
+    )  # fmt: skip
+
+
+def _copy_attribute(source: Draft, target: Draft, key: str) -> None:
+    """'Each pot has a lid of its own colour': the lids get the pots' colours, in order."""
+    if key in source.attrs:
+        target.attrs[key] = source.attrs[key]
+    elif any(key in p.attrs for p in source.parts) and target.count == source.count:
+        target.parts = [
+            Part(
+                count=p.count,
+                span=p.span,
+                attrs={key: p.attrs[key]} if key in p.attrs else {},
+                order=p.order,
+                after=p.after,
+            )
+            for p in source.parts
+        ]
+        target.direction = source.direction
 
 
 def _is_adjectives(np: NounPhrase) -> bool:

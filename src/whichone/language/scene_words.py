@@ -92,7 +92,9 @@ _IRREGULAR = {
     "watches": "watch", "peaches": "peach", "sandwiches": "sandwich", "buses": "bus", "lenses": "lens",
     "pieces": "piece",
 }  # fmt: skip
-_NOT_PLURAL = frozenset({"glass", "grass", "bus", "lens", "cactus", "asparagus", "hummus", "chess", "dress", "news"})
+_NOT_PLURAL = frozenset(
+    {"glass", "grass", "bus", "lens", "cactus", "asparagus", "hummus", "chess", "dress", "news"}
+)
 
 
 def attribute_of(word: str) -> tuple[str, str] | None:
