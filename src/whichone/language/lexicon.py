@@ -21,19 +21,32 @@ def words(text: str) -> frozenset[str]:
     return frozenset(text.split())
 
 
+def phrases(text: str) -> frozenset[str]:
+    """The comma-separated phrases of `text`, stripped ('box cutter, utility knife')."""
+    return frozenset(p.strip() for p in text.split(",") if p.strip())
+
+
 LEAD_VERBS = words(
-    "bring give hand get fetch grab pass pick find show take point fetch bring hand "
-    "want need like have"
+    "bring give hand get fetch grab pass pick find show take point fetch bring hand want need like have"
 )
 LEAD_FILLERS = words(
     "please can could would will you kindly robot hey ok okay me us i i'd id i'm im would "
     "like love looking for up over out here just maybe"
 )
-TRAILERS = ("for me", "for us", "please", "thanks", "thank you", "now", "over here", "if you can", "quickly")
+TRAILERS = (
+    "for me",
+    "for us",
+    "please",
+    "thanks",
+    "thank you",
+    "now",
+    "over here",
+    "if you can",
+    "quickly",
+)
 
 DETERMINERS = words(
-    "a an the that this these those some any my your our their its his her another each every all "
-    "both either"
+    "a an the that this these those some any my your our their its his her another each every all both either"
 )
 NUMBER_WORDS = words(
     "one two three four five six seven eight nine ten eleven twelve dozen couple pair few several"

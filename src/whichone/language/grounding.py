@@ -1,0 +1,129 @@
+"""Request grounding: which objects of a scene satisfy a request in English.
+
+Two grounders behind one interface (`Grounder.ground(request, scene) -> Grounding`):
+
+- ``rules``, the embedded default: category matches (plurals, multi-word categories,
+  synonyms), attribute words, relative words ("the larger", "the leftmost"), relations
+  and containers ("the grapes in the blue bowl"), negation and exclusion, and vague
+  requests ("something to eat") through word lists plus WordNet when it is installed;
+- ``model``: a language model picks, for every object, yes or no, through a schema that
+  only allows those two answers per object id (`whichone.language.grounding_model`).
+
+Candidates are always object ids in scene order; `()` means nothing fits and the reason
+says so. A grounding that fell back, guessed, or left words unread is not `confident`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Protocol
+
+from whichone.errors import BackendConfigError, UnknownNameError
+from whichone.language.grounding_eval import Evaluator, Outcome
+from whichone.language.grounding_knowledge import Knowledge
+from whichone.language.grounding_parse import RequestParser
+from whichone.language.grounding_query import Query, Vocabulary
+from whichone.language.wordnet import DEBIAN_WORDNET
+from whichone.scene import Scene
+
+if TYPE_CHECKING:
+    from whichone.llm.backend import Backend
+
+GROUNDERS = ("model", "rules")
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """Which objects satisfy `request`, and why."""
+
+    request: str
+    candidates: tuple[str, ...]
+    """Object ids, in scene order; () = nothing fits."""
+    reason: str
+    """Why, in words a person understands ("apple, chocolate bar and grapes are food")."""
+    unresolved: tuple[str, ...]
+    """Words or phrases of the request that could not be interpreted."""
+    confident: bool
+    """False when it fell back, guessed, or could not read part of the request."""
+
+
+class Grounder(Protocol):
+    """Anything that grounds requests on scenes."""
+
+    @property
+    def name(self) -> str: ...
+
+    def ground(self, request: str, scene: Scene) -> Grounding:
+        """Which objects of `scene` satisfy `request`."""
+        ...
+
+
+class RulesGrounder:
+    """Deterministic grounding: word lists, scene words and (when installed) WordNet."""
+
+    name = "rules"
+
+    def __init__(self, knowledge: Knowledge | None = None) -> None:
+        self.knowledge = knowledge if knowledge is not None else Knowledge()
+
+    def __repr__(self) -> str:
+        return f"RulesGrounder(wordnet={self.knowledge.use_wordnet})"
+
+    def parse(self, request: str, scene: Scene) -> Query:
+        """The request as read against this scene's words (for inspection and tests)."""
+        return RequestParser(Vocabulary.of(scene), self.knowledge).parse(request)
+
+    def ground(self, request: str, scene: Scene) -> Grounding:
+        query = self.parse(request, scene)
+        evaluator = Evaluator(scene, self.knowledge)
+        outcomes = [evaluator.phrase(np) for np in query.phrases]
+        chosen = {i for out in outcomes for i in out.ids}
+        candidates = tuple(o.id for o in scene.objects if o.id in chosen)
+        unresolved = tuple(dict.fromkeys(u for out in outcomes for u in out.unresolved))
+        doubts = list(dict.fromkeys(d for out in outcomes for d in out.doubts))
+        reason = _reason(outcomes, candidates, unresolved, doubts)
+        return Grounding(request, candidates, reason, unresolved, not unresolved and not doubts)
+
+
+def _reason(
+    outcomes: list[Outcome], candidates: tuple[str, ...], unresolved: tuple[str, ...], doubts: list[str]
+) -> str:
+    if candidates:
+        parts = ["; or ".join("; ".join(out.steps) for out in outcomes if out.ids)]
+    else:
+        why = [out.empty_reason for out in outcomes if out.empty_reason]
+        parts = ["nothing fits" + (": " + "; ".join(dict.fromkeys(why)) if why else "")]
+    if unresolved:
+        parts.append("could not interpret " + ", ".join(repr(u) for u in unresolved))
+    parts.extend(doubts)
+    return "; ".join(p for p in parts if p)
+
+
+def make_grounder(
+    name: str = "rules",
+    backend: Backend | None = None,
+    *,
+    wordnet_source: Path = DEBIAN_WORDNET,
+    cache: Path | None = None,
+    use_wordnet: bool = True,
+) -> Grounder:
+    """A grounder by name: ``rules`` (no model) or ``model`` (needs `backend`).
+
+    `wordnet_source` is the folder of Debian's WordNet files and `cache` where the NLTK
+    corpus folder is built (default ``~/.cache/whichone/nltk_data``); `use_wordnet=False`
+    keeps to the word list. The model grounder falls back to the rules grounder when the
+    model fails, and says so.
+    """
+    knowledge = Knowledge(wordnet_source, cache, use_wordnet=use_wordnet)
+    if name == "rules":
+        return RulesGrounder(knowledge)
+    if name == "model":
+        if backend is None:
+            raise BackendConfigError(
+                "none", "the model grounder needs a language model; pass --llm local or openai:..."
+            )
+        from whichone.language.grounding_model import ModelGrounder
+
+        return ModelGrounder(backend, fallback=RulesGrounder(knowledge))
+    raise UnknownNameError("grounder", name, list(GROUNDERS))

@@ -1,0 +1,377 @@
+"""Evaluate a parsed request on a scene: which objects fit, and why, in words.
+
+The head gives the starting set; absolute modifiers (values, concepts, relations,
+exclusions) filter it; relative ones (larger, leftmost, second from the left, middle)
+then compare among what is left, as SCENES.md says ordinal attributes are compared.
+Every step leaves a sentence for the reason; anything that could not be decided leaves
+a doubt, which makes the grounding unconfident.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+
+from whichone.features.colors import basic_color
+from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
+from whichone.language.grounding_knowledge import Knowledge, key_forms
+from whichone.language.grounding_query import (
+    RELATIVE_KINDS,
+    ConceptMod,
+    ExclusionMod,
+    ExtremeMod,
+    Head,
+    MiddleMod,
+    Modifier,
+    NounPhrase,
+    OrdinalMod,
+    RankMod,
+    RelationMod,
+    ValueMod,
+)
+from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
+from whichone.language.lexicon_concepts import CONCEPTS
+from whichone.scene import Scene, SceneObject
+
+_AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
+_AXIS_NAMES = {"x": "left to right", "y": "front to back", "z": "bottom to top"}
+_SIDE_WORDS = {("x", "min"): "left", ("x", "max"): "right", ("y", "min"): "front", ("y", "max"): "back",
+               ("z", "min"): "bottom", ("z", "max"): "top"}  # fmt: skip
+
+
+@dataclass
+class Outcome:
+    """What one noun phrase selects, the reason steps, and what is not sure."""
+
+    ids: list[str]
+    steps: list[str] = field(default_factory=list)
+    unresolved: list[str] = field(default_factory=list)
+    doubts: list[str] = field(default_factory=list)
+    empty_reason: str = ""
+
+
+def join_words(items: Sequence[str]) -> str:
+    """'a', 'a and b', 'a, b and c'."""
+    items = list(items)
+    if len(items) <= 1:
+        return "".join(items)
+    return ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def plural(word: str) -> str:
+    """A category's plural for reasons ('glass' -> 'glasses', 'grapes' stays)."""
+    irregular = {single: many for many, single in IRREGULAR_PLURALS.items()}
+    head, _, last = word.rpartition(" ")
+    if last in irregular:
+        return f"{head} {irregular[last]}".strip()
+    if word.endswith(("ss", "x", "ch", "sh")):
+        return word + "es"
+    if word.endswith("s"):
+        return word
+    if word.endswith("y") and word[-2:-1] not in "aeiou":
+        return word[:-1] + "ies"
+    return word + "s"
+
+
+class Evaluator:
+    """Grounds noun phrases on one scene with one `Knowledge`."""
+
+    def __init__(self, scene: Scene, knowledge: Knowledge) -> None:
+        self.scene = scene
+        self.knowledge = knowledge
+        self._wordnet_noted = False
+
+    def objects(self, ids: Iterable[str]) -> list[SceneObject]:
+        return [self.scene.get(i) for i in ids]
+
+    def listing(self, ids: Sequence[str]) -> str:
+        """Ids when few, else how many of which categories."""
+        if not ids:
+            return "none"
+        if len(ids) <= 6:
+            return join_words(list(ids))
+        cats = list(dict.fromkeys(self.scene.get(i).category for i in ids))
+        return f"{len(ids)} " + join_words([plural(c) for c in cats])
+
+    def categories(self, ids: Sequence[str]) -> str:
+        return join_words(list(dict.fromkeys(self.scene.get(i).category for i in ids)))
+
+    def note_wordnet(self, out: Outcome) -> None:
+        """Say once, as a doubt, that WordNet is missing and only the word list was used."""
+        missing = self.knowledge.missing()
+        if missing and not self._wordnet_noted:
+            self._wordnet_noted = True
+            out.doubts.append(f"{missing}; only the built-in word list was used")
+
+    # -- phrases ---------------------------------------------------------------------------------
+
+    def phrase(self, np: NounPhrase) -> Outcome:
+        out = self.head(np.head, bool(np.modifiers))
+        out.unresolved.extend(np.unresolved)
+        absolute = [m for m in np.modifiers if not isinstance(m, RELATIVE_KINDS)]
+        relative = [m for m in np.modifiers if isinstance(m, RELATIVE_KINDS)]
+        for mod in [*absolute, *relative]:
+            if not out.ids:
+                break
+            self.modifier(mod, out, np.head)
+        return out
+
+    def head(self, head: Head, modified: bool) -> Outcome:
+        everything = [o.id for o in self.scene.objects]
+        if head.kind == "vague":
+            if modified:
+                return Outcome(everything)
+            return Outcome(
+                everything,
+                [f"any object ({len(everything)})"],
+                doubts=["the request names nothing in particular, so every object fits"],
+            )
+        if head.kind == "object":
+            return Outcome(list(head.ids), [f"{join_words(head.ids)} by name"])
+        if head.kind == "category":
+            ids = [o.id for o in self.scene.objects if o.category in head.categories]
+            cats = join_words([c if len(ids) == 1 else plural(c) for c in head.categories])
+            return Outcome(ids, [f"{len(ids)} {cats}" + (f": {join_words(ids)}" if len(ids) <= 6 else "")])
+        if head.kind == "concept":
+            concept = CONCEPTS[head.concept]
+            out = Outcome([])
+            out.ids = self.concept_filter(everything, head.concept, False, out)
+            if out.ids:
+                verb = "is" if len(out.ids) == 1 else "are"
+                out.steps.append(f"{self.categories(out.ids)} {verb} {concept.called(len(out.ids))}")
+            else:
+                out.empty_reason = f"nothing here is {concept.called(1)}"
+            return out
+        return self.noun_head(head.said, everything)
+
+    def noun_head(self, noun: str, everything: list[str]) -> Outcome:
+        """A noun that is no category here: a kind of thing by WordNet, or a word we do not know."""
+        out = Outcome([])
+        known = self.knowledge.knows_word(noun)
+        if known is False:
+            out.unresolved.append(noun)
+            out.empty_reason = f"I do not know the word {noun!r}, and nothing here is called that"
+            return out
+        verdicts = {i: self.knowledge.kind_of(self.scene.get(i), noun, self.scene) for i in everything}
+        wanted = key_forms(noun)
+        packed = {
+            i
+            for i in everything
+            if any(key_forms(p) & wanted for p in self.knowledge.words_of(self.scene.get(i)).packages)
+        }
+        out.ids = [i for i in everything if verdicts[i].value or i in packed]
+        if known is None:
+            out.unresolved.append(noun)
+            self.note_wordnet(out)
+        elif self.knowledge.missing() and not self.knowledge.knows_in_word_list(noun):
+            self.note_wordnet(out)
+        kinds = [i for i in out.ids if i not in packed]
+        if kinds:
+            out.steps.append(
+                f"{self.categories(kinds)} {'is a kind' if len(kinds) == 1 else 'are kinds'} of {noun}"
+            )
+        if packed:
+            out.steps.append(f"{self.categories(sorted(packed, key=everything.index))} come in a {noun}")
+        if not out.ids:
+            out.empty_reason = f"nothing here is {'an' if noun[:1] in 'aeiou' else 'a'} {noun}"
+        return out
+
+    # -- modifiers -------------------------------------------------------------------------------
+
+    def modifier(self, mod: Modifier, out: Outcome, head: Head) -> None:
+        before = list(out.ids)
+        noun = head.said if head.kind not in ("vague", "object") else ""
+        if isinstance(mod, ValueMod):
+            self.value_filter(mod, out, noun)
+        elif isinstance(mod, ConceptMod):
+            out.ids = self.concept_filter(out.ids, mod.concept, mod.negated, out)
+            concept = CONCEPTS[mod.concept]
+            if out.ids:
+                called = ("not " if mod.negated else "") + concept.called(len(out.ids))
+                out.steps.append(f"{self.categories(out.ids)} {'is' if len(out.ids) == 1 else 'are'} {called}")
+            else:
+                called = ("not " if mod.negated else "") + concept.called(1)
+                out.empty_reason = f"no {noun} here is {called}" if noun else f"nothing here is {called}"
+        elif isinstance(mod, RelationMod):
+            self.relation_filter(mod, out, noun)
+        elif isinstance(mod, ExclusionMod):
+            ref = self.phrase(mod.ref)
+            out.unresolved.extend(ref.unresolved)
+            out.doubts.extend(ref.doubts)
+            out.ids = [i for i in out.ids if i not in set(ref.ids)]
+            out.steps.append(f"{mod.said}: {self.listing(out.ids)}")
+            if not out.ids:
+                out.empty_reason = f"nothing is left once {mod.ref.said} is left out"
+        elif isinstance(mod, OrdinalMod):
+            self.ordinal_filter(mod, out)
+        elif isinstance(mod, ExtremeMod):
+            levels = self.levels(out.ids, mod.axis)
+            pick = 0 if mod.direction == "min" else max(levels.values())
+            out.ids = [i for i in out.ids if levels[i] == pick]
+            out.steps.append(f"{_the(mod.said)}: {self.listing(out.ids)}")
+        elif isinstance(mod, MiddleMod):
+            self.middle_filter(mod, out)
+        elif isinstance(mod, RankMod):
+            self.rank_filter(mod, out)
+        positive = isinstance(mod, OrdinalMod) and mod.word.degree == "positive"
+        if (
+            out.ids
+            and before == out.ids
+            and isinstance(mod, RELATIVE_KINDS)
+            and len(before) > 1
+            and not positive
+        ):
+            out.doubts.append(f"{mod.said!r} does not tell the {len(before)} candidates apart")
+
+    def value_filter(self, mod: ValueMod, out: Outcome, noun: str) -> None:
+        objs = self.objects(out.ids)
+        wanted = mod.value.lower()
+        matches = [o.id for o in objs if wanted in {v.lower() for v in o.categorical().values()}]
+        if not matches and mod.kind == "color":
+            base = basic_color(wanted)
+            matches = [o.id for o in objs if base in {basic_color(v) for v in o.categorical().values()}]
+        if mod.negated:
+            out.ids = [i for i in out.ids if i not in set(matches)]
+            out.steps.append(f"not {mod.said}: {self.listing(out.ids)}")
+            if not out.ids:
+                out.empty_reason = f"every {noun} is {mod.said}"
+            return
+        if matches:
+            out.ids = matches
+            out.steps.append(f"{mod.said}: {self.listing(matches)}")
+            return
+        keys = ATTRIBUTE_KINDS.get(mod.kind or "", ())
+        if keys and not any(k in o.attributes for o in objs for k in keys):
+            out.unresolved.append(mod.said)
+            out.doubts.append(f"the scene says nothing about the {mod.kind} of the {plural(noun)}")
+            return
+        out.ids = []
+        out.empty_reason = f"no {noun} here is {mod.said}"
+
+    def concept_filter(self, ids: list[str], name: str, negated: bool, out: Outcome) -> list[str]:
+        concept = CONCEPTS[name]
+        kept: list[str] = []
+        unsure: list[str] = []
+        for i in ids:
+            verdict = self.knowledge.in_concept(self.scene.get(i), concept, self.scene)
+            if verdict.value is None:
+                unsure.append(i)
+            if bool(verdict.value) != negated:
+                kept.append(i)
+        self.note_wordnet(out)
+        if unsure:
+            cats = self.categories(unsure)
+            verb = "is" if "," not in cats and " and " not in cats else "are"
+            out.doubts.append(f"could not tell whether {cats} {verb} {concept.called(len(unsure))}")
+        return kept
+
+    def relation_filter(self, mod: RelationMod, out: Outcome, noun: str) -> None:
+        ref = self.phrase(mod.ref)
+        out.unresolved.extend(ref.unresolved)
+        out.doubts.extend(ref.doubts)
+        refs = self.objects(ref.ids)
+        ref_ids = set(ref.ids)
+        tol = DEFAULT_TOLERANCE
+        keep: list[str] = []
+        if mod.relation == "is":
+            keep = [i for i in out.ids if i in ref_ids]
+        elif mod.relation == "near":
+            others = [i for i in out.ids if i not in ref_ids]
+            dist = {i: min((_flat_distance(self.scene.get(i), r) for r in refs), default=None) for i in others}
+            known = [d for d in dist.values() if d is not None]
+            keep = [i for i, d in dist.items() if d is not None and d <= min(known) + tol] if known else []
+        else:
+            for i in out.ids:
+                obj = self.scene.get(i)
+                packed = mod.relation == "in" and self.packaged_in(obj, mod)
+                if packed or (i not in ref_ids and self.related(obj, mod, refs)):
+                    keep.append(i)
+        if mod.negated:
+            keep = [i for i in out.ids if i not in set(keep)]
+        out.ids = keep
+        out.steps.append(f"{'not ' if mod.negated else ''}{mod.said}: {self.listing(keep)}")
+        if not keep:
+            ref_said = " ".join(w for w in mod.ref.said.split() if w not in DETERMINERS)
+            noun = noun or "object"
+            there = f"there is no {ref_said}" if not ref.ids else f"no {noun} is {mod.said}"
+            out.empty_reason = there if not mod.negated else f"every {noun} is {mod.said}"
+
+    def related(self, obj: SceneObject, mod: RelationMod, refs: list[SceneObject]) -> bool:
+        tol = DEFAULT_TOLERANCE
+        rel = mod.relation
+        if rel == "in":
+            return any(obj.inside == r.id for r in refs)
+        if rel == "on":
+            return any(r.id in obj.rests_on for r in refs)
+        if rel == "under":
+            return any(obj.id in r.rests_on for r in refs)
+        if rel == "has":
+            return any(r.inside == obj.id or obj.id in r.rests_on for r in refs)
+        if rel == "above":
+            return any(obj.id in self.scene.blockers(r.id) for r in refs)
+        axis, sign = {"behind": (1, 1), "front-of": (1, -1), "left-of": (0, -1), "right-of": (0, 1)}[rel]
+        return any(sign * (obj.position[axis] - r.position[axis]) > tol for r in refs)
+
+    def packaged_in(self, obj: SceneObject, mod: RelationMod) -> bool:
+        """'in a can' also fits a 'cola can', a 'can of cola' or `container: can`."""
+        if mod.ref.head.kind == "vague" or not mod.ref.head.said:
+            return False
+        wanted = key_forms(mod.ref.head.said)
+        named = self.knowledge.words_of(obj, self.scene)
+        return any(key_forms(p) & wanted for p in named.packages)
+
+    def ordinal_filter(self, mod: OrdinalMod, out: Outcome) -> None:
+        objs = self.objects(out.ids)
+        key = next((k for k in mod.word.keys if any(k in o.ordinal() for o in objs)), None)
+        if key is None:
+            out.unresolved.append(mod.said)
+            out.doubts.append(f"the scene gives no {mod.word.keys[0]} to tell which is {mod.said}")
+            return
+        have = [o for o in objs if key in o.ordinal()]
+        values = sorted({o.ordinal()[key] for o in have}, reverse=mod.word.direction == "max")
+        count = 1 if mod.word.degree != "positive" else max(1, len(values) // 2)
+        chosen = set(values[:count])
+        out.ids = [o.id for o in have if o.ordinal()[key] in chosen]
+        out.steps.append(f"the {mod.said} by {key}: {self.listing(out.ids)}")
+
+    def levels(self, ids: Sequence[str], axis: Axis) -> dict[str, int]:
+        values = [self.scene.get(i).position[_AXIS_INDEX[axis]] for i in ids]
+        return dict(zip(ids, cluster_levels(values, DEFAULT_TOLERANCE), strict=True))
+
+    def middle_filter(self, mod: MiddleMod, out: Outcome) -> None:
+        best: tuple[int, Axis] = (0, "x")
+        for axis in ("x", "y", "z") if mod.axis is None else (mod.axis,):
+            count = len(set(self.levels(out.ids, axis).values()))
+            if count > best[0]:
+                best = (count, axis)
+        count, axis = best
+        levels = self.levels(out.ids, axis)
+        middle = {(count - 1) // 2, count // 2}
+        out.ids = [i for i in out.ids if levels[i] in middle]
+        along = f" ({_AXIS_NAMES[axis]})" if mod.axis is None else ""
+        out.steps.append(f"{_the(mod.said)}{along}: {self.listing(out.ids)}")
+
+    def rank_filter(self, mod: RankMod, out: Outcome) -> None:
+        if mod.side is None:
+            out.unresolved.append(mod.said)
+            out.doubts.append(f"{mod.said!r} needs a side to count from ('from the left')")
+            return
+        axis, direction = mod.side
+        levels = self.levels(out.ids, axis)
+        count = max(levels.values()) + 1
+        if mod.rank > count:
+            out.ids = []
+            out.empty_reason = f"there are only {count} from the {_SIDE_WORDS[(axis, direction)]}"
+            return
+        pick = mod.rank - 1 if direction == "min" else count - mod.rank
+        out.ids = [i for i in out.ids if levels[i] == pick]
+        out.steps.append(f"the {mod.said} from the {_SIDE_WORDS[(axis, direction)]}: {self.listing(out.ids)}")
+
+
+def _the(said: str) -> str:
+    """'the leftmost' for an adjective, 'on the left' as said for a phrase."""
+    return said if " " in said else f"the {said}"
+
+
+def _flat_distance(a: SceneObject, b: SceneObject) -> float:
+    return float(((a.x - b.x) ** 2 + (a.y - b.y) ** 2) ** 0.5)

@@ -1,0 +1,243 @@
+"""What the grounder knows about words: category matches, concepts, kinds of things.
+
+Word lists first (`lexicon`, `lexicon_concepts`), WordNet second, when it is installed.
+WordNet is opened lazily, on the first question the word lists cannot answer, so exact
+category requests never pay for loading it. Every answer is a `Verdict` that says where
+it came from, so the grounder can tell the user when it only had the word list.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Literal
+
+from whichone.language.lexicon import SYNONYMS, phrase_key, synonym_keys, word_forms
+from whichone.language.lexicon_concepts import (
+    CONCEPTS,
+    CONTENT_KEYS,
+    HEAD_CONCEPTS,
+    PACKAGE_HEADS,
+    Concept,
+)
+from whichone.language.wordnet import DEBIAN_WORDNET, Sense, WordNet, WordNetMissing, open_wordnet
+from whichone.scene import Scene, SceneObject
+
+DOMAIN_LEXNAMES = ("noun.artifact", "noun.food", "noun.object", "noun.substance")
+"""Where the sense of a tabletop category is looked for first ('plum' the fruit, not the tree)."""
+LIVING_LEXNAMES = ("noun.plant", "noun.animal")
+REQUEST_LEXNAMES = frozenset((*DOMAIN_LEXNAMES, *LIVING_LEXNAMES, "noun.Tops"))
+"""Senses of a request noun that may name a kind of tabletop thing."""
+
+Source = Literal["words", "wordnet", "unknown"]
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """Yes, no or unknown (None), and what decided it."""
+
+    value: bool | None
+    source: Source
+
+    @staticmethod
+    def unknown() -> Verdict:
+        return Verdict(None, "unknown")
+
+
+@dataclass(frozen=True)
+class ObjectWords:
+    """The words an object is known by: what it is, what it holds, what package it is in."""
+
+    own: tuple[str, ...]
+    contents: tuple[str, ...]
+    packages: tuple[str, ...]
+    markers: frozenset[str]
+
+
+def key_forms(phrase: str) -> frozenset[str]:
+    """Keys of `phrase` with its last word in every form it may have ('glasses': glasses, glass)."""
+    parts = phrase.lower().replace("-", " ").split()
+    if not parts:
+        return frozenset()
+    return frozenset(" ".join([*parts[:-1], form]) for form in word_forms(parts[-1]))
+
+
+def same_category(said: str, category: str) -> bool:
+    """Whether `said` names `category`: plurals, synonyms, or the head of a compound ('car', 'toy car')."""
+    said_keys, cat_keys = key_forms(said), key_forms(category)
+    if said_keys & cat_keys:
+        return True
+    said_syn = set().union(*(synonym_keys(k) for k in said_keys)) if said_keys else set()
+    if said_syn & set().union(*(synonym_keys(k) for k in cat_keys)):
+        return True
+    cat_words = category.lower().split()
+    return len(said.split()) == 1 and len(cat_words) > 1 and bool(word_forms(cat_words[-1]) & said_keys)
+
+
+_KNOWN_WORDS = (
+    frozenset(phrase_key(p) for concept in CONCEPTS.values() for p in (*concept.members, *concept.non_members))
+    | frozenset(phrase_key(p) for group in SYNONYMS for p in group)
+    | frozenset(HEAD_CONCEPTS)
+    | PACKAGE_HEADS
+)
+
+
+@lru_cache(maxsize=64)
+def _list_keys(concept: Concept) -> tuple[frozenset[str], frozenset[str]]:
+    """The concept's members and non-members as phrase keys."""
+    members = frozenset(phrase_key(m) for m in concept.members) | concept.members
+    return members, frozenset(phrase_key(m) for m in concept.non_members) | concept.non_members
+
+
+class Knowledge:
+    """Word lists plus (lazily) WordNet. `use_wordnet=False` forces the word list alone."""
+
+    def __init__(
+        self, wordnet_source: Path = DEBIAN_WORDNET, cache: Path | None = None, *, use_wordnet: bool = True
+    ) -> None:
+        self.wordnet_source = wordnet_source
+        self.cache = cache
+        self.use_wordnet = use_wordnet
+        self._wordnet: WordNet | WordNetMissing | None = None
+
+    @property
+    def wordnet(self) -> WordNet | WordNetMissing:
+        """The loaded WordNet, or why it is missing; loaded on first use."""
+        if self._wordnet is None:
+            if self.use_wordnet:
+                self._wordnet = open_wordnet(self.wordnet_source, self.cache)
+            else:
+                self._wordnet = WordNetMissing("WordNet is switched off; only the built-in word list is used")
+        return self._wordnet
+
+    def missing(self) -> str | None:
+        """Why WordNet cannot be used, or None when it can (loads it)."""
+        loaded = self.wordnet
+        return loaded.message if isinstance(loaded, WordNetMissing) else None
+
+    def knows_word(self, phrase: str) -> bool | None:
+        """Whether the phrase is a noun we know (None: not in the word list, and no WordNet)."""
+        if key_forms(phrase) & _KNOWN_WORDS:
+            return True
+        loaded = self.wordnet
+        if isinstance(loaded, WordNetMissing):
+            return None
+        return loaded.knows(phrase)
+
+    def knows_in_word_list(self, phrase: str) -> bool:
+        return bool(key_forms(phrase) & _KNOWN_WORDS)
+
+    def knows_compound(self, phrase: str) -> bool:
+        """A multi-word noun the word list or WordNet knows ('box cutter', 'water bottle')."""
+        if self.knows_in_word_list(phrase):
+            return True
+        loaded = self.wordnet
+        return not isinstance(loaded, WordNetMissing) and loaded.knows(phrase)
+
+    def domain_sense(self, phrase: str) -> Sense | None:
+        """The sense a tabletop object of this name has: the first artifact/food/object/substance sense."""
+        loaded = self.wordnet
+        return None if isinstance(loaded, WordNetMissing) else domain_sense(loaded, phrase)
+
+    def words_of(self, obj: SceneObject, scene: Scene | None = None) -> ObjectWords:
+        """What `obj` is called, holds and is packed in, from its category and attributes.
+
+        A category such as 'cola can' or 'can of cola' names its contents only when the
+        scene lists nothing inside the object (else the contents are objects of their own).
+        """
+        category = " ".join(obj.category.lower().replace("-", " ").split())
+        parts = category.split()
+        own, contents, packages = [category], [], []
+        holds_objects = scene is not None and bool(scene.contents(obj.id))
+        if " of " in f" {category} ":
+            before, _, after = category.partition(" of ")
+            if before.split() and before.split()[-1] in PACKAGE_HEADS:
+                packages.append(before)
+                if not holds_objects:
+                    contents.append(after)
+        elif len(parts) > 1 and parts[-1] in PACKAGE_HEADS:
+            packages.append(parts[-1])
+            if not holds_objects:
+                contents.append(" ".join(parts[:-1]))
+        if len(parts) > 1 and not self.knows_in_word_list(category):
+            own.append(parts[-1])
+        values = [v.lower() for v in obj.categorical().values()]
+        contents.extend(v.lower() for k, v in obj.categorical().items() if k.lower() in CONTENT_KEYS)
+        packages.extend(values)
+        markers = frozenset(w for text in (category, *values) for w in (text, *text.replace(",", " ").split()))
+        return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers)
+
+    def phrase_in(self, phrase: str, concept: Concept) -> Verdict:
+        """Whether a thing called `phrase` belongs to `concept`: word list, then WordNet.
+
+        The word list is taken as complete for the words it holds: one it files only under
+        other concepts is not in this one when WordNet cannot say.
+        """
+        keys = key_forms(phrase)
+        members, non_members = _list_keys(concept)
+        if keys & members:
+            return Verdict(True, "words")
+        if keys & non_members:
+            return Verdict(False, "words")
+        loaded = self.wordnet
+        sense = None if isinstance(loaded, WordNetMissing) else domain_sense(loaded, phrase)
+        if sense is None or isinstance(loaded, WordNetMissing):
+            # A word the lists file under other concepts only ('box cutter' is not food).
+            return Verdict(False, "words") if keys & _KNOWN_WORDS else Verdict.unknown()
+        if concept.lexnames and sense.lexname not in concept.lexnames:
+            return Verdict(False, "wordnet")
+        above = loaded.closure(sense.name)
+        if above & concept.excluded:
+            return Verdict(False, "wordnet")
+        return Verdict(bool(above & concept.anchors), "wordnet")
+
+    def in_concept(self, obj: SceneObject, concept: Concept, scene: Scene | None = None) -> Verdict:
+        """Whether `obj` belongs to `concept`: markers, then its names, contents and package."""
+        named = self.words_of(obj, scene)
+        if named.markers & concept.anti_markers:
+            return Verdict(False, "words")
+        if named.markers & concept.markers:
+            return Verdict(True, "words")
+        phrases = list(named.own)
+        if concept.through_contents:
+            phrases.extend(named.contents)
+        if concept.through_package:
+            phrases.extend(named.packages)
+        verdicts = [self.phrase_in(p, concept) for p in phrases]
+        for verdict in verdicts:
+            if verdict.value:
+                return verdict
+        decided = [v for v in verdicts if v.value is not None]
+        return decided[0] if decided else Verdict.unknown()
+
+    def kind_of(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> Verdict:
+        """Whether `obj` is a kind of `noun` by WordNet ('a container' -> cup, bowl, pot)."""
+        loaded = self.wordnet
+        if isinstance(loaded, WordNetMissing):
+            return Verdict.unknown()
+        wanted = {s.name for s in loaded.senses(noun) if s.lexname in REQUEST_LEXNAMES}
+        if not wanted:
+            return Verdict.unknown()
+        named = self.words_of(obj, scene)
+        verdicts: list[Verdict] = []
+        for phrase in named.own:
+            sense = domain_sense(loaded, phrase)
+            if sense is None:
+                verdicts.append(Verdict.unknown())
+            elif loaded.closure(sense.name) & wanted:
+                return Verdict(True, "wordnet")
+            else:
+                verdicts.append(Verdict(False, "wordnet"))
+        decided = [v for v in verdicts if v.value is not None]
+        return decided[0] if decided else Verdict.unknown()
+
+
+def domain_sense(wordnet: WordNet, phrase: str) -> Sense | None:
+    """The first artifact/food/object/substance sense of `phrase`, else its first plant/animal one."""
+    senses = wordnet.senses(phrase)
+    for group in (DOMAIN_LEXNAMES, LIVING_LEXNAMES):
+        for sense in senses:
+            if sense.lexname in group:
+                return sense
+    return None

@@ -1,0 +1,480 @@
+"""Read a request into a query: a head (what kind of thing) and modifiers (which of them).
+
+"bring me the larger blue cup" -> head `cup` (a scene category), modifiers `blue` (a
+value) and `larger` (relative, by size); "a drink that doesn't come in a can" -> head
+`drink` (a concept) and a negated relation `in a can`. Parsing is lexical and uses the
+scene's own words (its categories and attribute values) so that multi-word categories
+("chocolate bar") and brands ("milka") are found; every word it cannot place is kept in
+`unresolved`, never dropped silently. Evaluation lives in `grounding_eval`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Collection
+from dataclasses import replace
+
+from whichone.features.colors import basic_color
+from whichone.language.grounding_knowledge import Knowledge, same_category
+from whichone.language.grounding_query import (
+    RELATIVE_KINDS,
+    ConceptMod,
+    ExclusionMod,
+    ExtremeMod,
+    Head,
+    MiddleMod,
+    Modifier,
+    NounPhrase,
+    OrdinalMod,
+    Query,
+    RankMod,
+    RelationMod,
+    ValueMod,
+    Vocabulary,
+)
+from whichone.language.lexicon import (
+    COPULAS,
+    DETERMINERS,
+    EXCLUSIONS,
+    FROM_SIDES,
+    LEAD_FILLERS,
+    LEAD_VERBS,
+    MADE_OF,
+    MATERIAL_ADJECTIVES,
+    MIDDLE_WORDS,
+    NEGATIONS,
+    NUMBER_WORDS,
+    ORDINAL_WORDS,
+    ORDINALS,
+    PATTERN_ADJECTIVES,
+    POSITION_PHRASES,
+    POSITION_WORDS,
+    PREPOSITIONS,
+    PRONOUNS,
+    RELATIVE_PRONOUNS,
+    STATE_ADJECTIVES,
+    TRAILERS,
+    UNRESOLVABLE,
+    VAGUE_HEADS,
+    Axis,
+    Direction,
+    phrase_key,
+    tokens,
+)
+from whichone.language.lexicon_concepts import (
+    ADJECTIVE_CONCEPTS,
+    HEAD_CONCEPTS,
+    PACKAGE_HEADS,
+    PROPERTY_NOUNS,
+    PURPOSE_VERBS,
+)
+
+MEASURE_WORDS = frozenset(
+    ("pair", "piece", "slice", "bunch", "bit", "handful", "kind", "sort", "type", "couple")
+)
+_WITH_TAILS = (
+    ("in", "it"),
+    ("inside", "it"),
+    ("on", "it"),
+    ("on", "top"),
+    ("in", "them"),
+    ("inside",),
+    ("in",),
+)
+_EXCLUDING = tuple(e for e in EXCLUSIONS if e != "not")
+DIMENSIONS: dict[str, Axis] = {
+    "layer": "z", "level": "z", "tier": "z", "shelf": "z", "row": "y", "column": "x", "side": "x", "end": "x",
+}  # fmt: skip
+"""'the bottom layer', 'the front row', 'the middle column': which axis the word counts along."""
+_MODALS = frozenset(("can", "could", "might", "may", "will", "would", "should", "to", "be", "able"))
+
+
+def strip_lead_in(words: list[str]) -> list[str]:
+    """Drop 'could you please bring me', 'I'd like', 'where is' and trailing 'please'."""
+    out = list(words)
+    changed = True
+    while out and changed:
+        changed = False
+        if out[0] in {"please", "hey", "ok", "okay", "robot", "so", "now", "kindly", "just"}:
+            out, changed = out[1:], True
+        elif len(out) > 1 and out[0] in {"can", "could", "would", "will"} and out[1] in {"you", "i", "we"}:
+            out, changed = out[2:], True
+        elif (
+            out[0] in {"i", "we"} and len(out) > 1 and out[1] in LEAD_FILLERS | LEAD_VERBS | {"'d", "'m", "am"}
+        ):
+            out, changed = out[1:], True
+            while out and out[0] in (LEAD_FILLERS | {"'d", "'m", "am", "to", "have", "want", "need"}) - {"one"}:
+                out = out[1:]
+        elif out[0] in LEAD_VERBS:
+            out, changed = out[1:], True
+            while out and out[0] in {"me", "us", "over", "up", "out", "along", "here", "please"}:
+                out = out[1:]
+        elif out[:2] in (["where", "is"], ["where", "are"], ["is", "there"], ["are", "there"]):
+            out, changed = out[2:], True
+        elif out[:3] == ["do", "you", "have"]:
+            out, changed = out[3:], True
+    changed = True
+    while out and changed:
+        changed = False
+        for tail in TRAILERS:
+            size = len(tail.split())
+            if len(out) > size and out[-size:] == tail.split():
+                out, changed = out[:-size], True
+    return out
+
+
+def _longest(words: list[str], i: int, table: Collection[str]) -> int:
+    """Length of the longest phrase of `table` starting at words[i], or 0."""
+    for n in range(min(4, len(words) - i), 0, -1):
+        if " ".join(words[i : i + n]) in table:
+            return n
+    return 0
+
+
+class RequestParser:
+    """Parses requests against one scene's vocabulary; `knowledge` knows compound nouns."""
+
+    def __init__(self, vocabulary: Vocabulary, knowledge: Knowledge) -> None:
+        self.vocabulary = vocabulary
+        self.knowledge = knowledge
+
+    def parse(self, text: str) -> Query:
+        words = strip_lead_in(tokens(text))
+        parts: list[list[str]] = [[]]
+        for i, word in enumerate(words):
+            after = words[i + 1] if i + 1 < len(words) else ""
+            if (
+                word == "or"
+                and parts[-1]
+                and (after in DETERMINERS | VAGUE_HEADS or self._category_at(words, i + 1))
+            ):
+                parts.append([])
+            elif not (word == "either" and not parts[-1]):
+                parts[-1].append(word)
+        phrases = tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
+        return Query(text, phrases)
+
+    def _category_at(self, words: list[str], i: int) -> bool:
+        return i < len(words) and any(same_category(words[i], c) for c in self.vocabulary.categories)
+
+    # -- noun phrases ---------------------------------------------------------------------------
+
+    def noun_phrase(self, words: list[str]) -> NounPhrase:
+        said = " ".join(words)
+        while (
+            len(words) > 2
+            and words[0] in {"one", "any", "either", "some", "each", "all", "both"}
+            and words[1] == "of"
+        ):
+            words = words[2:]
+        cut = next((i for i in range(len(words)) if self._postmod_at(words, i)), len(words))
+        head, pre, unresolved = self._head_and_premods(words[:cut])
+        post, side, more = self._postmods(words[cut:], negated=False)
+        mods = [*reversed(pre), *post]
+        if side is not None:
+            mods = [replace(m, side=side) if isinstance(m, RankMod) and m.side is None else m for m in mods]
+        return NounPhrase(said, head, tuple(mods), tuple(unresolved + more))
+
+    def _postmod_at(self, words: list[str], i: int) -> bool:
+        """Whether a modifier after the noun starts at words[i]."""
+        word = words[i]
+        before = words[i - 1] if i else ""
+        if i == 0 and word in DETERMINERS:
+            return False
+        if word in RELATIVE_PRONOUNS or word in {"to", "for", "from"} or _longest(words, i, EXCLUSIONS):
+            return True
+        if (
+            word in PRONOUNS
+            and i + 1 < len(words)
+            and words[i + 1] in _MODALS | COPULAS | frozenset(PURPOSE_VERBS)
+        ):
+            return word != "one" or i > 0
+        if _longest(words, i, MADE_OF) or _longest(words, i, POSITION_PHRASES) > 1:
+            return True
+        n = _longest(words, i, PREPOSITIONS)
+        return n > 0 and before not in DETERMINERS and (n > 1 or word not in {"left", "right"})
+
+    def _head_and_premods(self, words: list[str]) -> tuple[Head, list[Modifier], list[str]]:
+        content = [
+            w for w in words if w not in DETERMINERS and w not in NUMBER_WORDS - {"one"} and not w.isdigit()
+        ]
+        extra: list[Modifier] = []
+        at = len(content) - 1 - content[::-1].index("of") if "of" in content else -1
+        if at >= 0 and self._category_suffix(content) <= len(content) - at - 1:
+            before, after = content[:at], content[at + 1 :]
+            if before and after and before[-1] in MEASURE_WORDS:
+                content = before[:-1] + after
+            elif before and after and before[-1] in PACKAGE_HEADS:
+                package = NounPhrase(before[-1], self._noun_head([before[-1]]))
+                extra.append(RelationMod(f"in a {before[-1]}", "in", package))
+                content = before[:-1] + after
+        if content and content[-1] in self.vocabulary.ids:
+            object_id, category = self.vocabulary.ids[content[-1]]
+            head = Head(content[-1], "object", (category,), ids=(object_id,))
+            pre = [w for w in content[:-1] if not same_category(w, category)]
+        elif not content or (content[-1] == "one" and len(content) > 1):
+            head, pre = Head(" ".join(content[-1:]), "vague"), content[:-1]
+        elif (n := self._category_suffix(content)) > 0:
+            said = " ".join(content[-n:])
+            cats = tuple(c for c in self.vocabulary.categories if same_category(said, c))
+            head, pre = Head(said, "category", cats), content[:-n]
+        elif self._is_modifier(content[-1]) and not self._value_noun(content[-1]):
+            head, pre = Head("", "vague"), content
+        else:
+            n = next((n for n in range(min(3, len(content)), 1, -1) if self._compound(content[-n:])), 1)
+            head, pre = self._noun_head(content[-n:]), content[:-n]
+        mods, unresolved = self._premods(pre)
+        return head, [*extra, *mods], unresolved
+
+    def _category_suffix(self, content: list[str]) -> int:
+        for n in range(min(4, len(content)), 0, -1):
+            said = " ".join(content[-n:])
+            if any(same_category(said, c) for c in self.vocabulary.categories):
+                return n
+        return 0
+
+    def _compound(self, words: list[str]) -> bool:
+        return not self._is_modifier(words[0]) and self.knowledge.knows_compound(" ".join(words))
+
+    def _noun_head(self, words: list[str]) -> Head:
+        said = " ".join(words)
+        key = phrase_key(said)
+        if said in VAGUE_HEADS:
+            return Head(said, "vague")
+        concept = HEAD_CONCEPTS.get(said) or HEAD_CONCEPTS.get(key)
+        if concept:
+            return Head(said, "concept", concept=concept)
+        cats = tuple(c for c in self.vocabulary.categories if same_category(said, c))
+        return Head(said, "category", cats) if cats else Head(said, "noun")
+
+    def _value_noun(self, word: str) -> bool:
+        """A scene value that names a thing ('container: can' -> 'a can'), not an adjective."""
+        if word not in self.vocabulary.values or word in ADJECTIVE_CONCEPTS or basic_color(word) is not None:
+            return False
+        adjective = self._adjective(word, False)
+        return (adjective is None or (isinstance(adjective, ValueMod) and adjective.kind is None)) and bool(
+            self.knowledge.knows_word(word)
+        )
+
+    def _is_modifier(self, word: str) -> bool:
+        return (
+            word in self.vocabulary.values
+            or word in MATERIAL_ADJECTIVES
+            or basic_color(word) is not None
+            or word in ORDINAL_WORDS
+            or word in POSITION_WORDS
+            or word in MIDDLE_WORDS
+            or word in ADJECTIVE_CONCEPTS
+            or word in STATE_ADJECTIVES
+            or word in PATTERN_ADJECTIVES
+            or word.startswith("non-")
+        )
+
+    # -- modifiers before the noun --------------------------------------------------------------
+
+    def _premods(self, words: list[str]) -> tuple[list[Modifier], list[str]]:
+        mods: list[Modifier] = []
+        unresolved: list[str] = []
+        negated = False
+        i = 0
+        while i < len(words):
+            word = words[i]
+            n = _longest(words, i, self.vocabulary.values)
+            if word in {"and", ","}:
+                i += 1
+                continue
+            if word in NEGATIONS or word == "non":
+                negated, i = not negated, i + 1
+                continue
+            if n:
+                mods.append(ValueMod(" ".join(words[i : i + n]), " ".join(words[i : i + n]), None, negated))
+                i += n
+            else:
+                mod = self._adjective(word.removeprefix("non-"), negated != word.startswith("non-"))
+                if mod is None:
+                    unresolved.append(word)
+                else:
+                    mods.append(mod)
+                i += 1
+            negated = False
+        return mods, unresolved
+
+    def _adjective(self, word: str, negated: bool) -> Modifier | None:
+        if word in UNRESOLVABLE:
+            return None
+        if word in ADJECTIVE_CONCEPTS:
+            concept, positive = ADJECTIVE_CONCEPTS[word]
+            return ConceptMod(word, concept, negated == positive)
+        if word in MATERIAL_ADJECTIVES:
+            return ValueMod(word, MATERIAL_ADJECTIVES[word], "material", negated)
+        if basic_color(word) is not None:
+            return ValueMod(word, word, "color", negated)
+        if word in STATE_ADJECTIVES or word in PATTERN_ADJECTIVES:
+            return ValueMod(word, word, "state" if word in STATE_ADJECTIVES else "pattern", negated)
+        if negated:
+            return None
+        if word in ORDINAL_WORDS:
+            return OrdinalMod(word, ORDINAL_WORDS[word])
+        if word in POSITION_WORDS:
+            return ExtremeMod(word, *POSITION_WORDS[word])
+        if word in MIDDLE_WORDS:
+            return MiddleMod(word)
+        if word in ORDINALS:
+            return RankMod(word, ORDINALS[word])
+        return None
+
+    # -- modifiers after the noun ---------------------------------------------------------------
+
+    def _postmods(
+        self, words: list[str], *, negated: bool
+    ) -> tuple[list[Modifier], tuple[Axis, Direction] | None, list[str]]:
+        mods: list[Modifier] = []
+        unresolved: list[str] = []
+        side: tuple[Axis, Direction] | None = None
+        i = 0
+        while i < len(words):
+            word, rest = words[i], words[i + 1 :]
+            exclusion = _longest(words, i, EXCLUSIONS)
+            if word in {"and", ",", "also", "please"} or (word == "for" and rest[:1] in (["me"], ["us"])):
+                i += 2 if word == "for" else 1
+            elif word in NEGATIONS and exclusion == 0:
+                negated, i = not negated, i + 1
+            elif exclusion or (negated and word in DETERMINERS | VAGUE_HEADS):
+                ref = self.noun_phrase(words[i + exclusion :])
+                mods.append(ExclusionMod(" ".join(words[i:]), ref))
+                negated, i = False, len(words)
+            elif word in RELATIVE_PRONOUNS:
+                more_mods, more_side, more = self._clause(rest, negated)
+                mods.extend(more_mods)
+                unresolved.extend(more)
+                side = side or more_side
+                i = len(words)
+            elif (dimension := self._dimension(words, i)) is not None:
+                mods.append(dimension[0])
+                i += dimension[1]
+            elif word == "from" and (n := _longest(rest, 1 if rest[:1] == ["the"] else 0, FROM_SIDES)):
+                skip = 1 if rest[:1] == ["the"] else 0
+                side = FROM_SIDES[" ".join(rest[skip : skip + n])]
+                i += 1 + skip + n
+            elif (
+                (word in {"to", "for"} or word in PRONOUNS)
+                and not _longest(words, i, POSITION_PHRASES)
+                and not (_longest(words, i, PREPOSITIONS))
+            ):
+                end = next(
+                    (
+                        j
+                        for j in range(i + 1, len(words))
+                        if words[j] in RELATIVE_PRONOUNS or _longest(words, j, _EXCLUDING)
+                    ),
+                    len(words),
+                )
+                mod = self._purpose(words[i:end])
+                if mod is None:
+                    unresolved.extend(words[i:end])
+                else:
+                    mods.append(replace(mod, negated=negated))
+                negated, i = False, end
+            elif n := _longest(words, i, MADE_OF):
+                values, more = self._premods(words[i + n :])
+                mods.extend(replace(v, negated=negated) if isinstance(v, ValueMod) else v for v in values)
+                unresolved.extend(more)
+                i = len(words)
+            else:
+                n_prep, n_pos = _longest(words, i, PREPOSITIONS), _longest(words, i, POSITION_PHRASES)
+                if n_prep and (n_prep > n_pos or (n_prep == n_pos and i + n_prep < len(words))):
+                    mods.append(self._relation(words[i : i + n_prep], words[i + n_prep :], negated))
+                    negated, i = False, len(words)
+                elif n_pos:
+                    said = " ".join(words[i : i + n_pos])
+                    target = POSITION_PHRASES[said]
+                    mods.append(MiddleMod(said) if target is None else ExtremeMod(said, *target))
+                    i += n_pos
+                else:
+                    unresolved.append(word)
+                    i += 1
+        return mods, side, unresolved
+
+    def _dimension(self, words: list[str], i: int) -> tuple[Modifier, int] | None:
+        """'in the bottom layer', 'from the front row', 'on the left side': (modifier, words used)."""
+        if words[i] not in {"in", "on", "at", "from"}:
+            return None
+        j = i + 2 if words[i + 1 : i + 2] == ["the"] else i + 1
+        if j + 1 >= len(words):
+            return None
+        position, noun = words[j], singular_dimension(words[j + 1])
+        if noun not in DIMENSIONS:
+            return None
+        said = " ".join(words[i : j + 2])
+        if position in POSITION_WORDS:
+            return ExtremeMod(said, *POSITION_WORDS[position]), j + 2 - i
+        if position in MIDDLE_WORDS:
+            return MiddleMod(said, DIMENSIONS[noun]), j + 2 - i
+        return None
+
+    def _clause(
+        self, words: list[str], negated: bool
+    ) -> tuple[list[Modifier], tuple[Axis, Direction] | None, list[str]]:
+        """What follows 'that'/'which': '(does not) come in a can', 'is blue', 'has caffeine'."""
+        having = False
+        i = 0
+        while i < len(words) and (words[i] in COPULAS or words[i] in NEGATIONS):
+            if words[i] in NEGATIONS:
+                negated = not negated
+            having = having or words[i] in {"has", "have", "had", "contains", "contain", "holds", "hold"}
+            i += 1
+        rest = words[i:]
+        if not rest:
+            return [], None, []
+        if rest[0] in PRONOUNS or rest[0] in PURPOSE_VERBS:
+            mod = self._purpose(rest)
+            return ([] if mod is None else [replace(mod, negated=negated)]), None, ([] if mod else rest)
+        if having:
+            return [self._relation(["with"], rest, negated)], None, []
+        if rest[0] in DETERMINERS or rest[0] in self.vocabulary.ids:
+            ref = self.noun_phrase(rest)
+            said = " ".join(rest)
+            return [ExclusionMod(f"not {said}", ref) if negated else RelationMod(said, "is", ref)], None, []
+        cut = next((j for j in range(len(rest)) if self._postmod_at(rest, j) and j > 0), len(rest))
+        if self._postmod_at(rest, 0):
+            cut = 0
+        adjectives, unresolved = self._premods(rest[:cut])
+        if negated:
+            unresolved += [f"not {m.said}" for m in adjectives if isinstance(m, RELATIVE_KINDS)]
+        mods: list[Modifier] = [_negate(m) if negated else m for m in adjectives]
+        post, side, more = self._postmods(rest[cut:], negated=negated)
+        return [*mods, *post], side, unresolved + more
+
+    def _purpose(self, words: list[str]) -> ConceptMod | None:
+        """'to eat', 'I can write with', 'for cutting': the first purpose verb names the concept."""
+        for word in words:
+            if word in PURPOSE_VERBS:
+                return ConceptMod(" ".join(words), PURPOSE_VERBS[word])
+        return None
+
+    def _relation(self, prep: list[str], words: list[str], negated: bool) -> Modifier:
+        relation = PREPOSITIONS[" ".join(prep)]
+        if relation == "has-not":
+            relation, negated = "has", not negated
+        if relation == "has":
+            for tail in _WITH_TAILS:
+                if len(words) > len(tail) and tuple(words[-len(tail) :]) == tail:
+                    words = words[: -len(tail)]
+                    break
+            if words[:1] and words[0] in NEGATIONS:
+                words, negated = words[1:], not negated
+            nouns = [w for w in words if w not in DETERMINERS]
+            if len(nouns) == 1 and nouns[0] in PROPERTY_NOUNS:
+                return ConceptMod(" ".join([*prep, *words]), PROPERTY_NOUNS[nouns[0]], negated)
+        ref = self.noun_phrase(words)
+        return RelationMod(" ".join([*prep, *words]), relation, ref, negated)
+
+
+def singular_dimension(word: str) -> str:
+    return word[:-1] if word.endswith("s") and word[:-1] in DIMENSIONS else word
+
+
+def _negate(mod: Modifier) -> Modifier:
+    """`mod` negated where negation means something (values, concepts, relations)."""
+    if isinstance(mod, ValueMod | ConceptMod | RelationMod):
+        return replace(mod, negated=not mod.negated)
+    return mod

@@ -1,0 +1,127 @@
+"""What a request is read into: a head, modifiers, and the scene words it was read against.
+
+Plain frozen values: `grounding_parse` builds them, `grounding_eval` evaluates them. A
+`RelationMod` or `ExclusionMod` holds another `NounPhrase` ("in the blue bowl"), so a
+query is a small tree; it is never sent to a model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from whichone.language.lexicon import Axis, Direction, OrdinalWord
+from whichone.scene import Scene
+
+
+@dataclass(frozen=True)
+class Head:
+    """What kind of thing is asked for: scene categories, a concept, another noun, or anything."""
+
+    said: str
+    kind: Literal["category", "concept", "noun", "vague", "object"]
+    categories: tuple[str, ...] = ()
+    concept: str = ""
+    ids: tuple[str, ...] = ()
+    """For kind `object`: the object ids the request names ('cup-3')."""
+
+
+@dataclass(frozen=True)
+class ValueMod:
+    """An attribute value ('blue', 'milka', 'wooden' -> wood); `kind` when the word is a known kind."""
+
+    said: str
+    value: str
+    kind: str | None = None
+    negated: bool = False
+
+
+@dataclass(frozen=True)
+class ConceptMod:
+    said: str
+    concept: str
+    negated: bool = False
+
+
+@dataclass(frozen=True)
+class OrdinalMod:
+    said: str
+    word: OrdinalWord
+
+
+@dataclass(frozen=True)
+class ExtremeMod:
+    said: str
+    axis: Axis
+    direction: Direction
+
+
+@dataclass(frozen=True)
+class MiddleMod:
+    """The middle row, column or layer: along `axis`, else along the axis with the most levels."""
+
+    said: str
+    axis: Axis | None = None
+
+
+@dataclass(frozen=True)
+class RankMod:
+    """'the second from the left': `side` None until a 'from the ...' phrase gives it."""
+
+    said: str
+    rank: int
+    side: tuple[Axis, Direction] | None = None
+
+
+@dataclass(frozen=True)
+class RelationMod:
+    """A relation to other objects: in, on, under, above, has, near, behind, front-of, left-of, right-of."""
+
+    said: str
+    relation: str
+    ref: NounPhrase
+    negated: bool = False
+
+
+@dataclass(frozen=True)
+class ExclusionMod:
+    said: str
+    ref: NounPhrase
+
+
+Modifier = ValueMod | ConceptMod | OrdinalMod | ExtremeMod | MiddleMod | RankMod | RelationMod | ExclusionMod
+RELATIVE_KINDS = (OrdinalMod, ExtremeMod, MiddleMod, RankMod)
+"""Modifiers compared among the candidates left by the others, so applied after them."""
+
+
+@dataclass(frozen=True)
+class NounPhrase:
+    said: str
+    head: Head
+    modifiers: tuple[Modifier, ...] = ()
+    unresolved: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Query:
+    """A request read: alternatives ('an apple or a plum') whose matches are united."""
+
+    text: str
+    phrases: tuple[NounPhrase, ...]
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """The scene's own words: categories in scene order and categorical values."""
+
+    categories: tuple[str, ...]
+    values: frozenset[str]
+    ids: dict[str, tuple[str, str]]
+    """Lower-case object id -> (id, category), so a request may name an object by its id."""
+
+    @staticmethod
+    def of(scene: Scene) -> Vocabulary:
+        categories = tuple(dict.fromkeys(o.category for o in scene.objects))
+        values = frozenset(v.lower() for o in scene.objects for v in o.categorical().values())
+        ids = {o.id.lower(): (o.id, o.category) for o in scene.objects}
+        return Vocabulary(categories, values, ids)
