@@ -27,7 +27,10 @@ def add_parser(commands: Any) -> None:
     bench.add_argument("--answers", choices=("options", "free"), default="options")
     bench.add_argument("--max-options", type=int, default=3, metavar="K")
     bench.add_argument("--grounding", choices=("oracle", "rules", "model"), default=None,
-                       help="how the robot finds the candidates (default: oracle in objects mode)")
+                       help="how the robot finds the candidates: oracle = the request's targets "
+                            "(objects mode only; default there), rules (default in text mode), model")
+    bench.add_argument("--reader", choices=("rules", "model"), default=None,
+                       help="text mode: who reads the description (default: model with --llm, else rules)")
     bench.add_argument("--llm", default="none", metavar="SPEC",
                        help="none | local[:PATH] | openai:MODEL@URL")
     bench.add_argument("--jobs", type=int, default=1, metavar="N")
@@ -50,9 +53,11 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--max-options must be at least 2, got {args.max_options}")
     if args.jobs < 1:
         raise InputError(f"--jobs must be at least 1, got {args.jobs}")
-    grounding = args.grounding or ("oracle" if args.mode == "objects" else "rules")
+    language = "rules" if args.llm == "none" else "model"
+    grounding = args.grounding or ("oracle" if args.mode == "objects" else language)
     config = BenchConfig(planners=tuple(planners), mode=args.mode, answers=args.answers,
                          max_options=args.max_options, grounding=grounding, llm=args.llm,
+                         reader=args.reader or language,
                          seed=args.seed, time_budget=args.time_budget)
     with Progress(transient=True) as progress:
         task = progress.add_task("episodes", total=None)

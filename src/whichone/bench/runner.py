@@ -13,11 +13,15 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+from whichone.bench.dialogue import DialogueSession, session_model_use
 from whichone.bench.episodes import Episode, episodes, objects_view
 from whichone.bench.robot import Session, TreeSession
 from whichone.bench.scoring import Mode, play
 from whichone.bench.users import FreeUser, OptionsUser, SimulatedUser
-from whichone.errors import InputError, SceneError
+from whichone.errors import BackendError, InputError, SceneError
+from whichone.language.reading import ReadScene
+from whichone.llm.backend import Backend, stats_of
+from whichone.pipeline import PlanSettings, plan_for, read_scene
 from whichone.planners import Plan, Problem, make
 from whichone.scene import Scene
 from whichone.scene_io import load_scene, scene_files
@@ -32,6 +36,7 @@ class BenchConfig:
     answers: str = "options"  # "options" | "free"
     max_options: int = 3
     grounding: str = "oracle"  # "oracle" (objects mode only) | "rules" | "model"
+    reader: str = "rules"  # text mode: "rules" | "model"
     llm: str = "none"
     seed: int = 0
     time_budget: float = 2.0
@@ -66,34 +71,60 @@ class BenchResult:
 
 @dataclass(frozen=True)
 class RobotPlan:
-    """What the robot made of one request: its plan and the scene it planned on."""
+    """What the robot made of one request: its plan, the scene it planned on, model use."""
 
     plan: Plan
     view: Scene
+    request: str
     seconds: float
+    model_calls: int = 0
+    tokens: int = 0
+    avoid: frozenset[str] = frozenset()
 
 
-def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConfig) -> RobotPlan:
+_BACKENDS: dict[str, Backend | None] = {}
+
+
+def backend_for(config: BenchConfig) -> Backend | None:
+    """One backend per process and spec, with the disk cache, so reruns are free."""
+    if config.llm not in _BACKENDS:
+        from whichone.llm.cache import DiskCache
+        from whichone.llm.registry import BackendOptions, backend_from_spec
+
+        _BACKENDS[config.llm] = backend_from_spec(config.llm, BackendOptions(cache=DiskCache()))
+    return _BACKENDS[config.llm]
+
+
+def settings_for(planner: str, config: BenchConfig) -> PlanSettings:
+    return PlanSettings(planner=planner, max_options=config.max_options,
+                        time_budget=config.time_budget, reader=config.reader,
+                        grounder=config.grounding)
+
+
+def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConfig,
+               read: ReadScene | None = None) -> RobotPlan:
     """Ground the request and plan, seeing only what SCENES.md allows for the mode."""
     started = time.perf_counter()
     request = scene.requests[request_index]
-    if config.mode == "objects":
+    backend = backend_for(config)
+    stats = stats_of(backend)
+    before = stats.snapshot() if stats else None
+    if config.mode == "objects" and config.grounding == "oracle":
         view = objects_view(scene)
-        candidates = ground(request.text, view, scene, request_index, config)
+        options = {"backend": backend} if planner.startswith("llm-") else {}
+        problem = Problem(view, request.targets, max_options=config.max_options,
+                          request=request.text, time_budget=config.time_budget)
+        plan = make(planner, **options).plan(problem)
+    elif config.grounding == "oracle":
+        raise InputError("--grounding oracle works in objects mode only")
     else:
-        raise InputError("text mode needs the scene reader (whichone.language), not installed yet")
-    problem = Problem(view, candidates, max_options=config.max_options, request=request.text,
-                      time_budget=config.time_budget)
-    plan = make(planner).plan(problem)
-    return RobotPlan(plan, view, time.perf_counter() - started)
-
-
-def ground(text: str, view: Scene, truth: Scene, request_index: int, config: BenchConfig) -> tuple[str, ...]:
-    if config.grounding == "oracle":
-        if config.mode != "objects":
-            raise InputError("--grounding oracle works in objects mode only")
-        return truth.requests[request_index].targets
-    raise InputError(f"grounding {config.grounding!r} is not available yet")
+        view = objects_view(scene) if read is None else read.scene
+        plan = plan_for(view, request.text, settings_for(planner, config), backend, read).plan
+    used = stats.since(before) if stats and before else None
+    return RobotPlan(plan, view, request.text, time.perf_counter() - started,
+                     model_calls=used.generations if used else 0,
+                     tokens=used.total_tokens if used else 0,
+                     avoid=read.assumed_features if read else frozenset())
 
 
 def make_user(config: BenchConfig, salt: int) -> SimulatedUser:
@@ -101,31 +132,50 @@ def make_user(config: BenchConfig, salt: int) -> SimulatedUser:
 
 
 def make_session(robot: RobotPlan, config: BenchConfig) -> Session:
-    return TreeSession(robot.plan)
+    """Options answers follow the tree; free answers go through the dialogue engine."""
+    if config.answers == "options":
+        return TreeSession(robot.plan)
+    return DialogueSession.start(robot, config.max_options, config.mode, backend_for(config))
 
 
 def run_scene(scene: Scene, planner: str, config: BenchConfig) -> list[EpisodeRecord]:
     """Every episode of one scene for one planner."""
     records: list[EpisodeRecord] = []
     plans: dict[int, RobotPlan] = {}
+    read = None
+    if config.mode == "text":
+        try:
+            read = read_scene(scene.description, settings_for(planner, config), backend_for(config))
+        except (InputError, BackendError) as exc:  # the robot could not read: every episode fails
+            return [_unread_record(scene, episode, planner, str(exc)) for episode in episodes(scene)]
     for number, episode in enumerate(episodes(scene)):
         started = time.perf_counter()
         robot = plans.get(episode.request_index)
-        planning = 0.0
+        planning, calls, tokens = 0.0, 0, 0
         if robot is None:
-            robot = robot_plan(scene, episode.request_index, planner, config)
+            robot = robot_plan(scene, episode.request_index, planner, config, read)
             plans[episode.request_index] = robot
-            planning = robot.seconds
+            planning, calls, tokens = robot.seconds, robot.model_calls, robot.tokens
         session = make_session(robot, config)
         outcome = play(episode, session, make_user(config, number), config.mode)
+        calls_in_talk, tokens_in_talk = session_model_use(session)
         records.append(EpisodeRecord(
             scene=scene.name, request_index=episode.request_index, request=episode.request,
             target=episode.target, planner=planner, success=outcome.success,
             questions=outcome.questions, failure=outcome.failure, delivered=outcome.delivered,
             moved=outcome.moved, seconds=planning + time.perf_counter() - started,
             leaf_share=leaf_share(robot.plan, episode),
+            model_calls=calls + calls_in_talk, tokens=tokens + tokens_in_talk,
         ))
     return records
+
+
+def _unread_record(scene: Scene, episode: Episode, planner: str, problem: str) -> EpisodeRecord:
+    return EpisodeRecord(
+        scene=scene.name, request_index=episode.request_index, request=episode.request,
+        target=episode.target, planner=planner, success=False, questions=0,
+        failure=f"could not read the description: {problem}", delivered=None, moved=(),
+        seconds=0.0, leaf_share=0.0)
 
 
 def leaf_share(plan: Plan, episode: Episode) -> float:
