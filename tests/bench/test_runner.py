@@ -85,3 +85,35 @@ def test_cli_refuses_unknown_planner() -> None:
                              "--planner", "oracle"], capture_output=True, text=True, timeout=60,
                             check=False, cwd=ROOT)
     assert result.returncode == 2 and "unknown planner 'oracle'" in result.stderr
+
+
+def test_text_mode_reads_only_the_description_and_reports_figures() -> None:
+    config = BenchConfig(planners=("optimal",), mode="text", grounding="rules")
+    result = run_bench([EXAMPLES / "plum-pyramid.yaml", EXAMPLES / "snack-table.yaml"], config)
+    data = to_json(result)
+    figures = data["planners"]["optimal"]
+    assert figures["episodes"] == 14 + 6
+    assert data["mode"] == "text" and 0.0 <= figures["success_rate"] <= 1.0
+    pyramid = figures["scenes"]["plum-pyramid"]
+    assert pyramid["success_rate"] == 1.0  # the reader reads the pyramid; replay finds each plum
+    assert abs(pyramid["mean_questions"] - 36 / 14) < 1e-4  # rounded to 4 places in JSON
+
+
+def test_free_answers_in_objects_mode_reach_every_target_with_optimal() -> None:
+    config = BenchConfig(planners=("optimal",), answers="free", seed=3)
+    data = to_json(run_bench([EXAMPLES], config))
+    figures = data["planners"]["optimal"]
+    assert figures["success_rate"] == 1.0
+    free_questions = [e["questions"] for e in data["episodes"]]
+    tree = to_json(run_bench([EXAMPLES], BenchConfig(planners=("optimal",))))
+    # Answers that settle more than was asked can only shorten the conversation.
+    assert sum(free_questions) <= sum(e["questions"] for e in tree["episodes"])
+
+
+def test_oracle_grounding_is_refused_in_text_mode() -> None:
+    import pytest
+
+    from whichone.errors import InputError
+
+    with pytest.raises(InputError, match="oracle"):
+        run_bench([EXAMPLES / "four-cups.yaml"], BenchConfig(planners=("optimal",), mode="text"))
