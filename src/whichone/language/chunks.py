@@ -43,6 +43,11 @@ CONTAINERS = frozenset(
     {"bowl", "cup", "mug", "glass", "box", "basket", "pot", "pan", "jar", "carton", "can", "bottle", "bag",
      "crate", "bucket", "vase", "drawer", "case", "tin", "container", "dish"}
 )  # fmt: skip
+_TENS = frozenset({"twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"})
+PARTS_OF_THINGS = frozenset(
+    {"handle", "spout", "stem", "label", "sticker", "picture", "crack", "chip", "logo", "hole", "button", "strap"}
+)
+"""What 'a cup with a handle' has as part of itself, not beside or inside it."""
 COVERS = frozenset({"lid", "cover", "cap", "napkin", "cloth"})
 COLOR_NOUNS = frozenset({"orange", "lime", "olive", "mint", "lemon", "plum", "cream", "chocolate"})
 """Colour words that also name a thing; at the end of a noun phrase they are the thing."""
@@ -171,7 +176,9 @@ class Chunker:
             nxt = self.t[end].text
             if nxt == "and" and end + 1 < len(self.t) and parse_number(self.t[end + 1].text) is not None:
                 end += 2
-            elif parse_number(nxt) is not None and nxt not in ("a", "an", "one") and not nxt.isdigit():
+            elif parse_number(nxt) is not None and nxt not in ("a", "an") and not nxt.isdigit() and (
+                nxt != "one" or self.t[end - 1].text in _TENS
+            ):
                 end += 1
             else:
                 break

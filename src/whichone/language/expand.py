@@ -203,18 +203,17 @@ def _pyramid_shape(group: ObjectGroup, notes: _Notes) -> list[Layer] | None:
     if group.rows and group.columns:
         return pyramid_layers(group.rows, group.columns)
     n = group.count
-    for side in range(1, 40):
-        total = sum(k * k for k in range(1, side + 1))
-        if total == n:
-            notes.assume(f"the pyramid of {n} {plural(group.category)} has no base given: assumed a "
-                         f"square base of {side} by {side}")  # fmt: skip
-            return pyramid_layers(side, side)
-        if side * (side + 1) // 2 == n:
-            notes.assume(f"the pyramid of {n} {plural(group.category)} has no base given: assumed a flat "
-                         f"pyramid of {side} at the bottom, {side - 1} on them, and so on")  # fmt: skip
-            return pyramid_layers(1, side)
-        if total > n:
-            break
+    many = plural(group.category)
+    square = [side for side in range(2, 40) if sum(k * k for k in range(1, side + 1)) == n]
+    if square:
+        notes.assume(f"the pyramid of {n} {many} has no base given: assumed a square base of "
+                     f"{square[0]} by {square[0]}")  # fmt: skip
+        return pyramid_layers(square[0], square[0])
+    flat = [side for side in range(2, 200) if side * (side + 1) // 2 == n]
+    if flat:
+        notes.assume(f"the pyramid of {n} {many} has no base given: assumed a flat pyramid of {flat[0]} "
+                     f"at the bottom, {flat[0] - 1} on them, and so on")  # fmt: skip
+        return pyramid_layers(1, flat[0])
     return None
 
 

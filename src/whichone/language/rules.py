@@ -15,7 +15,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from whichone.language import scene_words as w
-from whichone.language.chunks import CONTAINERS, COVERS, Chunk, NounPhrase, chunk_sentence, sentences
+from whichone.language.chunks import (
+    CONTAINERS,
+    COVERS,
+    PARTS_OF_THINGS,
+    Chunk,
+    NounPhrase,
+    chunk_sentence,
+    sentences,
+)
 from whichone.language.drafts import Book, Draft, Part, finish
 from whichone.language.expand import expand
 from whichone.language.reading import ReadScene
@@ -263,6 +271,12 @@ class _Reading:
 
     def arrangement_ref(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
         """'the bottom layer' (a part of a pyramid), 'the left stack' (one of two stacks)."""
+        if np.head == "base" and np.rows and np.columns:  # "a pyramid with a three by three base"
+            base_of = next((d for d in reversed(self.book.drafts) if d.arrangement == "pyramid"), None)
+            if base_of is None:
+                return None
+            base_of.rows, base_of.columns = np.columns, np.rows
+            return self._ref(Entity([base_of]))
         if np.head == "layer" or np.head == "base":
             group = next((d for d in reversed(self.book.drafts) if d.arrangement in ("pyramid", "stack")), None)
             if group is None:
@@ -422,6 +436,10 @@ class _Reading:
             return
         if len(subject.drafts) > 1:
             self.book.chain(subject.drafts, chunk.word, self.direction)
+            if self.direction is None and chunk.word in ("row", "scattered"):
+                names = ", ".join(d.category or "?" for d in subject.drafts)
+                self.book.assumptions.append(f"the order of {names} was not said: assumed as listed, left to right")
+                self.book.features.add("axis:x")
 
     def relate(self, subject: Entity, kind: str, target: Entity) -> None:
         if target.table:
@@ -528,6 +546,8 @@ class _Reading:
         if objects is None:
             self.unread(chunks[k : k + 1])
             return k + 1
+        if objects.drafts == subject.drafts:  # "with a three by three base": said of the subject itself
+            return k + 1
         k += 1
         if k < len(chunks) and chunks[k].kind == "rel":
             relation = chunks[k]
@@ -547,7 +567,7 @@ class _Reading:
         head = np.head or ""
         if head in COVERS:
             self.relate(objects, "on", Entity([owner]))
-        elif owner.category in CONTAINERS:
+        elif owner.category in CONTAINERS and head not in PARTS_OF_THINGS:
             self.relate(objects, "in", Entity([owner]))
         else:
             self.book.unread.append(

@@ -1,0 +1,347 @@
+"""The rules reader, construct by construct: counts, distributions, arrangements, relations,
+contradictions and what it says it could not read."""
+
+from __future__ import annotations
+
+import pytest
+
+from whichone.errors import ContradictionError
+from whichone.features.levels import cluster_levels
+from whichone.features.values import FeatureContext
+from whichone.language.reading import ReadScene, make_reader
+from whichone.scene import SceneObject
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+def of(reading: ReadScene, category: str) -> list[SceneObject]:
+    return sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: (o.z, o.y, o.x))
+
+
+def levels(values: list[float]) -> int:
+    return len(set(cluster_levels(values, 0.02)))
+
+
+# --- counts ----------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "count"),
+    [
+        ("Fourteen plums lie in a row.", "plum", 14),
+        ("14 plums lie in a row.", "plum", 14),
+        ("Twenty-one beads lie in a row.", "bead", 21),
+        ("A dozen eggs lie in a row.", "egg", 12),
+        ("Half a dozen cups stand in a row.", "cup", 6),
+        ("Two dozen corks lie in a row.", "cork", 24),
+        ("A pair of socks lies on the table.", "sock", 2),
+        ("A couple of apples lie on the table.", "apple", 2),
+        ("A pair of scissors lies on the table.", "scissors", 1),
+        ("One plum lies on the table.", "plum", 1),
+        ("An apple lies on the table.", "apple", 1),
+    ],
+)
+def test_counts_in_words_and_digits(text: str, category: str, count: int) -> None:
+    reading = read(text)
+    assert [o.category for o in reading.scene.objects] == [category] * count
+    assert reading.unread == ()
+
+
+def test_a_bare_plural_is_one_object_and_says_so() -> None:
+    reading = read("A bowl with grapes in it stands on the table.")
+    assert sorted(o.category for o in reading.scene.objects) == ["bowl", "grapes"]
+    assert any("grapes" in a and "one object" in a for a in reading.assumptions)
+
+
+# --- attributes and distributions -------------------------------------------------------------
+
+
+def test_adjectives_become_attributes() -> None:
+    reading = read("A small wooden striped box lies on the table. A large light blue cup stands next to it.")
+    box, cup = of(reading, "box")[0], of(reading, "cup")[0]
+    assert dict(box.attributes) == {"size": 2, "material": "wood", "pattern": "striped"}
+    assert dict(cup.attributes) == {"size": 4, "color": "light blue"}
+
+
+def test_predicate_adjectives_apply_to_the_whole_group() -> None:
+    reading = read("Three plums lie in a row. They are purple.")
+    assert [o.attributes.get("color") for o in of(reading, "plum")] == ["purple"] * 3
+
+
+def test_distribution_without_placement_is_assumed() -> None:
+    reading = read("Four cups stand in a row. Two of them are blue and two are green.")
+    colours = [o.attributes["color"] for o in sorted(reading.scene.objects, key=lambda o: o.x)]
+    assert sorted(colours) == ["blue", "blue", "green", "green"]
+    assert reading.assumed_features == {"attr:color"}
+
+
+def test_the_others_take_what_is_left() -> None:
+    reading = read("Five cups stand in a row. One of them is red and the others are blue.")
+    assert sorted(str(o.attributes["color"]) for o in reading.scene.objects) == ["blue"] * 4 + ["red"]
+
+
+def test_different_sizes_become_ranks_and_are_assumed() -> None:
+    reading = read("Three pens of different sizes lie in a row.")
+    assert sorted(float(o.attributes["size"]) for o in reading.scene.objects) == [1, 2, 3]
+    assert reading.assumed_features == {"ordinal:size"}
+
+
+def test_different_colours_not_named_are_unread() -> None:
+    reading = read("Three pens of different colours lie in a row.")
+    assert all("color" not in o.attributes for o in reading.scene.objects)
+    assert any("color" in u for u in reading.unread)
+
+
+def test_a_list_from_left_to_right_is_placed_not_assumed() -> None:
+    reading = read("Three mugs stand in a row from left to right: a red mug, a small white mug and a blue mug.")
+    mugs = sorted(reading.scene.objects, key=lambda o: o.x)
+    assert [m.attributes["color"] for m in mugs] == ["red", "white", "blue"]
+    assert mugs[1].attributes["size"] == 2
+    assert reading.assumed_features == frozenset()
+
+
+def test_a_list_of_ones_borrows_the_category() -> None:
+    reading = read("A white bowl holds three apples: a red one, a green one and a yellow one.")
+    apples = of(reading, "apple")
+    assert sorted(str(a.attributes["color"]) for a in apples) == ["green", "red", "yellow"]
+    bowl = of(reading, "bowl")[0]
+    assert all(a.inside == bowl.id for a in apples)
+
+
+# --- arrangements ----------------------------------------------------------------------------
+
+
+def test_line_and_row() -> None:
+    for text in ("Five cups stand in a line.", "Five cups stand in a row.", "Five cups stand side by side."):
+        objects = read(text).scene.objects
+        assert levels([o.x for o in objects]) == 5 and levels([o.y for o in objects]) == 1, text
+
+
+def test_column_one_behind_the_other() -> None:
+    objects = read("Three boxes stand one behind the other.").scene.objects
+    assert levels([o.y for o in objects]) == 3 and levels([o.x for o in objects]) == 1
+
+
+@pytest.mark.parametrize(
+    ("text", "rows", "columns"),
+    [
+        ("Nine plums lie in a three by three grid.", 3, 3),
+        ("Nine plums lie in a 3x3 square.", 3, 3),
+        ("Twelve eggs lie in three rows of four.", 3, 4),
+        ("An egg carton holds twelve white eggs in two rows of six.", 2, 6),
+        ("A tray of 6 cakes, 3 by 2, stands on the table.", 2, 3),
+    ],
+)
+def test_grids(text: str, rows: int, columns: int) -> None:
+    reading = read(text)
+    objects = [o for o in reading.scene.objects if o.category in ("plum", "egg", "cake")]
+    assert len(objects) == rows * columns
+    assert levels([o.y for o in objects]) == rows and levels([o.x for o in objects]) == columns
+
+
+def test_grid_that_does_not_add_up_is_refused() -> None:
+    with pytest.raises(ContradictionError, match="holds 9"):
+        read("A three by three square of eight plums lies on the table.")
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["Three plates are stacked on top of each other.", "A stack of three plates stands on the table.",
+     "Three plates lie in a stack."],
+)  # fmt: skip
+def test_stack(text: str) -> None:
+    plates = of(read(text), "plate")
+    assert len(plates) == 3
+    assert plates[0].rests_on == () and plates[1].rests_on == (plates[0].id,) and plates[2].rests_on == (plates[1].id,)
+
+
+def test_pile_is_a_stack_and_says_so() -> None:
+    reading = read("Four plates lie in a pile.")
+    context = FeatureContext(reading.scene)
+    assert sorted(context.layer(o) for o in reading.scene.objects) == [0, 1, 2, 3]
+    assert any("pile" in a for a in reading.assumptions)
+
+
+def test_pyramid_by_layers() -> None:
+    reading = read(
+        "Thirty oranges are stacked in a pyramid: sixteen in a four by four square at the bottom, nine in a "
+        "three by three square on them, then four in a two by two square, and one orange at the top."
+    )
+    context = FeatureContext(reading.scene)
+    layers = [context.layer(o) for o in reading.scene.objects]
+    assert [layers.count(k) for k in range(4)] == [16, 9, 4, 1]
+    assert all(len(o.rests_on) == 4 for o in reading.scene.objects if context.layer(o) > 0)
+
+
+def test_pyramid_by_its_base() -> None:
+    reading = read("Fourteen oranges form a pyramid with a three by three base.")
+    context = FeatureContext(reading.scene)
+    layers = [context.layer(o) for o in reading.scene.objects]
+    assert [layers.count(k) for k in range(3)] == [9, 4, 1]
+    assert reading.assumptions == ()
+
+
+def test_pyramid_by_count_alone_is_assumed() -> None:
+    square = read("A pyramid of fourteen oranges stands on the table.")
+    assert max(FeatureContext(square.scene).layer(o) for o in square.scene.objects) == 2
+    flat = read("A pyramid of ten cans stands on the table.")
+    context = FeatureContext(flat.scene)
+    assert [[context.layer(o) for o in flat.scene.objects].count(k) for k in range(4)] == [4, 3, 2, 1]
+    assert all(len(o.rests_on) == 2 for o in flat.scene.objects if context.layer(o) > 0)
+    assert square.assumptions and flat.assumptions
+
+
+def test_pyramid_of_no_pyramid_number_is_unread() -> None:
+    reading = read("A pyramid of thirteen oranges stands on the table.")
+    assert len(reading.scene.objects) == 13
+    assert any("pyramid" in u for u in reading.unread)
+
+
+def test_pyramid_layers_that_do_not_add_up_are_refused() -> None:
+    with pytest.raises(ContradictionError, match="layers hold 10"):
+        read("Twelve plums form a pyramid: nine plums lie at the bottom and one plum sits at the top.")
+
+
+def test_side_by_side_groups_keep_the_listed_order_as_an_assumption() -> None:
+    reading = read("A cup and a plate stand side by side.")
+    cup, plate = of(reading, "cup")[0], of(reading, "plate")[0]
+    assert cup.x < plate.x and abs(cup.y - plate.y) < 0.02
+    assert "axis:x" in reading.assumed_features
+
+
+def test_stacks_described_one_by_one() -> None:
+    reading = read(
+        "Two stacks of books lie on the table. The left stack has a red book at the bottom and a blue book "
+        "on top. The right stack has a green book at the bottom, a white book on it and a black book on top."
+    )
+    books = reading.scene.objects
+    left = sorted((b for b in books if b.x < 0), key=lambda b: b.z)
+    right = sorted((b for b in books if b.x > 0), key=lambda b: b.z)
+    assert [b.attributes["color"] for b in left] == ["red", "blue"]
+    assert [b.attributes["color"] for b in right] == ["green", "white", "black"]
+    assert right[2].rests_on == (right[1].id,)
+
+
+# --- relations -------------------------------------------------------------------------------
+
+
+def test_on_top_of() -> None:
+    reading = read("A cup stands on top of a box.")
+    cup, box = of(reading, "cup")[0], of(reading, "box")[0]
+    assert cup.rests_on == (box.id,) and cup.z > box.z
+
+
+def test_on() -> None:
+    reading = read("A napkin lies on a sandwich.")
+    assert of(reading, "napkin")[0].rests_on == (of(reading, "sandwich")[0].id,)
+
+
+def test_under() -> None:
+    reading = read("A box lies under a cup.")
+    assert of(reading, "cup")[0].rests_on == (of(reading, "box")[0].id,)
+
+
+@pytest.mark.parametrize("text", ["A coin lies inside a box.", "An egg is in a bowl.", "A bowl holds an egg."])
+def test_inside_and_in(text: str) -> None:
+    reading = read(text)
+    inner, outer = sorted(reading.scene.objects, key=lambda o: o.category in ("box", "bowl"))
+    assert inner.inside == outer.id and inner.rests_on == ()
+
+
+def test_next_to_assumes_a_side() -> None:
+    reading = read("A fork lies next to a plate.")
+    fork, plate = of(reading, "fork")[0], of(reading, "plate")[0]
+    assert fork.x != plate.x and abs(fork.y - plate.y) < 0.02
+    assert "axis:x" in reading.assumed_features
+
+
+@pytest.mark.parametrize(
+    ("text", "axis", "sign"),
+    [
+        ("A fork lies to the left of a plate.", 0, -1),
+        ("A fork lies left of a plate.", 0, -1),
+        ("A knife lies to the right of a plate.", 0, 1),
+        ("A vase stands behind a plate.", 1, 1),
+        ("A knife lies in front of a plate.", 1, -1),
+    ],
+)
+def test_sides_said(text: str, axis: int, sign: int) -> None:
+    reading = read(text)
+    plate = of(reading, "plate")[0]
+    other = next(o for o in reading.scene.objects if o.category != "plate")
+    assert (other.position[axis] - plate.position[axis]) * sign > 0.02
+    assert reading.assumed_features == frozenset()
+
+
+def test_pronouns_and_fronted_relations() -> None:
+    reading = read("A toothbrush lies on top of an apple. Next to the apple are two chocolate bars, and beside "
+                   "them stands a cup with grapes in it.")  # fmt: skip
+    cup = of(reading, "cup")[0]
+    assert of(reading, "grapes")[0].inside == cup.id
+    assert cup.x > max(o.x for o in of(reading, "chocolate bar"))
+
+
+def test_a_lid_for_each_pot() -> None:
+    reading = read("Three pots with lids stand in a row: a red pot on the left, a black pot in the middle and a "
+                   "blue pot on the right. Each pot has a lid of its own colour.")  # fmt: skip
+    pots = {p.id: p for p in of(reading, "pot")}
+    lids = of(reading, "lid")
+    assert len(lids) == 3
+    assert all(pots[lid.rests_on[0]].attributes["color"] == lid.attributes["color"] for lid in lids)
+
+
+# --- contradictions and what was not read --------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Three cups: two blue and two green.",
+        "Three cups stand in a row. Two of them are blue and two are green.",
+        "Three books lie in a stack: a red book at the bottom, a green book on it, a white book on it and a "
+        "blue book on top.",
+        "Two cups stand in a row. One of them is red and the others are blue. The rest are green.",
+    ],
+)
+def test_contradictions_are_refused(text: str) -> None:
+    with pytest.raises(ContradictionError) as caught:
+        read(text)
+    assert caught.value.phrase and caught.value.problem
+
+
+def test_contradiction_message_names_the_phrase_and_the_numbers() -> None:
+    with pytest.raises(ContradictionError) as caught:
+        read("Three cups: two blue and two green.")
+    assert "Three cups: two blue and two green" in str(caught.value)
+    assert "4" in caught.value.problem and "3" in caught.value.problem
+
+
+def test_unread_words_are_reported() -> None:
+    reading = read("Four cups stand in a row, gleaming in the sun.")
+    assert len(reading.scene.objects) == 4
+    assert reading.unread == ("gleaming in the sun",)
+
+
+def test_vague_counts_are_unread_not_guessed() -> None:
+    reading = read("Several apples lie in a bowl.")
+    assert [o.category for o in reading.scene.objects] == ["bowl"]
+    assert any("Several apples" in u and "how many" in u for u in reading.unread)
+
+
+def test_a_sentence_it_cannot_read_is_reported_whole() -> None:
+    reading = read("Four cups stand in a row. Quickly now, alternating madly!")
+    assert len(reading.scene.objects) == 4
+    assert reading.unread and all("cup" not in u for u in reading.unread)
+
+
+def test_with_something_nowhere_is_unread() -> None:
+    reading = read("A cup with a handle stands on the table.")
+    assert [o.category for o in reading.scene.objects] == ["cup"]
+    assert any("handle" in u for u in reading.unread)
+
+
+def test_empty_description_reads_nothing() -> None:
+    reading = read("   ")
+    assert reading.scene.objects == () and reading.unread == ()
