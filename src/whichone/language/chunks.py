@@ -13,8 +13,9 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from functools import lru_cache
 
-from number_parser import parse_number  # type: ignore[import-untyped]
+from number_parser import parse_number as _parse_number  # type: ignore[import-untyped]
 
 from whichone.language import scene_words as w
 
@@ -51,6 +52,13 @@ PARTS_OF_THINGS = frozenset(
 COVERS = frozenset({"lid", "cover", "cap", "napkin", "cloth"})
 COLOR_NOUNS = frozenset({"orange", "lime", "olive", "mint", "lemon", "plum", "cream", "chocolate"})
 """Colour words that also name a thing; at the end of a noun phrase they are the thing."""
+
+
+@lru_cache(maxsize=4096)
+def parse_number(text: str) -> int | None:
+    """The number that number words (or digits) give, or None; `number-parser`, cached."""
+    value = _parse_number(text)
+    return int(value) if isinstance(value, int | float) else None
 
 
 @dataclass(frozen=True)
