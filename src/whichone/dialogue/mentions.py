@@ -111,12 +111,20 @@ def find_mentions(tokens: Sequence[str], vocabulary: Vocabulary, asked: Question
     """Every mention in `tokens`, overlaps settled (longest, then most specific, first)."""
     found: list[Mention] = []
     if asked is not None:
-        found.extend(_label_mentions(tokens, asked))
+        # Only the first label said answers the question; a later one ("one of the 3 largest,
+        # the smallest") speaks of what the first left, so it is read as words below.
+        labels = sorted(_label_mentions(tokens, asked), key=lambda m: (m.start, -m.length))
+        found.extend(labels[:1])
     found.extend(_relation_mentions(tokens, vocabulary))
     found.extend(_value_mentions(tokens, vocabulary))
     found.extend(_rank_mentions(tokens, vocabulary, asked))
     if asked is not None:
         found.extend(_yes_no_mentions(tokens, asked))
+    said = [m for m in found if m.priority == 0]
+    if said:  # what overlaps the label said, about the same feature, is that label misread
+        label_span = set(range(said[0].start, said[0].end))
+        found = [m for m in found if m.priority == 0 or m.feature != said[0].feature
+                 or not label_span & set(range(m.start, m.end))]
     chosen: list[Mention] = []
     taken: set[int] = set()
     for mention in sorted(found, key=lambda m: (-m.length, m.priority, m.start)):
@@ -207,6 +215,26 @@ def _value_mentions(tokens: Sequence[str], vocabulary: Vocabulary) -> list[Menti
 
 
 def _rank_mentions(tokens: Sequence[str], vocabulary: Vocabulary, asked: Question | None) -> list[Mention]:
+    """Each end word widened over its counts and ordinals, and also bare (used when the
+    widened span overlaps a longer mention)."""
+    out: list[Mention] = []
+    for mention in _widened_rank_mentions(tokens, vocabulary, asked):
+        out.append(mention)
+        descriptor = mention.descriptor
+        if isinstance(descriptor, RankWords) and not descriptor.vague:
+            name = descriptor.feature.partition(":")[2]
+            heads = {**words.AXIS_WORDS.get(descriptor.feature, {}),
+                     **words.ORDINAL_ATTRIBUTE_WORDS.get(name, {})}
+            for i in range(mention.start, mention.end):
+                if tokens[i] in heads or tokens[i] in words.MIDDLE_WORDS:
+                    bare = RankWords(descriptor.feature, descriptor.end, vague=True)
+                    out.append(Mention(i, i + 1, 5, descriptor.feature, bare, tokens[i]))
+    return out
+
+
+def _widened_rank_mentions(
+    tokens: Sequence[str], vocabulary: Vocabulary, asked: Question | None
+) -> list[Mention]:
     out: list[Mention] = []
     for phrase, (feature, end) in words.PHRASES.items():
         at = words.find(tokens, list(phrase))
@@ -224,17 +252,22 @@ def _rank_mentions(tokens: Sequence[str], vocabulary: Vocabulary, asked: Questio
                 mention = _ranked(tokens, i, i + 2, f"ordinal:{name}", words.GENERIC_ORDINAL_WORDS[token])
                 out.append(mention)
         if token in words.MIDDLE_WORDS:
-            middle = _middle_feature(tokens, i, asked)
+            middle = _middle_feature(tokens, i, asked, vocabulary.ordinal_names)
             if middle is not None:
                 out.append(_ranked(tokens, i, i + 1, middle, "middle"))
     return out
 
 
-def _middle_feature(tokens: Sequence[str], i: int, asked: Question | None) -> str | None:
-    """Which feature a "middle" speaks of: a level noun next to it, else the asked one."""
-    for j in (i + 1, i + 2, i - 1):
+def _middle_feature(
+    tokens: Sequence[str], i: int, asked: Question | None, ordinal_names: Sequence[str]
+) -> str | None:
+    """Which feature a "middle" speaks of: a level noun or attribute near it ("middle row",
+    "the middle 2 by size"), else the asked one."""
+    for j in (i + 1, i + 2, i - 1, i + 3):
         if 0 <= j < len(tokens) and tokens[j] in words.LEVEL_NOUNS:
             return words.LEVEL_NOUNS[tokens[j]]
+        if 0 <= j < len(tokens) and tokens[j] in ordinal_names:
+            return f"ordinal:{tokens[j]}"
     if asked is not None and (asked.feature in ("axis:x", "axis:y", "layer") or
                               asked.feature.startswith("ordinal:")):
         return asked.feature
@@ -258,7 +291,7 @@ def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End
         via = tokens[j - 1]
         j -= 1
         if via == "from":
-            if j > 0 and tokens[j - 1] in words.LEVEL_NOUNS:
+            if j > 0 and words.LEVEL_NOUNS.get(tokens[j - 1]) == feature:
                 j -= 1
             n = words.ordinal_value(tokens[j - 1]) if j > 0 else None
             if n is not None:
@@ -267,17 +300,17 @@ def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End
                     lo = _number(tokens[first - 2])
                     if lo is not None:
                         nth, to_nth, first = lo, n, first - 2
-                        if first > 0 and tokens[first - 1] in words.LEVEL_NOUNS:
+                        if first > 0 and words.LEVEL_NOUNS.get(tokens[first - 1]) == feature:
                             first -= 1
             elif j >= 3 and tokens[j - 2] == "to":
                 lo, hi = _number(tokens[j - 3]), _number(tokens[j - 1])
                 if lo is not None and hi is not None:
                     nth, to_nth, first = lo, hi, j - 3
-                    if first > 0 and tokens[first - 1] in words.LEVEL_NOUNS:
+                    if first > 0 and words.LEVEL_NOUNS.get(tokens[first - 1]) == feature:
                         first -= 1
         elif via in ("on", "at") and j > 0 and words.number_value(tokens[j - 1]) is not None:
             count, first = words.number_value(tokens[j - 1]), j - 1
-    if nth is None and count is None and start > 0:
+    if nth is None and count is None and start > 0 and side != "middle":
         n = words.ordinal_value(tokens[start - 1])
         k = words.number_value(tokens[start - 1])
         if n is not None:
@@ -291,7 +324,7 @@ def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End
     last = end
     if side == "middle" and end < len(tokens) and words.number_value(tokens[end]) is not None:
         count, last = words.number_value(tokens[end]), end + 1
-    if last < len(tokens) and tokens[last] in words.LEVEL_NOUNS:
+    if last < len(tokens) and words.LEVEL_NOUNS.get(tokens[last]) == feature:
         last += 1
     vague = nth is None and count is None
     descriptor = RankWords(feature, side, nth=nth, to_nth=to_nth, count=count, vague=vague)

@@ -77,7 +77,7 @@ class PlanCache:
         self, scene: Scene, scene_key: str, candidates: Sequence[str], excluded: Iterable[str],
         max_options: int, planner: str, time_budget: float = 2.0,
     ) -> Plan:
-        ordered = tuple(sorted(candidates))
+        ordered = tuple(candidates)
         banned = frozenset(excluded)
         key = (scene_key, ordered, tuple(sorted(banned)), max_options, planner)
         with self._lock:
