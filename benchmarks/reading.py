@@ -74,8 +74,20 @@ def readers(options: Options) -> list[SceneReader]:
 def reading_section(scenes: list[Scene], options: Options) -> Table:
     """Per scene and reader: object count, attribute, position and support accuracy."""
     table = Table(title="scene reading: read objects against each file's ground truth")
-    for column in ("scene", "reader", "objects", "count", "attr R", "attr P", "position", "support R",
-                   "support P", "unread", "assumed", "ms"):  # fmt: skip
+    for column in (
+        "scene",
+        "reader",
+        "objects",
+        "count",
+        "attr R",
+        "attr P",
+        "position",
+        "support R",
+        "support P",
+        "unread",
+        "assumed",
+        "ms",
+    ):
         table.add_column(column, justify="left" if column in ("scene", "reader") else "right")
     for reader in readers(options):
         scores: list[ReadingScore] = []
@@ -90,20 +102,45 @@ def reading_section(scenes: list[Scene], options: Options) -> Table:
             result = score(reading, scene)
             scores.append(result)
             table.add_row(
-                scene.name, reader.name, f"{result.read_objects}/{result.true_objects}",
-                *(f"{v:.2f}" for v in (result.count_accuracy, result.attribute_recall, result.attribute_precision,
-                                       result.position_agreement, result.support_recall,
-                                       result.support_precision)),
-                str(len(reading.unread)), str(len(reading.assumptions)), f"{ms:.0f}",
-            )  # fmt: skip
+                scene.name,
+                reader.name,
+                f"{result.read_objects}/{result.true_objects}",
+                *(
+                    f"{v:.2f}"
+                    for v in (
+                        result.count_accuracy,
+                        result.attribute_recall,
+                        result.attribute_precision,
+                        result.position_agreement,
+                        result.support_recall,
+                        result.support_precision,
+                    )
+                ),
+                str(len(reading.unread)),
+                str(len(reading.assumptions)),
+                f"{ms:.0f}",
+            )
         if scores:
             table.add_row(
-                "[b]mean[/b]", reader.name, f"{len(scores)}/{len(scenes)} read",
-                *(f"{statistics.fmean(getattr(s, f) for s in scores):.2f}" for f in (
-                    "count_accuracy", "attribute_recall", "attribute_precision", "position_agreement",
-                    "support_recall", "support_precision")),
-                "", "", "", end_section=True,
-            )  # fmt: skip
+                "[b]mean[/b]",
+                reader.name,
+                f"{len(scores)}/{len(scenes)} read",
+                *(
+                    f"{statistics.fmean(getattr(s, f) for s in scores):.2f}"
+                    for f in (
+                        "count_accuracy",
+                        "attribute_recall",
+                        "attribute_precision",
+                        "position_agreement",
+                        "support_recall",
+                        "support_precision",
+                    )
+                ),
+                "",
+                "",
+                "",
+                end_section=True,
+            )
     return table
 
 
@@ -114,10 +151,16 @@ SECTIONS: list[Section] = [reading_section]
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("paths", nargs="*", type=Path, help="scene files or folders")
-    parser.add_argument("--reader", action="append", choices=("rules", "model"), dest="readers",
-                        help="reader to score (repeatable; default: rules, and model when --llm is given)")  # fmt: skip
-    parser.add_argument("--llm", default="none", help="backend for the model reader: none | local[:PATH] | "
-                        "openai:MODEL@URL")  # fmt: skip
+    parser.add_argument(
+        "--reader",
+        action="append",
+        choices=("rules", "model"),
+        dest="readers",
+        help="reader to score (repeatable; default: rules, and model when --llm is given)",
+    )
+    parser.add_argument(
+        "--llm", default="none", help="backend for the model reader: none | local[:PATH] | openai:MODEL@URL"
+    )
     args = parser.parse_args()
     console = Console(width=170)
     try:

@@ -26,12 +26,18 @@ def group(**fields: object) -> ObjectGroup:
 def test_check_groups_finds_each_problem() -> None:
     groups = [
         group(count=8, arrangement="grid", rows=3, columns=3),
-        group(id="g2", count=3, attributes=[GroupAttribute(name="color", values=["a", "b"], counts=[2, 2])],
-              arrangement="row"),
-        group(id="g3", relations=[GroupRelation(kind="on", target="g9"), GroupRelation(kind="in", target="g3")]),
+        group(
+            id="g2",
+            count=3,
+            attributes=[GroupAttribute(name="color", values=["a", "b"], counts=[2, 2])],
+            arrangement="row",
+        ),
+        group(
+            id="g3", relations=[GroupRelation(kind="on", target="g9"), GroupRelation(kind="in", target="g3")]
+        ),
         group(id="g4", count=5, arrangement="pyramid", layers=[Layer(rows=2, columns=2)]),
         group(id="g5", relations=[GroupRelation(kind="in", target="g1", index=9)]),
-    ]  # fmt: skip
+    ]
     problems = check_groups(groups)
     messages = " | ".join(p.message for p in problems)
     assert "holds 9" in messages and "values given for 4 objects" in messages
@@ -45,8 +51,13 @@ def test_check_groups_finds_each_problem() -> None:
 
 def test_scene_groups_validator_rejects_inconsistent_answers() -> None:
     with pytest.raises(ValueError, match="unknown group"):
-        SceneGroups.model_validate({"groups": [{"id": "a", "category": "cup", "count": 1,
-                                                "relations": [{"kind": "on", "target": "b"}]}]})  # fmt: skip
+        SceneGroups.model_validate(
+            {
+                "groups": [
+                    {"id": "a", "category": "cup", "count": 1, "relations": [{"kind": "on", "target": "b"}]}
+                ]
+            }
+        )
     with pytest.raises(ValueError, match="count"):
         SceneGroups.model_validate({"groups": [{"id": "a", "category": "cup", "count": 10**15}]})
 
@@ -71,8 +82,17 @@ def test_rectangular_pyramid_rests_on_the_objects_below() -> None:
 
 def test_grid_order_is_front_row_first_left_to_right() -> None:
     values = [str(k) for k in range(6)]
-    reading = expand([group(count=6, arrangement="grid", rows=2, columns=3,
-                            attributes=[GroupAttribute(name="label", values=values)])])  # fmt: skip
+    reading = expand(
+        [
+            group(
+                count=6,
+                arrangement="grid",
+                rows=2,
+                columns=3,
+                attributes=[GroupAttribute(name="label", values=values)],
+            )
+        ]
+    )
     objects = reading.scene.objects
     assert [o.attributes["label"] for o in sorted(objects, key=lambda o: (o.y, o.x))] == values
     assert reading.assumed_features == frozenset()
@@ -85,11 +105,19 @@ def test_grid_without_rows_is_assumed() -> None:
 
 
 def test_one_lid_on_each_pot_and_contents_of_one_pot() -> None:
-    reading = expand([
-        group(category="pot", count=3, arrangement="row"),
-        group(id="g2", category="lid", count=3, arrangement="row", relations=[GroupRelation(kind="on", target="g1")]),
-        group(id="g3", category="soup", relations=[GroupRelation(kind="in", target="g1", index=2)]),
-    ])  # fmt: skip
+    reading = expand(
+        [
+            group(category="pot", count=3, arrangement="row"),
+            group(
+                id="g2",
+                category="lid",
+                count=3,
+                arrangement="row",
+                relations=[GroupRelation(kind="on", target="g1")],
+            ),
+            group(id="g3", category="soup", relations=[GroupRelation(kind="in", target="g1", index=2)]),
+        ]
+    )
     pots = sorted((o for o in reading.scene.objects if o.category == "pot"), key=lambda o: o.x)
     lids = sorted((o for o in reading.scene.objects if o.category == "lid"), key=lambda o: o.x)
     assert [lid.rests_on for lid in lids] == [(p.id,) for p in pots]
@@ -99,29 +127,46 @@ def test_one_lid_on_each_pot_and_contents_of_one_pot() -> None:
 
 
 def test_under_and_loops() -> None:
-    reading = expand([
-        group(category="box", relations=[GroupRelation(kind="under", target="g2")]),
-        group(id="g2", category="cup"),
-    ])  # fmt: skip
+    reading = expand(
+        [
+            group(category="box", relations=[GroupRelation(kind="under", target="g2")]),
+            group(id="g2", category="cup"),
+        ]
+    )
     box, cup = reading.scene.objects
     assert cup.rests_on == (box.id,)
-    looped = expand([
-        group(relations=[GroupRelation(kind="on", target="g2")]),
-        group(id="g2", category="box", relations=[GroupRelation(kind="on", target="g1")]),
-    ])  # fmt: skip
+    looped = expand(
+        [
+            group(relations=[GroupRelation(kind="on", target="g2")]),
+            group(id="g2", category="box", relations=[GroupRelation(kind="on", target="g1")]),
+        ]
+    )
     assert any("loop" in u for u in looped.unread)
 
 
 def test_ids_are_numbered_per_category_across_the_scene() -> None:
-    reading = expand([group(count=2, arrangement="row"), group(id="g2", category="chocolate bar"),
-                      group(id="g3", count=1, relations=[GroupRelation(kind="behind", target="g1")])])  # fmt: skip
+    reading = expand(
+        [
+            group(count=2, arrangement="row"),
+            group(id="g2", category="chocolate bar"),
+            group(id="g3", count=1, relations=[GroupRelation(kind="behind", target="g1")]),
+        ]
+    )
     assert [o.id for o in reading.scene.objects] == ["cup-1", "cup-2", "chocolate-bar-1", "cup-3"]
 
 
 def test_unordered_values_are_assumed_in_order() -> None:
-    reading = expand([group(count=3, arrangement="column",
-                            attributes=[GroupAttribute(name="size", values=["small", "large"], counts=[1, 2],
-                                                       in_order=False)])])  # fmt: skip
+    reading = expand(
+        [
+            group(
+                count=3,
+                arrangement="column",
+                attributes=[
+                    GroupAttribute(name="size", values=["small", "large"], counts=[1, 2], in_order=False)
+                ],
+            )
+        ]
+    )
     objects = sorted(reading.scene.objects, key=lambda o: o.y)
     assert [o.attributes["size"] for o in objects] == [2, 4, 4]
     assert reading.assumed_features == {"ordinal:size"}

@@ -30,13 +30,18 @@ PYRAMID = {
 }
 BOOKS_AND_POT = {
     "groups": [
-        {"id": "g1", "category": "book", "count": 3, "arrangement": "stack",
-         "attributes": [{"name": "color", "values": ["red", "green", "blue"]}]},
+        {
+            "id": "g1",
+            "category": "book",
+            "count": 3,
+            "arrangement": "stack",
+            "attributes": [{"name": "color", "values": ["red", "green", "blue"]}],
+        },
         {"id": "g2", "category": "pot", "count": 1, "relations": [{"kind": "right_of", "target": "g1"}]},
         {"id": "g3", "category": "lid", "count": 1, "relations": [{"kind": "on", "target": "g2"}]},
         {"id": "g4", "category": "egg", "count": 1, "relations": [{"kind": "in", "target": "g2"}]},
     ]
-}  # fmt: skip
+}
 UNKNOWN_TARGET = {
     "groups": [
         {"id": "g1", "category": "cup", "count": 2, "arrangement": "row"},
@@ -45,10 +50,15 @@ UNKNOWN_TARGET = {
 }
 THREE_CUPS_FOUR_COLOURS = {
     "groups": [
-        {"id": "g1", "category": "cup", "count": 3, "arrangement": "row",
-         "attributes": [{"name": "color", "values": ["blue", "green"], "counts": [2, 2], "in_order": False}]},
+        {
+            "id": "g1",
+            "category": "cup",
+            "count": 3,
+            "arrangement": "row",
+            "attributes": [{"name": "color", "values": ["blue", "green"], "counts": [2, 2], "in_order": False}],
+        },
     ]
-}  # fmt: skip
+}
 
 
 def model_read(

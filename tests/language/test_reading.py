@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from itertools import pairwise
 from pathlib import Path
 
 import pytest
@@ -22,7 +23,13 @@ def read(path: Path) -> tuple[ReadScene, Scene]:
 
 
 def test_every_example_is_covered() -> None:
-    assert {p.stem for p in EXAMPLE_FILES} >= {"book-stack", "four-cups", "plum-pyramid", "snack-table", "twenty-blocks"}
+    assert {p.stem for p in EXAMPLE_FILES} >= {
+        "book-stack",
+        "four-cups",
+        "plum-pyramid",
+        "snack-table",
+        "twenty-blocks",
+    }
 
 
 @pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.stem)
@@ -41,7 +48,9 @@ def test_example_read_matches_ground_truth(path: Path) -> None:
     # The read scene is a valid scene file in its own right.
     data = scene_to_data(reading.scene)
     requests = [{"text": "any", "targets": [reading.scene.objects[0].id]}]
-    scene_from_data({**data, "name": "read-" + truth.name, "description": truth.description, "requests": requests})
+    scene_from_data(
+        {**data, "name": "read-" + truth.name, "description": truth.description, "requests": requests}
+    )
 
 
 @pytest.mark.parametrize("path", [p for p in EXAMPLE_FILES if p.stem != "snack-table"], ids=lambda p: p.stem)
@@ -112,7 +121,7 @@ def test_twenty_blocks_is_one_red_line() -> None:
     blocks = reading.scene.objects
     assert len(blocks) == 20 and {o.attributes["color"] for o in blocks} == {"red"}
     xs = sorted(o.x for o in blocks)
-    assert all(b - a > 0.02 for a, b in zip(xs, xs[1:], strict=False))
+    assert all(b - a > 0.02 for a, b in pairwise(xs))
     assert len({o.y for o in blocks}) == 1
 
 

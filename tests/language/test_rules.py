@@ -148,13 +148,20 @@ def test_grid_that_does_not_add_up_is_refused() -> None:
 
 @pytest.mark.parametrize(
     "text",
-    ["Three plates are stacked on top of each other.", "A stack of three plates stands on the table.",
-     "Three plates lie in a stack."],
-)  # fmt: skip
+    [
+        "Three plates are stacked on top of each other.",
+        "A stack of three plates stands on the table.",
+        "Three plates lie in a stack.",
+    ],
+)
 def test_stack(text: str) -> None:
     plates = of(read(text), "plate")
     assert len(plates) == 3
-    assert plates[0].rests_on == () and plates[1].rests_on == (plates[0].id,) and plates[2].rests_on == (plates[1].id,)
+    assert (
+        plates[0].rests_on == ()
+        and plates[1].rests_on == (plates[0].id,)
+        and plates[2].rests_on == (plates[1].id,)
+    )
 
 
 def test_pile_is_a_stack_and_says_so() -> None:
@@ -276,16 +283,20 @@ def test_sides_said(text: str, axis: int, sign: int) -> None:
 
 
 def test_pronouns_and_fronted_relations() -> None:
-    reading = read("A toothbrush lies on top of an apple. Next to the apple are two chocolate bars, and beside "
-                   "them stands a cup with grapes in it.")  # fmt: skip
+    reading = read(
+        "A toothbrush lies on top of an apple. Next to the apple are two chocolate bars, and beside "
+        "them stands a cup with grapes in it."
+    )
     cup = of(reading, "cup")[0]
     assert of(reading, "grapes")[0].inside == cup.id
     assert cup.x > max(o.x for o in of(reading, "chocolate bar"))
 
 
 def test_a_lid_for_each_pot() -> None:
-    reading = read("Three pots with lids stand in a row: a red pot on the left, a black pot in the middle and a "
-                   "blue pot on the right. Each pot has a lid of its own colour.")  # fmt: skip
+    reading = read(
+        "Three pots with lids stand in a row: a red pot on the left, a black pot in the middle and a "
+        "blue pot on the right. Each pot has a lid of its own colour."
+    )
     pots = {p.id: p for p in of(reading, "pot")}
     lids = of(reading, "lid")
     assert len(lids) == 3

@@ -46,7 +46,8 @@ CONTAINERS = frozenset(
 )  # fmt: skip
 _TENS = frozenset({"twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"})
 PARTS_OF_THINGS = frozenset(
-    {"handle", "spout", "stem", "label", "sticker", "picture", "crack", "chip", "logo", "hole", "button", "strap"}
+    {"handle", "spout", "stem", "label", "sticker", "picture", "crack", "chip", "logo", "hole", "button",
+     "strap"}
 )
 """What 'a cup with a handle' has as part of itself, not beside or inside it."""
 COVERS = frozenset({"lid", "cover", "cap", "napkin", "cloth"})

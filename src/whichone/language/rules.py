@@ -438,7 +438,8 @@ class _Reading:
             self.book.chain(subject.drafts, chunk.word, self.direction)
             if self.direction is None and chunk.word in ("row", "scattered"):
                 names = ", ".join(d.category or "?" for d in subject.drafts)
-                self.book.assumptions.append(f"the order of {names} was not said: assumed as listed, left to right")
+                text = f"the order of {names} was not said: assumed as listed, left to right"
+                self.book.assumptions.append(text)
                 self.book.features.add("axis:x")
 
     def relate(self, subject: Entity, kind: str, target: Entity) -> None:
