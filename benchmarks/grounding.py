@@ -5,7 +5,8 @@
 PATH is a scene file or a folder of them (default: examples/). Grounding runs on the
 ground-truth objects. Columns: `rules` (word lists + WordNet when installed), `words`
 (the word list alone, as on a machine without WordNet) and, with `--llm`, `model` (the
-model picks yes/no per object). A `*` marks a grounding that was not confident.
+rules, and the model where they are not confident) and `model-only` (the model picks
+yes/no for every object). A `*` marks a grounding that was not confident.
 A benchmark, not a test: it prints figures and never fails on them.
 """
 
@@ -45,6 +46,7 @@ def main() -> int:
         backend = backend_from_spec(args.llm)
         if backend is not None:
             grounders.append(("model", make_grounder("model", backend)))
+            grounders.append(("model-only", make_grounder("model-only", backend)))
         results = {label: grounding_report(paths, g) for label, g in grounders}
     except InputError as error:
         console.print(f"[red]error:[/red] {error}")

@@ -6,8 +6,9 @@ Two grounders behind one interface (`Grounder.ground(request, scene) -> Groundin
   synonyms), attribute words, relative words ("the larger", "the leftmost"), relations
   and containers ("the grapes in the blue bowl"), negation and exclusion, and vague
   requests ("something to eat") through word lists plus WordNet when it is installed;
-- ``model``: a language model picks, for every object, yes or no, through a schema that
-  only allows those two answers per object id (`whichone.language.grounding_model`).
+- ``model``: the rules first; when they are not confident, a language model picks, for
+  every object, yes or no, through a schema that only allows those two answers per object
+  id (`whichone.language.grounding_model`); ``model-only`` always asks the model.
 
 Candidates are always object ids in scene order; `()` means nothing fits and the reason
 says so. A grounding that fell back, guessed, or left words unread is not `confident`.
@@ -30,7 +31,7 @@ from whichone.scene import Scene
 if TYPE_CHECKING:
     from whichone.llm.backend import Backend
 
-GROUNDERS = ("model", "rules")
+GROUNDERS = ("model", "model-only", "rules")
 
 
 @dataclass(frozen=True)
@@ -108,7 +109,7 @@ def make_grounder(
     cache: Path | None = None,
     use_wordnet: bool = True,
 ) -> Grounder:
-    """A grounder by name: ``rules`` (no model) or ``model`` (needs `backend`).
+    """A grounder by name: ``rules`` (no model), ``model`` or ``model-only`` (need `backend`).
 
     `wordnet_source` is the folder of Debian's WordNet files and `cache` where the NLTK
     corpus folder is built (default ``~/.cache/whichone/nltk_data``); `use_wordnet=False`
@@ -118,12 +119,12 @@ def make_grounder(
     knowledge = Knowledge(wordnet_source, cache, use_wordnet=use_wordnet)
     if name == "rules":
         return RulesGrounder(knowledge)
-    if name == "model":
+    if name in ("model", "model-only"):
         if backend is None:
             raise BackendConfigError(
-                "none", "the model grounder needs a language model; pass --llm local or openai:..."
+                "none", f"the {name} grounder needs a language model (--llm local|openai:...)"
             )
         from whichone.language.grounding_model import ModelGrounder
 
-        return ModelGrounder(backend, fallback=RulesGrounder(knowledge))
+        return ModelGrounder(backend, fallback=RulesGrounder(knowledge), only_when_unsure=name == "model")
     raise UnknownNameError("grounder", name, list(GROUNDERS))

@@ -108,7 +108,7 @@ class Knowledge:
             if self.use_wordnet:
                 self._wordnet = open_wordnet(self.wordnet_source, self.cache)
             else:
-                self._wordnet = WordNetMissing("WordNet is switched off; only the built-in word list is used")
+                self._wordnet = WordNetMissing("WordNet is switched off")
         return self._wordnet
 
     def missing(self) -> str | None:

@@ -14,7 +14,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
-from whichone.errors import BackendError
+from whichone.errors import BackendConfigError, BackendError
 from whichone.language.grounding import Grounder, Grounding
 from whichone.language.grounding_eval import join_words
 from whichone.llm.backend import Backend, Message
@@ -64,32 +64,54 @@ def grounding_messages(request: str, scene: Scene) -> list[Message]:
 
 
 class ModelGrounder:
-    """Asks a model; falls back to `fallback` (the rules grounder) when the model fails."""
+    """Asks a model; `fallback` (the rules grounder) answers when the model fails.
 
-    name = "model"
+    With `only_when_unsure` the rules answer first and the model is asked only when the
+    rules are not confident (a vague request without WordNet, words they could not read):
+    the model adds nothing to "bring me a plum", and a small model may get it wrong.
+    """
 
-    def __init__(self, backend: Backend, fallback: Grounder | None = None) -> None:
+    def __init__(
+        self, backend: Backend, fallback: Grounder | None = None, *, only_when_unsure: bool = False
+    ) -> None:
+        if only_when_unsure and fallback is None:
+            raise BackendConfigError("model", "only_when_unsure needs a rules grounder to ask first")
         self.backend = backend
         self.fallback = fallback
+        self.only_when_unsure = only_when_unsure
+
+    @property
+    def name(self) -> str:
+        return "model" if self.only_when_unsure else "model-only"
 
     def __repr__(self) -> str:
-        return f"ModelGrounder({self.backend!r})"
+        return f"ModelGrounder({self.backend!r}, only_when_unsure={self.only_when_unsure})"
 
     def ground(self, request: str, scene: Scene) -> Grounding:
         if not scene.objects:
             return Grounding(request, (), "nothing fits: the scene holds no objects", (), True)
-        schema = choice_schema(scene)
+        ruled: Grounding | None = None
+        if self.only_when_unsure and self.fallback is not None:
+            ruled = self.fallback.ground(request, scene)
+            if ruled.confident:
+                return ruled
         try:
-            answer = self.backend.complete(grounding_messages(request, scene), schema)
+            answer = self.backend.complete(grounding_messages(request, scene), choice_schema(scene))
         except BackendError as error:
             if self.fallback is None:
                 raise
-            ruled = self.fallback.ground(request, scene)
+            ruled = ruled or self.fallback.ground(request, scene)
             reason = f"the model failed ({error}); by the rules instead: {ruled.reason}"
             return Grounding(request, ruled.candidates, reason, ruled.unresolved, False)
         said = answer.model_dump(by_alias=True)
         chosen = tuple(obj.id for obj in scene.objects if said.get(obj.id) == "yes")
-        if not chosen:
-            return Grounding(request, (), "nothing fits: the model said no to every object", (), True)
-        cats = join_words(list(dict.fromkeys(scene.get(i).category for i in chosen)))
-        return Grounding(request, chosen, f"the model chose {join_words(list(chosen))} ({cats})", (), True)
+        if chosen:
+            cats = join_words(list(dict.fromkeys(scene.get(i).category for i in chosen)))
+            reason = f"the model chose {join_words(list(chosen))} ({cats})"
+        else:
+            reason = "nothing fits: the model said no to every object"
+        unresolved: tuple[str, ...] = ()
+        if ruled is not None:
+            reason += f"; the rules alone were not sure: {ruled.reason}"
+            unresolved = ruled.unresolved
+        return Grounding(request, chosen, reason, unresolved, not unresolved)
