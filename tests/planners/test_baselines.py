@@ -57,6 +57,8 @@ def test_registry_lists_and_builds_every_planner() -> None:
     assert {"optimal", "greedy", "enumeration", "attr"} <= set(names)
     assert all(spec.description for spec in registered())
     for name in names:
+        if name in ("llm-zeroshot", "llm-fewshot"):
+            continue  # they need a language model: tests/planners/test_study.py builds them
         assert make(name).name == name
     with pytest.raises(UnknownNameError, match=r"known: .*optimal"):
         make("oracle")

@@ -71,7 +71,9 @@ def test_planners_on_generated_scenes(seed: int, n: int, layout: str, k: int, sh
     ids = [o.id for o in scene.objects]
     candidates = tuple(sorted(rng.sample(ids, max(1, round(share * n)))))
     problem = Problem(scene, candidates, max_options=k, time_budget=30.0)
-    plans = {spec.name: make(spec.name).plan(problem) for spec in registered()}
+    model_planners = {"llm-zeroshot", "llm-fewshot"}  # need a language model: see test_study.py
+    names = [spec.name for spec in registered() if spec.name not in model_planners]
+    plans = {name: make(name).plan(problem) for name in names}
     for plan in plans.values():
         check_leaves(scene, plan)
     optimal = plans["optimal"]
