@@ -204,7 +204,8 @@ class _Reading:
             return entity
         if chunk.kind == "pron":
             return self.resolve(chunk, exclude=None)
-        assert chunk.np is not None  # subjects() passes only np chunks here
+        if chunk.np is None:  # a lone "all" or "each"
+            return None
         return self.noun_entity(chunk, chunk.np)
 
     def focus(self) -> Draft | None:
