@@ -185,7 +185,8 @@ class Engine:
             options=[OptionRecord(label=o.label, members=sorted(o.members)) for o in asked.options]
             if asked else [],
             answer=text, kind="unclear", tier=reading.tier, confidence=reading.confidence,
-            unread=list(reading.unread), note=reading.note, candidates_left=list(state.remaining),
+            unread=list(reading.unread), note=reading.note or "; ".join(reading.tried),
+            candidates_left=list(state.remaining),
         )
         if state.status == "confirm_restart":
             if reading.kind == "restart" or (reading.affirm is True and not reading.mentions_anything):
