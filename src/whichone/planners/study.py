@@ -18,6 +18,11 @@ A failed plan (the model never gave a sound tree) is a `Plan`, never an exceptio
 `root=None` keeps its meaning, "nothing fits" (no candidates; the model is not asked).
 Transport and configuration errors of the backend (`BackendError`, `BackendConfigError`)
 are not the model's plan failing and propagate. `study_score` gives the study's own figures.
+
+`Plan.extra` keys: ``failed`` (only on a failed plan), ``model_plan`` (the model's last
+parsed node list, as JSON data), and the model use of this one plan when the backend keeps
+`BackendStats`: ``model_calls``, ``prompt_tokens``, ``completion_tokens``, ``tokens``,
+``cache_hits``, ``unmetered`` (see `BackendStats`).
 """
 
 from __future__ import annotations

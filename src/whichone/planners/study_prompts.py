@@ -9,6 +9,10 @@ bars, "something to eat"), which is itself checked against the schema by the tes
 The study's plan repeats keys (``<ask>``...) and nests without bound, which JSON and
 grammar-constrained servers cannot take, so the model writes ONE flat list of nodes with
 parent ids: each node is a step of the action plan and a group of the decision tree.
+
+The model is told the candidates (grounding is a step every planner shares), so that it is
+compared with the other planners on the same candidates; it still sees every object, as
+it must move away what rests on the one it delivers.
 """
 
 from __future__ import annotations
