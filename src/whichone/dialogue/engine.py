@@ -366,7 +366,8 @@ class Engine:
 
     def _finish(self, state: SessionState, loaded: Loaded, target: str, reply: str) -> None:
         actions = leaf_actions(loaded.scene, target)
-        said = [phrasing.action_text(loaded.scene, a, state.initial, loaded.context) for a in actions]
+        said = [phrasing.action_text(loaded.scene, a, state.initial, loaded.context, first=i == 0)
+                for i, a in enumerate(actions)]
         state.actions = [ActionRecord(action=a.action, object=a.object, reason=a.reason, said=s)
                          for a, s in zip(actions, said, strict=True)]
         state.remaining = [target]

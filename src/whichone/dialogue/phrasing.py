@@ -150,12 +150,14 @@ def _place(
 
 
 def action_text(
-    scene: Scene, action: Action, among: Sequence[str], context: FeatureContext | None = None
+    scene: Scene, action: Action, among: Sequence[str], context: FeatureContext | None = None,
+    first: bool = True,
 ) -> str:
     """What the robot says as it acts: blockers named among everything on the table."""
     if action.action == "move away":
         everything = [o.id for o in scene.objects]
-        return f"First I'll move {describe(scene, action.object, everything, context)} out of the way."
+        lead = "First I'll move" if first else "Then I'll move"
+        return f"{lead} {describe(scene, action.object, everything, context)} out of the way."
     return f"Here is {describe(scene, action.object, among, context)}."
 
 
