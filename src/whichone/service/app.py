@@ -89,7 +89,7 @@ class Sessions:
         scene_in = body.scene
         if scene_in.objects is not None:
             data = {"name": scene_in.name, "description": scene_in.description or "objects from perception",
-                    "requests": [{"text": body.request, "targets": body.candidates or []}],
+                    "requests": [{"text": body.request, "targets": []}],
                     "objects": scene_in.objects}
             scene = scene_from_data(data, source="scene")
             found = sources.from_objects(scene, body.request, body.candidates, None)

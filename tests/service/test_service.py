@@ -1,0 +1,228 @@
+"""The service as a real process on 127.0.0.1: 50 concurrent sessions through a kill and a
+restart, malformed requests, concurrent answers to one session, the OpenAPI docs.
+
+Every loop is bounded by a count and a deadline.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+from whichone.scene_io import load_scene, object_to_data
+
+pytest.importorskip("fastapi")
+pytest.importorskip("uvicorn")
+
+ROOT = Path(__file__).resolve().parents[2]
+STARTUP_S = 60.0
+RUN_S = 240.0
+MAX_STEPS = 40
+
+
+def free_port() -> int:
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return int(sock.getsockname()[1])
+
+
+@dataclass
+class Service:
+    """`whichone serve` in its own process; `restart()` kills it hard and starts it again."""
+
+    db: Path
+    log: Path
+    port: int = field(default_factory=free_port)
+    process: subprocess.Popen[bytes] | None = None
+    starts: int = 0
+
+    @property
+    def url(self) -> str:
+        return f"http://127.0.0.1:{self.port}"
+
+    def start(self) -> None:
+        command = [sys.executable, "-m", "whichone.cli", "serve", "--host", "127.0.0.1",
+                   "--port", str(self.port), "--db", str(self.db)]
+        with self.log.open("ab") as sink:
+            self.process = subprocess.Popen(command, stdout=sink, stderr=subprocess.STDOUT, cwd=ROOT)
+        self.starts += 1
+        deadline = time.monotonic() + STARTUP_S
+        while time.monotonic() < deadline and self.process.poll() is None:
+            try:
+                if httpx.get(self.url + "/health", timeout=1.0).status_code == 200:
+                    return
+            except httpx.TransportError:
+                time.sleep(0.1)
+        self.stop()
+        pytest.fail(f"the service did not start:\n{self.log.read_text(errors='replace')[-3000:]}")
+
+    def kill(self) -> None:
+        assert self.process is not None
+        os.kill(self.process.pid, signal.SIGKILL)
+        self.process.wait(timeout=10)
+
+    def stop(self) -> None:
+        if self.process is not None and self.process.poll() is None:
+            self.process.terminate()
+            try:
+                self.process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait(timeout=10)
+
+
+@pytest.fixture
+def service(tmp_path: Path) -> Iterator[Service]:
+    running = Service(tmp_path / "sessions.db", tmp_path / "service.log")
+    running.start()
+    yield running
+    running.stop()
+
+
+def episodes() -> list[tuple[dict[str, Any], str]]:
+    """(create body without id, target) for 50 sessions over the example scenes."""
+    out = []
+    for name in ("plum-pyramid", "four-cups", "book-stack", "snack-table"):
+        scene = load_scene(ROOT / "examples" / f"{name}.yaml")
+        objects = [object_to_data(o) for o in scene.objects]
+        request = scene.requests[0]
+        for target in request.targets:
+            out.append(({"request": request.text, "scene": {"objects": objects},
+                         "candidates": list(request.targets)}, target))
+    while len(out) < 50:
+        out.append(out[len(out) % 25])
+    return out[:50]
+
+
+class Client:
+    """One robot stack driving one session, retrying through the service's restart."""
+
+    def __init__(self, url: str, answered: list[int], lock: threading.Lock) -> None:
+        self.http = httpx.Client(base_url=url, timeout=10.0)
+        self.answered = answered
+        self.lock = lock
+
+    def call(self, method: str, path: str, deadline: float, **kwargs: Any) -> httpx.Response:
+        while time.monotonic() < deadline:
+            try:
+                return self.http.request(method, path, **kwargs)
+            except httpx.TransportError:
+                time.sleep(0.1)  # the service is down: wait for it to come back
+        raise AssertionError(f"{method} {path}: no answer before the deadline")
+
+    def run(self, session_id: str, body: dict[str, Any], target: str, deadline: float) -> dict[str, Any]:
+        created = self.call("POST", "/sessions", deadline, json={"id": session_id, **body})
+        assert created.status_code in (200, 201), created.text
+        for _ in range(MAX_STEPS):
+            shown = self.call("GET", f"/sessions/{session_id}", deadline)
+            assert shown.status_code == 200, shown.text
+            view = shown.json()
+            if view["status"] == "done":
+                return view
+            options = view["question"]["options"]
+            label = next(o["label"] for o in options if target in o["members"])
+            reply = self.call("POST", f"/sessions/{session_id}/answers", deadline,
+                              json={"text": label, "turn": view["turn"]})
+            assert reply.status_code in (200, 409), reply.text  # 409: already applied before a restart
+            with self.lock:
+                self.answered[0] += 1
+        raise AssertionError(f"{session_id}: not done after {MAX_STEPS} steps")
+
+
+def test_fifty_sessions_survive_a_kill_and_restart(service: Service) -> None:
+    work = episodes()
+    answered, lock = [0], threading.Lock()
+    deadline = time.monotonic() + RUN_S
+    with ThreadPoolExecutor(max_workers=len(work)) as pool:
+        futures = [pool.submit(Client(service.url, answered, lock).run, f"s{i:02d}", body, target, deadline)
+                   for i, (body, target) in enumerate(work)]
+        while answered[0] < 30 and time.monotonic() < deadline:
+            time.sleep(0.02)
+        service.kill()
+        done_at_kill = sum(f.done() for f in futures)
+        time.sleep(0.5)
+        service.start()
+        views = [f.result(timeout=RUN_S) for f in futures]
+    assert service.starts == 2 and done_at_kill < len(work)  # the restart came midway
+    for view, (_, target) in zip(views, work, strict=True):
+        assert view["delivered"] == target, view
+        assert view["actions"][-1] == {**view["actions"][-1], "action": "deliver", "object": target}
+    listed = httpx.get(service.url + "/sessions", timeout=10).json()
+    assert len(listed) == len(work) and all(s["status"] == "done" for s in listed)
+    actions = httpx.get(service.url + "/sessions/s00/actions", timeout=10).json()
+    assert actions["delivered"] == work[0][1]
+
+
+def test_malformed_requests_get_4xx_naming_the_field(service: Service) -> None:
+    http = httpx.Client(base_url=service.url, timeout=10.0)
+    cup = {"id": "c", "category": "cup", "position": [0, 0.4, 0.05]}
+
+    def refused(method: str, path: str, status: int, field: str, **kwargs: Any) -> None:
+        response = http.request(method, path, **kwargs)
+        assert response.status_code == status, response.text
+        assert field in response.json()["detail"], response.text
+
+    refused("POST", "/sessions", 422, "request", json={"scene": {"objects": [cup]}})
+    refused("POST", "/sessions", 422, "scene", json={"request": "a cup"})
+    refused("POST", "/sessions", 422, "objects[0] (id 'c').position",
+            json={"request": "a cup", "scene": {"objects": [{**cup, "position": [0, 1]}]}})
+    refused("POST", "/sessions", 422, "max_options",
+            json={"request": "a cup", "scene": {"objects": [cup]}, "candidates": ["c"], "max_options": 1})
+    refused("POST", "/sessions", 422, "candidates",
+            json={"request": "a cup", "scene": {"objects": [cup]}, "candidates": ["nope"]})
+    refused("POST", "/sessions", 422, "colour",
+            json={"request": "a cup", "scene": {"objects": [cup]}, "colour": "red"})
+    refused("POST", "/sessions", 422, "body", content=b"{not json",
+            headers={"content-type": "application/json"})
+    refused("POST", "/sessions/nope/answers", 404, "nope", json={"text": "red"})
+    cups = [cup, {**cup, "id": "d", "position": [0.2, 0.4, 0.05]}]
+    created = http.post("/sessions", json={"id": "two", "request": "a cup", "candidates": ["c", "d"],
+                                           "scene": {"objects": cups}})
+    assert created.status_code == 201, created.text
+    refused("POST", "/sessions/two/answers", 422, "text", json={"text": ""})
+    refused("POST", "/sessions/two/answers", 409, "turn", json={"text": "left", "turn": 5})
+    refused("GET", "/sessions/two/actions", 409, "asking")
+    refused("POST", "/sessions", 409, "id", json={"id": "two", "request": "another cup",
+                                                  "scene": {"objects": [cup]}, "candidates": ["c"]})
+    assert http.delete("/sessions/two").status_code == 204
+    refused("GET", "/sessions/two", 404, "two")
+
+
+def test_concurrent_answers_to_one_session_apply_once(service: Service) -> None:
+    scene = load_scene(ROOT / "examples" / "plum-pyramid.yaml")
+    body = {"id": "busy", "request": "a plum", "candidates": list(scene.requests[0].targets),
+            "scene": {"objects": [object_to_data(o) for o in scene.objects]}}
+    http = httpx.Client(base_url=service.url, timeout=10.0)
+    assert http.post("/sessions", json=body).status_code == 201
+    again = http.post("/sessions", json=body)
+    assert again.status_code == 200 and again.json()["turn"] == 0  # a retried create is the same session
+
+    def post(_: int) -> int:
+        with httpx.Client(base_url=service.url, timeout=10.0) as mine:
+            return mine.post("/sessions/busy/answers", json={"text": "back row", "turn": 0}).status_code
+
+    with ThreadPoolExecutor(max_workers=10) as pool:
+        codes = list(pool.map(post, range(10)))
+    assert sorted(codes) == [200] + [409] * 9
+    view = http.get("/sessions/busy").json()
+    assert view["turn"] == 1 and view["candidates_left"] == ["p-b-06", "p-b-07", "p-b-08"]
+
+
+def test_openapi_docs(service: Service) -> None:
+    schema = httpx.get(service.url + "/openapi.json", timeout=10).json()
+    wanted = {"/sessions", "/sessions/{session_id}/answers", "/sessions/{session_id}/actions"}
+    assert wanted <= set(schema["paths"])
+    assert httpx.get(service.url + "/docs", timeout=10).status_code == 200
