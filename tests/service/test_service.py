@@ -226,3 +226,17 @@ def test_openapi_docs(service: Service) -> None:
     wanted = {"/sessions", "/sessions/{session_id}/answers", "/sessions/{session_id}/actions"}
     assert wanted <= set(schema["paths"])
     assert httpx.get(service.url + "/docs", timeout=10).status_code == 200
+
+
+def test_text_mode_session(service: Service) -> None:
+    scene = load_scene(ROOT / "examples" / "plum-pyramid.yaml")
+    created = httpx.post(service.url + "/sessions", timeout=30,
+                         json={"request": "bring me a plum", "scene": {"description": scene.description}})
+    if created.status_code == 501:
+        pytest.skip(f"text mode is not in this build: {created.json()['detail']}")
+    assert created.status_code == 201, created.text
+    view = created.json()
+    assert view["mode"] == "text" and len(view["candidates_left"]) == 14
+    answered = httpx.post(f"{service.url}/sessions/{view['id']}/answers", timeout=30,
+                          json={"text": "the one on top", "turn": 0}).json()
+    assert answered["status"] == "done" and answered["actions"][-1]["action"] == "deliver"
