@@ -147,13 +147,18 @@ def run_scene(scene: Scene, planner: str, config: BenchConfig) -> list[EpisodeRe
         try:
             read = read_scene(scene.description, settings_for(planner, config), backend_for(config))
         except (InputError, BackendError) as exc:  # the robot could not read: every episode fails
-            return [_unread_record(scene, episode, planner, str(exc)) for episode in episodes(scene)]
+            return [_unread_record(scene, episode, planner, f"could not read the description: {exc}")
+                    for episode in episodes(scene)]
     for number, episode in enumerate(episodes(scene)):
         started = time.perf_counter()
         robot = plans.get(episode.request_index)
         planning, calls, tokens = 0.0, 0, 0
         if robot is None:
-            robot = robot_plan(scene, episode.request_index, planner, config, read)
+            try:
+                robot = robot_plan(scene, episode.request_index, planner, config, read)
+            except BackendError as exc:  # the model server failed: these episodes fail
+                records.append(_unread_record(scene, episode, planner, f"model error: {exc}"))
+                continue
             plans[episode.request_index] = robot
             planning, calls, tokens = robot.seconds, robot.model_calls, robot.tokens
         session = make_session(robot, config)
@@ -174,17 +179,22 @@ def _unread_record(scene: Scene, episode: Episode, planner: str, problem: str) -
     return EpisodeRecord(
         scene=scene.name, request_index=episode.request_index, request=episode.request,
         target=episode.target, planner=planner, success=False, questions=0,
-        failure=f"could not read the description: {problem}", delivered=None, moved=(),
+        failure=problem, delivered=None, moved=(),
         seconds=0.0, leaf_share=0.0)
 
 
 def leaf_share(plan: Plan, episode: Episode) -> float:
-    """Share of the request's candidates that end as a leaf of their own (1 when none)."""
+    """The study's score: the share of the request's candidates that end as a leaf of their
+    own, one that delivers that very candidate (1 when nothing fits and nothing is planned)."""
     wanted = len(episode.targets)
     if wanted == 0:
         return 1.0 if plan.root is None else 0.0
-    single = sum(1 for leaf, _ in plan.root.leaves() if len(leaf.candidates) == 1) if plan.root else 0
-    return min(1.0, single / wanted)
+    if plan.root is None:
+        return 0.0
+    own = sum(1 for leaf, _ in plan.root.leaves()
+              if len(leaf.candidates) == 1 and leaf.actions
+              and leaf.actions[-1].action == "deliver" and leaf.actions[-1].object == leaf.candidates[0])
+    return min(1.0, own / wanted)
 
 
 def _task(args: tuple[str, str, BenchConfig]) -> tuple[list[EpisodeRecord], str | None]:
