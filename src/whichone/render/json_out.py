@@ -71,9 +71,9 @@ def _groups(node: PlanNode) -> list[Any]:
         return list(node.candidates)
     out: list[Any] = []
     for option, child in zip(node.question.options, node.children, strict=True):
-        if child.question is None:
+        if child.question is None and len(child.candidates) == 1:
             out.append(child.candidates[0])
-        else:
+        else:  # a group; a leaf holding several is a failed model plan's merged group
             out.append({option.label: _groups(child)})
     return out
 
