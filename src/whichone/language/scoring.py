@@ -155,7 +155,9 @@ def _order(a: float, b: float, tolerance: float) -> int:
     return -1 if a < b else 1
 
 
-def _support(pairs: Sequence[tuple[SceneObject, SceneObject]], read: Scene, truth: Scene) -> tuple[float, float]:
+def _support(
+    pairs: Sequence[tuple[SceneObject, SceneObject]], read: Scene, truth: Scene
+) -> tuple[float, float]:
     to_truth = {a.id: b.id for a, b in pairs}
     read_links = {
         (to_truth[o.id], to_truth.get(t, "?"), kind)
