@@ -152,3 +152,17 @@ def test_real_smollm2_picks_an_enumerated_option(scene_named: Callable[[str], Sc
     assert choice.note.startswith("the model")
     assert backend.stats.generations >= 1
     backend.close()
+
+
+def test_llm_rephrasing_is_kept_only_when_it_names_every_option(scene_named: Callable[[str], Scene]) -> None:
+    from whichone.dialogue.rephrase import LlmRephraser
+
+    scene = scene_named("four-cups")
+    good = "Would you like the smallest cup, one of the middle 2, or the largest?"
+    backend = ScriptedBackend([{"text": good}, {"text": "Which cup would you like?"}])
+    engine = Engine(rephraser=LlmRephraser(backend))
+    first = Session.from_objects(scene, "a cup", ["cup-1", "cup-2", "cup-3", "cup-4"], engine=engine)
+    assert first.message == good
+    second = Session.from_objects(scene, "a cup", ["cup-1", "cup-2", "cup-3", "cup-4"], engine=engine)
+    assert second.message.startswith("Which cup, by size:")  # dropped an option: the template is kept
+    assert len(backend.received) == 2
