@@ -1,8 +1,8 @@
 name: book-stack
 description: >
   Three books lie in a stack on the table: a red book at the bottom, a green book
-  on it and a blue book on top. A pot with a lid on it stands to their right, with
-  an egg inside the pot.
+  on it and a blue book on top. A steel pot with a steel lid on it stands to their
+  right, with a white egg inside the pot.
 requests:
   - text: give me a book
     targets: [book-red, book-green, book-blue]

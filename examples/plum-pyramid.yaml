@@ -1,6 +1,6 @@
 name: plum-pyramid
 description: >
-  Fourteen plums form a pyramid on the table. The bottom layer is a three by three
+  Fourteen purple plums form a pyramid on the table. The bottom layer is a three by three
   square of nine plums, four plums lie on them in a two by two square, and one plum
   sits at the top.
 requests:

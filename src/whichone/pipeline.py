@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from whichone.features.space import placement_features
 from whichone.planners import Plan, Problem, make
 from whichone.scene import Scene
 
@@ -58,7 +59,7 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
         max_options=settings.max_options,
         request=request,
         time_budget=settings.time_budget,
-        avoid=read.assumed_features if read else frozenset(),
+        avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
     )
     return GroundedPlan(scene, grounding, make(settings.planner, **options).plan(problem), read)
 

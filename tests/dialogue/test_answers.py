@@ -131,11 +131,11 @@ def test_ordinal_position(session_for: Callable[..., Session]) -> None:
     assert turn.candidates_left == ["cup-2"] and session.finished
 
 
-def test_category_and_brand(session_for: Callable[..., Session]) -> None:
+def test_category_and_colour(session_for: Callable[..., Session]) -> None:
     session = session_for("snack-table")
     turn = session.answer("a chocolate bar")
     assert turn.option == "chocolate bar" and turn.candidates_left == ["choc-1", "choc-2"]
-    turn = session.answer("the lindt one")
+    turn = session.answer("the gold one")
     assert session.finished and session.actions[-1].object == "choc-2"
 
 

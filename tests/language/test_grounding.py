@@ -170,7 +170,7 @@ objects:
 def test_attribute_words_narrow_the_set(words_only: Grounder) -> None:
     cups = load_scene(EXAMPLES / "four-cups.yaml")
     assert ids(words_only.ground("a blue cup", cups)) == {"cup-1", "cup-3"}
-    assert ids(words_only.ground("the milka chocolate bar", load_scene(EXAMPLES / "snack-table.yaml"))) == {
+    assert ids(words_only.ground("the purple chocolate bar", load_scene(EXAMPLES / "snack-table.yaml"))) == {
         "choc-1"
     }
     assert ids(words_only.ground("the steel knife", DESK)) == {"knife-1"}

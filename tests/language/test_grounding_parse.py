@@ -65,10 +65,10 @@ def test_category_value_and_relative_word(parse_on: Parse) -> None:
     assert np.unresolved == ()
 
 
-def test_multi_word_category_and_brand(parse_on: Parse) -> None:
-    np = parse_on("the milka chocolate bars", "snack-table.yaml")
+def test_multi_word_category_and_colour(parse_on: Parse) -> None:
+    np = parse_on("the purple chocolate bars", "snack-table.yaml")
     assert np.head.categories == ("chocolate bar",) and np.head.said == "chocolate bars"
-    assert np.modifiers == (ValueMod("milka", "milka"),)
+    assert np.modifiers == (ValueMod("purple", "purple"),)
 
 
 def test_vague_head_with_purpose(parse_on: Parse) -> None:

@@ -39,6 +39,7 @@ def test_example_read_matches_ground_truth(path: Path) -> None:
     assert sorted(o.category for o in reading.scene.objects) == sorted(o.category for o in truth.objects)
     assert result.count_accuracy == 1.0
     assert result.attribute_precision == 1.0, "every attribute read must be right"
+    assert result.attribute_recall == 1.0, "every attribute the file has, its description says"
     pairs = match(reading.scene, truth)
     assert len(pairs) == len(truth.objects)
     assert axis_agreement(pairs, reading.scene, truth, "x") == 1.0

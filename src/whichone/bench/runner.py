@@ -19,6 +19,7 @@ from whichone.bench.robot import Session, TreeSession
 from whichone.bench.scoring import Mode, play
 from whichone.bench.users import FreeUser, OptionsUser, SimulatedUser
 from whichone.errors import BackendError, InputError, SceneError
+from whichone.features.space import placement_features
 from whichone.language.reading import ReadScene
 from whichone.llm.backend import Backend, stats_of
 from whichone.pipeline import PlanSettings, plan_for, read_scene
@@ -124,7 +125,7 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
     return RobotPlan(plan, view, request.text, time.perf_counter() - started,
                      model_calls=used.generations if used else 0,
                      tokens=used.total_tokens if used else 0,
-                     avoid=read.assumed_features if read else frozenset())
+                     avoid=read.assumed_features | placement_features(read.scene) if read else frozenset())
 
 
 def make_user(config: BenchConfig, salt: int) -> SimulatedUser:

@@ -53,11 +53,11 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode) ->
             in_play = [scene.get(i) for i in sorted(turn.question.candidates) if i in scene.by_id]
         else:
             in_play = [scene.get(i) for i in truth_in_play]
-        answer = user.answer(turn.question, in_play, target, context)
+        answer = user.answer(turn.question, in_play, target, context, foreign=mode == "text")
         if answer is None:
             return Outcome(False, questions, "no option of the question holds the target", None, ())
         if mode == "text":
-            picked = select(turn.question.options[answer.meant].meaning, in_play, context)
+            picked = select(turn.question.options[answer.meant].meaning, in_play, context, foreign=True)
             truth_in_play = [i for i in truth_in_play if i in picked]
         session.answer(answer.option, answer.text)
     return Outcome(False, questions, f"no end after {MAX_TURNS} questions", None, ())

@@ -28,16 +28,18 @@ class UserAnswer:
 
 class SimulatedUser(Protocol):
     def answer(self, question: Question, in_play: Sequence[SceneObject], target: SceneObject,
-               context: FeatureContext) -> UserAnswer | None:
-        """The answer, or None when no option holds the target (the question misfits)."""
+               context: FeatureContext, foreign: bool = False) -> UserAnswer | None:
+        """The answer, or None when no option holds the target (the question misfits).
+
+        `foreign`: the robot read the scene itself, so its ids are not the truth's."""
         ...
 
 
 def meant_option(question: Question, in_play: Sequence[SceneObject], target: SceneObject,
-                 context: FeatureContext) -> int | None:
+                 context: FeatureContext, foreign: bool = False) -> int | None:
     """The option whose meaning picks the target among the ground-truth objects in play."""
     for index, option in enumerate(question.options):
-        if target.id in select(option.meaning, in_play, context):
+        if target.id in select(option.meaning, in_play, context, foreign=foreign):
             return index
     return None
 
@@ -46,8 +48,8 @@ class OptionsUser:
     """Answers with the option's label."""
 
     def answer(self, question: Question, in_play: Sequence[SceneObject], target: SceneObject,
-               context: FeatureContext) -> UserAnswer | None:
-        index = meant_option(question, in_play, target, context)
+               context: FeatureContext, foreign: bool = False) -> UserAnswer | None:
+        index = meant_option(question, in_play, target, context, foreign)
         if index is None:
             return None
         return UserAnswer(option=index, text=question.options[index].label, meant=index)
@@ -87,8 +89,8 @@ class FreeUser:
         self.rng = random.Random(seed)
 
     def answer(self, question: Question, in_play: Sequence[SceneObject], target: SceneObject,
-               context: FeatureContext) -> UserAnswer | None:
-        index = meant_option(question, in_play, target, context)
+               context: FeatureContext, foreign: bool = False) -> UserAnswer | None:
+        index = meant_option(question, in_play, target, context, foreign)
         if index is None:
             return None
         option = question.options[index]

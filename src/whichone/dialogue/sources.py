@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import Any, Protocol
 
 from whichone.errors import NotAvailableError
+from whichone.features.space import placement_features
 from whichone.llm.backend import Backend
 from whichone.scene import Scene
 
@@ -101,8 +102,10 @@ def from_text(description: str, request: str, reader: SceneReader, grounder: Req
     read = reader.read(description)
     found = grounder.ground(request, read.scene)
     assumed: Collection[str] = getattr(read, "assumed_features", frozenset())
+    # Positions were laid out from words: features on absolute coordinates mean nothing.
+    avoid = frozenset(assumed) | placement_features(read.scene)
     return Grounded(read.scene, tuple(found.candidates), found.reason,
-                    tuple(str(u) for u in read.unread), frozenset(assumed))
+                    tuple(str(u) for u in read.unread), avoid)
 
 
 def from_objects(

@@ -44,6 +44,7 @@ class Related:
     relation: Literal["under", "next_to"]
     anchor: str
     holds: bool
+    anchor_category: str | None = None  # finds the anchor where its id means nothing
     kind: Literal["related"] = "related"
 
 
@@ -109,8 +110,15 @@ def ordered_levels(
     return cluster_levels(values, tolerance)
 
 
-def select(meaning: Meaning, in_play: Iterable[SceneObject], context: FeatureContext) -> frozenset[str]:
-    """The ids among `in_play` that `meaning` picks, computed relative to them."""
+def select(meaning: Meaning, in_play: Iterable[SceneObject], context: FeatureContext, *,
+           foreign: bool = False) -> frozenset[str]:
+    """The ids among `in_play` that `meaning` picks, computed relative to them.
+
+    `foreign`: the meaning was made on another reading of the scene (the robot read it from
+    text; these are the ground truth's objects), so its object ids mean nothing here: what
+    was pointed at is found by its place, an anchor by its category, and a list of ids
+    cannot be evaluated at all.
+    """
     objects = list(in_play)
     if isinstance(meaning, ValueIn):
         wanted = set(meaning.values)
@@ -123,23 +131,36 @@ def select(meaning: Meaning, in_play: Iterable[SceneObject], context: FeatureCon
             o.id for o, lv in zip(objects, levels, strict=True) if meaning.first <= lv <= meaning.last
         )
     if isinstance(meaning, Related):
-        if meaning.anchor not in context.scene.by_id:
+        anchor = _anchor(meaning, context, foreign)
+        if anchor is None:
             return frozenset()
-        anchor = context.scene.get(meaning.anchor)
         test = context.under if meaning.relation == "under" else context.next_to
         return frozenset(o.id for o in objects if test(o, anchor) == meaning.holds)
     if isinstance(meaning, IdsIn):
+        if foreign:
+            return frozenset()
         listed = set(meaning.ids)
         return frozenset(o.id for o in objects if o.id in listed)
-    pointed = {o.id for o in objects if o.id == meaning.object}
-    if not pointed and meaning.ranks is not None:
+    if not foreign:
+        if meaning.holds:
+            return frozenset(o.id for o in objects if o.id == meaning.object)
+        return frozenset(o.id for o in objects if o.id != meaning.object)
+    pointed = set()
+    if meaning.ranks is not None:
         pointed = {o.id for o, ranks in zip(objects, point_ranks(objects, context), strict=True)
                    if ranks == meaning.ranks}
-        if len(pointed) != 1:
-            pointed = set()  # the place pointed at holds no single object here
+    if len(pointed) != 1:
+        return frozenset()  # the place pointed at holds no single object here
     if meaning.holds:
         return frozenset(pointed)
-    return frozenset(o.id for o in objects if o.id not in pointed) if pointed else frozenset()
+    return frozenset(o.id for o in objects if o.id not in pointed)
+
+
+def _anchor(meaning: Related, context: FeatureContext, foreign: bool) -> SceneObject | None:
+    if not foreign:
+        return context.scene.by_id.get(meaning.anchor)
+    same = [o for o in context.scene.objects if o.category == meaning.anchor_category]
+    return same[0] if len(same) == 1 else None
 
 
 POINT_AXES = ("axis:x", "axis:y", "layer")

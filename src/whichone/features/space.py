@@ -56,6 +56,12 @@ class Split(NamedTuple):
     rank: tuple[int, ...]
 
 
+def placement_features(scene: Scene) -> frozenset[str]:
+    """Features that hang on absolute coordinates (the table's thirds, a distance for
+    "next to"): meaningless when a reader laid the objects out from words."""
+    return frozenset({"region", *(f"next_to:{o.id}" for o in scene.objects)})
+
+
 def bits(mask: int) -> Iterator[int]:
     """Indices of the set bits of `mask`, lowest first."""
     while mask:
@@ -155,6 +161,7 @@ class QuestionSpace:
         if self.avoid:
             self._categorical = [c for c in self._categorical if c[0] not in self.avoid]
             self._ordered = [c for c in self._ordered if c[0] not in self.avoid]
+            self._binary = [c for c in self._binary if c[0] not in self.avoid]
 
     def _support(self, object_id: str) -> str | None:
         support = self.context.support(self.scene.get(object_id))
@@ -344,7 +351,8 @@ class QuestionSpace:
             name = self.name_of(rest) or rest
             word = "under" if kind == "under" else "next to"
             holds = bool(spec)
-            relation: Meaning = Related(relation=kind, anchor=rest, holds=holds)  # type: ignore[arg-type]
+            relation: Meaning = Related(relation=kind, anchor=rest, holds=holds,  # type: ignore[arg-type]
+                                        anchor_category=self.scene.get(rest).category)
             return (f"{word} {name}" if holds else f"not {word} {name}"), relation
         if kind == "point":
             obj = self.scene.get(rest)
