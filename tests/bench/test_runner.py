@@ -117,3 +117,14 @@ def test_oracle_grounding_is_refused_in_text_mode() -> None:
 
     with pytest.raises(InputError, match="oracle"):
         run_bench([EXAMPLES / "four-cups.yaml"], BenchConfig(planners=("optimal",), mode="text"))
+
+
+def test_free_answers_never_deliver_a_wrong_object() -> None:
+    """The invariant under varied English: any planner, every target, a truthful user."""
+    config = BenchConfig(planners=PLANNERS, answers="free", seed=11)
+    result = run_bench([EXAMPLES, ROOT / "benchmarks" / "scenes"], config)
+    assert result.records
+    wrong = [r for r in result.records if r.failure and r.failure.startswith("delivered ")
+             and ", not " in r.failure]
+    assert wrong == []
+    assert all(r.success for r in result.records if r.planner == "optimal")

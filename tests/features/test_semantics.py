@@ -92,3 +92,27 @@ def test_regions_and_basic_colours() -> None:
     assert context.region(snack.get("apple-1")).endswith("-left")
     assert context.region(snack.get("cup-1")).endswith("-right")
     assert narrow(snack, ValueIn("basic_color", ("white",))) == {"toothbrush-1", "cup-1"}
+
+
+def test_not_this_one_twice_removes_only_the_object_pointed_at() -> None:
+    """Within one reading pointing is by id: a repeated 'no' must not drop a neighbour."""
+    line = load_scene(EXAMPLES / "twenty-blocks.yaml")
+    context = FeatureContext(line)
+    first = line.get("block-01")
+    no = IsObject("block-01", first.position, False, ranks=(0, 0, 0))
+    left = select(no, line.objects, context)
+    assert left == {o.id for o in line.objects} - {"block-01"}
+    again = select(no, [line.get(i) for i in sorted(left)], context)
+    assert again == left  # block-02 is now leftmost, but it was not pointed at
+
+
+def test_pointing_across_readings_finds_the_object_by_place() -> None:
+    """The robot read the scene itself (its ids are its own): the truth finds the place."""
+    cups = load_scene(EXAMPLES / "four-cups.yaml")
+    context = FeatureContext(cups)
+    pointed = IsObject("cup-9", (0.0, 0.0, 0.0), True, ranks=(2, 0, 0))  # third from the left
+    assert select(pointed, cups.objects, context, foreign=True) == {"cup-3"}
+    others = IsObject("cup-9", (0.0, 0.0, 0.0), False, ranks=(2, 0, 0))
+    assert select(others, cups.objects, context, foreign=True) == {"cup-1", "cup-2", "cup-4"}
+    nowhere = IsObject("cup-9", (0.0, 0.0, 0.0), True, ranks=(7, 0, 0))
+    assert select(nowhere, cups.objects, context, foreign=True) == frozenset()
