@@ -94,6 +94,8 @@ def test_text_mode_reads_only_the_description_and_reports_figures() -> None:
     figures = data["planners"]["optimal"]
     assert figures["episodes"] == 14 + 6
     assert data["mode"] == "text" and 0.0 <= figures["success_rate"] <= 1.0
+    reading = data["language"]["plum-pyramid"]
+    assert reading["count_accuracy"] == 1.0 and reading["grounding_recall"] == 1.0
     pyramid = figures["scenes"]["plum-pyramid"]
     assert pyramid["success_rate"] == 1.0  # the reader reads the pyramid; replay finds each plum
     assert abs(pyramid["mean_questions"] - 36 / 14) < 1e-4  # rounded to 4 places in JSON

@@ -87,6 +87,7 @@ def to_json(result: BenchResult) -> dict[str, Any]:
         "planners": {},
         "improvement_pct": {},
         "skipped": list(result.skipped),
+        "language": {scene: _rounded(asdict(scores)) for scene, scores in result.language.items()},
         "episodes": [asdict(r) for r in result.records],
     }
     for name, records in planners.items():

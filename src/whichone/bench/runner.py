@@ -15,11 +15,13 @@ from pathlib import Path
 
 from whichone.bench.dialogue import DialogueSession, session_model_use
 from whichone.bench.episodes import Episode, episodes, objects_view
+from whichone.bench.language_scores import LanguageScores, language_scores
 from whichone.bench.robot import Session, TreeSession
 from whichone.bench.scoring import Mode, play
 from whichone.bench.users import FreeUser, OptionsUser, SimulatedUser
 from whichone.errors import BackendError, InputError, SceneError
 from whichone.features.space import placement_features
+from whichone.language.grounding import make_grounder
 from whichone.language.reading import ReadScene
 from whichone.llm.backend import Backend, stats_of
 from whichone.pipeline import PlanSettings, plan_for, read_scene
@@ -68,6 +70,7 @@ class BenchResult:
     config: BenchConfig
     records: list[EpisodeRecord] = field(default_factory=list)
     skipped: list[str] = field(default_factory=list)  # messages naming file and field
+    language: dict[str, LanguageScores] = field(default_factory=dict)  # text mode, per scene
 
 
 @dataclass(frozen=True)
@@ -198,13 +201,30 @@ def leaf_share(plan: Plan, episode: Episode) -> float:
     return min(1.0, own / wanted)
 
 
-def _task(args: tuple[str, str, BenchConfig]) -> tuple[list[EpisodeRecord], str | None]:
+TaskOutput = tuple[list[EpisodeRecord], str | None, LanguageScores | None]
+
+
+def _task(args: tuple[str, str, BenchConfig]) -> TaskOutput:
     path, planner, config = args
     try:
         scene = load_scene(path)
-        return run_scene(scene, planner, config), None
+        records = run_scene(scene, planner, config)
     except SceneError as exc:
-        return [], str(exc)
+        return [], str(exc), None
+    scores = None
+    if config.mode == "text" and planner == config.planners[0]:  # once per scene
+        scores = _language(scene, planner, config)
+    return records, None, scores
+
+
+def _language(scene: Scene, planner: str, config: BenchConfig) -> LanguageScores | None:
+    settings = settings_for(planner, config)
+    try:
+        read = read_scene(scene.description, settings, backend_for(config))
+        grounder = make_grounder(settings.grounder, backend_for(config))
+        return language_scores(scene, read, grounder)
+    except (InputError, BackendError):
+        return None  # unreadable: its episodes already say why they failed
 
 
 def run_bench(paths: Sequence[str | Path], config: BenchConfig, jobs: int = 1,
@@ -215,7 +235,7 @@ def run_bench(paths: Sequence[str | Path], config: BenchConfig, jobs: int = 1,
         raise InputError(f"no scene files in {', '.join(map(str, paths))}")
     tasks = [(str(f), p, config) for f in files for p in config.planners]
     result = BenchResult(config=config)
-    outputs: list[tuple[list[EpisodeRecord], str | None]] = []
+    outputs: list[TaskOutput] = []
     if jobs <= 1:
         for done, task in enumerate(tasks, 1):
             outputs.append(_task(task))
@@ -227,10 +247,12 @@ def run_bench(paths: Sequence[str | Path], config: BenchConfig, jobs: int = 1,
                 outputs.append(output)
                 if progress:
                     progress(done, len(tasks))
-    for records, problem in outputs:
+    for records, problem, scores in outputs:
         result.records.extend(records)
         if problem and problem not in result.skipped:
             result.skipped.append(problem)
+        if scores is not None and records:
+            result.language[records[0].scene] = scores
     return result
 
 

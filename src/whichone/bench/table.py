@@ -53,5 +53,18 @@ def print_report(data: dict[str, Any], console: Console | None = None) -> None:
                          f"{fig['mean_questions']:.2f} ({100 * fig['success_rate']:.0f}%)")
         per_scene.add_row(scene, *cells)
     console.print(per_scene)
+    if data.get("language"):
+        language = Table(title="text mode: reading (object count, attributes) and grounding on what was read")
+        for column in ("scene", "count", "attr recall", "attr precision", "grounding P", "grounding R"):
+            language.add_column(column, justify="right")
+        rows = data["language"]
+        for scene, fig in sorted(rows.items()):
+            language.add_row(scene, *(f"{fig[k]:.2f}" for k in (
+                "count_accuracy", "attribute_recall", "attribute_precision", "grounding_precision",
+                "grounding_recall")))
+        keys = ("count_accuracy", "attribute_recall", "attribute_precision", "grounding_precision",
+                "grounding_recall")
+        language.add_row("mean", *(f"{sum(f[k] for f in rows.values()) / len(rows):.2f}" for k in keys))
+        console.print(language)
     for problem in data["skipped"]:
         console.print(f"[yellow]skipped[/yellow] {problem}")
