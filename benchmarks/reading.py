@@ -40,10 +40,13 @@ from rich.console import Console
 from rich.table import Table
 
 from whichone.errors import BackendError, ContradictionError, InputError
+from whichone.language.grounding import make_grounder
+from whichone.language.grounding_report import precision_recall
 from whichone.language.reading import SceneReader, make_reader
 from whichone.language.scoring import ReadingScore, score
 from whichone.llm import backend_from_spec
 from whichone.llm.backend import Backend
+from whichone.pipeline import grounding_scene
 from whichone.scene import Scene
 from whichone.scene_io import load_scene, scene_files
 
@@ -144,8 +147,45 @@ def reading_section(scenes: list[Scene], options: Options) -> Table:
     return table
 
 
-SECTIONS: list[Section] = [reading_section]
-"""The report, in order; add `grounding_section` here when request grounding lands."""
+def grounding_section(scenes: list[Scene], options: Options) -> Table:
+    """Per scene: precision and recall of request grounding against `targets`, on the
+    ground-truth objects and on what the rules reader read (mapped onto the truth)."""
+    table = Table(title="request grounding: precision / recall against each request's targets")
+    for column in ("scene", "request", "targets", "on the truth", "on the reading"):
+        table.add_column(column, justify="right" if column != "request" else "left")
+    grounder = make_grounder("model" if options.backend is not None else "rules", options.backend)
+    reader = make_reader("rules")
+    truth_scores: list[tuple[float, float]] = []
+    read_scores: list[tuple[float, float]] = []
+    for scene in scenes:
+        try:
+            reading = reader.read(scene.description)
+            to_truth = dict(score(reading, scene).matched)
+        except (ContradictionError, InputError):
+            reading, to_truth = None, {}
+        for request in scene.requests:
+            on_truth = precision_recall(grounder.ground(request.text, scene).candidates, request.targets)
+            truth_scores.append(on_truth)
+            cell = "unread"
+            if reading is not None:
+                found = grounder.ground(request.text, grounding_scene(reading)).candidates
+                on_read = precision_recall([to_truth.get(c, "?" + c) for c in found], request.targets)
+                read_scores.append(on_read)
+                cell = f"{on_read[0]:.2f} / {on_read[1]:.2f}"
+            table.add_row(scene.name, request.text, str(len(request.targets)),
+                          f"{on_truth[0]:.2f} / {on_truth[1]:.2f}", cell)
+    for label, scores in (("mean", truth_scores),):
+        if scores:
+            mean_read = (f"{statistics.fmean(p for p, _ in read_scores):.2f} / "
+                         f"{statistics.fmean(r for _, r in read_scores):.2f}") if read_scores else ""
+            table.add_row(f"[b]{label}[/b]", f"{len(scores)} requests", "",
+                          f"{statistics.fmean(p for p, _ in scores):.2f} / "
+                          f"{statistics.fmean(r for _, r in scores):.2f}", mean_read, end_section=True)
+    return table
+
+
+SECTIONS: list[Section] = [reading_section, grounding_section]
+"""The report, in order."""
 
 
 def main() -> None:

@@ -6,7 +6,7 @@ they read, ground and plan the same way. Objects mode skips the reading.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 from whichone.features.space import placement_features
@@ -46,12 +46,30 @@ def read_scene(description: str, settings: PlanSettings, backend: Backend | None
     return make_reader(settings.reader, backend).read(description)
 
 
+def grounding_scene(read: ReadScene) -> Scene:
+    """The read scene without the attribute values the reader assumed.
+
+    "Two blue and two green cups" says nothing of which is which: grounding "the blue
+    cup" on an assumed placement would be a confident guess. Without those values the
+    request keeps every cup, says it could not tell, and the questions find the one.
+    """
+    names = {f.partition(":")[2] for f in read.assumed_features if f.startswith(("attr:", "ordinal:"))}
+    if not names:
+        return read.scene
+    objects = tuple(
+        replace(o, attributes={k: v for k, v in o.attributes.items() if k not in names})
+        for o in read.scene.objects
+    )
+    return replace(read.scene, objects=objects)
+
+
 def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backend | None = None,
              read: ReadScene | None = None) -> GroundedPlan:
     """Ground `request` on `scene`'s objects and plan over the candidates found."""
     from whichone.language.grounding import make_grounder
 
-    grounding = make_grounder(settings.grounder, backend).ground(request, scene)
+    grounder = make_grounder(settings.grounder, backend)
+    grounding = grounder.ground(request, grounding_scene(read) if read else scene)
     options = {"backend": backend} if settings.planner.startswith("llm-") else {}
     problem = Problem(
         scene=scene,

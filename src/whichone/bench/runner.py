@@ -23,6 +23,7 @@ from whichone.errors import BackendError, InputError, SceneError
 from whichone.features.space import placement_features
 from whichone.language.grounding import make_grounder
 from whichone.language.reading import ReadScene
+from whichone.language.scoring import score
 from whichone.llm.backend import Backend, stats_of
 from whichone.pipeline import PlanSettings, plan_for, read_scene
 from whichone.planners import Plan, Problem, make
@@ -84,6 +85,7 @@ class RobotPlan:
     model_calls: int = 0
     tokens: int = 0
     avoid: frozenset[str] = frozenset()
+    truth_start: tuple[str, ...] | None = None  # text mode: the true objects its candidates stand for
 
 
 _BACKENDS: dict[str, Backend | None] = {}
@@ -125,10 +127,15 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
         view = objects_view(scene) if read is None else read.scene
         plan = plan_for(view, request.text, settings_for(planner, config), backend, read).plan
     used = stats.since(before) if stats and before else None
+    truth_start = None
+    if read is not None:  # match the robot's objects to the true ones, as reading is scored
+        to_truth = dict(score(read, scene).matched)
+        truth_start = tuple(to_truth[c] for c in plan.candidates if c in to_truth)
     return RobotPlan(plan, view, request.text, time.perf_counter() - started,
                      model_calls=used.generations if used else 0,
                      tokens=used.total_tokens if used else 0,
-                     avoid=read.assumed_features | placement_features(read.scene) if read else frozenset())
+                     avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
+                     truth_start=truth_start)
 
 
 def make_user(config: BenchConfig, salt: int) -> SimulatedUser:
@@ -166,7 +173,7 @@ def run_scene(scene: Scene, planner: str, config: BenchConfig) -> list[EpisodeRe
             plans[episode.request_index] = robot
             planning, calls, tokens = robot.seconds, robot.model_calls, robot.tokens
         session = make_session(robot, config)
-        outcome = play(episode, session, make_user(config, number), config.mode)
+        outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start)
         calls_in_talk, tokens_in_talk = session_model_use(session)
         records.append(EpisodeRecord(
             scene=scene.name, request_index=episode.request_index, request=episode.request,

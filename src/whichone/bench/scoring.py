@@ -10,6 +10,7 @@ A `targets: []` request succeeds when the robot says nothing fits and delivers n
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
 
@@ -35,12 +36,17 @@ class Outcome:
     moved: tuple[str, ...]
 
 
-def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode) -> Outcome:
-    """Let the simulated user answer the robot until it finishes, then judge."""
+def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
+         truth_start: Sequence[str] | None = None) -> Outcome:
+    """Let the simulated user answer the robot until it finishes, then judge.
+
+    Text mode replays each answer on the ground truth, starting from `truth_start`: the
+    true objects that the robot's own candidates stand for (default: the targets).
+    """
     scene = episode.scene
     context = FeatureContext(scene)
     target = scene.get(episode.target) if episode.target else None
-    truth_in_play = list(episode.targets)  # text mode: replayed on the ground truth
+    truth_in_play = list(episode.targets if truth_start is None else truth_start)
     questions = 0
     for _ in range(MAX_TURNS):
         turn = session.turn()

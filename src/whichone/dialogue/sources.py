@@ -14,7 +14,9 @@ from typing import Any, Protocol
 
 from whichone.errors import NotAvailableError
 from whichone.features.space import placement_features
+from whichone.language.reading import ReadScene
 from whichone.llm.backend import Backend
+from whichone.pipeline import grounding_scene
 from whichone.scene import Scene
 
 
@@ -100,7 +102,7 @@ def default_grounder(backend: Backend | None = None) -> RequestGrounder:
 def from_text(description: str, request: str, reader: SceneReader, grounder: RequestGrounder) -> Grounded:
     """Read the description, then ground the request on what was read."""
     read = reader.read(description)
-    found = grounder.ground(request, read.scene)
+    found = grounder.ground(request, grounding_scene(read) if isinstance(read, ReadScene) else read.scene)
     assumed: Collection[str] = getattr(read, "assumed_features", frozenset())
     # Positions were laid out from words: features on absolute coordinates mean nothing.
     avoid = frozenset(assumed) | placement_features(read.scene)
