@@ -319,8 +319,8 @@ class Chunker:
             np.count, k = 1, 1
         elif (n := self.number()) is not None and not self.dimensions(0):
             np.count, k = n
-            if self.word(k) == "single":
-                k += 1
+            if self.word(k) in ("single", "more", "other", "additional", "further", "extra"):
+                k += 1  # "two more cups" are two cups
         elif word in w.VAGUE_COUNTS or word == "some" or (word == "a" and self.word(1) == "few"):
             np.vague, k = True, (2 if word == "a" else 1)
         elif word in ("each", "every") and self.word(1) not in ("other",):
