@@ -356,3 +356,63 @@ def test_with_something_nowhere_is_unread() -> None:
 def test_empty_description_reads_nothing() -> None:
     reading = read("   ")
     assert reading.scene.objects == () and reading.unread == ()
+
+
+# --- lists that give the order ---------------------------------------------------------------
+
+
+def test_apposition_with_ones_describes_the_group_it_follows() -> None:
+    reading = read("Two cups stand on the table. Behind them stand two more cups, a red one and a blue one.")
+    cups = of(reading, "cup")
+    assert len(cups) == 4
+    back = sorted((c for c in cups if c.y > min(o.y for o in cups)), key=lambda o: o.x)
+    assert [c.attributes.get("color") for c in back] == ["red", "blue"]
+    assert "attr:color" not in reading.assumed_features
+
+
+def test_apposition_of_chocolate_bars() -> None:
+    reading = read("There is an apple. Next to it are two chocolate bars, a purple one and a gold one.")
+    bars = sorted(of(reading, "chocolate bar"), key=lambda o: o.x)
+    assert [b.attributes.get("color") for b in bars] == ["purple", "gold"]
+    assert "attr:color" not in reading.assumed_features
+
+
+def test_a_list_of_sizes_is_read_in_order() -> None:
+    reading = read("There are three mugs: a small one, a big one and a medium one.")
+    mugs = sorted(reading.scene.objects, key=lambda o: o.x)
+    assert len(mugs) == 3
+    small, big, medium = (float(m.attributes["size"]) for m in mugs)
+    assert small < medium < big
+    assert "ordinal:size" not in reading.assumed_features
+
+
+def test_a_listed_row_gives_the_order() -> None:
+    reading = read("Three cups stand in a row: a red cup, a blue cup and a green cup.")
+    cups = sorted(reading.scene.objects, key=lambda o: o.x)
+    assert [c.attributes["color"] for c in cups] == ["red", "blue", "green"]
+    assert reading.assumed_features == frozenset()
+    assert reading.assumptions == ()
+
+
+def test_alternating_sizes_starting_on_the_left() -> None:
+    reading = read(
+        "Eight glasses stand in a line, alternating short and tall, starting with a short one on the left."
+    )
+    glasses = sorted(reading.scene.objects, key=lambda o: o.x)
+    sizes = [float(g.attributes["size"]) for g in glasses]
+    assert len(sizes) == 8
+    short, tall = sizes[0], sizes[1]
+    assert short < tall
+    assert sizes == [short, tall] * 4
+    assert reading.unread == ()
+    assert reading.assumed_features == frozenset()
+
+
+def test_alternating_from_the_right_and_unsaid_start() -> None:
+    said = read("Four cups stand in a row, alternating red and blue, starting with a blue one on the right.")
+    cups = sorted(said.scene.objects, key=lambda o: o.x)
+    assert [c.attributes["color"] for c in cups] == ["red", "blue", "red", "blue"]
+    assert said.assumed_features == frozenset()
+    unsaid = read("Four cups stand in a row, alternating red and blue.")
+    assert sorted(str(c.attributes["color"]) for c in unsaid.scene.objects) == ["blue", "blue", "red", "red"]
+    assert "attr:color" in unsaid.assumed_features

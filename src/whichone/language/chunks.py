@@ -97,7 +97,7 @@ class NounPhrase:
 class Chunk:
     """One piece of a clause; `kind` says which fields matter."""
 
-    kind: str  # np pron rel arr pos dir adj diff hold with boundary other table base
+    kind: str  # np pron rel arr pos dir adj diff hold with boundary other table base alt start
     start: int
     end: int
     word: str = ""
@@ -108,6 +108,7 @@ class Chunk:
     key: str = ""
     value: str = ""
     target: Chunk | None = None
+    values: tuple[str, ...] = ()  # "alternating short and tall": short, tall
 
 
 _WORD = re.compile(r"\d+(?:\.\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|[,;:]")
@@ -209,6 +210,8 @@ class Chunker:
         """Fixed multi-word phrases: relations, arrangements, positions, directions."""
         if self.word() in ("in", "into", "as", "within") and self.arrangement_after(1):
             return True
+        if self.alternation() or self.start_value():
+            return True
         for words, kind, fields in _PHRASES:
             if self.at(*words):
                 if kind == "rel_pron":
@@ -227,6 +230,30 @@ class Chunker:
             self.i += 1  # "with a base of nine": the base chunk follows
             return False
         return False
+
+    def alternation(self) -> bool:
+        """'alternating short and tall', 'alternating between red and blue ones'."""
+        if self.word() != "alternating":
+            return False
+        k = 2 if self.word(1) == "between" else 1
+        first, second = _adjective(self.word(k)), _adjective(self.word(k + 2))
+        if first is None or second is None or first[0] != second[0] or self.word(k + 1) not in ("and", "or"):
+            return False
+        n = k + 3 + (self.word(k + 3) == "ones")
+        self.emit("alt", n, word="alternating", key=first[0], values=(first[1], second[1]))
+        return True
+
+    def start_value(self) -> bool:
+        """'starting with a short one', 'beginning with red': which value of an alternation comes first."""
+        if self.word() not in ("starting", "beginning") or self.word(1) != "with":
+            return False
+        k = 3 if self.word(2) in ("a", "an", "the") else 2
+        value = _adjective(self.word(k))
+        if value is None:
+            return False
+        n = k + 1 + (self.word(k + 1) == "one" or _nounish(self.word(k + 1)))
+        self.emit("start", n, word="starting", key=value[0], values=(value[1],))
+        return True
 
     def arrangement_after(self, skip: int) -> bool:
         """'in a row', 'in two rows of six', 'in a 2 by 2 square'; consumes from here if so."""

@@ -39,6 +39,7 @@ class Part:
     kinds: list[str] = field(default_factory=list)
     rest: bool = False  # "the others"
     contents: list[Draft] = field(default_factory=list)  # "a red pot of soup": the soup
+    listed: bool = False  # one item of a list of the group's members ("three mugs: a red one, ...")
 
 
 @dataclass(eq=False)
@@ -63,6 +64,8 @@ class Draft:
     mass: bool = False
     dropped: bool = False
     in_part: Part | None = None  # it is inside the objects of this part of its container group
+    alternating: tuple[str, tuple[str, ...]] | None = None  # "alternating short and tall": size, values
+    alternation_start: bool = False  # which value comes first was said ("starting with a short one")
 
 
 @dataclass
@@ -145,6 +148,9 @@ class Book:
 
 def finish(book: Book) -> list[ObjectGroup]:
     """The groups of a finished reading; `ContradictionError` when a group's numbers clash."""
+    for draft in book.drafts:
+        if draft.alternating is not None and not draft.dropped:
+            _alternate(book, draft)
     for draft in list(book.drafts):
         placed = draft.arrangement == "scattered" and draft.parts and all(p.order for p in draft.parts)
         if not draft.dropped and (any(p.category for p in draft.parts) or placed):
@@ -193,6 +199,20 @@ def _split(book: Book, draft: Draft) -> None:
         )
         book.features.add("axis:x")
     draft.dropped = True
+
+
+def _alternate(book: Book, draft: Draft) -> None:
+    """'Eight glasses, alternating short and tall': one part per object, the values taking turns."""
+    assert draft.alternating is not None  # the caller checked
+    key, values = draft.alternating
+    if draft.parts or not draft.count:
+        book.unread.append(f"{_phrase(book, draft)} (alternating {' and '.join(values)}: over which objects "
+                           "was not said)")  # fmt: skip
+        return
+    draft.parts = [
+        Part(count=1, span=draft.span, attrs={key: values[k % len(values)]}, listed=draft.alternation_start)
+        for k in range(draft.count)
+    ]
 
 
 def _settle_count(book: Book, draft: Draft) -> None:
@@ -258,6 +278,12 @@ def _ordered(draft: Draft) -> list[Part]:
 def _said_in_order(draft: Draft) -> bool:
     if draft.direction is not None or len(draft.parts) <= 1:
         return True
+    if (
+        draft.arrangement in (None, "row")
+        and all(p.listed for p in draft.parts)
+        and sum(p.count or 0 for p in draft.parts) == draft.count
+    ):
+        return True  # a row listed member by member: the list is the order, left to right
     return all(p.order is not None or p.after is not None for p in draft.parts[1:]) and (
         draft.parts[0].order is not None or draft.arrangement in ("stack", "pile")
     )

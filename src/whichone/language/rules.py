@@ -60,7 +60,7 @@ class RulesReader:
             groups,
             description=description,
             unread=reading.book.unread,
-            assumptions=reading.book.assumptions,
+            assumptions=list(dict.fromkeys(reading.book.assumptions)),
             assumed_features=sorted(reading.book.features),
         )
 
@@ -73,6 +73,7 @@ class _Reading:
         self.part_group: Draft | None = None  # parts of this group follow (after a colon, after "has")
         self.direction: str | None = None
         self.subject: Entity | None = None
+        self.listing = False  # noun phrases now list the members of part_group, in reading order
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
@@ -81,9 +82,11 @@ class _Reading:
             self.part_group = None
             self.direction = None
             self.subject = None
+            self.listing = False
             for boundary, clause in _clauses(chunks):
                 if boundary == ":" and self.subject is not None and self.subject.single is not None:
                     self.part_group = self.subject.single
+                    self.listing = True
                 self.clause(clause)
 
     def unread(self, chunks: list[Chunk]) -> None:
@@ -106,7 +109,7 @@ class _Reading:
         if not chunks:
             return
         first = chunks[0]
-        if first.kind == "with" and self.subject is not None:
+        if first.kind in ("with", "alt", "start") and self.subject is not None:
             self.predicate(self.subject, chunks)
         elif first.kind == "rel" and (first.target is not None or len(chunks) > 1):
             self.fronted_relation(chunks)
@@ -176,6 +179,8 @@ class _Reading:
         if not phrases:
             return None, chunks
         rest = chunks[k:]
+        if _is_apposition(phrases):
+            return self.apposition(phrases), rest
         if len(phrases) > 1:
             _borrow_heads([p.np for p in phrases if p.np is not None])
         entities = [self.subject_entity(p, phrases) for p in phrases]
@@ -192,6 +197,19 @@ class _Reading:
         if self.direction:
             self.book.chain(drafts, "row", self.direction)
         return listed, rest
+
+    def apposition(self, phrases: list[Chunk]) -> Entity | None:
+        """'two more cups, a red one and a blue one': the ones are the cups, listed in order."""
+        whole = self.subject_entity(phrases[0], phrases)
+        if whole is None or whole.single is None:
+            return None
+        saved = self.part_group, self.listing
+        self.part_group, self.listing = whole.single, True
+        members = [self.subject_entity(p, phrases) for p in phrases[1:]]
+        self.part_group, self.listing = saved
+        if any(m is None for m in members):
+            return None
+        return self._ref(whole)
 
     def subject_entity(self, chunk: Chunk, phrases: list[Chunk]) -> Entity | None:
         if chunk.kind == "others":
@@ -258,7 +276,8 @@ class _Reading:
         if group is not None:
             other = None if _same_kind(np.head or "", group) else np.head
             part = Part(count=np.count if np.count is not None else 1, attrs=dict(np.attrs), span=span,
-                        category=other, kinds=list(np.kinds))  # fmt: skip
+                        category=other, kinds=list(np.kinds),
+                        listed=self.listing and np.count in (None, 1) and not np.definite)  # fmt: skip
             if np.contents is not None and np.contents.head:
                 inside = self.book.contents(np.contents, group, span)
                 inside.in_part = part
@@ -356,6 +375,10 @@ class _Reading:
                     self.unread([chunk, target_chunk])
                 else:
                     self.relate(subject, chunk.word, target)
+            elif kind == "alt":
+                self.alternate(subject, chunk)
+            elif kind == "start":
+                k = self.start(subject, chunks, k)
             elif kind == "pos":
                 self.position(subject, chunk)
             elif kind == "dir":
@@ -383,6 +406,35 @@ class _Reading:
             else:
                 self.unread([chunk])
             k += 1
+
+    def alternate(self, subject: Entity, chunk: Chunk) -> None:
+        """'Eight glasses stand in a line, alternating short and tall'."""
+        group = subject.single
+        if group is None or subject.part is not None or group.alternating is not None:
+            self.unread([chunk])
+            return
+        group.alternating = (chunk.key, chunk.values)
+
+    def start(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
+        """'starting with a short one on the left': which value comes first, and from which end.
+
+        Returns the index of the last chunk it used."""
+        chunk = chunks[k]
+        group = subject.single
+        values = group.alternating[1] if group is not None and group.alternating is not None else ()
+        if group is None or group.alternating is None or group.alternating[0] != chunk.key \
+                or chunk.values[0] not in values:  # fmt: skip
+            self.unread([chunk])
+            return k
+        if values[0] != chunk.values[0]:
+            group.alternating = (chunk.key, tuple(reversed(values)))
+        group.alternation_start = True
+        side = chunks[k + 1] if k + 1 < len(chunks) and chunks[k + 1].kind == "pos" else None
+        if side is not None and side.word in ("left", "right"):
+            if side.word == "right":
+                group.direction = "x-"
+            return k + 1
+        return k
 
     def describe(self, subject: Entity, np: NounPhrase) -> None:
         """Predicate adjectives: 'two of them are blue', 'the plums are purple'."""
@@ -623,6 +675,19 @@ def _ends_with_phrase(chunks: list[Chunk]) -> bool:
     return (
         last.kind == "np" and last.np is not None and not _is_adjectives(last.np) and len(chunks) > 1
         and chunks[-2].kind in ("np", "filler", "hold")
+    )  # fmt: skip
+
+
+def _is_apposition(phrases: list[Chunk]) -> bool:
+    """'two cups, a red one and a blue one': a counted group, then 'one's that add up to it."""
+    first = phrases[0].np
+    ones = [p.np for p in phrases[1:] if p.kind == "np" and p.np is not None]
+    return (
+        first is not None and phrases[0].kind == "np" and first.head is not None and not first.definite
+        and (first.count or 0) > 1 and len(ones) == len(phrases) - 1 > 0
+        and all(o.one and o.head is None and not o.definite and not o.plural and o.partitive is None
+                for o in ones)
+        and sum(o.count or 1 for o in ones) == first.count
     )  # fmt: skip
 
 
