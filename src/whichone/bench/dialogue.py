@@ -11,7 +11,9 @@ from typing import TYPE_CHECKING
 from whichone.bench.robot import Ask, Finish, Session, Turn
 from whichone.dialogue.engine import Engine, EngineConfig
 from whichone.dialogue.interpret import Interpreter
+from whichone.dialogue.resolve import meaning_from_data
 from whichone.errors import PlanningError
+from whichone.features.question import Meaning
 from whichone.llm.backend import BackendStats, stats_of
 from whichone.planners.tree import Action
 
@@ -66,6 +68,15 @@ class DialogueSession:
 
     def answer(self, option: int | None, text: str) -> None:
         self.state = self.engine.answer(self.state, text)
+
+    def understood(self) -> list[tuple[Meaning, bool]]:
+        """Every constraint the robot took from the answers still in force, in order, with
+        whether it was negated: what the scorer replays on the ground truth."""
+        out: list[tuple[Meaning, bool]] = []
+        for turn in self.state.turns:
+            if turn.in_force:
+                out.extend((meaning_from_data(c.meaning), c.negated) for c in turn.constraints)
+        return out
 
     def model_use(self) -> tuple[int, int]:
         stats = stats_of(self.backend)

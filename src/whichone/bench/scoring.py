@@ -17,7 +17,7 @@ from typing import Literal
 from whichone.bench.episodes import Episode
 from whichone.bench.robot import Finish, Session
 from whichone.bench.users import SimulatedUser
-from whichone.features.question import select
+from whichone.features.question import Meaning, select
 from whichone.features.values import FeatureContext
 from whichone.scene import Scene
 
@@ -46,7 +46,8 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
     scene = episode.scene
     context = FeatureContext(scene)
     target = scene.get(episode.target) if episode.target else None
-    truth_in_play = list(episode.targets if truth_start is None else truth_start)
+    start = list(episode.targets if truth_start is None else truth_start)
+    truth_in_play = list(start)
     questions = 0
     for _ in range(MAX_TURNS):
         turn = session.turn()
@@ -62,11 +63,29 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
         answer = user.answer(turn.question, in_play, target, context, foreign=mode == "text")
         if answer is None:
             return Outcome(False, questions, "no option of the question holds the target", None, ())
-        if mode == "text":
-            picked = select(turn.question.options[answer.meant].meaning, in_play, context, foreign=True)
-            truth_in_play = [i for i in truth_in_play if i in picked]
         session.answer(answer.option, answer.text)
+        if mode == "text":
+            truth_in_play = _replay(session, turn.question.options[answer.meant].meaning, truth_in_play,
+                                    start, context)
     return Outcome(False, questions, f"no end after {MAX_TURNS} questions", None, ())
+
+
+def _replay(session: Session, meant: Meaning, truth_in_play: list[str], start: list[str],
+            context: FeatureContext) -> list[str]:
+    """The true objects left. A session that reports what it understood (the dialogue
+    engine: answers may settle more than was asked, or correct earlier ones) is replayed
+    from the start; otherwise the option the user meant narrows what was left."""
+    scene = context.scene
+    understood = getattr(session, "understood", None)
+    if understood is None:
+        picked = select(meant, [scene.get(i) for i in truth_in_play], context, foreign=True)
+        return [i for i in truth_in_play if i in picked]
+    left = list(start)
+    for meaning, negated in understood():
+        in_play = [scene.get(i) for i in left]
+        picked = select(meaning, in_play, context, foreign=True)
+        left = [i for i in left if (i not in picked) == negated]
+    return left
 
 
 def judge(episode: Episode, finish: Finish, questions: int, mode: Mode,

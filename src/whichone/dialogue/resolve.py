@@ -18,6 +18,7 @@ from typing import Any
 from whichone.dialogue.mentions import Mention, OptionPick, RankWords
 from whichone.errors import RequestError
 from whichone.features.question import (
+    IdsIn,
     IsObject,
     Meaning,
     Question,
@@ -73,10 +74,17 @@ def meaning_from_data(data: Mapping[str, Any]) -> Meaning:
             return RankRange(feature=str(data["feature"]), first=int(data["first"]),
                              last=int(data["last"]), levels=int(data["levels"]))
         if kind == "related":
-            return Related(relation=data["relation"], anchor=str(data["anchor"]), holds=bool(data["holds"]))
+            category = data.get("anchor_category")
+            return Related(relation=data["relation"], anchor=str(data["anchor"]), holds=bool(data["holds"]),
+                           anchor_category=None if category is None else str(category))
         if kind == "is_object":
             x, y, z = (float(v) for v in data["position"])
-            return IsObject(object=str(data["object"]), position=(x, y, z), holds=bool(data["holds"]))
+            ranks = data.get("ranks")
+            place = None if ranks is None else (int(ranks[0]), int(ranks[1]), int(ranks[2]))
+            return IsObject(object=str(data["object"]), position=(x, y, z), holds=bool(data["holds"]),
+                            ranks=place)
+        if kind == "ids_in":
+            return IdsIn(ids=tuple(str(i) for i in data["ids"]))
     except (KeyError, TypeError, ValueError) as error:
         raise RequestError(f"a stored meaning is malformed ({error}): {dict(data)}") from None
     raise RequestError(f"unknown meaning kind {kind!r}")
