@@ -130,3 +130,14 @@ def test_free_answers_never_deliver_a_wrong_object() -> None:
              and ", not " in r.failure]
     assert wrong == []
     assert all(r.success for r in result.records if r.planner == "optimal")
+
+
+def test_text_mode_free_answers_replay_what_was_understood() -> None:
+    """Answers that settle more than was asked are replayed as the robot understood them."""
+    config = BenchConfig(planners=("optimal",), mode="text", answers="free", grounding="rules", seed=0)
+    scenes = ROOT / "benchmarks" / "scenes"
+    # With seed 0 some answers here add a second fact ("the red one, left"), which the
+    # robot uses: replaying only the asked question would leave two objects.
+    paths = [scenes / "lunch-table.yaml", scenes / "mug-row.yaml", scenes / "toy-cars.yaml", EXAMPLES]
+    data = to_json(run_bench(paths, config))
+    assert data["planners"]["optimal"]["success_rate"] == 1.0
