@@ -96,6 +96,9 @@ def test_bad_inputs_exit_2_with_a_message(tmp_path: Path) -> None:
         (["plan", str(EXAMPLES / "four-cups.yaml")], "--request"),
         (["plan", "--description", "two cups"], "--description needs --request"),
         (["plan"], "SCENE_FILE or --description"),
+        (["plan", "--description", " ", "--request", "a cup"], "--description is empty"),
+        (["plan", "--description", "two cups", "--request", ""], "--request is empty"),
+        (["bench", str(tmp_path / "nowhere")], "no episode ran"),
     ]
     for args, message in cases:
         result = run(*args)

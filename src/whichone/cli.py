@@ -199,7 +199,11 @@ def cmd_plan(args: argparse.Namespace) -> int:
     if args.scene is not None and args.description is not None:
         raise RequestError("give either a SCENE_FILE or --description, not both")
     mode = args.mode or ("objects" if args.scene else "text")
+    if args.request is not None and not args.request.strip():
+        raise RequestError("--request is empty: say what the person asks for")
     if args.description is not None:
+        if not args.description.strip():
+            raise RequestError("--description is empty: describe the scene in words")
         if mode == "objects":
             raise RequestError("--mode objects needs a scene file; a description is read in text mode")
         if args.request is None:

@@ -64,6 +64,8 @@ def run(args: argparse.Namespace) -> int:
         result = run_bench(args.paths, config, jobs=args.jobs,
                            progress=lambda done, total: progress.update(task, completed=done,
                                                                          total=total))
+    if not result.records:
+        raise InputError("no episode ran: " + "; ".join(result.skipped or ["no scene files"]))
     data = to_json(result)
     print_report(data)
     if args.json is not None:
