@@ -6,7 +6,6 @@ pip install nltk); the word-list tests and the WordNet-missing fallback always r
 
 from __future__ import annotations
 
-import importlib.util
 from collections.abc import Callable
 from pathlib import Path
 
@@ -14,7 +13,7 @@ import pytest
 
 from whichone.errors import BackendConfigError, UnknownNameError
 from whichone.language.grounding import Grounder, Grounding, RulesGrounder, make_grounder
-from whichone.language.wordnet import DEBIAN_WORDNET, REQUIRED
+from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene
 from whichone.scene_io import load_scene, parse_scene
 
@@ -24,17 +23,11 @@ EXAMPLE_REQUESTS = [
     for path in sorted(EXAMPLES.glob("*.yaml"))
     for index, request in enumerate(load_scene(path).requests)
 ]
-INSTALLED = (
-    all((DEBIAN_WORDNET / n).is_file() for n in REQUIRED) and importlib.util.find_spec("nltk") is not None
-)
+INSTALLED = wordnet_installed()
 requires_wordnet = pytest.mark.skipif(
     not INSTALLED, reason="WordNet not installed: apt-get install -y wordnet-base; pip install nltk"
 )
 
-
-@pytest.fixture(scope="session")
-def wordnet_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return tmp_path_factory.getbasetemp() / "whichone-wordnet-cache"
 
 
 @pytest.fixture

@@ -2,24 +2,17 @@
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
 
 import pytest
 
 from whichone.language.grounding_knowledge import Knowledge, Verdict, key_forms, same_category
 from whichone.language.lexicon_concepts import CONCEPTS
-from whichone.language.wordnet import DEBIAN_WORDNET, REQUIRED
+from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene, SceneObject
 
-INSTALLED = (
-    all((DEBIAN_WORDNET / n).is_file() for n in REQUIRED) and importlib.util.find_spec("nltk") is not None
-)
+INSTALLED = wordnet_installed()
 
-
-@pytest.fixture(scope="session")
-def wordnet_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return tmp_path_factory.getbasetemp() / "whichone-wordnet-cache"
 
 
 @pytest.fixture

@@ -7,7 +7,6 @@ the fallback tests always run.
 
 from __future__ import annotations
 
-import importlib.util
 import sys
 from pathlib import Path
 
@@ -23,20 +22,14 @@ from whichone.language.wordnet import (
     build_corpus,
     lexnames_text,
     open_wordnet,
+    wordnet_installed,
 )
 
-INSTALLED = (
-    all((DEBIAN_WORDNET / n).is_file() for n in REQUIRED) and importlib.util.find_spec("nltk") is not None
-)
+INSTALLED = wordnet_installed()
 requires_wordnet = pytest.mark.skipif(
     not INSTALLED, reason="WordNet not installed: apt-get install -y wordnet-base; pip install nltk"
 )
 
-
-@pytest.fixture(scope="session")
-def wordnet_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """One corpus folder for the whole session (every test module uses this same path)."""
-    return tmp_path_factory.getbasetemp() / "whichone-wordnet-cache"
 
 
 @pytest.fixture

@@ -18,6 +18,7 @@ names the install command: callers fall back to the word list, never crash.
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import os
 import shutil
 import tempfile
@@ -109,9 +110,19 @@ def build_corpus(source: Path, cache: Path) -> Path:
     return target
 
 
+def has_data(source: Path = DEBIAN_WORDNET) -> bool:
+    """Whether `source` holds every WordNet 3.0 file the loader needs."""
+    return all((source / name).is_file() for name in REQUIRED)
+
+
+def wordnet_installed(source: Path = DEBIAN_WORDNET) -> bool:
+    """Whether WordNet can be opened here: the Debian data and NLTK are both installed."""
+    return has_data(source) and importlib.util.find_spec("nltk") is not None
+
+
 def open_wordnet(source: Path = DEBIAN_WORDNET, cache: Path | None = None) -> WordNet | WordNetMissing:
     """WordNet from the Debian files in `source`, or `WordNetMissing` saying what to install."""
-    if not all((source / name).is_file() for name in REQUIRED):
+    if not has_data(source):
         return WordNetMissing(
             f"WordNet 3.0 data not found in {source}; install it with: {APT_INSTALL} (and {PIP_INSTALL})"
         )
