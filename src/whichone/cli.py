@@ -13,8 +13,8 @@ from typing import TYPE_CHECKING
 from whichone.bench import cli as bench_cli
 from whichone.dialogue import commands as chat_cli
 from whichone.errors import InputError, RequestError
-from whichone.pipeline import GroundedPlan, PlanSettings, plan_from_text
-from whichone.planners import Plan, Problem, make, registered
+from whichone.pipeline import GroundedPlan, PlanSettings, plan_from_text, plan_targets
+from whichone.planners import Plan, registered
 from whichone.render.dot import write_dot
 from whichone.render.json_out import plan_to_json
 from whichone.render.text import render_text
@@ -153,10 +153,7 @@ def _backend(args: argparse.Namespace) -> Backend | None:
 def plan_request(scene: Scene, request: Request, args: argparse.Namespace,
                  backend: Backend | None = None) -> Plan:
     """Objects mode: the request's targets from the file are the candidates."""
-    options = {"backend": backend} if args.planner.startswith("llm-") else {}
-    problem = Problem(scene=scene, candidates=request.targets, max_options=args.max_options,
-                      request=request.text, time_budget=args.time_budget)
-    return make(args.planner, **options).plan(problem)
+    return plan_targets(scene, request, _settings(args), backend)
 
 
 def _text_plan(description: str, request: str, args: argparse.Namespace,

@@ -10,8 +10,8 @@ from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 from whichone.features.space import placement_features
-from whichone.planners import Plan, Problem, make
-from whichone.scene import Scene
+from whichone.planners import Plan, Planner, Problem, make
+from whichone.scene import Request, Scene
 
 if TYPE_CHECKING:
     from whichone.language.grounding import Grounding
@@ -70,7 +70,6 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
 
     grounder = make_grounder(settings.grounder, backend)
     grounding = grounder.ground(request, grounding_scene(read) if read else scene)
-    options = {"backend": backend} if settings.planner.startswith("llm-") else {}
     problem = Problem(
         scene=scene,
         candidates=grounding.candidates,
@@ -79,7 +78,20 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
         time_budget=settings.time_budget,
         avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
     )
-    return GroundedPlan(scene, grounding, make(settings.planner, **options).plan(problem), read)
+    return GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
+
+
+def build_planner(name: str, backend: Backend | None = None) -> Planner:
+    """The planner registered as `name`; the model-driven ones (`llm-*`) get the backend."""
+    return make(name, backend=backend) if name.startswith("llm-") else make(name)
+
+
+def plan_targets(scene: Scene, request: Request, settings: PlanSettings,
+                 backend: Backend | None = None) -> Plan:
+    """Objects mode with known candidates: the request's `targets` are what fits."""
+    problem = Problem(scene=scene, candidates=request.targets, max_options=settings.max_options,
+                      request=request.text, time_budget=settings.time_budget)
+    return build_planner(settings.planner, backend).plan(problem)
 
 
 def plan_from_text(description: str, request: str, settings: PlanSettings | None = None,

@@ -25,8 +25,8 @@ from whichone.language.grounding import make_grounder
 from whichone.language.reading import ReadScene
 from whichone.language.scoring import score
 from whichone.llm.backend import Backend, stats_of
-from whichone.pipeline import PlanSettings, plan_for, read_scene
-from whichone.planners import Plan, Problem, make
+from whichone.pipeline import PlanSettings, plan_for, plan_targets, read_scene
+from whichone.planners import Plan
 from whichone.scene import Scene
 from whichone.scene_io import load_scene, scene_files
 
@@ -117,10 +117,7 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
     before = stats.snapshot() if stats else None
     if config.mode == "objects" and config.grounding == "oracle":
         view = objects_view(scene)
-        options = {"backend": backend} if planner.startswith("llm-") else {}
-        problem = Problem(view, request.targets, max_options=config.max_options,
-                          request=request.text, time_budget=config.time_budget)
-        plan = make(planner, **options).plan(problem)
+        plan = plan_targets(view, request, settings_for(planner, config), backend)
     elif config.grounding == "oracle":
         raise InputError("--grounding oracle works in objects mode only")
     else:
