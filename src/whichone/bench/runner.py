@@ -148,6 +148,11 @@ def make_session(robot: RobotPlan, config: BenchConfig) -> Session:
 
 def run_scene(scene: Scene, planner: str, config: BenchConfig) -> list[EpisodeRecord]:
     """Every episode of one scene for one planner."""
+    return _run_scene(scene, planner, config)[0]
+
+
+def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[EpisodeRecord], ReadScene | None]:
+    """The episodes, and in text mode what the robot read (scored once per scene)."""
     records: list[EpisodeRecord] = []
     plans: dict[int, RobotPlan] = {}
     read = None
@@ -156,7 +161,7 @@ def run_scene(scene: Scene, planner: str, config: BenchConfig) -> list[EpisodeRe
             read = read_scene(scene.description, settings_for(planner, config), backend_for(config))
         except (InputError, BackendError) as exc:  # the robot could not read: every episode fails
             return [_unread_record(scene, episode, planner, f"could not read the description: {exc}")
-                    for episode in episodes(scene)]
+                    for episode in episodes(scene)], None
     for number, episode in enumerate(episodes(scene)):
         started = time.perf_counter()
         robot = plans.get(episode.request_index)
@@ -180,7 +185,7 @@ def run_scene(scene: Scene, planner: str, config: BenchConfig) -> list[EpisodeRe
             leaf_share=leaf_share(robot.plan, episode),
             model_calls=calls + calls_in_talk, tokens=tokens + tokens_in_talk,
         ))
-    return records
+    return records, read
 
 
 def _unread_record(scene: Scene, episode: Episode, planner: str, problem: str) -> EpisodeRecord:
@@ -212,23 +217,21 @@ def _task(args: tuple[str, str, BenchConfig]) -> TaskOutput:
     path, planner, config = args
     try:
         scene = load_scene(path)
-        records = run_scene(scene, planner, config)
+        records, read = _run_scene(scene, planner, config)
     except SceneError as exc:
         return [], str(exc), None
     scores = None
-    if config.mode == "text" and planner == config.planners[0]:  # once per scene
-        scores = _language(scene, planner, config)
+    if read is not None and planner == config.planners[0]:  # once per scene
+        scores = _language(scene, read, planner, config)
     return records, None, scores
 
 
-def _language(scene: Scene, planner: str, config: BenchConfig) -> LanguageScores | None:
+def _language(scene: Scene, read: ReadScene, planner: str, config: BenchConfig) -> LanguageScores | None:
     settings = settings_for(planner, config)
     try:
-        read = read_scene(scene.description, settings, backend_for(config))
-        grounder = make_grounder(settings.grounder, backend_for(config))
-        return language_scores(scene, read, grounder)
+        return language_scores(scene, read, make_grounder(settings.grounder, backend_for(config)))
     except (InputError, BackendError):
-        return None  # unreadable: its episodes already say why they failed
+        return None  # grounding failed: its episodes already say why
 
 
 def run_bench(paths: Sequence[str | Path], config: BenchConfig, jobs: int = 1,
