@@ -40,7 +40,7 @@ def test_cups_questions_have_person_labels() -> None:
     scene = load_scene(EXAMPLES / "four-cups.yaml")
     space = QuestionSpace(scene, scene.requests[0].targets, max_options=3)
     texts = {space.question(s).text for s in space.splits(space.full)}
-    assert "Which color: blue or green?" in texts
+    assert "Which colour: blue or green?" in texts
     assert "Which one by size: smaller or larger?" not in texts  # four sizes, not two
     labels = {tuple(o.label for o in space.question(s).options) for s in space.splits(space.full)
               if s.feature == "axis:x" and len(s.parts) == 3}

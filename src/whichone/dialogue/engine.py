@@ -18,7 +18,7 @@ from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from whichone.dialogue import phrasing
+from whichone import phrasing
 from whichone.dialogue.interpret import Interpretation, Interpreter, read_rules
 from whichone.dialogue.mentions import Vocabulary
 from whichone.dialogue.planning import FilteredSpace, PlanCache, node_for

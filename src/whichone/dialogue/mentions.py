@@ -277,7 +277,7 @@ def _middle_feature(
 def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End) -> Mention:
     """Widen the mention around its end word with counts and ordinals.
 
-    Forms: "2nd (row) from the front", "2nd largest", "2nd to 4th from the left",
+    Forms: "2nd (row) from the front", "2nd largest", "2nd to 4th (or 2nd or 3rd) from the left",
     "rows 2 to 4 from the front", "(one of) the 2 on the left", "the 2 back rows",
     "the 3 smallest", "the middle 3 (rows)", and the bare word.
     """
@@ -296,13 +296,13 @@ def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End
             n = words.ordinal_value(tokens[j - 1]) if j > 0 else None
             if n is not None:
                 nth, first = n, j - 1
-                if first >= 2 and tokens[first - 1] == "to":
+                if first >= 2 and tokens[first - 1] in ("to", "or"):
                     lo = _number(tokens[first - 2])
                     if lo is not None:
                         nth, to_nth, first = lo, n, first - 2
                         if first > 0 and words.LEVEL_NOUNS.get(tokens[first - 1]) == feature:
                             first -= 1
-            elif j >= 3 and tokens[j - 2] == "to":
+            elif j >= 3 and tokens[j - 2] in ("to", "or"):
                 lo, hi = _number(tokens[j - 3]), _number(tokens[j - 1])
                 if lo is not None and hi is not None:
                     nth, to_nth, first = lo, hi, j - 3
@@ -315,7 +315,7 @@ def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End
         k = words.number_value(tokens[start - 1])
         if n is not None:
             nth, first = n, start - 1
-            if start >= 3 and tokens[start - 2] == "to":
+            if start >= 3 and tokens[start - 2] in ("to", "or"):
                 lo = words.ordinal_value(tokens[start - 3])
                 if lo is not None:
                     nth, to_nth, first = lo, n, start - 3

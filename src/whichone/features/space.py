@@ -18,7 +18,7 @@ from itertools import combinations
 from typing import NamedTuple
 
 from whichone.errors import RequestError
-from whichone.features import labels
+from whichone.features.colors import basic_color
 from whichone.features.levels import cluster_levels, contiguous_runs
 from whichone.features.naming import Namer
 from whichone.features.question import (
@@ -32,6 +32,8 @@ from whichone.features.question import (
     point_ranks,
 )
 from whichone.features.values import FeatureContext
+from whichone.phrasing import labels
+from whichone.phrasing.questions import plan_question_text
 from whichone.scene import TABLE, Scene
 
 FAMILY_RANK = {
@@ -268,8 +270,11 @@ class QuestionSpace:
             yield Split(feature, tuple(groups[v] for v in ordered), tuple((v,) for v in ordered), 0,
                         (family, sub, 0, m))
         most = min(k - 1, m - 2) if m <= MAX_VALUES_FOR_PAIRS else 1
+        hue = {v: basic_color(v) for v in ordered} if feature == "attr:color" else {}
         for j in range(1, most + 1):
             for chosen in combinations(ordered, j):
+                if hue and _names_a_hue_left_over(chosen, ordered, hue):
+                    continue
                 picked_size = sum(sizes[v] for v in chosen)
                 if n + sum(costs[sizes[v]] for v in chosen) + costs[n - picked_size] >= below:
                     continue
@@ -338,13 +343,18 @@ class QuestionSpace:
     def question(self, split: Split) -> Question:
         """The `Question` (labels, text, meanings) for a split chosen by a planner."""
         feature = split.feature
+        in_play = sum(split.parts)
+        # One unit per question: levels are objects when each holds one candidate.
+        objects = split.levels == in_play.bit_count()
         options: list[Option] = []
         for part, spec in zip(split.parts, split.spec, strict=True):
-            label, meaning = self._label(split, part, spec)
+            label, meaning = self._label(split, part, spec, objects)
             options.append(Option(label=label, members=self.members(part), meaning=meaning))
-        return Question(feature=feature, text=self._text(feature, options), options=tuple(options))
+        kind, _, name = feature.partition(":")
+        text = plan_question_text(feature, [o.label for o in options], pointed=name if kind == "point" else "")
+        return Question(feature=feature, text=text, options=tuple(options))
 
-    def _label(self, split: Split, part: int, spec: object) -> tuple[str, Meaning]:
+    def _label(self, split: Split, part: int, spec: object, objects: bool) -> tuple[str, Meaning]:
         feature = split.feature
         kind, _, rest = feature.partition(":")
         if kind in ("under", "next_to"):
@@ -364,21 +374,13 @@ class QuestionSpace:
             first, last = int(spec[0]), int(spec[1])
             run = RankRange(feature=feature, first=first, last=last, levels=split.levels)
             if kind == "ordinal":
-                return labels.ordinal_run_label(rest, first, last, split.levels), run
-            grouped = self._grouped(split, part)
-            return labels.axis_run_label(feature, first, last, split.levels, grouped), run
+                return labels.number_run_label(rest, first, last, split.levels, objects), run
+            return labels.axis_run_label(feature, first, last, split.levels, objects), run
         values = tuple(str(v) for v in spec) if isinstance(spec, tuple) else (str(spec),)
         meaning_in = ValueIn(feature=feature, values=values)
         if len(values) > 1:
             return labels.other_label(feature), meaning_in
         return self._value_label(feature, values[0]), meaning_in
-
-    def _grouped(self, split: Split, part: int) -> bool:
-        """Whether some level inside this option holds more than one candidate."""
-        numbers = [self.context.value(self.objects[i], split.feature) for i in bits(part)]
-        tolerance = self.context.tolerance if split.feature.startswith("axis:") else None
-        levels = cluster_levels([float(v) for v in numbers if isinstance(v, float)], tolerance)
-        return len(set(levels)) < len(levels)
 
     def _value_label(self, feature: str, value: str) -> str:
         if feature != "support":
@@ -389,26 +391,12 @@ class QuestionSpace:
         word = "in" if relation == "in" else "on"
         return f"{word} {self.name_of(anchor) or anchor}"
 
-    def _text(self, feature: str, options: list[Option]) -> str:
-        kind, _, name = feature.partition(":")
-        words = [o.label for o in options]
-        if kind == "category":
-            return f"Which do you mean: {labels.join_or(words)}?"
-        if kind == "attr":
-            return f"Which {name}: {labels.join_or(words)}?"
-        if kind == "basic_color":
-            return f"Which colour: {labels.join_or(words)}?"
-        if kind == "region":
-            return f"Where on the table: {labels.join_or(words)}?"
-        if kind == "support":
-            return f"Where is it: {labels.join_or(words)}?"
-        if kind == "ordinal":
-            return f"Which one by {name}: {labels.join_or(words)}?"
-        if feature in labels.QUESTION_NOUN:
-            return f"{labels.QUESTION_NOUN[feature]}: {labels.join_or(words)}?"
-        if kind in ("under", "next_to"):
-            return f"Is it the one {words[0]}?"
-        return f"Is it this one? (pointing at {name})"
+
+def _names_a_hue_left_over(chosen: tuple[str, ...], values: list[str], hue: dict[str, str | None]) -> bool:
+    """Whether a named colour is also the hue of a colour left to "another colour": asked
+    "blue or another colour?", a person wanting the navy cup says "blue"."""
+    named = set(chosen)
+    return any(hue[v] in named for v in values if v not in named)
 
 
 def _family(feature: str) -> str:
