@@ -69,7 +69,7 @@ def answer_for_the_centre_plum(question: str) -> str:
         return "the bottom layer please"
     if "row" in question:
         return "the middle one"
-    if "left to right" in question:
+    if "left to right" in question or "column" in question:
         return "the one in the middle"
     return "I don't know"
 

@@ -105,8 +105,7 @@ def number_words(attribute: str) -> tuple[NumberWords, bool]:
     if words is not None:
         return words, True
     said = attribute_word(attribute)
-    return NumberWords(f"lower {said}", f"higher {said}", f"lowest {said}", f"highest {said}",
-                       f"middle {said}", said), False
+    return NumberWords("lower", "higher", "lowest", "highest", "middle", said), False
 
 
 def plural(noun: str) -> str:

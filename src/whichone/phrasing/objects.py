@@ -85,9 +85,11 @@ def place_phrase(
     else:
         where = f"{ordinal(count - mine, digits)} {words.from_high}"
     if objects:
-        if feature == "axis:y" and " from " not in where:
-            where = f"at the {where}"
-        return where, kept
+        ends = {"axis:x": ("at the left end", "at the right end"),
+                "axis:y": ("at the front", "at the back")}[feature]
+        if mine in (0, count - 1):
+            return ends[0 if mine == 0 else 1], kept
+        return ("in the middle" if where == "middle" else where), kept
     if " from " in where:
         nth, _, side = where.partition(" from ")
         return f"in the {nth} {words.noun} from {side}", kept
