@@ -12,6 +12,7 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 from whichone.bench.runner import BenchResult, EpisodeRecord
+from whichone.bench.users import LABEL_MISFIT
 
 BASELINES = ("enumeration", "attr", "greedy", "optimal")
 
@@ -26,6 +27,8 @@ class Figures:
     seconds_per_episode: float
     model_calls_per_episode: float
     tokens_per_episode: float
+    label_misfits: int = 0
+    """Episodes that ended because no option's words (or several) held the target."""
 
 
 def figures(records: Sequence[EpisodeRecord]) -> Figures:
@@ -41,6 +44,7 @@ def figures(records: Sequence[EpisodeRecord]) -> Figures:
         seconds_per_episode=sum(r.seconds for r in records) / n,
         model_calls_per_episode=sum(r.model_calls for r in records) / n,
         tokens_per_episode=sum(r.tokens for r in records) / n,
+        label_misfits=sum(r.failure == LABEL_MISFIT for r in records),
     )
 
 

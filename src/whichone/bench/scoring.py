@@ -16,7 +16,7 @@ from typing import Literal
 
 from whichone.bench.episodes import Episode
 from whichone.bench.robot import Finish, Session
-from whichone.bench.users import SimulatedUser
+from whichone.bench.users import NoAnswer, SimulatedUser
 from whichone.features.question import Meaning, select
 from whichone.features.values import FeatureContext
 from whichone.scene import Scene
@@ -61,16 +61,16 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
         else:
             in_play = [scene.get(i) for i in truth_in_play]
         answer = user.answer(turn.question, in_play, target, context, foreign=mode == "text")
-        if answer is None:
-            return Outcome(False, questions, "no option of the question holds the target", None, ())
+        if isinstance(answer, NoAnswer):
+            return Outcome(False, questions, answer.reason, None, ())
         session.answer(answer.option, answer.text)
         if mode == "text":
-            truth_in_play = _replay(session, turn.question.options[answer.meant].meaning, truth_in_play,
-                                    start, context)
+            meant = None if answer.meant is None else turn.question.options[answer.meant].meaning
+            truth_in_play = _replay(session, meant, truth_in_play, start, context)
     return Outcome(False, questions, f"no end after {MAX_TURNS} questions", None, ())
 
 
-def _replay(session: Session, meant: Meaning, truth_in_play: list[str], start: list[str],
+def _replay(session: Session, meant: Meaning | None, truth_in_play: list[str], start: list[str],
             context: FeatureContext) -> list[str]:
     """The true objects left. A session that reports what it understood (the dialogue
     engine: answers may settle more than was asked, or correct earlier ones) is replayed
@@ -78,6 +78,8 @@ def _replay(session: Session, meant: Meaning, truth_in_play: list[str], start: l
     scene = context.scene
     understood = getattr(session, "understood", None)
     if understood is None:
+        if meant is None:  # the user said none of those: nothing narrowed
+            return truth_in_play
         picked = select(meant, [scene.get(i) for i in truth_in_play], context, foreign=True)
         return [i for i in truth_in_play if i in picked]
     left = list(start)

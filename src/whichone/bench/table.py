@@ -20,14 +20,14 @@ def print_report(data: dict[str, Any], console: Console | None = None) -> None:
              f"options, grounding: {data['grounding']}")
     main = Table(title=title)
     for column in ("planner", "episodes", "success", "mean q", "max q", "vs optimal",
-                   "leaf share", "s/episode", "model calls", "tokens"):
+                   "leaf share", "s/episode", "model calls", "tokens", "label misfits"):
         main.add_column(column, justify="right")
     for name, fig in planners.items():
         main.add_row(name, str(fig["episodes"]), f"{100 * fig['success_rate']:.1f}%",
                      f"{fig['mean_questions']:.3f}", str(fig["max_questions"]),
                      _pct(fig["vs_optimal_pct"]), f"{100 * fig['leaf_share']:.1f}%",
                      f"{fig['seconds_per_episode']:.4f}", f"{fig['model_calls_per_episode']:.2f}",
-                     f"{fig['tokens_per_episode']:.0f}")
+                     f"{fig['tokens_per_episode']:.0f}", str(fig.get("label_misfits", 0)))
     console.print(main)
 
     bases = sorted({b for row in data["improvement_pct"].values() for b in row})

@@ -1,8 +1,19 @@
-"""Simulated users: they want one target and answer from the ground truth only.
+"""Simulated users: they want one target, see the true scene and understand only words.
 
-`OptionsUser` picks the option whose meaning, evaluated on the ground-truth objects in
-play, holds the target. `FreeUser` says the same thing in varied English (seeded), so
-that answer interpretation is exercised; it never tells the robot the option index.
+Both users read the question and its option labels with the label reader
+(`whichone.features.label_reader`) against the true objects in play: the option they
+mean is the one whose words are true of their target, never the option's meaning data.
+When no option's words hold the target, or several do, the labels have failed the person:
+`OptionsUser` gives up with `LABEL_MISFIT`, `FreeUser` says "none of those".
+
+`FreeUser` answers in its own words (seeded): the target's category or value, its place
+in its own terms ("the 3rd from the left", "the one in the 2nd row from the front", "one
+of the middle ones"), yes or no. It never tells the robot the option index.
+
+Questions the reader has no grammar for (a language model's own wording, as the
+`llm-*` planners write) are answered from their meaning, as nothing else can read them;
+a robot's pointing gesture is seen, not read, so in text mode (where its ids are not the
+truth's) the place it points at is found from the gesture's ranks.
 """
 
 from __future__ import annotations
@@ -12,9 +23,15 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from whichone.features.question import IsObject, Meaning, Question, RankRange, ValueIn, select
+from whichone.features.label_reader import LabelReader, QuestionWords, Topic, topic
+from whichone.features.levels import cluster_levels
+from whichone.features.naming import referring_expression
+from whichone.features.question import IsObject, Question, select
 from whichone.features.values import FeatureContext
-from whichone.scene import SceneObject
+from whichone.phrasing.labels import ordinal_digits
+from whichone.scene import TABLE, SceneObject
+
+LABEL_MISFIT = "label does not denote the target"
 
 
 @dataclass(frozen=True)
@@ -23,13 +40,20 @@ class UserAnswer:
 
     option: int | None
     text: str
-    meant: int  # the option the user had in mind: for records, never shown to the robot
+    meant: int | None  # the option the user had in mind: for records, never shown to the robot
+
+
+@dataclass(frozen=True)
+class NoAnswer:
+    """The user cannot answer: why (a failure kind of its own in the benchmark)."""
+
+    reason: str
 
 
 class SimulatedUser(Protocol):
     def answer(self, question: Question, in_play: Sequence[SceneObject], target: SceneObject,
-               context: FeatureContext, foreign: bool = False) -> UserAnswer | None:
-        """The answer, or None when no option holds the target (the question misfits).
+               context: FeatureContext, foreign: bool = False) -> UserAnswer | NoAnswer:
+        """The answer, or why there is none.
 
         `foreign`: the robot read the scene itself, so its ids are not the truth's."""
         ...
@@ -37,50 +61,80 @@ class SimulatedUser(Protocol):
 
 def meant_option(question: Question, in_play: Sequence[SceneObject], target: SceneObject,
                  context: FeatureContext, foreign: bool = False) -> int | None:
-    """The option whose meaning picks the target among the ground-truth objects in play."""
+    """The one option whose words denote a set holding the target among the true objects
+    in play; None when none or several do."""
+    if topic(question.text, in_play) is None:
+        return _by_meaning(question, in_play, target, context, foreign)
+    reader = LabelReader(context.scene, context)
+    words = QuestionWords.of(question)
+    pointed = _gesture(question, in_play, context) if foreign else None
+    holding = []
+    for index in range(len(question.options)):
+        denoted = reader.denoted(words, index, in_play, pointed=pointed)
+        if denoted is not None and target.id in denoted:
+            holding.append(index)
+    return holding[0] if len(holding) == 1 else None
+
+
+def _by_meaning(question: Question, in_play: Sequence[SceneObject], target: SceneObject,
+                context: FeatureContext, foreign: bool) -> int | None:
     for index, option in enumerate(question.options):
         if target.id in select(option.meaning, in_play, context, foreign=foreign):
             return index
     return None
 
 
+def _gesture(question: Question, in_play: Sequence[SceneObject], context: FeatureContext) -> str | None:
+    """The true object the robot points at, found from where it points."""
+    for option in question.options:
+        if isinstance(option.meaning, IsObject) and option.meaning.holds:
+            found = select(option.meaning, in_play, context, foreign=True)
+            return next(iter(found)) if len(found) == 1 else None
+    return None
+
+
 class OptionsUser:
-    """Answers with the option's label."""
+    """Answers with the label of the option whose words hold the target."""
 
     def answer(self, question: Question, in_play: Sequence[SceneObject], target: SceneObject,
-               context: FeatureContext, foreign: bool = False) -> UserAnswer | None:
+               context: FeatureContext, foreign: bool = False) -> UserAnswer | NoAnswer:
         index = meant_option(question, in_play, target, context, foreign)
         if index is None:
-            return None
+            return NoAnswer(LABEL_MISFIT)
         return UserAnswer(option=index, text=question.options[index].label, meant=index)
 
 
-_ENDS = {  # feature -> (phrases for the low end, for the high end, for the middle)
-    "axis:x": (("left", "the one on the left", "the leftmost one", "on the far left"),
-               ("right", "the one on the right", "the rightmost one", "on the far right"),
+_ENDS = {  # feature -> (phrases for the target at the low end, at the high end, in the middle)
+    "axis:x": (("the one on the left", "the leftmost one", "on the far left"),
+               ("the one on the right", "the rightmost one", "on the far right"),
                ("the middle one", "the one in the middle")),
-    "axis:y": (("front", "the one nearest to me", "the closest one", "the one at the front"),
-               ("back", "the one furthest from me", "the one at the back", "the far one"),
+    "axis:y": (("the one nearest to me", "the closest one", "the one at the front"),
+               ("the one furthest from me", "the one at the back", "the far one"),
                ("the middle one", "the one in the middle row")),
-    "layer": (("bottom", "the lower one", "the one at the bottom"),
-              ("top", "the upper one", "the one on top", "the top one"),
+    "layer": (("the lower one", "the one at the bottom"),
+              ("the upper one", "the one on top", "the top one"),
               ("the middle layer", "the one in the middle layer")),
-    "ordinal:size": (("the smaller one", "the small one", "the smallest"),
-                     ("the bigger one", "the big one", "the largest one"),
-                     ("the medium one", "the middle-sized one")),
+    "size": (("the smaller one", "the small one", "the smallest"),
+             ("the bigger one", "the big one", "the largest one"),
+             ("the medium one", "the middle-sized one")),
 }
+_SIDES = {"axis:x": ("left", "right", "column"), "axis:y": ("front", "back", "row"),
+          "layer": ("bottom", "top", "layer")}
+_NUMBER_ENDS = {"size": ("smallest", "largest"), "height": ("shortest", "tallest"),
+                "weight": ("lightest", "heaviest"), "length": ("shortest", "longest"),
+                "width": ("narrowest", "widest")}
 _WRAP = ("{}", "{}, please", "I'd like {}", "it's {}", "{} I think", "hmm, {}")
 _YES = ("yes", "yes, that one", "that's it", "yes please")
 _NO = ("no", "no, another one", "not that one", "no, a different one")
+NONE_OF_THOSE = "none of those"
 
 
 class FreeUser:
-    """Answers in words only, from the target's ground truth, with seeded variation.
+    """Answers in words only, from the true scene, with seeded variation.
 
-    It names the end of a row or layer in several ways ("the one furthest from me" =
-    back), says attribute values as a person would ("the blue one"), answers pointing
-    with yes/no in words, and now and then adds a second true fact about the target
-    ("the blue one on the left"), so that answers settling more than was asked occur.
+    It says its target's category or value, where it stands in its own terms, yes or no,
+    and now and then adds a second true fact ("the blue one, the 3rd from the left"), so
+    that answers settling more than was asked occur.
     """
 
     EXTRA_RATE = 0.25
@@ -89,57 +143,97 @@ class FreeUser:
         self.rng = random.Random(seed)
 
     def answer(self, question: Question, in_play: Sequence[SceneObject], target: SceneObject,
-               context: FeatureContext, foreign: bool = False) -> UserAnswer | None:
+               context: FeatureContext, foreign: bool = False) -> UserAnswer | NoAnswer:
         index = meant_option(question, in_play, target, context, foreign)
         if index is None:
-            return None
-        option = question.options[index]
-        phrase = self._phrase(option.meaning, option.label, target)
-        if isinstance(option.meaning, IsObject):  # a yes or a no, said as it is
-            return UserAnswer(option=None, text=phrase, meant=index)
+            return UserAnswer(option=None, text=NONE_OF_THOSE, meant=None)
+        about = topic(question.text, in_play)
+        if about is None:  # words it cannot read: it can only repeat the label
+            return UserAnswer(option=None, text=question.options[index].label, meant=index)
+        if about.kind in ("pointing", "relation"):
+            yes = not question.options[index].label.startswith(("not ", "another "))
+            return UserAnswer(option=None, text=self.rng.choice(_YES if yes else _NO), meant=index)
+        phrase = self._phrase(about, question, index, in_play, target, context)
         if self.rng.random() < self.EXTRA_RATE:
-            phrase = self._with_extra(phrase, option.meaning, target)
-        text = self.rng.choice(_WRAP).format(phrase)
-        return UserAnswer(option=None, text=text, meant=index)
+            phrase = self._with_extra(phrase, about, target)
+        return UserAnswer(option=None, text=self.rng.choice(_WRAP).format(phrase), meant=index)
 
-    def _phrase(self, meaning: Meaning, label: str, target: SceneObject) -> str:
+    def _phrase(self, about: Topic, question: Question, index: int, in_play: Sequence[SceneObject],
+                target: SceneObject, context: FeatureContext) -> str:
         rng = self.rng
-        if isinstance(meaning, IsObject):
-            return rng.choice(_YES if meaning.holds else _NO)
-        if isinstance(meaning, RankRange) and meaning.feature in _ENDS and meaning.first == meaning.last:
-            low, high, middle = _ENDS[meaning.feature]
-            if meaning.first == 0:
-                return rng.choice(low)
-            if meaning.last == meaning.levels - 1:
-                return rng.choice(high)
-            if meaning.first == meaning.levels - 1 - meaning.last:
-                return rng.choice(middle)
-        if isinstance(meaning, ValueIn):
-            value = _value_of(target, meaning.feature)
-            if value is not None and (len(meaning.values) == 1 or rng.random() < 0.5):
-                if meaning.feature == "category":
-                    return rng.choice((f"the {value}", f"a {value}", value))
-                if meaning.feature.startswith(("attr:", "basic_color")):
-                    return rng.choice((f"the {value} one", value, f"{value}"))
-        return rng.choice((label, f"the {label} one" if len(label.split()) == 1 else label))
+        label = question.options[index].label
+        if about.kind == "category":
+            return rng.choice((f"the {target.category}", f"a {target.category}", target.category))
+        if about.kind in ("attribute", "colour"):
+            value = target.attributes.get(about.name or "color")
+            if isinstance(value, str):
+                return rng.choice((f"the {value} one", value))
+        if about.kind == "support":
+            return self._support(target, context) or label
+        if about.kind in ("axis:x", "axis:y", "layer", "number"):
+            return self._place(about, in_play, target, context) or label
+        return label  # a region of the table: its name is how a person says it
 
-    def _with_extra(self, phrase: str, meaning: Meaning, target: SceneObject) -> str:
-        asked = getattr(meaning, "feature", "")
-        facts = [v for k, v in sorted(target.categorical().items()) if f"attr:{k}" != asked]
+    def _support(self, target: SceneObject, context: FeatureContext) -> str | None:
+        support = context.support(target)
+        if support == TABLE:
+            return "the one on the table"
+        if support is None:
+            return None
+        relation, _, anchor = support.partition(":")
+        name = referring_expression(context.scene.get(anchor), context)
+        return None if name is None else f"the one {relation} {name}"
+
+    def _place(self, about: Topic, in_play: Sequence[SceneObject], target: SceneObject,
+               context: FeatureContext) -> str | None:
+        """Where the target stands among those in play, counted as a person would: objects
+        when each stands apart, else columns, rows, layers or values."""
+        feature = about.kind if about.kind != "number" else f"ordinal:{about.name}"
+        values: list[float] = []
+        for obj in in_play:
+            value = (obj.ordinal().get(about.name) if about.kind == "number"
+                     else context.value(obj, feature))
+            if not isinstance(value, int | float):
+                return None
+            values.append(float(value))
+        tolerance = context.tolerance if feature.startswith("axis:") else None
+        levels = cluster_levels(values, tolerance)
+        count = max(levels) + 1
+        mine = levels[[o.id for o in in_play].index(target.id)]
+        alone = count == len(in_play)
+        choices: list[str] = []
+        end_words = _ENDS.get(about.name if about.kind == "number" else feature)
+        if end_words is not None:
+            if mine == 0:
+                choices.extend(end_words[0])
+            elif mine == count - 1:
+                choices.extend(end_words[1])
+            elif count % 2 and mine == count // 2:
+                choices.extend(end_words[2])
+        nearer_low = mine <= count - 1 - mine
+        nth = ordinal_digits(mine + 1 if nearer_low else count - mine)
+        at_end = mine in (0, count - 1)
+        if about.kind == "number":
+            low, high = _NUMBER_ENDS.get(about.name, ("lowest", "highest"))
+            end = low if nearer_low else high
+            said = about.name.replace("_", " ")
+            noun = "" if about.name in _NUMBER_ENDS else f" {said}"
+            if alone:
+                choices.append(f"the {end}{noun}" if at_end else f"the {nth} {end}{noun}")
+            else:
+                choices.append(f"one of the {end} {said}" if at_end else f"one of the {nth} {end} {said}")
+        elif not at_end:
+            low, high, noun = _SIDES[feature]
+            side = low if nearer_low else high
+            if alone and feature != "layer":
+                choices.append(f"the {nth} from the {side}")
+            else:
+                choices.append(f"the one in the {nth} {noun} from the {side}")
+        return self.rng.choice(choices) if choices else None
+
+    def _with_extra(self, phrase: str, about: Topic, target: SceneObject) -> str:
+        asked = about.name if about.kind == "attribute" else "color" if about.kind == "colour" else ""
+        facts = [v for k, v in sorted(target.categorical().items()) if k != asked]
         if not facts:
             return phrase
         return f"the {self.rng.choice(facts)} one, {phrase}"
-
-
-def _value_of(target: SceneObject, feature: str) -> str | None:
-    if feature == "category":
-        return target.category
-    if feature.startswith("attr:"):
-        value = target.attributes.get(feature[5:])
-        return value if isinstance(value, str) else None
-    if feature == "basic_color":
-        from whichone.features.colors import basic_color
-
-        color = target.attributes.get("color")
-        return basic_color(color) if isinstance(color, str) else None
-    return None
