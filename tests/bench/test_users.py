@@ -87,24 +87,25 @@ def test_a_label_that_misses_the_target_is_its_own_failure() -> None:
     assert play(episode, TreeSession(plan), OptionsUser(), "objects").success
 
 
-@pytest.mark.parametrize("seed", range(6))
-def test_free_answers_are_the_users_own_true_words(seed: int) -> None:
+def test_free_answers_are_the_users_own_true_words() -> None:
     """Every kind of ordered label is answered in the user's words, not by repeating it."""
     context = FeatureContext(PYRAMID)
     space = QuestionSpace(PYRAMID, PYRAMID.requests[0].targets, max_options=3)
     said: set[str] = set()
-    for split in space.splits(space.full):
-        if split.feature not in ("layer", "axis:x", "axis:y"):
-            continue
-        question = space.question(split)
-        in_play = [PYRAMID.get(i) for i in sorted(question.candidates)]
-        for target in in_play:
-            answer = FreeUser(seed=seed).answer(question, in_play, target, context)
-            assert isinstance(answer, UserAnswer) and answer.option is None
-            assert answer.meant is not None and target.id in question.options[answer.meant].members
-            said.add(answer.text)
-            assert answer.text not in {o.label for o in question.options}
+    for seed in range(6):
+        for split in space.splits(space.full):
+            if split.feature not in ("layer", "axis:x", "axis:y"):
+                continue
+            question = space.question(split)
+            in_play = [PYRAMID.get(i) for i in sorted(question.candidates)]
+            for target in in_play:
+                answer = FreeUser(seed=seed).answer(question, in_play, target, context)
+                assert isinstance(answer, UserAnswer) and answer.option is None
+                assert answer.meant is not None and target.id in question.options[answer.meant].members
+                said.add(answer.text)
+                assert answer.text not in {o.label for o in question.options}
     assert any("from the" in text for text in said)  # places counted from an end, in its words
+    assert any("one of the ones" in text or "middle ones" in text for text in said)  # and groups
 
 
 def test_free_user_robot_dialogue_reaches_every_target() -> None:

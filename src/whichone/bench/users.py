@@ -28,7 +28,7 @@ from whichone.features.levels import cluster_levels
 from whichone.features.naming import referring_expression
 from whichone.features.question import IsObject, Question, select
 from whichone.features.values import FeatureContext
-from whichone.phrasing.labels import ordinal_digits
+from whichone.phrasing.labels import ordinal, ordinal_digits
 from whichone.scene import TABLE, SceneObject
 
 LABEL_MISFIT = "label does not denote the target"
@@ -123,6 +123,12 @@ _SIDES = {"axis:x": ("left", "right", "column"), "axis:y": ("front", "back", "ro
 _NUMBER_ENDS = {"size": ("smallest", "largest"), "height": ("shortest", "tallest"),
                 "weight": ("lightest", "heaviest"), "length": ("shortest", "longest"),
                 "width": ("narrowest", "widest")}
+_GROUPS = {  # feature -> several at the low end, at the high end
+    "axis:x": ("one of the ones on the left", "one of the ones on the right"),
+    "axis:y": ("one of the ones at the front", "one of the ones at the back"),
+    "layer": ("one of the lower ones", "one of the upper ones"),
+    "size": ("one of the smaller ones", "one of the bigger ones"),
+}
 _WRAP = ("{}", "{}, please", "I'd like {}", "it's {}", "{} I think", "hmm, {}")
 _YES = ("yes", "yes, that one", "that's it", "yes please")
 _NO = ("no", "no, another one", "not that one", "no, a different one")
@@ -171,7 +177,9 @@ class FreeUser:
         if about.kind == "support":
             return self._support(target, context) or label
         if about.kind in ("axis:x", "axis:y", "layer", "number"):
-            return self._place(about, in_play, target, context) or label
+            reader = LabelReader(context.scene, context)
+            option = reader.denoted(QuestionWords.of(question), index, in_play) or frozenset({target.id})
+            return self._place(about, in_play, target, context, option) or label
         return label  # a region of the table: its name is how a person says it
 
     def _support(self, target: SceneObject, context: FeatureContext) -> str | None:
@@ -185,7 +193,7 @@ class FreeUser:
         return None if name is None else f"the one {relation} {name}"
 
     def _place(self, about: Topic, in_play: Sequence[SceneObject], target: SceneObject,
-               context: FeatureContext) -> str | None:
+               context: FeatureContext, option: frozenset[str]) -> str | None:
         """Where the target stands among those in play, counted as a person would: objects
         when each stands apart, else columns, rows, layers or values."""
         feature = about.kind if about.kind != "number" else f"ordinal:{about.name}"
@@ -201,7 +209,7 @@ class FreeUser:
         count = max(levels) + 1
         mine = levels[[o.id for o in in_play].index(target.id)]
         alone = count == len(in_play)
-        choices: list[str] = []
+        choices: list[str] = self._group_phrases(about, feature, levels, [o.id for o in in_play], option)
         end_words = _ENDS.get(about.name if about.kind == "number" else feature)
         if end_words is not None:
             if mine == 0:
@@ -211,7 +219,8 @@ class FreeUser:
             elif count % 2 and mine == count // 2:
                 choices.extend(end_words[2])
         nearer_low = mine <= count - 1 - mine
-        nth = ordinal_digits(mine + 1 if nearer_low else count - mine)
+        place = mine + 1 if nearer_low else count - mine
+        nth = ordinal_digits(place) if self.rng.random() < 0.5 or place > 20 else ordinal(place)
         at_end = mine in (0, count - 1)
         if about.kind == "number":
             low, high = _NUMBER_ENDS.get(about.name, ("lowest", "highest"))
@@ -230,6 +239,25 @@ class FreeUser:
             else:
                 choices.append(f"the one in the {nth} {noun} from the {side}")
         return self.rng.choice(choices) if choices else None
+
+    @staticmethod
+    def _group_phrases(about: Topic, feature: str, levels: list[int], ids: list[str],
+                       option: frozenset[str]) -> list[str]:
+        """'One of the middle ones', 'one of the ones on the left': true when the option the
+        user means holds every object at that end (or in the middle) and more."""
+        count = max(levels) + 1
+        at = {level: {i for i, lv in zip(ids, levels, strict=True) if lv == level} for level in range(count)}
+        middle = {count // 2} if count % 2 else {count // 2 - 1, count // 2}
+        out = []
+        if count >= 3 and all(at[level] <= option for level in middle) and len(option) > len(
+                set().union(*(at[level] for level in middle))):
+            out.append("one of the middle ones")
+        words = _GROUPS.get(about.name if about.kind == "number" else feature)
+        if words is not None and count >= 3:
+            for level, said in ((0, words[0]), (count - 1, words[1])):
+                if at[level] <= option and len(option) > len(at[level]):
+                    out.append(said)
+        return out
 
     def _with_extra(self, phrase: str, about: Topic, target: SceneObject) -> str:
         asked = about.name if about.kind == "attribute" else "color" if about.kind == "colour" else ""
