@@ -14,6 +14,7 @@ import pytest
 
 from whichone.features.label_reader import LabelReader, QuestionWords, topic
 from whichone.features.question import Question
+from whichone.features.space import QuestionSpace
 from whichone.features.values import FeatureContext
 from whichone.generate import generate_scene
 from whichone.planners import Plan, Problem, make
@@ -166,3 +167,29 @@ def test_words_that_count_objects_across_a_tie_denote_nothing() -> None:
     assert reader.denoted(objects, 0, in_play) == {"a", "b"}
     assert reader.denoted(QuestionWords("Which one by size: smallest or largest?", ("smallest", "largest")),
                           0, in_play) is None
+
+
+HUES = """
+name: hues
+description: A blue cup, a navy cup and a red cup in a row.
+requests: [{text: a cup, targets: [b, n, r]}]
+objects:
+  - {id: b, category: cup, position: [0.0, 0.3, 0.05], color: blue}
+  - {id: n, category: cup, position: [0.1, 0.3, 0.05], color: navy}
+  - {id: r, category: cup, position: [0.2, 0.3, 0.05], color: red}
+"""
+
+
+def test_blue_is_not_asked_while_navy_hides_in_another_colour() -> None:
+    scene = parse_scene(HUES)
+    space = QuestionSpace(scene, ("b", "n", "r"), max_options=2, families={"attribute"})
+    splits = space.splits(space.full, distinct=False)
+    asked = {tuple(o.label for o in space.question(s).options) for s in splits}
+    assert ("blue", "another colour") not in asked  # a person wanting the navy cup would say blue
+    assert ("navy", "another colour") in asked and ("red", "another colour") in asked
+    reader = LabelReader(scene)
+    in_play = list(scene.objects)
+    hue = QuestionWords("Which colour: blue or red?", ("blue", "red"))  # the attr baseline's basic colours
+    assert reader.denoted(hue, 0, in_play) == {"b", "n"}
+    exact = QuestionWords("Which colour: blue, navy or red?", ("blue", "navy", "red"))
+    assert reader.denoted(exact, 0, in_play) == {"b"}
