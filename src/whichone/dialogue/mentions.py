@@ -121,6 +121,9 @@ def find_mentions(tokens: Sequence[str], vocabulary: Vocabulary, asked: Question
     if asked is not None:
         found.extend(_yes_no_mentions(tokens, asked))
     said = [m for m in found if m.priority == 0]
+    if said and _inside_a_longer_rank(said[0], found):
+        found.remove(said[0])  # "smallest" in "the 2nd smallest": the longer phrase is what was said
+        said = []
     if said:  # what overlaps the label said, about the same feature, is that label misread
         label_span = set(range(said[0].start, said[0].end))
         found = [m for m in found if m.priority == 0 or m.feature != said[0].feature
@@ -135,6 +138,12 @@ def find_mentions(tokens: Sequence[str], vocabulary: Vocabulary, asked: Question
         chosen.append(mention)
     chosen.sort(key=lambda m: m.start)
     return [_negate(m, tokens, taken) for m in chosen]
+
+
+def _inside_a_longer_rank(label: Mention, found: Sequence[Mention]) -> bool:
+    """Whether an ordinal or count about the asked feature spans the label and more."""
+    return any(isinstance(m.descriptor, RankWords) and not m.descriptor.vague and m.feature == label.feature
+               and m.start <= label.start and m.end >= label.end and m.length > label.length for m in found)
 
 
 def _negate(mention: Mention, tokens: Sequence[str], taken: set[int]) -> Mention:
@@ -277,7 +286,7 @@ def _middle_feature(
 def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End) -> Mention:
     """Widen the mention around its end word with counts and ordinals.
 
-    Forms: "2nd (row) from the front", "2nd largest", "2nd to 4th from the left",
+    Forms: "2nd (row) from the front", "2nd largest", "2nd to 4th (or 2nd or 3rd) from the left",
     "rows 2 to 4 from the front", "(one of) the 2 on the left", "the 2 back rows",
     "the 3 smallest", "the middle 3 (rows)", and the bare word.
     """
@@ -296,13 +305,13 @@ def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End
             n = words.ordinal_value(tokens[j - 1]) if j > 0 else None
             if n is not None:
                 nth, first = n, j - 1
-                if first >= 2 and tokens[first - 1] == "to":
+                if first >= 2 and tokens[first - 1] in ("to", "or"):
                     lo = _number(tokens[first - 2])
                     if lo is not None:
                         nth, to_nth, first = lo, n, first - 2
                         if first > 0 and words.LEVEL_NOUNS.get(tokens[first - 1]) == feature:
                             first -= 1
-            elif j >= 3 and tokens[j - 2] == "to":
+            elif j >= 3 and tokens[j - 2] in ("to", "or"):
                 lo, hi = _number(tokens[j - 3]), _number(tokens[j - 1])
                 if lo is not None and hi is not None:
                     nth, to_nth, first = lo, hi, j - 3
@@ -315,7 +324,7 @@ def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End
         k = words.number_value(tokens[start - 1])
         if n is not None:
             nth, first = n, start - 1
-            if start >= 3 and tokens[start - 2] == "to":
+            if start >= 3 and tokens[start - 2] in ("to", "or"):
                 lo = words.ordinal_value(tokens[start - 3])
                 if lo is not None:
                     nth, to_nth, first = lo, n, start - 3
