@@ -12,9 +12,6 @@ from whichone.generate import LAYOUTS, generate_scene
 from whichone.planners import Plan, Problem, make, registered
 from whichone.scene import Scene
 
-sizes: list[int] = []
-
-
 def resting_closure(scene: Scene, target: str) -> set[str]:
     """Written here from rests_on/in alone: what transitively rests on the target or on a
     container holding it, minus what travels with it."""
@@ -60,13 +57,16 @@ def check_leaves(scene: Scene, plan: Plan) -> None:
     k=st.integers(2, 4),
     share=st.floats(0.3, 1.0),
 )
+# The examples always run, whatever hypothesis draws: the largest size on the layouts that
+# stack, and the smallest sizes (one candidate: no question; two: one yes/no).
 @example(seed=7, n=40, layout="pyramid", k=3, share=1.0)
 @example(seed=8, n=40, layout="stacks", k=2, share=1.0)
 @example(seed=9, n=40, layout="mixed", k=4, share=0.9)
 @example(seed=10, n=40, layout="grid", k=3, share=1.0)
+@example(seed=11, n=1, layout="line", k=2, share=1.0)
+@example(seed=12, n=2, layout="stacks", k=3, share=1.0)
 def test_planners_on_generated_scenes(seed: int, n: int, layout: str, k: int, share: float) -> None:
     scene = generate_scene(seed, n, layout)
-    sizes.append(n)
     rng = random.Random(seed)
     ids = [o.id for o in scene.objects]
     candidates = tuple(sorted(rng.sample(ids, max(1, round(share * n)))))
@@ -83,8 +83,3 @@ def test_planners_on_generated_scenes(seed: int, n: int, layout: str, k: int, sh
     for name, plan in plans.items():
         assert optimal.expected_questions <= plan.expected_questions + 1e-9, name
 
-
-def test_generated_sizes_were_varied() -> None:
-    """Runs after the property test in file order: it must have tried large scenes too."""
-    if sizes:
-        assert max(sizes) == 40 and min(sizes) <= 5

@@ -6,6 +6,7 @@ the CLI and the benchmark list and construct them the same way.
 
 from __future__ import annotations
 
+import inspect
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -140,14 +141,34 @@ def register(name: str, description: str, factory: Callable[..., Planner]) -> No
 
 
 def make(name: str, **options: Any) -> Planner:
-    """Build the planner registered under `name`."""
+    """Build the planner registered under `name`.
+
+    Options are checked against the factory's signature before it runs, so a bad option
+    is a `RequestError` naming it, while an error raised inside the constructor (a
+    `TypeError` from a bug included) comes out as it is, not disguised as a bad option.
+    """
     spec = _REGISTRY.get(name)
     if spec is None:
         raise UnknownNameError("planner", name, sorted(_REGISTRY))
+    problem = _option_problem(spec.factory, options)
+    if problem:
+        raise RequestError(f"planner {name!r} does not take these options: {problem}")
+    return spec.factory(**options)
+
+
+def _option_problem(factory: Callable[..., Planner], options: dict[str, Any]) -> str:
+    """Why `options` do not fit the factory's parameters, or "" when they do."""
     try:
-        return spec.factory(**options)
+        signature = inspect.signature(factory)
+    except (TypeError, ValueError):  # no signature to read (a builtin): let the call decide
+        return ""
+    try:
+        signature.bind(**options)
     except TypeError as exc:
-        raise RequestError(f"planner {name!r} does not take these options: {exc}") from None
+        accepted = [p.name for p in signature.parameters.values()
+                    if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)]
+        return f"{exc} (it takes: {', '.join(accepted) or 'no options'})"
+    return ""
 
 
 def registered() -> list[PlannerSpec]:
