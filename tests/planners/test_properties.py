@@ -12,6 +12,7 @@ from whichone.generate import LAYOUTS, generate_scene
 from whichone.planners import Plan, Problem, make, registered
 from whichone.scene import Scene
 
+
 def resting_closure(scene: Scene, target: str) -> set[str]:
     """Written here from rests_on/in alone: what transitively rests on the target or on a
     container holding it, minus what travels with it."""
