@@ -4,18 +4,23 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from dataclasses import replace
+
 from whichone.bench.episodes import Episode, episodes
+from whichone.bench.mapping import TruthMap, map_objects
 from whichone.bench.robot import Ask, Finish, TreeSession, Turn
-from whichone.bench.scoring import play
+from whichone.bench.scoring import judge, play
 from whichone.bench.users import FreeUser, OptionsUser
 from whichone.features.space import QuestionSpace
 from whichone.planners import Problem, make
 from whichone.planners.tree import Action
+from whichone.scene import Scene
 from whichone.scene_io import load_scene
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 SNACK = load_scene(EXAMPLES / "snack-table.yaml")
 BOOKS = load_scene(EXAMPLES / "book-stack.yaml")
+PYRAMID = load_scene(EXAMPLES / "plum-pyramid.yaml")
 
 
 class Scripted:
@@ -113,8 +118,87 @@ def test_free_user_never_reveals_the_option() -> None:
 
 def test_text_mode_replays_answers_on_the_truth() -> None:
     plan = make("optimal").plan(Problem(SNACK, SNACK.requests[0].targets, max_options=3))
-    outcome = play(apple(), TreeSession(plan), OptionsUser(), "text")
+    outcome = play(apple(), TreeSession(plan), OptionsUser(), "text", to_truth=TruthMap.identity(SNACK))
     assert outcome.success
-    # Text mode counts moves: the apple has one blocker.
-    wrong_moves = play(apple(), Scripted([deliver("x")]), OptionsUser(), "text")
-    assert not wrong_moves.success
+    # Without a map of the robot's objects onto the truth, nothing it delivers maps.
+    unmapped = play(apple(), Scripted([deliver("x")]), OptionsUser(), "text")
+    assert not unmapped.success
+
+
+# -- text mode: the robot's own objects, mapped onto the truth -----------------------------
+
+def as_read(truth: Scene) -> Scene:
+    """The truth as a reader might give it back: its own ids ("r-..."), categories in
+    another case and number, its own spacing; links kept."""
+    def rid(i: str) -> str:
+        return f"r-{i}"
+
+    objects = tuple(replace(o, id=rid(o.id), category=o.category.title() + "s",
+                            position=(o.x * 1.7 + 0.3, o.y * 0.8 - 0.1, o.z * 1.1),
+                            rests_on=tuple(rid(b) for b in o.rests_on),
+                            inside=rid(o.inside) if o.inside else None) for o in truth.objects)
+    return Scene(truth.name, truth.description, objects)
+
+
+def text_judge(truth: Scene, target: str, finish: Finish, to_truth: TruthMap | None) -> tuple[bool, str]:
+    outcome = judge(Episode(truth, 0, target), finish, 2, "text", [target], to_truth)
+    return outcome.success, outcome.failure or ""
+
+
+PYRAMID_MAP = map_objects(as_read(PYRAMID), PYRAMID, wordnet=False)
+
+
+def test_the_audits_wrong_delivery_fails_as_unmapped() -> None:
+    """The issue's case: two moves of anything and a delivery of something unknown."""
+    finish = deliver("some-other-object", "anything", "anything")
+    ok, failure = text_judge(PYRAMID, "p-b-00", finish, None)
+    assert not ok and failure == "delivered some-other-object, which maps to no object of the ground truth"
+    ok, failure = text_judge(PYRAMID, "p-b-00", finish, PYRAMID_MAP)  # a map does not help either
+    assert not ok and "some-other-object, which maps to no object" in failure
+
+
+def test_text_mode_right_delivery_with_its_blockers_topmost_first_succeeds() -> None:
+    finish = deliver("r-p-b-00", "r-p-t-00", "r-p-m-00")
+    assert text_judge(PYRAMID, "p-b-00", finish, PYRAMID_MAP) == (True, "")
+
+
+def test_text_mode_wrong_object_fails_naming_what_it_maps_to() -> None:
+    ok, failure = text_judge(PYRAMID, "p-b-00", deliver("r-p-b-01", "r-p-t-00", "r-p-m-00"), PYRAMID_MAP)
+    assert not ok and failure == "delivered r-p-b-01 (the truth's p-b-01), not p-b-00"
+
+
+def test_text_mode_moving_a_non_blocker_fails() -> None:
+    ok, failure = text_judge(PYRAMID, "p-b-00", deliver("r-p-b-00", "r-p-t-00", "r-p-m-03"), PYRAMID_MAP)
+    assert not ok and failure == "moved r-p-m-03 (the truth's p-m-03), which is not a blocker of p-b-00"
+
+
+def test_text_mode_moving_an_unmapped_object_fails() -> None:
+    ok, failure = text_judge(PYRAMID, "p-b-00", deliver("r-p-b-00", "r-p-t-00", "ghost"), PYRAMID_MAP)
+    assert not ok and failure == "moved ghost, which maps to no object of the ground truth"
+
+
+def test_text_mode_moves_out_of_order_fail() -> None:
+    ok, failure = text_judge(PYRAMID, "p-b-00", deliver("r-p-b-00", "r-p-m-00", "r-p-t-00"), PYRAMID_MAP)
+    assert not ok and failure == "moved p-m-00 while p-t-00 still rested on it"
+
+
+def test_text_mode_too_few_moves_fail() -> None:
+    ok, failure = text_judge(PYRAMID, "p-b-00", deliver("r-p-b-00", "r-p-t-00"), PYRAMID_MAP)
+    assert not ok and failure == "did not move away p-m-00"
+    ok, failure = text_judge(PYRAMID, "p-b-00", deliver("r-p-b-00", "r-p-t-00", "r-p-t-00", "r-p-m-00"),
+                             PYRAMID_MAP)
+    assert not ok and failure == "moved r-p-t-00 (the truth's p-t-00) twice"
+
+
+def test_text_mode_answers_must_still_single_out_the_target_on_the_truth() -> None:
+    outcome = judge(Episode(PYRAMID, 0, "p-b-00"), deliver("r-p-b-00", "r-p-t-00", "r-p-m-00"), 2, "text",
+                    ["p-b-00", "p-b-01"], PYRAMID_MAP)
+    assert not outcome.success and outcome.failure == "the answers leave 2 objects on the ground truth"
+
+
+def test_text_mode_delivering_the_container_of_the_target_succeeds() -> None:
+    books = map_objects(as_read(BOOKS), BOOKS, wordnet=False)
+    egg = Episode(BOOKS, 1, "egg-1")
+    assert judge(egg, deliver("r-pot-1", "r-lid-1"), 1, "text", ["egg-1"], books).success
+    lid = judge(egg, deliver("r-lid-1"), 1, "text", ["egg-1"], books)
+    assert not lid.success and lid.failure == "delivered r-lid-1 (the truth's lid-1), not egg-1"

@@ -16,6 +16,7 @@ from pathlib import Path
 from whichone.bench.dialogue import DialogueSession, session_model_use
 from whichone.bench.episodes import Episode, episodes, objects_view
 from whichone.bench.language_scores import LanguageScores, language_scores
+from whichone.bench.mapping import TruthMap, map_objects
 from whichone.bench.robot import Session, TreeSession
 from whichone.bench.scoring import Mode, play
 from whichone.bench.users import FreeUser, OptionsUser, SimulatedUser
@@ -23,7 +24,6 @@ from whichone.errors import BackendError, InputError, SceneError
 from whichone.features.space import placement_features
 from whichone.language.grounding import make_grounder
 from whichone.language.reading import ReadScene
-from whichone.language.scoring import score
 from whichone.llm.backend import Backend, stats_of
 from whichone.pipeline import PlanSettings, plan_for, plan_targets, read_scene
 from whichone.planners import Plan
@@ -86,6 +86,7 @@ class RobotPlan:
     tokens: int = 0
     avoid: frozenset[str] = frozenset()
     truth_start: tuple[str, ...] | None = None  # text mode: the true objects its candidates stand for
+    to_truth: TruthMap | None = None  # text mode: its objects mapped onto the true ones
 
 
 _BACKENDS: dict[str, Backend | None] = {}
@@ -124,15 +125,15 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
         view = objects_view(scene) if read is None else read.scene
         plan = plan_for(view, request.text, settings_for(planner, config), backend, read).plan
     used = stats.since(before) if stats and before else None
-    truth_start = None
-    if read is not None:  # match the robot's objects to the true ones, as reading is scored
-        to_truth = dict(score(read, scene).matched)
-        truth_start = tuple(to_truth[c] for c in plan.candidates if c in to_truth)
+    truth_start = to_truth = None
+    if read is not None:  # map the robot's objects onto the true ones, for replay and judge
+        to_truth = map_objects(read.scene, scene, read.assumed_features)
+        truth_start = tuple(dict.fromkeys(t for c in plan.candidates if (t := to_truth.truth(c)) is not None))
     return RobotPlan(plan, view, request.text, time.perf_counter() - started,
                      model_calls=used.generations if used else 0,
                      tokens=used.total_tokens if used else 0,
                      avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
-                     truth_start=truth_start)
+                     truth_start=truth_start, to_truth=to_truth)
 
 
 def make_user(config: BenchConfig, salt: int) -> SimulatedUser:
@@ -175,7 +176,8 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
             plans[episode.request_index] = robot
             planning, calls, tokens = robot.seconds, robot.model_calls, robot.tokens
         session = make_session(robot, config)
-        outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start)
+        outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start,
+                       robot.to_truth)
         calls_in_talk, tokens_in_talk = session_model_use(session)
         records.append(EpisodeRecord(
             scene=scene.name, request_index=episode.request_index, request=episode.request,

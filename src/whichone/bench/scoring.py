@@ -1,10 +1,12 @@
-"""Run one episode and judge it exactly as SCENES.md says.
+"""Run one episode and judge it (docs/scenes.md, "How episodes are scored").
 
-Objects mode: the robot's ids are the ground truth's; it succeeds when it delivers the
-target (or the container holding it) with one candidate left, after moving away every
-blocker, none while something still rests on it. Text mode: the robot's objects are its
-own; the answered questions are replayed on the ground truth and must single out the
-target, and the robot must move away as many objects as the target has blockers.
+The robot's objects are mapped onto the ground truth's (objects mode: the same ids; text
+mode: `whichone.bench.mapping`, the objects it read paired explicitly with the true ones).
+An episode succeeds when the robot, with one candidate left, delivers an object that
+maps to the target (or to a container holding it), after moving away objects that map
+to the target's blockers, all of them, each once, topmost first. A delivered or moved
+object that maps to nothing is a failure named as such. In text mode the answered
+questions are also replayed on the ground truth and must single out the target.
 A `targets: []` request succeeds when the robot says nothing fits and delivers nothing.
 """
 
@@ -15,6 +17,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from whichone.bench.episodes import Episode
+from whichone.bench.mapping import TruthMap
 from whichone.bench.robot import Finish, Session
 from whichone.bench.users import SimulatedUser
 from whichone.features.question import Meaning, select
@@ -37,11 +40,12 @@ class Outcome:
 
 
 def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
-         truth_start: Sequence[str] | None = None) -> Outcome:
+         truth_start: Sequence[str] | None = None, to_truth: TruthMap | None = None) -> Outcome:
     """Let the simulated user answer the robot until it finishes, then judge.
 
     Text mode replays each answer on the ground truth, starting from `truth_start`: the
-    true objects that the robot's own candidates stand for (default: the targets).
+    true objects that the robot's own candidates stand for (default: the targets), and
+    judges the actions through `to_truth` (no map: no robot object maps to anything).
     """
     scene = episode.scene
     context = FeatureContext(scene)
@@ -52,7 +56,7 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
     for _ in range(MAX_TURNS):
         turn = session.turn()
         if isinstance(turn, Finish):
-            return judge(episode, turn, questions, mode, truth_in_play)
+            return judge(episode, turn, questions, mode, truth_in_play, to_truth)
         questions += 1
         if target is None:
             return Outcome(False, questions, "asked a question although nothing fits", None, ())
@@ -89,8 +93,11 @@ def _replay(session: Session, meant: Meaning, truth_in_play: list[str], start: l
 
 
 def judge(episode: Episode, finish: Finish, questions: int, mode: Mode,
-          truth_in_play: list[str]) -> Outcome:
+          truth_in_play: list[str], to_truth: TruthMap | None = None) -> Outcome:
+    """The outcome of the robot's last turn. In objects mode the robot's ids are the
+    truth's; in text mode `to_truth` maps them, and without it nothing maps."""
     scene = episode.scene
+    mapping = TruthMap.identity(scene) if mode == "objects" else (to_truth or TruthMap({}))
     moved = tuple(a.object for a in finish.actions if a.action == "move away")
     deliveries = [a.object for a in finish.actions if a.action == "deliver"]
     delivered = deliveries[-1] if deliveries else None
@@ -112,19 +119,46 @@ def judge(episode: Episode, finish: Finish, questions: int, mode: Mode,
         return fail(f"delivered while {len(finish.candidates)} candidates remained")
     if len(deliveries) > 1 or finish.actions[-1].action != "deliver":
         return fail("delivery is not the last and only delivery")
-    blockers = scene.blockers(episode.target)
-    if mode == "text":
-        if truth_in_play != [episode.target]:
-            return fail(f"the answers leave {len(truth_in_play)} objects on the ground truth")
-        if len(moved) != len(blockers):
-            return fail(f"moved {len(moved)} objects; the target has {len(blockers)} blockers")
-        return Outcome(True, questions, None, delivered, moved)
-    if delivered not in _holders(scene, episode.target):
-        return fail(f"delivered {delivered}, not {episode.target}")
-    problem = _unmoved_or_out_of_order(scene, blockers, moved)
+    true_delivered = mapping.truth(delivered)
+    if true_delivered is None:
+        return fail(f"delivered {_named(delivered, mode)}, which maps to no object of the ground truth"
+                    f"{_why(mapping)}")
+    if true_delivered not in _holders(scene, episode.target):
+        return fail(f"delivered {_named(delivered, mode, true_delivered)}, not {episode.target}")
+    problem = _wrong_moves(scene, episode.target, moved, mapping, mode)
     if problem:
         return fail(problem)
+    if mode == "text" and truth_in_play != [episode.target]:
+        return fail(f"the answers leave {len(truth_in_play)} objects on the ground truth")
     return Outcome(True, questions, None, delivered, moved)
+
+
+def _named(robot_id: str, mode: Mode, truth_id: str | None = None) -> str:
+    """A robot id, with the true object it maps to when that is another id (text mode)."""
+    if mode == "objects" or truth_id is None or truth_id == robot_id:
+        return robot_id
+    return f"{robot_id} (the truth's {truth_id})"
+
+
+def _why(mapping: TruthMap) -> str:
+    return f" ({'; '.join(mapping.notes)})" if mapping.notes else ""
+
+
+def _wrong_moves(scene: Scene, target: str, moved: tuple[str, ...], mapping: TruthMap, mode: Mode) -> str:
+    """Why the moves are wrong: one maps to nothing or to no blocker, one is moved twice,
+    a blocker is left, or one is moved while another still rests on it; "" when right."""
+    blockers = scene.blockers(target)
+    true_moved: list[str] = []
+    for obj in moved:
+        truth = mapping.truth(obj)
+        if truth is None:
+            return f"moved {obj}, which maps to no object of the ground truth{_why(mapping)}"
+        if truth not in blockers:
+            return f"moved {_named(obj, mode, truth)}, which is not a blocker of {target}"
+        if truth in true_moved:
+            return f"moved {_named(obj, mode, truth)} twice"
+        true_moved.append(truth)
+    return _unmoved_or_out_of_order(scene, blockers, tuple(true_moved))
 
 
 def _holders(scene: Scene, target: str) -> set[str]:

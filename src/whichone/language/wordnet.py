@@ -178,6 +178,20 @@ class WordNet:
             found = self._reader.synsets(key, pos="n")
             return tuple(Sense(str(s.name()), str(s.lexname())) for s in found)
 
+    def base_form(self, word: str) -> str | None:
+        """The noun's base form by WordNet's morphology, preferring a form other than the word
+        ('plums' -> 'plum', 'glasses' -> 'glass', 'teeth' -> 'tooth': morphy alone keeps
+        'glasses', itself a noun), or None if WordNet knows no such noun."""
+        key = "_".join(word.lower().split())
+        if not key:
+            return None
+        with self._lock:
+            forms = [str(f) for f in self._reader._morphy(key, "n")]
+        others = [f for f in forms if f != key] or forms
+        if not others:
+            return None
+        return min(others, key=lambda f: (len(f), f)).replace("_", " ")
+
     def knows(self, phrase: str) -> bool:
         return bool(self.senses(phrase))
 

@@ -1,0 +1,242 @@
+"""Map the robot's objects (text mode: the ones it read) onto the ground truth's, explicitly.
+
+The judge needs to know which true object the robot delivered and moved, so every read
+object is paired with at most one true object, in stages, each over what is still
+unpaired:
+
+1. same category, compared as lemmas, case-insensitive ("Plums" is "plum");
+2. categories that are WordNet synonyms (share a noun sense), when WordNet is installed;
+3. one category is the other's head noun and its other words are an attribute value of
+   the other object ("orange juice" is the "juice" whose colour is orange);
+4. a container of something uncounted, by either name: the truth writes "a bottle of
+   water" as one object (`category: water` with `container: bottle`, or `category:
+   bottle` with `contents: water`) where a reader may read two; the read container maps
+   to the true object its contents map to, or else by the second name.
+
+Within each stage and kind, both sides are sorted alike and paired in that order, and
+only when the counts agree: with three cups read and four true, nothing says which is
+which, so none is paired and `notes` says why. The sort key is first the attributes
+both sides state for every object of the kind, with the same values (categorical values
+as they are, numbers as ranks), leaving out the features the reader assumed rather
+than read; then the order within the arrangement (layer, then front to back, then left
+to right, coordinates within 2 cm being one level). So "a big red car at the front left"
+is the big red car even where the reader's layout puts it second from the front. A read
+object left unpaired maps to nothing; delivering it is a failure of its own.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
+from whichone.features.values import FeatureContext
+from whichone.language.wordnet import WordNet, open_wordnet
+from whichone.scene import Scene, SceneObject
+
+CONTAINER_KEYS = ("container",)
+"""Attributes of a true object naming the container it comes in ("water" in a "bottle")."""
+CONTENTS_KEYS = ("contents",)
+"""Attributes of a true object naming what it holds ("bottle" of "water")."""
+
+
+@dataclass(frozen=True)
+class TruthMap:
+    """Robot id -> true id, the robot ids that map to nothing, and why some were not paired."""
+
+    pairs: Mapping[str, str]
+    unmapped: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()
+
+    def truth(self, robot_id: str) -> str | None:
+        return self.pairs.get(robot_id)
+
+    @staticmethod
+    def identity(scene: Scene) -> TruthMap:
+        """Objects mode: the robot sees the truth's own ids."""
+        return TruthMap({o.id: o.id for o in scene.objects})
+
+
+def lemma(phrase: str, wordnet: WordNet | None = None) -> str:
+    """The phrase lower-cased, spaced once, its last word in the singular ("Chocolate Bars")."""
+    words = phrase.lower().replace("-", " ").replace("_", " ").split()
+    if not words:
+        return ""
+    words[-1] = _singular(words[-1], wordnet)
+    return " ".join(words)
+
+
+def _singular(word: str, wordnet: WordNet | None) -> str:
+    if wordnet is not None:
+        base = wordnet.base_form(word)
+        if base:
+            return base
+    if len(word) > 4 and word.endswith("ies"):
+        return word[:-3] + "y"
+    if len(word) > 3 and word.endswith(("ches", "shes", "xes", "sses")):
+        return word[:-2]
+    if len(word) > 3 and word.endswith("s") and not word.endswith(("ss", "us", "is")):
+        return word[:-1]
+    return word
+
+
+@lru_cache(maxsize=1)
+def _wordnet() -> WordNet | None:
+    found = open_wordnet()
+    return found if isinstance(found, WordNet) else None
+
+
+def synonyms(a: str, b: str, wordnet: WordNet | None) -> bool:
+    """Whether two category phrases share a WordNet noun sense."""
+    if wordnet is None:
+        return False
+    mine = {s.name for s in wordnet.senses(a)}
+    return bool(mine) and bool(mine & {s.name for s in wordnet.senses(b)})
+
+
+def map_objects(robot: Scene, truth: Scene, assumed: frozenset[str] = frozenset(),
+                wordnet: WordNet | bool = True) -> TruthMap:
+    """Pair the robot's objects with the truth's. `assumed`: features whose values the
+    reader assumed ("attr:color", "ordinal:size"), not evidence of which is which;
+    `wordnet` True opens the installed one (none installed: synonyms are not compared)."""
+    net = _wordnet() if wordnet is True else (wordnet or None)
+    return _Mapper(robot, truth, net, assumed).run()
+
+
+class _Mapper:
+    def __init__(self, robot: Scene, truth: Scene, wordnet: WordNet | None, assumed: frozenset[str]) -> None:
+        self.robot, self.truth, self.wordnet, self.assumed = robot, truth, wordnet, assumed
+        self.pairs: dict[str, str] = {}
+        self.taken: set[str] = set()  # true ids paired in stages 1-3
+        self.notes: list[str] = []
+        self.robot_order = _arrangement_order(robot)
+        self.truth_order = _arrangement_order(truth)
+
+    def run(self) -> TruthMap:
+        self.stage(self.lemma_keys, self.lemma_keys)
+        self.synonym_stage()
+        self.stage(self.head_keys, self.head_keys)
+        self.container_stage()
+        unmapped = tuple(o.id for o in self.robot.objects if o.id not in self.pairs)
+        return TruthMap(dict(self.pairs), unmapped, tuple(dict.fromkeys(self.notes)))
+
+    def lemma_keys(self, obj: SceneObject) -> list[str]:
+        return [lemma(obj.category, self.wordnet)]
+
+    def head_keys(self, obj: SceneObject) -> list[str]:
+        """"orange juice" gives "juice|orange"; so does a "juice" whose colour is orange."""
+        words = lemma(obj.category, self.wordnet).split()
+        if not words:
+            return []
+        keys = [f"{words[-1]}|{' '.join(words[:-1])}"] if len(words) > 1 else []
+        keys.extend(f"{' '.join(words)}|{value.lower()}" for value in obj.categorical().values())
+        return keys
+
+    def free_robot(self) -> list[SceneObject]:
+        return [o for o in self.robot.objects if o.id not in self.pairs]
+
+    def free_truth(self) -> list[SceneObject]:
+        return [o for o in self.truth.objects if o.id not in self.taken]
+
+    def stage(self, robot_keys: Callable[[SceneObject], Iterable[str]],
+              truth_keys: Callable[[SceneObject], Iterable[str]]) -> None:
+        """Group both sides by key and pair each group in arrangement order, counts agreeing."""
+        mine = _group(self.free_robot(), robot_keys)
+        theirs = _group(self.free_truth(), truth_keys)
+        for key in sorted(set(mine) & set(theirs)):
+            self.pair(key, [o for o in mine[key] if o.id not in self.pairs],
+                      [o for o in theirs[key] if o.id not in self.taken])
+
+    def pair(self, key: str, mine: Sequence[SceneObject], theirs: Sequence[SceneObject],
+             take: bool = True) -> None:
+        if not mine or not theirs:
+            return
+        if len(mine) != len(theirs):
+            self.notes.append(f"{len(mine)} {key!r} read but {len(theirs)} in the truth: none of them paired")
+            return
+        mine_keys, their_keys = _attribute_keys(mine, theirs, self.assumed)
+        ordered_mine = sorted(mine, key=lambda o: (mine_keys[o.id], self.robot_order[o.id]))
+        ordered_theirs = sorted(theirs, key=lambda o: (their_keys[o.id], self.truth_order[o.id]))
+        for a, b in zip(ordered_mine, ordered_theirs, strict=True):
+            self.pairs[a.id] = b.id
+            if take:
+                self.taken.add(b.id)
+
+    def synonym_stage(self) -> None:
+        """Kinds named differently on each side: paired when exactly one read kind is alike."""
+        if self.wordnet is None:
+            return
+        mine = _group(self.free_robot(), self.lemma_keys)
+        theirs = _group(self.free_truth(), self.lemma_keys)
+        for true_key in sorted(theirs):
+            alike = [k for k in sorted(mine) if synonyms(k, true_key, self.wordnet)]
+            if len(alike) == 1:
+                self.pair(f"{alike[0]}/{true_key}", mine.pop(alike[0]), theirs[true_key])
+
+    def container_stage(self) -> None:
+        """A thing and its container read apart, one object in the truth: both map to it."""
+        second: dict[str, list[SceneObject]] = {}  # the other name -> true objects with it
+        for obj in self.truth.objects:
+            for key in (*CONTAINER_KEYS, *CONTENTS_KEYS):
+                name = obj.attributes.get(key)
+                if isinstance(name, str):
+                    second.setdefault(lemma(name, self.wordnet), []).append(obj)
+        if not second:
+            return
+        for obj in self.free_robot():  # first through what it holds or is held by
+            key = lemma(obj.category, self.wordnet)
+            near = [*self.robot.contents(obj.id), *([obj.inside] if obj.inside else [])]
+            fits = {self.pairs[n] for n in near if n in self.pairs} & {t.id for t in second.get(key, [])}
+            if len(fits) == 1:
+                self.pairs[obj.id] = fits.pop()
+        mine = _group(self.free_robot(), self.lemma_keys)
+        for key in sorted(set(mine) & set(second)):
+            named = {t for r, t in self.pairs.items() if lemma(self.robot.get(r).category, self.wordnet) == key}
+            self.pair(key, mine[key], [t for t in second[key] if t.id not in named], take=False)
+
+
+def _attribute_keys(mine: Sequence[SceneObject], theirs: Sequence[SceneObject], assumed: frozenset[str]
+                    ) -> tuple[dict[str, tuple[str, ...]], dict[str, tuple[str, ...]]]:
+    """Per object, the values of the attributes that can tell the objects of a kind apart
+    on both sides alike: stated on every object of both sides, not assumed, and with the
+    same values (categorical: the same multiset; numeric: as many distinct values, as ranks)."""
+    shared = set.intersection(*(set(o.attributes) for o in (*mine, *theirs)))
+    usable: list[tuple[str, bool]] = []
+    for key in sorted(shared):
+        numeric = [not isinstance(o.attributes[key], str) for o in (*mine, *theirs)]
+        if any(numeric) and not all(numeric):
+            continue
+        if f"{'ordinal' if numeric[0] else 'attr'}:{key}" in assumed:
+            continue
+        if numeric[0]:
+            if len({o.attributes[key] for o in mine}) == len({o.attributes[key] for o in theirs}):
+                usable.append((key, True))
+        elif sorted(str(o.attributes[key]).lower() for o in mine) == sorted(
+                str(o.attributes[key]).lower() for o in theirs):
+            usable.append((key, False))
+    return _keys(mine, usable), _keys(theirs, usable)
+
+
+def _keys(objects: Sequence[SceneObject], usable: Sequence[tuple[str, bool]]) -> dict[str, tuple[str, ...]]:
+    ranks = {key: sorted({float(o.attributes[key]) for o in objects}) for key, numeric in usable if numeric}
+    return {o.id: tuple(f"{ranks[key].index(float(o.attributes[key])):06d}" if numeric
+                        else str(o.attributes[key]).lower() for key, numeric in usable) for o in objects}
+
+
+def _group(objects: Iterable[SceneObject], keys: Callable[[SceneObject], Iterable[str]]
+           ) -> dict[str, list[SceneObject]]:
+    out: dict[str, list[SceneObject]] = {}
+    for obj in objects:
+        for key in dict.fromkeys(keys(obj)):
+            out.setdefault(key, []).append(obj)
+    return out
+
+
+def _arrangement_order(scene: Scene) -> dict[str, tuple[float, ...]]:
+    """Layer, front-to-back level, left-to-right level, height: the same for the same arrangement."""
+    context = FeatureContext(scene)
+    objects = scene.objects
+    xs = cluster_levels([o.x for o in objects], DEFAULT_TOLERANCE)
+    ys = cluster_levels([o.y for o in objects], DEFAULT_TOLERANCE)
+    return {o.id: (context.layer(o), ys[i], xs[i], o.z) for i, o in enumerate(objects)}
