@@ -49,7 +49,8 @@ def test_lemmas_of_irregular_plurals() -> None:
 def test_wordnet_lemmas_and_synonyms(tmp_path: Path) -> None:
     net = open_wordnet(cache=tmp_path)
     assert isinstance(net, WordNet)
-    assert lemma("glasses", net) == "glass" and lemma("knives", net) == "knife" and lemma("teeth", net) == "tooth"
+    assert lemma("glasses", net) == "glass" and lemma("knives", net) == "knife"
+    assert lemma("teeth", net) == "tooth"
     robot = scene(obj("r1", "cube", 0.0), obj("r2", "cube", 0.1))
     truth = scene(obj("t1", "block", 0.0), obj("t2", "block", 0.1))
     assert dict(map_objects(robot, truth, wordnet=net).pairs) == {"r1": "t1", "r2": "t2"}

@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from dataclasses import replace
+from pathlib import Path
 
 from whichone.bench.episodes import Episode, episodes
 from whichone.bench.mapping import TruthMap, map_objects
