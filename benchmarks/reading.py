@@ -2,7 +2,7 @@
 
     python benchmarks/reading.py [PATH ...] [--reader rules|model ...] [--llm SPEC]
 
-PATH is any scene file or folder of SCENES.md files (default: examples/ and
+PATH is any scene file or folder of docs/scenes.md files (default: examples/ and
 benchmarks/scenes/). Each reader reads only the file's `description`; its objects are
 matched to the file's ground-truth objects and scored (`whichone.language.scoring`):
 

@@ -1,4 +1,4 @@
-"""The scene model: objects, lookups and blockers (SCENES.md, "Blockers")."""
+"""The scene model: objects, lookups and blockers (docs/scenes.md, "Blockers")."""
 
 from __future__ import annotations
 
@@ -291,7 +291,7 @@ def supports(s: Scene, object_id: str) -> set[str]:
 
 
 def expected_blockers(s: Scene, target: str) -> set[str]:
-    """SCENES.md, computed independently: whatever rests, through any chain of rests_on links,
+    """docs/scenes.md, computed independently: whatever rests, through any chain of rests_on links,
     on the target or on a container holding it (at any depth); less the target itself, its
     containers and its contents, which travel with it, and what the target rests on."""
     containers: list[str] = []

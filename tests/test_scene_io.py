@@ -1,4 +1,4 @@
-"""Loading scene files (SCENES.md): every malformed input is refused with a clear message."""
+"""Loading scene files (docs/scenes.md): every malformed input is refused with a clear message."""
 
 from __future__ import annotations
 

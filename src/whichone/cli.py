@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 
 from whichone.bench import cli as bench_cli
 from whichone.dialogue import commands as chat_cli
-from whichone.errors import InputError, RequestError
+from whichone.errors import SCENE_FORMAT_HINT, InputError, RequestError, SceneError
 from whichone.pipeline import GroundedPlan, PlanSettings, plan_from_text, plan_targets
 from whichone.planners import Plan, registered
 from whichone.render.dot import write_dot
@@ -277,6 +277,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return COMMANDS[args.command](args)
     except InputError as exc:
         print(f"whichone: error: {exc}", file=sys.stderr)
+        if isinstance(exc, SceneError):
+            print(f"whichone: {SCENE_FORMAT_HINT}", file=sys.stderr)
         return 2
     except BrokenPipeError:
         return 0

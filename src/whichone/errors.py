@@ -30,6 +30,10 @@ class InputError(WhichoneError):
     """Input from the user that we refuse, with a message that says what to fix."""
 
 
+SCENE_FORMAT_HINT = "the scene file format is described in docs/scenes.md"
+"""Said after a scene error where a person reads it (CLI; bench lists skipped files)."""
+
+
 class SceneError(InputError):
     """A malformed scene: `source` is the file (or '<data>'), `field` the path inside it."""
 

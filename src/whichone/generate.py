@@ -1,6 +1,6 @@
 """Seeded generators of synthetic scenes: lines, grids, pyramids, stacks and mixtures.
 
-For property tests and benchmarks; every scene is valid under SCENES.md. The same
+For property tests and benchmarks; every scene is valid under docs/scenes.md. The same
 seed always gives the same scene (Gymnasium's `reset(seed=...)` contract).
 """
 

@@ -1,7 +1,7 @@
 """The scene model: objects on a table, the requests made about them, and blockers.
 
 Values only: loading and validation live in `whichone.scene_io`. Coordinates follow
-SCENES.md: metres, x to the right, y away from the user, z up.
+docs/scenes.md: metres, x to the right, y away from the user, z up.
 """
 
 from __future__ import annotations

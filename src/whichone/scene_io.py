@@ -1,4 +1,4 @@
-"""Read scene files (SCENES.md) from YAML or JSON, rejecting malformed ones clearly.
+"""Read scene files (docs/scenes.md) from YAML or JSON, rejecting malformed ones clearly.
 
 Every problem raises `SceneError` naming the file and the field path
 (``objects[3] (id 'p-b-02').rests_on``). YAML is read with duplicate keys refused, so
@@ -19,9 +19,16 @@ import yaml
 from whichone.errors import SceneError
 from whichone.scene import TABLE, AttributeValue, Request, Scene, SceneObject
 
-RESERVED_OBJECT_KEYS = ("id", "category", "position", "rests_on", "in")
+SCENE_KEYS = ("name", "description", "requests", "objects")
+"""The top-level fields, all required; other top-level keys are ignored."""
+REQUEST_KEYS = ("text", "targets")
+"""The fields of a request, both required; other keys are ignored."""
+REQUIRED_OBJECT_KEYS = ("id", "category", "position")
+RESERVED_OBJECT_KEYS = (*REQUIRED_OBJECT_KEYS, "rests_on", "in")
+"""Object keys that are not attributes; every other key (but a note key) is one."""
 NOTE_KEYS = frozenset({"note", "notes", "comment", "comments", "source", "provenance"})
-"""Object keys that carry notes, not attributes; so does any key starting with `_` or `x-`."""
+NOTE_PREFIXES = ("_", "x-")
+"""Object keys that carry notes, not attributes: `NOTE_KEYS` and any key starting so."""
 
 KEBAB = re.compile(r"^[a-z0-9]+(-[a-z0-9]+)*$")
 SCENE_SUFFIXES = (".yaml", ".yml", ".json")
@@ -124,7 +131,7 @@ def scene_from_data(data: Any, *, source: str = "<data>") -> Scene:
 
 
 def scene_to_data(scene: Scene) -> dict[str, Any]:
-    """The SCENES.md structure of a scene (inverse of `scene_from_data`)."""
+    """The docs/scenes.md structure of a scene (inverse of `scene_from_data`)."""
     return {
         "name": scene.name,
         "description": scene.description,
@@ -374,7 +381,7 @@ class _Validator:
 
 
 def _is_note(key: str) -> bool:
-    return key in NOTE_KEYS or key.startswith(("_", "x-"))
+    return key in NOTE_KEYS or key.startswith(NOTE_PREFIXES)
 
 
 def _find_cycle(objects: tuple[SceneObject, ...]) -> list[str]:

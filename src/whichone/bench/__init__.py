@@ -1,1 +1,1 @@
-"""The benchmark: every planner on the same scene files, with a simulated user (SCENES.md)."""
+"""The benchmark: every planner on the same scene files, with a simulated user (docs/scenes.md)."""

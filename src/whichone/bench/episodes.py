@@ -1,4 +1,4 @@
-"""Episodes as SCENES.md defines them, and what the robot is allowed to see of a scene."""
+"""Episodes as docs/scenes.md defines them, and what the robot is allowed to see of a scene."""
 
 from __future__ import annotations
 

@@ -110,7 +110,7 @@ def settings_for(planner: str, config: BenchConfig) -> PlanSettings:
 
 def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConfig,
                read: ReadScene | None = None) -> RobotPlan:
-    """Ground the request and plan, seeing only what SCENES.md allows for the mode."""
+    """Ground the request and plan, seeing only what docs/scenes.md allows for the mode."""
     started = time.perf_counter()
     request = scene.requests[request_index]
     backend = backend_for(config)

@@ -1,4 +1,4 @@
-"""Run one episode and judge it (docs/scenes.md, "How episodes are scored").
+"""Run one episode and judge it (docs/scenes.md, "How requests and targets are scored").
 
 The robot's objects are mapped onto the ground truth's (objects mode: the same ids; text
 mode: `whichone.bench.mapping`, the objects it read paired explicitly with the true ones).

@@ -8,6 +8,8 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
+from whichone.errors import SCENE_FORMAT_HINT
+
 
 def _pct(value: float | None) -> str:
     return "—" if value is None else f"{value:+.2f}%"
@@ -68,3 +70,5 @@ def print_report(data: dict[str, Any], console: Console | None = None) -> None:
         console.print(language)
     for problem in data["skipped"]:
         console.print(f"[yellow]skipped[/yellow] {problem}")
+    if data["skipped"]:
+        console.print(f"({SCENE_FORMAT_HINT})")

@@ -1,6 +1,6 @@
 """A session as plain data: everything needed to continue it, in one JSON-able model.
 
-The scene travels as SCENES.md data and every constraint as its meaning, so a session
+The scene travels as docs/scenes.md data and every constraint as its meaning, so a session
 stored by the service (or saved as a transcript) continues exactly after a restart. The
 pending question is not stored: it is re-derived from the candidates left and the plan
 basis, which are deterministic.
@@ -70,7 +70,7 @@ class SessionState(BaseModel):
 
     schema_version: int = 1
     mode: Mode
-    scene: dict[str, Any] = Field(description="the scene as SCENES.md data (the robot's own objects)")
+    scene: dict[str, Any] = Field(description="the scene as docs/scenes.md data (the robot's own objects)")
     request: str
     initial: list[str] = Field(description="the candidates the request left before any question")
     grounding: str = ""

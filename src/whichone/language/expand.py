@@ -1,4 +1,4 @@
-"""Expand object groups into objects with coordinates (SCENES.md frame, metres).
+"""Expand object groups into objects with coordinates (docs/scenes.md frame, metres).
 
 Each group is laid out on its own first (a row along x, a grid of rows front to back,
 a stack up z, a pyramid of centred layers whose objects rest on those below), then the

@@ -2,7 +2,7 @@
 
 The head gives the starting set; absolute modifiers (values, concepts, relations,
 exclusions) filter it; relative ones (larger, leftmost, second from the left, middle)
-then compare among what is left, as SCENES.md says ordinal attributes are compared.
+then compare among what is left, as docs/scenes.md says ordinal attributes are compared.
 Every step leaves a sentence for the reason; anything that could not be decided leaves
 a doubt, which makes the grounding unconfident.
 """

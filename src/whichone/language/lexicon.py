@@ -155,7 +155,7 @@ ORDINAL_WORDS: dict[str, OrdinalWord] = {
     **_ordinal_family(("width", "size"), "max", "wide broad|wider broader|widest broadest"),
     **_ordinal_family(("width", "size"), "min", "narrow thin|narrower thinner|narrowest thinnest"),
 }
-"""Relative words: compared among the candidates, as SCENES.md says numbers are."""
+"""Relative words: compared among the candidates, as docs/scenes.md says numbers are."""
 
 POSITION_WORDS: dict[str, tuple[Axis, Direction]] = {
     **dict.fromkeys(("leftmost", "left", "left-hand", "left-most"), ("x", "min")),

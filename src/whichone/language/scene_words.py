@@ -1,7 +1,7 @@
 """The closed word classes the scene reader knows; every other word may name an object.
 
 Adjectives map to an attribute (`color`, `size`, `material`, `pattern`, `state`, `shape`,
-`flavor`); size words are ordinal (SCENES.md: numbers compare only relatively). Words
+`flavor`); size words are ordinal (docs/scenes.md: numbers compare only relatively). Words
 not listed here are read as nouns where a noun can stand, so a category needs no list.
 (The request grounder keeps its own lists in `whichone.language.lexicon`.)
 """

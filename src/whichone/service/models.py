@@ -20,7 +20,7 @@ class SceneInput(BaseModel):
                                     description="plain English; read by the language layer (text mode)")
     objects: list[dict[str, Any]] | None = Field(
         default=None, min_length=1, max_length=2_000,
-        description="objects in the SCENES.md object shape: id, category, position [x, y, z] in metres, "
+        description="objects in the docs/scenes.md object shape: id, category, position [x, y, z] in metres, "
                     "optional rests_on, in and attributes (objects mode)")
     name: str = Field(default="posted-scene", pattern=r"^[a-z0-9]+(-[a-z0-9]+)*$",
                       description="a kebab-case name for the scene")
