@@ -11,11 +11,12 @@ than forcing the answer onto an option.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal, Protocol
 
 from whichone.dialogue import words
 from whichone.dialogue.mentions import Mention, OptionPick, Vocabulary, find_mentions, find_phrase
+from whichone.dialogue.ordinals import read_ordinals
 from whichone.dialogue.resolve import Resolution, resolve
 from whichone.features.question import Question
 from whichone.scene import SceneObject
@@ -83,14 +84,21 @@ def _blank(tokens: list[str], table: Sequence[tuple[str, ...]]) -> bool:
 def read_rules(
     text: str, asked: Question | None, in_play: Sequence[SceneObject], vocabulary: Vocabulary
 ) -> Interpretation:
-    """The deterministic matcher alone."""
-    original = words.tokens(text)
+    """The deterministic matcher alone. Phrases and unread words are quoted as typed."""
+    typed = words.typed_tokens(text)
+    original = [token for token, _ in typed]
     toks = list(original)
     found = {name: _blank(toks, table) for name, table in _SPECIALS}
     mentions = find_mentions(toks, vocabulary, asked)
+    counts = read_ordinals(toks, asked, in_play, vocabulary.context, mentions, [w for _, w in typed])
+    for extra in counts.mentions:  # a count read over a shorter mention replaces it
+        mentions = [m for m in mentions if not (extra.start <= m.start and m.end <= extra.end)]
+    mentions = sorted([*mentions, *counts.mentions], key=lambda m: m.start)
+    mentions = [replace(m, phrase=_as_typed(typed, m.start, m.end)) for m in mentions]
     resolution = resolve(mentions, asked, in_play, vocabulary.context)
-    covered = {i for m in mentions for i in range(m.start, m.end)}
-    unread = tuple(t for i, t in enumerate(toks) if t != "_" and i not in covered and t not in words.STOPWORDS)
+    covered = {i for m in mentions for i in range(m.start, m.end)} | counts.covered
+    unread = tuple(dict.fromkeys(typed[i][1] for i, t in enumerate(toks)
+                                 if t != "_" and i not in covered and t not in words.STOPWORDS))
     affirm = _affirm(original)
     correction = found["correction"]
     if found["restart"]:
@@ -105,8 +113,17 @@ def read_rules(
     for name in special:
         if found[name]:
             return Interpretation(name, "rules", 0.95, resolution, correction, affirm, unread)
-    note = "every word it names is already true of all the candidates" if mentions else ""
+    note = counts.note or ("every word it names is already true of all the candidates" if mentions else "")
     return Interpretation("unclear", "rules", 0.0, resolution, correction, affirm, unread, note=note)
+
+
+def _as_typed(typed: Sequence[tuple[str, str]], start: int, end: int) -> str:
+    """The words the person typed for tokens start..end (one word may give two tokens)."""
+    out: list[str] = []
+    for _, word in typed[start:end]:
+        if not out or out[-1] != word:
+            out.append(word)
+    return " ".join(out)
 
 
 def _affirm(tokens: Sequence[str]) -> bool | None:

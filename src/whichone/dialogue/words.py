@@ -51,20 +51,31 @@ def number_value(token: str) -> int | None:
 
 def tokens(text: str) -> list[str]:
     """Lower-case words with contractions joined ("don't" -> "dont") and numbers canonical."""
-    text = text.lower().replace("’", "'").replace("‘", "'")
-    text = re.sub(r"(\w)'(\w)", r"\1\2", text)  # don't -> dont, it's -> its
-    text = re.sub(r"[^a-z0-9]+", " ", text)
-    out: list[str] = []
-    for word in text.split():
-        word = _SPELLING.get(word, word)
-        if word in _NUMBERS:
-            out.append(str(_NUMBERS[word]))
-        elif word in _ORDINALS:
-            out.append(ordinal_token(_ORDINALS[word]))
-        else:
-            match = _ORDINAL_TOKEN.match(word)
-            out.append(ordinal_token(int(match.group(1))) if match else word)
+    return [token for token, _ in typed_tokens(text)]
+
+
+_WORD = re.compile(r"[^\W_]+(?:'[^\W_]+)*")
+
+
+def typed_tokens(text: str) -> list[tuple[str, str]]:
+    """Each token of `tokens(text)` with the word the person typed for it ("2nd", "second"),
+    so that a reply quotes their words, never the canonical token."""
+    text = text.replace("’", "'").replace("‘", "'")
+    out: list[tuple[str, str]] = []
+    for match in _WORD.finditer(text):
+        typed = match.group(0)
+        for word in re.sub(r"[^a-z0-9]+", " ", typed.lower().replace("'", "")).split():
+            out.append((_canonical(_SPELLING.get(word, word)), typed))
     return out
+
+
+def _canonical(word: str) -> str:
+    if word in _NUMBERS:
+        return str(_NUMBERS[word])
+    if word in _ORDINALS:
+        return ordinal_token(_ORDINALS[word])
+    match = _ORDINAL_TOKEN.match(word)
+    return ordinal_token(int(match.group(1))) if match else word
 
 
 def find(haystack: Sequence[str], needle: Sequence[str], start: int = 0) -> int:
@@ -154,6 +165,12 @@ LEVEL_NOUNS: dict[str, str] = {
     "tiers": "layer",
 }
 SIDE_NOUNS = frozenset({"side", "end", "edge", "one", "ones"})
+LAST_WORDS: dict[str, int] = {"last": 1, "final": 1, "penultimate": 2}
+"""Counts from the far end: "the last one", "the penultimate"; "second last" adds its own n."""
+NUMBER_NOUNS = frozenset({"number", "num", "nr"})
+"""Words before a plain number that make it a count: "number three" is the third."""
+OPTION_NOUNS = frozenset({"option", "choice"})
+"""Words before a number that name an option as listed: "option 2"."""
 
 # -- answer kinds ---------------------------------------------------------------------------
 
