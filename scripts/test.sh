@@ -14,16 +14,18 @@ PY="${PYTHON:-python3}"
 bash scripts/install-local-model.sh .venv/bin/python
 # Debian packages: WordNet for request grounding, Graphviz to render trees. Optional at
 # run time (grounding falls back to its word list and says so; the SVG test skips), so
-# a machine without apt or root still runs the suite.
+# a machine without apt or root still runs the suite, with those tests skipped; under CI
+# (CI=true) that is an error instead, and so is any skipped test (tests/conftest.py).
 if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
     missing=""
     [ -e /usr/share/wordnet/data.noun ] || missing="$missing wordnet-base"
     command -v dot >/dev/null 2>&1 || missing="$missing graphviz"
     if [ -n "$missing" ]; then
         (apt-get update -qq && apt-get install -y -qq --no-install-recommends $missing) >/dev/null 2>&1 \
-            || echo "note: could not install$missing; the tests that need them will skip"
+            || echo "note: could not install$missing"
     fi
 fi
+bash scripts/check-system-deps.sh
 .venv/bin/ruff check src tests benchmarks
 .venv/bin/mypy
 .venv/bin/pytest "$@"
