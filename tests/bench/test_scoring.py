@@ -201,3 +201,18 @@ def test_text_mode_delivering_the_container_of_the_target_succeeds() -> None:
     assert judge(egg, deliver("r-pot-1", "r-lid-1"), 1, "text", ["egg-1"], books).success
     lid = judge(egg, deliver("r-lid-1"), 1, "text", ["egg-1"], books)
     assert not lid.success and lid.failure == "delivered r-lid-1 (the truth's lid-1), not egg-1"
+
+
+def test_text_mode_says_when_the_target_maps_to_nothing_the_robot_read() -> None:
+    space = QuestionSpace(SNACK, ("apple-1", "choc-1"))
+    question = space.question(space.splits(space.full)[0])
+    no_apple = TruthMap({"choc-1": "choc-1"}, unmapped=("apple-x",))
+    robot = Scripted([Ask(question), deliver("choc-1")])
+    outcome = play(apple(), robot, OptionsUser(), "text", truth_start=["choc-1"], to_truth=no_apple)
+    assert not outcome.success and outcome.failure == (
+        "no option of the question holds the target "
+        "(no object the robot read maps to apple-1; unmapped: apple-x)")
+    left_out = play(apple(), Scripted([Ask(question), deliver("choc-1")]), OptionsUser(), "text",
+                    truth_start=["choc-1"], to_truth=TruthMap.identity(SNACK))
+    assert left_out.failure == ("no option of the question holds the target "
+                                "(the robot's candidates leave out what maps to apple-1)")

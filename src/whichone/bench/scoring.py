@@ -66,7 +66,10 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
             in_play = [scene.get(i) for i in truth_in_play]
         answer = user.answer(turn.question, in_play, target, context, foreign=mode == "text")
         if answer is None:
-            return Outcome(False, questions, "no option of the question holds the target", None, ())
+            reason = "no option of the question holds the target"
+            if mode == "text" and episode.target not in truth_in_play:
+                reason += f" ({_left_out(episode.target, start, to_truth)})"
+            return Outcome(False, questions, reason, None, ())
         session.answer(answer.option, answer.text)
         if mode == "text":
             truth_in_play = _replay(session, turn.question.options[answer.meant].meaning, truth_in_play,
@@ -131,6 +134,16 @@ def judge(episode: Episode, finish: Finish, questions: int, mode: Mode,
     if mode == "text" and truth_in_play != [episode.target]:
         return fail(f"the answers leave {len(truth_in_play)} objects on the ground truth")
     return Outcome(True, questions, None, delivered, moved)
+
+
+def _left_out(target: str | None, start: Sequence[str], to_truth: TruthMap | None) -> str:
+    """Why the target is not among the true objects in play, in text mode."""
+    if target in start:
+        return "an earlier answer, replayed on the ground truth, left it out"
+    if to_truth is None or target not in to_truth.pairs.values():
+        unmapped = f"; unmapped: {', '.join(to_truth.unmapped)}" if to_truth and to_truth.unmapped else ""
+        return f"no object the robot read maps to {target}{unmapped}{_why(to_truth) if to_truth else ''}"
+    return f"the robot's candidates leave out what maps to {target}"
 
 
 def _named(robot_id: str, mode: Mode, truth_id: str | None = None) -> str:
