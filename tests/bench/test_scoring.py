@@ -66,6 +66,14 @@ def test_skipped_blocker_fails() -> None:
     assert not outcome.success and outcome.failure == "did not move away toothbrush-1"
 
 
+def test_moving_something_that_is_not_a_blocker_fails() -> None:
+    outcome = play(apple(), Scripted([deliver("apple-1", "toothbrush-1", "choc-1")]), OptionsUser(), "objects")
+    assert not outcome.success and outcome.failure == "moved choc-1, which is not a blocker of apple-1"
+    twice = play(apple(), Scripted([deliver("apple-1", "toothbrush-1", "toothbrush-1")]), OptionsUser(),
+                 "objects")
+    assert not twice.success and twice.failure == "moved toothbrush-1 twice"
+
+
 def test_blockers_out_of_order_fail() -> None:
     episode = Episode(BOOKS, 0, "book-red")
     good = play(episode, Scripted([deliver("book-red", "book-blue", "book-green")]), OptionsUser(),
@@ -150,8 +158,10 @@ PYRAMID_MAP = map_objects(as_read(PYRAMID), PYRAMID, wordnet=False)
 def test_the_audits_wrong_delivery_fails_as_unmapped() -> None:
     """The issue's case: two moves of anything and a delivery of something unknown."""
     finish = deliver("some-other-object", "anything", "anything")
-    ok, failure = text_judge(PYRAMID, "p-b-00", finish, None)
-    assert not ok and failure == "delivered some-other-object, which maps to no object of the ground truth"
+    outcome = judge(Episode(PYRAMID, 0, "p-b-00"), finish, 2, "text", ["p-b-00"])
+    assert len(PYRAMID.blockers("p-b-00")) == 2  # two moves: the old judge only counted them
+    assert not outcome.success
+    assert outcome.failure == "delivered some-other-object, which maps to no object of the ground truth"
     ok, failure = text_judge(PYRAMID, "p-b-00", finish, PYRAMID_MAP)  # a map does not help either
     assert not ok and "some-other-object, which maps to no object" in failure
 
