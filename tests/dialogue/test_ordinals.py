@@ -147,3 +147,10 @@ def test_typed_tokens_line_up_with_tokens(text: str) -> None:
     typed = words.typed_tokens(text)
     assert [t for t, _ in typed] == words.tokens(text)
     assert all(word in text.replace("’", "'") for _, word in typed)
+
+
+@pytest.mark.parametrize("answer", ["first of all, the green one", "on second thought, the green one",
+                                    "at last, the green one", "second thoughts: the green one"])
+def test_idioms_with_count_words_count_nothing(answer: str) -> None:
+    session = talk(cups("white", "white", "green"), answer)
+    assert delivered(session) == "cup-3", session.message

@@ -64,6 +64,12 @@ def read_ordinals(tokens: Sequence[str], asked: Question | None, in_play: Sequen
     covered_by = {i for m in taken for i in range(m.start, m.end)}
     mentions: list[Mention] = []
     covered: set[int] = set()
+    for idiom in words.COUNT_IDIOMS:  # "first of all" counts nothing: neither read nor unread
+        at = words.find(tokens, idiom)
+        while at >= 0:
+            covered |= set(range(at, at + len(idiom)))
+            at = words.find(tokens, idiom, at + len(idiom))
+    covered_by |= covered
     notes: list[str] = []
     i = 0
     while i < len(tokens):

@@ -167,6 +167,9 @@ LEVEL_NOUNS: dict[str, str] = {
 SIDE_NOUNS = frozenset({"side", "end", "edge", "one", "ones"})
 LAST_WORDS: dict[str, int] = {"last": 1, "final": 1, "penultimate": 2}
 """Counts from the far end: "the last one", "the penultimate"; "second last" adds its own n."""
+COUNT_IDIOMS = (("1st", "of", "all"), ("at", "1st"), ("at", "last"), ("at", "long", "last"), ("1st", "time"),
+                ("last", "time"), ("2nd", "time"), ("in", "the", "1st", "place"), ("for", "now"))
+"""Phrases with a count word that count nothing ("first of all, the blue one")."""
 NUMBER_NOUNS = frozenset({"number", "num", "nr"})
 """Words before a plain number that make it a count: "number three" is the third."""
 OPTION_NOUNS = frozenset({"option", "choice"})
@@ -193,7 +196,8 @@ DONT_KNOW = (("dont", "know"), ("do", "not", "know"), ("not", "sure"), ("no", "i
              ("hard", "to", "say"), ("cant", "see"), ("cannot", "see"), ("not", "certain"))
 CORRECTION = (("sorry",), ("i", "meant"), ("i", "mean"), ("actually",), ("no", "wait"),
               ("wait",), ("correction",), ("my", "mistake"), ("my", "bad"), ("misspoke",),
-              ("instead",), ("oops",), ("changed", "my", "mind"), ("rather",))
+              ("instead",), ("oops",), ("changed", "my", "mind"), ("rather",), ("on", "2nd", "thought"),
+              ("2nd", "thoughts"))
 YES = (("yes",), ("yeah",), ("yep",), ("yup",), ("sure",), ("correct",), ("exactly",),
        ("that", "one"), ("this", "one"), ("thats", "it"), ("thats", "the", "one"),
        ("it", "is"), ("ok",), ("okay",), ("please", "do"), ("right", "one"))
