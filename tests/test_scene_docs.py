@@ -6,6 +6,8 @@ against what the loader does, so a field added to the loader and not to the page
 
 from __future__ import annotations
 
+import ast
+import inspect
 import re
 import subprocess
 import sys
@@ -38,6 +40,35 @@ def test_every_field_the_loader_accepts_is_named_in_the_page() -> None:
               *scene_io.NOTE_KEYS, *scene_io.NOTE_PREFIXES, *scene_io.SCENE_SUFFIXES}
     missing = sorted(fields - named_fields())
     assert not missing, f"docs/scenes.md does not name {missing}"
+
+
+def keys_the_loader_reads() -> set[str]:
+    """Every literal key the loader's code looks up: `self.text(data, "key", ...)`,
+    `"key" in data`, `data["key"]`, `data.get("key")`; read from its source."""
+    found: set[str] = set()
+
+    def literal(node: ast.AST) -> str | None:
+        return node.value if isinstance(node, ast.Constant) and isinstance(node.value, str) else None
+
+    for node in ast.walk(ast.parse(inspect.getsource(scene_io))):
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute):
+            if node.func.attr == "text" and len(node.args) >= 2 and literal(node.args[1]):
+                found.add(literal(node.args[1]) or "")
+            if node.func.attr == "get" and node.args and literal(node.args[0]):
+                found.add(literal(node.args[0]) or "")
+        elif (isinstance(node, ast.Compare) and isinstance(node.ops[0], ast.In | ast.NotIn)
+              and isinstance(node.comparators[0], ast.Name) and literal(node.left)):
+            found.add(literal(node.left) or "")
+        elif isinstance(node, ast.Subscript) and isinstance(node.value, ast.Name) and literal(node.slice):
+            found.add(literal(node.slice) or "")
+    return found
+
+
+def test_the_constants_are_the_keys_the_loader_reads() -> None:
+    read = keys_the_loader_reads()
+    assert {"name", "objects", "targets", "rests_on", "in"} <= read  # the scan sees the loader
+    assert read == {*scene_io.SCENE_KEYS, *scene_io.REQUEST_KEYS, *scene_io.RESERVED_OBJECT_KEYS}
+    assert not read - named_fields()
 
 
 @pytest.mark.parametrize("key", scene_io.SCENE_KEYS)
