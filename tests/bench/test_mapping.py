@@ -62,7 +62,7 @@ def test_unequal_counts_pair_nothing_of_that_kind_and_say_why() -> None:
     truth = scene(obj("c1", "cup", 0.0), obj("c2", "cup", 0.1), obj("c3", "cup", 0.2), obj("p1", "plate", 0.3))
     found = map_objects(robot, truth, wordnet=False)
     assert dict(found.pairs) == {"p": "p1"} and found.unmapped == ("a", "b")
-    assert found.notes == ("2 'cup' read but 3 in the truth: none of them paired",)
+    assert found.notes == ("2 'cup' read but 3 in the truth: not paired",)
 
 
 def test_a_thing_in_a_container_maps_by_either_name() -> None:
@@ -111,3 +111,12 @@ def test_assumed_attributes_are_not_evidence() -> None:
     found = map_objects(robot, truth, assumed, wordnet=False)
     by_x = sorted(robot.objects, key=lambda o: o.x)
     assert [found.pairs[o.id] for o in by_x] == ["cup-1", "cup-2", "cup-3", "cup-4"]
+
+
+def test_objects_left_by_a_count_mismatch_may_still_pair_by_a_stated_value() -> None:
+    """Two white cups read, a red one missed: the white ones are still the white ones."""
+    robot = scene(obj("a", "cup", 0.0, color="white"), obj("b", "cup", 0.1, color="white"))
+    truth = scene(obj("w1", "cup", 0.0, color="white"), obj("w2", "cup", 0.1, color="white"),
+                  obj("r1", "cup", 0.2, color="red"))
+    found = map_objects(robot, truth, wordnet=False)
+    assert dict(found.pairs) == {"a": "w1", "b": "w2"} and found.notes == ()

@@ -109,7 +109,7 @@ class _Mapper:
         self.robot, self.truth, self.wordnet, self.assumed = robot, truth, wordnet, assumed
         self.pairs: dict[str, str] = {}
         self.taken: set[str] = set()  # true ids paired in stages 1-3
-        self.notes: list[str] = []
+        self.notes: list[tuple[str, tuple[str, ...]]] = []  # why, and the robot ids it is about
         self.robot_order = _arrangement_order(robot)
         self.truth_order = _arrangement_order(truth)
 
@@ -119,7 +119,8 @@ class _Mapper:
         self.stage(self.head_keys, self.head_keys)
         self.container_stage()
         unmapped = tuple(o.id for o in self.robot.objects if o.id not in self.pairs)
-        return TruthMap(dict(self.pairs), unmapped, tuple(dict.fromkeys(self.notes)))
+        notes = [note for note, about in self.notes if set(about) & set(unmapped)]  # still true
+        return TruthMap(dict(self.pairs), unmapped, tuple(dict.fromkeys(notes)))
 
     def lemma_keys(self, obj: SceneObject) -> list[str]:
         return [lemma(obj.category, self.wordnet)]
@@ -153,7 +154,8 @@ class _Mapper:
         if not mine or not theirs:
             return
         if len(mine) != len(theirs):
-            self.notes.append(f"{len(mine)} {key!r} read but {len(theirs)} in the truth: none of them paired")
+            self.notes.append((f"{len(mine)} {key!r} read but {len(theirs)} in the truth: not paired",
+                               tuple(o.id for o in mine)))
             return
         mine_keys, their_keys = _attribute_keys(mine, theirs, self.assumed)
         ordered_mine = sorted(mine, key=lambda o: (mine_keys[o.id], self.robot_order[o.id]))
