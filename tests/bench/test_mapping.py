@@ -120,3 +120,29 @@ def test_objects_left_by_a_count_mismatch_may_still_pair_by_a_stated_value() -> 
                   obj("r1", "cup", 0.2, color="red"))
     found = map_objects(robot, truth, wordnet=False)
     assert dict(found.pairs) == {"a": "w1", "b": "w2"} and found.notes == ()
+
+
+def test_a_value_stated_once_on_each_side_pairs_those_two_first() -> None:
+    """Only one dinosaur is said to be orange; the others state no colour on one side."""
+    robot = scene(obj("d1", "dinosaur", 0.0), obj("d2", "dinosaur", 0.1, color="orange"),
+                  obj("d3", "dinosaur", 0.2))
+    truth = scene(obj("big", "dinosaur", 0.0, y=0.42, color="green"), obj("small", "dinosaur", 0.1, y=0.45),
+                  obj("orange", "dinosaur", 0.2, y=0.35, color="orange"))
+    found = map_objects(robot, truth, wordnet=False)
+    assert found.pairs["d2"] == "orange"
+    assert {found.pairs["d1"], found.pairs["d3"]} == {"big", "small"}
+    assumed = map_objects(robot, truth, frozenset({"attr:color"}), wordnet=False)
+    assert assumed.pairs["d2"] != "orange"  # an assumed colour settles nothing: row order decides
+
+
+def test_a_brand_read_as_contents_names_its_can() -> None:
+    """ "a can of Coke": the reader's coke in a can is the truth's can whose brand is coke."""
+    robot = Scene("s", "", (obj("can-1", "can", 0.0, z=0.06), obj("can-2", "can", 0.1, z=0.06),
+                            SceneObject("coke-1", "coke", (0.0, 0.4, 0.03), inside="can-1")))
+    truth = scene(obj("can-coke", "can", 0.0, brand="coke"), obj("can-a", "can", 0.1, brand="pepsi"),
+                  obj("can-b", "can", 0.2, brand="pepsi"))
+    found = map_objects(robot, truth, wordnet=False)
+    assert found.pairs == {"coke-1": "can-coke", "can-1": "can-coke"}
+    assert set(found.unmapped) == {"can-2"}  # two cans read, three true: the other is not guessed
+    loose = scene(obj("coke-1", "coke", 0.0))  # not read inside anything: a brand is no category
+    assert not map_objects(loose, truth, wordnet=False).pairs

@@ -11,10 +11,12 @@ unpaired:
 4. a container of something uncounted, by either name: the truth writes "a bottle of
    water" as one object (`category: water` with `container: bottle`, or `category:
    bottle` with `contents: water`) where a reader may read two; the read container maps
-   to the true object its contents map to, or else by the second name.
+   to the true object its contents map to, or else by the second name. Read inside a
+   container, a true object's `brand` is a second name too ("a can of Coke").
 
-Within each stage and kind, both sides are sorted alike and paired in that order, and
-only when the counts agree: with three cups read and four true, nothing says which is
+Within each stage and kind, a value stated on exactly one object of each side pairs
+those two first (the one orange dinosaur is the orange dinosaur); the rest are sorted
+alike and paired in that order, and only when the counts agree: with three cups read and four true, nothing says which is
 which, so none is paired and `notes` says why. The sort key is first the attributes
 both sides state for every object of the kind, with the same values (categorical values
 as they are, numbers as ranks), leaving out the features the reader assumed rather
@@ -39,6 +41,8 @@ CONTAINER_KEYS = ("container",)
 """Attributes of a true object naming the container it comes in ("water" in a "bottle")."""
 CONTENTS_KEYS = ("contents",)
 """Attributes of a true object naming what it holds ("bottle" of "water")."""
+BRAND_KEYS = ("brand",)
+"""Attributes that name what a container holds when a reader reads it as contents ("a can of Coke")."""
 
 
 @dataclass(frozen=True)
@@ -157,13 +161,17 @@ class _Mapper:
             self.notes.append((f"{len(mine)} {key!r} read but {len(theirs)} in the truth: not paired",
                                tuple(o.id for o in mine)))
             return
+        anchors = _unique_values(mine, theirs, self.assumed)
+        mine = [o for o in mine if o.id not in anchors]
+        theirs = [o for o in theirs if o.id not in anchors.values()]
         mine_keys, their_keys = _attribute_keys(mine, theirs, self.assumed)
         ordered_mine = sorted(mine, key=lambda o: (mine_keys[o.id], self.robot_order[o.id]))
         ordered_theirs = sorted(theirs, key=lambda o: (their_keys[o.id], self.truth_order[o.id]))
-        for a, b in zip(ordered_mine, ordered_theirs, strict=True):
-            self.pairs[a.id] = b.id
+        ordered = ((a.id, b.id) for a, b in zip(ordered_mine, ordered_theirs, strict=True))
+        for a_id, b_id in [*anchors.items(), *ordered]:
+            self.pairs[a_id] = b_id
             if take:
-                self.taken.add(b.id)
+                self.taken.add(b_id)
 
     def synonym_stage(self) -> None:
         """Kinds named differently on each side: paired when exactly one read kind is alike."""
@@ -177,25 +185,63 @@ class _Mapper:
                 self.pair(f"{alike[0]}/{true_key}", mine.pop(alike[0]), theirs[true_key])
 
     def container_stage(self) -> None:
-        """A thing and its container read apart, one object in the truth: both map to it."""
+        """A thing and its container read apart, one object in the truth: both map to it.
+
+        The truth's other name of an object is its `container` or `contents`, and for
+        something read inside a container, its `brand` too ("a can of Coke": the reader's
+        coke in a can is the truth's can whose brand is coke)."""
         second: dict[str, list[SceneObject]] = {}  # the other name -> true objects with it
+        branded: dict[str, list[SceneObject]] = {}
         for obj in self.truth.objects:
-            for key in (*CONTAINER_KEYS, *CONTENTS_KEYS):
+            for key in (*CONTAINER_KEYS, *CONTENTS_KEYS, *BRAND_KEYS):
                 name = obj.attributes.get(key)
                 if isinstance(name, str):
-                    second.setdefault(lemma(name, self.wordnet), []).append(obj)
-        if not second:
+                    into = branded if key in BRAND_KEYS else second
+                    into.setdefault(lemma(name, self.wordnet), []).append(obj)
+        if not second and not branded:
             return
-        for obj in self.free_robot():  # first through what it holds or is held by
+        self.through_neighbours()
+        inside = [o for o in self.free_robot() if o.inside is not None]
+        for table, objects in ((second, self.free_robot()), (branded, inside)):
+            mine = _group([o for o in objects if o.id not in self.pairs], self.lemma_keys)
+            for key in sorted(set(mine) & set(table)):
+                named = {t for r, t in self.pairs.items() if self.lemma_keys(self.robot.get(r)) == [key]}
+                self.pair(key, mine[key], [t for t in table[key] if t.id not in named], take=False)
+        self.through_neighbours()
+
+    def through_neighbours(self) -> None:
+        """A free read container (or content) whose content (or container) maps to a true
+        object that goes by its name maps there too."""
+        for obj in self.free_robot():
             key = lemma(obj.category, self.wordnet)
             near = [*self.robot.contents(obj.id), *([obj.inside] if obj.inside else [])]
-            fits = {self.pairs[n] for n in near if n in self.pairs} & {t.id for t in second.get(key, [])}
+            mapped = {self.pairs[n] for n in near if n in self.pairs}
+            fits = {t for t in mapped if key in self.names(self.truth.get(t))}
             if len(fits) == 1:
                 self.pairs[obj.id] = fits.pop()
-        mine = _group(self.free_robot(), self.lemma_keys)
-        for key in sorted(set(mine) & set(second)):
-            named = {t for r, t in self.pairs.items() if lemma(self.robot.get(r).category, self.wordnet) == key}
-            self.pair(key, mine[key], [t for t in second[key] if t.id not in named], take=False)
+
+    def names(self, obj: SceneObject) -> set[str]:
+        """A true object's category and its other names (container, contents)."""
+        other = [obj.attributes.get(k) for k in (*CONTAINER_KEYS, *CONTENTS_KEYS)]
+        return {lemma(name, self.wordnet) for name in (obj.category, *other) if isinstance(name, str)}
+
+
+def _unique_values(mine: Sequence[SceneObject], theirs: Sequence[SceneObject], assumed: frozenset[str]
+                   ) -> dict[str, str]:
+    """Pairs that a stated value settles: the one orange dinosaur read is the one orange
+    dinosaur of the truth, even where the others state no colour."""
+    anchors: dict[str, str] = {}
+    keys = sorted({k for o in (*mine, *theirs) for k, v in o.attributes.items() if isinstance(v, str)})
+    for key in keys:
+        if f"attr:{key}" in assumed:
+            continue
+        stated = {str(o.attributes[key]).lower() for o in mine if isinstance(o.attributes.get(key), str)}
+        for value in sorted(stated):
+            a = [o.id for o in mine if str(o.attributes.get(key, "")).lower() == value]
+            b = [o.id for o in theirs if str(o.attributes.get(key, "")).lower() == value]
+            if len(a) == len(b) == 1 and a[0] not in anchors and b[0] not in anchors.values():
+                anchors[a[0]] = b[0]
+    return anchors
 
 
 def _attribute_keys(mine: Sequence[SceneObject], theirs: Sequence[SceneObject], assumed: frozenset[str]
@@ -203,6 +249,8 @@ def _attribute_keys(mine: Sequence[SceneObject], theirs: Sequence[SceneObject], 
     """Per object, the values of the attributes that can tell the objects of a kind apart
     on both sides alike: stated on every object of both sides, not assumed, and with the
     same values (categorical: the same multiset; numeric: as many distinct values, as ranks)."""
+    if not mine or not theirs:
+        return {}, {}
     shared = set.intersection(*(set(o.attributes) for o in (*mine, *theirs)))
     usable: list[tuple[str, bool]] = []
     for key in sorted(shared):
