@@ -16,14 +16,15 @@ unpaired:
 
 Within each stage and kind, a value stated on exactly one object of each side pairs
 those two first (the one orange dinosaur is the orange dinosaur); the rest are sorted
-alike and paired in that order, and only when the counts agree: with three cups read and four true, nothing says which is
-which, so none is paired and `notes` says why. The sort key is first the attributes
-both sides state for every object of the kind, with the same values (categorical values
-as they are, numbers as ranks), leaving out the features the reader assumed rather
-than read; then the order within the arrangement (layer, then front to back, then left
-to right, coordinates within 2 cm being one level). So "a big red car at the front left"
-is the big red car even where the reader's layout puts it second from the front. A read
-object left unpaired maps to nothing; delivering it is a failure of its own.
+alike and paired in that order, and only when the counts agree: with three cups read
+and four true, nothing says which is which, so none is paired and `notes` says why.
+The sort key is first the attributes both sides state for every object of the kind,
+with the same values (categorical values as they are, numbers as ranks), leaving out
+the features the reader assumed rather than read; then the order within the
+arrangement (layer, then front to back, then left to right, coordinates within 2 cm
+being one level). So "a big red car at the front left" is the big red car even where
+the reader's layout puts it second from the front. A read object left unpaired maps to
+nothing; delivering it is a failure of its own.
 """
 
 from __future__ import annotations
