@@ -30,7 +30,7 @@ class FilteredSpace(QuestionSpace):
 
     def splits(
         self, mask: int, size_costs: Sequence[int] | None = None, below: int | None = None,
-        distinct: bool = True,
+        distinct: bool = True, one_pointing: bool = False,
     ) -> list[Split]:
         kept = self._kept.get(mask)
         if kept is None:

@@ -12,9 +12,11 @@ Families group the features so that a baseline can be restricted to its own spac
 
 from __future__ import annotations
 
+import operator
+from bisect import bisect_right
 from collections.abc import Iterable, Iterator, Sequence
 from functools import lru_cache
-from itertools import combinations
+from itertools import combinations, compress
 from typing import NamedTuple
 
 from whichone.errors import RequestError
@@ -22,6 +24,7 @@ from whichone.features import labels
 from whichone.features.levels import cluster_levels, contiguous_runs
 from whichone.features.naming import Namer
 from whichone.features.question import (
+    POINT_AXES,
     IsObject,
     Meaning,
     Option,
@@ -60,6 +63,14 @@ def placement_features(scene: Scene) -> frozenset[str]:
     """Features that hang on absolute coordinates (the table's thirds, a distance for
     "next to"): meaningless when a reader laid the objects out from words."""
     return frozenset({"region", *(f"next_to:{o.id}" for o in scene.objects)})
+
+
+_BIT_BYTES = bytes.maketrans(b"01", b"\x00\x01")
+
+
+def _flags(mask: int) -> bytes:
+    """The bits of `mask` as bytes 0/1, bit i at position i: `compress` picks by them at C speed."""
+    return bin(mask)[:1:-1].encode("ascii").translate(_BIT_BYTES)
 
 
 def bits(mask: int) -> Iterator[int]:
@@ -120,6 +131,10 @@ class QuestionSpace:
         self._ordered: list[tuple[str, int, list[float | None]]] = []
         self._binary: list[tuple[str, int, int, str]] = []  # feature, rank, mask, anchor name
         self._cache: dict[int, list[Split]] = {}
+        self._dead: dict[str, list[int]] = {}  # sets on which a feature has one value at most
+        self._unknown: dict[str, int] = {}  # per feature, the candidates it has no value for
+        self._point_tables: dict[str, tuple[list[int], list[float], list[float]] | None] = {}
+        self._ranks_memo: tuple[int, int, tuple[int, int, int]] | None = None
         self._prepare()
 
     # -- preparation -------------------------------------------------------------------------
@@ -162,6 +177,28 @@ class QuestionSpace:
             self._categorical = [c for c in self._categorical if c[0] not in self.avoid]
             self._ordered = [c for c in self._ordered if c[0] not in self.avoid]
             self._binary = [c for c in self._binary if c[0] not in self.avoid]
+        features: list[tuple[str, Sequence[object]]] = [
+            *((f, v) for f, _, v in self._categorical), *((f, v) for f, _, v in self._ordered)]
+        for feature, known in features:
+            # A feature cannot be asked of a set holding a candidate it says nothing about;
+            # one with a single value never splits. Both are found here once, not per set.
+            self._unknown[feature] = sum(1 << i for i, value in enumerate(known) if value is None)
+            self._one_value(feature, known, self.full)
+        self._twins = self._twin_classes()
+
+    def _twin_classes(self) -> list[int]:
+        """Masks of candidates that every feature treats alike (two or more each).
+
+        Swapping two such twins maps every question onto a question, so pointing at one
+        costs exactly what pointing at the other does: a search needs only one of them.
+        """
+        classes: dict[tuple[object, ...], int] = {}
+        for i in range(self.n):
+            key = (tuple(values[i] for _, _, values in self._categorical),
+                   tuple(numbers[i] for _, _, numbers in self._ordered),
+                   tuple(under_mask >> i & 1 for _, _, under_mask, _ in self._binary))
+            classes[key] = classes.get(key, 0) | (1 << i)
+        return [mask for mask in classes.values() if mask & (mask - 1)]
 
     def _support(self, object_id: str) -> str | None:
         support = self.context.support(self.scene.get(object_id))
@@ -189,20 +226,28 @@ class QuestionSpace:
 
     def splits(
         self, mask: int, size_costs: Sequence[int] | None = None, below: int | None = None,
-        distinct: bool = True,
+        distinct: bool = True, one_pointing: bool = False,
     ) -> list[Split]:
         """Every distinct question that splits the candidates in `mask`.
 
         Questions that split the same way are one: the most natural is kept. With
         `size_costs` (a cost per part size) and `below`, only splits whose
         n + sum(size_costs[|part|]) stays below `below` are made: a search's bound
-        prunes before any split is built. Unpruned results are cached per mask.
+        prunes before any split is built, and of candidates that every feature treats alike
+        only the first is pointed at (the others cost the same). Unpruned results are cached
+        per mask.
         `distinct=False` keeps every question, twins included (to list them all).
+        `one_pointing=True` makes only the first pointing question (at the lowest
+        candidate): for a chooser that ranks questions by their part sizes and rank, every
+        pointing question ties, so one stands for all, and a set of a thousand candidates
+        does not make a thousand of them at every step.
         """
         if mask & (mask - 1) == 0:
             return []
         if not distinct:
             return list(self._generate(mask, [0] * (self.n + 1), 1 << 62))
+        if one_pointing:
+            return self._distinct(self._generate(mask, [0] * (self.n + 1), 1 << 62, one_pointing=True))
         pruned = size_costs is not None and below is not None
         if not pruned:
             cached = self._cache.get(mask)
@@ -212,27 +257,41 @@ class QuestionSpace:
             return []
         costs = size_costs if size_costs is not None else [0] * (self.n + 1)
         limit = below if below is not None else 1 << 62
-        found: dict[frozenset[int], Split] = {}
-        for split in self._generate(mask, costs, limit):
-            key = frozenset(split.parts)
-            kept = found.get(key)
-            if kept is None or split.rank < kept.rank:
-                found[key] = split
-        result = list(found.values())
+        result = self._distinct(self._generate(mask, costs, limit, twins=pruned))
         if not pruned:
             if len(self._cache) >= self.CACHE_LIMIT:
                 self._cache.clear()
             self._cache[mask] = result
         return result
 
-    def _generate(self, mask: int, costs: Sequence[int], below: int) -> Iterator[Split]:
-        index = list(bits(mask))
-        n = len(index)
+    @staticmethod
+    def _distinct(generated: Iterable[Split]) -> list[Split]:
+        found: dict[frozenset[int], Split] = {}
+        for split in generated:
+            key = frozenset(split.parts)
+            kept = found.get(key)
+            if kept is None or split.rank < kept.rank:
+                found[key] = split
+        return list(found.values())
+
+    def _generate(
+        self, mask: int, costs: Sequence[int], below: int, one_pointing: bool = False,
+        twins: bool = False,
+    ) -> Iterator[Split]:
+        index: list[int] | None = None
+        n = mask.bit_count()
         k = self.max_options
+        dead, unknown = self._dead, self._unknown
         for feature, sub, values in self._categorical:
+            if mask & unknown[feature] or (dead and self._is_dead(feature, mask)):
+                continue
+            index = index if index is not None else list(bits(mask))
             yield from self._categorical_splits(feature, sub, values, index, mask, k, costs, below)
         for feature, sub, numbers in self._ordered:
-            yield from self._ordered_splits(feature, sub, numbers, index, k, costs, below)
+            if mask & unknown[feature] or (dead and self._is_dead(feature, mask)):
+                continue
+            index = index if index is not None else list(bits(mask))
+            yield from self._ordered_splits(feature, sub, numbers, index, mask, k, costs, below)
         relation = FAMILY_RANK["relation"]
         for feature, sub, under_mask, _ in self._binary:
             inside = under_mask & mask
@@ -243,9 +302,66 @@ class QuestionSpace:
                                 (relation, sub, 0, 2))
         if "pointing" in self.families and n + costs[1] + costs[n - 1] < below:
             rank = (FAMILY_RANK["pointing"], 0, 0, 2)
-            for i in index:
+            if one_pointing:
+                index = [(mask & -mask).bit_length() - 1]
+            elif twins and self._twins:  # one pointing question per class of twins: the first
+                drop = 0
+                for twin_mask in self._twins:
+                    present = twin_mask & mask
+                    drop |= present & (present - 1)  # all but the lowest
+                if drop:
+                    index = list(bits(mask & ~drop))
+            for i in index if index is not None else bits(mask):
                 bit = 1 << i
                 yield Split(f"point:{self.ids[i]}", (bit, mask ^ bit), (True, False), 0, rank)
+
+    # -- features that cannot split ----------------------------------------------------------
+
+    def _is_dead(self, feature: str, mask: int) -> bool:
+        """Whether `feature` was seen to hold one value at most on a superset of `mask`."""
+        return any(not mask & ~seen for seen in self._dead.get(feature, ()))
+
+    def _mark_dead(self, feature: str, mask: int) -> None:
+        """Remember that `feature` has one value at most on `mask`, so on every subset too."""
+        kept = [seen for seen in self._dead.get(feature, ()) if seen & ~mask]
+        kept.append(mask)
+        self._dead[feature] = kept[-8:]
+
+    def _one_value(self, feature: str, values: Sequence[object], mask: int) -> bool:
+        """Whether the known values of `feature` on `mask` are all one (unknowns aside)."""
+        if self._is_dead(feature, mask):
+            return True
+        first: object = None
+        for i in bits(mask):
+            value = values[i]
+            if value is None:
+                continue
+            if first is None:
+                first = value
+            elif value != first:
+                return False
+        self._mark_dead(feature, mask)
+        return True
+
+    def only_pointing(self, mask: int) -> bool:
+        """Whether pointing is the only question left for `mask` and for every subset of it.
+
+        Then every tree is a chain of "is it this one?" and its cost is known in closed
+        form, so no search needs to go down it, however many candidates it holds.
+        """
+        if "pointing" not in self.families:
+            return False
+        for feature, _, values in self._categorical:
+            if not self._one_value(feature, values, mask):
+                return False
+        for feature, _, numbers in self._ordered:
+            if not self._one_value(feature, numbers, mask):
+                return False
+        for _, _, under_mask, _ in self._binary:
+            inside = under_mask & mask
+            if inside and inside != mask:
+                return False
+        return True
 
     def _categorical_splits(
         self, feature: str, sub: int, values: list[str | None], index: list[int], mask: int,
@@ -259,6 +375,7 @@ class QuestionSpace:
             groups[value] = groups.get(value, 0) | (1 << i)
         m = len(groups)
         if m < 2:
+            self._mark_dead(feature, mask)
             return
         n = len(index)
         family = FAMILY_RANK[_family(feature)]
@@ -286,8 +403,8 @@ class QuestionSpace:
                 )
 
     def _ordered_splits(
-        self, feature: str, sub: int, numbers: list[float | None], index: list[int], k: int,
-        costs: Sequence[int], below: int,
+        self, feature: str, sub: int, numbers: list[float | None], index: list[int], mask: int,
+        k: int, costs: Sequence[int], below: int,
     ) -> Iterator[Split]:
         present: list[float] = []
         for i in index:
@@ -299,6 +416,8 @@ class QuestionSpace:
         levels = cluster_levels(present, tolerance)
         m = max(levels) + 1
         if m < 2:
+            if min(present) == max(present):  # one value: no subset has two levels either
+                self._mark_dead(feature, mask)
             return
         level_masks = [0] * m
         for i, level in zip(index, levels, strict=True):
@@ -333,7 +452,11 @@ class QuestionSpace:
     # -- materialising -----------------------------------------------------------------------
 
     def members(self, mask: int) -> frozenset[str]:
-        return frozenset(self.ids[i] for i in bits(mask))
+        return frozenset(compress(self.ids, _flags(mask)))
+
+    def ids_of(self, mask: int) -> tuple[str, ...]:
+        """The ids in `mask`, in candidate order."""
+        return tuple(compress(self.ids, _flags(mask)))
 
     def question(self, split: Split) -> Question:
         """The `Question` (labels, text, meanings) for a split chosen by a planner."""
@@ -356,8 +479,7 @@ class QuestionSpace:
             return (f"{word} {name}" if holds else f"not {word} {name}"), relation
         if kind == "point":
             obj = self.scene.get(rest)
-            in_play = [self.objects[i] for i in bits(sum(split.parts))]
-            ranks = point_ranks(in_play, self.context)[[o.id for o in in_play].index(rest)]
+            ranks = self._point_ranks(sum(split.parts), self.ids.index(rest))
             meaning = IsObject(object=rest, position=obj.position, holds=bool(spec), ranks=ranks)
             return ("this one" if spec else "another one"), meaning
         if isinstance(spec, tuple) and spec and isinstance(spec[0], int):
@@ -372,6 +494,52 @@ class QuestionSpace:
         if len(values) > 1:
             return labels.other_label(feature), meaning_in
         return self._value_label(feature, values[0]), meaning_in
+
+    def _point_ranks(self, mask: int, target: int) -> tuple[int, int, int]:
+        """`point_ranks` of candidate `target` among those in `mask`, without sorting them again.
+
+        A chain of pointing questions over a thousand candidates asks this a thousand times,
+        so each axis is sorted once and every question filters and counts at C speed.
+        """
+        memo = self._ranks_memo
+        if memo is not None and memo[0] == mask and memo[1] == target:
+            return memo[2]
+        flags = _flags(mask).ljust(self.n, b"\x00")
+        found: list[int] = []
+        for axis in POINT_AXES:
+            table = self._point_table(axis)
+            if table is None:  # some candidate has no value on this axis: the slow, general way
+                in_play = [self.objects[i] for i in bits(mask)]
+                ranks = point_ranks(in_play, self.context)[[o.id for o in in_play].index(self.ids[target])]
+                self._ranks_memo = (mask, target, ranks)
+                return ranks
+            order, ordered_values, values = table
+            end = bisect_right(ordered_values, values[target])  # only what lies up to it counts
+            if ordered_values[0] == ordered_values[end - 1]:
+                found.append(0)  # nothing lies before it on this axis
+                continue
+            picked = operator.itemgetter(*order[:end])(flags)  # end > 1 here: a tuple
+            below = list(compress(ordered_values[:end], picked))
+            if axis.startswith("axis:"):
+                tolerance = self.context.tolerance
+                found.append(sum(map(tolerance.__lt__, map(operator.sub, below[1:], below[:-1]))))
+            else:
+                found.append(sum(map(operator.lt, below[:-1], below[1:])))
+        ranks = (found[0], found[1], found[2])
+        self._ranks_memo = (mask, target, ranks)
+        return ranks
+
+    def _point_table(self, axis: str) -> tuple[list[int], list[float], list[float]] | None:
+        """Candidates sorted along `axis`: their order, values in that order, values by index."""
+        if axis not in self._point_tables:
+            raw = [self.context.value(o, axis) for o in self.objects]
+            values = [v for v in raw if isinstance(v, float)]
+            if len(values) != len(raw):
+                self._point_tables[axis] = None
+            else:
+                order = sorted(range(self.n), key=values.__getitem__)
+                self._point_tables[axis] = (order, [values[i] for i in order], values)
+        return self._point_tables[axis]
 
     def _grouped(self, split: Split, part: int) -> bool:
         """Whether some level inside this option holds more than one candidate."""

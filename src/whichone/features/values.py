@@ -38,17 +38,32 @@ class FeatureContext:
 
     def layer(self, obj: SceneObject) -> int:
         """Stacking height: 0 on the table, 1 + the highest support; contents as container."""
-        cached = self._layer_cache.get(obj.id)
-        if cached is not None:
-            return cached
-        if obj.rests_on:
-            value = 1 + max(self.layer(self.scene.get(s)) for s in obj.rests_on)
-        elif obj.inside is not None:
-            value = self.layer(self.scene.get(obj.inside))
-        else:
-            value = 0
-        self._layer_cache[obj.id] = value
-        return value
+        cache = self._layer_cache
+        if obj.id in cache:
+            return cache[obj.id]
+        # Depth first on a stack, not recursion: a stack of a thousand plates has a layer too.
+        # scene_io refuses cycles; a cycle built in code would count as layer 0 here.
+        stack, opened = [obj.id], set()
+        while stack:
+            current = stack[-1]
+            if current in cache:
+                stack.pop()
+                continue
+            item = self.scene.get(current)
+            below = item.rests_on or ((item.inside,) if item.inside is not None else ())
+            waiting = [b for b in below if b not in cache and b not in opened]
+            if waiting and current not in opened:
+                opened.add(current)
+                stack.extend(waiting)
+                continue
+            stack.pop()
+            if item.rests_on:
+                cache[current] = 1 + max(cache.get(b, 0) for b in item.rests_on)
+            elif item.inside is not None:
+                cache[current] = cache.get(item.inside, 0)
+            else:
+                cache[current] = 0
+        return cache[obj.id]
 
     @cached_property
     def table_bounds(self) -> tuple[float, float, float, float]:

@@ -21,7 +21,7 @@ def attr_chooser(space: QuestionSpace) -> Chooser:
     @cache
     def choose(mask: int) -> Split:
         total = mask.bit_count()
-        splits = [s for s in space.splits(mask) if not s.feature.startswith("point:")]
+        splits = [s for s in space.splits(mask, one_pointing=True) if not s.feature.startswith("point:")]
         if not splits:
             return point(mask)
         return min(splits, key=lambda s: greedy_key(s, total))

@@ -13,7 +13,7 @@ from typing import Any, Protocol
 
 from whichone.errors import RequestError, UnknownNameError
 from whichone.features.levels import DEFAULT_TOLERANCE
-from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split, bits
+from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split
 from whichone.features.values import FeatureContext
 from whichone.planners.tree import Plan, PlanNode, check_plan, leaf_actions
 from whichone.scene import Scene
@@ -99,7 +99,7 @@ def build_tree(space: QuestionSpace, choose: Chooser, mask: int | None = None) -
             stack.extend(split.parts)
     built: dict[int, PlanNode] = {}
     for current in reversed(order):  # children before parents
-        ids = tuple(space.ids[i] for i in bits(current))
+        ids = space.ids_of(current)
         split_or_none = splits.get(current)
         if split_or_none is None:
             built[current] = PlanNode(candidates=ids, actions=leaf_actions(space.scene, ids[0]))

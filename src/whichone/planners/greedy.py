@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from functools import cache
 
-from whichone.errors import PlanningError
+from whichone.errors import RequestError
 from whichone.features.space import QuestionSpace, Split
 from whichone.planners.base import Chooser, Problem, SplitPlanner, register
 
@@ -32,13 +32,19 @@ def greedy_chooser(space: QuestionSpace) -> Chooser:
 
     @cache
     def choose(mask: int) -> Split:
-        splits = space.splits(mask)
+        splits = space.splits(mask, one_pointing=True)  # pointing questions all tie here
         if not splits:
-            raise PlanningError(f"no question separates {sorted(space.members(mask))}")
+            raise RequestError(f"no question of the families {', '.join(sorted(space.families))} "
+                               f"separates {_listing(sorted(space.members(mask)))}")
         total = mask.bit_count()
         return min(splits, key=lambda s: greedy_key(s, total))
 
     return choose
+
+
+def _listing(ids: list[str], shown: int = 8) -> str:
+    more = len(ids) - shown
+    return ", ".join(ids[:shown]) + (f" and {more} more" if more > 0 else "")
 
 
 class GreedyPlanner(SplitPlanner):

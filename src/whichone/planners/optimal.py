@@ -16,7 +16,7 @@ and returns the best of that and of every baseline tree, saying it is not proven
 from __future__ import annotations
 
 import time
-from collections.abc import Iterable
+from collections.abc import Generator, Iterable
 from functools import cache
 
 from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split
@@ -38,6 +38,10 @@ def min_total_depth(n: int, k: int) -> int:
     return n * depth - (capacity - n) // (k - 1)
 
 
+Step = Generator[tuple[int, int], int, int]
+"""A search step: yields (mask, limit) for each sub-set to cost, receives its cost."""
+
+
 class OutOfTime(Exception):
     """Raised inside the search when the time budget is spent."""
 
@@ -54,6 +58,8 @@ class ExactSearch:
         self.exact: dict[int, tuple[int, Split]] = {}
         self.lower: dict[int, int] = {}
         self._ordered: dict[int, tuple[int, list[tuple[int, Split]]]] = {}
+        self.chains: set[int] = set()  # sets where only pointing is left: costed in closed form
+        self._point = pointing_chooser(space)
         self._ticks = 0
         self._bounds = [min_total_depth(n, self.k) for n in range(space.n + 1)]
 
@@ -83,22 +89,66 @@ class ExactSearch:
 
     def cost(self, mask: int, limit: int) -> int:
         """The exact cost of `mask` when it is below `limit`; otherwise a value >= limit."""
+        known = self._settled(mask, limit)
+        if known is not None:
+            return known
+        return self._drive(self._search(mask, limit))
+
+    def children_cost(self, split: Split, n: int, split_bound: int, limit: int) -> int:
+        """n + the children's exact costs if that stays below `limit`, else >= limit."""
+        return self._drive(self._children(split, n, split_bound, limit))
+
+    def _settled(self, mask: int, limit: int) -> int | None:
+        """The answer for `mask` without searching it (a leaf, memoised, or bound), else None."""
         if mask & (mask - 1) == 0:
             return 0
         known = self.exact.get(mask)
         if known is not None:
             return known[0]
         floor = max(self.bound(mask), self.lower.get(mask, 0))
-        if floor >= limit:
-            return floor
+        return floor if floor >= limit else None
+
+    def _drive(self, root: Step) -> int:
+        """Run a search step and the sub-searches it asks for on an explicit stack.
+
+        Each step is a generator that yields `(mask, limit)` for every sub-set it needs
+        costed and receives the cost back, so the search is as deep as the tree (pointing
+        at thousands of candidates) without recursing in Python.
+        """
+        stack = [root]
+        value: int | None = None
+        while True:
+            step = stack[-1]
+            try:  # a fresh step is started with next(), a waiting one gets its cost
+                mask, limit = next(step) if value is None else step.send(value)
+            except StopIteration as done:
+                stack.pop()
+                if not stack:
+                    return int(done.value)
+                value = done.value
+                continue
+            value = self._settled(mask, limit)
+            if value is None:
+                stack.append(self._search(mask, limit))
+
+    def _search(self, mask: int, limit: int) -> Step:
+        """Cost `mask` (not settled by `_settled`) by trying its splits, best bound first."""
+        floor = max(self.bound(mask), self.lower.get(mask, 0))
         self._ticks += 1
         if self._ticks % self.CHECK_EVERY == 0 and time.perf_counter() > self.deadline:
             raise OutOfTime
+        if self.space.only_pointing(mask):
+            # Every tree is a chain of "is it this one?": n + (n-1) + ... + 2 questions in
+            # all, whichever order. Known exactly, so no search goes down a deep chain.
+            n = mask.bit_count()
+            self.exact[mask] = (n * (n + 1) // 2 - 1, self._point(mask))
+            self.chains.add(mask)
+            return self.exact[mask][0]
         best, best_split = limit, None
         for split_bound, split in self.ordered_splits(mask, limit):
             if split_bound >= best:
                 break
-            total = self.children_cost(split, mask.bit_count(), split_bound, best)
+            total = yield from self._children(split, mask.bit_count(), split_bound, best)
             if total < best:
                 best, best_split = total, split
                 if best == floor:
@@ -109,13 +159,12 @@ class ExactSearch:
         self.exact[mask] = (best, best_split)
         return best
 
-    def children_cost(self, split: Split, n: int, split_bound: int, limit: int) -> int:
-        """n + the children's exact costs if that stays below `limit`, else >= limit."""
+    def _children(self, split: Split, n: int, split_bound: int, limit: int) -> Step:
         total = n
         remaining = split_bound - n  # sum of the children's lower bounds not yet replaced
         for part in sorted(split.parts, key=int.bit_count, reverse=True):
             remaining -= self.bound(part)
-            total += self.cost(part, limit - total - remaining)
+            total += yield (part, limit - total - remaining)
             if total + remaining >= limit:
                 return limit
         return total
@@ -129,6 +178,8 @@ class ExactSearch:
             if known is None:
                 return fallback(mask)
             optimum, chosen = known
+            if mask in self.chains:
+                return chosen
             n = mask.bit_count()
             try:
                 for split_bound, split in sorted(self.ordered_splits(mask, optimum + 1),
@@ -172,12 +223,10 @@ class OptimalPlanner(SplitPlanner):
     ) -> tuple[Chooser, bool, list[str]]:
         # The natural chooser may search a little more; give it a short, fresh budget.
         search.deadline = time.perf_counter() + min(0.5, problem.time_budget / 4)
-        choices = [
-            search.natural_chooser(greedy),
-            greedy,
-            attr_chooser(problem.space(ATTR_FAMILIES)),
-            pointing_chooser(space),
-        ]
+        choices = [search.natural_chooser(greedy), greedy]
+        if "pointing" in self.families:  # the baselines' trees, within this planner's families
+            choices.append(attr_chooser(problem.space(ATTR_FAMILIES & self.families)))
+            choices.append(pointing_chooser(space))
         costs = [tree_cost(choose, space.full) for choose in choices]
         best = min(range(len(choices)), key=lambda i: costs[i])
         proven = costs[best] == search.bound(space.full)

@@ -134,14 +134,20 @@ def check_plan(plan: Plan) -> None:
                 raise PlanningError(f"{plan.planner}: a question without one child per option")
             if len(node.children) < 2:
                 raise PlanningError(f"{plan.planner}: a question with fewer than two options")
-            union: set[str] = set()
+            # Each child's ids lie in its option's and its parent's, and their counts add up;
+            # with every node's ids distinct and the leaves covering each candidate once
+            # (below), that makes every question a partition. No set is built per child:
+            # a chain of pointing questions over n candidates holds n^2/2 ids in all.
+            here = set(node.candidates)
+            if len(here) != len(node.candidates):
+                raise PlanningError(f"{plan.planner}: a node lists a candidate twice")
             for child, option in zip(node.children, node.question.options, strict=True):
-                if set(child.candidates) != set(option.members) or not child.candidates:
+                kept = child.candidates
+                if not kept or len(kept) != len(option.members) or not option.members.issuperset(kept):
                     raise PlanningError(f"{plan.planner}: a branch does not match its option")
-                union |= set(child.candidates)
-            if union != set(node.candidates) or any(
-                len(c.candidates) == len(node.candidates) for c in node.children
-            ):
+            if (sum(len(c.candidates) for c in node.children) != len(here)
+                    or not all(here.issuperset(c.candidates) for c in node.children)
+                    or any(len(c.candidates) == len(here) for c in node.children)):
                 raise PlanningError(f"{plan.planner}: a question does not split its candidates")
-    if sorted(seen) != sorted(plan.candidates):
+    if len(set(plan.candidates)) != len(plan.candidates) or sorted(seen) != sorted(plan.candidates):
         raise PlanningError(f"{plan.planner}: the leaves do not cover every candidate once")

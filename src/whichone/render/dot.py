@@ -23,25 +23,35 @@ def render_dot(plan: Plan, request: str = "") -> str:
     if plan.root is None:
         lines.append('  n0 [shape=note, label="nothing here fits"];')
     else:
-        counter = [0]
-        _emit(plan.root, lines, counter)
+        _emit(plan.root, lines)
     lines.append("}")
     return "\n".join(lines) + "\n"
 
 
-def _emit(node: PlanNode, lines: list[str], counter: list[int]) -> str:
-    name = f"n{counter[0]}"
-    counter[0] += 1
-    if node.question is None:
-        steps = "\n".join(f"{a.action} {a.object}" for a in node.actions)
-        lines.append(f"  {name} [shape=ellipse, style=filled, fillcolor=\"#e8f4e8\", "
-                     f"label={_quote(steps)}];")
-        return name
-    lines.append(f"  {name} [shape=box, style=rounded, label={_quote(node.question.text)}];")
-    for option, child in zip(node.question.options, node.children, strict=True):
-        child_name = _emit(child, lines, counter)
-        lines.append(f"  {name} -> {child_name} [label={_quote(option.label)}];")
-    return name
+def _emit(root: PlanNode, lines: list[str]) -> None:
+    """Nodes numbered depth first, each edge after its child's subtree; a stack, not
+    recursion, so that trees of any depth render."""
+    counter = 0
+    # (node, its parent's name, the answer leading to it) or an edge line still to write
+    stack: list[str | tuple[PlanNode, str | None, str]] = [(root, None, "")]
+    while stack:
+        item = stack.pop()
+        if isinstance(item, str):
+            lines.append(item)
+            continue
+        node, parent, answer = item
+        name = f"n{counter}"
+        counter += 1
+        if parent is not None:
+            stack.append(f"  {parent} -> {name} [label={_quote(answer)}];")
+        if node.question is None:
+            steps = "\n".join(f"{a.action} {a.object}" for a in node.actions)
+            lines.append(f"  {name} [shape=ellipse, style=filled, fillcolor=\"#e8f4e8\", "
+                         f"label={_quote(steps)}];")
+            continue
+        lines.append(f"  {name} [shape=box, style=rounded, label={_quote(node.question.text)}];")
+        pairs = list(zip(node.question.options, node.children, strict=True))
+        stack.extend((child, name, option.label) for option, child in reversed(pairs))
 
 
 def write_dot(plan: Plan, path: Path, request: str = "") -> Path:

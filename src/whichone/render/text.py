@@ -34,18 +34,33 @@ def _actions(node: PlanNode) -> str:
     return ", then ".join(f"{a.action} {a.object}" for a in node.actions)
 
 
-def _node(node: PlanNode, indent: str) -> list[str]:
-    if node.question is None:
-        return [f"{indent}-> {_actions(node)}"]
-    lines = [f"{indent}? {node.question.text}"]
-    count = len(node.children)
-    for index, (option, child) in enumerate(zip(node.question.options, node.children, strict=True)):
-        last = index == count - 1
-        branch = "└─ " if last else "├─ "
-        deeper = indent + ("   " if last else "│  ")
-        if child.question is None:
-            lines.append(f"{indent}{branch}{option.label} -> {_actions(child)}")
-        else:
-            lines.append(f"{indent}{branch}{option.label} ({len(child.candidates)} left)")
-            lines.extend(_node(child, deeper))
+def _node(root: PlanNode, indent: str) -> list[str]:
+    """The tree as lines, depth first, each branch followed by its subtree.
+
+    A stack of lines still to print and questions still to open, not recursion: a chain
+    of pointing questions over thousands of candidates prints too.
+    """
+    lines: list[str] = []
+    stack: list[str | tuple[PlanNode, str]] = [(root, indent)]
+    while stack:
+        item = stack.pop()
+        if isinstance(item, str):
+            lines.append(item)
+            continue
+        node, here = item
+        if node.question is None:
+            lines.append(f"{here}-> {_actions(node)}")
+            continue
+        lines.append(f"{here}? {node.question.text}")
+        todo: list[str | tuple[PlanNode, str]] = []
+        count = len(node.children)
+        for index, (option, child) in enumerate(zip(node.question.options, node.children, strict=True)):
+            last = index == count - 1
+            branch = "└─ " if last else "├─ "
+            if child.question is None:
+                todo.append(f"{here}{branch}{option.label} -> {_actions(child)}")
+            else:
+                todo.append(f"{here}{branch}{option.label} ({len(child.candidates)} left)")
+                todo.append((child, here + ("   " if last else "│  ")))
+        stack.extend(reversed(todo))
     return lines
