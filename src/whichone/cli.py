@@ -15,6 +15,7 @@ from whichone.dialogue import commands as chat_cli
 from whichone.errors import InputError, RequestError
 from whichone.pipeline import GroundedPlan, PlanSettings, plan_from_text, plan_targets
 from whichone.planners import Plan, registered
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 from whichone.render.dot import write_dot
 from whichone.render.json_out import plan_to_json
 from whichone.render.text import render_text
@@ -33,6 +34,13 @@ def _positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
     if value < 0:
         raise argparse.ArgumentTypeError(f"expected 0 or more, got {value}")
+    return value
+
+
+def max_candidates_arg(text: str) -> int:
+    value = _positive_int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected 1 or more, got {value}")
     return value
 
 
@@ -107,6 +115,9 @@ def _planning_options(parser: argparse.ArgumentParser) -> None:
                         help="most options one question may offer (default: 3)")
     parser.add_argument("--time-budget", type=_seconds, default=2.0, metavar="SECONDS",
                         help="exact search time before the optimal planner completes greedily")
+    parser.add_argument("--max-candidates", type=max_candidates_arg, default=DEFAULT_MAX_CANDIDATES,
+                        metavar="N", help="refuse to plan for more candidates than this "
+                                          f"(an input error; default: {DEFAULT_MAX_CANDIDATES})")
 
 
 def find_request(scene: Scene, source: str, text: str | None, index: int | None) -> Request:
@@ -140,7 +151,7 @@ def _settings(args: argparse.Namespace) -> PlanSettings:
     default = "rules" if args.llm == "none" else "model"
     return PlanSettings(planner=args.planner, max_options=args.max_options,
                         time_budget=args.time_budget, reader=args.reader or default,
-                        grounder=args.grounding or default)
+                        grounder=args.grounding or default, max_candidates=args.max_candidates)
 
 
 def _backend(args: argparse.Namespace) -> Backend | None:

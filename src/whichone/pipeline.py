@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 
 from whichone.features.space import placement_features
 from whichone.planners import Plan, Planner, Problem, make
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 from whichone.scene import Request, Scene
 
 if TYPE_CHECKING:
@@ -28,6 +29,7 @@ class PlanSettings:
     time_budget: float = 2.0
     reader: str = "rules"
     grounder: str = "rules"
+    max_candidates: int = DEFAULT_MAX_CANDIDATES
 
 
 @dataclass(frozen=True)
@@ -77,6 +79,7 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
         request=request,
         time_budget=settings.time_budget,
         avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
+        max_candidates=settings.max_candidates,
     )
     return GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
 
@@ -90,7 +93,8 @@ def plan_targets(scene: Scene, request: Request, settings: PlanSettings,
                  backend: Backend | None = None) -> Plan:
     """Objects mode with known candidates: the request's `targets` are what fits."""
     problem = Problem(scene=scene, candidates=request.targets, max_options=settings.max_options,
-                      request=request.text, time_budget=settings.time_budget)
+                      request=request.text, time_budget=settings.time_budget,
+                      max_candidates=settings.max_candidates)
     return build_planner(settings.planner, backend).plan(problem)
 
 

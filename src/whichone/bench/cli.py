@@ -15,6 +15,7 @@ from whichone.bench.runner import BenchConfig, run_bench
 from whichone.bench.table import print_report
 from whichone.errors import InputError
 from whichone.planners import registered
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 
 
 def add_parser(commands: Any) -> None:
@@ -36,6 +37,9 @@ def add_parser(commands: Any) -> None:
     bench.add_argument("--jobs", type=int, default=1, metavar="N")
     bench.add_argument("--seed", type=int, default=0)
     bench.add_argument("--time-budget", type=float, default=2.0, metavar="SECONDS")
+    bench.add_argument("--max-candidates", type=int, default=DEFAULT_MAX_CANDIDATES, metavar="N",
+                       help="an episode with more candidates fails as an input error "
+                            f"(default: {DEFAULT_MAX_CANDIDATES})")
     bench.add_argument("--json", type=Path, metavar="OUT", help="write every figure and episode")
     bench.add_argument("--plot", type=Path, metavar="OUT.png", help="bar chart per scene")
 
@@ -53,12 +57,17 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--max-options must be at least 2, got {args.max_options}")
     if args.jobs < 1:
         raise InputError(f"--jobs must be at least 1, got {args.jobs}")
+    if args.max_candidates < 1:
+        raise InputError(f"--max-candidates must be at least 1, got {args.max_candidates}")
     language = "rules" if args.llm == "none" else "model"
     grounding = args.grounding or ("oracle" if args.mode == "objects" else language)
+    if grounding == "oracle" and args.mode != "objects":
+        raise InputError("--grounding oracle works in objects mode only")
     config = BenchConfig(planners=tuple(planners), mode=args.mode, answers=args.answers,
                          max_options=args.max_options, grounding=grounding, llm=args.llm,
                          reader=args.reader or language,
-                         seed=args.seed, time_budget=args.time_budget)
+                         seed=args.seed, time_budget=args.time_budget,
+                         max_candidates=args.max_candidates)
     with Progress(transient=True) as progress:
         task = progress.add_task("episodes", total=None)
         result = run_bench(args.paths, config, jobs=args.jobs,

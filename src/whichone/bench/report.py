@@ -26,12 +26,13 @@ class Figures:
     seconds_per_episode: float
     model_calls_per_episode: float
     tokens_per_episode: float
+    internal_errors: int = 0  # episodes that a bug ended (reading, planning or playing raised)
 
 
 def figures(records: Sequence[EpisodeRecord]) -> Figures:
     n = len(records)
     if n == 0:
-        return Figures(0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0)
+        return Figures(0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 0)
     return Figures(
         episodes=n,
         success_rate=sum(r.success for r in records) / n,
@@ -41,6 +42,7 @@ def figures(records: Sequence[EpisodeRecord]) -> Figures:
         seconds_per_episode=sum(r.seconds for r in records) / n,
         model_calls_per_episode=sum(r.model_calls for r in records) / n,
         tokens_per_episode=sum(r.tokens for r in records) / n,
+        internal_errors=sum(r.internal_error for r in records),
     )
 
 
@@ -97,7 +99,8 @@ def to_json(result: BenchResult) -> dict[str, Any]:
             excess(fig.mean_questions, optimal.mean_questions))
         entry["scenes"] = {
             scene: _rounded({k: v for k, v in asdict(figures(rs)).items()
-                             if k in ("episodes", "success_rate", "mean_questions", "max_questions")})
+                             if k in ("episodes", "success_rate", "mean_questions", "max_questions",
+                                      "internal_errors")})
             for scene, rs in by_scene(records).items()
         }
         out["planners"][name] = entry

@@ -2,7 +2,10 @@
 
 Work is split by (scene file, planner), each part run independently and merged in a
 fixed order, so `--jobs N` gives the same figures as `--jobs 1` (wall times aside).
-A malformed scene file is reported by file and field and skipped.
+A malformed scene file is reported by file and field and skipped. An error while reading,
+planning or playing one episode is that episode's failure, with the error's kind and
+message: an input error (the planner refused the problem, e.g. too many candidates) or an
+internal error (a bug), which the report counts in a column of its own. The run goes on.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from whichone.language.scoring import score
 from whichone.llm.backend import Backend, stats_of
 from whichone.pipeline import PlanSettings, plan_for, plan_targets, read_scene
 from whichone.planners import Plan
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 from whichone.scene import Scene
 from whichone.scene_io import load_scene, scene_files
 
@@ -44,6 +48,7 @@ class BenchConfig:
     llm: str = "none"
     seed: int = 0
     time_budget: float = 2.0
+    max_candidates: int = DEFAULT_MAX_CANDIDATES
 
 
 @dataclass(frozen=True)
@@ -64,6 +69,8 @@ class EpisodeRecord:
     leaf_share: float  # the study's measure: share of candidates that end as their own leaf
     model_calls: int = 0
     tokens: int = 0
+    error: str | None = None  # the exception's kind when reading, planning or playing raised
+    internal_error: bool = False  # that exception was a bug, not refused input nor a model failure
 
 
 @dataclass
@@ -104,7 +111,7 @@ def backend_for(config: BenchConfig) -> Backend | None:
 def settings_for(planner: str, config: BenchConfig) -> PlanSettings:
     return PlanSettings(planner=planner, max_options=config.max_options,
                         time_budget=config.time_budget, reader=config.reader,
-                        grounder=config.grounding)
+                        grounder=config.grounding, max_candidates=config.max_candidates)
 
 
 def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConfig,
@@ -160,7 +167,10 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
         try:
             read = read_scene(scene.description, settings_for(planner, config), backend_for(config))
         except (InputError, BackendError) as exc:  # the robot could not read: every episode fails
-            return [_unread_record(scene, episode, planner, f"could not read the description: {exc}")
+            return [_unread_record(scene, episode, planner, f"could not read the description: {exc}",
+                                   exc) for episode in episodes(scene)], None
+        except Exception as exc:  # a bug in the reader: these episodes fail, the run goes on
+            return [_error_record(scene, episode, planner, "reading", exc)
                     for episode in episodes(scene)], None
     for number, episode in enumerate(episodes(scene)):
         started = time.perf_counter()
@@ -170,12 +180,25 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
             try:
                 robot = robot_plan(scene, episode.request_index, planner, config, read)
             except BackendError as exc:  # the model server failed: these episodes fail
-                records.append(_unread_record(scene, episode, planner, f"model error: {exc}"))
+                records.append(_unread_record(scene, episode, planner, f"model error: {exc}", exc))
+                continue
+            except InputError as exc:  # the planner refused this problem (too many candidates...)
+                records.append(_unread_record(scene, episode, planner, f"planning refused: {exc}", exc))
+                continue
+            except Exception as exc:  # a bug while planning: this episode fails, the run goes on
+                records.append(_error_record(scene, episode, planner, "planning", exc))
                 continue
             plans[episode.request_index] = robot
             planning, calls, tokens = robot.seconds, robot.model_calls, robot.tokens
-        session = make_session(robot, config)
-        outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start)
+        try:
+            session = make_session(robot, config)
+            outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start)
+        except BackendError as exc:
+            records.append(_unread_record(scene, episode, planner, f"model error: {exc}", exc))
+            continue
+        except Exception as exc:  # a bug in the dialogue or the judge: this episode fails
+            records.append(_error_record(scene, episode, planner, "playing", exc))
+            continue
         calls_in_talk, tokens_in_talk = session_model_use(session)
         records.append(EpisodeRecord(
             scene=scene.name, request_index=episode.request_index, request=episode.request,
@@ -188,12 +211,21 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
     return records, read
 
 
-def _unread_record(scene: Scene, episode: Episode, planner: str, problem: str) -> EpisodeRecord:
+def _unread_record(scene: Scene, episode: Episode, planner: str, problem: str,
+                   error: Exception | None = None, internal: bool = False) -> EpisodeRecord:
     return EpisodeRecord(
         scene=scene.name, request_index=episode.request_index, request=episode.request,
         target=episode.target, planner=planner, success=False, questions=0,
         failure=problem, delivered=None, moved=(),
-        seconds=0.0, leaf_share=0.0)
+        seconds=0.0, leaf_share=0.0,
+        error=None if error is None else type(error).__name__, internal_error=internal)
+
+
+def _error_record(scene: Scene, episode: Episode, planner: str, stage: str,
+                  error: Exception) -> EpisodeRecord:
+    """An episode that a bug ended: its failure names the stage, the error's kind and message."""
+    message = f"internal error while {stage}: {type(error).__name__}: {error}"
+    return _unread_record(scene, episode, planner, message, error, internal=True)
 
 
 def leaf_share(plan: Plan, episode: Episode) -> float:
@@ -217,13 +249,16 @@ def _task(args: tuple[str, str, BenchConfig]) -> TaskOutput:
     path, planner, config = args
     try:
         scene = load_scene(path)
-        records, read = _run_scene(scene, planner, config)
-    except SceneError as exc:
+    except SceneError as exc:  # only the file itself: errors in its episodes are theirs
         return [], str(exc), None
-    scores = None
+    records, read = _run_scene(scene, planner, config)
+    scores, problem = None, None
     if read is not None and planner == config.planners[0]:  # once per scene
-        scores = _language(scene, read, planner, config)
-    return records, None, scores
+        try:
+            scores = _language(scene, read, planner, config)
+        except Exception as exc:  # a bug in the scoring: no reading figures for this scene
+            problem = f"{path}: reading scores: internal error: {type(exc).__name__}: {exc}"
+    return records, problem, scores
 
 
 def _language(scene: Scene, read: ReadScene, planner: str, config: BenchConfig) -> LanguageScores | None:

@@ -8,6 +8,8 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
+MAX_ERRORS_SHOWN = 10
+
 
 def _pct(value: float | None) -> str:
     return "—" if value is None else f"{value:+.2f}%"
@@ -20,15 +22,22 @@ def print_report(data: dict[str, Any], console: Console | None = None) -> None:
              f"options, grounding: {data['grounding']}")
     main = Table(title=title)
     for column in ("planner", "episodes", "success", "mean q", "max q", "vs optimal",
-                   "leaf share", "s/episode", "model calls", "tokens"):
+                   "leaf share", "s/episode", "model calls", "tokens", "internal errors"):
         main.add_column(column, justify="right")
     for name, fig in planners.items():
         main.add_row(name, str(fig["episodes"]), f"{100 * fig['success_rate']:.1f}%",
                      f"{fig['mean_questions']:.3f}", str(fig["max_questions"]),
                      _pct(fig["vs_optimal_pct"]), f"{100 * fig['leaf_share']:.1f}%",
                      f"{fig['seconds_per_episode']:.4f}", f"{fig['model_calls_per_episode']:.2f}",
-                     f"{fig['tokens_per_episode']:.0f}")
+                     f"{fig['tokens_per_episode']:.0f}", str(fig.get("internal_errors", 0)))
     console.print(main)
+    broken = [e for e in data.get("episodes", []) if e.get("internal_error")]
+    for episode in broken[:MAX_ERRORS_SHOWN]:
+        console.print(f"[red]internal error[/red] {episode['planner']} on {episode['scene']} "
+                      f"request {episode['request_index']}: {episode['failure']}")
+    if len(broken) > MAX_ERRORS_SHOWN:
+        console.print(f"[red]... and {len(broken) - MAX_ERRORS_SHOWN} more internal errors[/red] "
+                      "(every episode is in --json)")
 
     bases = sorted({b for row in data["improvement_pct"].values() for b in row})
     if bases:

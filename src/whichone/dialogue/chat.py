@@ -11,6 +11,7 @@ from whichone.dialogue.llm_tier import LlmTier
 from whichone.dialogue.session import Session
 from whichone.errors import SessionError
 from whichone.llm.backend import Backend
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 
 MAX_TURNS = 200
 """A conversation this long is not going anywhere: stop rather than loop."""
@@ -18,7 +19,7 @@ MAX_TURNS = 200
 
 def build_engine(
     backend: Backend | None = None, embeddings: bool = False, *, max_options: int = 3,
-    planner: str = "optimal", time_budget: float = 2.0,
+    planner: str = "optimal", time_budget: float = 2.0, max_candidates: int = DEFAULT_MAX_CANDIDATES,
 ) -> Engine:
     """The engine with the tiers asked for: rules, then embeddings, then the model."""
     tiers: list[AnswerTier] = []
@@ -32,7 +33,8 @@ def build_engine(
 
         tiers.append(LlmTier(backend))
         rephraser = LlmRephraser(backend)
-    config = EngineConfig(max_options=max_options, planner=planner, time_budget=time_budget)
+    config = EngineConfig(max_options=max_options, planner=planner, time_budget=time_budget,
+                          max_candidates=max_candidates)
     return Engine(Interpreter(tiers), config, rephraser)
 
 

@@ -15,6 +15,7 @@ from whichone.dialogue.transcript import write_transcript
 from whichone.errors import RequestError
 from whichone.llm.backend import Backend
 from whichone.llm.registry import SPEC_USAGE, backend_from_spec
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 from whichone.scene_io import load_scene
 
 
@@ -33,13 +34,16 @@ def add_chat_parser(commands: Any) -> None:
                       help="read unclear answers with the offline embedding model (the [embeddings] extra)")
     chat.add_argument("--planner", default="optimal", metavar="NAME")
     chat.add_argument("--max-options", type=int, default=3, metavar="K")
+    chat.add_argument("--max-candidates", type=int, default=DEFAULT_MAX_CANDIDATES, metavar="N",
+                      help=f"refuse more candidates than this (default: {DEFAULT_MAX_CANDIDATES})")
 
 
 def _session(args: argparse.Namespace) -> Session:
     if (args.scene is None) == (args.description is None):
         raise RequestError("chat: give a SCENE_FILE or --description TEXT (one of them)")
     backend = backend_from_spec(args.llm)
-    engine = build_engine(backend, args.embeddings, max_options=args.max_options, planner=args.planner)
+    engine = build_engine(backend, args.embeddings, max_options=args.max_options, planner=args.planner,
+                          max_candidates=args.max_candidates)
     if args.description is not None:
         if args.mode == "objects":
             raise RequestError("chat: --mode objects needs a SCENE_FILE with objects, not --description")

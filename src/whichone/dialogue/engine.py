@@ -34,6 +34,7 @@ from whichone.dialogue.state import (
 from whichone.errors import RequestError, SessionError
 from whichone.features.question import Question
 from whichone.features.values import FeatureContext
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES, check_candidate_count
 from whichone.planners.tree import leaf_actions
 from whichone.scene import Scene, SceneObject
 from whichone.scene_io import scene_from_data, scene_to_data
@@ -54,6 +55,7 @@ class EngineConfig:
     planner: str = "optimal"
     time_budget: float = 2.0
     failures_before_restart_offer: int = 2
+    max_candidates: int = DEFAULT_MAX_CANDIDATES
 
 
 @dataclass(frozen=True)
@@ -118,6 +120,7 @@ class Engine:
             raise RequestError(f"candidates: not in the scene: {', '.join(unknown)}")
         if len(set(candidates)) != len(candidates):
             raise RequestError("candidates: contain duplicates")
+        check_candidate_count(len(candidates), self.config.max_candidates)
         options = self.config.max_options if max_options is None else max_options
         if options < 2:
             raise RequestError(f"max_options: a question needs at least 2 options, got {options}")
@@ -149,12 +152,14 @@ class Engine:
 
     def _question(self, state: SessionState, loaded: Loaded) -> Question:
         plan = self.plans.plan(loaded.scene, loaded.key, state.basis, state.excluded, state.max_options,
-                               state.planner, self.config.time_budget)
+                               state.planner, self.config.time_budget,
+                               self.config.max_candidates)
         node = node_for(plan, state.remaining)
         if node is None or node.question is None:  # the basis no longer holds what is left
             state.basis = list(state.remaining)
             plan = self.plans.plan(loaded.scene, loaded.key, state.basis, state.excluded,
-                                   state.max_options, state.planner, self.config.time_budget)
+                                   state.max_options, state.planner, self.config.time_budget,
+                                   self.config.max_candidates)
             node = node_for(plan, state.remaining)
         if node is None or node.question is None:
             raise SessionError(f"no question splits the {len(state.remaining)} candidates left")
@@ -289,7 +294,8 @@ class Engine:
         state.remaining = [i for i in state.initial if i in left]
         if len(state.remaining) > 1:
             plan = self.plans.plan(loaded.scene, loaded.key, state.basis, state.excluded,
-                                   state.max_options, state.planner, self.config.time_budget)
+                                   state.max_options, state.planner, self.config.time_budget,
+                                   self.config.max_candidates)
             if node_for(plan, state.remaining) is None:
                 state.basis = list(state.remaining)
 

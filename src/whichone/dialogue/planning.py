@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split
 from whichone.features.values import FeatureContext
 from whichone.planners import Plan, Problem, make
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 from whichone.planners.tree import PlanNode, walk
 from whichone.scene import Scene
 
@@ -76,6 +77,7 @@ class PlanCache:
     def plan(
         self, scene: Scene, scene_key: str, candidates: Sequence[str], excluded: Iterable[str],
         max_options: int, planner: str, time_budget: float = 2.0,
+        max_candidates: int = DEFAULT_MAX_CANDIDATES,
     ) -> Plan:
         ordered = tuple(candidates)
         banned = frozenset(excluded)
@@ -86,7 +88,7 @@ class PlanCache:
                 self._plans.move_to_end(key)
                 return cached
         problem = DialogueProblem(scene=scene, candidates=ordered, max_options=max_options,
-                                  time_budget=time_budget, excluded=banned)
+                                  time_budget=time_budget, excluded=banned, max_candidates=max_candidates)
         plan = make(planner).plan(problem)
         with self._lock:
             self._plans[key] = plan

@@ -18,6 +18,11 @@ from whichone.features.values import FeatureContext
 from whichone.planners.tree import Plan, PlanNode, check_plan, leaf_actions
 from whichone.scene import Scene
 
+DEFAULT_MAX_CANDIDATES = 5000
+"""Most candidates one plan is made for. A plan over n look-alikes that only pointing can
+tell apart holds n^2/2 ids; past this many, planning is refused as an input error rather
+than left to run out of time or memory."""
+
 
 @dataclass(frozen=True)
 class Problem:
@@ -32,11 +37,26 @@ class Problem:
     avoid: frozenset[str] = frozenset()
     """Features not to ask about: in text mode, those whose per-object values the reader
     assumed (which cups are blue was not said), so an answer could not be trusted."""
+    max_candidates: int = DEFAULT_MAX_CANDIDATES
+
+    def __post_init__(self) -> None:
+        check_candidate_count(len(self.candidates), self.max_candidates)
 
     def space(self, families: Iterable[str] = ALL_FAMILIES) -> QuestionSpace:
         context = FeatureContext(self.scene, tolerance=self.tolerance)
         return QuestionSpace(self.scene, self.candidates, self.max_options, families, context,
                              avoid=self.avoid)
+
+
+def check_candidate_count(count: int, limit: int) -> None:
+    """Refuse more candidates than `limit`, naming the limit and how to change it."""
+    if limit < 1:
+        raise RequestError(f"max_candidates must be at least 1, got {limit}")
+    if count > limit:
+        raise RequestError(
+            f"{count} candidates fit the request, more than the limit of {limit} that one plan "
+            "is made for (max_candidates; --max-candidates N on the command line): narrow the "
+            "request or raise the limit")
 
 
 class Planner(Protocol):

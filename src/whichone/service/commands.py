@@ -8,6 +8,7 @@ from typing import Any
 
 from whichone.errors import NotAvailableError
 from whichone.llm.registry import SPEC_USAGE, backend_from_spec
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 
 
 def add_serve_parser(commands: Any) -> None:
@@ -20,6 +21,9 @@ def add_serve_parser(commands: Any) -> None:
                        help=f"language model for answers: {SPEC_USAGE}")
     serve.add_argument("--embeddings", action="store_true", help="use the offline embedding model for answers")
     serve.add_argument("--max-options", type=int, default=3, metavar="K")
+    serve.add_argument("--max-candidates", type=int, default=DEFAULT_MAX_CANDIDATES, metavar="N",
+                       help="a session with more candidates is refused with 422 "
+                            f"(default: {DEFAULT_MAX_CANDIDATES})")
 
 
 def run_serve(args: argparse.Namespace) -> int:
@@ -31,7 +35,8 @@ def run_serve(args: argparse.Namespace) -> int:
         import uvicorn
     except ImportError as error:
         raise NotAvailableError(f"the service needs uvicorn ({error}); install with: {INSTALL}") from None
-    engine = build_engine(backend_from_spec(args.llm), args.embeddings, max_options=args.max_options)
+    engine = build_engine(backend_from_spec(args.llm), args.embeddings, max_options=args.max_options,
+                          max_candidates=args.max_candidates)
     app = create_app(SessionStore(args.db), engine)
     print(f"whichone: serving on http://{args.host}:{args.port} (docs at /docs), sessions in {args.db}",
           flush=True)
