@@ -61,8 +61,6 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--max-candidates must be at least 1, got {args.max_candidates}")
     language = "rules" if args.llm == "none" else "model"
     grounding = args.grounding or ("oracle" if args.mode == "objects" else language)
-    if grounding == "oracle" and args.mode != "objects":
-        raise InputError("--grounding oracle works in objects mode only")
     config = BenchConfig(planners=tuple(planners), mode=args.mode, answers=args.answers,
                          max_options=args.max_options, grounding=grounding, llm=args.llm,
                          reader=args.reader or language,

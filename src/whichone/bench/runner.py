@@ -272,6 +272,8 @@ def _language(scene: Scene, read: ReadScene, planner: str, config: BenchConfig) 
 def run_bench(paths: Sequence[str | Path], config: BenchConfig, jobs: int = 1,
               progress: Callable[[int, int], None] | None = None) -> BenchResult:
     """Run the benchmark over scene files and folders; malformed files are skipped."""
+    if config.grounding == "oracle" and config.mode != "objects":  # before any episode
+        raise InputError("--grounding oracle works in objects mode only")
     files = scene_files(list(paths))
     if not files:
         raise InputError(f"no scene files in {', '.join(map(str, paths))}")

@@ -17,7 +17,7 @@ from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split
 from whichone.features.values import FeatureContext
 from whichone.planners import Plan, Problem, make
 from whichone.planners.base import DEFAULT_MAX_CANDIDATES
-from whichone.planners.tree import PlanNode, walk
+from whichone.planners.tree import PlanNode
 from whichone.scene import Scene
 
 
@@ -62,6 +62,10 @@ class DialogueProblem(Problem):
         if not self.excluded:
             return super().space(families)
         context = FeatureContext(self.scene, tolerance=self.tolerance)
+        pointed = frozenset(f for f in self.excluded if f.startswith("point:"))
+        if not pointed:  # whole features: left out when the space is made, so its fast paths hold
+            return QuestionSpace(self.scene, self.candidates, self.max_options, families, context,
+                                 avoid=self.avoid | self.excluded)
         return FilteredSpace(self.scene, self.candidates, self.max_options, families, context,
                              excluded=self.excluded)
 
@@ -98,13 +102,23 @@ class PlanCache:
 
 
 def node_for(plan: Plan, candidates: Iterable[str]) -> PlanNode | None:
-    """The node of `plan` whose candidates are exactly `candidates`, if the answers followed it."""
-    if plan.root is None:
-        return None
+    """The node of `plan` whose candidates are exactly `candidates`, if the answers followed it.
+
+    Goes down the one branch that holds them (options partition their question's
+    candidates), rather than over the whole tree: a chain of pointing questions over a
+    thousand candidates holds half a million ids.
+    """
     wanted = frozenset(candidates)
-    for node, _ in walk(plan.root):
-        if frozenset(node.candidates) == wanted:
+    node = plan.root
+    if node is None or not wanted:
+        return None
+    probe = next(iter(wanted))
+    while True:
+        if len(node.candidates) == len(wanted) and frozenset(node.candidates) == wanted:
             return node
-        if not wanted <= frozenset(node.candidates):
-            continue
-    return None
+        if node.question is None or len(wanted) >= len(node.candidates):
+            return None
+        branch = next((i for i, option in enumerate(node.question.options) if probe in option.members), None)
+        if branch is None or not wanted <= node.question.options[branch].members:
+            return None  # the answers left candidates of several options: no node holds them
+        node = node.children[branch]
