@@ -15,6 +15,7 @@ from whichone.dialogue.resolve import meaning_from_data
 from whichone.errors import PlanningError
 from whichone.features.question import Meaning
 from whichone.llm.backend import BackendStats, stats_of
+from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 from whichone.planners.tree import Action
 
 if TYPE_CHECKING:
@@ -39,14 +40,15 @@ class DialogueSession:
 
     @classmethod
     def start(cls, robot: RobotPlan, max_options: int, mode: Mode,
-              backend: Backend | None) -> DialogueSession:
+              backend: Backend | None, max_candidates: int = DEFAULT_MAX_CANDIDATES) -> DialogueSession:
         tiers = []
         if backend is not None:
             from whichone.dialogue.llm_tier import LlmTier
 
             tiers.append(LlmTier(backend))
         engine = Engine(Interpreter(tiers), EngineConfig(max_options=max_options,
-                                                         planner=robot.plan.planner))
+                                                         planner=robot.plan.planner,
+                                                         max_candidates=max_candidates))
         return cls(engine, robot, mode, backend)
 
     def turn(self) -> Turn:

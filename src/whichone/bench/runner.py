@@ -150,7 +150,8 @@ def make_session(robot: RobotPlan, config: BenchConfig) -> Session:
     """Options answers follow the tree; free answers go through the dialogue engine."""
     if config.answers == "options":
         return TreeSession(robot.plan)
-    return DialogueSession.start(robot, config.max_options, config.mode, backend_for(config))
+    return DialogueSession.start(robot, config.max_options, config.mode, backend_for(config),
+                                 config.max_candidates)
 
 
 def run_scene(scene: Scene, planner: str, config: BenchConfig) -> list[EpisodeRecord]:
@@ -195,6 +196,9 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
             outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start)
         except BackendError as exc:
             records.append(_unread_record(scene, episode, planner, f"model error: {exc}", exc))
+            continue
+        except InputError as exc:  # the dialogue refused this problem
+            records.append(_unread_record(scene, episode, planner, f"dialogue refused: {exc}", exc))
             continue
         except Exception as exc:  # a bug in the dialogue or the judge: this episode fails
             records.append(_error_record(scene, episode, planner, "playing", exc))
