@@ -40,7 +40,8 @@ def test_paracetamol_is_a_plan_or_an_input_error(capsys: pytest.CaptureFixture[s
     assert "internal error" not in capsys.readouterr().err
 
 
-def test_chat_over_the_limit_is_exit_2(capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:
+def test_chat_over_the_limit_is_exit_2(capsys: pytest.CaptureFixture[str],
+                                       monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(sys, "stdin", io.StringIO("the first one\n"))
     code = main(["chat", "--description", SIX_HUNDRED, "--request", "a marble", "--max-candidates", "100"])
     assert code == 2 and "limit of 100" in capsys.readouterr().err

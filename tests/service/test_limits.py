@@ -12,10 +12,10 @@ from whichone.scene_io import load_scene, object_to_data
 pytest.importorskip("fastapi")
 pytest.importorskip("httpx")
 
-from fastapi.testclient import TestClient  # noqa: E402
+from fastapi.testclient import TestClient
 
-from whichone.service.app import create_app  # noqa: E402
-from whichone.service.store import SessionStore  # noqa: E402
+from whichone.service.app import create_app
+from whichone.service.store import SessionStore
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -34,7 +34,8 @@ def test_objects_over_the_limit_is_422(client: TestClient) -> None:
 
 
 def test_text_over_the_limit_is_422_and_under_it_plans(client: TestClient) -> None:
-    response = client.post("/sessions", json={"request": "a marble", "scene": {"description": "Twelve marbles."}})
+    twelve = {"request": "a marble", "scene": {"description": "Twelve marbles."}}
+    response = client.post("/sessions", json=twelve)
     assert response.status_code == 422 and "12 candidates" in response.json()["detail"]
     response = client.post("/sessions", json={"request": "a cup", "scene": {"description": "Four cups."}})
     assert response.status_code == 201 and response.json()["question"]
