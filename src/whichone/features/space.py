@@ -44,6 +44,7 @@ FAMILY_RANK = {
 ALL_FAMILIES = frozenset(FAMILY_RANK)
 SPATIAL_FEATURES = ("layer", "axis:y", "axis:x")  # the study's order: layer, row, column
 MAX_VALUES_FOR_PAIRS = 12  # beyond this many values, "other" options single out one value
+DEAD_KEPT = 2  # sets remembered per feature where it has one value: a chain needs the last
 
 
 class Split(NamedTuple):
@@ -283,12 +284,14 @@ class QuestionSpace:
         k = self.max_options
         dead, unknown = self._dead, self._unknown
         for feature, sub, values in self._categorical:
-            if mask & unknown[feature] or (dead and self._is_dead(feature, mask)):
+            seen = dead.get(feature)  # inline: this runs for every set a search visits
+            if mask & unknown[feature] or (seen and any(not mask & ~d for d in seen)):
                 continue
             index = index if index is not None else list(bits(mask))
             yield from self._categorical_splits(feature, sub, values, index, mask, k, costs, below)
         for feature, sub, numbers in self._ordered:
-            if mask & unknown[feature] or (dead and self._is_dead(feature, mask)):
+            seen = dead.get(feature)
+            if mask & unknown[feature] or (seen and any(not mask & ~d for d in seen)):
                 continue
             index = index if index is not None else list(bits(mask))
             yield from self._ordered_splits(feature, sub, numbers, index, mask, k, costs, below)
@@ -325,7 +328,7 @@ class QuestionSpace:
         """Remember that `feature` has one value at most on `mask`, so on every subset too."""
         kept = [seen for seen in self._dead.get(feature, ()) if seen & ~mask]
         kept.append(mask)
-        self._dead[feature] = kept[-8:]
+        self._dead[feature] = kept[-DEAD_KEPT:]
 
     def _one_value(self, feature: str, values: Sequence[object], mask: int) -> bool:
         """Whether the known values of `feature` on `mask` are all one (unknowns aside)."""

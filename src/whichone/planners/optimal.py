@@ -137,7 +137,9 @@ class ExactSearch:
         self._ticks += 1
         if self._ticks % self.CHECK_EVERY == 0 and time.perf_counter() > self.deadline:
             raise OutOfTime
-        if self.space.only_pointing(mask):
+        ordered = self.ordered_splits(mask, limit)
+        if (ordered and all(split.feature.startswith("point:") for _, split in ordered)
+                and self.space.only_pointing(mask)):
             # Every tree is a chain of "is it this one?": n + (n-1) + ... + 2 questions in
             # all, whichever order. Known exactly, so no search goes down a deep chain.
             n = mask.bit_count()
@@ -145,7 +147,7 @@ class ExactSearch:
             self.chains.add(mask)
             return self.exact[mask][0]
         best, best_split = limit, None
-        for split_bound, split in self.ordered_splits(mask, limit):
+        for split_bound, split in ordered:
             if split_bound >= best:
                 break
             total = yield from self._children(split, mask.bit_count(), split_bound, best)
