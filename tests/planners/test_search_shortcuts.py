@@ -74,8 +74,9 @@ def test_pointing_ranks_match_the_general_computation() -> None:
     `point_ranks` over the same objects."""
     rng = random.Random(7)
     checked = 0
-    for seed in range(20):
-        scene = generate_scene(seed, 25, ("line", "grid", "pyramid", "stacks", "scatter", "mixed")[seed % 6])
+    for seed in range(20):  # 90 in a line: more values than FEW_VALUES, the other way of counting
+        layout = ("line", "grid", "pyramid", "stacks", "scatter", "mixed")[seed % 6]
+        scene = generate_scene(seed, 90 if layout == "line" else 25, layout)
         space = QuestionSpace(scene, scene.requests[0].targets)
         for _ in range(6):
             mask = rng.getrandbits(space.n) | 0b11

@@ -93,6 +93,20 @@ def _runs(levels: int, max_parts: int) -> tuple[tuple[tuple[tuple[int, int], ...
     return tuple(table)
 
 
+class _AxisTable(NamedTuple):
+    """Candidates along one axis: sorted order, values in that order and by candidate, and
+    each distinct value (ascending) with the mask of candidates at it."""
+
+    order: list[int]
+    ordered: list[float]
+    values: list[float]
+    distinct: list[float]
+    groups: list[int]
+
+
+FEW_VALUES = 64
+
+
 class QuestionSpace:
     """All questions about `candidates` of `scene` with at most `max_options` options."""
 
@@ -134,7 +148,7 @@ class QuestionSpace:
         self._cache: dict[int, list[Split]] = {}
         self._dead: dict[str, list[int]] = {}  # sets on which a feature has one value at most
         self._unknown: dict[str, int] = {}  # per feature, the candidates it has no value for
-        self._point_tables: dict[str, tuple[list[int], list[float], list[float]] | None] = {}
+        self._point_tables: dict[str, _AxisTable | None] = {}
         self._ranks_memo: tuple[int, int, tuple[int, int, int]] | None = None
         self._prepare()
 
@@ -516,24 +530,28 @@ class QuestionSpace:
                 ranks = point_ranks(in_play, self.context)[[o.id for o in in_play].index(self.ids[target])]
                 self._ranks_memo = (mask, target, ranks)
                 return ranks
-            order, ordered_values, values = table
-            end = bisect_right(ordered_values, values[target])  # only what lies up to it counts
-            if ordered_values[0] == ordered_values[end - 1]:
-                found.append(0)  # nothing lies before it on this axis
-                continue
-            picked = operator.itemgetter(*order[:end])(flags)  # end > 1 here: a tuple
-            below = list(compress(ordered_values[:end], picked))
-            if axis.startswith("axis:"):
-                tolerance = self.context.tolerance
-                found.append(sum(map(tolerance.__lt__, map(operator.sub, below[1:], below[:-1]))))
+            tolerance = self.context.tolerance if axis.startswith("axis:") else None
+            value = table.values[target]
+            if len(table.distinct) <= FEW_VALUES:  # few values (rows, layers): one AND each
+                present = [v for v, group in zip(table.distinct, table.groups, strict=True)
+                           if v <= value and group & mask]
+            else:  # many values (a long row): pick the candidates at C speed
+                end = bisect_right(table.ordered, value)  # only what lies up to it counts
+                if table.ordered[0] == table.ordered[end - 1]:
+                    found.append(0)  # nothing lies before it on this axis
+                    continue
+                picked = operator.itemgetter(*table.order[:end])(flags)  # end > 1 here: a tuple
+                present = list(compress(table.ordered[:end], picked))
+            if tolerance is not None:
+                found.append(sum(map(tolerance.__lt__, map(operator.sub, present[1:], present[:-1]))))
             else:
-                found.append(sum(map(operator.lt, below[:-1], below[1:])))
+                found.append(sum(map(operator.lt, present[:-1], present[1:])))
         ranks = (found[0], found[1], found[2])
         self._ranks_memo = (mask, target, ranks)
         return ranks
 
-    def _point_table(self, axis: str) -> tuple[list[int], list[float], list[float]] | None:
-        """Candidates sorted along `axis`: their order, values in that order, values by index."""
+    def _point_table(self, axis: str) -> _AxisTable | None:
+        """The candidates sorted along `axis` (None if one has no value there)."""
         if axis not in self._point_tables:
             raw = [self.context.value(o, axis) for o in self.objects]
             values = [v for v in raw if isinstance(v, float)]
@@ -541,7 +559,11 @@ class QuestionSpace:
                 self._point_tables[axis] = None
             else:
                 order = sorted(range(self.n), key=values.__getitem__)
-                self._point_tables[axis] = (order, [values[i] for i in order], values)
+                groups: dict[float, int] = {}
+                for i in order:
+                    groups[values[i]] = groups.get(values[i], 0) | (1 << i)
+                self._point_tables[axis] = _AxisTable(order, [values[i] for i in order], values,
+                                                      list(groups), list(groups.values()))
         return self._point_tables[axis]
 
     def _grouped(self, split: Split, part: int) -> bool:
