@@ -475,43 +475,6 @@ class QuestionSpace:
         """The ids in `mask`, in candidate order."""
         return tuple(compress(self.ids, _flags(mask)))
 
-    def question(self, split: Split) -> Question:
-        """The `Question` (labels, text, meanings) for a split chosen by a planner."""
-        feature = split.feature
-        options: list[Option] = []
-        for part, spec in zip(split.parts, split.spec, strict=True):
-            label, meaning = self._label(split, part, spec)
-            options.append(Option(label=label, members=self.members(part), meaning=meaning))
-        return Question(feature=feature, text=self._text(feature, options), options=tuple(options))
-
-    def _label(self, split: Split, part: int, spec: object) -> tuple[str, Meaning]:
-        feature = split.feature
-        kind, _, rest = feature.partition(":")
-        if kind in ("under", "next_to"):
-            name = self.name_of(rest) or rest
-            word = "under" if kind == "under" else "next to"
-            holds = bool(spec)
-            relation: Meaning = Related(relation=kind, anchor=rest, holds=holds,  # type: ignore[arg-type]
-                                        anchor_category=self.scene.get(rest).category)
-            return (f"{word} {name}" if holds else f"not {word} {name}"), relation
-        if kind == "point":
-            obj = self.scene.get(rest)
-            ranks = self._point_ranks(sum(split.parts), self.ids.index(rest))
-            meaning = IsObject(object=rest, position=obj.position, holds=bool(spec), ranks=ranks)
-            return ("this one" if spec else "another one"), meaning
-        if isinstance(spec, tuple) and spec and isinstance(spec[0], int):
-            first, last = int(spec[0]), int(spec[1])
-            run = RankRange(feature=feature, first=first, last=last, levels=split.levels)
-            if kind == "ordinal":
-                return labels.ordinal_run_label(rest, first, last, split.levels), run
-            grouped = self._grouped(split, part)
-            return labels.axis_run_label(feature, first, last, split.levels, grouped), run
-        values = tuple(str(v) for v in spec) if isinstance(spec, tuple) else (str(spec),)
-        meaning_in = ValueIn(feature=feature, values=values)
-        if len(values) > 1:
-            return labels.other_label(feature), meaning_in
-        return self._value_label(feature, values[0]), meaning_in
-
     def _point_ranks(self, mask: int, target: int) -> tuple[int, int, int]:
         """`point_ranks` of candidate `target` among those in `mask`, without sorting them again.
 
@@ -565,6 +528,43 @@ class QuestionSpace:
                 self._point_tables[axis] = _AxisTable(order, [values[i] for i in order], values,
                                                       list(groups), list(groups.values()))
         return self._point_tables[axis]
+
+    def question(self, split: Split) -> Question:
+        """The `Question` (labels, text, meanings) for a split chosen by a planner."""
+        feature = split.feature
+        options: list[Option] = []
+        for part, spec in zip(split.parts, split.spec, strict=True):
+            label, meaning = self._label(split, part, spec)
+            options.append(Option(label=label, members=self.members(part), meaning=meaning))
+        return Question(feature=feature, text=self._text(feature, options), options=tuple(options))
+
+    def _label(self, split: Split, part: int, spec: object) -> tuple[str, Meaning]:
+        feature = split.feature
+        kind, _, rest = feature.partition(":")
+        if kind in ("under", "next_to"):
+            name = self.name_of(rest) or rest
+            word = "under" if kind == "under" else "next to"
+            holds = bool(spec)
+            relation: Meaning = Related(relation=kind, anchor=rest, holds=holds,  # type: ignore[arg-type]
+                                        anchor_category=self.scene.get(rest).category)
+            return (f"{word} {name}" if holds else f"not {word} {name}"), relation
+        if kind == "point":
+            obj = self.scene.get(rest)
+            ranks = self._point_ranks(sum(split.parts), self.ids.index(rest))
+            meaning = IsObject(object=rest, position=obj.position, holds=bool(spec), ranks=ranks)
+            return ("this one" if spec else "another one"), meaning
+        if isinstance(spec, tuple) and spec and isinstance(spec[0], int):
+            first, last = int(spec[0]), int(spec[1])
+            run = RankRange(feature=feature, first=first, last=last, levels=split.levels)
+            if kind == "ordinal":
+                return labels.ordinal_run_label(rest, first, last, split.levels), run
+            grouped = self._grouped(split, part)
+            return labels.axis_run_label(feature, first, last, split.levels, grouped), run
+        values = tuple(str(v) for v in spec) if isinstance(spec, tuple) else (str(spec),)
+        meaning_in = ValueIn(feature=feature, values=values)
+        if len(values) > 1:
+            return labels.other_label(feature), meaning_in
+        return self._value_label(feature, values[0]), meaning_in
 
     def _grouped(self, split: Split, part: int) -> bool:
         """Whether some level inside this option holds more than one candidate."""
