@@ -44,7 +44,7 @@ def main() -> None:
     parser.add_argument("--time-budget", type=float, default=2.0)
     args = parser.parse_args()
     table = Table(title=f"look-alikes, time budget {args.time_budget:g} s")
-    for column in ("candidates", "mode", "planner", "planning s", "reading s", "E[q]", "max q", "proven"):
+    for column in ("candidates", "mode", "planner", "planning s", "reading s", "mean q", "max q", "proven"):
         table.add_column(column, justify="right")
     for n in args.sizes:
         scene = heap(n)
