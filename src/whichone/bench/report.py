@@ -29,12 +29,13 @@ class Figures:
     tokens_per_episode: float
     label_misfits: int = 0
     """Episodes that ended because no option's words (or several) held the target."""
+    internal_errors: int = 0  # episodes that a bug ended (reading, planning or playing raised)
 
 
 def figures(records: Sequence[EpisodeRecord]) -> Figures:
     n = len(records)
     if n == 0:
-        return Figures(0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0)
+        return Figures(0, 0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, 0)
     return Figures(
         episodes=n,
         success_rate=sum(r.success for r in records) / n,
@@ -45,6 +46,7 @@ def figures(records: Sequence[EpisodeRecord]) -> Figures:
         model_calls_per_episode=sum(r.model_calls for r in records) / n,
         tokens_per_episode=sum(r.tokens for r in records) / n,
         label_misfits=sum(r.failure == LABEL_MISFIT for r in records),
+        internal_errors=sum(r.internal_error for r in records),
     )
 
 
@@ -101,7 +103,8 @@ def to_json(result: BenchResult) -> dict[str, Any]:
             excess(fig.mean_questions, optimal.mean_questions))
         entry["scenes"] = {
             scene: _rounded({k: v for k, v in asdict(figures(rs)).items()
-                             if k in ("episodes", "success_rate", "mean_questions", "max_questions")})
+                             if k in ("episodes", "success_rate", "mean_questions", "max_questions",
+                                      "internal_errors")})
             for scene, rs in by_scene(records).items()
         }
         out["planners"][name] = entry

@@ -10,6 +10,8 @@ from rich.table import Table
 
 from whichone.errors import SCENE_FORMAT_HINT
 
+MAX_ERRORS_SHOWN = 10
+
 
 def _pct(value: float | None) -> str:
     return "—" if value is None else f"{value:+.2f}%"
@@ -22,15 +24,24 @@ def print_report(data: dict[str, Any], console: Console | None = None) -> None:
              f"options, grounding: {data['grounding']}")
     main = Table(title=title)
     for column in ("planner", "episodes", "success", "mean q", "max q", "vs optimal",
-                   "leaf share", "s/episode", "model calls", "tokens", "label misfits"):
+                   "leaf share", "s/episode", "model calls", "tokens", "label misfits",
+                   "internal errors"):
         main.add_column(column, justify="right")
     for name, fig in planners.items():
         main.add_row(name, str(fig["episodes"]), f"{100 * fig['success_rate']:.1f}%",
                      f"{fig['mean_questions']:.3f}", str(fig["max_questions"]),
                      _pct(fig["vs_optimal_pct"]), f"{100 * fig['leaf_share']:.1f}%",
                      f"{fig['seconds_per_episode']:.4f}", f"{fig['model_calls_per_episode']:.2f}",
-                     f"{fig['tokens_per_episode']:.0f}", str(fig.get("label_misfits", 0)))
+                     f"{fig['tokens_per_episode']:.0f}", str(fig.get("label_misfits", 0)),
+                     str(fig.get("internal_errors", 0)))
     console.print(main)
+    broken = [e for e in data.get("episodes", []) if e.get("internal_error")]
+    for episode in broken[:MAX_ERRORS_SHOWN]:
+        console.print(f"[red]internal error[/red] {episode['planner']} on {episode['scene']} "
+                      f"request {episode['request_index']}: {episode['failure']}")
+    if len(broken) > MAX_ERRORS_SHOWN:
+        console.print(f"[red]... and {len(broken) - MAX_ERRORS_SHOWN} more internal errors[/red] "
+                      "(every episode is in --json)")
 
     bases = sorted({b for row in data["improvement_pct"].values() for b in row})
     if bases:

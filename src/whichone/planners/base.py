@@ -14,10 +14,15 @@ from typing import Any, Protocol
 
 from whichone.errors import RequestError, UnknownNameError
 from whichone.features.levels import DEFAULT_TOLERANCE
-from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split, bits
+from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split
 from whichone.features.values import FeatureContext
 from whichone.planners.tree import Plan, PlanNode, check_plan, leaf_actions
 from whichone.scene import Scene
+
+DEFAULT_MAX_CANDIDATES = 5000
+"""Most candidates one plan is made for. A plan over n look-alikes that only pointing can
+tell apart holds n^2/2 ids; past this many, planning is refused as an input error rather
+than left to run out of time or memory."""
 
 
 @dataclass(frozen=True)
@@ -33,11 +38,26 @@ class Problem:
     avoid: frozenset[str] = frozenset()
     """Features not to ask about: in text mode, those whose per-object values the reader
     assumed (which cups are blue was not said), so an answer could not be trusted."""
+    max_candidates: int = DEFAULT_MAX_CANDIDATES
+
+    def __post_init__(self) -> None:
+        check_candidate_count(len(self.candidates), self.max_candidates)
 
     def space(self, families: Iterable[str] = ALL_FAMILIES) -> QuestionSpace:
         context = FeatureContext(self.scene, tolerance=self.tolerance)
         return QuestionSpace(self.scene, self.candidates, self.max_options, families, context,
                              avoid=self.avoid)
+
+
+def check_candidate_count(count: int, limit: int) -> None:
+    """Refuse more candidates than `limit`, naming the limit and how to change it."""
+    if limit < 1:
+        raise RequestError(f"max_candidates must be at least 1, got {limit}")
+    if count > limit:
+        raise RequestError(
+            f"{count} candidates fit the request, more than the limit of {limit} that one plan "
+            "is made for (max_candidates; --max-candidates N on the command line): narrow the "
+            "request or raise the limit")
 
 
 class Planner(Protocol):
@@ -100,7 +120,7 @@ def build_tree(space: QuestionSpace, choose: Chooser, mask: int | None = None) -
             stack.extend(split.parts)
     built: dict[int, PlanNode] = {}
     for current in reversed(order):  # children before parents
-        ids = tuple(space.ids[i] for i in bits(current))
+        ids = space.ids_of(current)
         split_or_none = splits.get(current)
         if split_or_none is None:
             built[current] = PlanNode(candidates=ids, actions=leaf_actions(space.scene, ids[0]))
