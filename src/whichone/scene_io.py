@@ -143,6 +143,24 @@ def object_to_data(obj: SceneObject) -> dict[str, Any]:
     return data
 
 
+MAX_COORDINATE = 1e6  # metres: far beyond any table, well inside a float's exact range
+MAX_NUMBER = 1e6  # an ordinal attribute's magnitude
+
+
+def _number_problem(number: int | float, limit: float, unit: str) -> str:
+    """Why `number` is not usable ('' when it is); never converts a huge int to float."""
+    if isinstance(number, float) and not math.isfinite(number):
+        return f"must be a finite number, found {number}"
+    if not -limit <= number <= limit:  # exact for ints of any size
+        shown = repr(number)
+        if isinstance(number, int) and abs(number) >= 10 ** 15:  # str() refuses huge ints
+            digits = (len(str(abs(number))) if number.bit_length() < 14_000
+                      else int(number.bit_length() * math.log10(2)) + 1)
+            shown = f"an integer of {digits} digits"
+        return f"must be within ±{limit:g}{unit}, found {shown}"
+    return ""
+
+
 def _describe(value: Any) -> str:
     if value is None:
         return "null"
@@ -273,8 +291,9 @@ class _Validator:
         for axis, number in zip("xyz", value, strict=True):
             if isinstance(number, bool) or not isinstance(number, int | float):
                 raise self.fail(where, f"{axis} must be a number, found {_describe(number)}")
-            if not math.isfinite(number):
-                raise self.fail(where, f"{axis} must be a finite number, found {number}")
+            problem = _number_problem(number, MAX_COORDINATE, " m")
+            if problem:
+                raise self.fail(where, f"{axis} {problem}")
             numbers.append(float(number))
         return (numbers[0], numbers[1], numbers[2])
 
@@ -308,8 +327,9 @@ class _Validator:
                 raise self.fail(where, "is empty text")
             return value.strip()
         if isinstance(value, int | float):
-            if not math.isfinite(value):
-                raise self.fail(where, f"must be a finite number, found {value}")
+            problem = _number_problem(value, MAX_NUMBER, "")
+            if problem:
+                raise self.fail(where, problem)
             return value
         raise self.fail(
             where,

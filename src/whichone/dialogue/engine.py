@@ -133,8 +133,8 @@ class Engine:
         elif len(ids) == 1:
             self._finish(state, loaded, ids[0], "")
         else:
-            for feature in sorted(excluded):  # features the reader assumed: not worth asking
-                self._exclude(state, loaded, feature)
+            if excluded:  # features the reader assumed: not worth asking (one space for all)
+                self._exclude(state, loaded, *excluded)
             state.basis = list(ids)
             state.message = self._ask(state, loaded, "")
         return state
@@ -293,8 +293,8 @@ class Engine:
             if node_for(plan, state.remaining) is None:
                 state.basis = list(state.remaining)
 
-    def _exclude(self, state: SessionState, loaded: Loaded, feature: str) -> None:
-        excluded = frozenset([*state.excluded, feature])
+    def _exclude(self, state: SessionState, loaded: Loaded, *features: str) -> None:
+        excluded = frozenset([*state.excluded, *features])
         space = FilteredSpace(loaded.scene, state.remaining, state.max_options, context=loaded.context,
                               excluded=excluded)
         state.excluded = sorted(excluded) if space.splits(space.full) else []

@@ -24,7 +24,9 @@ class FilteredSpace(QuestionSpace):
     """A question space without the splits about `excluded` features (pointing stays)."""
 
     def __init__(self, *args: object, excluded: frozenset[str], **kwargs: object) -> None:
-        super().__init__(*args, **kwargs)  # type: ignore[arg-type]
+        # The base space skips what is excluded (cheaper); the splits are filtered again
+        # below because pointing questions are made whatever the base space avoids.
+        super().__init__(*args, avoid=excluded, **kwargs)  # type: ignore[arg-type]
         self.excluded = excluded
         self._kept: dict[int, list[Split]] = {}
 

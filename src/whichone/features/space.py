@@ -31,6 +31,7 @@ from whichone.features.question import (
     ValueIn,
     point_ranks,
 )
+from whichone.features.relations import near_index
 from whichone.features.values import FeatureContext
 from whichone.scene import TABLE, Scene
 
@@ -170,20 +171,27 @@ class QuestionSpace:
         return support if self.name_of(support.partition(":")[2]) else None
 
     def _prepare_relations(self) -> None:
-        ctx, objs = self.context, self.objects
+        """"Under X" and "next to X" flags, from the scene's support links and its grid of
+        positions: about linear in the scene's size, where comparing every candidate with
+        every object was quadratic."""
+        objs = self.objects
         under: dict[str, int] = {}
         for i, obj in enumerate(objs):
             for above in self.scene.resting_on(obj.id):  # the candidate is under `above`
                 under[above] = under.get(above, 0) | (1 << i)
         in_play = set(self.ids)
+        index = near_index(self.context)
+        near: dict[str, int] = {}
+        for i, obj in enumerate(objs):
+            for anchor_id in index.near(obj.id):
+                # "next to the other cup" would name a candidate by a candidate
+                if anchor_id not in in_play and f"next_to:{anchor_id}" not in self.avoid:
+                    near[anchor_id] = near.get(anchor_id, 0) | (1 << i)
         for anchor in self.scene.objects:
             if anchor.id in under and self.name_of(anchor.id):
                 self._binary.append((f"under:{anchor.id}", 0, under[anchor.id], self.name_of(anchor.id) or ""))
-            if anchor.id in in_play:
-                continue  # "next to the other cup" names a candidate by a candidate
-            near = sum(1 << i for i, o in enumerate(objs) if ctx.next_to(o, anchor))
-            if near and self.name_of(anchor.id):
-                self._binary.append((f"next_to:{anchor.id}", 1, near, self.name_of(anchor.id) or ""))
+            if anchor.id in near and self.name_of(anchor.id):
+                self._binary.append((f"next_to:{anchor.id}", 1, near[anchor.id], self.name_of(anchor.id) or ""))
 
     # -- generation --------------------------------------------------------------------------
 
