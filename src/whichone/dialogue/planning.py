@@ -26,7 +26,7 @@ class FilteredSpace(QuestionSpace):
     def __init__(self, *args: object, excluded: frozenset[str], **kwargs: object) -> None:
         # The base space skips what is excluded (cheaper); the splits are filtered again
         # below because pointing questions are made whatever the base space avoids.
-        super().__init__(*args, avoid=excluded, **kwargs)  # type: ignore[arg-type]
+        super().__init__(*args, avoid=excluded, **kwargs)  # type: ignore[arg-type, misc]
         self.excluded = excluded
         self._kept: dict[int, list[Split]] = {}
 
