@@ -12,8 +12,11 @@ Hierarchy::
     │   └── NotAvailableError     a part that is not installed or not built; names how to get it
     ├── UnknownNameError          no planner (or backend) is registered under that name
     ├── PlanningError             a planner broke its own contract (a bug: CLI exit code 1)
-    └── BackendError              a language-model call failed (timeout, refused, HTTP error...)
-        └── BackendRetryError     the model never gave schema-valid output within its attempts
+    ├── BackendError              a language-model call failed (timeout, refused, HTTP error...)
+    │   ├── BackendUnreachableError   no connection, or no answer in time
+    │   ├── BackendRefusedError       the server answered with an HTTP error
+    │   └── BackendRetryError     the model never gave schema-valid output within its attempts
+    └── StoreError                the service's session store cannot do this now (full, read-only...)
 
 Catch `InputError` at the edges (CLI, service) to report the message; anything else
 reaching the edge is a bug and is reported as an internal error.
@@ -72,7 +75,25 @@ class BackendConfigError(InputError):
 
 
 class BackendError(WhichoneError):
-    """A language-model call failed in transport; the message names the URL or model."""
+    """A language-model call failed in transport; the message names the URL or model.
+
+    The message is for the server's log; `category` is what a client may be told (no URL,
+    body or key).
+    """
+
+    category = "model server gave no usable answer"
+
+
+class BackendUnreachableError(BackendError):
+    """No connection to the model server, or no answer within the timeout."""
+
+    category = "model server unreachable"
+
+
+class BackendRefusedError(BackendError):
+    """The model server answered the request with an HTTP error."""
+
+    category = "model server refused the request"
 
 
 class BackendRetryError(BackendError):
@@ -107,3 +128,14 @@ class SessionError(InputError):
 
 class NotAvailableError(InputError):
     """Something asked for needs a part that is not installed; the message says how to get it."""
+
+
+class StoreError(WhichoneError):
+    """The session store cannot take this operation now; `state` is 'full', 'read-only',
+    'locked' or 'unavailable', `store` the file. A fault of the machine, not of the input."""
+
+    def __init__(self, store: str, state: str, problem: str) -> None:
+        self.store = store
+        self.state = state
+        self.problem = problem
+        super().__init__(f"session store {store}: {problem}")

@@ -8,6 +8,7 @@ so an answer the model is unsure of is asked again, never forced.
 
 from __future__ import annotations
 
+import logging
 from typing import Any, Literal
 
 from pydantic import BaseModel, Field, create_model
@@ -17,6 +18,8 @@ from whichone.dialogue.interpret import Tier, TierChoice
 from whichone.errors import BackendError
 from whichone.features.question import Question
 from whichone.llm.backend import Backend, Message
+
+LOG = logging.getLogger(__name__)
 
 CONFIDENCE = {"high": 0.9, "medium": 0.7, "low": 0.4}
 
@@ -55,7 +58,9 @@ class LlmTier:
         try:
             result = self.backend.complete(messages, schema)
         except BackendError as error:
-            return TierChoice(None, 0.0, note=f"the model failed: {error}")
+            # The detail (URL, upstream body) is for the log; the turn record reaches clients.
+            LOG.warning("answer model failed: %s", error)
+            return TierChoice(None, 0.0, note=f"the model failed: {error.category}")
         data = result.model_dump()
         choice, said = str(data["choice"]), str(data["confidence"])
         confidence = CONFIDENCE[said]

@@ -12,7 +12,9 @@ from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
 
-from whichone.errors import NotAvailableError
+from pydantic import ValidationError
+
+from whichone.errors import NotAvailableError, SceneError
 from whichone.features.space import placement_features
 from whichone.language.reading import ReadScene
 from whichone.llm.backend import Backend
@@ -101,7 +103,10 @@ def default_grounder(backend: Backend | None = None) -> RequestGrounder:
 
 def from_text(description: str, request: str, reader: SceneReader, grounder: RequestGrounder) -> Grounded:
     """Read the description, then ground the request on what was read."""
-    read = reader.read(description)
+    try:
+        read = reader.read(description)
+    except ValidationError as error:  # a value the reader's own models refuse, e.g. a count
+        raise _refused(error) from None
     found = grounder.ground(request, grounding_scene(read) if isinstance(read, ReadScene) else read.scene)
     assumed: Collection[str] = getattr(read, "assumed_features", frozenset())
     # Positions were laid out from words: features on absolute coordinates mean nothing.
@@ -120,3 +125,22 @@ def from_objects(
         grounder = default_grounder()
     found = grounder.ground(request, scene)
     return Grounded(scene, tuple(found.candidates), found.reason)
+
+
+def _refused(error: ValidationError) -> SceneError:
+    """The reader's validation error as an input error naming what was read and the limit."""
+    problems, fields = [], []
+    for item in error.errors():
+        field = ".".join(str(p) for p in item["loc"]) or "value"
+        fields.append(field)
+        found = item.get("input")
+        shown = repr(found)[:80]
+        if isinstance(found, int) and not isinstance(found, bool) and abs(found) >= 10 ** 15:
+            digits = len(str(abs(found))) if found.bit_length() < 14_000 else "4000+"
+            shown = f"a {digits}-digit number of"
+        limit = item.get("ctx", {}).get("le")
+        if field == "count" and limit is not None:
+            problems.append(f"a count of {shown} objects is more than the {limit} a description may hold")
+        else:
+            problems.append(f"{shown}: {item['msg']}")
+    return SceneError("description", ", ".join(dict.fromkeys(fields)), "; ".join(problems))

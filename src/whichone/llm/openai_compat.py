@@ -29,7 +29,7 @@ from typing import Any
 
 import httpx
 
-from whichone.errors import BackendConfigError, BackendError
+from whichone.errors import BackendConfigError, BackendError, BackendRefusedError, BackendUnreachableError
 from whichone.llm.backend import (
     DEFAULT_MAX_ATTEMPTS,
     Message,
@@ -196,11 +196,12 @@ class OpenAICompatProvider:
         try:
             return self._client.post(self.url, json=body)
         except httpx.TimeoutException as error:
-            raise BackendError(f"{where}: no answer within {self.timeout_s:g} s") from error
+            raise BackendUnreachableError(f"{where}: no answer within {self.timeout_s:g} s") from error
         except httpx.ConnectError as error:
-            raise BackendError(f"{where}: cannot connect ({error})") from error
+            raise BackendUnreachableError(f"{where}: cannot connect ({error})") from error
         except httpx.TransportError as error:
-            raise BackendError(f"{where}: connection failed ({type(error).__name__}: {error})") from error
+            raise BackendUnreachableError(
+                f"{where}: connection failed ({type(error).__name__}: {error})") from error
 
     def _check_status(self, response: httpx.Response) -> None:
         if response.is_success:
@@ -209,7 +210,8 @@ class OpenAICompatProvider:
         hint = ""
         if response.status_code in (401, 403):
             hint = f" (is the API key in ${self.api_key_env} right?)"
-        raise BackendError(f"{self.url} (model {self._model}): HTTP {response.status_code}{hint}: {detail}")
+        raise BackendRefusedError(
+            f"{self.url} (model {self._model}): HTTP {response.status_code}{hint}: {detail}")
 
     def _content(self, response: httpx.Response) -> str:
         where = f"{self.url} (model {self._model})"
