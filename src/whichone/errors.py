@@ -9,6 +9,7 @@ Hierarchy::
     │   ├── BackendConfigError    a bad `--llm` value, missing model file or package; names it
     │   ├── ContradictionError    a scene description that contradicts itself; names the phrase
     │   ├── SessionError          a dialogue session cannot take this step (over, unknown id...)
+    │   ├── LimitError            a service request beyond a configured limit; names field and limit
     │   └── NotAvailableError     a part that is not installed or not built; names how to get it
     ├── UnknownNameError          no planner (or backend) is registered under that name
     ├── PlanningError             a planner broke its own contract (a bug: CLI exit code 1)
@@ -124,6 +125,15 @@ class ContradictionError(InputError):
 
 class SessionError(InputError):
     """A step a dialogue session cannot take: an answer after the end, an unknown session."""
+
+
+class LimitError(InputError):
+    """A request beyond a configured limit; `field` is where, `status` the HTTP answer."""
+
+    def __init__(self, field: str, problem: str, status: int = 422) -> None:
+        self.field = field
+        self.status = status
+        super().__init__(f"{field}: {problem}")
 
 
 class NotAvailableError(InputError):

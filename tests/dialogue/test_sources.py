@@ -93,3 +93,25 @@ def test_text_mode_with_the_real_reader_on_the_pyramid(scene_named: Callable[[st
         session.answer("the top one")
     assert session.finished and session.actions[-1].action == "deliver"
     assert len(session.actions) == 1  # the top plum has nothing on it
+
+
+def test_a_text_mode_session_continues_in_another_engine() -> None:
+    """A scene read from text has no requests; a fresh engine (another service worker, or
+    after a restart) must still load it from the stored session."""
+    from whichone.dialogue.engine import Engine
+
+    found = sources.from_text("There is a red cup and a blue cup on the table.", "a cup",
+                              sources.default_reader(), sources.default_grounder())
+    state = Engine().start(found.scene, "a cup", found.candidates, mode="text",
+                           excluded=sorted(found.assumed_features))
+    assert state.status == "asking"
+    answered = Engine().answer(state, "the red one")
+    assert answered.status == "done" and answered.delivered is not None
+
+
+def test_a_count_past_the_readers_limit_is_an_input_error_naming_it() -> None:
+    from whichone.errors import SceneError
+
+    with pytest.raises(SceneError, match="100000"):
+        sources.from_text("There are 100000 cups in a row.", "a cup", sources.default_reader(),
+                          sources.default_grounder())

@@ -93,7 +93,10 @@ class Engine:
             if found is not None:
                 self._scenes.move_to_end(key)
                 return found
-        scene = scene_from_data(state.scene, source="session scene")
+        data = state.scene
+        if not data.get("requests"):  # a scene read from text has none; the loader wants one
+            data = {**data, "requests": [{"text": state.request, "targets": []}]}
+        scene = scene_from_data(data, source="session scene")
         return self._remember(scene, key)
 
     def _remember(self, scene: Scene, key: str) -> Loaded:

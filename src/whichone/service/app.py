@@ -1,210 +1,285 @@
 """The HTTP JSON API (FastAPI): create a session, read its question, answer, get the actions.
 
-Handlers are plain functions run in FastAPI's thread pool. Every change to a session is
-read-modify-write under a per-session lock, and the store's version check refuses a
-write that another process made stale (it is then retried), so concurrent requests to
-one session are applied one after another. An answer may carry the turn it replies to;
-a retried answer whose turn has passed is refused with 409 rather than applied twice.
+This process does HTTP only: it checks the Host header, the body size, the bearer token
+and the configured limits, then hands each operation to a worker process (`workers.py`)
+under the request's deadline and relays the reply. Sessions belong to the token that
+made them; any other token finds no such session (404), so ids never leak across owners.
 """
 
 # No `from __future__ import annotations`: FastAPI reads the handlers' annotations at
 # runtime, and the FastAPI types are imported inside create_app (an optional extra).
-import hashlib
-import threading
-import uuid
-from typing import Any
+import asyncio
+import json
+import logging
+import math
+import os
+from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
+from contextlib import asynccontextmanager
+from typing import Annotated, Any
 
-from whichone.dialogue import sources
-from whichone.dialogue.engine import Engine
-from whichone.dialogue.state import OptionRecord, SessionState
-from whichone.dialogue.transcript import transcript
-from whichone.errors import (
-    BackendConfigError,
-    InputError,
-    NotAvailableError,
-    RequestError,
-    SceneError,
-    SessionError,
-)
-from whichone.scene_io import scene_from_data
+from whichone.errors import LimitError, NotAvailableError, StoreError
+from whichone.service.config import ServiceConfig
 from whichone.service.models import (
     ActionsView,
     Answer,
     CreateSession,
     QuestionView,
-    SessionSummary,
+    SessionList,
     SessionView,
-    view,
 )
-from whichone.service.store import SessionStore, StaleError, Stored
+from whichone.service.store import SessionStore
+from whichone.service.workers import Overloaded, WorkerPool
 
-WRITE_ATTEMPTS = 5
 INSTALL = "pip install 'whichone[serve]'"
+CONFIG_ENV = "WHICHONE_SERVE_CONFIG"
+LOG = logging.getLogger("whichone.service")
+SESSION_PATH = r"^[A-Za-z0-9_-]{1,64}$"
+HEALTH_PROBE_S = 0.15
+
+Scope = MutableMapping[str, Any]
+Message = MutableMapping[str, Any]
+Receive = Callable[[], Awaitable[Message]]
+Send = Callable[[Message], Awaitable[None]]
+ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
+
+ERRORS: dict[int | str, dict[str, Any]] = {
+    400: {"description": "a bad request (no Host header, or an unreadable one)"},
+    401: {"description": "no bearer token, or not one the service was started with"},
+    404: {"description": "no such session for this token (another token's sessions are not found)"},
+    409: {"description": "the session cannot take this step: it is over, or the turn has passed "
+                         "with another answer, or its id is taken by another request"},
+    413: {"description": "the body is larger than --max-body bytes (default 1000000)"},
+    421: {"description": "the Host header names another server (--allowed-host)"},
+    422: {"description": "a field is malformed or beyond a limit; `detail` names the field and limit"},
+    502: {"description": "the model server failed: 'model server unreachable' or "
+                         "'model server refused the request'"},
+    503: {"description": "the request passed its deadline (--request-timeout) or the session store "
+                         "cannot write (full, read-only, locked); see Retry-After"},
+}
 
 
-class Sessions:
-    """The service's logic over a store and an engine, without HTTP."""
-
-    def __init__(self, store: SessionStore, engine: Engine) -> None:
-        self.store = store
-        self.engine = engine
-        self._locks: dict[str, threading.Lock] = {}
-        self._guard = threading.Lock()
-
-    def lock(self, session_id: str) -> threading.Lock:
-        with self._guard:
-            return self._locks.setdefault(session_id, threading.Lock())
-
-    def view(self, stored: Stored) -> SessionView:
-        question = self.engine.question(stored.state)
-        shown = None
-        if question is not None:
-            shown = QuestionView(text=stored.state.message, feature=question.feature,
-                                 options=[OptionRecord(label=o.label, members=sorted(o.members))
-                                          for o in question.options])
-        return view(stored.id, stored.state, shown)
-
-    def get(self, session_id: str) -> Stored:
-        stored = self.store.get(session_id)
-        if stored is None:
-            raise LookupError(session_id)
-        return stored
-
-    def create(self, body: CreateSession) -> tuple[Stored, bool]:
-        """The new session (True), or the existing one of that id with the same body (False)."""
-        session_id = body.id or uuid.uuid4().hex
-        fingerprint = hashlib.sha256(body.model_dump_json(exclude={"id"}).encode()).hexdigest()
-        with self.lock(session_id):
-            existing = self.store.get(session_id)
-            if existing is None:
-                created = self.store.create(session_id, fingerprint, self._start(body))
-                if created is not None:
-                    return created, True
-                existing = self.get(session_id)
-        if existing.fingerprint != fingerprint:
-            raise SessionError(f"id: a session {session_id!r} already exists with another request or scene")
-        return existing, False
-
-    def _start(self, body: CreateSession) -> SessionState:
-        scene_in = body.scene
-        if scene_in.objects is not None:
-            data = {"name": scene_in.name, "description": scene_in.description or "objects from perception",
-                    "requests": [{"text": body.request, "targets": []}],
-                    "objects": scene_in.objects}
-            scene = scene_from_data(data, source="scene")
-            found = sources.from_objects(scene, body.request, body.candidates, None)
-            return self.engine.start(found.scene, body.request, found.candidates, grounding=found.reason,
-                                     max_options=body.max_options)
-        if body.candidates is not None:
-            raise RequestError("candidates: only for objects mode; in text mode the request is grounded")
-        found = sources.from_text(scene_in.description or "", body.request, sources.default_reader(),
-                                  sources.default_grounder())
-        return self.engine.start(found.scene, body.request, found.candidates, mode="text",
-                                 grounding=found.reason, unread=found.unread,
-                                 excluded=sorted(found.assumed_features), max_options=body.max_options)
-
-    def answer(self, session_id: str, body: Answer) -> Stored:
-        with self.lock(session_id):
-            for _ in range(WRITE_ATTEMPTS):
-                stored = self.get(session_id)
-                if body.turn is not None and body.turn != len(stored.state.turns):
-                    raise SessionError(f"turn: the session has taken {len(stored.state.turns)} answer(s), "
-                                       f"not {body.turn}; read its question again")
-                state = self.engine.answer(stored.state, body.text)
-                try:
-                    return self.store.update(stored, state)
-                except StaleError:
-                    continue  # another process wrote first: read again and re-apply
-        raise SessionError(f"session {session_id!r} is changing too fast to answer; try again")
+def _json_response(status: int, body: Any, headers: dict[str, str] | None = None) -> tuple[int, bytes, list[
+        tuple[bytes, bytes]]]:
+    data = json.dumps(body).encode()
+    pairs = [(b"content-type", b"application/json"), (b"content-length", str(len(data)).encode())]
+    pairs += [(k.lower().encode(), v.encode()) for k, v in (headers or {}).items()]
+    return status, data, pairs
 
 
-def create_app(store: SessionStore, engine: Engine | None = None) -> Any:
+class Guard:
+    """ASGI middleware: the Host header and the body size, before any routing or parsing."""
+
+    def __init__(self, app: ASGIApp, config: ServiceConfig) -> None:
+        self.app = app
+        self.config = config
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope["headers"]}
+        host = headers.get("host")
+        if host is None:
+            await _send(send, 400, {"detail": "Host: the header is missing"})
+            return
+        if not self.config.host_allowed(host):
+            await _send(send, 421, {"detail": f"Host: {host[:100]!r} is not this server's name; allow it "
+                                              "with --allowed-host"})
+            return
+        limit = self.config.limits
+        try:
+            declared = int(headers.get("content-length", "0") or 0)
+        except ValueError:
+            await _send(send, 400, {"detail": "Content-Length: not a number"})
+            return
+        try:
+            limit.check_body(declared)
+        except LimitError as error:
+            await _send(send, 413, {"detail": str(error)})
+            return
+        body, more, size = [], True, 0
+        while more:
+            message = await receive()
+            if message["type"] != "http.request":
+                return  # the client went away
+            chunk = message.get("body", b"")
+            size += len(chunk)
+            if size > limit.body_bytes:
+                await _send(send, 413, {"detail": f"body: more than the limit of {limit.body_bytes} bytes "
+                                                  "(--max-body)"})
+                return
+            body.append(chunk)
+            more = message.get("more_body", False)
+        whole = b"".join(body)
+        sent = False
+
+        async def replay() -> Message:
+            nonlocal sent
+            if not sent:
+                sent = True
+                return {"type": "http.request", "body": whole, "more_body": False}
+            return await receive()
+
+        await self.app(scope, replay, send)
+
+
+async def _send(send: Send, status: int, body: Any) -> None:
+    code, data, headers = _json_response(status, body)
+    await send({"type": "http.response.start", "status": code, "headers": headers})
+    await send({"type": "http.response.body", "body": data})
+
+
+def create_app(config: ServiceConfig) -> Any:
     """The FastAPI application (docs at /docs, schema at /openapi.json)."""
     try:
-        from fastapi import FastAPI, HTTPException, Request, Response
+        from fastapi import Depends, FastAPI, Query, Request
         from fastapi.exceptions import RequestValidationError
-        from fastapi.responses import JSONResponse
+        from fastapi.responses import JSONResponse, Response
+        from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
     except ImportError as error:
         raise NotAvailableError(f"the service needs FastAPI ({error}); install with: {INSTALL}") from None
 
-    sessions = Sessions(store, engine or Engine())
+    pool = WorkerPool(config, config.pool)
+    probe = SessionStore(config.db, config.idle_expiry_s, busy_timeout_s=0.1, prepare=False)
+    sweeper = SessionStore(config.db, config.idle_expiry_s, config.busy_timeout_s, prepare=False)
+    bearer = HTTPBearer(auto_error=False, description="a token given to `whichone serve` with --token, "
+                                                      "--token-file or WHICHONE_TOKEN")
+    limits, timeout = config.limits, config.request_timeout_s
+
+    async def sweep_forever() -> None:
+        interval = max(1.0, min(300.0, config.idle_expiry_s / 4))
+        while True:
+            await asyncio.sleep(interval)
+            try:
+                swept = await asyncio.to_thread(sweeper.sweep)
+            except StoreError as error:
+                LOG.warning("sweeping expired sessions: %s", error)
+                continue
+            if swept:
+                LOG.info("swept %d expired session(s)", swept)
+
+    @asynccontextmanager
+    async def lifespan(_: Any) -> AsyncIterator[None]:
+        await pool.start()
+        sweeping = asyncio.create_task(sweep_forever())
+        try:
+            yield
+        finally:
+            sweeping.cancel()
+            await pool.close()
+
     app = FastAPI(
         title="whichone",
-        description="Find out which object a person means with few questions; clear its blockers; deliver it.",
-        version="0.1.0",
+        description="Find out which object a person means with few questions; clear its blockers; deliver "
+                    "it. Every request but /health needs `Authorization: Bearer TOKEN` when the service was "
+                    "started with tokens. Errors are JSON `{\"detail\": ...}` naming the field and the limit.",
+        version="0.2.0",
+        lifespan=lifespan,
+        responses=ERRORS,
     )
+    app.add_middleware(Guard, config=config)
 
     @app.exception_handler(RequestValidationError)
     def invalid(_: Request, error: RequestValidationError) -> JSONResponse:
         problems = [f"{'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in error.errors()]
         fields = [".".join(str(p) for p in e["loc"]) for e in error.errors()]
-        return JSONResponse(status_code=422, content={"detail": "; ".join(problems), "fields": fields})
+        return JSONResponse(status_code=422,
+                            content={"detail": "; ".join(problems)[:2000], "fields": fields[:50]})
 
-    @app.exception_handler(InputError)
-    def refused(_: Request, error: InputError) -> JSONResponse:
-        status = 400
-        if isinstance(error, SessionError):
-            status = 409
-        elif isinstance(error, SceneError | RequestError | BackendConfigError):
-            status = 422
-        elif isinstance(error, NotAvailableError):
-            status = 501
-        return JSONResponse(status_code=status, content={"detail": str(error)})
+    @app.exception_handler(LimitError)
+    def beyond(_: Request, error: LimitError) -> JSONResponse:
+        return JSONResponse(status_code=error.status, content={"detail": str(error)})
 
-    def found(session_id: str) -> Stored:
+    class Unauthorized(Exception):
+        pass
+
+    @app.exception_handler(Unauthorized)
+    def unauthorized(_: Request, error: Unauthorized) -> JSONResponse:
+        return JSONResponse(status_code=401, content={"detail": str(error)},
+                            headers={"WWW-Authenticate": "Bearer"})
+
+    def owner(credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]) -> str:
+        token = credentials.credentials if credentials is not None else None
+        found = config.owner(token)
+        if found is None:
+            raise Unauthorized("Authorization: give 'Bearer TOKEN' with a token the service was started with"
+                               if token is None else "Authorization: the token is not one of this service's")
+        return found
+
+    async def dispatch(op: str, who: str, **args: Any) -> Response:
         try:
-            return sessions.get(session_id)
-        except LookupError:
-            raise HTTPException(404, f"no session {session_id!r}") from None
+            reply = await pool.call(op, who, args, timeout)
+        except Overloaded as error:
+            return JSONResponse(status_code=503, headers={"Retry-After": str(math.ceil(timeout))}, content={
+                "detail": f"{error}: the request was stopped at its deadline of {timeout:g} s "
+                          "(--request-timeout); try again later, or with a smaller scene"})
+        if reply.status == 204:
+            return Response(status_code=204)
+        return JSONResponse(status_code=reply.status, content=reply.body, headers=reply.headers)
 
-    @app.get("/health")
-    def health() -> dict[str, str]:
-        return {"status": "ok"}
+    @app.get("/health", responses={503: {"description": "the store cannot take writes now"}})
+    async def health() -> JSONResponse:
+        """Whether the service and its store can work; answered without waiting on any request."""
+        try:
+            store = await asyncio.wait_for(asyncio.to_thread(probe.health), HEALTH_PROBE_S)
+        except TimeoutError:
+            store = "locked"
+        body = {"status": "ok" if store == "ok" else "degraded", "store": store, "store_path": config.db,
+                "workers": {"size": pool.size, "alive": pool.alive, "idle": pool.idle}}
+        return JSONResponse(status_code=200 if store == "ok" else 503, content=body)
 
-    @app.post("/sessions", response_model=SessionView, status_code=201)
-    def create_session(body: CreateSession, response: Response) -> SessionView:
-        stored, new = sessions.create(body)
-        if not new:
-            response.status_code = 200
-        return sessions.view(stored)
+    @app.post("/sessions", response_model=SessionView, status_code=201,
+              responses={200: {"model": SessionView, "description": "the session of that id, made earlier "
+                                                                    "by the same request (a retry)"}})
+    async def create_session(body: CreateSession, who: str = Depends(owner)) -> Response:
+        """Start a session. A client-chosen `id` is an idempotency key among your own sessions."""
+        limits.check_text("request", body.request)
+        if body.scene.description is not None:
+            limits.check_description(body.scene.description)
+        if body.scene.objects is not None:
+            limits.check_objects(body.scene.objects)
+        for i, candidate in enumerate(body.candidates or []):
+            limits.check_string(f"candidates[{i}]", candidate)
+        limits.check_count("candidates", len(body.candidates or []))
+        return await dispatch("create", who, body=body.model_dump(mode="json"))
 
-    @app.get("/sessions", response_model=list[SessionSummary])
-    def list_sessions() -> list[SessionSummary]:
-        return [SessionSummary(id=s.id, status=s.state.status, request=s.state.request,
-                               turns=len(s.state.turns), created=s.created, updated=s.updated)
-                for s in store.list()]
+    @app.get("/sessions", response_model=SessionList)
+    async def list_sessions(limit: int = Query(100, ge=1, le=1000, description="most sessions per page"),
+                            after: str | None = Query(None, pattern=r"^[0-9]{1,18}$",
+                                                      description="the `next` of the previous page"),
+                            who: str = Depends(owner)) -> Response:
+        """Your own sessions, oldest first, a page at a time."""
+        return await dispatch("list", who, limit=limit, after=after)
 
     @app.get("/sessions/{session_id}", response_model=SessionView)
-    def get_session(session_id: str) -> SessionView:
-        return sessions.view(found(session_id))
+    async def get_session(session_id: str, who: str = Depends(owner)) -> Response:
+        return await dispatch("get", who, session_id=session_id)
 
     @app.get("/sessions/{session_id}/question", response_model=QuestionView)
-    def get_question(session_id: str) -> QuestionView:
-        shown = sessions.view(found(session_id))
-        if shown.question is None:
-            raise HTTPException(409, f"session {session_id!r} is {shown.status}: no question pending")
-        return shown.question
+    async def get_question(session_id: str, who: str = Depends(owner)) -> Response:
+        return await dispatch("question", who, session_id=session_id)
 
     @app.post("/sessions/{session_id}/answers", response_model=SessionView)
-    def post_answer(session_id: str, body: Answer) -> SessionView:
-        found(session_id)
-        return sessions.view(sessions.answer(session_id, body))
+    async def post_answer(session_id: str, body: Answer, who: str = Depends(owner)) -> Response:
+        """Answer the pending question; `turn` makes a retry safe (applied once, same reply)."""
+        limits.check_text("text", body.text)
+        return await dispatch("answer", who, session_id=session_id, body=body.model_dump(mode="json"))
 
     @app.get("/sessions/{session_id}/actions", response_model=ActionsView)
-    def get_actions(session_id: str) -> ActionsView:
-        state = found(session_id).state
-        if state.status not in ("done", "nothing_fits"):
-            raise HTTPException(409, f"session {session_id!r} is still {state.status}: no actions yet")
-        return ActionsView(status=state.status, delivered=state.delivered, actions=state.actions,
-                           message=state.message)
+    async def get_actions(session_id: str, who: str = Depends(owner)) -> Response:
+        return await dispatch("actions", who, session_id=session_id)
 
     @app.get("/sessions/{session_id}/transcript")
-    def get_transcript(session_id: str) -> dict[str, Any]:
-        return transcript(found(session_id).state)
+    async def get_transcript(session_id: str, who: str = Depends(owner)) -> Response:
+        return await dispatch("transcript", who, session_id=session_id)
 
     @app.delete("/sessions/{session_id}", status_code=204, response_class=Response)
-    def delete_session(session_id: str) -> None:
-        if not store.delete(session_id):
-            raise HTTPException(404, f"no session {session_id!r}")
+    async def delete_session(session_id: str, who: str = Depends(owner)) -> Response:
+        return await dispatch("delete", who, session_id=session_id)
 
     return app
+
+
+def app_from_environment() -> Any:
+    """The app for each `--workers` process: its configuration comes in an environment variable."""
+    return create_app(ServiceConfig.from_json(json.loads(os.environ[CONFIG_ENV])))

@@ -16,13 +16,17 @@ class SceneInput(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    description: str | None = Field(default=None, min_length=1, max_length=20_000,
-                                    description="plain English; read by the language layer (text mode)")
+    description: str | None = Field(
+        default=None, min_length=1,
+        description="plain English; read by the language layer (text mode). At most --max-description "
+                    "characters (default 20000), and it may read as at most --max-objects objects")
     objects: list[dict[str, Any]] | None = Field(
-        default=None, min_length=1, max_length=2_000,
-        description="objects in the SCENES.md object shape: id, category, position [x, y, z] in metres, "
-                    "optional rests_on, in and attributes (objects mode)")
-    name: str = Field(default="posted-scene", pattern=r"^[a-z0-9]+(-[a-z0-9]+)*$",
+        default=None, min_length=1,
+        description="objects in the SCENES.md object shape: id, category, position [x, y, z] in metres "
+                    "(each within ±1e6), optional rests_on, in and attributes (objects mode). At most "
+                    "--max-objects objects (default 500); ids, categories and attribute values at most "
+                    "--max-string characters (default 128)")
+    name: str = Field(default="posted-scene", max_length=64, pattern=r"^[a-z0-9]+(-[a-z0-9]+)*$",
                       description="a kebab-case name for the scene")
 
     @model_validator(mode="after")
@@ -39,10 +43,12 @@ class CreateSession(BaseModel):
 
     id: str | None = Field(default=None, pattern=SESSION_ID,
                            description="your own id, to make retries safe; a new one is made if left out")
-    request: str = Field(min_length=1, max_length=1_000, description="what the person asked for")
+    request: str = Field(min_length=1, description="what the person asked for (at most --max-text "
+                                                   "characters, default 1000)")
     scene: SceneInput
     candidates: list[str] | None = Field(
-        default=None, description="objects mode: the ids that fit the request; left out, they are grounded")
+        default=None, description="objects mode: the ids that fit the request; left out, they are grounded "
+                                  "(each at most --max-string characters)")
     max_options: int = Field(default=3, ge=2, le=8, description="most options one question may offer")
 
 
@@ -51,11 +57,12 @@ class Answer(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    text: str = Field(min_length=1, max_length=1_000, description="the answer, in free English")
-    turn: int | None = Field(
-        default=None, ge=0,
-        description="how many answers the session had when you read its question: a retried or "
-                    "concurrent answer to an older question is refused with 409 instead of applied twice")
+    text: str = Field(min_length=1, description="the answer, in free English (at most --max-text characters)")
+    turn: int = Field(
+        ge=0, le=1_000_000,
+        description="the turn this answers: the session's `turn` when you read its question. A retry "
+                    "of the same answer to that turn is applied once and gets the same reply; another "
+                    "answer to a turn that has passed gets 409")
 
 
 class QuestionView(BaseModel):
@@ -84,12 +91,21 @@ class SessionView(BaseModel):
 
 
 class SessionSummary(BaseModel):
+    """One line of `GET /sessions`."""
+
     id: str
     status: str
     request: str
     turns: int
     created: float
     updated: float
+
+
+class SessionList(BaseModel):
+    """A page of the caller's own sessions, oldest first."""
+
+    sessions: list[SessionSummary]
+    next: str | None = Field(description="pass as `after` for the next page; null on the last page")
 
 
 class ActionsView(BaseModel):

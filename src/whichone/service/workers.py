@@ -1,0 +1,194 @@
+"""A bounded pool of worker processes that do the service's CPU-heavy work under a deadline.
+
+Reading a description, grounding, preparing the question space and planning are pure
+Python: a thread cannot be stopped, and it holds the interpreter the event loop needs.
+So they run in separate processes, one request at a time each. A request that passes
+its deadline has its process killed and replaced, so its work really stops; the client
+gets 503 and the other requests go on. The event loop only waits on pipes, which keeps
+`/health` and light requests answering while heavy ones run.
+
+Processes come from a fork server (a clean interpreter with the service preloaded), not
+from forking the server itself: its threads and listening socket stay behind.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import multiprocessing
+import signal
+from collections.abc import Callable
+from dataclasses import dataclass
+from multiprocessing.connection import Connection
+from multiprocessing.process import BaseProcess
+from typing import Any
+
+from whichone.service.config import ServiceConfig
+from whichone.service.sessions import Reply, Sessions, refusal
+
+LOG = logging.getLogger("whichone.service")
+STARTUP_S = 120.0
+
+
+class Overloaded(Exception):
+    """The request could not be done within its deadline (no worker free, or too slow)."""
+
+
+@dataclass(eq=False)
+class Worker:
+    process: BaseProcess
+    conn: Connection
+
+
+class WorkerPool:
+    """`size` processes; `call` runs one operation on a free one within a deadline."""
+
+    def __init__(self, config: ServiceConfig, size: int) -> None:
+        self.config = config
+        self.size = size
+        self._ctx = multiprocessing.get_context("forkserver")
+        self._ctx.set_forkserver_preload(["whichone.service.worker"])
+        self._idle: asyncio.Queue[Worker] | None = None
+        self._workers: set[Worker] = set()
+        self._tasks: set[asyncio.Task[None]] = set()
+        self._closing = False
+
+    @property
+    def idle(self) -> int:
+        return 0 if self._idle is None else self._idle.qsize()
+
+    @property
+    def alive(self) -> int:
+        return len(self._workers)
+
+    async def start(self) -> None:
+        self._idle = asyncio.Queue()
+        for _ in range(self.size):
+            self._replace()
+
+    def _replace(self) -> None:
+        if self._closing:
+            return
+        task = asyncio.get_running_loop().create_task(self._spawn_logged())
+        self._tasks.add(task)
+        task.add_done_callback(self._tasks.discard)
+
+    async def _spawn_logged(self) -> None:
+        try:
+            await self._spawn()
+        except Exception:  # a bug in starting a worker must not shrink the pool silently
+            LOG.exception("starting a worker process failed; trying again")
+            await asyncio.sleep(1.0)
+            self._replace()
+
+    async def _spawn(self) -> None:
+        from whichone.service.worker import main
+
+        parent, child = self._ctx.Pipe()
+        process = self._ctx.Process(target=main, args=(child, self.config.to_json()), daemon=True)
+        await asyncio.to_thread(process.start)
+        child.close()
+        worker = Worker(process, parent)
+        self._workers.add(worker)
+        try:
+            await asyncio.wait_for(_readable(parent), STARTUP_S)
+            ready = parent.recv()
+        except (TimeoutError, EOFError, OSError) as error:
+            LOG.error("a worker process did not start (%s); starting another", type(error).__name__)
+            await self._kill(worker)
+            await asyncio.sleep(1.0)
+            self._replace()
+            return
+        if ready != "ready" or self._closing or self._idle is None:
+            await self._kill(worker)
+            return
+        self._idle.put_nowait(worker)
+
+    async def call(self, op: str, owner: str, args: dict[str, Any], timeout: float) -> Reply:
+        if self._idle is None:
+            raise Overloaded("the service is starting")
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + timeout
+        try:
+            worker = await asyncio.wait_for(self._idle.get(), timeout)
+        except TimeoutError:
+            raise Overloaded(f"all {self.size} workers stayed busy") from None
+        try:
+            worker.conn.send((op, owner, args))
+            await asyncio.wait_for(_readable(worker.conn), max(0.0, deadline - loop.time()))
+            reply: Reply = worker.conn.recv()
+        except TimeoutError:
+            await self._retire(worker)
+            raise Overloaded("the work took longer than the deadline") from None
+        except (EOFError, OSError) as error:
+            LOG.error("a worker process stopped during %s (%s)", op, type(error).__name__)
+            await self._retire(worker)
+            return refusal(500, "internal error: a worker process stopped; please report it")
+        except asyncio.CancelledError:  # the client went away or the server stops
+            await self._retire(worker)
+            raise
+        self._idle.put_nowait(worker)
+        return reply
+
+    async def _retire(self, worker: Worker) -> None:
+        await self._kill(worker)
+        self._replace()
+
+    async def _kill(self, worker: Worker) -> None:
+        self._workers.discard(worker)
+        worker.conn.close()
+        if worker.process.is_alive():
+            worker.process.kill()
+        await asyncio.to_thread(worker.process.join, 5.0)
+
+    async def close(self) -> None:
+        self._closing = True
+        for task in list(self._tasks):
+            task.cancel()
+        for worker in list(self._workers):
+            await self._kill(worker)
+
+
+def _readable(conn: Connection) -> asyncio.Future[None]:
+    """A future done when `conn` has data (or its other end closed)."""
+    loop = asyncio.get_running_loop()
+    done: asyncio.Future[None] = loop.create_future()
+    fd = conn.fileno()
+
+    def ready() -> None:
+        if not done.done():
+            done.set_result(None)
+
+    loop.add_reader(fd, ready)
+    done.add_done_callback(_remover(loop, fd))
+    return done
+
+
+def _remover(loop: asyncio.AbstractEventLoop, fd: int) -> Callable[[asyncio.Future[None]], None]:
+    def remove(_: asyncio.Future[None]) -> None:
+        loop.remove_reader(fd)
+
+    return remove
+
+
+def ignore_interrupts() -> None:
+    """Workers leave Ctrl-C and SIGTERM handling to the server, which stops them itself."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def serve_forever(conn: Connection, sessions: Sessions) -> None:
+    """A worker's loop: one operation at a time until the server closes the pipe."""
+    while True:
+        try:
+            op, owner, args = conn.recv()
+        except (EOFError, OSError):
+            return
+        try:
+            reply = sessions.run(op, owner, args)
+        except Exception:  # the process edge: a bug, reported as one, and the worker goes on
+            LOG.exception("internal error in %s", op)
+            reply = refusal(500, "internal error; please report it")
+        try:
+            conn.send(reply)
+        except (BrokenPipeError, OSError):
+            return
