@@ -6,16 +6,9 @@ Every loop is bounded by a count and a deadline.
 
 from __future__ import annotations
 
-import os
-import signal
-import socket
-import subprocess
-import sys
 import threading
 import time
-from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -23,73 +16,12 @@ import httpx
 import pytest
 
 from whichone.scene_io import load_scene, object_to_data
-
-pytest.importorskip("fastapi")
-pytest.importorskip("uvicorn")
+from whichone.service.launch import Served as Service
 
 ROOT = Path(__file__).resolve().parents[2]
-STARTUP_S = 60.0
+
 RUN_S = 240.0
 MAX_STEPS = 40
-
-
-def free_port() -> int:
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return int(sock.getsockname()[1])
-
-
-@dataclass
-class Service:
-    """`whichone serve` in its own process; `restart()` kills it hard and starts it again."""
-
-    db: Path
-    log: Path
-    port: int = field(default_factory=free_port)
-    process: subprocess.Popen[bytes] | None = None
-    starts: int = 0
-
-    @property
-    def url(self) -> str:
-        return f"http://127.0.0.1:{self.port}"
-
-    def start(self) -> None:
-        command = [sys.executable, "-m", "whichone.cli", "serve", "--host", "127.0.0.1",
-                   "--port", str(self.port), "--db", str(self.db)]
-        with self.log.open("ab") as sink:
-            self.process = subprocess.Popen(command, stdout=sink, stderr=subprocess.STDOUT, cwd=ROOT)
-        self.starts += 1
-        deadline = time.monotonic() + STARTUP_S
-        while time.monotonic() < deadline and self.process.poll() is None:
-            try:
-                if httpx.get(self.url + "/health", timeout=1.0).status_code == 200:
-                    return
-            except httpx.TransportError:
-                time.sleep(0.1)
-        self.stop()
-        pytest.fail(f"the service did not start:\n{self.log.read_text(errors='replace')[-3000:]}")
-
-    def kill(self) -> None:
-        assert self.process is not None
-        os.kill(self.process.pid, signal.SIGKILL)
-        self.process.wait(timeout=10)
-
-    def stop(self) -> None:
-        if self.process is not None and self.process.poll() is None:
-            self.process.terminate()
-            try:
-                self.process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
-                self.process.wait(timeout=10)
-
-
-@pytest.fixture
-def service(tmp_path: Path) -> Iterator[Service]:
-    running = Service(tmp_path / "sessions.db", tmp_path / "service.log")
-    running.start()
-    yield running
-    running.stop()
 
 
 def episodes() -> list[tuple[dict[str, Any], str]]:
@@ -160,7 +92,7 @@ def test_fifty_sessions_survive_a_kill_and_restart(service: Service) -> None:
     for view, (_, target) in zip(views, work, strict=True):
         assert view["delivered"] == target, view
         assert view["actions"][-1] == {**view["actions"][-1], "action": "deliver", "object": target}
-    listed = httpx.get(service.url + "/sessions", timeout=10).json()
+    listed = httpx.get(service.url + "/sessions", timeout=10).json()["sessions"]
     assert len(listed) == len(work) and all(s["status"] == "done" for s in listed)
     actions = httpx.get(service.url + "/sessions/s00/actions", timeout=10).json()
     assert actions["delivered"] == work[0][1]
@@ -187,12 +119,13 @@ def test_malformed_requests_get_4xx_naming_the_field(service: Service) -> None:
             json={"request": "a cup", "scene": {"objects": [cup]}, "colour": "red"})
     refused("POST", "/sessions", 422, "body", content=b"{not json",
             headers={"content-type": "application/json"})
-    refused("POST", "/sessions/nope/answers", 404, "nope", json={"text": "red"})
+    refused("POST", "/sessions/nope/answers", 404, "nope", json={"text": "red", "turn": 0})
     cups = [cup, {**cup, "id": "d", "position": [0.2, 0.4, 0.05]}]
     created = http.post("/sessions", json={"id": "two", "request": "a cup", "candidates": ["c", "d"],
                                            "scene": {"objects": cups}})
     assert created.status_code == 201, created.text
-    refused("POST", "/sessions/two/answers", 422, "text", json={"text": ""})
+    refused("POST", "/sessions/two/answers", 422, "text", json={"text": "", "turn": 0})
+    refused("POST", "/sessions/two/answers", 422, "turn", json={"text": "left"})  # the turn is required
     refused("POST", "/sessions/two/answers", 409, "turn", json={"text": "left", "turn": 5})
     refused("GET", "/sessions/two/actions", 409, "asking")
     refused("POST", "/sessions", 409, "id", json={"id": "two", "request": "another cup",
@@ -201,7 +134,7 @@ def test_malformed_requests_get_4xx_naming_the_field(service: Service) -> None:
     refused("GET", "/sessions/two", 404, "two")
 
 
-def test_concurrent_answers_to_one_session_apply_once(service: Service) -> None:
+def test_concurrent_and_retried_answers_to_one_turn_apply_once(service: Service) -> None:
     scene = load_scene(ROOT / "examples" / "plum-pyramid.yaml")
     body = {"id": "busy", "request": "a plum", "candidates": list(scene.requests[0].targets),
             "scene": {"objects": [object_to_data(o) for o in scene.objects]}}
@@ -210,15 +143,24 @@ def test_concurrent_answers_to_one_session_apply_once(service: Service) -> None:
     again = http.post("/sessions", json=body)
     assert again.status_code == 200 and again.json()["turn"] == 0  # a retried create is the same session
 
-    def post(_: int) -> int:
-        with httpx.Client(base_url=service.url, timeout=10.0) as mine:
-            return mine.post("/sessions/busy/answers", json={"text": "back row", "turn": 0}).status_code
+    def post(_: int) -> httpx.Response:
+        with httpx.Client(base_url=service.url, timeout=30.0) as mine:
+            return mine.post("/sessions/busy/answers", json={"text": "back row", "turn": 0})
 
     with ThreadPoolExecutor(max_workers=10) as pool:
-        codes = list(pool.map(post, range(10)))
-    assert sorted(codes) == [200] + [409] * 9
+        replies = list(pool.map(post, range(10)))
+    assert [r.status_code for r in replies] == [200] * 10, [r.text for r in replies]
+    views = [r.json() for r in replies]
+    assert all(v == views[0] for v in views)  # every retry got the same reply
     view = http.get("/sessions/busy").json()
     assert view["turn"] == 1 and view["candidates_left"] == ["p-b-06", "p-b-07", "p-b-08"]
+    assert len(http.get("/sessions/busy/transcript").json()["turns"]) == 1  # applied once
+    retried = http.post("/sessions/busy/answers", json={"text": "back row", "turn": 0})
+    assert retried.status_code == 200 and retried.headers.get("idempotent-replayed") == "true"
+    assert retried.json() == view
+    other = http.post("/sessions/busy/answers", json={"text": "front row", "turn": 0})
+    assert other.status_code == 409 and "turn 0 was answered 'back row'" in other.json()["detail"]
+    assert http.get("/sessions/busy").json()["turn"] == 1
 
 
 def test_openapi_docs(service: Service) -> None:
