@@ -47,8 +47,8 @@ def add_serve_parser(commands: Any) -> None:
     access.add_argument("--token-file", type=Path, action="append", default=[], metavar="FILE",
                         help="tokens, one per line ('#' lines and blank lines skipped)")
     access.add_argument("--allowed-host", action="append", default=[], metavar="NAME",
-                        help="a name the Host header may carry (default: the bound address; "
-                             "loopback names for a loopback bind)")
+                        help="a name the Host header may carry, besides the bound address (and loopback "
+                             "names for a loopback bind); repeatable")
     access.add_argument("--insecure", action="store_true",
                         help="allow binding a non-loopback address without a token")
     limits = serve.add_argument_group("limits (a request beyond one gets a 4xx naming it)")

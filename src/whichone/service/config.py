@@ -69,14 +69,13 @@ class ServiceConfig:
         """Whether a request's Host names this service (against DNS rebinding)."""
         if host_header is None:
             return False
-        name = _host_name(host_header)
-        if self.allowed_hosts:
-            return name in self.allowed_hosts or name.lower() in self.allowed_hosts
-        if self.host in WILDCARD:
+        name = _host_name(host_header).lower()
+        if name in self.allowed_hosts or name == self.host.lower():
             return True
-        if is_loopback(self.host):
-            return is_loopback(name)
-        return name.lower() == self.host.lower()
+        if is_loopback(self.host) or self.host in WILDCARD:
+            # a wildcard bind knows no names of its own: any, unless an allow-list says which
+            return is_loopback(name) or (self.host in WILDCARD and not self.allowed_hosts)
+        return False
 
     def to_json(self) -> dict[str, object]:
         return asdict(self)

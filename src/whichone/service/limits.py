@@ -18,7 +18,7 @@ from whichone.errors import LimitError
 class Limits:
     body_bytes: int = 1_000_000
     description_chars: int = 20_000
-    objects: int = 500
+    objects: int = 1_000
     string_chars: int = 128
     text_chars: int = 1_000
 

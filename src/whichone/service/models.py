@@ -24,7 +24,7 @@ class SceneInput(BaseModel):
         default=None, min_length=1,
         description="objects in the SCENES.md object shape: id, category, position [x, y, z] in metres "
                     "(each within ±1e6), optional rests_on, in and attributes (objects mode). At most "
-                    "--max-objects objects (default 500); ids, categories and attribute values at most "
+                    "--max-objects objects (default 1000); ids, categories and attribute values at most "
                     "--max-string characters (default 128)")
     name: str = Field(default="posted-scene", max_length=64, pattern=r"^[a-z0-9]+(-[a-z0-9]+)*$",
                       description="a kebab-case name for the scene")

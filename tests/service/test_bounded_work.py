@@ -1,0 +1,126 @@
+"""Heavy requests against a real server: each ends within its deadline (a plan or a 503),
+/health stays quick meanwhile, and SIGTERM during one exits within the grace period."""
+
+from __future__ import annotations
+
+import signal
+import threading
+import time
+from collections.abc import Callable
+
+import httpx
+
+from whichone.service.launch import Served
+
+COLOURS = ("red", "blue", "green", "yellow", "white", "black")
+THINGS = ("cup", "plate", "bowl", "book", "apple", "box")
+HEALTH_LIMIT_S = 0.2
+SLACK_S = 2.0  # transport and scheduling on a busy 2-core machine
+
+
+def long_description(chars: int) -> str:
+    """About `chars` characters naming many objects, a few of each kind."""
+    parts: list[str] = []
+    i = 0
+    while sum(len(p) + 1 for p in parts) < chars:
+        parts.append(f"There is a {COLOURS[i % 6]} {THINGS[(i // 6) % 6]} on the table.")
+        i += 1
+    return " ".join(parts)[:chars]
+
+
+class HealthWatch:
+    """Polls /health on its own connection until stopped; keeps the slowest answer."""
+
+    def __init__(self, url: str) -> None:
+        self.url = url
+        self.times: list[float] = []
+        self.codes: list[int] = []
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self) -> None:
+        with httpx.Client(base_url=self.url, timeout=5.0) as http:
+            while not self._stop.is_set():
+                started = time.perf_counter()
+                self.codes.append(http.get("/health").status_code)
+                self.times.append(time.perf_counter() - started)
+                self._stop.wait(0.05)
+
+    def __enter__(self) -> HealthWatch:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self._stop.set()
+        self._thread.join(timeout=10)
+
+
+def test_long_descriptions_answer_within_the_deadline_while_health_stays_quick(
+    start_service: Callable[..., Served],
+) -> None:
+    deadline_s = 6.0
+    served = start_service("--request-timeout", str(deadline_s))
+    http = served.client(timeout=60.0)
+    with HealthWatch(served.url) as watch:
+        for chars in (8_000, 20_000):
+            started = time.perf_counter()
+            reply = http.post("/sessions", json={"request": "bring me a cup",
+                                                 "scene": {"description": long_description(chars)}})
+            took = time.perf_counter() - started
+            assert reply.status_code in (201, 503), reply.text
+            assert took < deadline_s + SLACK_S, (chars, took)
+            if reply.status_code == 201:
+                assert reply.json()["question"] is not None  # a plan: its first question
+            else:
+                assert reply.headers["retry-after"] and "deadline" in reply.json()["detail"]
+        # a light request still works after the heavy ones
+        assert http.get("/sessions").status_code == 200
+    assert len(watch.times) > 10 and set(watch.codes) == {200}
+    assert max(watch.times) < HEALTH_LIMIT_S, sorted(watch.times)[-5:]
+
+
+def test_work_past_the_deadline_is_stopped_with_503(start_service: Callable[..., Served]) -> None:
+    served = start_service("--request-timeout", "0.5", "--pool", "1")
+    http = served.client(timeout=30.0)
+    started = time.perf_counter()
+    reply = http.post("/sessions", json={"request": "bring me a cup",
+                                         "scene": {"description": long_description(20_000)}})
+    assert reply.status_code == 503, reply.text
+    assert reply.headers["retry-after"] == "1"
+    assert "deadline of 0.5 s (--request-timeout)" in reply.json()["detail"]
+    assert time.perf_counter() - started < 0.5 + SLACK_S
+    # The worker was replaced: a light request succeeds once it is up.
+    for _ in range(100):
+        small = http.post("/sessions", json={"request": "a cup", "scene": {"description": "There is a red cup."}})
+        if small.status_code != 503:
+            break
+        time.sleep(0.2)
+    assert small.status_code == 201, small.text
+
+
+def test_sigterm_during_a_long_request_exits_within_the_grace_period(
+    start_service: Callable[..., Served],
+) -> None:
+    grace_s = 1.0
+    served = start_service("--grace", str(grace_s), "--request-timeout", "60")
+    outcome: list[object] = []
+
+    def post() -> None:
+        try:
+            with served.client(timeout=60.0) as http:
+                outcome.append(http.post("/sessions", json={
+                    "request": "bring me a cup", "scene": {"description": long_description(20_000)}}).status_code)
+        except httpx.TransportError as error:
+            outcome.append(error)
+
+    poster = threading.Thread(target=post)
+    poster.start()
+    time.sleep(0.5)  # the request is in flight
+    assert served.process is not None
+    served.process.send_signal(signal.SIGTERM)
+    started = time.perf_counter()
+    served.process.wait(timeout=grace_s + 15)
+    took = time.perf_counter() - started
+    poster.join(timeout=30)
+    assert took < grace_s + SLACK_S + 1.0, took
+    assert outcome  # the client got an answer or a closed connection, not a hang
