@@ -104,7 +104,7 @@ def test_tokens_come_from_flags_files_and_the_environment(tmp_path: Path) -> Non
                          {"WHICHONE_TOKEN": "env"})
     assert set(config.token_hashes) == {fingerprint(t) for t in ("flag", "file-one", "file-two", "env")}
     assert config.owner("file-two") == fingerprint("file-two")[:32] and config.owner("nope") is None
-    with pytest.raises(InputError, match="--token-file .*missing"):
+    with pytest.raises(InputError, match=r"--token-file .*missing"):
         config_from(parse("--db", str(tmp_path / "s.db"), "--token-file", str(tmp_path / "missing")), {})
 
 

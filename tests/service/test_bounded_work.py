@@ -91,7 +91,8 @@ def test_work_past_the_deadline_is_stopped_with_503(start_service: Callable[...,
     assert time.perf_counter() - started < 0.5 + SLACK_S
     # The worker was replaced: a light request succeeds once it is up.
     for _ in range(100):
-        small = http.post("/sessions", json={"request": "a cup", "scene": {"description": "There is a red cup."}})
+        small = http.post("/sessions", json={"request": "a cup",
+                                             "scene": {"description": "There is a red cup."}})
         if small.status_code != 503:
             break
         time.sleep(0.2)
@@ -108,8 +109,8 @@ def test_sigterm_during_a_long_request_exits_within_the_grace_period(
     def post() -> None:
         try:
             with served.client(timeout=60.0) as http:
-                outcome.append(http.post("/sessions", json={
-                    "request": "bring me a cup", "scene": {"description": long_description(20_000)}}).status_code)
+                heavy = {"request": "bring me a cup", "scene": {"description": long_description(20_000)}}
+                outcome.append(http.post("/sessions", json=heavy).status_code)
         except httpx.TransportError as error:
             outcome.append(error)
 

@@ -98,7 +98,8 @@ def test_no_request_gets_a_5xx(start_service: Callable[..., Served]) -> None:
         headers: dict[str, str] = {}
         roll = rng.random()
         if roll < 0.1:
-            headers["Authorization"] = rng.choice(["", "Bearer", "Bearer wrong", "Basic eA==", "Bearer " + "x" * 9000])
+            headers["Authorization"] = rng.choice(["", "Bearer", "Bearer wrong", "Basic eA==",
+                                                   "Bearer " + "x" * 9000])
         content: bytes | None = None
         if method in ("POST", "PUT"):
             kind = rng.random()
@@ -118,8 +119,9 @@ def test_no_request_gets_a_5xx(start_service: Callable[..., Served]) -> None:
             raise AssertionError(f"round {round_}: {method} {path}: the connection broke ({error})") from None
         seen[reply.status_code] = seen.get(reply.status_code, 0) + 1
         if reply.status_code >= 500:
+            sent = content[:300] if content else b""
             assert reply.status_code == 503 and "retry-after" in reply.headers, \
-                f"round {round_}: {method} {path} {content[:300] if content else ''!r}: {reply.status_code} {reply.text}"
+                f"round {round_}: {method} {path} {sent!r}: {reply.status_code} {reply.text}"
         if reply.status_code >= 400 and reply.headers.get("content-type", "").startswith("application/json"):
             assert reply.json().get("detail"), reply.text
     assert http.get("/sessions/known").status_code in (200, 404)  # still serving on the same connection
