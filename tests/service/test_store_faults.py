@@ -105,7 +105,9 @@ def test_a_full_and_a_read_only_filesystem(small_disk: Path, start_service: Call
     assert http.get("/health").status_code == 200
 
 
-def test_a_locked_database_gives_503_and_reads_go_on(start_service: Callable[..., Served], tmp_path: Path) -> None:
+def test_a_locked_database_gives_503_and_reads_go_on(
+    start_service: Callable[..., Served], tmp_path: Path,
+) -> None:
     served = start_service("--request-timeout", "2", db=tmp_path / "locked.db")
     http = served.client()
     assert http.post("/sessions", json=body("before")).status_code == 201
