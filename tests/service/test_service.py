@@ -120,6 +120,22 @@ def test_malformed_requests_get_4xx_naming_the_field(service: Service) -> None:
     refused("POST", "/sessions", 422, "body", content=b"{not json",
             headers={"content-type": "application/json"})
     refused("POST", "/sessions/nope/answers", 404, "nope", json={"text": "red", "turn": 0})
+    # limits: each names the field, the size and the flag
+    refused("POST", "/sessions", 413, "--max-body",
+            json={"request": "a cup", "scene": {"objects": [{**cup, "color": "r" * 10_000_000}]}})
+    refused("POST", "/sessions", 422, "scene.objects[0].color: 300 characters, more than the limit of 128",
+            json={"request": "a cup", "scene": {"objects": [{**cup, "color": "r" * 300}]}})
+    refused("POST", "/sessions", 422, "scene.objects: 1001 objects, more than the limit of 1000",
+            json={"request": "a cup", "scene": {"objects": [{**cup, "id": f"c{i}"} for i in range(1001)]}})
+    refused("POST", "/sessions", 422, "scene.description: 20001 characters",
+            json={"request": "a cup", "scene": {"description": "a" * 20_001}})
+    refused("POST", "/sessions", 422, "request: 1001 characters", json={"request": "a" * 1001,
+                                                                     "scene": {"objects": [cup]}})
+    refused("POST", "/sessions", 422, "y must be within ±1e+06 m, found an integer of 400 digits",
+            content=b'{"request": "a cup", "scene": {"objects": [{"id": "c", "category": "cup", '
+                    b'"position": [0, ' + b"9" * 400 + b', 0]}]}}', headers={"content-type": "application/json"})
+    refused("POST", "/sessions", 422, "a count of 100000 objects",
+            json={"request": "a cup", "scene": {"description": "There are 100000 cups in a row."}})
     cups = [cup, {**cup, "id": "d", "position": [0.2, 0.4, 0.05]}]
     created = http.post("/sessions", json={"id": "two", "request": "a cup", "candidates": ["c", "d"],
                                            "scene": {"objects": cups}})
@@ -167,6 +183,13 @@ def test_openapi_docs(service: Service) -> None:
     schema = httpx.get(service.url + "/openapi.json", timeout=10).json()
     wanted = {"/sessions", "/sessions/{session_id}/answers", "/sessions/{session_id}/actions"}
     assert wanted <= set(schema["paths"])
+    answers = schema["paths"]["/sessions/{session_id}/answers"]["post"]
+    assert {"401", "404", "409", "413", "421", "422", "502", "503"} <= set(answers["responses"])
+    assert "Retry-After" in answers["responses"]["503"]["description"]
+    assert "HTTPBearer" in schema["components"]["securitySchemes"]
+    assert {"limit", "after"} <= {p["name"] for p in schema["paths"]["/sessions"]["get"]["parameters"]}
+    assert "turn" in schema["components"]["schemas"]["Answer"]["required"]
+    assert "--max-objects" in schema["components"]["schemas"]["SceneInput"]["properties"]["objects"]["description"]
     assert httpx.get(service.url + "/docs", timeout=10).status_code == 200
 
 
@@ -182,3 +205,16 @@ def test_text_mode_session(service: Service) -> None:
     answered = httpx.post(f"{service.url}/sessions/{view['id']}/answers", timeout=30,
                           json={"text": "the one on top", "turn": 0}).json()
     assert answered["status"] == "done" and answered["actions"][-1]["action"] == "deliver"
+
+
+def test_two_server_processes_share_one_database(start_service: Any) -> None:
+    served = start_service("--workers", "2", "--pool", "1")
+    work = episodes()[:12]
+    answered, lock = [0], threading.Lock()
+    deadline = time.monotonic() + RUN_S
+    with ThreadPoolExecutor(max_workers=len(work)) as pool:
+        views = list(pool.map(lambda job: Client(served.url, answered, lock).run(
+            f"w{job[0]:02d}", job[1][0], job[1][1], deadline), enumerate(work)))
+    assert [v["delivered"] for v in views] == [target for _, target in work]
+    listed = httpx.get(served.url + "/sessions", timeout=10).json()["sessions"]
+    assert len(listed) == len(work) and all(s["status"] == "done" for s in listed)
