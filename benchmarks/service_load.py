@@ -127,7 +127,8 @@ def main() -> None:
             try:
                 for clients in args.clients:
                     tally, took = asyncio.run(load(served.url, clients, args.duration, args.max_sessions))
-                    table.add_row(str(workers), str(clients), str(tally.sessions), f"{tally.sessions / took:.1f}",
+                    table.add_row(str(workers), str(clients), str(tally.sessions),
+                                  f"{tally.sessions / took:.1f}",
                                   f"{len(tally.latencies) / took:.1f}",
                                   f"{1000 * statistics.median(tally.latencies):.0f}",
                                   f"{1000 * percentile(tally.latencies, 0.99):.0f}",

@@ -133,7 +133,8 @@ def test_malformed_requests_get_4xx_naming_the_field(service: Service) -> None:
                                                                      "scene": {"objects": [cup]}})
     refused("POST", "/sessions", 422, "y must be within ±1e+06 m, found an integer of 400 digits",
             content=b'{"request": "a cup", "scene": {"objects": [{"id": "c", "category": "cup", '
-                    b'"position": [0, ' + b"9" * 400 + b', 0]}]}}', headers={"content-type": "application/json"})
+                    b'"position": [0, ' + b"9" * 400 + b', 0]}]}}',
+            headers={"content-type": "application/json"})
     refused("POST", "/sessions", 422, "a count of 100000 objects",
             json={"request": "a cup", "scene": {"description": "There are 100000 cups in a row."}})
     cups = [cup, {**cup, "id": "d", "position": [0.2, 0.4, 0.05]}]
@@ -189,7 +190,8 @@ def test_openapi_docs(service: Service) -> None:
     assert "HTTPBearer" in schema["components"]["securitySchemes"]
     assert {"limit", "after"} <= {p["name"] for p in schema["paths"]["/sessions"]["get"]["parameters"]}
     assert "turn" in schema["components"]["schemas"]["Answer"]["required"]
-    assert "--max-objects" in schema["components"]["schemas"]["SceneInput"]["properties"]["objects"]["description"]
+    objects = schema["components"]["schemas"]["SceneInput"]["properties"]["objects"]
+    assert "--max-objects" in objects["description"]
     assert httpx.get(service.url + "/docs", timeout=10).status_code == 200
 
 
