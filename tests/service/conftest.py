@@ -38,3 +38,16 @@ def start_service(tmp_path: Path) -> Iterator[Callable[..., Served]]:
 @pytest.fixture
 def service(start_service: Callable[..., Served]) -> Served:
     return start_service()
+
+
+@pytest.fixture(scope="module")
+def shared_service(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Served]:
+    """One plain server for a module's tests that neither stop it nor depend on its other sessions."""
+    folder = tmp_path_factory.mktemp("shared")
+    running = Served(folder / "sessions.db", folder / "service.log", cwd=ROOT)
+    try:
+        running.start()
+    except NotStarted as error:
+        pytest.fail(str(error))
+    yield running
+    running.stop()

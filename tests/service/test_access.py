@@ -30,8 +30,8 @@ def body(session_id: str | None = None, request: str = "a cup") -> dict[str, obj
     return out
 
 
-def test_tokens_and_owners(start_service: Callable[..., Served]) -> None:
-    served = start_service("--token", "alpha", "--token", "beta")
+def test_tokens_owners_and_hosts(start_service: Callable[..., Served]) -> None:
+    served = start_service("--token", "alpha", "--token", "beta", "--allowed-host", "robot.lan")
     anonymous, wrong = served.client(), served.client(token="gamma")
     alpha, beta = served.client(token="alpha"), served.client(token="beta")
 
@@ -64,16 +64,12 @@ def test_tokens_and_owners(start_service: Callable[..., Served]) -> None:
     assert pages == [["mine", "more0"], ["more1", "more2"], ["more3"]]
     assert [s["id"] for s in beta.get("/sessions").json()["sessions"]] == ["mine"]
 
-
-def test_a_foreign_host_header_is_refused(start_service: Callable[..., Served]) -> None:
-    served = start_service("--allowed-host", "robot.lan")
+    # The Host header: the bound name, loopback names, --allowed-host; nothing else.
     foreign = httpx.get(served.url + "/sessions", headers={"Host": "rebound.example"}, timeout=10)
     assert foreign.status_code == 421 and "rebound.example" in foreign.json()["detail"]
-    assert httpx.get(served.url + "/health", headers={"Host": "localhost:1"}, timeout=10).status_code == 200
-    assert httpx.get(served.url + "/health", headers={"Host": "robot.lan:8000"}, timeout=10).status_code == 200
-    assert httpx.get(served.url + "/health", headers={"Host": "ROBOT.lan"}, timeout=10).status_code == 200
+    for host in ("localhost:1", "robot.lan:8000", "ROBOT.lan"):
+        assert httpx.get(served.url + "/health", headers={"Host": host}, timeout=10).status_code == 200, host
     assert httpx.get(served.url + "/health", headers={"Host": "other.lan"}, timeout=10).status_code == 421
-    assert httpx.get(served.url + "/health", timeout=10).status_code == 200
 
 
 def test_idle_sessions_expire_and_are_swept(start_service: Callable[..., Served]) -> None:

@@ -98,7 +98,8 @@ def test_fifty_sessions_survive_a_kill_and_restart(service: Service) -> None:
     assert actions["delivered"] == work[0][1]
 
 
-def test_malformed_requests_get_4xx_naming_the_field(service: Service) -> None:
+def test_malformed_requests_get_4xx_naming_the_field(shared_service: Service) -> None:
+    service = shared_service
     http = httpx.Client(base_url=service.url, timeout=10.0)
     cup = {"id": "c", "category": "cup", "position": [0, 0.4, 0.05]}
 
@@ -151,7 +152,8 @@ def test_malformed_requests_get_4xx_naming_the_field(service: Service) -> None:
     refused("GET", "/sessions/two", 404, "two")
 
 
-def test_concurrent_and_retried_answers_to_one_turn_apply_once(service: Service) -> None:
+def test_concurrent_and_retried_answers_to_one_turn_apply_once(shared_service: Service) -> None:
+    service = shared_service
     scene = load_scene(ROOT / "examples" / "plum-pyramid.yaml")
     body = {"id": "busy", "request": "a plum", "candidates": list(scene.requests[0].targets),
             "scene": {"objects": [object_to_data(o) for o in scene.objects]}}
@@ -180,7 +182,8 @@ def test_concurrent_and_retried_answers_to_one_turn_apply_once(service: Service)
     assert http.get("/sessions/busy").json()["turn"] == 1
 
 
-def test_openapi_docs(service: Service) -> None:
+def test_openapi_docs(shared_service: Service) -> None:
+    service = shared_service
     schema = httpx.get(service.url + "/openapi.json", timeout=10).json()
     wanted = {"/sessions", "/sessions/{session_id}/answers", "/sessions/{session_id}/actions"}
     assert wanted <= set(schema["paths"])
@@ -195,7 +198,8 @@ def test_openapi_docs(service: Service) -> None:
     assert httpx.get(service.url + "/docs", timeout=10).status_code == 200
 
 
-def test_text_mode_session(service: Service) -> None:
+def test_text_mode_session(shared_service: Service) -> None:
+    service = shared_service
     scene = load_scene(ROOT / "examples" / "plum-pyramid.yaml")
     created = httpx.post(service.url + "/sessions", timeout=30,
                          json={"request": "bring me a plum", "scene": {"description": scene.description}})
