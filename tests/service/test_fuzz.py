@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import copy
 import json
+import os
 import random
 from collections.abc import Callable
 from pathlib import Path
@@ -16,13 +17,14 @@ from whichone.scene_io import load_scene, object_to_data
 from whichone.service.launch import Served
 
 ROOT = Path(__file__).resolve().parents[2]
-SEED = 20261215
-ROUNDS = 400
+SEED = int(os.environ.get("WHICHONE_FUZZ_SEED", "20261215"))  # explicit, and changeable to hunt further
+ROUNDS = int(os.environ.get("WHICHONE_FUZZ_ROUNDS", "400"))
 TOKEN = "fuzz-token"
 
 WEIRD: list[Any] = [
     None, True, False, 0, -1, 1.5, -0.0, 10 ** 400, -(10 ** 400), 1e308, "", " ", "x" * 5000,
-    "\u0000", "\ud7ff\u202e", "NaN", "Infinity", [], {}, [[[[[]]]]], {"a": {"b": {"c": {}}}},
+    "\u0000", "\ud7ff\u202e", "\ud800", {"\udfff": 1}, float("inf"), float("-inf"),
+    "NaN", "Infinity", [], {}, [[[[[]]]]], {"a": {"b": {"c": {}}}},
     [0, 0], [0, 0, 0, 0], ["a", "b", "c"], "table", "there are 100000 cups", 2 ** 63, -(2 ** 63) - 1,
 ]
 RAW: list[bytes] = [
@@ -63,18 +65,19 @@ def mutate(body: Any, rng: random.Random) -> Any:
     for _ in range(rng.randint(1, 3)):
         where = rng.choice(paths(body))
         if not where:
-            return rng.choice(WEIRD)
+            return copy.deepcopy(rng.choice(WEIRD))
         parent = body
         for step in where[:-1]:
             parent = parent[step]
         last = where[-1]
         roll = rng.random()
         if roll < 0.6:
-            parent[last] = rng.choice(WEIRD)
+            parent[last] = copy.deepcopy(rng.choice(WEIRD))
         elif roll < 0.8 and isinstance(parent, dict):
             del parent[last]
         elif isinstance(parent, dict):
-            parent[rng.choice(["extra", "id", "turn", "max_options", "name", "candidates"])] = rng.choice(WEIRD)
+            key = rng.choice(["extra", "id", "turn", "max_options", "name", "candidates", "\ud800"])
+            parent[key] = copy.deepcopy(rng.choice(WEIRD))
     return body
 
 

@@ -13,12 +13,14 @@ import json
 import logging
 import math
 import os
+import re
 from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
 from contextlib import asynccontextmanager
 from typing import Annotated, Any
 
 from whichone.errors import LimitError, NotAvailableError, StoreError
 from whichone.service.config import ServiceConfig
+from whichone.service.limits import check_encodable
 from whichone.service.models import (
     ActionsView,
     Answer,
@@ -129,6 +131,11 @@ async def _send(send: Send, status: int, body: Any) -> None:
     await send({"type": "http.response.body", "body": data})
 
 
+def _printable(text: str) -> str:
+    """Text that encodes as UTF-8 (a field name from the body may hold a lone surrogate)."""
+    return text.encode("utf-8", "backslashreplace").decode("utf-8")
+
+
 def create_app(config: ServiceConfig) -> Any:
     """The FastAPI application (docs at /docs, schema at /openapi.json)."""
     try:
@@ -181,8 +188,8 @@ def create_app(config: ServiceConfig) -> Any:
 
     @app.exception_handler(RequestValidationError)
     def invalid(_: Request, error: RequestValidationError) -> JSONResponse:
-        problems = [f"{'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in error.errors()]
-        fields = [".".join(str(p) for p in e["loc"]) for e in error.errors()]
+        fields = [_printable(".".join(str(p) for p in e["loc"])) for e in error.errors()]
+        problems = [f"{where}: {_printable(e['msg'])}" for where, e in zip(fields, error.errors(), strict=True)]
         return JSONResponse(status_code=422,
                             content={"detail": "; ".join(problems)[:2000], "fields": fields[:50]})
 
@@ -207,6 +214,10 @@ def create_app(config: ServiceConfig) -> Any:
         return found
 
     async def dispatch(op: str, who: str, **args: Any) -> Response:
+        session_id = args.get("session_id")
+        if session_id is not None and not re.fullmatch(SESSION_PATH, session_id):
+            # no session was ever made with such an id (and it may not even encode)
+            return JSONResponse(status_code=404, content={"detail": f"no session {session_id[:64]!r}"})
         try:
             reply = await pool.call(op, who, args, timeout)
         except Overloaded as error:
@@ -241,7 +252,9 @@ def create_app(config: ServiceConfig) -> Any:
         for i, candidate in enumerate(body.candidates or []):
             limits.check_string(f"candidates[{i}]", candidate)
         limits.check_count("candidates", len(body.candidates or []))
-        return await dispatch("create", who, body=body.model_dump(mode="json"))
+        data = body.model_dump()  # Python values: an infinite number stays one, for the loader to name
+        check_encodable(data, "")
+        return await dispatch("create", who, body=data)
 
     @app.get("/sessions", response_model=SessionList)
     async def list_sessions(limit: int = Query(100, ge=1, le=1000, description="most sessions per page"),
@@ -263,7 +276,8 @@ def create_app(config: ServiceConfig) -> Any:
     async def post_answer(session_id: str, body: Answer, who: str = Depends(owner)) -> Response:
         """Answer the pending question; `turn` makes a retry safe (applied once, same reply)."""
         limits.check_text("text", body.text)
-        return await dispatch("answer", who, session_id=session_id, body=body.model_dump(mode="json"))
+        check_encodable(body.text, "text")
+        return await dispatch("answer", who, session_id=session_id, body=body.model_dump())
 
     @app.get("/sessions/{session_id}/actions", response_model=ActionsView)
     async def get_actions(session_id: str, who: str = Depends(owner)) -> Response:

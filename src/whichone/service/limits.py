@@ -54,6 +54,23 @@ class Limits:
                                     "(--max-string)")
 
 
+def check_encodable(value: Any, where: str) -> None:
+    """Refuse text that cannot be stored: JSON lets a lone surrogate (\\ud800) through."""
+    if isinstance(value, str):
+        try:
+            value.encode("utf-8")
+        except UnicodeEncodeError as error:
+            raise LimitError(where, f"holds a character that is not valid Unicode text "
+                                    f"({value[error.start]!r} at position {error.start})") from None
+    elif isinstance(value, Mapping):
+        for key, item in value.items():
+            check_encodable(key, f"{where} (a field name)")
+            check_encodable(item, f"{where}.{key}" if where else str(key))
+    elif isinstance(value, list | tuple):
+        for i, item in enumerate(value):
+            check_encodable(item, f"{where}[{i}]")
+
+
 def _strings(item: Mapping[str, Any], where: str) -> Iterator[tuple[str, str]]:
     """Every string of one object's data, with its field path (nesting is refused later)."""
     for key, value in item.items():
