@@ -218,8 +218,11 @@ def create_app(config: ServiceConfig) -> Any:
         if session_id is not None and not re.fullmatch(SESSION_PATH, session_id):
             # no session was ever made with such an id (and it may not even encode)
             return JSONResponse(status_code=404, content={"detail": f"no session {session_id[:64]!r}"})
+        body = args.get("body")
+        chosen = session_id if session_id is not None else body.get("id") if isinstance(body, dict) else None
+        key = f"{who}/{chosen}" if chosen is not None else None
         try:
-            reply = await pool.call(op, who, args, timeout)
+            reply = await pool.call(op, who, args, timeout, key)
         except Overloaded as error:
             return JSONResponse(status_code=503, headers={"Retry-After": str(math.ceil(timeout))}, content={
                 "detail": f"{error}: the request was stopped at its deadline of {timeout:g} s "

@@ -17,6 +17,7 @@ import asyncio
 import logging
 import multiprocessing
 import signal
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
@@ -28,6 +29,7 @@ from whichone.service.sessions import Reply, Sessions, refusal
 
 LOG = logging.getLogger("whichone.service")
 STARTUP_S = 120.0
+AFFINITY_SIZE = 10_000
 
 
 class Overloaded(Exception):
@@ -48,21 +50,24 @@ class WorkerPool:
         self.size = size
         self._ctx = multiprocessing.get_context("forkserver")
         self._ctx.set_forkserver_preload(["whichone.service.worker"])
-        self._idle: asyncio.Queue[Worker] | None = None
+        self._free: list[Worker] = []
+        self._changed: asyncio.Condition | None = None
+        # The worker that last served a session: it has the session's scene and plans cached.
+        self._served: OrderedDict[str, Worker] = OrderedDict()
         self._workers: set[Worker] = set()
         self._tasks: set[asyncio.Task[None]] = set()
         self._closing = False
 
     @property
     def idle(self) -> int:
-        return 0 if self._idle is None else self._idle.qsize()
+        return len(self._free)
 
     @property
     def alive(self) -> int:
         return len(self._workers)
 
     async def start(self) -> None:
-        self._idle = asyncio.Queue()
+        self._changed = asyncio.Condition()
         for _ in range(self.size):
             self._replace()
 
@@ -99,18 +104,46 @@ class WorkerPool:
             await asyncio.sleep(1.0)
             self._replace()
             return
-        if ready != "ready" or self._closing or self._idle is None:
+        if ready != "ready" or self._closing:
             await self._kill(worker)
             return
-        self._idle.put_nowait(worker)
+        await self._release(worker)
 
-    async def call(self, op: str, owner: str, args: dict[str, Any], timeout: float) -> Reply:
-        if self._idle is None:
+    async def _acquire(self, key: str | None, timeout: float) -> Worker:
+        """A free worker, the one that last served `key` when it is free."""
+        if self._changed is None:
             raise Overloaded("the service is starting")
+        async with self._changed:
+            await asyncio.wait_for(self._changed.wait_for(lambda: bool(self._free)), timeout)
+            preferred = self._served.get(key) if key is not None else None
+            if preferred is not None and preferred in self._free:
+                self._free.remove(preferred)
+                return preferred
+            return self._free.pop()
+
+    async def _release(self, worker: Worker) -> None:
+        if self._changed is None:
+            return
+        async with self._changed:
+            self._free.append(worker)
+            self._changed.notify()
+
+    def _remember(self, key: str | None, worker: Worker) -> None:
+        if key is None:
+            return
+        self._served[key] = worker
+        self._served.move_to_end(key)
+        while len(self._served) > AFFINITY_SIZE:
+            self._served.popitem(last=False)
+
+    async def call(self, op: str, owner: str, args: dict[str, Any], timeout: float,
+                   key: str | None = None) -> Reply:
+        """Run `op` on a worker within `timeout` seconds; `key` (owner and session) keeps a
+        session on the worker that has it cached, where that worker is free."""
         loop = asyncio.get_running_loop()
         deadline = loop.time() + timeout
         try:
-            worker = await asyncio.wait_for(self._idle.get(), timeout)
+            worker = await self._acquire(key, timeout)
         except TimeoutError:
             raise Overloaded(f"all {self.size} workers stayed busy") from None
         try:
@@ -127,7 +160,10 @@ class WorkerPool:
         except asyncio.CancelledError:  # the client went away or the server stops
             await self._retire(worker)
             raise
-        self._idle.put_nowait(worker)
+        if key is None and op == "create" and reply.status in (200, 201) and isinstance(reply.body, dict):
+            key = f"{owner}/{reply.body.get('id')}"  # a new session's id is known only now
+        self._remember(key, worker)
+        await self._release(worker)
         return reply
 
     async def _retire(self, worker: Worker) -> None:
@@ -136,6 +172,8 @@ class WorkerPool:
 
     async def _kill(self, worker: Worker) -> None:
         self._workers.discard(worker)
+        for key in [k for k, w in self._served.items() if w is worker]:
+            del self._served[key]
         worker.conn.close()
         if worker.process.is_alive():
             worker.process.kill()
