@@ -7,7 +7,8 @@ fresh database, then for each number of concurrent clients runs robot stacks tha
 drive whole sessions (create, answer each question with the target's option until
 delivered) on the example scenes in objects mode. Traffic goes only to 127.0.0.1 and is
 bounded: a run stops after `--duration` seconds or `--max-sessions` sessions. Prints
-sessions/s, requests/s, p50/p99 request latency, and errors (non-2xx/409 replies).
+sessions/s, requests/s, p50/p99 request latency, errors (non-2xx/409 replies) and the
+CPU the load generator itself used (it shares the machine with the server).
 A benchmark, not a test: the figures depend on the machine and what else runs on it.
 """
 
@@ -40,6 +41,7 @@ class Tally:
     sessions: int = 0
     wrong: int = 0
     errors: dict[int, int] = field(default_factory=dict)
+    transport: dict[str, int] = field(default_factory=dict)
 
 
 def episodes() -> list[tuple[dict[str, Any], str]]:
@@ -54,9 +56,15 @@ def episodes() -> list[tuple[dict[str, Any], str]]:
     return out
 
 
-async def timed(http: httpx.AsyncClient, tally: Tally, method: str, path: str, **kwargs: Any) -> httpx.Response:
+async def timed(http: httpx.AsyncClient, tally: Tally, method: str, path: str,
+                **kwargs: Any) -> httpx.Response | None:
     started = time.perf_counter()
-    reply = await http.request(method, path, **kwargs)
+    try:
+        reply = await http.request(method, path, **kwargs)
+    except httpx.TransportError as error:  # e.g. a keep-alive connection the server had just closed
+        name = type(error).__name__
+        tally.transport[name] = tally.transport.get(name, 0) + 1
+        return None
     tally.latencies.append(time.perf_counter() - started)
     if reply.status_code >= 300 and reply.status_code != 409:
         tally.errors[reply.status_code] = tally.errors.get(reply.status_code, 0) + 1
@@ -71,7 +79,7 @@ async def robot(http: httpx.AsyncClient, tally: Tally, work: list[tuple[dict[str
         body, target = work[i % len(work)]
         i += 7
         created = await timed(http, tally, "POST", "/sessions", json=body)
-        if created.status_code != 201:
+        if created is None or created.status_code != 201:
             continue
         view = created.json()
         for _ in range(MAX_STEPS):
@@ -80,7 +88,7 @@ async def robot(http: httpx.AsyncClient, tally: Tally, work: list[tuple[dict[str
             label = next(o["label"] for o in view["question"]["options"] if target in o["members"])
             reply = await timed(http, tally, "POST", f"/sessions/{view['id']}/answers",
                                 json={"text": label, "turn": view["turn"]})
-            if reply.status_code != 200:
+            if reply is None or reply.status_code != 200:
                 break
             view = reply.json()
         if view["status"] == "done":
@@ -117,7 +125,7 @@ def main() -> None:
     table = Table(title=f"whichone serve on 127.0.0.1, objects mode, {args.duration:g} s per run, "
                         f"pool {args.pool} per process")
     for column in ("processes", "clients", "sessions", "sessions/s", "requests/s", "p50 ms", "p99 ms",
-                   "errors", "wrong"):
+                   "errors", "wrong", "client CPU"):
         table.add_column(column, justify="right")
     with tempfile.TemporaryDirectory() as folder:
         for workers in args.workers:
@@ -126,14 +134,18 @@ def main() -> None:
             served.start()
             try:
                 for clients in args.clients:
+                    cpu = time.process_time()
                     tally, took = asyncio.run(load(served.url, clients, args.duration, args.max_sessions))
+                    cpu = time.process_time() - cpu
                     table.add_row(str(workers), str(clients), str(tally.sessions),
                                   f"{tally.sessions / took:.1f}",
                                   f"{len(tally.latencies) / took:.1f}",
                                   f"{1000 * statistics.median(tally.latencies):.0f}",
                                   f"{1000 * percentile(tally.latencies, 0.99):.0f}",
-                                  ", ".join(f"{n}x{code}" for code, n in sorted(tally.errors.items())) or "0",
-                                  str(tally.wrong))
+                                  ", ".join([f"{n}x{code}" for code, n in sorted(tally.errors.items())]
+                                            + [f"{n}x{name}" for name, n in sorted(tally.transport.items())])
+                                  or "0",
+                                  str(tally.wrong), f"{100 * cpu / took:.0f}%")
             finally:
                 served.stop()
     Console(width=130).print(table)
