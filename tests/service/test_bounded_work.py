@@ -67,6 +67,7 @@ def test_long_descriptions_answer_within_the_deadline_while_health_stays_quick(
             reply = http.post("/sessions", json={"request": "bring me a cup",
                                                  "scene": {"description": long_description(chars)}})
             took = time.perf_counter() - started
+            print(f"{chars} characters: {reply.status_code} in {took:.2f} s")
             assert reply.status_code in (201, 503), reply.text
             assert took < deadline_s + SLACK_S, (chars, took)
             if reply.status_code == 201:
@@ -75,6 +76,7 @@ def test_long_descriptions_answer_within_the_deadline_while_health_stays_quick(
                 assert reply.headers["retry-after"] and "deadline" in reply.json()["detail"]
         # a light request still works after the heavy ones
         assert http.get("/sessions").status_code == 200
+    print(f"health: {len(watch.times)} checks, slowest {1000 * max(watch.times):.0f} ms")
     assert len(watch.times) > 10 and set(watch.codes) == {200}
     assert max(watch.times) < HEALTH_LIMIT_S, sorted(watch.times)[-5:]
 
@@ -122,6 +124,8 @@ def test_sigterm_during_a_long_request_exits_within_the_grace_period(
     started = time.perf_counter()
     served.process.wait(timeout=grace_s + 15)
     took = time.perf_counter() - started
+    print(f"SIGTERM to exit: {took:.2f} s (grace {grace_s:g} s); the client saw {outcome}")
     poster.join(timeout=30)
     assert took < grace_s + SLACK_S + 1.0, took
     assert outcome  # the client got an answer or a closed connection, not a hang
+    assert not isinstance(outcome[0], int) or outcome[0] in (201, 503), outcome

@@ -227,6 +227,11 @@ def create_app(config: ServiceConfig) -> Any:
             return JSONResponse(status_code=503, headers={"Retry-After": str(math.ceil(timeout))}, content={
                 "detail": f"{error}: the request was stopped at its deadline of {timeout:g} s "
                           "(--request-timeout); try again later, or with a smaller scene"})
+        except asyncio.CancelledError:
+            # Only a shutdown past its grace period cancels a request; answered here, the
+            # client learns it may retry (uncaught, the server would send a bare 500).
+            return JSONResponse(status_code=503, headers={"Retry-After": "5"}, content={
+                "detail": "the service is stopping and this request was not finished; try again"})
         if reply.status == 204:
             return Response(status_code=204)
         return JSONResponse(status_code=reply.status, content=reply.body, headers=reply.headers)

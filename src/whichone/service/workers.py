@@ -154,8 +154,10 @@ class WorkerPool:
             await self._retire(worker)
             raise Overloaded("the work took longer than the deadline") from None
         except (EOFError, OSError) as error:
-            LOG.error("a worker process stopped during %s (%s)", op, type(error).__name__)
             await self._retire(worker)
+            if self._closing:  # stopped by the shutdown, after the grace period
+                return refusal(503, "the service is stopping; try again", **{"Retry-After": "5"})
+            LOG.error("a worker process stopped during %s (%s)", op, type(error).__name__)
             return refusal(500, "internal error: a worker process stopped; please report it")
         except asyncio.CancelledError:  # the client went away or the server stops
             await self._retire(worker)
