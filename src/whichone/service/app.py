@@ -22,6 +22,7 @@ from whichone.errors import LimitError, NotAvailableError, StoreError
 from whichone.service.config import ServiceConfig
 from whichone.service.limits import check_encodable
 from whichone.service.models import (
+    SESSION_ID,
     ActionsView,
     Answer,
     CreateSession,
@@ -35,7 +36,6 @@ from whichone.service.workers import Overloaded, WorkerPool
 INSTALL = "pip install 'whichone[serve]'"
 CONFIG_ENV = "WHICHONE_SERVE_CONFIG"
 LOG = logging.getLogger("whichone.service")
-SESSION_PATH = r"^[A-Za-z0-9_-]{1,64}$"
 HEALTH_PROBE_S = 0.15
 
 Scope = MutableMapping[str, Any]
@@ -58,14 +58,6 @@ ERRORS: dict[int | str, dict[str, Any]] = {
     503: {"description": "the request passed its deadline (--request-timeout) or the session store "
                          "cannot write (full, read-only, locked); see Retry-After"},
 }
-
-
-def _json_response(status: int, body: Any, headers: dict[str, str] | None = None) -> tuple[int, bytes, list[
-        tuple[bytes, bytes]]]:
-    data = json.dumps(body).encode()
-    pairs = [(b"content-type", b"application/json"), (b"content-length", str(len(data)).encode())]
-    pairs += [(k.lower().encode(), v.encode()) for k, v in (headers or {}).items()]
-    return status, data, pairs
 
 
 class Guard:
@@ -126,8 +118,10 @@ class Guard:
 
 
 async def _send(send: Send, status: int, body: Any) -> None:
-    code, data, headers = _json_response(status, body)
-    await send({"type": "http.response.start", "status": code, "headers": headers})
+    """A JSON answer straight from the middleware (before the app has seen the request)."""
+    data = json.dumps(body).encode()
+    headers = [(b"content-type", b"application/json"), (b"content-length", str(len(data)).encode())]
+    await send({"type": "http.response.start", "status": status, "headers": headers})
     await send({"type": "http.response.body", "body": data})
 
 
@@ -215,7 +209,7 @@ def create_app(config: ServiceConfig) -> Any:
 
     async def dispatch(op: str, who: str, **args: Any) -> Response:
         session_id = args.get("session_id")
-        if session_id is not None and not re.fullmatch(SESSION_PATH, session_id):
+        if session_id is not None and not re.fullmatch(SESSION_ID, session_id):
             # no session was ever made with such an id (and it may not even encode)
             return JSONResponse(status_code=404, content={"detail": f"no session {session_id[:64]!r}"})
         body = args.get("body")
