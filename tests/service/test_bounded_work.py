@@ -129,3 +129,36 @@ def test_sigterm_during_a_long_request_exits_within_the_grace_period(
     assert took < grace_s + SLACK_S + 1.0, took
     assert outcome  # the client got an answer or a closed connection, not a hang
     assert not isinstance(outcome[0], int) or outcome[0] in (201, 503), outcome
+
+
+def test_light_sessions_go_on_while_heavy_descriptions_are_read(start_service: Callable[..., Served]) -> None:
+    """Heavy work may hold all workers but one: three long descriptions at once leave a
+    worker for the light requests (objects mode), which finish while the heavy ones run."""
+    served = start_service("--pool", "2", "--request-timeout", "20")
+    heavy_done: list[float] = []
+
+    def heavy() -> None:
+        with served.client(timeout=60.0) as http:
+            http.post("/sessions", json={"request": "bring me a cup",
+                                         "scene": {"description": long_description(20_000)}})
+            heavy_done.append(time.perf_counter())
+
+    cups = [{"id": "c", "category": "cup", "position": [0, 0.4, 0.05], "color": "red"},
+            {"id": "d", "category": "cup", "position": [0.2, 0.4, 0.05], "color": "blue"}]
+    posters = [threading.Thread(target=heavy) for _ in range(3)]
+    for poster in posters:
+        poster.start()
+    time.sleep(0.3)  # the heavy ones hold their workers
+    light_done = []
+    with served.client(timeout=60.0) as http:
+        for i in range(5):
+            created = http.post("/sessions", json={"id": f"light{i}", "request": "a cup",
+                                                   "scene": {"objects": cups}, "candidates": ["c", "d"]})
+            assert created.status_code == 201, created.text
+            answered = http.post(f"/sessions/light{i}/answers", json={"text": "red", "turn": 0})
+            assert answered.status_code == 200 and answered.json()["delivered"] == "c", answered.text
+            light_done.append(time.perf_counter())
+    for poster in posters:
+        poster.join(timeout=120)
+    assert len(heavy_done) == 3
+    assert max(light_done) < min(heavy_done)  # the light sessions waited for none of the heavy work

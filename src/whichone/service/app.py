@@ -216,7 +216,9 @@ def create_app(config: ServiceConfig) -> Any:
         chosen = session_id if session_id is not None else body.get("id") if isinstance(body, dict) else None
         key = f"{who}/{chosen}" if chosen is not None else None
         try:
-            reply = await pool.call(op, who, args, timeout, key)
+            heavy = isinstance(body, dict) and isinstance(body.get("scene"), dict) and \
+                body["scene"].get("description") is not None
+            reply = await pool.call(op, who, args, timeout, key, heavy)
         except Overloaded as error:
             return JSONResponse(status_code=503, headers={"Retry-After": str(math.ceil(timeout))}, content={
                 "detail": f"{error}: the request was stopped at its deadline of {timeout:g} s "

@@ -51,6 +51,8 @@ class WorkerPool:
         self._ctx = multiprocessing.get_context("forkserver")
         self._ctx.set_forkserver_preload(["whichone.service.worker"])
         self._free: list[Worker] = []
+        self._heavy = 0  # heavy operations running
+        self.heavy_limit = max(1, size - 1)
         self._changed: asyncio.Condition | None = None
         # The worker that last served a session: it has the session's scene and plans cached.
         self._served: OrderedDict[str, Worker] = OrderedDict()
@@ -109,12 +111,19 @@ class WorkerPool:
             return
         await self._release(worker)
 
-    async def _acquire(self, key: str | None, timeout: float) -> Worker:
-        """A free worker, the one that last served `key` when it is free."""
+    async def _acquire(self, key: str | None, timeout: float, heavy: bool) -> Worker:
+        """A free worker, the one that last served `key` when it is free. Heavy work may
+        hold all workers but one, which stays for light requests."""
         if self._changed is None:
             raise Overloaded("the service is starting")
+
+        def ready() -> bool:
+            return bool(self._free) and (not heavy or self._heavy < self.heavy_limit)
+
         async with self._changed:
-            await asyncio.wait_for(self._changed.wait_for(lambda: bool(self._free)), timeout)
+            await asyncio.wait_for(self._changed.wait_for(ready), timeout)
+            if heavy:
+                self._heavy += 1
             preferred = self._served.get(key) if key is not None else None
             if preferred is not None and preferred in self._free:
                 self._free.remove(preferred)
@@ -126,7 +135,14 @@ class WorkerPool:
             return
         async with self._changed:
             self._free.append(worker)
-            self._changed.notify()
+            self._changed.notify_all()
+
+    async def _heavy_done(self) -> None:
+        if self._changed is None:
+            return
+        async with self._changed:
+            self._heavy -= 1
+            self._changed.notify_all()
 
     def _remember(self, key: str | None, worker: Worker) -> None:
         if key is None:
@@ -137,15 +153,26 @@ class WorkerPool:
             self._served.popitem(last=False)
 
     async def call(self, op: str, owner: str, args: dict[str, Any], timeout: float,
-                   key: str | None = None) -> Reply:
+                   key: str | None = None, heavy: bool = False) -> Reply:
         """Run `op` on a worker within `timeout` seconds; `key` (owner and session) keeps a
-        session on the worker that has it cached, where that worker is free."""
+        session on the worker that has it cached, where that worker is free; `heavy` marks
+        work that may take long (reading a description), kept off the last free worker."""
         loop = asyncio.get_running_loop()
         deadline = loop.time() + timeout
         try:
-            worker = await self._acquire(key, timeout)
+            worker = await self._acquire(key, timeout, heavy)
         except TimeoutError:
             raise Overloaded(f"all {self.size} workers stayed busy") from None
+        try:
+            return await self._run(worker, op, owner, args, deadline - loop.time(), key)
+        finally:
+            if heavy:
+                await self._heavy_done()
+
+    async def _run(self, worker: Worker, op: str, owner: str, args: dict[str, Any], timeout: float,
+                   key: str | None) -> Reply:
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + timeout
         try:
             worker.conn.send((op, owner, args))
             await asyncio.wait_for(_readable(worker.conn), max(0.0, deadline - loop.time()))
