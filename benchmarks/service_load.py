@@ -1,6 +1,7 @@
 """Throughput of `whichone serve`: sessions per second and request latency under load.
 
     python benchmarks/service_load.py [--clients 50 200] [--workers 1 2] [--pool 2] [--duration 15]
+                                      [--heavy 0 3]
 
 For each number of server processes (`--workers`) it starts a server on 127.0.0.1 with a
 fresh database, then for each number of concurrent clients runs robot stacks that each
@@ -8,7 +9,9 @@ drive whole sessions (create, answer each question with the target's option unti
 delivered) on the example scenes in objects mode. Traffic goes only to 127.0.0.1 and is
 bounded: a run stops after `--duration` seconds or `--max-sessions` sessions. Prints
 sessions/s, requests/s, p50/p99 request latency, errors (non-2xx/409 replies) and the
-CPU the load generator itself used (it shares the machine with the server).
+CPU the load generator itself used (it shares the machine with the server). `--heavy K`
+adds K clients that post 4,000-character descriptions (text mode) the whole time; the
+figures stay those of the light sessions, to show what heavy work costs them.
 A benchmark, not a test: the figures depend on the machine and what else runs on it.
 """
 
@@ -96,13 +99,33 @@ async def robot(http: httpx.AsyncClient, tally: Tally, work: list[tuple[dict[str
             tally.wrong += view["delivered"] != target
 
 
-async def load(url: str, clients: int, duration: float, max_sessions: int) -> tuple[Tally, float]:
-    tally, work = Tally(), episodes()
-    limits = httpx.Limits(max_connections=clients, max_keepalive_connections=clients)
+async def heavy(http: httpx.AsyncClient, tally: Tally, stop_at: float) -> None:
+    body = {"request": "bring me a cup", "scene": {"description": long_description(4_000)}}
+    while time.monotonic() < stop_at:
+        reply = await timed(http, tally, "POST", "/sessions", json=body)
+        if reply is None:
+            await asyncio.sleep(0.1)
+
+
+def long_description(chars: int) -> str:
+    colours, things = ("red", "blue", "green", "yellow"), ("cup", "plate", "bowl", "book", "box")
+    parts: list[str] = []
+    while sum(len(p) + 1 for p in parts) < chars:
+        i = len(parts)
+        parts.append(f"There is a {colours[i % 4]} {things[(i // 4) % 5]} on the table.")
+    return " ".join(parts)[:chars]
+
+
+async def load(url: str, clients: int, duration: float, max_sessions: int,
+               heavy_clients: int = 0) -> tuple[Tally, float]:
+    tally, work, ignored = Tally(), episodes(), Tally()
+    size = clients + heavy_clients
+    limits = httpx.Limits(max_connections=size, max_keepalive_connections=size)
     async with httpx.AsyncClient(base_url=url, timeout=120.0, limits=limits) as http:
         started = time.monotonic()
         budget = [max_sessions]
-        await asyncio.gather(*(robot(http, tally, work, c, started + duration, budget) for c in range(clients)))
+        await asyncio.gather(*(robot(http, tally, work, c, started + duration, budget) for c in range(clients)),
+                             *(heavy(http, ignored, started + duration) for _ in range(heavy_clients)))
         return tally, time.monotonic() - started
 
 
@@ -120,11 +143,13 @@ def main() -> None:
     parser.add_argument("--pool", type=int, default=2, help="worker processes per server process")
     parser.add_argument("--duration", type=float, default=15.0, help="seconds per run (default 15)")
     parser.add_argument("--max-sessions", type=int, default=3000, help="sessions per run at most")
+    parser.add_argument("--heavy", type=int, nargs="+", default=[0],
+                        help="clients posting 4,000-character descriptions alongside (default 0)")
     args = parser.parse_args()
 
     table = Table(title=f"whichone serve on 127.0.0.1, objects mode, {args.duration:g} s per run, "
                         f"pool {args.pool} per process")
-    for column in ("processes", "clients", "sessions", "sessions/s", "requests/s", "p50 ms", "p99 ms",
+    for column in ("processes", "clients", "heavy", "sessions", "sessions/s", "requests/s", "p50 ms", "p99 ms",
                    "errors", "wrong", "client CPU"):
         table.add_column(column, justify="right")
     with tempfile.TemporaryDirectory() as folder:
@@ -133,11 +158,12 @@ def main() -> None:
                             ("--workers", str(workers), "--pool", str(args.pool)), cwd=ROOT)
             served.start()
             try:
-                for clients in args.clients:
+                for clients, heavy_clients in [(c, h) for c in args.clients for h in args.heavy]:
                     cpu = time.process_time()
-                    tally, took = asyncio.run(load(served.url, clients, args.duration, args.max_sessions))
+                    tally, took = asyncio.run(load(served.url, clients, args.duration, args.max_sessions,
+                                                   heavy_clients))
                     cpu = time.process_time() - cpu
-                    table.add_row(str(workers), str(clients), str(tally.sessions),
+                    table.add_row(str(workers), str(clients), str(heavy_clients), str(tally.sessions),
                                   f"{tally.sessions / took:.1f}",
                                   f"{len(tally.latencies) / took:.1f}",
                                   f"{1000 * statistics.median(tally.latencies):.0f}",
