@@ -99,6 +99,7 @@ def test_bad_inputs_exit_2_with_a_message(tmp_path: Path) -> None:
         (["plan", "--description", " ", "--request", "a cup"], "--description is empty"),
         (["plan", "--description", "two cups", "--request", ""], "--request is empty"),
         (["bench", str(tmp_path / "nowhere")], "no episode ran"),
+        (["plan", "--description", "There are 100000 cups in a row.", "--request", "a cup"], "100000"),
     ]
     for args, message in cases:
         result = run(*args)

@@ -9,6 +9,9 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
+from pydantic import ValidationError
+
+from whichone.errors import SceneError
 from whichone.features.space import placement_features
 from whichone.planners import Plan, Planner, Problem, make
 from whichone.scene import Request, Scene
@@ -43,7 +46,10 @@ class GroundedPlan:
 def read_scene(description: str, settings: PlanSettings, backend: Backend | None = None) -> ReadScene:
     from whichone.language.reading import make_reader
 
-    return make_reader(settings.reader, backend).read(description)
+    try:
+        return make_reader(settings.reader, backend).read(description)
+    except ValidationError as error:  # a value the reader's own models refuse, e.g. a count
+        raise reader_refusal(error) from None
 
 
 def grounding_scene(read: ReadScene) -> Scene:
@@ -100,3 +106,22 @@ def plan_from_text(description: str, request: str, settings: PlanSettings | None
     settings = settings or PlanSettings()
     read = read_scene(description, settings, backend)
     return plan_for(read.scene, request, settings, backend, read)
+
+
+def reader_refusal(error: ValidationError) -> SceneError:
+    """The reader's validation error as an input error naming what was read and the limit."""
+    problems, fields = [], []
+    for item in error.errors():
+        field = ".".join(str(p) for p in item["loc"]) or "value"
+        fields.append(field)
+        found = item.get("input")
+        shown = repr(found)[:80]
+        if isinstance(found, int) and not isinstance(found, bool) and abs(found) >= 10 ** 15:
+            digits = len(str(abs(found))) if found.bit_length() < 14_000 else "4000+"
+            shown = f"a {digits}-digit number of"
+        limit = item.get("ctx", {}).get("le")
+        if field == "count" and limit is not None:
+            problems.append(f"a count of {shown} objects is more than the {limit} a description may hold")
+        else:
+            problems.append(f"{shown}: {item['msg']}")
+    return SceneError("description", ", ".join(dict.fromkeys(fields)), "; ".join(problems))

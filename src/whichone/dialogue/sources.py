@@ -14,11 +14,11 @@ from typing import Any, Protocol
 
 from pydantic import ValidationError
 
-from whichone.errors import NotAvailableError, SceneError
+from whichone.errors import NotAvailableError
 from whichone.features.space import placement_features
 from whichone.language.reading import ReadScene
 from whichone.llm.backend import Backend
-from whichone.pipeline import grounding_scene
+from whichone.pipeline import grounding_scene, reader_refusal
 from whichone.scene import Scene
 
 
@@ -106,7 +106,7 @@ def from_text(description: str, request: str, reader: SceneReader, grounder: Req
     try:
         read = reader.read(description)
     except ValidationError as error:  # a value the reader's own models refuse, e.g. a count
-        raise _refused(error) from None
+        raise reader_refusal(error) from None
     found = grounder.ground(request, grounding_scene(read) if isinstance(read, ReadScene) else read.scene)
     assumed: Collection[str] = getattr(read, "assumed_features", frozenset())
     # Positions were laid out from words: features on absolute coordinates mean nothing.
@@ -126,21 +126,3 @@ def from_objects(
     found = grounder.ground(request, scene)
     return Grounded(scene, tuple(found.candidates), found.reason)
 
-
-def _refused(error: ValidationError) -> SceneError:
-    """The reader's validation error as an input error naming what was read and the limit."""
-    problems, fields = [], []
-    for item in error.errors():
-        field = ".".join(str(p) for p in item["loc"]) or "value"
-        fields.append(field)
-        found = item.get("input")
-        shown = repr(found)[:80]
-        if isinstance(found, int) and not isinstance(found, bool) and abs(found) >= 10 ** 15:
-            digits = len(str(abs(found))) if found.bit_length() < 14_000 else "4000+"
-            shown = f"a {digits}-digit number of"
-        limit = item.get("ctx", {}).get("le")
-        if field == "count" and limit is not None:
-            problems.append(f"a count of {shown} objects is more than the {limit} a description may hold")
-        else:
-            problems.append(f"{shown}: {item['msg']}")
-    return SceneError("description", ", ".join(dict.fromkeys(fields)), "; ".join(problems))
