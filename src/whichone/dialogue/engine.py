@@ -95,7 +95,10 @@ class Engine:
             if found is not None:
                 self._scenes.move_to_end(key)
                 return found
-        scene = scene_from_data(state.scene, source="session scene")
+        data = state.scene
+        if not data.get("requests"):  # a scene read from text has none; the loader wants one
+            data = {**data, "requests": [{"text": state.request, "targets": []}]}
+        scene = scene_from_data(data, source="session scene")
         return self._remember(scene, key)
 
     def _remember(self, scene: Scene, key: str) -> Loaded:
@@ -136,8 +139,8 @@ class Engine:
         elif len(ids) == 1:
             self._finish(state, loaded, ids[0], "")
         else:
-            if excluded:  # features the reader assumed: not worth asking (all at once: text mode
-                self._exclude(state, loaded, *excluded)  # assumes next_to for every object)
+            if excluded:  # features the reader assumed: not worth asking (one space for all)
+                self._exclude(state, loaded, *excluded)
             state.basis = list(ids)
             state.message = self._ask(state, loaded, "")
         return state

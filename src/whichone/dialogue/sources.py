@@ -12,11 +12,13 @@ from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
 
+from pydantic import ValidationError
+
 from whichone.errors import NotAvailableError
 from whichone.features.space import placement_features
 from whichone.language.reading import ReadScene
 from whichone.llm.backend import Backend
-from whichone.pipeline import grounding_scene
+from whichone.pipeline import grounding_scene, reader_refusal
 from whichone.scene import Scene
 
 
@@ -101,7 +103,10 @@ def default_grounder(backend: Backend | None = None) -> RequestGrounder:
 
 def from_text(description: str, request: str, reader: SceneReader, grounder: RequestGrounder) -> Grounded:
     """Read the description, then ground the request on what was read."""
-    read = reader.read(description)
+    try:
+        read = reader.read(description)
+    except ValidationError as error:  # a value the reader's own models refuse, e.g. a count
+        raise reader_refusal(error) from None
     found = grounder.ground(request, grounding_scene(read) if isinstance(read, ReadScene) else read.scene)
     assumed: Collection[str] = getattr(read, "assumed_features", frozenset())
     # Positions were laid out from words: features on absolute coordinates mean nothing.
@@ -120,3 +125,4 @@ def from_objects(
         grounder = default_grounder()
     found = grounder.ground(request, scene)
     return Grounded(scene, tuple(found.candidates), found.reason)
+
