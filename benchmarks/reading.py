@@ -4,7 +4,7 @@
 
 PATH is any scene file or folder of SCENES.md files (default: examples/ and
 benchmarks/scenes/). Each reader reads only the file's `description`; its objects are
-matched to the file's ground-truth objects and scored (`whichone.language.scoring`):
+matched to the file's ground-truth objects and scored (`whichone.language.reading.scoring`):
 
 - objects: read / true;
 - count: sum over categories of min(read, true) over max(read total, true total), 1.0 only
@@ -43,7 +43,7 @@ from whichone.errors import BackendError, ContradictionError, InputError
 from whichone.language.grounding import make_grounder
 from whichone.language.grounding_report import precision_recall
 from whichone.language.reading import SceneReader, make_reader
-from whichone.language.scoring import ReadingScore, score
+from whichone.language.reading.scoring import ReadingScore, score
 from whichone.llm import backend_from_spec
 from whichone.llm.backend import Backend
 from whichone.pipeline import grounding_scene

@@ -1,6 +1,6 @@
 """Text mode's extra figures: how well the scene was read and the request grounded.
 
-Reading is scored with `whichone.language.scoring` (object count and attribute
+Reading is scored with `whichone.language.reading.scoring` (object count and attribute
 accuracy against the file's ground truth); grounding on what was read is scored by
 mapping the read objects onto the true ones through the same matching, then taking
 precision and recall of the grounded candidates against each request's `targets`.
@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from whichone.language.grounding import Grounder
 from whichone.language.grounding_report import precision_recall
 from whichone.language.reading import ReadScene
-from whichone.language.scoring import score
+from whichone.language.reading.scoring import score
 from whichone.pipeline import grounding_scene
 from whichone.scene import Scene
 

@@ -23,7 +23,7 @@ from whichone.errors import BackendError, InputError, SceneError
 from whichone.features.space import placement_features
 from whichone.language.grounding import make_grounder
 from whichone.language.reading import ReadScene
-from whichone.language.scoring import score
+from whichone.language.reading.scoring import score
 from whichone.llm.backend import Backend, stats_of
 from whichone.pipeline import PlanSettings, plan_for, plan_targets, read_scene
 from whichone.planners import Plan

@@ -13,10 +13,16 @@ from __future__ import annotations
 from pydantic import ValidationError
 
 from whichone.errors import BackendRetryError
-from whichone.language.expand import expand
-from whichone.language.groups import ObjectGroup, SceneGroups, SceneGroupsData, check_groups, repair_groups
-from whichone.language.prompts import scene_reader_messages
-from whichone.language.reading import ReadScene
+from whichone.language.reading.expand import expand
+from whichone.language.reading.groups import (
+    ObjectGroup,
+    SceneGroups,
+    SceneGroupsData,
+    check_groups,
+    repair_groups,
+)
+from whichone.language.reading.prompts import scene_reader_messages
+from whichone.language.reading.result import ReadScene
 from whichone.llm.backend import Backend, strip_fence
 from whichone.scene import Scene
 

@@ -6,8 +6,8 @@ import pytest
 
 from whichone.errors import ContradictionError
 from whichone.features.values import FeatureContext
-from whichone.language.expand import expand
-from whichone.language.groups import (
+from whichone.language.reading.expand import expand
+from whichone.language.reading.groups import (
     GroupAttribute,
     GroupRelation,
     Layer,

@@ -6,11 +6,11 @@ from dataclasses import replace
 from pathlib import Path
 
 from whichone.language.reading import ReadScene
-from whichone.language.scoring import score
+from whichone.language.reading.scoring import score
 from whichone.scene import Scene
 from whichone.scene_io import load_scene
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 
 
 def truth(name: str) -> Scene:

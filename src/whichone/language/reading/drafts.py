@@ -15,9 +15,9 @@ from itertools import pairwise
 from typing import get_args
 
 from whichone.errors import ContradictionError
-from whichone.language import scene_words as w
-from whichone.language.chunks import NounPhrase
-from whichone.language.groups import GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
+from whichone.language.reading import words as w
+from whichone.language.reading.chunks import NounPhrase
+from whichone.language.reading.groups import GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
 
 _START = frozenset({"bottom", "left", "front", "first", "front-left"})
 _END = frozenset({"top", "right", "back", "last", "back-right"})

@@ -17,8 +17,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from whichone.errors import ContradictionError
-from whichone.language.dimensions import Size, size_of
-from whichone.language.groups import (
+from whichone.language.reading.dimensions import Size, size_of
+from whichone.language.reading.groups import (
     GroupAttribute,
     Layer,
     ObjectGroup,
@@ -26,8 +26,8 @@ from whichone.language.groups import (
     pyramid_layers,
     repair_groups,
 )
-from whichone.language.reading import ReadScene
-from whichone.language.scene_words import ORDINAL_KEYS, ordinal_value, plural
+from whichone.language.reading.result import ReadScene
+from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural
 from whichone.scene import AttributeValue, Scene, SceneObject
 
 TABLE_Y = 0.40

@@ -1,6 +1,6 @@
 """The prompts of the language layer's scene reader, in one place.
 
-The schema (`whichone.language.groups.SceneGroups`) carries the field-by-field
+The schema (`whichone.language.reading.groups.SceneGroups`) carries the field-by-field
 instructions; these messages say what the task is, give the frame and one short worked
 example. Kept short: small local models have a 2,048-token context.
 """
@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import json
 
-from whichone.language.groups import GroupAttribute, GroupRelation, ObjectGroup, SceneGroups
+from whichone.language.reading.groups import GroupAttribute, GroupRelation, ObjectGroup, SceneGroups
 from whichone.llm.backend import Message
 
 SCENE_READER_SYSTEM = """\

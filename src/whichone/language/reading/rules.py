@@ -5,7 +5,7 @@ open groups ("four cups") or refer back to them ("the apple", "them"); arrangeme
 relations, positions and adjectives attach to the clause's subject; phrases after a
 colon, or the members of a stack or pyramid whose count is not used up yet, are parts of
 that group ("a red book at the bottom", "four plums on them in a two by two square").
-`whichone.language.drafts` turns the drafts into `ObjectGroup`s, checking that the
+`whichone.language.reading.drafts` turns the drafts into `ObjectGroup`s, checking that the
 numbers add up, and the shared expander gives the objects their coordinates. Whatever
 no rule used is reported in `unread`.
 """
@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from whichone.language import scene_words as w
-from whichone.language.chunks import (
+from whichone.language.reading import words as w
+from whichone.language.reading.chunks import (
     CONTAINERS,
     COVERS,
     PARTS_OF_THINGS,
@@ -24,9 +24,9 @@ from whichone.language.chunks import (
     chunk_sentence,
     sentences,
 )
-from whichone.language.drafts import Book, Draft, Part, finish
-from whichone.language.expand import expand
-from whichone.language.reading import ReadScene
+from whichone.language.reading.drafts import Book, Draft, Part, finish
+from whichone.language.reading.expand import expand
+from whichone.language.reading.result import ReadScene
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 

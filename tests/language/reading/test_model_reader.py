@@ -11,8 +11,8 @@ import pytest
 
 from whichone.errors import BackendError, BackendRetryError
 from whichone.features.values import FeatureContext
-from whichone.language.groups import SceneGroups
 from whichone.language.reading import ReadScene, make_reader
+from whichone.language.reading.groups import SceneGroups
 from whichone.llm import ScriptedBackend
 from whichone.llm.backend import json_schema_for
 

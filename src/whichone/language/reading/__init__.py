@@ -1,6 +1,6 @@
 """Scene readers: a description in plain English in, objects with positions out.
 
-Two readers share one interface and one expander (`whichone.language.expand`): the
+Two readers share one interface and one expander (`whichone.language.reading.expand`): the
 deterministic rules reader (`rules`, the default: no model) and the model reader
 (`model`: a language model emits object groups). Both say what they could not read
 (`unread`) and what they assumed (`assumptions`, `assumed_features`) rather than
@@ -10,33 +10,16 @@ from the rules reader.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
 from whichone.errors import BackendConfigError, UnknownNameError
-from whichone.scene import Scene
+from whichone.language.reading.result import ReadScene
 
 if TYPE_CHECKING:
     from whichone.llm.backend import Backend
 
 READERS = ("rules", "model")
-
-
-@dataclass(frozen=True)
-class ReadScene:
-    """What a reader made of a description.
-
-    `scene` holds objects with the reader's own ids ("plum-1", ...) and positions from the
-    expander; `unread` what could not be placed; `assumptions` each default taken where
-    the text was silent; `assumed_features` the feature names (as in
-    `whichone.features.values`: "attr:color", "ordinal:size", "axis:x") whose per-object
-    values were assumed, not read, so that a planner can avoid asking about them.
-    """
-
-    scene: Scene
-    unread: tuple[str, ...] = ()
-    assumptions: tuple[str, ...] = ()
-    assumed_features: frozenset[str] = frozenset()
+__all__ = ["READERS", "ReadScene", "SceneReader", "make_reader"]
 
 
 class SceneReader(Protocol):
@@ -52,7 +35,7 @@ class SceneReader(Protocol):
 def make_reader(name: str = "rules", backend: Backend | None = None) -> SceneReader:
     """The reader called `name`: 'rules' (no model) or 'model' (needs `backend`)."""
     if name == "rules":
-        from whichone.language.rules import RulesReader
+        from whichone.language.reading.rules import RulesReader
 
         return RulesReader()
     if name == "model":
@@ -60,7 +43,7 @@ def make_reader(name: str = "rules", backend: Backend | None = None) -> SceneRea
             raise BackendConfigError(
                 "none", "the model reader needs a language model: pass --llm local or --llm openai:MODEL@URL"
             )
-        from whichone.language.model_reader import ModelReader
+        from whichone.language.reading.model_reader import ModelReader
 
         return ModelReader(backend)
     raise UnknownNameError("reader", name, list(READERS))

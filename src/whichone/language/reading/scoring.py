@@ -28,7 +28,7 @@ from itertools import combinations
 
 from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
 from whichone.features.values import FeatureContext
-from whichone.language.reading import ReadScene
+from whichone.language.reading.result import ReadScene
 from whichone.scene import AttributeValue, Scene, SceneObject
 
 

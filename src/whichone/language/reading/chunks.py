@@ -17,7 +17,7 @@ from functools import lru_cache
 
 from number_parser import parse_number as _parse_number  # type: ignore[import-untyped]
 
-from whichone.language import scene_words as w
+from whichone.language.reading import words as w
 
 ARRANGEMENT_NOUNS = {
     "row": "row", "rows": "row", "line": "row", "lines": "row", "column": "column", "columns": "column",

@@ -2,7 +2,7 @@
 
 One flat schema for both readers: the rules reader builds these groups itself, the model
 reader asks a language model for them (the docstrings and field descriptions below are
-the text the model reads). `whichone.language.expand` turns groups into objects with
+the text the model reads). `whichone.language.reading.expand` turns groups into objects with
 positions. A group never nests another: relations name other groups by id.
 
 `check_groups` finds what does not add up (a relation to an unknown group, 2 + 2 values

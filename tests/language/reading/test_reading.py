@@ -9,11 +9,11 @@ import pytest
 
 from whichone.features.values import FeatureContext
 from whichone.language.reading import ReadScene, make_reader
-from whichone.language.scoring import axis_agreement, match, score
+from whichone.language.reading.scoring import axis_agreement, match, score
 from whichone.scene import Scene
 from whichone.scene_io import load_scene, scene_from_data, scene_to_data
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 EXAMPLE_FILES = sorted(EXAMPLES.glob("*.yaml"))
 
 
