@@ -178,6 +178,12 @@ class WordNet:
             found = self._reader.synsets(key, pos="n")
             return tuple(Sense(str(s.name()), str(s.lexname())) for s in found)
 
+    def base_form(self, word: str) -> str | None:
+        """WordNet's base form of a noun ('knives' -> 'knife', 'atlas' -> 'atlas'), or None."""
+        with self._lock:
+            found = self._reader.morphy("_".join(word.lower().split()), "n")
+            return None if found is None else str(found).replace("_", " ")
+
     def knows(self, phrase: str) -> bool:
         return bool(self.senses(phrase))
 

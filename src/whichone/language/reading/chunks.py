@@ -11,13 +11,14 @@ character span in the description, for messages.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 
 from number_parser import parse_number as _parse_number  # type: ignore[import-untyped]
 
 from whichone.language.reading import words as w
+from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import known_noun, noun_lemma
 
 ARRANGEMENT_NOUNS = {
     "row": "row", "rows": "row", "line": "row", "lines": "row", "column": "column", "columns": "column",
@@ -62,14 +63,6 @@ def parse_number(text: str) -> int | None:
     return int(value) if isinstance(value, int | float) else None
 
 
-@dataclass(frozen=True)
-class Token:
-    text: str
-    start: int
-    end: int
-    capital: bool = False
-
-
 @dataclass
 class NounPhrase:
     """'twenty identical red blocks': count 20, attrs {color: red}, head 'block'."""
@@ -84,6 +77,8 @@ class NounPhrase:
     different: list[str] = field(default_factory=list)
     kinds: list[str] = field(default_factory=list)  # adjectives read by their ending only
     each: bool = False
+    unknown: list[str] = field(default_factory=list)  # adjectives the reader has no attribute for
+    bare: bool = False  # no determiner and no count: "bowl, three lemons" (one bowl)
     partitive: Chunk | None = None  # "two of them", "one of the cups"
     contents: NounPhrase | None = None  # "a cup of coffee"
     position: str | None = None  # "the bottom layer", "the left stack"
@@ -111,36 +106,6 @@ class Chunk:
     values: tuple[str, ...] = ()  # "alternating short and tall": short, tall
 
 
-_WORD = re.compile(r"\d+(?:\.\d+)?|[A-Za-z]+(?:'[A-Za-z]+)?|[,;:]")
-_TIMES = re.compile(r"(\d+)\s*[x×]\s*(\d+)")
-
-
-def sentences(text: str) -> list[tuple[int, int]]:
-    """Character spans of the sentences of `text`."""
-    spans = []
-    start = 0
-    for match in re.finditer(r"[.!?]+(?=\s|$)", text):
-        if text[start : match.start()].strip():
-            spans.append((start, match.start()))
-        start = match.end()
-    if text[start:].strip():
-        spans.append((start, len(text)))
-    return spans
-
-
-def tokens(text: str, start: int, end: int) -> list[Token]:
-    """Words, numbers and clause punctuation between `start` and `end`; '3x3' is '3 by 3'."""
-    part = _TIMES.sub(lambda m: f"{m.group(1)} by {m.group(2)}".ljust(len(m.group(0))), text[start:end])
-    part = part.replace("-", " ")
-    out = []
-    for match in _WORD.finditer(part):
-        raw = match.group(0)
-        out.append(
-            Token(raw.lower().removesuffix("'s"), start + match.start(), start + match.end(), raw[0].isupper())
-        )
-    return out
-
-
 class Chunker:
     """Cuts one sentence's tokens into chunks, left to right."""
 
@@ -156,6 +121,32 @@ class Chunker:
 
     def at(self, *words: str) -> bool:
         return all(self.word(k) == x for k, x in enumerate(words))
+
+    def token(self, k: int = 0) -> Token | None:
+        j = self.i + k
+        return self.t[j] if 0 <= j < len(self.t) else None
+
+    def nounish(self, k: int = 0) -> bool:
+        """Whether the word `k` ahead can be (part of) a noun: by the word lists, then by its tag.
+
+        The parser's verbs, adverbs and adjectives are not nouns ("thick", "deep",
+        "gleaming"), unless WordNet knows the word as a noun and the parser made it the
+        head of a noun phrase's modifier arc (a compound or an object).
+        """
+        token = self.token(k)
+        if token is None or not _nounish(token.text):
+            return False
+        if token.pos in ("NOUN", "PROPN", "NUM", "X", ""):
+            return True
+        if token.pos == "ADJ" and token.text in COLOR_NOUNS:
+            return True
+        return token.pos in ("ADJ", "VERB") and token.dep in ("pobj", "dobj", "compound", "nsubj", "appos", "conj") \
+            and known_noun(token.text) and token.tag not in ("VBG", "VBD", "JJR", "JJS")
+
+    def plural(self, k: int = 0) -> bool:
+        """Whether the word `k` ahead is a plural noun: the parser's tag, else the spelling rules."""
+        token = self.token(k)
+        return token is not None and _plural(token, token.text)
 
     def emit(self, kind: str, n: int, **fields: object) -> Chunk:
         chunk = Chunk(kind, self.t[self.i].start, self.t[self.i + n - 1].end, **fields)  # type: ignore[arg-type]
@@ -251,7 +242,7 @@ class Chunker:
         value = _adjective(self.word(k))
         if value is None:
             return False
-        n = k + 1 + (self.word(k + 1) == "one" or _nounish(self.word(k + 1)))
+        n = k + 1 + (self.word(k + 1) == "one" or self.nounish(k + 1))
         self.emit("start", n, word="starting", key=value[0], values=(value[1],))
         return True
 
@@ -272,7 +263,7 @@ class Chunker:
             return False
         if self.word(k + 1) == "of":  # "two rows of six" is an arrangement; "a square of nine plums" is not
             n = self.number(k + 2)
-            if n is None or _nounish(self.word(k + 2 + n[1])):
+            if n is None or self.nounish(k + 2 + n[1]):
                 return False
         kind = ARRANGEMENT_NOUNS[noun]
         if noun == "tray" and not dims:
@@ -356,6 +347,7 @@ class Chunker:
             k = 0
         elif not (self.word().isalpha() and (self._bare_noun_ok() or _adjective(word))):
             return False
+        np.bare = k == 0 and np.count is None and not (np.definite or np.vague or np.each)
         self.i = start + k
         dims = self.dimensions(0)
         if dims and self.word(dims[2]) in ARRANGEMENT_NOUNS:
@@ -402,11 +394,23 @@ class Chunker:
         if word in _NOT_NOUNS or word in POSITION_WORDS or word in _RELATIONS or word in PRONOUNS:
             return False
         previous = self.t[self.i - 1].text if self.i > 0 else ""
-        return self.i == 0 or w.is_plural(word) or previous in ("of", "with") or previous in _RELATIONS
+        token = self.t[self.i]
+        listed = previous in (",", "and", ";", ":") and token.pos in ("NOUN", "PROPN")
+        return self.i == 0 or self.plural(0) or listed or previous in ("of", "with") or previous in _RELATIONS
+
+    def _unknown_adjective(self) -> bool:
+        """An adjective the parser tagged, before a noun, that names no attribute we know ('thick')."""
+        token, following = self.token(), self.token(1)
+        return (
+            token is not None and token.pos == "ADJ" and _nounish(token.text) and token.text not in COLOR_NOUNS
+            and token.text not in _NOT_ATTRIBUTES
+            and following is not None and (following.pos in ("NOUN", "PROPN", "ADJ") or self.nounish(1))
+        )  # fmt: skip
 
     def modifiers(self, np: NounPhrase) -> None:
         """Adjectives, then the head noun (one or more words); sets np fields."""
         heads: list[str] = []
+        last_token: Token | None = None
         while self.i < len(self.t):
             word = self.word()
             nxt = self.word(1)
@@ -424,11 +428,11 @@ class Chunker:
                 word in POSITION_WORDS
                 and not heads
                 and np.definite
-                and (nxt in ARRANGEMENT_NOUNS or _nounish(nxt) or nxt in ("one", "ones"))
+                and (nxt in ARRANGEMENT_NOUNS or self.nounish(1) or nxt in ("one", "ones"))
             ):
                 np.position = POSITION_WORDS[word]
                 self.i += 1
-            elif word in ARRANGEMENT_NOUNS and (np.rows or nxt == "of" or not _nounish(nxt)):
+            elif word in ARRANGEMENT_NOUNS and (np.rows or nxt == "of" or not self.nounish(1)):
                 heads.append(word)
                 self.i += 1
                 break
@@ -441,28 +445,32 @@ class Chunker:
                 self.i += 1
                 break
             elif (attribute := _adjective(word)) is not None and not (
-                w.is_material_noun(word) and not _nounish(nxt)
+                w.is_material_noun(word) and not self.nounish(1)
             ):
                 np.attrs[attribute[0]] = attribute[1]
                 self.i += 1
-            elif word in w.FLAVORS and _nounish(nxt):
+            elif word in w.FLAVORS and self.nounish(1):
                 np.attrs["flavor"] = word
                 self.i += 1
-            elif _nounish(word):
+            elif not heads and self._unknown_adjective():
+                np.unknown.append(word)
+                self.i += 1
+            elif self.nounish(0):
                 if (
                     not heads
                     and self.t[self.i].capital
                     and self.i > 0
-                    and _nounish(nxt)
+                    and self.nounish(1)
                     and np.count is not None
                 ):
                     np.attrs["brand"] = word
-                elif not heads and w.looks_like_adjective(word) and _nounish(nxt):
+                elif not heads and w.looks_like_adjective(word) and self.nounish(1):
                     np.kinds.append(word)
                 else:
                     heads.append(word)
+                    last_token = self.token()
                 self.i += 1
-                if heads and (w.is_plural(word) or word in w.PAIRED_NOUNS):
+                if heads and (self.plural(-1) or word in w.PAIRED_NOUNS):
                     break  # "four plums lie": a plural ends the noun
             else:
                 break
@@ -478,11 +486,11 @@ class Chunker:
             np.plural = w.is_plural(last)
             np.head = last
             return
-        np.plural = w.is_plural(last) or (last in w.PAIRED_NOUNS and np.count is None)
+        np.plural = _plural(last_token, last) or (last in w.PAIRED_NOUNS and np.count is None)
         keep_plural = (last in w.PAIRED_NOUNS and (np.count or 1) == 1) or (
             np.count is None and not np.definite and np.plural and not np.arrangement
         )
-        heads[-1] = last if keep_plural else w.singular(last)
+        heads[-1] = last if keep_plural else _singular(last_token, last)
         np.head = " ".join(heads)
 
     def after_head(self, np: NounPhrase) -> None:
@@ -506,19 +514,49 @@ class Chunker:
         if self.word() in ("of", "in") and self.word(1) in w.DIFFERENCE and self.word(2) in w.ATTRIBUTE_NOUNS:
             np.different.append(w.ATTRIBUTE_NOUNS[self.word(2)])
             self.i += 3
-        elif self.word() == "of" and _nounish(self.word(1)) and self.word(1) not in POSITION_WORDS:
+        elif self.word() == "of" and self.nounish(1) and self.word(1) not in POSITION_WORDS:
             self.i += 1
             inner_start = self.i
             contents = NounPhrase()
             self.modifiers(contents)
             if contents.head is None:
                 self.i = inner_start - 1
+            else:  # "a jar of honey": one object, the jar, holding honey
+                np.attrs["contents"] = " ".join(t.text for t in self.t[inner_start : self.i])
+        elif self.word() == "of" and self.number(1) is not None and np.count in (None, 1):
+            self.i += 1  # "a box of 48 crayons": the crayons are objects, in the box
+            inner_start = self.i
+            if self.noun_phrase():
+                inner = self.out.pop()
+                np.contents = inner.np
             else:
-                np.contents = contents
+                self.i = inner_start - 1
         if self.word() == "each" and np.count is not None:
             np.each = True
             self.i += 1
         self.out[-1].end = self.t[self.i - 1].end
+
+
+_NOT_ATTRIBUTES = frozenset({"more", "other", "only", "whole", "such", "few", "many", "several", "next", "last",
+                             "own", "same", "single", "extra", "additional", "further", "remaining"})
+
+
+def _plural(token: Token | None, word: str) -> bool:
+    if token is None or token.text != word or token.pos not in ("NOUN", "PROPN"):
+        return w.is_plural(word)
+    return token.plural_noun or (token.tag not in ("NN", "NNP") and w.is_plural(word))
+
+
+def _singular(token: Token | None, word: str) -> str:
+    """The singular of a head noun: the parser's lemma of a plural ('knives' -> 'knife'); a
+    singular stays as written ('atlas'); the spelling rules where the parser gave no noun."""
+    if token is None or token.text != word or token.pos not in ("NOUN", "PROPN"):
+        return w.singular(word)
+    if token.plural_noun:
+        lemma = token.lemma if token.lemma and token.lemma.isalpha() else w.singular(word)
+        lemma = noun_lemma(word, lemma)
+        return lemma
+    return word
 
 
 def _adjective(word: str) -> tuple[str, str] | None:
@@ -601,6 +639,6 @@ _add("others", "the others|the other ones|the rest|the remaining ones|the remain
 _PHRASES.sort(key=lambda item: -len(item[0]))
 
 
-def chunk_sentence(text: str, start: int, end: int) -> list[Chunk]:
-    """The chunks of one sentence of `text`."""
-    return Chunker(tokens(text, start, end)).run()
+def chunk_sentence(toks: list[Token]) -> list[Chunk]:
+    """The chunks of one parsed sentence."""
+    return Chunker(toks).run()

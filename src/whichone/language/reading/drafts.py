@@ -99,7 +99,7 @@ class Book:
             if np.arrangement:
                 draft.arrangement, draft.arrangement_said = np.arrangement, True
                 draft.rows, draft.columns = np.rows, np.columns
-            if np.definite and count is None and not np.plural:
+            if count is None and not np.plural and not np.vague and (np.definite or np.bare):
                 draft.count = 1
             if np.vague:
                 draft.dropped = True
@@ -115,7 +115,7 @@ class Book:
 
     def contents(self, np: NounPhrase, container: Draft, span: tuple[int, int]) -> Draft:
         """A draft for what 'a pot of soup' holds, inside its container."""
-        inside = Draft(f"g{len(self.drafts) + 1}", np.head, 1, span, attrs=dict(np.attrs))
+        inside = Draft(f"g{len(self.drafts) + 1}", np.head, np.count or 1, span, attrs=dict(np.attrs))
         inside.relations.append(("in", container))
         self.drafts.append(inside)
         return inside

@@ -22,10 +22,11 @@ from whichone.language.reading.chunks import (
     Chunk,
     NounPhrase,
     chunk_sentence,
-    sentences,
 )
 from whichone.language.reading.drafts import Book, Draft, Part, finish
 from whichone.language.reading.expand import expand
+from whichone.language.reading.parse import parse
+from whichone.language.reading.senses import is_thing, kind_of
 from whichone.language.reading.result import ReadScene
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
@@ -77,8 +78,8 @@ class _Reading:
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
-        for start, end in sentences(self.text):
-            chunks = chunk_sentence(self.text, start, end)
+        for sentence in parse(self.text):
+            chunks = chunk_sentence(sentence)
             self.part_group = None
             self.direction = None
             self.subject = None
@@ -239,6 +240,9 @@ class _Reading:
 
     def noun_entity(self, chunk: Chunk, np: NounPhrase) -> Entity | None:
         span = (chunk.start, chunk.end)
+        for word in np.unknown:
+            self.book.unread.append(f"{word} (in '{self.book.phrase(span)}': no attribute the reader knows)")
+        np.unknown = []
         if np.partitive is not None:
             whole = self.resolve(np.partitive, exclude=None)
             if whole is None or whole.single is None:
@@ -283,6 +287,9 @@ class _Reading:
                 inside.in_part = part
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
+        if np.head is not None and not is_thing(np.head):
+            self.book.unread.append(f"{self.book.phrase(span)} (a {kind_of(np.head)}, not a thing on the table)")
+            return None
         return self._ref(Entity(self.book.new_groups(np, span)))
 
     def _ref(self, entity: Entity) -> Entity:

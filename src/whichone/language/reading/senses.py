@@ -1,0 +1,93 @@
+"""Word senses: whether a noun names a thing that can stand on a table, and its lemma.
+
+WordNet decides by the noun's senses: a thing when its most frequent sense is an
+artifact, food, plant, natural object, substance or animal, or when that sense is only
+weakly abstract (a quantity, group, body part, person or communication: "mug", "book",
+"atlas", "lid") and one of its next senses is physical. A noun whose first sense is a
+place, time, attribute, act, state or the like is not a thing. The data files add what
+WordNet cannot tell (the table, an edge, the spine of a book, a centimetre, a guest);
+an unknown word (a brand, a title) in a noun's slot is a thing. Without WordNet the
+lists alone decide.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from whichone.language.reading.wordlists import words
+from whichone.language.wordnet import WordNet, WordNetMissing, open_wordnet
+
+PHYSICAL = frozenset({"noun.artifact", "noun.food", "noun.plant", "noun.object", "noun.substance", "noun.animal"})
+WEAK = frozenset({"noun.quantity", "noun.group", "noun.body", "noun.person", "noun.communication",
+                  "noun.Tops", "noun.possession"})  # fmt: skip
+KINDS = ("measure", "place", "part", "person")
+
+
+@lru_cache(maxsize=1)
+def wordnet() -> WordNet | None:
+    found = open_wordnet()
+    return None if isinstance(found, WordNetMissing) else found
+
+
+def _listed(noun: str) -> str | None:
+    for kind, name in (("measure", "measures"), ("place", "places"), ("part", "parts"), ("person", "people")):
+        if noun in words(name):
+            return kind
+    return None
+
+
+@lru_cache(maxsize=8192)
+def kind_of(noun: str) -> str:
+    """'thing', or why not: 'measure', 'place', 'part', 'person' (people, time, abstractions), 'abstract'."""
+    noun = " ".join(noun.lower().split())
+    last = noun.rsplit(" ", 1)[-1]
+    listed = _listed(noun) or (_listed(last) if last != noun else None)
+    if listed is not None:
+        return listed
+    net = wordnet()
+    if net is None:
+        return "thing"
+    senses = net.senses(noun) or (net.senses(last) if last != noun else ())
+    if not senses:
+        return "thing"  # a brand, a title, a word WordNet does not know: in a noun's slot, a thing
+    first = senses[0].lexname
+    if first in PHYSICAL or first == "noun.possession":  # a coin is money, and money is a possession
+        return "thing"
+    if first in WEAK and any(s.lexname in PHYSICAL - {"noun.animal"} for s in senses[1:5]):
+        return "thing"
+    if first not in WEAK and len(senses) > 1 and senses[1].lexname in PHYSICAL - {"noun.animal"} \
+            and first not in ("noun.location", "noun.time", "noun.shape"):
+        return "thing"
+    if first == "noun.quantity":
+        return "measure"
+    if first in ("noun.location", "noun.shape"):
+        return "place"
+    if first in ("noun.person", "noun.time"):
+        return "person"
+    if first == "noun.body":
+        return "part"
+    return "abstract"
+
+
+def is_thing(noun: str) -> bool:
+    return kind_of(noun) == "thing"
+
+
+@lru_cache(maxsize=8192)
+def known_noun(word: str) -> bool:
+    """Whether WordNet knows `word` (any form) as a noun; False without WordNet."""
+    net = wordnet()
+    return net is not None and bool(net.senses(word))
+
+
+@lru_cache(maxsize=8192)
+def noun_lemma(word: str, parsed: str) -> str:
+    """The singular of a noun tagged plural: the parser's lemma where WordNet knows it as a
+    noun, else WordNet's own base form ('atlas' stays 'atlas', 'knives' is 'knife')."""
+    net = wordnet()
+    if net is None or parsed == word:
+        return parsed
+    if known_noun(parsed) and net.base_form(parsed) == parsed:
+        return parsed
+    base = net.base_form(word)
+    return base if base else parsed

@@ -1,0 +1,35 @@
+"""The reader's word lists: data files in `_data/`, one entry a line, '#' starts a comment."""
+
+from __future__ import annotations
+
+from functools import cache
+from importlib import resources
+
+
+@cache
+def lines(name: str) -> tuple[str, ...]:
+    """The entries of `_data/<name>.txt`, in file order, lower case."""
+    text = resources.files("whichone.language.reading").joinpath("_data", f"{name}.txt").read_text("utf-8")
+    out = []
+    for line in text.splitlines():
+        entry = line.split("#", 1)[0].strip().lower()
+        if entry:
+            out.append(entry)
+    return tuple(out)
+
+
+@cache
+def words(name: str) -> frozenset[str]:
+    """The entries of `_data/<name>.txt` as a set."""
+    return frozenset(lines(name))
+
+
+@cache
+def pairs(name: str) -> dict[str, str]:
+    """`_data/<name>.txt` read as 'a b' lines, both ways: a -> b and b -> a."""
+    out: dict[str, str] = {}
+    for line in lines(name):
+        first, _, second = line.partition(" ")
+        out[first] = second.strip()
+        out[second.strip()] = first
+    return out
