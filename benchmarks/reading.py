@@ -6,7 +6,9 @@ PATH is any scene file or folder of SCENES.md files (default: examples/ and
 benchmarks/scenes/). Each reader reads only the file's `description`; its objects are
 matched to the file's ground-truth objects and scored (`whichone.language.reading.scoring`):
 
-- objects: read / true;
+- objects: read / true; count= and cats=: whether the object count, and the categories
+  with their counts, are exactly right (in the mean row: the share of scenes, a scene
+  that could not be read counting as wrong);
 - count: sum over categories of min(read, true) over max(read total, true total), 1.0 only
   when the categories and their counts are exactly right;
 - attr R / attr P: attribute recall (ground-truth values reproduced, over all of them: the
@@ -81,6 +83,8 @@ def reading_section(scenes: list[Scene], options: Options) -> Table:
         "scene",
         "reader",
         "objects",
+        "count=",
+        "cats=",
         "count",
         "attr R",
         "attr P",
@@ -94,12 +98,14 @@ def reading_section(scenes: list[Scene], options: Options) -> Table:
         table.add_column(column, justify="left" if column in ("scene", "reader") else "right")
     for reader in readers(options):
         scores: list[ReadingScore] = []
+        failed = 0
         for scene in scenes:
             start = time.perf_counter()
             try:
                 reading = reader.read(scene.description)
-            except (ContradictionError, BackendError) as error:
-                table.add_row(scene.name, reader.name, f"error: {type(error).__name__}", *[""] * 9)
+            except (InputError, BackendError) as error:
+                table.add_row(scene.name, reader.name, f"error: {type(error).__name__}", *[""] * 11)
+                failed += 1
                 continue
             ms = (time.perf_counter() - start) * 1000
             result = score(reading, scene)
@@ -108,6 +114,8 @@ def reading_section(scenes: list[Scene], options: Options) -> Table:
                 scene.name,
                 reader.name,
                 f"{result.read_objects}/{result.true_objects}",
+                "yes" if result.count_exact else "no",
+                "yes" if result.categories_exact else "no",
                 *(
                     f"{v:.2f}"
                     for v in (
@@ -128,6 +136,8 @@ def reading_section(scenes: list[Scene], options: Options) -> Table:
                 "[b]mean[/b]",
                 reader.name,
                 f"{len(scores)}/{len(scenes)} read",
+                f"{sum(s.count_exact for s in scores) / (len(scores) + failed):.2f}",
+                f"{sum(s.categories_exact for s in scores) / (len(scores) + failed):.2f}",
                 *(
                     f"{statistics.fmean(getattr(s, f) for s in scores):.2f}"
                     for f in (

@@ -65,6 +65,7 @@ class Draft:
     dropped: bool = False
     in_part: Part | None = None  # it is inside the objects of this part of its container group
     alternating: tuple[str, tuple[str, ...]] | None = None  # "alternating short and tall": size, values
+    one_by_default: bool = False  # "bowl" or "the cutlery": one object, unless its parts are listed
     alternation_start: bool = False  # which value comes first was said ("starting with a short one")
 
 
@@ -100,7 +101,7 @@ class Book:
                 draft.arrangement, draft.arrangement_said = np.arrangement, True
                 draft.rows, draft.columns = np.rows, np.columns
             if count is None and not np.plural and not np.vague and (np.definite or np.bare):
-                draft.count = 1
+                draft.count, draft.one_by_default = 1, True
             if np.vague:
                 draft.dropped = True
             self.drafts.append(draft)
@@ -149,6 +150,8 @@ class Book:
 def finish(book: Book) -> list[ObjectGroup]:
     """The groups of a finished reading; `ContradictionError` when a group's numbers clash."""
     for draft in book.drafts:
+        if draft.one_by_default and draft.parts:
+            draft.count = None  # "Cutlery lies in three rows: three forks, ...": its parts say how many
         if draft.alternating is not None and not draft.dropped:
             _alternate(book, draft)
     for draft in list(book.drafts):

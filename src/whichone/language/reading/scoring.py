@@ -16,14 +16,21 @@ whatever the spacing. Then:
   are compared as a multiset per category, since any consistent assignment is right;
 - position agreement: over pairs of matched objects and each of x, y and layer, the share
   of pairs whose order (<, = within 2 cm, >) is the same in both;
-- support recall and precision: `rests_on` and `in` links between matched objects.
+- support recall and precision: `rests_on` and `in` links between matched objects;
+- exact count and exact categories: whether the number of objects, and the multiset of
+  categories, are exactly the truth's.
+
+Both scenes are first put in one form for containers of something uncounted (SCENES.md's
+`category: jar` with `contents: honey`): an object of category C with `container: J`
+becomes a J holding C, and an X alone `in` a J, with nothing on it, becomes J's contents
+where the description says "J of X" ("a pot of soup"). Nothing else is rewritten.
 """
 
 from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import combinations
 
 from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
@@ -45,6 +52,8 @@ class ReadingScore:
     support_recall: float
     support_precision: float
     matched: tuple[tuple[str, str], ...]  # (read id, truth id)
+    count_exact: bool = False
+    categories_exact: bool = False
 
 
 def match(read: Scene, truth: Scene) -> list[tuple[SceneObject, SceneObject]]:
@@ -61,7 +70,8 @@ def match(read: Scene, truth: Scene) -> list[tuple[SceneObject, SceneObject]]:
 
 def score(reading: ReadScene, truth: Scene) -> ReadingScore:
     """Compare what a reader read with the ground truth of the same scene."""
-    read = reading.scene
+    read = canonical(reading.scene)
+    truth = canonical(truth)
     pairs = match(read, truth)
     read_counts = Counter(o.category for o in read.objects)
     true_counts = Counter(o.category for o in truth.objects)
@@ -80,7 +90,48 @@ def score(reading: ReadScene, truth: Scene) -> ReadingScore:
         support_recall=support[0],
         support_precision=support[1],
         matched=tuple((a.id, b.id) for a, b in pairs),
+        count_exact=len(read.objects) == len(truth.objects),
+        categories_exact=read_counts == true_counts,
     )
+
+
+def canonical(scene: Scene) -> Scene:
+    """`scene` with containers of something uncounted as one object holding `contents`."""
+    text = " ".join(scene.description.lower().split())
+    objects = list(scene.objects)
+    holding: dict[str, list[SceneObject]] = {}
+    for obj in objects:
+        if obj.inside:
+            holding.setdefault(obj.inside, []).append(obj)
+    supporting = {t for o in objects for t in o.rests_on}
+    by_id = {o.id: o for o in objects}
+    folded: dict[str, str] = {}  # container id -> contents
+    dropped: set[str] = set()
+    for container_id, inside in holding.items():
+        container = by_id.get(container_id)
+        if container is None or len(inside) != 1 or "contents" in container.attributes:
+            continue
+        content = inside[0]
+        if content.id in supporting or content.id in holding or content.attributes:
+            continue
+        if f"{container.category} of {content.category}" in text:
+            folded[container_id] = content.category
+            dropped.add(content.id)
+    out = []
+    for obj in objects:
+        if obj.id in dropped:
+            continue
+        attributes = dict(obj.attributes)
+        category = obj.category
+        held = attributes.pop("container", None)
+        if isinstance(held, str):
+            attributes["contents"], category = category, held
+        if obj.id in folded:
+            attributes["contents"] = folded[obj.id]
+        if category != obj.category or attributes != dict(obj.attributes):
+            obj = replace(obj, category=category, attributes=attributes)
+        out.append(obj)
+    return replace(scene, objects=tuple(out)) if len(out) != len(objects) or out != objects else scene
 
 
 def _sort_keys(scene: Scene) -> dict[str, tuple[float, ...]]:
