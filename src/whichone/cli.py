@@ -184,6 +184,7 @@ def _text_json(grounded: GroundedPlan, request: str) -> dict[str, object]:
     data["scene"] = [object_to_data(o) for o in grounded.scene.objects]
     data["unread"] = list(grounded.read.unread) if grounded.read else []
     data["assumptions"] = list(grounded.read.assumptions) if grounded.read else []
+    data["reading"] = grounded.read.summary() if grounded.read else None
     data["grounding"] = {"reason": grounded.grounding.reason,
                          "unresolved": list(grounded.grounding.unresolved),
                          "confident": grounded.grounding.confident}

@@ -8,6 +8,7 @@ Hierarchy::
     │   ├── RequestError          a request or a command-line choice is unusable
     │   ├── BackendConfigError    a bad `--llm` value, missing model file or package; names it
     │   ├── ContradictionError    a scene description that contradicts itself; names the phrase
+    │   ├── DescriptionError      a description the reader refuses: not English, nothing in it, too many
     │   ├── SessionError          a dialogue session cannot take this step (over, unknown id...)
     │   └── NotAvailableError     a part that is not installed or not built; names how to get it
     ├── UnknownNameError          no planner (or backend) is registered under that name
@@ -99,6 +100,11 @@ class ContradictionError(InputError):
         self.phrase = phrase
         self.problem = problem
         super().__init__(f"the description contradicts itself: {phrase!r}: {problem}")
+
+
+class DescriptionError(InputError):
+    """A scene description the reader refuses as a whole: not English, no object in it, or a
+    count past the object limit; the message says which."""
 
 
 class SessionError(InputError):

@@ -184,6 +184,12 @@ class WordNet:
             found = self._reader.morphy("_".join(word.lower().split()), "n")
             return None if found is None else str(found).replace("_", " ")
 
+    def known_word(self, word: str) -> bool:
+        """Whether `word` (any inflection) is a WordNet word in any part of speech."""
+        key = "_".join(word.lower().split())
+        with self._lock:
+            return any(self._reader.morphy(key, pos) is not None for pos in ("n", "v", "a", "r"))
+
     def knows(self, phrase: str) -> bool:
         return bool(self.senses(phrase))
 

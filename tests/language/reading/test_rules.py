@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from whichone.errors import ContradictionError
+from whichone.errors import ContradictionError, DescriptionError
 from whichone.features.levels import cluster_levels
 from whichone.features.values import FeatureContext
 from whichone.language.reading import ReadScene, make_reader
@@ -353,9 +353,10 @@ def test_with_something_nowhere_is_unread() -> None:
     assert any("handle" in u for u in reading.unread)
 
 
-def test_empty_description_reads_nothing() -> None:
-    reading = read("   ")
-    assert reading.scene.objects == () and reading.unread == ()
+@pytest.mark.parametrize("text", ["   ", "Quickly now, alternating madly!"])
+def test_a_description_with_no_object_is_refused(text: str) -> None:
+    with pytest.raises(DescriptionError, match="descriptions must be in English"):
+        read(text)
 
 
 # --- lists that give the order ---------------------------------------------------------------

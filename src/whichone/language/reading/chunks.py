@@ -140,8 +140,8 @@ class Chunker:
             return True
         if token.pos == "ADJ" and token.text in COLOR_NOUNS:
             return True
-        return token.pos in ("ADJ", "VERB") and token.dep in ("pobj", "dobj", "compound", "nsubj", "appos", "conj") \
-            and known_noun(token.text) and token.tag not in ("VBG", "VBD", "JJR", "JJS")
+        return token.pos in ("ADJ", "VERB") and token.dep in _NOUN_ARCS and known_noun(token.text) \
+            and token.tag not in ("VBG", "VBD", "JJR", "JJS")
 
     def plural(self, k: int = 0) -> bool:
         """Whether the word `k` ahead is a plural noun: the parser's tag, else the spelling rules."""
@@ -534,9 +534,13 @@ class Chunker:
         if self.word() == "each" and np.count is not None:
             np.each = True
             self.i += 1
+        elif self.word() in ("in", "on") and self.word(1) == "each" and np.count is not None:
+            np.each = True  # "four plates in each": so many in each of the groups just named
+            self.i += 2
         self.out[-1].end = self.t[self.i - 1].end
 
 
+_NOUN_ARCS = frozenset({"pobj", "dobj", "compound", "nsubj", "appos", "conj"})
 _NOT_ATTRIBUTES = frozenset({"more", "other", "only", "whole", "such", "few", "many", "several", "next", "last",
                              "own", "same", "single", "extra", "additional", "further", "remaining"})
 

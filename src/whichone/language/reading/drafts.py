@@ -14,10 +14,10 @@ from dataclasses import dataclass, field
 from itertools import pairwise
 from typing import get_args
 
-from whichone.errors import ContradictionError
+from whichone.errors import ContradictionError, DescriptionError
 from whichone.language.reading import words as w
 from whichone.language.reading.chunks import NounPhrase
-from whichone.language.reading.groups import GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
+from whichone.language.reading.groups import MAX_COUNT, GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
 
 _START = frozenset({"bottom", "left", "front", "first", "front-left"})
 _END = frozenset({"top", "right", "back", "last", "back-right"})
@@ -282,7 +282,7 @@ def _said_in_order(draft: Draft) -> bool:
     if draft.direction is not None or len(draft.parts) <= 1:
         return True
     if (
-        draft.arrangement in (None, "row")
+        draft.arrangement in (None, "row", "stack", "pile", "column")
         and all(p.listed for p in draft.parts)
         and sum(p.count or 0 for p in draft.parts) == draft.count
     ):
@@ -294,6 +294,9 @@ def _said_in_order(draft: Draft) -> bool:
 
 def _group(book: Book, draft: Draft, kept: list[Draft]) -> ObjectGroup:
     count = draft.count or 1
+    if count > MAX_COUNT:
+        raise DescriptionError(f"{_phrase(book, draft)!r}: {count} objects in one group is more than the "
+                               f"reader takes (at most {MAX_COUNT})")  # fmt: skip
     category = draft.category or "object"
     arrangement = draft.arrangement
     parts = _ordered(draft)

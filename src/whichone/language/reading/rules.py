@@ -12,8 +12,9 @@ no rule used is reported in `unread`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
+from whichone.errors import DescriptionError
 from whichone.language.reading import words as w
 from whichone.language.reading.chunks import (
     CONTAINERS,
@@ -24,10 +25,12 @@ from whichone.language.reading.chunks import (
     chunk_sentence,
 )
 from whichone.language.reading.drafts import Book, Draft, Part, finish
+from whichone.language.reading.english import MESSAGE, check_english
 from whichone.language.reading.expand import expand
-from whichone.language.reading.parse import parse
-from whichone.language.reading.senses import is_thing, kind_of
+from whichone.language.reading.parse import Token, parse
 from whichone.language.reading.result import ReadScene
+from whichone.language.reading.senses import is_thing, kind_of
+from whichone.language.reading.spelling import correct
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 
@@ -54,21 +57,30 @@ class RulesReader:
     name = "rules"
 
     def read(self, description: str) -> ReadScene:
-        reading = _Reading(description)
+        """The objects of `description`; `DescriptionError` when it is not English or holds none."""
+        sentences = parse(description)
+        check_english(description, sentences)
+        text, corrections = correct(description, sentences)
+        reading = _Reading(text, parse(text) if corrections else sentences)
         reading.run()
         groups = finish(reading.book)
-        return expand(
+        read = expand(
             groups,
             description=description,
             unread=reading.book.unread,
             assumptions=list(dict.fromkeys(reading.book.assumptions)),
             assumed_features=sorted(reading.book.features),
         )
+        if not read.scene.objects:
+            raise DescriptionError(f"{MESSAGE}, and name the objects on the table: no object was found in "
+                                   f"{' '.join(description.split())[:60]!r}")  # fmt: skip
+        return replace(read, corrections=corrections)
 
 
 class _Reading:
-    def __init__(self, text: str) -> None:
+    def __init__(self, text: str, sentences: list[list[Token]]) -> None:
         self.text = text
+        self.sentences = sentences
         self.book = Book(text)
         self.refs: list[Entity] = []
         self.part_group: Draft | None = None  # parts of this group follow (after a colon, after "has")
@@ -78,7 +90,7 @@ class _Reading:
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
-        for sentence in parse(self.text):
+        for sentence in self.sentences:
             chunks = chunk_sentence(sentence)
             self.part_group = None
             self.direction = None
@@ -259,6 +271,12 @@ class _Reading:
             if np.head is None and np.one and focus.category is not None:
                 np.head = focus.category
             if np.head is None:
+                if np.count is None and not np.definite and self.listing and focus is self.part_group \
+                        and np.attrs and focus.count:  # "stacked: from the bottom up, red, white, ..."
+                    if self.direction:
+                        focus.direction = self.direction
+                    part = Part(count=1, attrs=dict(np.attrs), span=span, listed=True)
+                    return self._ref(Entity([focus], self.book.add_part(focus, part)))
                 if np.count is None and not np.definite:
                     return None  # bare adjectives: a predicate, not a subject
                 index = self.book.add_part(focus, Part(count=np.count, attrs=dict(np.attrs), span=span))
@@ -266,6 +284,12 @@ class _Reading:
         if np.arrangement and np.head in ("layer", "stack", "tower", "row", "line", "pile", "base") \
                 and np.count in (None, 1) and not np.units:  # fmt: skip
             return self.arrangement_ref(np, span)
+        if np.each and np.count and not np.definite:
+            family = [d for d in self.book.latest_family() if d.count is None and _same_kind(np.head or "", d)]
+            if family:
+                for draft in family:
+                    draft.count = np.count
+                return self._ref(Entity(family))
         if np.definite or np.each:
             if np.head in w.TABLE_WORDS:
                 return TABLE
@@ -288,7 +312,8 @@ class _Reading:
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         if np.head is not None and not is_thing(np.head):
-            self.book.unread.append(f"{self.book.phrase(span)} (a {kind_of(np.head)}, not a thing on the table)")
+            why = kind_of(np.head)
+            self.book.unread.append(f"{self.book.phrase(span)} (a {why}, not a thing on the table)")
             return None
         return self._ref(Entity(self.book.new_groups(np, span)))
 

@@ -17,7 +17,9 @@ from functools import lru_cache
 from whichone.language.reading.wordlists import words
 from whichone.language.wordnet import WordNet, WordNetMissing, open_wordnet
 
-PHYSICAL = frozenset({"noun.artifact", "noun.food", "noun.plant", "noun.object", "noun.substance", "noun.animal"})
+PHYSICAL = frozenset(
+    {"noun.artifact", "noun.food", "noun.plant", "noun.object", "noun.substance", "noun.animal"}
+)
 WEAK = frozenset({"noun.quantity", "noun.group", "noun.body", "noun.person", "noun.communication",
                   "noun.Tops", "noun.possession"})  # fmt: skip
 KINDS = ("measure", "place", "part", "person")

@@ -1,0 +1,66 @@
+"""Common typos, corrected against the vocabulary, each correction reported.
+
+A word that is not English (`english.is_english_word`) is replaced by a word one edit
+away (a letter added, dropped, changed, or two swapped): first an everyday thing
+(`_data/household.txt`), then an English stop word or one of the reader's words, then,
+for words of five letters or more, a WordNet noun. A capitalised word inside a sentence
+is a name or a brand and is left as it is, and so is a word with no such neighbour.
+"""
+
+from __future__ import annotations
+
+import string
+from collections.abc import Iterable
+
+from whichone.language.reading.english import _reader_words, _stop_words, is_english_word
+from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import known_noun
+from whichone.language.reading.wordlists import words
+
+
+def edits(word: str) -> set[str]:
+    """Every string one edit away from `word`."""
+    splits = [(word[:i], word[i:]) for i in range(len(word) + 1)]
+    out = {a + b[1:] for a, b in splits if b}
+    out |= {a + b[1] + b[0] + b[2:] for a, b in splits if len(b) > 1}
+    out |= {a + c + b[1:] for a, b in splits if b for c in string.ascii_lowercase}
+    out |= {a + c + b for a, b in splits for c in string.ascii_lowercase}
+    out.discard(word)
+    return out
+
+
+def suggestion(word: str) -> str | None:
+    """The word `word` was most likely meant to be, or None."""
+    near = edits(word)
+    swapped = {word[:i] + word[i + 1] + word[i] + word[i + 2 :] for i in range(len(word) - 1)} - {word}
+    for candidates in (swapped, near):  # two letters swapped is the commonest slip ('teh')
+        for vocabulary in (words("household"), _stop_words() | _reader_words()):
+            found = sorted(candidates & vocabulary, key=lambda x: (x[0] != word[0], abs(len(x) - len(word)), x))
+            if found:
+                return found[0]
+    if len(word) >= 5:
+        found = sorted((x for x in near if x.isalpha() and known_noun(x)),
+                       key=lambda x: (x[0] != word[0], x))  # fmt: skip
+        if found:
+            return found[0]
+    return None
+
+
+def correct(text: str, sentences: Iterable[list[Token]]) -> tuple[str, tuple[str, ...]]:
+    """`text` with its typos corrected, and one line per correction ("'spon' read as 'spoon'")."""
+    changes: list[tuple[int, int, str]] = []
+    notes: list[str] = []
+    for sentence in sentences:
+        for index, token in enumerate(sentence):
+            word = token.text
+            if len(word) < 3 or not word.isalpha() or (token.capital and index > 0) or is_english_word(word):
+                continue
+            better = suggestion(word)
+            if better is None:
+                continue
+            written = text[token.start : token.end]
+            changes.append((token.start, token.end, better.capitalize() if written[0].isupper() else better))
+            notes.append(f"'{written}' read as '{better}'")
+    for start, end, replacement in reversed(changes):
+        text = text[:start] + replacement + text[end:]
+    return text, tuple(notes)
