@@ -19,6 +19,7 @@ from number_parser import parse_number as _parse_number  # type: ignore[import-u
 from whichone.language.reading import words as w
 from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import known_noun, noun_lemma
+from whichone.language.reading.wordlists import words as words_of
 
 ARRANGEMENT_NOUNS = {
     "row": "row", "rows": "row", "line": "row", "lines": "row", "column": "column", "columns": "column",
@@ -493,6 +494,32 @@ class Chunker:
         heads[-1] = last if keep_plural else _singular(last_token, last)
         np.head = " ".join(heads)
 
+    def contents_length(self, k: int) -> int:
+        """How many words from `k` ahead name what a container holds ('olive oil', 'Heinz ketchup')."""
+        n = 0
+        while (token := self.token(k + n)) is not None and token.text.isalpha() and _nounish(token.text) \
+                and token.pos in ("NOUN", "PROPN", "ADJ") and token.text not in ARRANGEMENT_NOUNS:  # fmt: skip
+            n += 1
+        while n and (last := self.token(k + n - 1)) is not None and last.pos not in ("NOUN", "PROPN"):
+            n -= 1
+        return n
+
+    def of_contents(self, np: NounPhrase, words: list[Token]) -> None:
+        """'a jar of honey': one object, the jar, holding honey; 'a can of Coke': a can, brand
+        coke; 'a roll of tape': the tape itself."""
+        brand = [t.text for t in words if t.capital and t.pos == "PROPN"]
+        rest = [t for t in words if not (t.capital and t.pos == "PROPN")]
+        held = " ".join([*(t.text for t in rest[:-1]), _singular(rest[-1], rest[-1].text)]) if rest else ""
+        if np.head in words_of("portions") and held:
+            np.head = held
+            if brand:
+                np.attrs["brand"] = " ".join(brand)
+            return
+        if brand:
+            np.attrs["brand"] = " ".join(brand)
+        if held:
+            np.attrs["contents"] = held
+
     def after_head(self, np: NounPhrase) -> None:
         """What may follow a head: 'of three books', 'of different sizes', 'of coffee', 'each'."""
         if np.arrangement and self.word() == "of":
@@ -514,15 +541,9 @@ class Chunker:
         if self.word() in ("of", "in") and self.word(1) in w.DIFFERENCE and self.word(2) in w.ATTRIBUTE_NOUNS:
             np.different.append(w.ATTRIBUTE_NOUNS[self.word(2)])
             self.i += 3
-        elif self.word() == "of" and self.nounish(1) and self.word(1) not in POSITION_WORDS:
-            self.i += 1
-            inner_start = self.i
-            contents = NounPhrase()
-            self.modifiers(contents)
-            if contents.head is None:
-                self.i = inner_start - 1
-            else:  # "a jar of honey": one object, the jar, holding honey
-                np.attrs["contents"] = " ".join(t.text for t in self.t[inner_start : self.i])
+        elif self.word() == "of" and (n := self.contents_length(1)):
+            self.of_contents(np, self.t[self.i + 1 : self.i + 1 + n])
+            self.i += 1 + n
         elif self.word() == "of" and self.number(1) is not None and np.count in (None, 1):
             self.i += 1  # "a box of 48 crayons": the crayons are objects, in the box
             inner_start = self.i

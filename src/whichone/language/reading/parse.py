@@ -66,9 +66,10 @@ def pipeline() -> Any:
 
 
 def normalise(text: str) -> str:
-    """Hyphens as spaces, '3x3' as '3 by 3' (padded): the same length, so spans still match."""
+    """Hyphens between letters as spaces, '3x3' as '3 by 3' (padded): the same length, so spans still match."""
     text = _TIMES.sub(lambda m: f"{m.group(1)} by {m.group(2)}".ljust(len(m.group(0))), text)
-    return text.replace("-", " ").replace("’", "'")
+    text = re.sub(r"(?<=[A-Za-z])-(?=[A-Za-z])", " ", text)  # "twenty-one", "medium-sized"; not "WD-40"
+    return text.replace("’", "'")
 
 
 def sentences(text: str) -> list[tuple[int, int]]:

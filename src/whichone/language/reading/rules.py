@@ -291,14 +291,14 @@ class _Reading:
                     draft.count = np.count
                 return self._ref(Entity(family))
         if np.definite or np.each:
-            if np.head in w.TABLE_WORDS:
+            if _table(np.head):
                 return TABLE
             found = self.find(np.head or "")
             if found is not None:
                 if np.attrs:
                     found.attrs.update(np.attrs)
                 return self._ref(Entity([found]))
-        if np.head in w.TABLE_WORDS:
+        if _table(np.head):
             return TABLE
         group = self.part_target(np)
         if group is not None:
@@ -311,7 +311,7 @@ class _Reading:
                 inside.in_part = part
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
-        if np.head is not None and not is_thing(np.head):
+        if np.head is not None and not np.one and not is_thing(np.head):
             why = kind_of(np.head)
             self.book.unread.append(f"{self.book.phrase(span)} (a {why}, not a thing on the table)")
             return None
@@ -753,6 +753,11 @@ def _borrow_heads(phrases: list[NounPhrase]) -> None:
             following = np.head
         elif following is not None and (np.count is not None or np.one):
             np.head, np.one = following, False
+
+
+def _table(head: str | None) -> bool:
+    """'the table', 'the kitchen table', 'the bathroom shelf': where things stand, not a thing."""
+    return head is not None and (head in w.TABLE_WORDS or head.rsplit(" ", 1)[-1] in w.TABLE_WORDS)
 
 
 def _same_kind(head: str, draft: Draft) -> bool:

@@ -15,6 +15,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from whichone.language.reading.wordlists import words
+from whichone.language.reading.words import singular
 from whichone.language.wordnet import WordNet, WordNetMissing, open_wordnet
 
 PHYSICAL = frozenset(
@@ -87,9 +88,9 @@ def noun_lemma(word: str, parsed: str) -> str:
     """The singular of a noun tagged plural: the parser's lemma where WordNet knows it as a
     noun, else WordNet's own base form ('atlas' stays 'atlas', 'knives' is 'knife')."""
     net = wordnet()
-    if net is None or parsed == word:
-        return parsed
-    if known_noun(parsed) and net.base_form(parsed) == parsed:
+    if net is None:
+        return parsed if parsed != word else singular(word)
+    if parsed != word and known_noun(parsed) and net.base_form(parsed) == parsed:
         return parsed
     base = net.base_form(word)
-    return base if base else parsed
+    return base if base else singular(word)

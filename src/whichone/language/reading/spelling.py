@@ -11,11 +11,19 @@ from __future__ import annotations
 
 import string
 from collections.abc import Iterable
+from functools import cache
 
 from whichone.language.reading.english import _reader_words, _stop_words, is_english_word
 from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import known_noun
 from whichone.language.reading.wordlists import words
+from whichone.language.reading.words import plural
+
+
+@cache
+def _household() -> frozenset[str]:
+    """The everyday things and their plurals."""
+    return frozenset(words("household") | {plural(x) for x in words("household")})
 
 
 def edits(word: str) -> set[str]:
@@ -34,7 +42,7 @@ def suggestion(word: str) -> str | None:
     near = edits(word)
     swapped = {word[:i] + word[i + 1] + word[i] + word[i + 2 :] for i in range(len(word) - 1)} - {word}
     for candidates in (swapped, near):  # two letters swapped is the commonest slip ('teh')
-        for vocabulary in (words("household"), _stop_words() | _reader_words()):
+        for vocabulary in (_household(), _stop_words() | _reader_words()):
             found = sorted(candidates & vocabulary, key=lambda x: (x[0] != word[0], abs(len(x) - len(word)), x))
             if found:
                 return found[0]

@@ -79,7 +79,8 @@ HOLD_VERBS = frozenset({"holds", "hold", "holding", "contains", "contain", "cont
 """'A bowl holds three apples': the object after the verb is inside the subject."""
 
 VAGUE_COUNTS = frozenset({"several", "many", "few", "various", "numerous", "lots", "plenty"})
-TABLE_WORDS = frozenset({"table", "desk", "counter", "tabletop", "worktop", "surface", "floor"})
+TABLE_WORDS = frozenset({"table", "desk", "counter", "tabletop", "worktop", "surface", "floor", "bench",
+                         "workbench", "shelf", "countertop"})
 PAIRED_NOUNS = frozenset({"scissors", "glasses", "pliers", "tongs", "tweezers", "trousers", "jeans", "shorts"})
 """One object, plural in form: 'a pair of scissors' is one object."""
 
