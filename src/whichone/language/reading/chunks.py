@@ -141,6 +141,10 @@ class Chunker:
             return True
         if token.pos == "ADJ" and token.text in COLOR_NOUNS:
             return True
+        before, after = self.token(k - 1), self.token(k + 1)
+        if token.pos == "VERB" and before is not None and before.pos in ("NUM", "DET") and after is not None \
+                and after.pos in ("NOUN", "PROPN") and known_noun(token.text):  # fmt: skip
+            return True  # "sixteen shot glasses": a noun the tagger took for a verb
         return token.pos in ("ADJ", "VERB") and token.dep in _NOUN_ARCS and known_noun(token.text) \
             and token.tag not in ("VBG", "VBD", "JJR", "JJS")
 
@@ -202,6 +206,9 @@ class Chunker:
         """Fixed multi-word phrases: relations, arrangements, positions, directions."""
         if self.word() in ("in", "into", "as", "within") and self.arrangement_after(1):
             return True
+        if (n := self.number()) is not None and self.word(n[1]) in ("rows", "columns", "lines", "layers") \
+                and self.word(n[1] + 1) == "of" and self.arrangement_after(0):  # fmt: skip
+            return True  # ", 2 rows of 6"
         if self.alternation() or self.start_value():
             return True
         for words, kind, fields in _PHRASES:
@@ -402,8 +409,9 @@ class Chunker:
     def _unknown_adjective(self) -> bool:
         """An adjective the parser tagged, before a noun, that names no attribute we know ('thick')."""
         token, following = self.token(), self.token(1)
+        adjective = token is not None and (token.pos == "ADJ" or (token.tag in ("VBN", "VBD") and not self.nounish(0)))
         return (
-            token is not None and token.pos == "ADJ" and _nounish(token.text) and token.text not in COLOR_NOUNS
+            token is not None and adjective and _nounish(token.text) and token.text not in COLOR_NOUNS
             and token.text not in _NOT_ATTRIBUTES
             and following is not None and (following.pos in ("NOUN", "PROPN", "ADJ") or self.nounish(1))
         )  # fmt: skip

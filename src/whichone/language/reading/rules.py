@@ -122,7 +122,7 @@ class _Reading:
         if not chunks:
             return
         first = chunks[0]
-        if first.kind in ("with", "alt", "start") and self.subject is not None:
+        if first.kind in ("with", "alt", "start", "arr") and self.subject is not None:
             self.predicate(self.subject, chunks)
         elif first.kind == "rel" and (first.target is not None or len(chunks) > 1):
             self.fronted_relation(chunks)
