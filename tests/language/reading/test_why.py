@@ -90,7 +90,6 @@ def test_colours_per_row() -> None:
     assert [e.attributes.get("color") for e in eggs] == ["brown"] * 3 + ["white"] * 3
 
 
-@pytest.mark.xfail(strict=True, reason="ordinal predicates are not read yet")
 def test_ordinal_predicates() -> None:
     reading = read("Five candles stand in a line. The second and fourth are lit; the others are not.")
     candles = sorted(reading.scene.objects, key=lambda o: o.x)

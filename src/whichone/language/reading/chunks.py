@@ -409,7 +409,8 @@ class Chunker:
     def _unknown_adjective(self) -> bool:
         """An adjective the parser tagged, before a noun, that names no attribute we know ('thick')."""
         token, following = self.token(), self.token(1)
-        adjective = token is not None and (token.pos == "ADJ" or (token.tag in ("VBN", "VBD") and not self.nounish(0)))
+        participle = token is not None and token.tag in ("VBN", "VBD") and not self.nounish(0)
+        adjective = token is not None and (token.pos == "ADJ" or participle)
         return (
             token is not None and adjective and _nounish(token.text) and token.text not in COLOR_NOUNS
             and token.text not in _NOT_ATTRIBUTES

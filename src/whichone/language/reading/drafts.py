@@ -65,6 +65,8 @@ class Draft:
     dropped: bool = False
     in_part: Part | None = None  # it is inside the objects of this part of its container group
     alternating: tuple[str, tuple[str, ...]] | None = None  # "alternating short and tall": size, values
+    indexed: dict[int, dict[str, str]] = field(default_factory=dict)  # "the second is lit": 2 -> state lit
+    rest_attrs: dict[str, str] = field(default_factory=dict)  # "the others are unlit"
     one_by_default: bool = False  # "bowl" or "the cutlery": one object, unless its parts are listed
     alternation_start: bool = False  # which value comes first was said ("starting with a short one")
 
@@ -359,6 +361,15 @@ def _layer_shape(part: Part) -> Layer:
 
 def _attributes(draft: Draft, parts: list[Part]) -> list[GroupAttribute]:
     out: list[GroupAttribute] = []
+    if (draft.indexed or draft.rest_attrs) and not parts and draft.count:
+        keys = list(dict.fromkeys([*(k for said in draft.indexed.values() for k in said), *draft.rest_attrs]))
+        for key in keys:
+            values = [
+                draft.indexed.get(i + 1, {}).get(key) or draft.rest_attrs.get(key) or draft.attrs.get(key, "")
+                for i in range(draft.count)
+            ]
+            out.append(GroupAttribute(name=key, values=values))
+        draft.attrs = {k: v for k, v in draft.attrs.items() if k not in keys}
     part_keys = [k for p in parts for k in p.attrs]
     keys = list(dict.fromkeys([*draft.attrs, *part_keys]))
     in_order = _said_in_order(draft)

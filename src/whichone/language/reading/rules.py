@@ -27,6 +27,7 @@ from whichone.language.reading.chunks import (
 from whichone.language.reading.drafts import Book, Draft, Part, finish
 from whichone.language.reading.english import MESSAGE, check_english
 from whichone.language.reading.expand import expand
+from whichone.language.reading.ordinals import OrdinalFacts, read_ordinals
 from whichone.language.reading.parse import Token, parse
 from whichone.language.reading.result import ReadScene
 from whichone.language.reading.senses import is_thing, kind_of
@@ -91,7 +92,8 @@ class _Reading:
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
         for sentence in self.sentences:
-            chunks = chunk_sentence(sentence)
+            facts = read_ordinals(sentence)
+            chunks = chunk_sentence([t for i, t in enumerate(sentence) if i not in facts.used])
             self.part_group = None
             self.direction = None
             self.subject = None
@@ -101,6 +103,23 @@ class _Reading:
                     self.part_group = self.subject.single
                     self.listing = True
                 self.clause(clause)
+            if not facts.empty:
+                self.ordinals(facts, sentence)
+
+    def ordinals(self, facts: OrdinalFacts, sentence: list[Token]) -> None:
+        """'The second and fourth are lit': values for objects of the group in focus, by place."""
+        group = self.focus()
+        places = [p for p in facts.indexed if p > 0]
+        if group is None or group.count is None or group.parts or (places and max(places) > group.count):
+            used = sorted(facts.used)
+            self.book.unread.append(self.text[sentence[used[0]].start : sentence[used[-1]].end])
+            return
+        for place, said in facts.indexed.items():
+            index = group.count if place == -1 else place
+            if facts.from_right:
+                index = group.count + 1 - index
+            group.indexed.setdefault(index, {}).update(said)
+        group.rest_attrs.update(facts.rest)
 
     def unread(self, chunks: list[Chunk]) -> None:
         """Report the text of chunks no rule used, one phrase per contiguous run."""
