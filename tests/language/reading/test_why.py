@@ -83,7 +83,6 @@ def test_colours_along_a_stack() -> None:
     assert [t.attributes.get("color") for t in towels] == ["red", "white", "red", "blue"]
 
 
-@pytest.mark.xfail(strict=True, reason="per-row attributes of a grid are not read yet")
 def test_colours_per_row() -> None:
     reading = read("Six eggs sit in two rows of three; the front row is brown, the back row white.")
     eggs = sorted(reading.scene.objects, key=lambda o: (o.y, o.x))

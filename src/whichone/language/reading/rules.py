@@ -348,6 +348,8 @@ class _Reading:
                 return None
             base_of.rows, base_of.columns = np.columns, np.rows
             return self._ref(Entity([base_of]))
+        if np.head in ("row", "line") and (row := self.grid_row(np, span)) is not None:
+            return row
         if np.head == "layer" or np.head == "base":
             group = next((d for d in reversed(self.book.drafts) if d.arrangement in ("pyramid", "stack")), None)
             if group is None:
@@ -366,6 +368,22 @@ class _Reading:
         unit.attrs.update(np.attrs)
         self.part_group = unit
         return self._ref(Entity([unit]))
+
+    def grid_row(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'the front row' of a grid said in rows ('six eggs in two rows of three'): one row's objects."""
+        grid = next((d for d in reversed(self.book.drafts) if d.arrangement == "grid"), None)
+        if grid is None or not grid.count or not grid.rows or grid.rows > 3:
+            return None
+        columns = grid.columns or grid.count // grid.rows
+        order = {"first": "front", "last": "back", "second": "middle" if grid.rows == 3 else "back"}.get(
+            np.position or "", np.position)  # fmt: skip
+        if order not in ("front", "middle", "back") or (order == "middle" and grid.rows != 3):
+            return None
+        if any(p.order == order for p in grid.parts):
+            index = next(i for i, p in enumerate(grid.parts) if p.order == order)
+        else:
+            index = self.book.add_part(grid, Part(count=columns, span=span, order=order))
+        return self._ref(Entity([grid], index))
 
     def part_target(self, np: NounPhrase) -> Draft | None:
         """The group a phrase with a head is a part of, or None when it opens a new group."""
