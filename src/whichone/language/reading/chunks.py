@@ -341,6 +341,9 @@ class Chunker:
                 np.count, k = n[0], 1 + n[1]
         elif word in ("a", "an") and self.word(1) in ("pair", "couple") and self.word(2) == "of":
             np.count, k = 2, 3
+        elif word in ("left", "right", "front", "back", "top", "bottom", "middle") and self.i == 0 \
+                and self.word(1) in ARRANGEMENT_NOUNS:  # "Left tower, from the bottom up: ..."
+            np.definite, k = True, 0
         elif word in ("a", "an", "another", "single") and self.number() is None:
             np.count, k = 1, 1
         elif (n := self.number()) is not None and not self.dimensions(0):

@@ -99,12 +99,21 @@ class _Reading:
             self.subject = None
             self.listing = False
             for boundary, clause in _clauses(chunks):
-                if boundary == ":" and self.subject is not None and self.subject.single is not None:
-                    self.part_group = self.subject.single
+                if boundary == ":" and (group := self.colon_group()) is not None:
+                    self.part_group = group
                     self.listing = True
                 self.clause(clause)
             if not facts.empty:
                 self.ordinals(facts, sentence)
+
+    def colon_group(self) -> Draft | None:
+        """The group whose members a colon lists: the subject's, else the one in focus ('... on the
+        workbench, left to right: white, grey')."""
+        if self.subject is not None and self.subject.single is not None:
+            return self.subject.single
+        if self.subject is not None and self.subject.table:
+            return self.focus()
+        return None
 
     def ordinals(self, facts: OrdinalFacts, sentence: list[Token]) -> None:
         """'The second and fourth are lit': values for objects of the group in focus, by place."""
@@ -291,7 +300,7 @@ class _Reading:
                 np.head = focus.category
             if np.head is None:
                 if np.count is None and not np.definite and self.listing and focus is self.part_group \
-                        and np.attrs and focus.count:  # "stacked: from the bottom up, red, white, ..."
+                        and np.attrs:  # "stacked: from the bottom up, red, white, ..."
                     if self.direction:
                         focus.direction = self.direction
                     part = Part(count=1, attrs=dict(np.attrs), span=span, listed=True)
