@@ -148,6 +148,18 @@ class Chunker:
         return token.pos in ("ADJ", "VERB") and token.dep in _NOUN_ARCS and known_noun(token.text) \
             and token.tag not in ("VBG", "VBD", "JJR", "JJS")
 
+    def compound(self) -> bool:
+        """Whether this word and the next are one noun in WordNet ('watering can'), colours aside."""
+        token, following = self.token(), self.token(1)
+        if token is None or following is None or not token.text.isalpha() or not following.text.isalpha():
+            return False
+        said = w.attribute_of(token.text)
+        if said is not None and said[0] != "material":
+            return False  # "small white" is a butterfly, but here a size and a colour
+        if not _nounish(token.text) or not _nounish(following.text):
+            return False
+        return known_noun(following.text) and known_noun(f"{token.text} {following.text}")
+
     def plural(self, k: int = 0) -> bool:
         """Whether the word `k` ahead is a plural noun: the parser's tag, else the spelling rules."""
         token = self.token(k)
@@ -429,6 +441,13 @@ class Chunker:
             nxt = self.word(1)
             if heads and (word in _NOT_NOUNS or word in _RELATIONS or _adjective(word)):
                 break
+            if self.compound():  # "watering can", "paper clips", "cutting board": one WordNet noun
+                heads.extend([word, nxt])
+                last_token = self.token(1)
+                self.i += 2
+                if self.plural(-1):
+                    break
+                continue
             if word in w.SAMENESS:
                 self.i += 1
             elif word in w.DIFFERENCE and nxt in w.ATTRIBUTE_NOUNS:
@@ -593,7 +612,7 @@ def _singular(token: Token | None, word: str) -> str:
         lemma = token.lemma if token.lemma and token.lemma.isalpha() else w.singular(word)
         lemma = noun_lemma(word, lemma)
         return lemma
-    return word
+    return noun_lemma(word, word) if word.endswith("s") else word  # "kiwis" tagged singular
 
 
 def _adjective(word: str) -> tuple[str, str] | None:
