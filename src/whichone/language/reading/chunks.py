@@ -19,24 +19,13 @@ from number_parser import parse_number as _parse_number  # type: ignore[import-u
 from whichone.language.reading import words as w
 from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import known_noun, noun_lemma
+from whichone.language.reading.wordlists import mapping, phrase_table
 from whichone.language.reading.wordlists import words as words_of
 
-ARRANGEMENT_NOUNS = {
-    "row": "row", "rows": "row", "line": "row", "lines": "row", "column": "column", "columns": "column",
-    "stack": "stack", "stacks": "stack", "tower": "stack", "towers": "stack", "pile": "pile", "piles": "pile",
-    "heap": "pile", "heaps": "pile", "pyramid": "pyramid", "pyramids": "pyramid", "grid": "grid",
-    "grids": "grid", "square": "grid", "squares": "grid", "rectangle": "grid", "block": "grid",
-    "tray": "grid", "layer": "layer", "layers": "layer", "base": "base",
-}  # fmt: skip
+ARRANGEMENT_NOUNS = mapping("arrangement_nouns")
 """Nouns that name an arrangement when an arrangement can stand there ('a stack of books')."""
 
-POSITION_WORDS = {
-    "top": "top", "bottom": "bottom", "middle": "middle", "centre": "middle", "center": "middle",
-    "left": "left", "right": "right", "front": "front", "back": "back", "rear": "back",
-    "lowest": "bottom", "highest": "top", "upper": "top", "lower": "bottom", "uppermost": "top",
-    "leftmost": "left", "rightmost": "right", "first": "first", "second": "second", "third": "third",
-    "next": "next", "last": "last",
-}  # fmt: skip
+POSITION_WORDS = mapping("position_words")
 
 DETERMINERS = frozenset({"a", "an", "the", "another", "each", "every", "its", "their", "his", "her"})
 ONE_PRONOUN_BEFORE = frozenset({"a", "an", "the", "each", "every", "another", "which", "this", "that", "any"})
@@ -635,64 +624,12 @@ def _nounish(word: str) -> bool:
     )  # fmt: skip
 
 
-_RELATIONS = {
-    "on": "on", "upon": "on", "atop": "on", "onto": "on", "under": "under", "underneath": "under",
-    "beneath": "under", "below": "under", "inside": "in", "in": "in", "into": "in", "within": "in",
-    "beside": "next_to", "besides": "next_to", "alongside": "next_to", "near": "next_to", "by": "next_to",
-    "behind": "behind", "between": "between", "above": "on", "over": "on",
-}  # fmt: skip
+_RELATIONS = mapping("relations")
 
-_PHRASES: list[tuple[tuple[str, ...], str, dict[str, object]]] = []
-
-
-def _add(kind: str, phrases: str, **fields: object) -> None:
-    for phrase in phrases.split("|"):
-        _PHRASES.append((tuple(phrase.split()), kind, dict(fields)))
-
-
-_add("arr", "side by side|next to each other|beside each other|next to one another|beside one another|"
-     "in a row|in a line|in one row|in one line|in line|lined up|one after another|one after the other|"
-     "in a straight line|in a single row|in a single line", word="row")  # fmt: skip
-_add("arr", "on top of each other|on top of one another|one on top of the other|one on top of another|"
-     "one on another|one upon another|stacked up|stacked|in a stack|in a tower", word="stack")  # fmt: skip
-_add("arr", "one behind the other|one behind another|in a column|in a single column", word="column")
-_add("arr", "piled up|piled|in a pile|in a heap|heaped", word="pile")
-_add("arr", "scattered|spread out|spread|strewn|here and there|loosely", word="scattered")
-_add("rel_pron", "to its left|on its left|to their left|on their left", rel="left_of")
-_add("rel_pron", "to its right|on its right|to their right|on their right", rel="right_of")
-_add("rel", "on top of|on the top of|resting on|sitting on|lying on|standing on", word="on")
-_add("rel", "in front of", word="in_front_of")
-_add("rel", "to the left of|on the left of|at the left of|left of", word="left_of")
-_add("rel", "to the right of|on the right of|at the right of|right of", word="right_of")
-_add("rel", "next to|close to|adjacent to|beside|alongside|near to|by the side of", word="next_to")
-_add("rel", "in back of|at the back of|behind", word="behind")
-_add("rel", "inside of|inside|in|into|within", word="in")
-_add("pos", "at the very top|at the top|on top|on the top|at the summit|at the peak|at the apex", word="top")
-_add("pos", "at the bottom|on the bottom|at the base|underneath it all", word="bottom")
-_add(
-    "pos",
-    "in the middle|in the centre|in the center|in between|in the middle row|in the centre row",
-    word="middle",
+_PHRASES: list[tuple[tuple[str, ...], str, dict[str, object]]] = sorted(
+    ((tuple(phrase.split()), kind, fields) for kind, fields, phrase in phrase_table()),
+    key=lambda item: -len(item[0]),
 )
-_add("pos", "at the front left|in the front left|on the front left", word="front-left")
-_add("pos", "at the front right|in the front right|on the front right", word="front-right")
-_add("pos", "at the back left|in the back left|on the back left", word="back-left")
-_add("pos", "at the back right|in the back right|on the back right", word="back-right")
-_add("pos", "at the front|in front|in the front|in the front row|at the front row", word="front")
-_add("pos", "at the back|in the back|in the back row|at the rear|at the back row", word="back")
-_add("pos", "on the left|at the left|to the left|on the far left|at the left end", word="left")
-_add("pos", "on the right|at the right|to the right|on the far right|at the right end", word="right")
-_add("dir", "from left to right|left to right", word="x+")
-_add("dir", "from right to left|right to left", word="x-")
-_add("dir", "from front to back|front to back|from the front to the back", word="y+")
-_add("dir", "from back to front|back to front", word="y-")
-_add("dir", "from bottom to top|bottom to top|from the bottom up|from the bottom to the top", word="z+")
-_add("dir", "from top to bottom|top to bottom|from the top down|from the top to the bottom", word="z-")
-_add("table", "on the table|on a table|on the desk|on a desk|on the counter|on the tabletop|on the floor",
-     word="table")  # fmt: skip
-_add("others", "the others|the other ones|the rest|the remaining ones|the remaining|all the others|"
-     "the other", word="others")  # fmt: skip
-_PHRASES.sort(key=lambda item: -len(item[0]))
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

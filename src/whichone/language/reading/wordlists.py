@@ -33,3 +33,26 @@ def pairs(name: str) -> dict[str, str]:
         out[first] = second.strip()
         out[second.strip()] = first
     return out
+
+
+@cache
+def phrase_table() -> tuple[tuple[str, dict[str, object], str], ...]:
+    """`_data/phrases.txt`: (kind, fields, phrase) for every phrase ('arr', {'word': 'row'}, 'in a row')."""
+    out: list[tuple[str, dict[str, object], str]] = []
+    for line in lines("phrases"):
+        head, _, phrases = line.partition(":")
+        kind, _, field = head.strip().partition(" ")
+        key, _, value = field.partition("=")
+        for phrase in phrases.split("|"):
+            out.append((kind, {key: value}, " ".join(phrase.split())))
+    return tuple(out)
+
+
+@cache
+def mapping(name: str) -> dict[str, str]:
+    """`_data/<name>.txt` read as 'word value' lines: word -> value."""
+    out: dict[str, str] = {}
+    for line in lines(name):
+        word, _, value = line.partition(" ")
+        out[word] = value.strip()
+    return out

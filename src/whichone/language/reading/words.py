@@ -9,46 +9,23 @@ not listed here are read as nouns where a noun can stand, so a category needs no
 from __future__ import annotations
 
 from whichone.features.colors import BASIC_COLORS
+from whichone.language.reading.wordlists import mapping, words
 
-COLORS = frozenset(
-    {
-        *BASIC_COLORS, "gray", "silver", "gold", "golden", "beige", "tan", "navy", "cyan", "teal", "turquoise",
-        "crimson", "maroon", "scarlet", "burgundy", "lime", "olive", "emerald", "mint", "violet", "lilac",
-        "lavender", "magenta", "cream", "ivory", "transparent", "clear", "multicoloured", "multicolored",
-    }
-)  # fmt: skip
+COLORS = frozenset(BASIC_COLORS) | words("colors")
 COLOR_SHADES = frozenset({"light", "dark", "pale", "bright", "deep"})
 """Words that modify a following colour word ("light blue")."""
 
-SIZE_WORDS = {
-    "tiny": 1, "small": 2, "little": 2, "short": 2, "medium": 3, "medium-sized": 3, "mid-sized": 3,
-    "large": 4, "big": 4, "tall": 4, "huge": 5, "giant": 5,
-}  # fmt: skip
+SIZE_WORDS = {k: int(v) for k, v in mapping("sizes").items()}
 """Size words on one ordinal scale: only their order matters."""
 
 ORDINAL_KEYS = frozenset({"size", "height", "length", "width", "weight"})
 """Attributes whose values are numbers (compared only relatively)."""
 
-_MATERIALS = {
-    "wood": "wood", "wooden": "wood", "steel": "steel", "metal": "metal", "metallic": "metal",
-    "plastic": "plastic", "glass": "glass", "ceramic": "ceramic", "porcelain": "porcelain",
-    "paper": "paper", "cardboard": "cardboard", "cotton": "cotton", "wool": "wool", "woollen": "wool",
-    "woolen": "wool", "leather": "leather", "stone": "stone", "rubber": "rubber", "aluminium": "aluminium",
-    "aluminum": "aluminium", "iron": "iron", "copper": "copper", "clay": "clay", "bamboo": "bamboo",
-    "silk": "silk", "tin": "tin", "marble": "marble", "wicker": "wicker",
-}  # fmt: skip
-_PATTERNS = frozenset({"striped", "dotted", "spotted", "checkered", "chequered", "plaid", "plain", "floral"})
-_STATES = frozenset(
-    {
-        "empty", "full", "open", "closed", "ripe", "unripe", "fresh", "rotten", "broken", "clean", "dirty",
-        "hot", "cold", "new", "old", "used", "wet", "dry", "sliced", "peeled", "cooked", "raw", "frozen",
-        "folded", "crumpled", "sharp", "blunt", "lit", "unlit", "shiny", "dull", "soft", "hard",
-    }
-)  # fmt: skip
-_SHAPES = frozenset({"round", "oval", "rectangular", "triangular", "cylindrical", "flat", "square"})
-FLAVORS = frozenset(
-    {"strawberry", "vanilla", "raspberry", "cherry", "blueberry", "peach", "mango", "caramel", "apricot"}
-)
+_MATERIALS = mapping("materials")
+_PATTERNS = words("patterns")
+_STATES = words("states")
+_SHAPES = words("shapes")
+FLAVORS = words("flavors")
 """Read as a flavour only before another noun ("a strawberry yogurt"; "a strawberry" is fruit)."""
 
 SAMENESS = frozenset({"identical", "same", "similar", "matching", "alike"})
@@ -62,17 +39,7 @@ ATTRIBUTE_NOUNS = {
     "length": "length", "lengths": "length", "width": "width", "widths": "width",
 }  # fmt: skip
 
-FILLERS = frozenset(
-    {
-        "is", "are", "was", "were", "be", "been", "being", "stand", "stands", "standing", "stood", "lie",
-        "lies", "lying", "lay", "sit", "sits", "sitting", "sat", "rest", "rests", "resting", "form", "forms",
-        "forming", "formed", "make", "makes", "making", "placed", "put", "set", "arranged", "lined", "kept",
-        "located", "found", "seen", "leaning", "lean", "leans", "wait", "waits", "waiting", "stay", "stays",
-        "could", "may", "there", "here", "up", "together", "neatly", "also", "just", "exactly",
-        "carefully", "which", "that", "whose", "where", "very", "then", "too", "now", "the", "this",
-        "these", "those", "so", "as", "well",
-    }
-)  # fmt: skip
+FILLERS = words("fillers")
 """Words that carry no scene fact here (verbs of position, fillers); read and dropped."""
 
 HOLD_VERBS = frozenset({"holds", "hold", "holding", "contains", "contain", "containing", "has", "have"})
@@ -84,15 +51,7 @@ TABLE_WORDS = frozenset({"table", "desk", "counter", "tabletop", "worktop", "sur
 PAIRED_NOUNS = frozenset({"scissors", "glasses", "pliers", "tongs", "tweezers", "trousers", "jeans", "shorts"})
 """One object, plural in form: 'a pair of scissors' is one object."""
 
-_IRREGULAR = {
-    "knives": "knife", "leaves": "leaf", "loaves": "loaf", "halves": "half", "shelves": "shelf",
-    "wolves": "wolf", "mice": "mouse", "geese": "goose", "teeth": "tooth", "feet": "foot", "men": "man",
-    "women": "woman", "children": "child", "dice": "die", "people": "person", "potatoes": "potato",
-    "tomatoes": "tomato", "mangoes": "mango", "boxes": "box", "foxes": "fox", "glasses": "glass",
-    "dishes": "dish", "brushes": "brush", "toothbrushes": "toothbrush", "matches": "match",
-    "watches": "watch", "peaches": "peach", "sandwiches": "sandwich", "buses": "bus", "lenses": "lens",
-    "pieces": "piece",
-}  # fmt: skip
+_IRREGULAR = mapping("irregular_plurals")
 _NOT_PLURAL = frozenset(
     {"glass", "grass", "bus", "lens", "cactus", "asparagus", "hummus", "chess", "dress", "news"}
 )
