@@ -1,0 +1,156 @@
+"""What the reader's phrases refer to (`Entity`), and the small rules over chunks that the
+clause and predicate rules share: clause splitting, lists, appositions, same-kind tests."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from whichone.language.reading import words as w
+from whichone.language.reading.chunks import Chunk, NounPhrase
+from whichone.language.reading.drafts import Draft, Part
+
+
+@dataclass
+class Entity:
+    """What a phrase refers to: a group, a part of one, several groups, or the table."""
+
+    drafts: list[Draft]
+    part: int | None = None
+    table: bool = False
+
+    @property
+    def single(self) -> Draft | None:
+        return self.drafts[0] if len(self.drafts) == 1 else None
+
+
+TABLE = Entity([], table=True)
+
+
+def clauses(chunks: list[Chunk]) -> list[tuple[str, list[Chunk]]]:
+    """Split at boundaries; a clause that is only a noun phrase joins the next (a list)."""
+    out: list[tuple[str, list[Chunk]]] = []
+    boundary, current = "", list[Chunk]()
+    for chunk in chunks:
+        if chunk.kind == "boundary":
+            if current:
+                out.append((boundary, current))
+                current = []
+                boundary = chunk.word
+            elif chunk.word == ":":
+                boundary = ":"
+            continue
+        current.append(chunk)
+    if current:
+        out.append((boundary, current))
+    merged: list[tuple[str, list[Chunk]]] = []
+    for boundary, clause in out:
+        joins = (
+            merged
+            and boundary != ":"
+            and (
+                (only_phrases(merged[-1][1]) and clause[0].kind == "np" and merged[-1][0] != ":")
+                or (only_phrases(clause) and ends_with_phrase(merged[-1][1]))
+            )
+        )
+        if joins:
+            merged[-1] = (merged[-1][0], merged[-1][1] + clause)
+        else:
+            merged.append((boundary, clause))
+    return merged
+
+
+def only_phrases(chunks: list[Chunk]) -> bool:
+    """Noun phrases and nothing else: one item of a list ('a red apple, a pear and ...')."""
+    return all(c.kind == "np" and c.np is not None and not is_adjectives(c.np) for c in chunks)
+
+
+def ends_with_phrase(chunks: list[Chunk]) -> bool:
+    """'Behind them are a green notebook' (+ 'and a black stapler'): the list goes on."""
+    last = chunks[-1]
+    return (
+        last.kind == "np" and last.np is not None and not is_adjectives(last.np) and len(chunks) > 1
+        and chunks[-2].kind in ("np", "filler", "hold")
+    )  # fmt: skip
+
+
+def is_apposition(phrases: list[Chunk]) -> bool:
+    """'two cups, a red one and a blue one': a counted group, then 'one's that add up to it."""
+    first = phrases[0].np
+    ones = [p.np for p in phrases[1:] if p.kind == "np" and p.np is not None]
+    return (
+        first is not None and phrases[0].kind == "np" and first.head is not None and not first.definite
+        and (first.count or 0) > 1 and len(ones) == len(phrases) - 1 > 0
+        and all(o.one and o.head is None and not o.definite and not o.plural and o.partitive is None
+                for o in ones)
+        and sum(o.count or 1 for o in ones) == first.count
+    )  # fmt: skip
+
+
+def copy_attribute(source: Draft, target: Draft, key: str) -> None:
+    """'Each pot has a lid of its own colour': the lids get the pots' colours, in order."""
+    if key in source.attrs:
+        target.attrs[key] = source.attrs[key]
+    elif any(key in p.attrs for p in source.parts) and target.count == source.count:
+        target.parts = [
+            Part(
+                count=p.count,
+                span=p.span,
+                attrs={key: p.attrs[key]} if key in p.attrs else {},
+                order=p.order,
+                after=p.after,
+            )
+            for p in source.parts
+        ]
+        target.direction = source.direction
+
+
+def is_adjectives(np: NounPhrase) -> bool:
+    return np.head is None and not np.one and np.count is None and not np.definite and np.partitive is None
+
+
+def borrow_heads(phrases: list[NounPhrase]) -> None:
+    """'a red, a green and a blue cup': the headless ones take the next head."""
+    following: str | None = None
+    for np in reversed(phrases):
+        if np.head is not None and not np.one:
+            following = np.head
+        elif following is not None and (np.count is not None or np.one):
+            np.head, np.one = following, False
+
+
+def table(head: str | None) -> bool:
+    """'the table', 'the kitchen table', 'the bathroom shelf': where things stand, not a thing."""
+    return head is not None and (head in w.TABLE_WORDS or head.rsplit(" ", 1)[-1] in w.TABLE_WORDS)
+
+
+def same_kind(head: str, draft: Draft) -> bool:
+    category = draft.category
+    if category is None:
+        return True
+    return head == category or category.endswith(" " + head) or w.singular(head) == category
+
+
+def is_plural(entity: Entity) -> bool:
+    if len(entity.drafts) > 1:
+        return True
+    draft = entity.single
+    if draft is None:
+        return False
+    if entity.part is not None:
+        count = draft.parts[entity.part].count
+        return count is None or count > 1
+    return draft.count is None or draft.count > 1
+
+
+def position_index(position: str | None, n: int, following: int) -> int | None:
+    if position in ("left", "front", "bottom", "first"):
+        return 0
+    if position in ("right", "back", "top", "last"):
+        return n - 1
+    if position == "middle":
+        return n // 2
+    if position == "second":
+        return 1 if n > 1 else None
+    if position == "third":
+        return 2 if n > 2 else None
+    return following if following < n else None

@@ -1,0 +1,323 @@
+"""The predicate rules: what a clause says of its subject (arrangements, relations,
+positions, adjectives, "holds", "with"). A mixin of the reading in `rules`, which
+supplies the subject, reference and clause rules these call."""
+
+from __future__ import annotations
+
+from whichone.language.reading import words as w
+from whichone.language.reading.chunks import CONTAINERS, COVERS, PARTS_OF_THINGS, Chunk, NounPhrase
+from whichone.language.reading.drafts import Book, Draft
+from whichone.language.reading.entities import (
+    Entity,
+    copy_attribute,
+    is_adjectives,
+    same_kind,
+)
+
+_HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
+
+
+class Predicates:
+    """The predicate rules, over the reading's state."""
+
+    text: str
+    book: Book
+    refs: list[Entity]
+    part_group: Draft | None
+    direction: str | None
+    subject: Entity | None
+    listing: bool
+
+    def unread(self, chunks: list[Chunk]) -> None:
+        raise NotImplementedError
+
+    def clause(self, chunks: list[Chunk]) -> None:
+        raise NotImplementedError
+
+    def subjects(self, chunks: list[Chunk]) -> tuple[Entity | None, list[Chunk]]:
+        raise NotImplementedError
+
+    def noun_entity(self, chunk: Chunk, np: NounPhrase) -> Entity | None:
+        raise NotImplementedError
+
+    def resolve(self, chunk: Chunk, exclude: Entity | None) -> Entity | None:
+        raise NotImplementedError
+
+    def _ref(self, entity: Entity) -> Entity:
+        raise NotImplementedError
+
+    def predicate(self, subject: Entity, chunks: list[Chunk]) -> None:
+        k = 0
+        while k < len(chunks):
+            chunk = chunks[k]
+            kind = chunk.kind
+            if kind == "arr":
+                self.arrange(subject, chunk)
+            elif kind == "rel":
+                target_chunk = chunk.target
+                if target_chunk is None:
+                    if k + 1 >= len(chunks) or chunks[k + 1].kind not in ("np", "pron", "table"):
+                        self.unread([chunk])
+                        k += 1
+                        continue
+                    k += 1
+                    target_chunk = chunks[k]
+                target = self.resolve(target_chunk, exclude=subject)
+                if target is None:
+                    self.unread([chunk, target_chunk])
+                else:
+                    self.relate(subject, chunk.word, target)
+            elif kind == "alt":
+                self.alternate(subject, chunk)
+            elif kind == "start":
+                k = self.start(subject, chunks, k)
+            elif kind == "pos":
+                self.position(subject, chunk)
+            elif kind == "dir":
+                self.direction = chunk.word
+                if subject.single is not None:
+                    subject.single.direction = chunk.word
+            elif kind == "diff":
+                if subject.single is not None:
+                    subject.single.different.append(chunk.key)
+            elif kind == "np" and chunk.np is not None and is_adjectives(chunk.np):
+                self.describe(subject, chunk.np)
+            elif kind == "np" and chunk.np is not None and self.nominal(subject, chunk):
+                pass
+            elif kind == "hold":
+                k = self.hold(subject, chunks, k + 1)
+                continue
+            elif kind == "with":
+                k = self.with_phrase(subject, chunks, k + 1)
+                continue
+            elif kind in ("each", "filler", "table"):
+                pass
+            elif kind == "np":
+                self.clause(chunks[k:])  # a new clause the boundaries did not show
+                return
+            else:
+                self.unread([chunk])
+            k += 1
+
+    def alternate(self, subject: Entity, chunk: Chunk) -> None:
+        """'Eight glasses stand in a line, alternating short and tall'."""
+        group = subject.single
+        if group is None or subject.part is not None or group.alternating is not None:
+            self.unread([chunk])
+            return
+        group.alternating = (chunk.key, chunk.values)
+
+    def start(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
+        """'starting with a short one on the left': which value comes first, and from which end.
+
+        Returns the index of the last chunk it used."""
+        chunk = chunks[k]
+        group = subject.single
+        values = group.alternating[1] if group is not None and group.alternating is not None else ()
+        if group is None or group.alternating is None or group.alternating[0] != chunk.key \
+                or chunk.values[0] not in values:  # fmt: skip
+            self.unread([chunk])
+            return k
+        if values[0] != chunk.values[0]:
+            group.alternating = (chunk.key, tuple(reversed(values)))
+        group.alternation_start = True
+        side = chunks[k + 1] if k + 1 < len(chunks) and chunks[k + 1].kind == "pos" else None
+        if side is not None and side.word in ("left", "right"):
+            if side.word == "right":
+                group.direction = "x-"
+            return k + 1
+        return k
+
+    def describe(self, subject: Entity, np: NounPhrase) -> None:
+        """Predicate adjectives: 'two of them are blue', 'the plums are purple'."""
+        target = self.book.attrs_of(subject.drafts[0], subject.part) if subject.drafts else None
+        if target is None:
+            return
+        target.update(np.attrs)
+        if subject.single is not None and subject.part is None:
+            subject.single.different.extend(np.different)
+        for draft in subject.drafts[1:]:
+            draft.attrs.update(np.attrs)
+
+    def nominal(self, subject: Entity, chunk: Chunk) -> bool:
+        """'The bottom layer is a three by three square of nine plums'; 'X has a different size'."""
+        np = chunk.np
+        assert np is not None  # the caller checked
+        group = subject.single
+        if group is None:
+            return False
+        if np.different and np.head is None:
+            group.different.extend(np.different)
+            return True
+        if subject.part is not None and (np.head is None or same_kind(np.head, group) or np.arrangement):
+            part = group.parts[subject.part]
+            if np.count is not None and not (np.arrangement and np.head == "square"):
+                part.count = np.count
+            if np.rows and np.columns:
+                part.rows, part.columns = np.rows, np.columns
+                part.count = part.count if np.count is not None else np.rows * np.columns
+            part.attrs.update(np.attrs)
+            return True
+        return False
+
+    def arrange(self, subject: Entity, chunk: Chunk) -> None:
+        group = subject.single
+        if subject.part is not None and group is not None:
+            part = group.parts[subject.part]
+            if chunk.word == "grid" and chunk.rows and chunk.columns:
+                part.rows, part.columns = chunk.rows, chunk.columns
+            return
+        if group is not None:
+            if group.arrangement == "pyramid" and chunk.word == "stack":
+                return  # "stacked in a pyramid"
+            if chunk.word == "grid" and chunk.count and not chunk.rows:  # "in three rows"
+                group.arrangement, group.rows = "grid", chunk.count
+                return
+            if group.arrangement != "pyramid" or chunk.word == "pyramid":
+                group.arrangement = chunk.word
+            group.rows = chunk.rows or group.rows
+            group.columns = chunk.columns or group.columns
+            group.arrangement_said = True
+            return
+        if len(subject.drafts) > 1:
+            self.book.chain(subject.drafts, chunk.word, self.direction)
+            if self.direction is None and chunk.word in ("row", "scattered"):
+                names = ", ".join(d.category or "?" for d in subject.drafts)
+                text = f"the order of {names} was not said: assumed as listed, left to right"
+                self.book.assumptions.append(text)
+                self.book.features.add("axis:x")
+
+    def relate(self, subject: Entity, kind: str, target: Entity) -> None:
+        if target.table:
+            return
+        group = subject.single
+        if kind == "on" and subject.part is not None and group is not None and target.drafts == [group]:
+            part = group.parts[subject.part]
+            part.after = target.part if target.part is not None else max(0, subject.part - 1)
+            return
+        if kind == "on" and subject.part is not None and group is not None and target.part is None \
+                and group in target.drafts:  # fmt: skip
+            return
+        anchors = target.drafts
+        if not anchors:
+            return
+        anchor = anchors[len(anchors) // 2] if kind in _HORIZONTAL else anchors[-1]
+        drafts = subject.drafts
+        if kind == "between" and len(anchors) >= 1:
+            drafts[0].relations.append(("right_of", anchors[0]))
+            return
+        for index, draft in enumerate(drafts):
+            if draft is anchor:
+                continue
+            if kind in _HORIZONTAL and index > 0:
+                draft.relations.append(("right_of", drafts[index - 1]))
+            else:
+                draft.relations.append((kind, anchor))
+
+    def position(self, subject: Entity, chunk: Chunk) -> None:
+        group = subject.single
+        if subject.part is not None and group is not None:
+            group.parts[subject.part].order = chunk.word
+            return
+        if group is not None and chunk.word not in ("top", "bottom", "middle"):
+            group.place = chunk.word
+            return
+        if group is not None and any(group in family for family in self.book.families):
+            return  # "a green tower in the middle": its place among its family is known
+        self.unread([chunk])
+
+    def hold(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
+        """'A bowl holds three apples', 'the left stack has a red book at the bottom'."""
+        group = subject.single
+        if group is None or k >= len(chunks) or chunks[k].kind != "np" or chunks[k].np is None:
+            self.unread(chunks[k - 1 : k])
+            return k
+        np = chunks[k].np
+        assert np is not None  # checked above
+        if np.different and np.head is None:
+            group.different.extend(np.different)
+            return k + 1
+        if group.arrangement in ("stack", "pyramid", "pile") and (
+            group.category is None or same_kind(np.head or "", group)
+        ):
+            self.part_group = group
+            self.clause(chunks[k:])
+            return len(chunks)
+        kind = "on" if (np.head or "") in COVERS else "in"
+        existing = next((d for d in self.book.drafts if d.category == np.head and any(
+            t is group for _, t in d.relations)), None)  # fmt: skip
+        if existing is not None:  # "three pots with lids ... each pot has a lid"
+            objects: Entity | None = self._ref(Entity([existing]))
+            rest = chunks[k + 1 :]
+        else:
+            saved, self.part_group = self.part_group, None
+            objects, rest = self.subjects(chunks[k:])
+            self.part_group = saved
+            if objects is not None:
+                for draft in objects.drafts:
+                    draft.relations.append((kind, group))
+        if objects is None:
+            self.unread(chunks[k : k + 1])
+            return k + 1
+        rest = [c for c in rest if c.kind != "filler"]
+        if (
+            len(rest) >= 3
+            and rest[0].kind == "pron"
+            and rest[1].word == "own"
+            and rest[2].word in w.ATTRIBUTE_NOUNS
+        ):
+            if objects.single is not None:
+                copy_attribute(group, objects.single, w.ATTRIBUTE_NOUNS[rest[2].word])
+            rest = rest[3:]
+        self.subject = objects
+        self.part_group = objects.single
+        self.predicate(objects, rest)
+        return len(chunks)
+
+    def with_phrase(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
+        """'a pot with a lid on it', 'a cup with grapes in it', 'three pots with lids'."""
+        if k >= len(chunks) or chunks[k].kind != "np" or chunks[k].np is None:
+            self.unread(chunks[k - 1 : k])
+            return k
+        np = chunks[k].np
+        assert np is not None  # checked above
+        owner = subject.single
+        count_each = owner is not None and np.count is None and np.plural and (np.head or "") in {
+            w.plural(c) for c in COVERS}  # fmt: skip
+        if count_each and owner is not None and np.head is not None:
+            np.head, np.count = w.singular(np.head), owner.count
+        saved_part_group, self.part_group = self.part_group, None
+        objects = self.noun_entity(chunks[k], np)
+        self.part_group = saved_part_group
+        if objects is None:
+            self.unread(chunks[k : k + 1])
+            return k + 1
+        if objects.drafts == subject.drafts:  # "with a three by three base": said of the subject itself
+            return k + 1
+        k += 1
+        if k < len(chunks) and chunks[k].kind == "rel":
+            relation = chunks[k]
+            target_chunk = relation.target
+            if target_chunk is None and k + 1 < len(chunks) and chunks[k + 1].kind in ("np", "pron"):
+                k += 1
+                target_chunk = chunks[k]
+            target = self.resolve(target_chunk, exclude=objects) if target_chunk else None
+            if target is None:
+                self.unread([relation])
+            else:
+                self.relate(objects, relation.word, target)
+            return k + 1
+        if owner is None:
+            self.unread([chunks[k - 1]])
+            return k
+        head = np.head or ""
+        if head in COVERS:
+            self.relate(objects, "on", Entity([owner]))
+        elif owner.category in CONTAINERS and head not in PARTS_OF_THINGS:
+            self.relate(objects, "in", Entity([owner]))
+        else:
+            self.book.unread.append(
+                self.text[chunks[k - 2].start : chunks[k - 1].end] + " (where was not said)"
+            )
+            self.book.drop(objects.drafts)
+        return k
