@@ -11,192 +11,32 @@ character span in the description, for messages.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from functools import lru_cache
-
-from number_parser import parse_number as _parse_number  # type: ignore[import-untyped]
-
 from whichone.language.reading import words as w
+from whichone.language.reading.chunk_types import (
+    _NOT_ATTRIBUTES,
+    _NOT_NOUNS,
+    _PHRASES,
+    _RELATIONS,
+    ARRANGEMENT_NOUNS,
+    BOUNDARIES,
+    COLOR_NOUNS,
+    POSITION_WORDS,
+    PRONOUNS,
+    Chunk,
+    NounPhrase,
+    _adjective,
+    _nounish,
+    _plural,
+    _singular,
+)
+from whichone.language.reading.cursor import Cursor
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import known_noun, noun_lemma
-from whichone.language.reading.wordlists import mapping, phrase_table
 from whichone.language.reading.wordlists import words as words_of
 
-ARRANGEMENT_NOUNS = mapping("arrangement_nouns")
-"""Nouns that name an arrangement when an arrangement can stand there ('a stack of books')."""
 
-POSITION_WORDS = mapping("position_words")
-
-DETERMINERS = frozenset({"a", "an", "the", "another", "each", "every", "its", "their", "his", "her"})
-ONE_PRONOUN_BEFORE = frozenset({"a", "an", "the", "each", "every", "another", "which", "this", "that", "any"})
-PRONOUNS = {"it": 1, "its": 1, "itself": 1, "they": 2, "them": 2, "their": 2, "themselves": 2}
-BOUNDARIES = frozenset({",", ";", ":", "and", "while", "but", "whereas", "then"})
-CONTAINERS = frozenset(
-    {"bowl", "cup", "mug", "glass", "box", "basket", "pot", "pan", "jar", "carton", "can", "bottle", "bag",
-     "crate", "bucket", "vase", "drawer", "case", "tin", "container", "dish"}
-)  # fmt: skip
-_TENS = frozenset({"twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"})
-PARTS_OF_THINGS = frozenset(
-    {"handle", "spout", "stem", "label", "sticker", "picture", "crack", "chip", "logo", "hole", "button",
-     "strap"}
-)
-"""What 'a cup with a handle' has as part of itself, not beside or inside it."""
-COVERS = frozenset({"lid", "cover", "cap", "napkin", "cloth"})
-COLOR_NOUNS = frozenset({"orange", "lime", "olive", "mint", "lemon", "plum", "cream", "chocolate"})
-"""Colour words that also name a thing; at the end of a noun phrase they are the thing."""
-
-
-@lru_cache(maxsize=4096)
-def parse_number(text: str) -> int | None:
-    """The number that number words (or digits) give, or None; `number-parser`, cached."""
-    value = _parse_number(text)
-    return int(value) if isinstance(value, int | float) else None
-
-
-@dataclass
-class NounPhrase:
-    """'twenty identical red blocks': count 20, attrs {color: red}, head 'block'."""
-
-    count: int | None = None
-    definite: bool = False
-    vague: bool = False
-    head: str | None = None
-    plural: bool = False
-    one: bool = False  # "a red one": the head is to be borrowed
-    attrs: dict[str, str] = field(default_factory=dict)
-    different: list[str] = field(default_factory=list)
-    kinds: list[str] = field(default_factory=list)  # adjectives read by their ending only
-    each: bool = False
-    unknown: list[str] = field(default_factory=list)  # adjectives the reader has no attribute for
-    bare: bool = False  # no determiner and no count: "bowl, three lemons" (one bowl)
-    partitive: Chunk | None = None  # "two of them", "one of the cups"
-    contents: NounPhrase | None = None  # "a cup of coffee"
-    position: str | None = None  # "the bottom layer", "the left stack"
-    arrangement: str | None = None  # "a stack of three books": stack (head books)
-    units: int | None = None  # "two stacks of books": 2
-    rows: int | None = None
-    columns: int | None = None
-
-
-@dataclass
-class Chunk:
-    """One piece of a clause; `kind` says which fields matter."""
-
-    kind: str  # np pron rel arr pos dir adj diff hold with boundary other table base alt start
-    start: int
-    end: int
-    word: str = ""
-    np: NounPhrase | None = None
-    rows: int | None = None
-    columns: int | None = None
-    count: int | None = None
-    key: str = ""
-    value: str = ""
-    target: Chunk | None = None
-    values: tuple[str, ...] = ()  # "alternating short and tall": short, tall
-
-
-class Chunker:
+class Chunker(Cursor):
     """Cuts one sentence's tokens into chunks, left to right."""
 
-    def __init__(self, toks: list[Token]) -> None:
-        self.t = toks
-        self.i = 0
-        self.out: list[Chunk] = []
-
-    # -- small helpers ----------------------------------------------------------------------
-    def word(self, k: int = 0) -> str:
-        j = self.i + k
-        return self.t[j].text if 0 <= j < len(self.t) else ""
-
-    def at(self, *words: str) -> bool:
-        return all(self.word(k) == x for k, x in enumerate(words))
-
-    def token(self, k: int = 0) -> Token | None:
-        j = self.i + k
-        return self.t[j] if 0 <= j < len(self.t) else None
-
-    def nounish(self, k: int = 0) -> bool:
-        """Whether the word `k` ahead can be (part of) a noun: by the word lists, then by its tag.
-
-        The parser's verbs, adverbs and adjectives are not nouns ("thick", "deep",
-        "gleaming"), unless WordNet knows the word as a noun and the parser made it the
-        head of a noun phrase's modifier arc (a compound or an object).
-        """
-        token = self.token(k)
-        if token is None or not _nounish(token.text):
-            return False
-        if token.pos in ("NOUN", "PROPN", "NUM", "X", ""):
-            return True
-        if token.pos == "ADJ" and token.text in COLOR_NOUNS:
-            return True
-        before, after = self.token(k - 1), self.token(k + 1)
-        if token.pos == "VERB" and before is not None and before.pos in ("NUM", "DET") and after is not None \
-                and after.pos in ("NOUN", "PROPN") and known_noun(token.text):  # fmt: skip
-            return True  # "sixteen shot glasses": a noun the tagger took for a verb
-        return token.pos in ("ADJ", "VERB") and token.dep in _NOUN_ARCS and known_noun(token.text) \
-            and token.tag not in ("VBG", "VBD", "JJR", "JJS")
-
-    def compound(self) -> bool:
-        """Whether this word and the next are one noun in WordNet ('watering can'), colours aside."""
-        token, following = self.token(), self.token(1)
-        if token is None or following is None or not token.text.isalpha() or not following.text.isalpha():
-            return False
-        said = w.attribute_of(token.text)
-        if said is not None and said[0] != "material":
-            return False  # "small white" is a butterfly, but here a size and a colour
-        if not _nounish(token.text) or not _nounish(following.text):
-            return False
-        return known_noun(following.text) and known_noun(f"{token.text} {following.text}")
-
-    def plural(self, k: int = 0) -> bool:
-        """Whether the word `k` ahead is a plural noun: the parser's tag, else the spelling rules."""
-        token = self.token(k)
-        return token is not None and _plural(token, token.text)
-
-    def emit(self, kind: str, n: int, **fields: object) -> Chunk:
-        chunk = Chunk(kind, self.t[self.i].start, self.t[self.i + n - 1].end, **fields)  # type: ignore[arg-type]
-        self.out.append(chunk)
-        self.i += n
-        return chunk
-
-    def number(self, k: int = 0) -> tuple[int, int] | None:
-        """(value, tokens used) of a number starting `k` tokens ahead, or None."""
-        j = self.i + k
-        if j >= len(self.t):
-            return None
-        first = self.t[j].text
-        if first.isdigit():
-            return int(first), 1
-        if first == "one" and (
-            j > 0 and (self.t[j - 1].text in ONE_PRONOUN_BEFORE or _adjective(self.t[j - 1].text))
-        ):
-            return None
-        if first in ("a", "an") and j + 1 < len(self.t) and self.t[j + 1].text == "dozen":
-            return 12, 2
-        if first == "half" and [x.text for x in self.t[j + 1 : j + 3]] == ["a", "dozen"]:
-            return 6, 3
-        if parse_number(first) is None or first in ("a", "an"):
-            return None
-        end = j + 1
-        while end < len(self.t):
-            nxt = self.t[end].text
-            if nxt == "and" and end + 1 < len(self.t) and parse_number(self.t[end + 1].text) is not None:
-                end += 2
-            elif parse_number(nxt) is not None and nxt not in ("a", "an") and not nxt.isdigit() and (
-                nxt != "one" or self.t[end - 1].text in _TENS
-            ):
-                end += 1
-            else:
-                break
-        value = parse_number(" ".join(x.text for x in self.t[j:end]))
-        if value is None:
-            return None
-        if end < len(self.t) and self.t[end].text in ("dozen", "dozens"):
-            return int(value) * 12, end - j + 1
-        return int(value), end - j
-
-    # -- the chunker ------------------------------------------------------------------------
     def run(self) -> list[Chunk]:
         while self.i < len(self.t):
             if not (self.phrase() or self.noun_phrase()):
@@ -290,16 +130,6 @@ class Chunker:
         if kind == "grid" and rows is None and columns is None:
             chunk.count = None
         return True
-
-    def dimensions(self, k: int) -> tuple[int, int, int] | None:
-        """(first, second, tokens) of 'three by three' starting `k` tokens ahead."""
-        a = self.number(k)
-        if a is None or self.word(k + a[1]) not in ("by", "x"):
-            return None
-        b = self.number(k + a[1] + 1)
-        if b is None:
-            return None
-        return a[0], b[0], a[1] + 1 + b[1]
 
     def single(self) -> None:
         word = self.word()
@@ -579,57 +409,6 @@ class Chunker:
             np.each = True  # "four plates in each": so many in each of the groups just named
             self.i += 2
         self.out[-1].end = self.t[self.i - 1].end
-
-
-_NOUN_ARCS = frozenset({"pobj", "dobj", "compound", "nsubj", "appos", "conj"})
-_NOT_ATTRIBUTES = frozenset({"more", "other", "only", "whole", "such", "few", "many", "several", "next", "last",
-                             "own", "same", "single", "extra", "additional", "further", "remaining"})
-
-
-def _plural(token: Token | None, word: str) -> bool:
-    if token is None or token.text != word or token.pos not in ("NOUN", "PROPN"):
-        return w.is_plural(word)
-    return token.plural_noun or (token.tag not in ("NN", "NNP") and w.is_plural(word))
-
-
-def _singular(token: Token | None, word: str) -> str:
-    """The singular of a head noun: the parser's lemma of a plural ('knives' -> 'knife'); a
-    singular stays as written ('atlas'); the spelling rules where the parser gave no noun."""
-    if token is None or token.text != word or token.pos not in ("NOUN", "PROPN"):
-        return w.singular(word)
-    if token.plural_noun:
-        lemma = token.lemma if token.lemma and token.lemma.isalpha() else w.singular(word)
-        lemma = noun_lemma(word, lemma)
-        return lemma
-    return noun_lemma(word, word) if word.endswith("s") else word  # "kiwis" tagged singular
-
-
-def _adjective(word: str) -> tuple[str, str] | None:
-    return w.attribute_of(word)
-
-
-_NOT_NOUNS = (
-    w.FILLERS | w.HOLD_VERBS | w.SAMENESS | w.DIFFERENCE | BOUNDARIES
-    | frozenset({"of", "with", "a", "an", "the", "by", "from", "to", "at", "for", "each", "every", "all",
-                 "both",
-                 "other", "others", "rest", "remaining", "alternating", "starting", "one", "ones", "is", "not",
-                 "no", "than", "its", "their", "them", "it", "they", "side", "own", "some", "single"})
-)  # fmt: skip
-
-
-def _nounish(word: str) -> bool:
-    return (
-        bool(word) and word.isalpha() and word not in _NOT_NOUNS and word not in _RELATIONS
-        and word not in PRONOUNS and word not in POSITION_WORDS
-    )  # fmt: skip
-
-
-_RELATIONS = mapping("relations")
-
-_PHRASES: list[tuple[tuple[str, ...], str, dict[str, object]]] = sorted(
-    ((tuple(phrase.split()), kind, fields) for kind, fields, phrase in phrase_table()),
-    key=lambda item: -len(item[0]),
-)
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

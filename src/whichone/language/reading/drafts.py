@@ -16,7 +16,7 @@ from typing import get_args
 
 from whichone.errors import ContradictionError, DescriptionError
 from whichone.language.reading import words as w
-from whichone.language.reading.chunks import NounPhrase
+from whichone.language.reading.chunk_types import NounPhrase
 from whichone.language.reading.groups import MAX_COUNT, GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
 
 _START = frozenset({"bottom", "left", "front", "first", "front-left"})

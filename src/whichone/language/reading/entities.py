@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from whichone.language.reading import words as w
-from whichone.language.reading.chunks import Chunk, NounPhrase
+from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
 
 

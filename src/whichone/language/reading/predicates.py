@@ -5,7 +5,7 @@ supplies the subject, reference and clause rules these call."""
 from __future__ import annotations
 
 from whichone.language.reading import words as w
-from whichone.language.reading.chunks import CONTAINERS, COVERS, PARTS_OF_THINGS, Chunk, NounPhrase
+from whichone.language.reading.chunk_types import CONTAINERS, COVERS, PARTS_OF_THINGS, Chunk, NounPhrase
 from whichone.language.reading.drafts import Book, Draft
 from whichone.language.reading.entities import (
     Entity,

@@ -17,11 +17,8 @@ from dataclasses import replace
 
 from whichone.errors import DescriptionError
 from whichone.language.reading import words as w
-from whichone.language.reading.chunks import (
-    Chunk,
-    NounPhrase,
-    chunk_sentence,
-)
+from whichone.language.reading.chunk_types import Chunk, NounPhrase
+from whichone.language.reading.chunks import chunk_sentence
 from whichone.language.reading.drafts import Book, Draft, Part, finish
 from whichone.language.reading.english import MESSAGE, check_english
 from whichone.language.reading.entities import (
