@@ -136,3 +136,7 @@ _PHRASES: list[tuple[tuple[str, ...], str, dict[str, object]]] = sorted(
     ((tuple(phrase.split()), kind, fields) for kind, fields, phrase in phrase_table()),
     key=lambda item: -len(item[0]),
 )
+PHRASES_BY_FIRST: dict[str, list[tuple[tuple[str, ...], str, dict[str, object]]]] = {}
+"""The fixed phrases by their first word, longest first: only those can start at a word."""
+for _phrase in _PHRASES:
+    PHRASES_BY_FIRST.setdefault(_phrase[0][0], []).append(_phrase)

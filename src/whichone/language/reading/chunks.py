@@ -15,11 +15,11 @@ from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import (
     _NOT_ATTRIBUTES,
     _NOT_NOUNS,
-    _PHRASES,
     _RELATIONS,
     ARRANGEMENT_NOUNS,
     BOUNDARIES,
     COLOR_NOUNS,
+    PHRASES_BY_FIRST,
     POSITION_WORDS,
     PRONOUNS,
     Chunk,
@@ -52,7 +52,7 @@ class Chunker(Cursor):
             return True  # ", 2 rows of 6"
         if self.alternation() or self.start_value():
             return True
-        for words, kind, fields in _PHRASES:
+        for words, kind, fields in PHRASES_BY_FIRST.get(self.word(), ()):
             if self.at(*words):
                 if kind == "rel_pron":
                     chunk = self.emit("rel", len(words), word=str(fields["rel"]))
