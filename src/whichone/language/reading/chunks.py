@@ -164,7 +164,7 @@ class Chunker(Cursor):
         np = NounPhrase()
         k = 0
         word = self.word()
-        if word in ("the", "its", "their"):
+        if word in ("the", "its", "their", "my", "his", "her", "our", "your"):
             np.definite, k = True, 1
             if self.word(1) in ("other", "others", "rest", "remaining"):
                 return False
