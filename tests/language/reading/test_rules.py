@@ -417,3 +417,14 @@ def test_alternating_from_the_right_and_unsaid_start() -> None:
     unsaid = read("Four cups stand in a row, alternating red and blue.")
     assert sorted(str(c.attributes["color"]) for c in unsaid.scene.objects) == ["blue", "blue", "red", "red"]
     assert "attr:color" in unsaid.assumed_features
+
+
+def test_the_blue_one_of_a_group_takes_what_is_said_of_it() -> None:
+    reading = read("Two lunchboxes lie on the table. The blue one is open. The red one is closed.")
+    said = sorted((str(o.attributes.get("color")), str(o.attributes.get("state"))) for o in reading.scene.objects)
+    assert said == [("blue", "open"), ("red", "closed")]
+
+
+def test_a_count_larger_than_the_group_is_not_a_part_of_it() -> None:
+    reading = read("Three teacups stand in a row, all white. There were six, but the dog got one.")
+    assert [o.category for o in reading.scene.objects].count("teacup") == 3

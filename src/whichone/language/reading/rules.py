@@ -281,7 +281,7 @@ class _Reading(Predicates):
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
         if np.one and np.definite:
-            return None  # "the right one": one object of a group, which the rules cannot pick
+            return self.the_one(np, span)  # "the blue one is open"; "the right one": None
         if np.head is None or np.one:
             focus = self.focus()
             if focus is None:
@@ -297,6 +297,8 @@ class _Reading(Predicates):
                     return self._ref(Entity([focus], self.book.add_part(focus, part)))
                 if np.count is None and not np.definite:
                     return None  # bare adjectives: a predicate, not a subject
+                if np.count is not None and focus.count is not None and np.count > focus.count:
+                    return None  # "three teacups ... there were six": not some of the teacups
                 index = self.book.add_part(focus, Part(count=np.count, attrs=dict(np.attrs), span=span))
                 return self._ref(Entity([focus], index))
         if np.arrangement and np.head in ("layer", "stack", "tower", "row", "line", "pile", "base") \
@@ -334,6 +336,22 @@ class _Reading(Predicates):
             self.book.unread.append(f"{self.book.phrase(span)} (a {why}, not a thing on the table)")
             return None
         return self._ref(Entity(self.book.new_groups(np, span)))
+
+    def the_one(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'The blue one' of a group: the part already said to be blue, or a new part of one
+        object that is; None for 'the right one' (which one, the rules cannot pick)."""
+        focus = self.focus()
+        many = [d for d in reversed(self.book.drafts) if d.count and d.count > 1 and not d.dropped]
+        group = focus if focus is not None and focus.count and focus.count > 1 else next(iter(many), None)
+        if not np.attrs or np.plural or group is None or not group.count:
+            return None
+        for index, part in enumerate(group.parts):
+            if part.count == 1 and all(part.attrs.get(k) == v for k, v in np.attrs.items()):
+                return self._ref(Entity([group], index))
+        if sum(p.count or 0 for p in group.parts) >= group.count or any(k in group.attrs for k in np.attrs):
+            return None
+        part = Part(count=1, attrs=dict(np.attrs), span=span)
+        return self._ref(Entity([group], self.book.add_part(group, part)))
 
     def _ref(self, entity: Entity) -> Entity:
         self.refs.append(entity)
