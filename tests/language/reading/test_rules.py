@@ -421,7 +421,8 @@ def test_alternating_from_the_right_and_unsaid_start() -> None:
 
 def test_the_blue_one_of_a_group_takes_what_is_said_of_it() -> None:
     reading = read("Two lunchboxes lie on the table. The blue one is open. The red one is closed.")
-    said = sorted((str(o.attributes.get("color")), str(o.attributes.get("state"))) for o in reading.scene.objects)
+    said = sorted((str(o.attributes.get("color")), str(o.attributes.get("state")))
+                  for o in reading.scene.objects)
     assert said == [("blue", "open"), ("red", "closed")]
 
 
