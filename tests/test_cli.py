@@ -112,3 +112,27 @@ def test_dot_export(tmp_path: Path) -> None:
     result = run("plan", str(EXAMPLES / "snack-table.yaml"), "--request-index", "0", "--dot", str(out))
     assert result.returncode == 0, result.stderr
     assert "toothbrush-1" in out.read_text()
+
+
+def test_text_json_carries_a_reading_summary() -> None:
+    result = run("plan", "--description", "two forks and a spon on teh plate, gleaming in the sun",
+                 "--request", "the spoon", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    reading = json.loads(result.stdout)["reading"]
+    assert reading["objects"] == 4
+    assert "'spon' read as 'spoon'" in reading["corrections"]
+    assert any("gleaming" in u for u in reading["unread"])
+    assert isinstance(reading["assumptions"], list)
+
+
+def test_a_description_not_in_english_is_refused_with_exit_code_2() -> None:
+    result = run("plan", "--description", "deux pommes rouges et une poire verte", "--request", "une pomme")
+    assert result.returncode == 2
+    assert "descriptions must be in English" in result.stderr + result.stdout
+    assert "Traceback" not in result.stderr
+
+
+def test_a_count_past_the_limit_is_an_input_error_naming_it() -> None:
+    result = run("plan", "--description", "Seven hundred cups stand in a row.", "--request", "a cup")
+    assert result.returncode == 2
+    assert "700" in result.stderr + result.stdout and "Traceback" not in result.stderr
