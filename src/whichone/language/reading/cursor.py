@@ -59,8 +59,9 @@ class Cursor:
         return token.pos in ("ADJ", "VERB") and token.dep in _NOUN_ARCS and known_noun(token.text) \
             and token.tag not in ("VBG", "VBD", "JJR", "JJS")
 
-    def compound(self) -> bool:
-        """Whether this word and the next are one noun in WordNet ('watering can'), colours aside."""
+    def compound(self, closed: bool = False) -> bool:
+        """Whether this word and the next are one noun in WordNet ('watering can'), colours aside;
+        `closed`: one noun written as one word ('tooth brush' is 'toothbrush')."""
         token, following = self.token(), self.token(1)
         if token is None or following is None or not token.text.isalpha() or not following.text.isalpha():
             return False
@@ -69,7 +70,10 @@ class Cursor:
             return False  # "small white" is a butterfly, but here a size and a colour
         if not _nounish(token.text) or not _nounish(following.text):
             return False
-        return known_noun(following.text) and known_noun(f"{token.text} {following.text}")
+        spaced = known_noun(following.text) and known_noun(f"{token.text} {following.text}")
+        if closed:
+            return not spaced and known_noun(following.text) and known_noun(token.text + following.text)
+        return spaced
 
     def plural(self, k: int = 0) -> bool:
         """Whether the word `k` ahead is a plural noun: the parser's tag, else the spelling rules."""

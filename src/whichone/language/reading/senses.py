@@ -47,6 +47,8 @@ def kind_of(noun: str) -> str:
     listed = _listed(noun) or (_listed(last) if last != noun else None)
     if listed is not None:
         return listed
+    if last in words("household"):
+        return "thing"  # an everyday thing, whatever WordNet's first sense ("wrench": a twist)
     net = wordnet()
     if net is None:
         return "thing"

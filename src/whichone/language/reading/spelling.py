@@ -26,23 +26,23 @@ def _household() -> frozenset[str]:
     return frozenset(words("household") | {plural(x) for x in words("household")})
 
 
-def edits(word: str) -> set[str]:
-    """Every string one edit away from `word`."""
+def edits(word: str) -> list[set[str]]:
+    """The strings one edit away from `word`, by the commonest slip first: two letters swapped
+    ('teh'), a letter left out ('thre'), a letter doubled or added ('stappler'), one changed."""
     splits = [(word[:i], word[i:]) for i in range(len(word) + 1)]
-    out = {a + b[1:] for a, b in splits if b}
-    out |= {a + b[1] + b[0] + b[2:] for a, b in splits if len(b) > 1}
-    out |= {a + c + b[1:] for a, b in splits if b for c in string.ascii_lowercase}
-    out |= {a + c + b for a, b in splits for c in string.ascii_lowercase}
-    out.discard(word)
-    return out
+    swapped = {a + b[1] + b[0] + b[2:] for a, b in splits if len(b) > 1}
+    inserted = {a + c + b for a, b in splits for c in string.ascii_lowercase}
+    deleted = {a + b[1:] for a, b in splits if b}
+    replaced = {a + c + b[1:] for a, b in splits if b for c in string.ascii_lowercase}
+    return [group - {word} for group in (swapped, inserted, deleted, replaced)]
 
 
 def suggestion(word: str) -> str | None:
     """The word `word` was most likely meant to be, or None."""
-    near = edits(word)
-    swapped = {word[:i] + word[i + 1] + word[i] + word[i + 2 :] for i in range(len(word) - 1)} - {word}
-    for candidates in (swapped, near):  # two letters swapped is the commonest slip ('teh')
-        for vocabulary in (_household(), _stop_words() | _reader_words()):
+    groups = edits(word)
+    near = set().union(*groups)
+    for candidates in groups:
+        for vocabulary in (_household(), words("numbers"), _stop_words() | _reader_words()):
             found = sorted(candidates & vocabulary, key=lambda x: (x[0] != word[0], abs(len(x) - len(word)), x))
             if found:
                 return found[0]
