@@ -429,3 +429,9 @@ def test_the_blue_one_of_a_group_takes_what_is_said_of_it() -> None:
 def test_a_count_larger_than_the_group_is_not_a_part_of_it() -> None:
     reading = read("Three teacups stand in a row, all white. There were six, but the dog got one.")
     assert [o.category for o in reading.scene.objects].count("teacup") == 3
+
+
+def test_with_things_inside() -> None:
+    reading = read("A box with four bolts inside stands on the table.")
+    box = of(reading, "box")[0]
+    assert [b.inside for b in of(reading, "bolt")] == [box.id] * 4

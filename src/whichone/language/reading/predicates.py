@@ -302,7 +302,9 @@ class Predicates:
                 k += 1
                 target_chunk = chunks[k]
             target = self.resolve(target_chunk, exclude=objects) if target_chunk else None
-            if target is None:
+            if target is None and target_chunk is None and relation.word == "in" and owner is not None:
+                self.relate(objects, "in", Entity([owner]))  # "a box with four bolts inside"
+            elif target is None:
                 self.unread([relation])
             else:
                 self.relate(objects, relation.word, target)
