@@ -93,3 +93,21 @@ def test_ordinal_predicates() -> None:
     reading = read("Five candles stand in a line. The second and fourth are lit; the others are not.")
     candles = sorted(reading.scene.objects, key=lambda o: o.x)
     assert [c.attributes.get("state") for c in candles] == ["unlit", "lit", "unlit", "lit", "unlit"]
+
+
+def test_without_wordnet_the_lists_still_read_and_refuse(monkeypatch: pytest.MonkeyPatch) -> None:
+    from whichone.language.reading import english, senses, spelling
+
+    for module in (senses, english, spelling):
+        monkeypatch.setattr(module, "wordnet", lambda: None)
+    english.is_english_word.cache_clear()
+    senses.kind_of.cache_clear()
+    try:
+        reading = read("Four cups stand in a row. Two of them are blue and two are green.")
+        assert categories(reading) == {"cup": 4}
+        assert categories(read("A jar of honey and two forks on the table.")) == {"jar": 1, "fork": 2}
+        with pytest.raises(DescriptionError, match="descriptions must be in English"):
+            read("deux pommes rouges et une poire verte")
+    finally:
+        english.is_english_word.cache_clear()
+        senses.kind_of.cache_clear()

@@ -2,7 +2,7 @@
 
 A word is English when it is one of spaCy's English stop words, one of the reader's
 own words, or known to WordNet in any part of speech (through its base form). Less
-than half English words, or no word at all, is refused; so, after reading, is a
+than half English words (without WordNet: less than 30%), or no word at all, is refused; so, after reading, is a
 description in which no object was found.
 """
 
@@ -14,10 +14,13 @@ from whichone.errors import DescriptionError
 from whichone.language.reading import words as w
 from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import wordnet
-from whichone.language.reading.wordlists import words
+from whichone.language.reading.wordlists import mapping, phrase_table, words
 
 MESSAGE = "descriptions must be in English"
 SHARE = 0.5
+SHARE_WITHOUT_WORDNET = 0.3
+"""Without WordNet only stop words and the reader's own words are known: English prose has
+about half stop words, other languages next to none."""
 
 
 @lru_cache(maxsize=1)
@@ -30,7 +33,9 @@ def _stop_words() -> frozenset[str]:
 def _reader_words() -> frozenset[str]:
     return (
         w.COLORS | frozenset(w.SIZE_WORDS) | w.FILLERS | w.HOLD_VERBS | w.VAGUE_COUNTS | w.TABLE_WORDS
-        | words("household") | words("places") | words("measures") | words("people")
+        | words("household") | words("places") | words("measures") | words("people") | words("numbers")
+        | frozenset(mapping("arrangement_nouns")) | frozenset(mapping("position_words"))
+        | frozenset(mapping("relations")) | frozenset(w for _, _, p in phrase_table() for w in p.split())
     )  # fmt: skip
 
 
@@ -54,7 +59,8 @@ def english_share(sentences: list[list[Token]]) -> tuple[int, int]:
 def check_english(description: str, sentences: list[list[Token]]) -> None:
     """`DescriptionError` unless most words of `description` are English."""
     known, total = english_share(sentences)
-    if total == 0 or known < SHARE * total:
+    share = SHARE if wordnet() is not None else SHARE_WITHOUT_WORDNET
+    if total == 0 or known < share * total:
         shown = " ".join(description.split())
         shown = shown if len(shown) <= 60 else shown[:57] + "..."
         raise DescriptionError(f"{MESSAGE}: {known} of {total} words of {shown!r} are English words")

@@ -5,6 +5,7 @@ away (a letter added, dropped, changed, or two swapped): first an everyday thing
 (`_data/household.txt`), then an English stop word or one of the reader's words, then,
 for words of five letters or more, a WordNet noun. A capitalised word inside a sentence
 is a name or a brand and is left as it is, and so is a word with no such neighbour.
+Without WordNet nothing is corrected: a typo cannot be told from a word the lists lack.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from functools import cache
 
 from whichone.language.reading.english import _reader_words, _stop_words, is_english_word
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import known_noun
+from whichone.language.reading.senses import known_noun, wordnet
 from whichone.language.reading.wordlists import words
 from whichone.language.reading.words import plural
 
@@ -58,6 +59,8 @@ def correct(text: str, sentences: Iterable[list[Token]]) -> tuple[str, tuple[str
     """`text` with its typos corrected, and one line per correction ("'spon' read as 'spoon'")."""
     changes: list[tuple[int, int, str]] = []
     notes: list[str] = []
+    if wordnet() is None:
+        return text, ()  # without WordNet a typo cannot be told from a word the lists lack
     for sentence in sentences:
         for index, token in enumerate(sentence):
             word = token.text
