@@ -80,17 +80,17 @@ def test_a_thing_in_a_container_maps_by_either_name() -> None:
     assert dict(map_objects(only_water, written_as_container, wordnet=False).pairs) == {"w": "bottle-1"}
 
 
-def test_drinks_read_apart_map_onto_the_one_object_each() -> None:
+def test_drinks_map_onto_the_one_object_each() -> None:
+    """Each "can of cola" is read as one container with its contents, as the truth writes it."""
     robot, truth, assumed = read(ROOT / "benchmarks" / "scenes" / "drinks.yaml")
     found = map_objects(robot, truth, assumed, wordnet=False)
-    containers = {r: t for r, t in found.pairs.items() if robot.get(r).inside is None}
     assert not found.unmapped
-    for content in robot.objects:
-        if content.inside is not None:  # the container maps where its contents map
-            assert found.pairs[content.inside] == found.pairs[content.id]
-    assert len(set(containers.values())) == len(truth.objects) == 6
-    juice = next(o.id for o in robot.objects if o.category == "juice")
-    assert found.pairs[juice] == "juice-1"  # "juice" (orange) is the truth's "orange juice"
+    assert sorted(found.pairs.values()) == sorted(o.id for o in truth.objects)
+    carton = next(o.id for o in robot.objects if o.category == "carton")
+    assert found.pairs[carton] == "juice-1"  # the carton of orange juice
+    cans = {robot.get(r).attributes.get("contents"): t for r, t in found.pairs.items()
+            if robot.get(r).category == "can"}
+    assert cans == {"cola": "cola-1", "lemonade": "soda-1"}  # paired by what is in them
 
 
 def test_stated_attributes_pair_before_the_layout() -> None:

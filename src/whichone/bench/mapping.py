@@ -74,7 +74,7 @@ def lemma(phrase: str, wordnet: WordNet | None = None) -> str:
 
 def _singular(word: str, wordnet: WordNet | None) -> str:
     if wordnet is not None:
-        base = wordnet.base_form(word)
+        base = wordnet.singular_form(word)
         if base:
             return base
     if len(word) > 4 and word.endswith("ies"):

@@ -179,6 +179,18 @@ class WordNet:
             return tuple(Sense(str(s.name()), str(s.lexname())) for s in found)
 
     def base_form(self, word: str) -> str | None:
+        """WordNet's base form of a noun ('knives' -> 'knife', 'atlas' -> 'atlas'), or None."""
+        with self._lock:
+            found = self._reader.morphy("_".join(word.lower().split()), "n")
+            return None if found is None else str(found).replace("_", " ")
+
+    def known_word(self, word: str) -> bool:
+        """Whether `word` (any inflection) is a WordNet word in any part of speech."""
+        key = "_".join(word.lower().split())
+        with self._lock:
+            return any(self._reader.morphy(key, pos) is not None for pos in ("n", "v", "a", "r"))
+
+    def singular_form(self, word: str) -> str | None:
         """The noun's base form by WordNet's morphology, preferring a form other than the word
         ('plums' -> 'plum', 'glasses' -> 'glass', 'teeth' -> 'tooth': morphy alone keeps
         'glasses', itself a noun), or None if WordNet knows no such noun."""

@@ -14,10 +14,10 @@ from dataclasses import dataclass, field
 from itertools import pairwise
 from typing import get_args
 
-from whichone.errors import ContradictionError
-from whichone.language import scene_words as w
-from whichone.language.chunks import NounPhrase
-from whichone.language.groups import GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
+from whichone.errors import ContradictionError, DescriptionError
+from whichone.language.reading import words as w
+from whichone.language.reading.chunk_types import NounPhrase
+from whichone.language.reading.groups import MAX_COUNT, GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
 
 _START = frozenset({"bottom", "left", "front", "first", "front-left"})
 _END = frozenset({"top", "right", "back", "last", "back-right"})
@@ -65,6 +65,9 @@ class Draft:
     dropped: bool = False
     in_part: Part | None = None  # it is inside the objects of this part of its container group
     alternating: tuple[str, tuple[str, ...]] | None = None  # "alternating short and tall": size, values
+    indexed: dict[int, dict[str, str]] = field(default_factory=dict)  # "the second is lit": 2 -> state lit
+    rest_attrs: dict[str, str] = field(default_factory=dict)  # "the others are unlit"
+    one_by_default: bool = False  # "bowl" or "the cutlery": one object, unless its parts are listed
     alternation_start: bool = False  # which value comes first was said ("starting with a short one")
 
 
@@ -99,8 +102,8 @@ class Book:
             if np.arrangement:
                 draft.arrangement, draft.arrangement_said = np.arrangement, True
                 draft.rows, draft.columns = np.rows, np.columns
-            if np.definite and count is None and not np.plural:
-                draft.count = 1
+            if count is None and not np.plural and not np.vague and (np.definite or np.bare):
+                draft.count, draft.one_by_default = 1, True
             if np.vague:
                 draft.dropped = True
             self.drafts.append(draft)
@@ -115,7 +118,7 @@ class Book:
 
     def contents(self, np: NounPhrase, container: Draft, span: tuple[int, int]) -> Draft:
         """A draft for what 'a pot of soup' holds, inside its container."""
-        inside = Draft(f"g{len(self.drafts) + 1}", np.head, 1, span, attrs=dict(np.attrs))
+        inside = Draft(f"g{len(self.drafts) + 1}", np.head, np.count or 1, span, attrs=dict(np.attrs))
         inside.relations.append(("in", container))
         self.drafts.append(inside)
         return inside
@@ -149,6 +152,8 @@ class Book:
 def finish(book: Book) -> list[ObjectGroup]:
     """The groups of a finished reading; `ContradictionError` when a group's numbers clash."""
     for draft in book.drafts:
+        if draft.one_by_default and draft.parts:
+            draft.count = None  # "Cutlery lies in three rows: three forks, ...": its parts say how many
         if draft.alternating is not None and not draft.dropped:
             _alternate(book, draft)
     for draft in list(book.drafts):
@@ -279,7 +284,7 @@ def _said_in_order(draft: Draft) -> bool:
     if draft.direction is not None or len(draft.parts) <= 1:
         return True
     if (
-        draft.arrangement in (None, "row")
+        draft.arrangement in (None, "row", "stack", "pile", "column")
         and all(p.listed for p in draft.parts)
         and sum(p.count or 0 for p in draft.parts) == draft.count
     ):
@@ -291,6 +296,9 @@ def _said_in_order(draft: Draft) -> bool:
 
 def _group(book: Book, draft: Draft, kept: list[Draft]) -> ObjectGroup:
     count = draft.count or 1
+    if count > MAX_COUNT:
+        raise DescriptionError(f"{_phrase(book, draft)!r}: {count} objects in one group is more than the "
+                               f"reader takes (at most {MAX_COUNT})")  # fmt: skip
     category = draft.category or "object"
     arrangement = draft.arrangement
     parts = _ordered(draft)
@@ -353,6 +361,15 @@ def _layer_shape(part: Part) -> Layer:
 
 def _attributes(draft: Draft, parts: list[Part]) -> list[GroupAttribute]:
     out: list[GroupAttribute] = []
+    if (draft.indexed or draft.rest_attrs) and not parts and draft.count:
+        keys = list(dict.fromkeys([*(k for said in draft.indexed.values() for k in said), *draft.rest_attrs]))
+        for key in keys:
+            values = [
+                draft.indexed.get(i + 1, {}).get(key) or draft.rest_attrs.get(key) or draft.attrs.get(key, "")
+                for i in range(draft.count)
+            ]
+            out.append(GroupAttribute(name=key, values=values))
+        draft.attrs = {k: v for k, v in draft.attrs.items() if k not in keys}
     part_keys = [k for p in parts for k in p.attrs]
     keys = list(dict.fromkeys([*draft.attrs, *part_keys]))
     in_order = _said_in_order(draft)

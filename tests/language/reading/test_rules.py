@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from whichone.errors import ContradictionError
+from whichone.errors import ContradictionError, DescriptionError
 from whichone.features.levels import cluster_levels
 from whichone.features.values import FeatureContext
 from whichone.language.reading import ReadScene, make_reader
@@ -353,9 +353,10 @@ def test_with_something_nowhere_is_unread() -> None:
     assert any("handle" in u for u in reading.unread)
 
 
-def test_empty_description_reads_nothing() -> None:
-    reading = read("   ")
-    assert reading.scene.objects == () and reading.unread == ()
+@pytest.mark.parametrize("text", ["   ", "Quickly now, alternating madly!"])
+def test_a_description_with_no_object_is_refused(text: str) -> None:
+    with pytest.raises(DescriptionError, match="descriptions must be in English"):
+        read(text)
 
 
 # --- lists that give the order ---------------------------------------------------------------
@@ -416,3 +417,21 @@ def test_alternating_from_the_right_and_unsaid_start() -> None:
     unsaid = read("Four cups stand in a row, alternating red and blue.")
     assert sorted(str(c.attributes["color"]) for c in unsaid.scene.objects) == ["blue", "blue", "red", "red"]
     assert "attr:color" in unsaid.assumed_features
+
+
+def test_the_blue_one_of_a_group_takes_what_is_said_of_it() -> None:
+    reading = read("Two lunchboxes lie on the table. The blue one is open. The red one is closed.")
+    said = sorted((str(o.attributes.get("color")), str(o.attributes.get("state")))
+                  for o in reading.scene.objects)
+    assert said == [("blue", "open"), ("red", "closed")]
+
+
+def test_a_count_larger_than_the_group_is_not_a_part_of_it() -> None:
+    reading = read("Three teacups stand in a row, all white. There were six, but the dog got one.")
+    assert [o.category for o in reading.scene.objects].count("teacup") == 3
+
+
+def test_with_things_inside() -> None:
+    reading = read("A box with four bolts inside stands on the table.")
+    box = of(reading, "box")[0]
+    assert [b.inside for b in of(reading, "bolt")] == [box.id] * 4

@@ -1,0 +1,425 @@
+"""Tokens and chunks: a scene description cut into the pieces the rules reader interprets.
+
+A chunk is a noun phrase ("twenty identical red blocks", "a stack of three books"), a
+relation ("on top of", "to their right"), an arrangement ("in a row", "in a two by two
+square"), a position ("at the bottom"), a direction ("from left to right"), a pronoun, a
+clause boundary, or a word nothing here knows (kept, so the reader can say it did not
+read it). Number words become numbers with `number-parser`; "a dozen", "a pair of",
+"a couple of" are handled here, since it does not know them. Every chunk keeps its
+character span in the description, for messages.
+"""
+
+from __future__ import annotations
+
+from whichone.language.reading import words as w
+from whichone.language.reading.chunk_types import (
+    _NOT_ATTRIBUTES,
+    _NOT_NOUNS,
+    _RELATIONS,
+    ARRANGEMENT_NOUNS,
+    BOUNDARIES,
+    COLOR_NOUNS,
+    PHRASES_BY_FIRST,
+    POSITION_WORDS,
+    PRONOUNS,
+    Chunk,
+    NounPhrase,
+    _adjective,
+    _nounish,
+    _plural,
+    _singular,
+)
+from whichone.language.reading.cursor import Cursor
+from whichone.language.reading.parse import Token
+from whichone.language.reading.wordlists import words as words_of
+
+
+class Chunker(Cursor):
+    """Cuts one sentence's tokens into chunks, left to right."""
+
+    def run(self) -> list[Chunk]:
+        while self.i < len(self.t):
+            if not (self.phrase() or self.noun_phrase()):
+                self.single()
+        return self.out
+
+    def phrase(self) -> bool:
+        """Fixed multi-word phrases: relations, arrangements, positions, directions."""
+        if self.word() in ("in", "into", "as", "within") and self.arrangement_after(1):
+            return True
+        if (n := self.number()) is not None and self.word(n[1]) in ("rows", "columns", "lines", "layers") \
+                and self.word(n[1] + 1) == "of" and self.arrangement_after(0):  # fmt: skip
+            return True  # ", 2 rows of 6"
+        if self.alternation() or self.start_value():
+            return True
+        for words, kind, fields in PHRASES_BY_FIRST.get(self.word(), ()):
+            if self.at(*words):
+                if kind == "rel_pron":
+                    chunk = self.emit("rel", len(words), word=str(fields["rel"]))
+                    chunk.target = Chunk("pron", chunk.start, chunk.end, word=words[1])
+                else:
+                    self.emit(kind, len(words), **fields)
+                return True
+        dims = self.dimensions(0)
+        if dims and self.word(dims[2]) not in ARRANGEMENT_NOUNS and not self.word(dims[2]).isalpha():
+            self.emit("arr", dims[2], word="grid", rows=dims[1], columns=dims[0])
+            return True
+        if self.word() in w.FILLERS and self.word(1) in ("a", "an") and self.arrangement_after(1):
+            return True
+        if self.word() in ("with",) and self.word(1) in ("a", "an") and self.word(2) == "base":
+            self.i += 1  # "with a base of nine": the base chunk follows
+            return False
+        return False
+
+    def alternation(self) -> bool:
+        """'alternating short and tall', 'alternating between red and blue ones'."""
+        if self.word() != "alternating":
+            return False
+        k = 2 if self.word(1) == "between" else 1
+        first, second = _adjective(self.word(k)), _adjective(self.word(k + 2))
+        if first is None or second is None or first[0] != second[0] or self.word(k + 1) not in ("and", "or"):
+            return False
+        n = k + 3 + (self.word(k + 3) == "ones")
+        self.emit("alt", n, word="alternating", key=first[0], values=(first[1], second[1]))
+        return True
+
+    def start_value(self) -> bool:
+        """'starting with a short one', 'beginning with red': which value of an alternation comes first."""
+        if self.word() not in ("starting", "beginning") or self.word(1) != "with":
+            return False
+        k = 3 if self.word(2) in ("a", "an", "the") else 2
+        value = _adjective(self.word(k))
+        if value is None:
+            return False
+        n = k + 1 + (self.word(k + 1) == "one" or self.nounish(k + 1))
+        self.emit("start", n, word="starting", key=value[0], values=(value[1],))
+        return True
+
+    def arrangement_after(self, skip: int) -> bool:
+        """'in a row', 'in two rows of six', 'in a 2 by 2 square'; consumes from here if so."""
+        k = skip
+        units = None
+        if self.word(k) in ("a", "an", "one", "the", "its", "their"):
+            k += 1
+        dims = self.dimensions(k)
+        if dims:
+            k += dims[2]
+        elif (n := self.number(k)) is not None:
+            units, used = n
+            k += used
+        noun = self.word(k)
+        if noun not in ARRANGEMENT_NOUNS or ARRANGEMENT_NOUNS[noun] in ("layer", "base"):
+            return False
+        if self.word(k + 1) == "of":  # "two rows of six" is an arrangement; "a square of nine plums" is not
+            n = self.number(k + 2)
+            if n is None or self.nounish(k + 2 + n[1]):
+                return False
+        kind = ARRANGEMENT_NOUNS[noun]
+        if noun == "tray" and not dims:
+            return False  # "in a tray": the tray is an object
+        rows = columns = None
+        if dims:
+            columns, rows = dims[0], dims[1]
+        end = k + 1
+        if self.word(end) == "of" and (n := self.number(end + 1)) is not None:  # "two rows of six"
+            columns = n[0]
+            end += 1 + n[1]
+        if kind == "row" and units and units > 1:
+            kind, rows = "grid", units
+        chunk = self.emit("arr", end, word=kind, rows=rows, columns=columns, count=units)
+        if kind == "grid" and rows is None and columns is None:
+            chunk.count = None
+        return True
+
+    def single(self) -> None:
+        word = self.word()
+        if word in BOUNDARIES:
+            self.emit("boundary", 1, word=word)
+        elif word in PRONOUNS:
+            self.emit("pron", 1, word=word)
+        elif word in w.HOLD_VERBS:
+            self.emit("hold", 1, word=word)
+        elif word == "with":
+            self.emit("with", 1, word=word)
+        elif word in w.FILLERS or word in ("of", "a", "an", "one", "all", "both", "each", "every"):
+            if word in ("all", "both", "each", "every"):
+                self.emit("each", 1, word=word)
+            else:
+                self.emit("filler", 1, word=word)
+        elif word in w.SAMENESS:
+            self.emit("same", 1, word=word)
+        elif word in w.DIFFERENCE and self.word(1) in w.ATTRIBUTE_NOUNS:
+            self.emit("diff", 2, key=w.ATTRIBUTE_NOUNS[self.word(1)])
+        elif (attribute := _adjective(word)) is not None:
+            self.emit("adj", 1, key=attribute[0], value=attribute[1])
+        elif word in _RELATIONS:
+            self.emit("rel", 1, word=_RELATIONS[word])
+        elif word in POSITION_WORDS and word not in ("first", "second", "third", "next", "last"):
+            self.emit("pos", 1, word=POSITION_WORDS[word])
+        else:
+            self.emit("other", 1, word=word)
+
+    def noun_phrase(self) -> bool:
+        start = self.i
+        np = NounPhrase()
+        k = 0
+        word = self.word()
+        if word in ("the", "its", "their", "my", "his", "her", "our", "your"):
+            np.definite, k = True, 1
+            if self.word(1) in ("other", "others", "rest", "remaining"):
+                return False
+            if (n := self.number(1)) is not None and not self.dimensions(1):
+                np.count, k = n[0], 1 + n[1]
+        elif word in ("a", "an") and self.word(1) in ("pair", "couple") and self.word(2) == "of":
+            np.count, k = 2, 3
+        elif word in ("left", "right", "front", "back", "top", "bottom", "middle") and self.i == 0 \
+                and self.word(1) in ARRANGEMENT_NOUNS:  # "Left tower, from the bottom up: ..."
+            np.definite, k = True, 0
+        elif word in ("a", "an", "another", "single") and self.number() is None:
+            np.count, k = 1, 1
+        elif (n := self.number()) is not None and not self.dimensions(0):
+            np.count, k = n
+            if self.word(k) in ("single", "more", "other", "additional", "further", "extra"):
+                k += 1  # "two more cups" are two cups
+        elif word in w.VAGUE_COUNTS or word == "some" or (word == "a" and self.word(1) == "few"):
+            np.vague, k = True, (2 if word == "a" else 1)
+        elif word in ("each", "every") and self.word(1) not in ("other",):
+            np.each, k = True, 1
+        elif self.dimensions(0) and self.word(self.dimensions(0)[2]) in ARRANGEMENT_NOUNS:  # type: ignore[index]
+            k = 0
+        elif not (self.word().isalpha() and (self._bare_noun_ok() or _adjective(word))):
+            return False
+        np.bare = k == 0 and np.count is None and not (np.definite or np.vague or np.each)
+        self.i = start + k
+        dims = self.dimensions(0)
+        if dims and self.word(dims[2]) in ARRANGEMENT_NOUNS:
+            np.columns, np.rows = dims[0], dims[1]
+            self.i += dims[2]
+        # "of them" / "of the cups": a part of something said before.
+        if (
+            np.count is not None
+            and self.word() == "of"
+            and self.word(1) in ("them", "these", "those", "the", "its")
+        ):
+            self.i += 1
+            saved = len(self.out)
+            if self.word() in PRONOUNS or self.word() in ("these", "those"):
+                target = Chunk("pron", self.t[self.i].start, self.t[self.i].end, word="them")
+                self.i += 1
+            elif self.noun_phrase():
+                target = self.out.pop()
+            else:
+                self.i = start
+                return False
+            del self.out[saved:]
+            np.partitive = target
+            self.out.append(Chunk("np", self.t[start].start, self.t[self.i - 1].end, np=np))
+            return True
+        self.modifiers(np)
+        if np.head is None and not np.one and not np.attrs and not np.different and np.count is None \
+                and np.position is None:  # fmt: skip
+            self.i = start
+            return False
+        if np.count == 2 and self.t[start].text == "a" and self.t[start + 1].text == "pair" and np.head:
+            last = np.head.rsplit(" ", 1)[-1]
+            if w.plural(last) in w.PAIRED_NOUNS or last in w.PAIRED_NOUNS:  # a pair of scissors is one object
+                np.count, np.head = (
+                    1,
+                    np.head[: len(np.head) - len(last)] + (last if last in w.PAIRED_NOUNS else w.plural(last)),
+                )
+        self.out.append(Chunk("np", self.t[start].start, self.t[self.i - 1].end, np=np))
+        self.after_head(np)
+        return True
+
+    def _bare_noun_ok(self) -> bool:
+        word = self.word()
+        if word in _NOT_NOUNS or word in POSITION_WORDS or word in _RELATIONS or word in PRONOUNS:
+            return False
+        previous = self.t[self.i - 1].text if self.i > 0 else ""
+        token = self.t[self.i]
+        listed = previous in (",", "and", ";", ":") and token.pos in ("NOUN", "PROPN")
+        return self.i == 0 or self.plural(0) or listed or previous in ("of", "with") or previous in _RELATIONS
+
+    def _unknown_adjective(self) -> bool:
+        """An adjective the parser tagged, before a noun, that names no attribute we know ('thick')."""
+        token, following = self.token(), self.token(1)
+        participle = token is not None and token.tag in ("VBN", "VBD") and not self.nounish(0)
+        adjective = token is not None and (token.pos == "ADJ" or participle)
+        return (
+            token is not None and adjective and _nounish(token.text) and token.text not in COLOR_NOUNS
+            and token.text not in _NOT_ATTRIBUTES
+            and following is not None and (following.pos in ("NOUN", "PROPN", "ADJ") or self.nounish(1))
+        )  # fmt: skip
+
+    def modifiers(self, np: NounPhrase) -> None:
+        """Adjectives, then the head noun (one or more words); sets np fields."""
+        heads: list[str] = []
+        last_token: Token | None = None
+        while self.i < len(self.t):
+            word = self.word()
+            nxt = self.word(1)
+            if heads and (word in _NOT_NOUNS or word in _RELATIONS or _adjective(word)):
+                break
+            if self.compound(closed=True):  # "tooth brush": WordNet writes it "toothbrush"
+                heads.append(word + nxt)
+                last_token = self.token(1)
+                self.i += 2
+                if self.plural(-1):
+                    heads[-1] = _singular(last_token, nxt) if last_token is not None else nxt
+                    heads[-1] = word + heads[-1]
+                    break
+                continue
+            if self.compound():  # "watering can", "paper clips", "cutting board": one WordNet noun
+                heads.extend([word, nxt])
+                last_token = self.token(1)
+                self.i += 2
+                if self.plural(-1):
+                    break
+                continue
+            if word in w.SAMENESS:
+                self.i += 1
+            elif word in w.DIFFERENCE and nxt in w.ATTRIBUTE_NOUNS:
+                np.different.append(w.ATTRIBUTE_NOUNS[nxt])
+                self.i += 2
+            elif word in w.COLOR_SHADES and nxt in w.COLORS:
+                np.attrs["color"] = f"{word} {nxt}"
+                self.i += 2
+            elif (
+                word in POSITION_WORDS
+                and not heads
+                and np.definite
+                and (nxt in ARRANGEMENT_NOUNS or self.nounish(1) or nxt in ("one", "ones"))
+            ):
+                np.position = POSITION_WORDS[word]
+                self.i += 1
+            elif word in ARRANGEMENT_NOUNS and (np.rows or nxt == "of" or not self.nounish(1)):
+                heads.append(word)
+                self.i += 1
+                break
+            elif word == "one" and not heads:
+                np.one = True
+                self.i += 1
+                break
+            elif word == "ones" and not heads:
+                np.one, np.plural = True, True
+                self.i += 1
+                break
+            elif (attribute := _adjective(word)) is not None and not (
+                w.is_material_noun(word) and not self.nounish(1)
+            ):
+                np.attrs[attribute[0]] = attribute[1]
+                self.i += 1
+            elif word in w.FLAVORS and self.nounish(1):
+                np.attrs["flavor"] = word
+                self.i += 1
+            elif not heads and self._unknown_adjective():
+                np.unknown.append(word)
+                self.i += 1
+            elif self.nounish(0):
+                if (
+                    not heads
+                    and self.t[self.i].capital
+                    and self.i > 0
+                    and self.nounish(1)
+                    and np.count is not None
+                ):
+                    np.attrs["brand"] = word
+                elif not heads and w.looks_like_adjective(word) and self.nounish(1):
+                    np.kinds.append(word)
+                else:
+                    heads.append(word)
+                    last_token = self.token()
+                self.i += 1
+                if heads and (self.plural(-1) or word in w.PAIRED_NOUNS):
+                    break  # "four plums lie": a plural ends the noun
+            else:
+                break
+        if not heads:
+            last_word = self.t[self.i - 1].text if self.i > 0 else ""
+            if last_word in COLOR_NOUNS and np.attrs.get("color") == last_word and (np.count or np.definite):
+                del np.attrs["color"]  # "one orange at the top": the fruit
+                np.head = last_word
+            return
+        last = heads[-1]
+        if last in ARRANGEMENT_NOUNS and len(heads) == 1:
+            np.arrangement = ARRANGEMENT_NOUNS[last]
+            np.plural = w.is_plural(last)
+            np.head = last
+            return
+        np.plural = _plural(last_token, last) or (last in w.PAIRED_NOUNS and np.count is None)
+        keep_plural = (last in w.PAIRED_NOUNS and (np.count or 1) == 1) or (
+            np.count is None and not np.definite and np.plural and not np.arrangement
+        )
+        heads[-1] = last if keep_plural else _singular(last_token, last)
+        np.head = " ".join(heads)
+
+    def contents_length(self, k: int) -> int:
+        """How many words from `k` ahead name what a container holds ('olive oil', 'Heinz ketchup')."""
+        n = 0
+        while (token := self.token(k + n)) is not None and token.text.isalpha() and _nounish(token.text) \
+                and token.pos in ("NOUN", "PROPN", "ADJ") and token.text not in ARRANGEMENT_NOUNS:  # fmt: skip
+            n += 1
+        while n and (last := self.token(k + n - 1)) is not None and last.pos not in ("NOUN", "PROPN"):
+            n -= 1
+        return n
+
+    def of_contents(self, np: NounPhrase, words: list[Token]) -> None:
+        """'a jar of honey': one object, the jar, holding honey; 'a can of Coke': a can, brand
+        coke; 'a roll of tape': the tape itself."""
+        brand = [t.text for t in words if t.capital and t.pos == "PROPN"]
+        rest = [t for t in words if not (t.capital and t.pos == "PROPN")]
+        held = " ".join([*(t.text for t in rest[:-1]), _singular(rest[-1], rest[-1].text)]) if rest else ""
+        if np.head in words_of("portions") and held:
+            np.head = held
+            if brand:
+                np.attrs["brand"] = " ".join(brand)
+            return
+        if brand:
+            np.attrs["brand"] = " ".join(brand)
+        if held:
+            np.attrs["contents"] = held
+
+    def after_head(self, np: NounPhrase) -> None:
+        """What may follow a head: 'of three books', 'of different sizes', 'of coffee', 'each'."""
+        if np.arrangement and self.word() == "of":
+            self.i += 1
+            if self.noun_phrase():
+                inner = self.out.pop()
+                assert inner.np is not None  # noun_phrase() only emits np chunks with one
+                members = inner.np
+                members.arrangement = np.arrangement
+                members.rows, members.columns = np.rows, np.columns
+                members.units = np.count if np.plural else None
+                members.definite = np.definite
+                members.position = np.position
+                members.attrs = {**np.attrs, **members.attrs}
+                if members.head and members.plural and members.head not in w.PAIRED_NOUNS:
+                    members.head = w.singular(members.head)
+                self.out[-1] = Chunk("np", self.out[-1].start, inner.end, np=members)
+            return
+        if self.word() in ("of", "in") and self.word(1) in w.DIFFERENCE and self.word(2) in w.ATTRIBUTE_NOUNS:
+            np.different.append(w.ATTRIBUTE_NOUNS[self.word(2)])
+            self.i += 3
+        elif self.word() == "of" and (n := self.contents_length(1)):
+            self.of_contents(np, self.t[self.i + 1 : self.i + 1 + n])
+            self.i += 1 + n
+        elif self.word() == "of" and self.number(1) is not None and np.count in (None, 1):
+            self.i += 1  # "a box of 48 crayons": the crayons are objects, in the box
+            inner_start = self.i
+            if self.noun_phrase():
+                inner = self.out.pop()
+                np.contents = inner.np
+            else:
+                self.i = inner_start - 1
+        if self.word() == "each" and np.count is not None:
+            np.each = True
+            self.i += 1
+        elif self.word() in ("in", "on") and self.word(1) == "each" and np.count is not None:
+            np.each = True  # "four plates in each": so many in each of the groups just named
+            self.i += 2
+        self.out[-1].end = self.t[self.i - 1].end
+
+
+def chunk_sentence(toks: list[Token]) -> list[Chunk]:
+    """The chunks of one parsed sentence."""
+    return Chunker(toks).run()

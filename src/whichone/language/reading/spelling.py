@@ -1,0 +1,77 @@
+"""Common typos, corrected against the vocabulary, each correction reported.
+
+A word that is not English (`english.is_english_word`) is replaced by a word one edit
+away (a letter added, dropped, changed, or two swapped): first an everyday thing
+(`_data/household.txt`), then an English stop word or one of the reader's words, then,
+for words of five letters or more, a WordNet noun. A capitalised word inside a sentence
+is a name or a brand and is left as it is, and so is a word with no such neighbour.
+Without WordNet nothing is corrected: a typo cannot be told from a word the lists lack.
+"""
+
+from __future__ import annotations
+
+import string
+from collections.abc import Iterable
+from functools import cache
+
+from whichone.language.reading.english import _reader_words, _stop_words, is_english_word
+from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import known_noun, wordnet
+from whichone.language.reading.wordlists import words
+from whichone.language.reading.words import plural
+
+
+@cache
+def _household() -> frozenset[str]:
+    """The everyday things and their plurals."""
+    return frozenset(words("household") | {plural(x) for x in words("household")})
+
+
+def edits(word: str) -> list[set[str]]:
+    """The strings one edit away from `word`, by the commonest slip first: two letters swapped
+    ('teh'), a letter left out ('thre'), a letter doubled or added ('stappler'), one changed."""
+    splits = [(word[:i], word[i:]) for i in range(len(word) + 1)]
+    swapped = {a + b[1] + b[0] + b[2:] for a, b in splits if len(b) > 1}
+    inserted = {a + c + b for a, b in splits for c in string.ascii_lowercase}
+    deleted = {a + b[1:] for a, b in splits if b}
+    replaced = {a + c + b[1:] for a, b in splits if b for c in string.ascii_lowercase}
+    return [group - {word} for group in (swapped, inserted, deleted, replaced)]
+
+
+def suggestion(word: str) -> str | None:
+    """The word `word` was most likely meant to be, or None."""
+    groups = edits(word)
+    near = set().union(*groups)
+    for candidates in groups:
+        for vocabulary in (_household(), words("numbers"), _stop_words() | _reader_words()):
+            found = sorted(candidates & vocabulary, key=lambda x: (x[0] != word[0], abs(len(x) - len(word)), x))
+            if found:
+                return found[0]
+    if len(word) >= 5:
+        found = sorted((x for x in near if x.isalpha() and known_noun(x)),
+                       key=lambda x: (x[0] != word[0], x))  # fmt: skip
+        if found:
+            return found[0]
+    return None
+
+
+def correct(text: str, sentences: Iterable[list[Token]]) -> tuple[str, tuple[str, ...]]:
+    """`text` with its typos corrected, and one line per correction ("'spon' read as 'spoon'")."""
+    changes: list[tuple[int, int, str]] = []
+    notes: list[str] = []
+    if wordnet() is None:
+        return text, ()  # without WordNet a typo cannot be told from a word the lists lack
+    for sentence in sentences:
+        for index, token in enumerate(sentence):
+            word = token.text
+            if len(word) < 3 or not word.isalpha() or (token.capital and index > 0) or is_english_word(word):
+                continue
+            better = suggestion(word)
+            if better is None:
+                continue
+            written = text[token.start : token.end]
+            changes.append((token.start, token.end, better.capitalize() if written[0].isupper() else better))
+            notes.append(f"'{written}' read as '{better}'")
+    for start, end, replacement in reversed(changes):
+        text = text[:start] + replacement + text[end:]
+    return text, tuple(notes)
