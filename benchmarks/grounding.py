@@ -21,7 +21,7 @@ from rich.table import Table
 
 from whichone.errors import InputError
 from whichone.language.grounding import Grounder, make_grounder
-from whichone.language.grounding_report import GroundingScore, grounding_report, scene_paths, summarize
+from whichone.language.grounding.report import GroundingScore, grounding_report, scene_paths, summarize
 from whichone.llm.registry import SPEC_USAGE, backend_from_spec
 
 

@@ -41,7 +41,7 @@ from rich.table import Table
 
 from whichone.errors import BackendError, ContradictionError, InputError
 from whichone.language.grounding import make_grounder
-from whichone.language.grounding_report import precision_recall
+from whichone.language.grounding.report import precision_recall
 from whichone.language.reading import SceneReader, make_reader
 from whichone.language.scoring import ReadingScore, score
 from whichone.llm import backend_from_spec

@@ -4,6 +4,13 @@ from __future__ import annotations
 
 import pytest
 
+from whichone.language.grounding.concepts import (
+    ADJECTIVE_CONCEPTS,
+    CONCEPTS,
+    HEAD_CONCEPTS,
+    PROPERTY_NOUNS,
+    PURPOSE_VERBS,
+)
 from whichone.language.lexicon import (
     ORDINAL_WORDS,
     POSITION_PHRASES,
@@ -15,13 +22,6 @@ from whichone.language.lexicon import (
     tokens,
     word_forms,
     words,
-)
-from whichone.language.lexicon_concepts import (
-    ADJECTIVE_CONCEPTS,
-    CONCEPTS,
-    HEAD_CONCEPTS,
-    PROPERTY_NOUNS,
-    PURPOSE_VERBS,
 )
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from whichone.language.grounding import Grounder
-from whichone.language.grounding_report import precision_recall
+from whichone.language.grounding.report import precision_recall
 from whichone.language.reading import ReadScene
 from whichone.language.scoring import score
 from whichone.pipeline import grounding_scene

@@ -2,7 +2,7 @@
 
 Function words, lead-ins, plurals, synonyms, and the adjectives and phrases that select
 by position, by an ordinal attribute or by a known attribute kind. What things *are*
-(food, drinks, things to write with...) lives in `whichone.language.lexicon_concepts`.
+(food, drinks, things to write with...) lives in `whichone.language.grounding.concepts`.
 Everything here is data plus tiny pure lookups; matching happens in the grounder.
 """
 

@@ -9,13 +9,14 @@ a doubt, which makes the grounding unconfident.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 
 from whichone.features.colors import basic_color
 from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
-from whichone.language.grounding_knowledge import Knowledge, key_forms
-from whichone.language.grounding_query import (
+from whichone.language.grounding.concepts import CONCEPTS, PACKAGE_HEADS
+from whichone.language.grounding.knowledge import Knowledge, key_forms
+from whichone.language.grounding.query import (
     RELATIVE_KINDS,
     ConceptMod,
     ExclusionMod,
@@ -30,7 +31,6 @@ from whichone.language.grounding_query import (
     ValueMod,
 )
 from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
-from whichone.language.lexicon_concepts import CONCEPTS
 from whichone.scene import Scene, SceneObject
 
 _AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
@@ -48,6 +48,18 @@ class Outcome:
     unresolved: list[str] = field(default_factory=list)
     doubts: list[str] = field(default_factory=list)
     empty_reason: str = ""
+    unsure: dict[str, str] = field(default_factory=dict)
+    """Kept ids the grounder could not judge, with why."""
+    excluded: dict[str, str] = field(default_factory=dict)
+    """Ids left out, with the reason knowledge gave."""
+
+    def keep(self, kept: Sequence[str], why: Callable[[str], str]) -> None:
+        """Narrow `ids` to `kept`, recording why each one dropped."""
+        left = set(kept)
+        for i in self.ids:
+            if i not in left:
+                self.excluded.setdefault(i, why(i))
+        self.ids = [i for i in self.ids if i in left]
 
 
 def join_words(items: Sequence[str]) -> str:
@@ -127,15 +139,23 @@ class Evaluator:
                 doubts=["the request names nothing in particular, so every object fits"],
             )
         if head.kind == "object":
-            return Outcome(list(head.ids), [f"{join_words(head.ids)} by name"])
+            out = Outcome(everything, [f"{join_words(head.ids)} by name"])
+            out.keep(head.ids, lambda i: f"{i} is not {join_words(head.ids)}")
+            return out
         if head.kind == "category":
-            ids = [o.id for o in self.scene.objects if o.category in head.categories]
-            cats = join_words([c if len(ids) == 1 else plural(c) for c in head.categories])
-            return Outcome(ids, [f"{len(ids)} {cats}" + (f": {join_words(ids)}" if len(ids) <= 6 else "")])
+            kinds = {o.id for o in self.scene.objects
+                     if self.knowledge.household_kind(o, head.said, self.scene)}
+            ids = [o.id for o in self.scene.objects if o.category in head.categories or o.id in kinds]
+            cats = join_words([c if len(ids) == 1 else plural(c) for c in head.categories] or [head.said])
+            listed = f": {join_words(ids)}" if len(ids) <= 6 else ""
+            out = Outcome(everything, [f"{len(ids)} {cats}{listed}"])
+            out.keep(ids, lambda i: f"{_a(self.scene.get(i).category)} is not {_a(head.said)}")
+            return out
         if head.kind == "concept":
             concept = CONCEPTS[head.concept]
-            out = Outcome([])
-            out.ids = self.concept_filter(everything, head.concept, False, out)
+            out = Outcome(list(everything))
+            out.keep(self.concept_filter(everything, head.concept, False, out),
+                     lambda i: out.excluded.get(i, f"{self.scene.get(i).category} is not {concept.called(1)}"))
             if out.ids:
                 verb = "is" if len(out.ids) == 1 else "are"
                 out.steps.append(f"{self.categories(out.ids)} {verb} {concept.called(len(out.ids))}")
@@ -146,26 +166,33 @@ class Evaluator:
 
     def noun_head(self, noun: str, everything: list[str]) -> Outcome:
         """A noun that is no category here: a kind of thing by WordNet, or a word we do not know."""
-        out = Outcome([])
+        out = Outcome(list(everything))
         known = self.knowledge.knows_word(noun)
         if known is False:
             out.unresolved.append(noun)
-            out.empty_reason = f"I do not know the word {noun!r}, and nothing here is called that"
+            for i in everything:
+                out.unsure[i] = f"I do not know the word {noun!r}, so I could not tell whether it is one"
+            out.doubts.append(f"I do not know the word {noun!r}")
             return out
         verdicts = {i: self.knowledge.kind_of(self.scene.get(i), noun, self.scene) for i in everything}
         wanted = key_forms(noun)
         packed = {
             i
             for i in everything
-            if any(key_forms(p) & wanted for p in self.knowledge.words_of(self.scene.get(i)).packages)
+            if wanted & PACKAGE_HEADS
+            and any(key_forms(p) & wanted for p in self.knowledge.words_of(self.scene.get(i)).packages)
         }
-        out.ids = [i for i in everything if verdicts[i].value or i in packed]
+        for i in everything:
+            if verdicts[i].value is None and i not in packed:
+                out.unsure[i] = f"could not tell whether {_a(self.scene.get(i).category)} is {_a(noun)}"
+        out.keep([i for i in everything if verdicts[i].value is not False or i in packed],
+                 lambda i: f"{_a(self.scene.get(i).category)} is not {_a(noun)} ({verdicts[i].source})")
         if known is None:
             out.unresolved.append(noun)
             self.note_wordnet(out)
         elif self.knowledge.missing() and not self.knowledge.knows_in_word_list(noun):
             self.note_wordnet(out)
-        kinds = [i for i in out.ids if i not in packed]
+        kinds = [i for i in out.ids if i not in packed and i not in out.unsure]
         if kinds:
             out.steps.append(
                 f"{self.categories(kinds)} {'is a kind' if len(kinds) == 1 else 'are kinds'} of {noun}"
@@ -184,8 +211,10 @@ class Evaluator:
         if isinstance(mod, ValueMod):
             self.value_filter(mod, out, noun)
         elif isinstance(mod, ConceptMod):
-            out.ids = self.concept_filter(out.ids, mod.concept, mod.negated, out)
             concept = CONCEPTS[mod.concept]
+            called_one = ("not " if mod.negated else "") + concept.called(1)
+            out.keep(self.concept_filter(out.ids, mod.concept, mod.negated, out),
+                     lambda i: out.excluded.get(i, f"{self.scene.get(i).category} is not {called_one}"))
             if out.ids:
                 called = ("not " if mod.negated else "") + concept.called(len(out.ids))
                 out.steps.append(f"{self.categories(out.ids)} {'is' if len(out.ids) == 1 else 'are'} {called}")
@@ -198,7 +227,9 @@ class Evaluator:
             ref = self.phrase(mod.ref)
             out.unresolved.extend(ref.unresolved)
             out.doubts.extend(ref.doubts)
-            out.ids = [i for i in out.ids if i not in set(ref.ids)]
+            sure = [i for i in ref.ids if i not in ref.unsure]
+            out.keep([i for i in out.ids if i not in set(sure)],
+                     lambda i: f"the request leaves out {mod.ref.said}")
             out.steps.append(f"{mod.said}: {self.listing(out.ids)}")
             if not out.ids:
                 out.empty_reason = f"nothing is left once {mod.ref.said} is left out"
@@ -207,7 +238,7 @@ class Evaluator:
         elif isinstance(mod, ExtremeMod):
             levels = self.levels(out.ids, mod.axis)
             pick = 0 if mod.direction == "min" else max(levels.values())
-            out.ids = [i for i in out.ids if levels[i] == pick]
+            out.keep([i for i in out.ids if levels[i] == pick], lambda i: f"it is not {_the(mod.said)}")
             out.steps.append(f"{_the(mod.said)}: {self.listing(out.ids)}")
         elif isinstance(mod, MiddleMod):
             self.middle_filter(mod, out)
@@ -231,13 +262,13 @@ class Evaluator:
             base = basic_color(wanted)
             matches = [o.id for o in objs if base in {basic_color(v) for v in o.categorical().values()}]
         if mod.negated:
-            out.ids = [i for i in out.ids if i not in set(matches)]
+            out.keep([i for i in out.ids if i not in set(matches)], lambda i: f"it is {mod.said}")
             out.steps.append(f"not {mod.said}: {self.listing(out.ids)}")
             if not out.ids:
                 out.empty_reason = f"every {noun} is {mod.said}"
             return
         if matches:
-            out.ids = matches
+            out.keep(matches, lambda i: f"it is not {mod.said}")
             out.steps.append(f"{mod.said}: {self.listing(matches)}")
             return
         keys = ATTRIBUTE_KINDS.get(mod.kind or "", ())
@@ -245,7 +276,7 @@ class Evaluator:
             out.unresolved.append(mod.said)
             out.doubts.append(f"the scene says nothing about the {mod.kind} of the {plural(noun)}")
             return
-        out.ids = []
+        out.keep([], lambda i: f"it is not {mod.said}")
         out.empty_reason = f"no {noun} here is {mod.said}"
 
     def concept_filter(self, ids: list[str], name: str, negated: bool, out: Outcome) -> list[str]:
@@ -254,10 +285,16 @@ class Evaluator:
         unsure: list[str] = []
         for i in ids:
             verdict = self.knowledge.in_concept(self.scene.get(i), concept, self.scene)
+            category = self.scene.get(i).category
             if verdict.value is None:
                 unsure.append(i)
-            if bool(verdict.value) != negated:
                 kept.append(i)
+                out.unsure.setdefault(i, f"could not tell whether {_a(category)} is {concept.called(1)}")
+            elif verdict.value != negated:
+                kept.append(i)
+            else:
+                said = "is" if verdict.value else "is not"
+                out.excluded.setdefault(i, f"{_a(category)} {said} {concept.called(1)} ({verdict.source})")
         self.note_wordnet(out)
         if unsure:
             cats = self.categories(unsure)
@@ -288,7 +325,7 @@ class Evaluator:
                     keep.append(i)
         if mod.negated:
             keep = [i for i in out.ids if i not in set(keep)]
-        out.ids = keep
+        out.keep(keep, lambda i: f"it is {'' if mod.negated else 'not '}{mod.said}")
         out.steps.append(f"{'not ' if mod.negated else ''}{mod.said}: {self.listing(keep)}")
         if not keep:
             ref_said = " ".join(w for w in mod.ref.said.split() if w not in DETERMINERS)
@@ -331,7 +368,7 @@ class Evaluator:
         values = sorted({o.ordinal()[key] for o in have}, reverse=mod.word.direction == "max")
         count = 1 if mod.word.degree != "positive" else max(1, len(values) // 2)
         chosen = set(values[:count])
-        out.ids = [o.id for o in have if o.ordinal()[key] in chosen]
+        out.keep([o.id for o in have if o.ordinal()[key] in chosen], lambda i: f"it is not the {mod.said}")
         out.steps.append(f"the {mod.said} by {key}: {self.listing(out.ids)}")
 
     def levels(self, ids: Sequence[str], axis: Axis) -> dict[str, int]:
@@ -347,7 +384,7 @@ class Evaluator:
         count, axis = best
         levels = self.levels(out.ids, axis)
         middle = {(count - 1) // 2, count // 2}
-        out.ids = [i for i in out.ids if levels[i] in middle]
+        out.keep([i for i in out.ids if levels[i] in middle], lambda i: f"it is not {_the(mod.said)}")
         along = f" ({_AXIS_NAMES[axis]})" if mod.axis is None else ""
         out.steps.append(f"{_the(mod.said)}{along}: {self.listing(out.ids)}")
 
@@ -360,12 +397,17 @@ class Evaluator:
         levels = self.levels(out.ids, axis)
         count = max(levels.values()) + 1
         if mod.rank > count:
-            out.ids = []
+            out.keep([], lambda i: f"there is no {mod.said} from the {_SIDE_WORDS[(axis, direction)]}")
             out.empty_reason = f"there are only {count} from the {_SIDE_WORDS[(axis, direction)]}"
             return
         pick = mod.rank - 1 if direction == "min" else count - mod.rank
-        out.ids = [i for i in out.ids if levels[i] == pick]
+        out.keep([i for i in out.ids if levels[i] == pick], lambda i: f"it is not the {mod.said}")
         out.steps.append(f"the {mod.said} from the {_SIDE_WORDS[(axis, direction)]}: {self.listing(out.ids)}")
+
+
+def _a(noun: str) -> str:
+    """'an apple', 'a cup'; plurals and mass nouns read well enough with the article."""
+    return f"{'an' if noun[:1].lower() in 'aeiou' else 'a'} {noun}"
 
 
 def _the(said: str) -> str:

@@ -17,7 +17,7 @@ from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene
 from whichone.scene_io import load_scene, parse_scene
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 EXAMPLE_REQUESTS = [
     pytest.param(path, index, id=f"{path.stem}:{request.text}")
     for path in sorted(EXAMPLES.glob("*.yaml"))
@@ -269,8 +269,10 @@ objects:
     assert found.candidates == ("strudel-1",) and found.confident  # and not the cup (a sense meaning punch)
     assert ids(rules.ground("a tool", odd)) == {"driver-1"}
     guessed = words_only.ground("something to eat", odd)
-    assert guessed.candidates == () and not guessed.confident
-    assert "strudel" in guessed.reason and "screwdriver" in guessed.reason
+    # Without WordNet the strudel cannot be judged: it stays, marked unsure; the others are known.
+    assert guessed.candidates == guessed.unsure == ("strudel-1",) and not guessed.confident
+    assert set(guessed.excluded) == {"driver-1", "cup-1"}
+    assert "strudel" in guessed.reason
 
 
 def test_negation_a_drink_that_does_not_come_in_a_can(rules: Grounder) -> None:
@@ -325,9 +327,12 @@ def test_nothing_fits_says_so(words_only: Grounder) -> None:
 def test_uninterpretable_requests_list_what_was_not_understood(rules: Grounder) -> None:
     cups = load_scene(EXAMPLES / "four-cups.yaml")
     found = rules.ground("xyzzy plugh", cups)
-    assert found.candidates == () and not found.confident
+    assert not found.confident
     assert set(found.unresolved) == {"xyzzy", "plugh"}
     assert "could not interpret" in found.reason
+    # Recall first: words it cannot read leave every object a candidate it is unsure of.
+    assert found.candidates == tuple(o.id for o in cups.objects) == found.unsure
+    assert all("plugh" in v.reason for v in found.verdicts)
 
 
 def test_words_it_cannot_use_are_flagged_but_the_rest_still_counts(words_only: Grounder) -> None:
@@ -363,8 +368,11 @@ def test_without_wordnet_the_word_list_answers_and_says_so(no_wordnet: Grounder)
     assert no_wordnet.ground(
         "bring me a cup", load_scene(EXAMPLES / "four-cups.yaml")
     ).confident  # no WordNet needed
-    found = no_wordnet.ground("give me the eraser", DESK)
-    assert found.candidates == () and "eraser" in found.unresolved and not found.confident
+    found = no_wordnet.ground("give me the eraser", DESK)  # the household file knows erasers
+    assert found.candidates == () and found.excluded == tuple(o.id for o in DESK.objects)
+    assert all("(household)" in v.reason for v in found.verdicts)
+    found = no_wordnet.ground("give me the strudel", DESK)
+    assert "strudel" in found.unresolved and not found.confident and found.unsure == found.candidates
 
 
 def test_with_wordnet_an_unlisted_noun_is_known(rules: Grounder) -> None:

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from whichone.language.grounding_knowledge import Knowledge
-from whichone.language.grounding_parse import RequestParser, strip_lead_in
-from whichone.language.grounding_query import (
+from whichone.language.grounding.knowledge import Knowledge
+from whichone.language.grounding.parse import RequestParser, strip_lead_in
+from whichone.language.grounding.query import (
     ConceptMod,
     ExclusionMod,
     ExtremeMod,
@@ -24,7 +24,7 @@ from whichone.language.grounding_query import (
 from whichone.language.lexicon import tokens
 from whichone.scene_io import load_scene
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 Parse = Callable[[str, str], NounPhrase]
 
 

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from whichone.language.grounding_knowledge import Knowledge, Verdict, key_forms, same_category
-from whichone.language.lexicon_concepts import CONCEPTS
+from whichone.language.grounding.concepts import CONCEPTS
+from whichone.language.grounding.knowledge import Knowledge, Verdict, key_forms, same_category
 from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene, SceneObject
 
@@ -65,11 +65,12 @@ def test_words_of_reads_contents_and_packages() -> None:
 def test_word_list_concepts_without_wordnet() -> None:
     knowledge = Knowledge(use_wordnet=False)
     edible = CONCEPTS["edible"]
-    assert knowledge.in_concept(thing("apple"), edible) == Verdict(True, "words")
+    assert knowledge.in_concept(thing("apple"), edible) == Verdict(True, "household")
     assert knowledge.in_concept(thing("grapes"), edible).value is True
-    assert knowledge.in_concept(thing("box cutter"), edible) == Verdict(False, "words")  # listed as cutting
+    assert knowledge.in_concept(thing("box cutter"), edible) == Verdict(False, "household")  # a tool
     assert knowledge.in_concept(thing("water"), edible).value is False
-    assert knowledge.in_concept(thing("stapler"), edible) == Verdict.unknown()  # needs WordNet
+    assert knowledge.in_concept(thing("stapler"), edible) == Verdict(False, "household")
+    assert knowledge.in_concept(thing("strudel"), edible) == Verdict.unknown()  # needs WordNet
     caffeinated = CONCEPTS["caffeinated"]
     assert knowledge.in_concept(thing("coffee"), caffeinated).value is True
     assert knowledge.in_concept(thing("coffee", kind="decaf"), caffeinated).value is False
@@ -89,7 +90,7 @@ def test_missing_wordnet_folder_is_reported(tmp_path: Path) -> None:
     message = knowledge.missing()
     assert message is not None and "apt-get install" in message
     assert knowledge.knows_word("banana") is True  # the word list
-    assert knowledge.knows_word("eraser") is None  # not in the list, and no WordNet to ask
+    assert knowledge.knows_word("strudel") is None  # not in the lists, and no WordNet to ask
     assert knowledge.domain_sense("plum") is None
 
 
@@ -99,7 +100,8 @@ def test_wordnet_senses_are_filtered(with_wordnet: Knowledge) -> None:
     cup = with_wordnet.domain_sense("cup")
     assert cup is not None and cup.lexname == "noun.artifact"  # not the punch
     edible = CONCEPTS["edible"]
-    assert with_wordnet.in_concept(thing("toothbrush"), edible) == Verdict(False, "wordnet")
+    assert with_wordnet.in_concept(thing("toothbrush"), edible).value is False
+    assert with_wordnet.in_concept(thing("doorstop"), edible) == Verdict(False, "wordnet")
     assert with_wordnet.in_concept(thing("cup"), edible).value is False
     assert with_wordnet.in_concept(thing("strudel"), edible) == Verdict(True, "wordnet")
     assert with_wordnet.in_concept(thing("lemonade"), edible).value is False  # a beverage

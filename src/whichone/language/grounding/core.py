@@ -8,7 +8,7 @@ Two grounders behind one interface (`Grounder.ground(request, scene) -> Groundin
   requests ("something to eat") through word lists plus WordNet when it is installed;
 - ``model``: the rules first; when they are not confident, a language model picks, for
   every object, yes or no, through a schema that only allows those two answers per object
-  id (`whichone.language.grounding_model`); ``model-only`` always asks the model.
+  id (`whichone.language.grounding.model`); ``model-only`` always asks the model.
 
 Candidates are always object ids in scene order; `()` means nothing fits and the reason
 says so. A grounding that fell back, guessed, or left words unread is not `confident`.
@@ -18,13 +18,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Literal, Protocol
 
 from whichone.errors import BackendConfigError, UnknownNameError
-from whichone.language.grounding_eval import Evaluator, Outcome
-from whichone.language.grounding_knowledge import Knowledge
-from whichone.language.grounding_parse import RequestParser
-from whichone.language.grounding_query import Query, Vocabulary
+from whichone.language.grounding.evaluate import Evaluator, Outcome
+from whichone.language.grounding.knowledge import Knowledge
+from whichone.language.grounding.parse import RequestParser
+from whichone.language.grounding.query import Query, Vocabulary
 from whichone.language.wordnet import DEBIAN_WORDNET
 from whichone.scene import Scene
 
@@ -32,6 +32,20 @@ if TYPE_CHECKING:
     from whichone.llm.backend import Backend
 
 GROUNDERS = ("model", "model-only", "rules")
+Status = Literal["fits", "unsure", "excluded"]
+
+
+@dataclass(frozen=True)
+class ObjectVerdict:
+    """One object's standing for the request: `fits`, `unsure` (kept: could not judge) or
+    `excluded` (knowledge says it does not fit), and why."""
+
+    id: str
+    status: Status
+    reason: str
+
+    def to_data(self) -> dict[str, str]:
+        return {"id": self.id, "status": self.status, "reason": self.reason}
 
 
 @dataclass(frozen=True)
@@ -47,6 +61,18 @@ class Grounding:
     """Words or phrases of the request that could not be interpreted."""
     confident: bool
     """False when it fell back, guessed, or could not read part of the request."""
+    verdicts: tuple[ObjectVerdict, ...] = ()
+    """For every object of the scene, in scene order (empty when the grounder gives none)."""
+
+    @property
+    def unsure(self) -> tuple[str, ...]:
+        """Candidates the grounder could not judge: worth asking about first."""
+        return tuple(v.id for v in self.verdicts if v.status == "unsure")
+
+    @property
+    def excluded(self) -> tuple[str, ...]:
+        """Objects left out, in scene order: where "none of those" looks next."""
+        return tuple(v.id for v in self.verdicts if v.status == "excluded")
 
 
 class Grounder(Protocol):
@@ -83,8 +109,23 @@ class RulesGrounder:
         candidates = tuple(o.id for o in scene.objects if o.id in chosen)
         unresolved = tuple(dict.fromkeys(u for out in outcomes for u in out.unresolved))
         doubts = list(dict.fromkeys(d for out in outcomes for d in out.doubts))
+        verdicts = _verdicts(scene, outcomes, chosen)
         reason = _reason(outcomes, candidates, unresolved, doubts)
-        return Grounding(request, candidates, reason, unresolved, not unresolved and not doubts)
+        return Grounding(request, candidates, reason, unresolved, not unresolved and not doubts, verdicts)
+
+
+def _verdicts(scene: Scene, outcomes: list[Outcome], chosen: set[str]) -> tuple[ObjectVerdict, ...]:
+    """Each object's status: kept and judged (fits), kept unjudged (unsure), or left out."""
+    out: list[ObjectVerdict] = []
+    for obj in scene.objects:
+        if obj.id in chosen:
+            doubt = next((o.unsure[obj.id] for o in outcomes if obj.id in o.ids and obj.id in o.unsure), "")
+            step = next((s for o in outcomes if obj.id in o.ids for s in o.steps[-1:]), "it fits")
+            out.append(ObjectVerdict(obj.id, "unsure", doubt) if doubt else ObjectVerdict(obj.id, "fits", step))
+        else:
+            why = next((o.excluded[obj.id] for o in outcomes if obj.id in o.excluded), "")
+            out.append(ObjectVerdict(obj.id, "excluded", why or "the request does not name it"))
+    return tuple(out)
 
 
 def _reason(
@@ -124,7 +165,7 @@ def make_grounder(
             raise BackendConfigError(
                 "none", f"the {name} grounder needs a language model (--llm local|openai:...)"
             )
-        from whichone.language.grounding_model import ModelGrounder
+        from whichone.language.grounding.model import ModelGrounder
 
         return ModelGrounder(backend, fallback=RulesGrounder(knowledge), only_when_unsure=name == "model")
     raise UnknownNameError("grounder", name, list(GROUNDERS))

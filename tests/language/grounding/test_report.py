@@ -9,7 +9,7 @@ import pytest
 
 from whichone.errors import SceneError
 from whichone.language.grounding import Grounding, make_grounder
-from whichone.language.grounding_report import (
+from whichone.language.grounding.report import (
     grounding_report,
     precision_recall,
     scene_paths,
@@ -17,7 +17,7 @@ from whichone.language.grounding_report import (
 )
 from whichone.scene import Scene
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 
 
 @pytest.mark.parametrize(

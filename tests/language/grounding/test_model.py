@@ -14,13 +14,13 @@ import pytest
 
 from whichone.errors import BackendConfigError, BackendRetryError
 from whichone.language.grounding import Grounding, make_grounder
-from whichone.language.grounding_model import ModelGrounder, choice_schema, grounding_messages
+from whichone.language.grounding.model import ModelGrounder, choice_schema, grounding_messages
 from whichone.llm import BackendOptions, ScriptedBackend, backend_from_spec, json_schema_for
 from whichone.llm.embedded import embedded_model_path
 from whichone.scene import Scene
 from whichone.scene_io import load_scene, parse_scene
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 SNACK = load_scene(EXAMPLES / "snack-table.yaml")
 IDS = [o.id for o in SNACK.objects]
 

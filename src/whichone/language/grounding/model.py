@@ -15,8 +15,8 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from whichone.errors import BackendConfigError, BackendError
-from whichone.language.grounding import Grounder, Grounding
-from whichone.language.grounding_eval import join_words
+from whichone.language.grounding.core import Grounder, Grounding
+from whichone.language.grounding.evaluate import join_words
 from whichone.llm.backend import Backend, Message
 from whichone.scene import Scene, SceneObject
 

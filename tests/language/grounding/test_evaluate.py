@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from whichone.language.grounding_eval import Evaluator, join_words, plural
-from whichone.language.grounding_knowledge import Knowledge
-from whichone.language.grounding_query import ExtremeMod, Head, MiddleMod, NounPhrase, RelationMod
+from whichone.language.grounding.evaluate import Evaluator, join_words, plural
+from whichone.language.grounding.knowledge import Knowledge
+from whichone.language.grounding.query import ExtremeMod, Head, MiddleMod, NounPhrase, RelationMod
 from whichone.scene_io import parse_scene
 
 ROW = parse_scene(

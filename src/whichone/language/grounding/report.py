@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from whichone.errors import SceneError
-from whichone.language.grounding import Grounder, make_grounder
+from whichone.language.grounding.core import Grounder, make_grounder
 from whichone.scene_io import load_scene
 
 

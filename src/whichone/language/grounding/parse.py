@@ -5,7 +5,7 @@ value) and `larger` (relative, by size); "a drink that doesn't come in a can" ->
 `drink` (a concept) and a negated relation `in a can`. Parsing is lexical and uses the
 scene's own words (its categories and attribute values) so that multi-word categories
 ("chocolate bar") and brands ("milka") are found; every word it cannot place is kept in
-`unresolved`, never dropped silently. Evaluation lives in `grounding_eval`.
+`unresolved`, never dropped silently. Evaluation lives in `evaluate`.
 """
 
 from __future__ import annotations
@@ -14,8 +14,16 @@ from collections.abc import Collection
 from dataclasses import replace
 
 from whichone.features.colors import basic_color
-from whichone.language.grounding_knowledge import Knowledge, same_category
-from whichone.language.grounding_query import (
+from whichone.language.grounding.concepts import (
+    ADJECTIVE_CONCEPTS,
+    HEAD_CONCEPTS,
+    PACKAGE_HEADS,
+    PROPERTY_NOUNS,
+    PURPOSE_VERBS,
+)
+from whichone.language.grounding.knowledge import Knowledge, same_category
+from whichone.language.grounding.needs import informative, need_phrases
+from whichone.language.grounding.query import (
     RELATIVE_KINDS,
     ConceptMod,
     ExclusionMod,
@@ -59,13 +67,6 @@ from whichone.language.lexicon import (
     Direction,
     phrase_key,
     tokens,
-)
-from whichone.language.lexicon_concepts import (
-    ADJECTIVE_CONCEPTS,
-    HEAD_CONCEPTS,
-    PACKAGE_HEADS,
-    PROPERTY_NOUNS,
-    PURPOSE_VERBS,
 )
 
 MEASURE_WORDS = frozenset(
@@ -151,6 +152,8 @@ class RequestParser:
             elif not (word == "either" and not parts[-1]):
                 parts[-1].append(word)
         phrases = tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
+        if not any(informative(p, self.knowledge) for p in phrases):
+            phrases = need_phrases(tokens(text)) or phrases
         return Query(text, phrases)
 
     def _category_at(self, words: list[str], i: int) -> bool:
@@ -213,6 +216,10 @@ class RequestParser:
             pre = [w for w in content[:-1] if not same_category(w, category)]
         elif not content or (content[-1] == "one" and len(content) > 1):
             head, pre = Head(" ".join(content[-1:]), "vague"), content[:-1]
+        elif self._value_suffix(content) > 1:  # 'the red bull': a brand of two words
+            head, pre = Head("", "vague"), content
+        elif self._thing_noun(words, content):
+            head, pre = self._noun_head(content[-1:]), content[:-1]
         elif (n := self._category_suffix(content)) > 0:
             said = " ".join(content[-n:])
             cats = tuple(c for c in self.vocabulary.categories if same_category(said, c))
@@ -224,6 +231,24 @@ class RequestParser:
             head, pre = self._noun_head(content[-n:]), content[:-n]
         mods, unresolved = self._premods(pre)
         return head, [*extra, *mods], unresolved
+
+    def _value_suffix(self, content: list[str]) -> int:
+        """Length of the longest scene value that ends the words ('red bull'), or 0."""
+        for n in range(min(4, len(content)), 0, -1):
+            if " ".join(content[-n:]) in self.vocabulary.values:
+                return n
+        return 0
+
+    def _thing_noun(self, words: list[str], content: list[str]) -> bool:
+        """'an orange' names the fruit, not the colour: a/an before a household thing."""
+        last = content[-1]
+        return (
+            len(content) == 1
+            and words[:1] in (["a"], ["an"])
+            and self.knowledge.household.knows(last)
+            and not self.knowledge.household.has(last, "drinkable")
+            and last in self.vocabulary.values
+        )
 
     def _category_suffix(self, content: list[str]) -> int:
         for n in range(min(4, len(content)), 0, -1):
@@ -279,7 +304,7 @@ class RequestParser:
         while i < len(words):
             word = words[i]
             n = _longest(words, i, self.vocabulary.values)
-            if word in {"and", ","}:
+            if word in {"and", ","} or (word in VAGUE_HEADS and i + 1 < len(words)):
                 i += 1
                 continue
             if word in NEGATIONS or word == "non":

@@ -1,6 +1,6 @@
 """What a request is read into: a head, modifiers, and the scene words it was read against.
 
-Plain frozen values: `grounding_parse` builds them, `grounding_eval` evaluates them. A
+Plain frozen values: `parse` builds them, `evaluate` evaluates them. A
 `RelationMod` or `ExclusionMod` holds another `NounPhrase` ("in the blue bowl"), so a
 query is a small tree; it is never sent to a model.
 """

@@ -2,7 +2,7 @@
 
 Each `Concept` is decided first by its word lists, then by WordNet when it is installed:
 an object is in the concept when the WordNet sense of its category (the first sense that
-names a tabletop thing, see `whichone.language.grounding_knowledge`) has one of the
+names a tabletop thing, see `whichone.language.grounding.knowledge`) has one of the
 concept's anchor synsets above it and none of the excluded ones. WordNet alone gets some
 wrong ("cup" has a sense meaning punch, "water" is first H2O, "box cutter" is missing), so
 the word lists are checked first and win. Marker words ("decaf", "canned") are read in an
@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from whichone.language.grounding.household import household
 from whichone.language.lexicon import phrases, words
 
 
@@ -39,6 +40,12 @@ class Concept:
     """A category whose head names the package counts ('cola can' for 'canned')."""
     one: str = ""
     """How the reason names one of them ('a drink'); `noun` when empty."""
+    any_of: tuple[str, ...] = ()
+    """A property that is any of these ('a kick': spicy, caffeinated or alcoholic)."""
+    closed_list: bool = True
+    """The word lists are complete: a known word they do not list is not in it."""
+    consumable: bool = False
+    """Only food and drink can have it (sweet, fizzy): judged through what a container holds."""
 
     def called(self, count: int) -> str:
         """'a drink' for one, 'drinks' for several."""
@@ -168,3 +175,36 @@ PACKAGE_HEADS = words(
     "sachet teacup tumbler"
 )
 """Nouns that, at the end of a category, name the package around its contents ('cola can')."""
+
+
+def _from_household() -> None:
+    """Add the household file's properties: new concepts, and request words for known ones."""
+    for name, entry in household().data.properties.items():
+        known = CONCEPTS.get(name)
+        if known is None:
+            CONCEPTS[name] = Concept(
+                name, entry.noun, frozenset(), anchors=frozenset(entry.wordnet_anchors),
+                lexnames=words("noun.food") if entry.consumable else frozenset(),
+                markers=frozenset(entry.markers), anti_markers=frozenset(entry.anti_markers),
+                through_contents=entry.consumable or name in ("hot", "cold"), one=entry.one,
+                any_of=entry.any_of, closed_list=False, consumable=entry.consumable,
+            )
+        else:
+            CONCEPTS[name] = Concept(
+                known.name, known.noun, known.members, known.non_members, known.anchors, known.excluded,
+                known.lexnames, known.markers | frozenset(entry.markers),
+                known.anti_markers | frozenset(entry.anti_markers), known.through_contents,
+                known.through_package, known.one, consumable=entry.consumable,
+            )
+        for word in entry.adjectives:
+            ADJECTIVE_CONCEPTS.setdefault(word, (name, True))
+        for word in entry.negatives:
+            ADJECTIVE_CONCEPTS.setdefault(word, (name, False))
+        for word in entry.nouns:
+            PROPERTY_NOUNS.setdefault(word, name)
+
+
+ADJECTIVE_CONCEPTS.pop("sharp", None)  # 'sharp' is its own property now (pins, needles, knives)
+_from_household()
+NEEDS = household().data.needs
+"""Words of a need ('thirsty', 'my hands are sticky') and the properties that meet it."""

@@ -1,6 +1,6 @@
 """What the grounder knows about words: category matches, concepts, kinds of things.
 
-Word lists first (`lexicon`, `lexicon_concepts`), WordNet second, when it is installed.
+Word lists first (`lexicon`, `concepts`), WordNet second, when it is installed.
 WordNet is opened lazily, on the first question the word lists cannot answer, so exact
 category requests never pay for loading it. Every answer is a `Verdict` that says where
 it came from, so the grounder can tell the user when it only had the word list.
@@ -13,14 +13,15 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-from whichone.language.lexicon import SYNONYMS, phrase_key, synonym_keys, word_forms
-from whichone.language.lexicon_concepts import (
+from whichone.language.grounding.concepts import (
     CONCEPTS,
     CONTENT_KEYS,
     HEAD_CONCEPTS,
     PACKAGE_HEADS,
     Concept,
 )
+from whichone.language.grounding.household import Household, household
+from whichone.language.lexicon import SYNONYMS, phrase_key, synonym_keys, word_forms
 from whichone.language.wordnet import DEBIAN_WORDNET, Sense, WordNet, WordNetMissing, open_wordnet
 from whichone.scene import Scene, SceneObject
 
@@ -30,7 +31,13 @@ LIVING_LEXNAMES = ("noun.plant", "noun.animal")
 REQUEST_LEXNAMES = frozenset((*DOMAIN_LEXNAMES, *LIVING_LEXNAMES, "noun.Tops"))
 """Senses of a request noun that may name a kind of tabletop thing."""
 
-Source = Literal["words", "wordnet", "unknown"]
+Source = Literal["words", "household", "wordnet", "unknown"]
+SEALED = frozenset(
+    ("can", "bottle", "carton", "box", "jar", "flask", "thermos", "tin", "packet", "bag", "pouch", "tub")
+)
+"""Packages perception cannot see into: with no contents given, what they hold is unknown."""
+NAME_KEYS = frozenset(("brand", "kind", "type", "product", "variety", "make"))
+"""Attribute keys whose values name what an object is ('brand: red bull' is an energy drink)."""
 
 
 @dataclass(frozen=True)
@@ -53,6 +60,10 @@ class ObjectWords:
     contents: tuple[str, ...]
     packages: tuple[str, ...]
     markers: frozenset[str]
+    names: tuple[str, ...] = ()
+    """Brand and kind values: more names for what it is."""
+    values: frozenset[str] = frozenset()
+    """The words of its attribute values alone (not its category)."""
 
 
 def key_forms(phrase: str) -> frozenset[str]:
@@ -80,6 +91,7 @@ _KNOWN_WORDS = (
     | frozenset(phrase_key(p) for group in SYNONYMS for p in group)
     | frozenset(HEAD_CONCEPTS)
     | PACKAGE_HEADS
+    | frozenset(phrase_key(n) for n in household().entries)
 )
 
 
@@ -160,13 +172,66 @@ class Knowledge:
             packages.append(parts[-1])
             if not holds_objects:
                 contents.append(" ".join(parts[:-1]))
+        elif len(parts) == 1 and parts[0] in PACKAGE_HEADS:
+            packages.append(category)  # 'category: can' with 'contents: cola' comes in a can
         if len(parts) > 1 and not self.knows_in_word_list(category):
             own.append(parts[-1])
         values = [v.lower() for v in obj.categorical().values()]
         contents.extend(v.lower() for k, v in obj.categorical().items() if k.lower() in CONTENT_KEYS)
         packages.extend(values)
         markers = frozenset(w for text in (category, *values) for w in (text, *text.replace(",", " ").split()))
-        return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers)
+        value_words = frozenset(w for text in values for w in (text, *text.replace(",", " ").split()))
+        names = tuple(v.lower() for k, v in obj.categorical().items() if k.lower() in NAME_KEYS)
+        return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers, names, value_words)
+
+    @property
+    def household(self) -> Household:
+        return household()
+
+    def household_names(self, obj: SceneObject, scene: Scene | None, *, contents: bool = True) -> list[str]:
+        """The household entries an object is known by: category, its head, brand, kind, contents."""
+        named = self.words_of(obj, scene)
+        phrases = [*named.own, *named.names, *(named.contents if contents else ())]
+        found: list[str] = []
+        for phrase in phrases:
+            for key in (phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))):
+                if self.household.knows(key) and key not in found:
+                    found.append(key)
+                    break
+        return found
+
+    def household_kind(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> bool:
+        """Whether the household file makes `obj` a kind of `noun` (a pepsi is a cola)."""
+        wanted = key_forms(noun)
+        return any(
+            key_forms(kind) & wanted
+            for name in self.household_names(obj, scene)
+            for kind in self.household.kinds(name)
+        )
+
+    def household_verdict(self, obj: SceneObject, concept: Concept, scene: Scene | None) -> Verdict | None:
+        """What the household file says of `obj` and `concept`: yes when any name has it."""
+        names = self.household_names(obj, scene, contents=concept.through_contents)
+        said = [self.household.has(n, concept.name) for n in names]
+        if True in said:
+            return Verdict(True, "household")
+        if concept.consumable and names and all(
+            self.household.has(n, "edible") is False and self.household.has(n, "drinkable") is False
+            for n in names
+        ) and not self._holds_unknown(obj, scene):
+            return Verdict(False, "household")
+        if False in said and not self._holds_unknown(obj, scene, concept):
+            return Verdict(False, "household")
+        return None
+
+    def _holds_unknown(self, obj: SceneObject, scene: Scene | None, concept: Concept | None = None) -> bool:
+        """A container whose contents the scene does not give: what it holds cannot be judged."""
+        if concept is not None and not concept.through_contents:
+            return False
+        named = self.words_of(obj, scene)
+        if named.contents or named.names or (scene is not None and scene.contents(obj.id)):
+            return False
+        return any(k in SEALED for n in self.household_names(obj, scene) for k in self.household.kinds(n))
 
     def phrase_in(self, phrase: str, concept: Concept) -> Verdict:
         """Whether a thing called `phrase` belongs to `concept`: word list, then WordNet.
@@ -184,9 +249,12 @@ class Knowledge:
         sense = None if isinstance(loaded, WordNetMissing) else domain_sense(loaded, phrase)
         if sense is None or isinstance(loaded, WordNetMissing):
             # A word the lists file under other concepts only ('box cutter' is not food).
-            return Verdict(False, "words") if keys & _KNOWN_WORDS else Verdict.unknown()
+            closed = concept.closed_list and keys & _KNOWN_WORDS
+            return Verdict(False, "words") if closed else Verdict.unknown()
         if concept.lexnames and sense.lexname not in concept.lexnames:
             return Verdict(False, "wordnet")
+        if not concept.anchors:
+            return Verdict.unknown()
         above = loaded.closure(sense.name)
         if above & concept.excluded:
             return Verdict(False, "wordnet")
@@ -194,12 +262,28 @@ class Knowledge:
 
     def in_concept(self, obj: SceneObject, concept: Concept, scene: Scene | None = None) -> Verdict:
         """Whether `obj` belongs to `concept`: markers, then its names, contents and package."""
+        if concept.any_of:
+            parts = [self.in_concept(obj, CONCEPTS[p], scene) for p in concept.any_of]
+            if any(v.value for v in parts):
+                return next(v for v in parts if v.value)
+            if parts and all(v.value is False for v in parts):
+                return Verdict(False, parts[0].source)
+            return Verdict.unknown()
         named = self.words_of(obj, scene)
+        if named.values & concept.anti_markers:
+            return Verdict(False, "words")
+        if named.values & concept.markers:
+            return Verdict(True, "words")
+        known = self.household_verdict(obj, concept, scene)
+        if known is not None:
+            return known
         if named.markers & concept.anti_markers:
             return Verdict(False, "words")
         if named.markers & concept.markers:
             return Verdict(True, "words")
-        phrases = list(named.own)
+        if self._holds_unknown(obj, scene, concept):
+            return Verdict.unknown()
+        phrases = [*named.own, *named.names]
         if concept.through_contents:
             phrases.extend(named.contents)
         if concept.through_package:
@@ -213,6 +297,16 @@ class Knowledge:
 
     def kind_of(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> Verdict:
         """Whether `obj` is a kind of `noun` by WordNet ('a container' -> cup, bowl, pot)."""
+        if self.household_kind(obj, noun, scene):
+            return Verdict(True, "household")
+        by_wordnet = self._wordnet_kind(obj, noun, scene)
+        if by_wordnet.value is None and self.household_names(obj, scene, contents=False) and (
+            key_forms(noun) & {phrase_key(n) for n in self.household.entries}
+        ):
+            return Verdict(False, "household")  # both known to the household file, and not linked
+        return by_wordnet
+
+    def _wordnet_kind(self, obj: SceneObject, noun: str, scene: Scene | None) -> Verdict:
         loaded = self.wordnet
         if isinstance(loaded, WordNetMissing):
             return Verdict.unknown()

@@ -1,0 +1,639 @@
+# Household knowledge for request grounding: what common tabletop things and brands are,
+# and which properties they have. Written from general knowledge (source: general) or
+# taken from WordNet's hypernyms (source: wordnet); never from a benchmark's answers.
+# Schema: whichone.language.grounding.household (validated by tests/language/grounding/test_household.py).
+#
+# things:     name -> is (what it is a kind of), has / lacks (properties), source.
+#             Properties and kinds are inherited along `is`; the nearest say wins
+#             (decaf coffee lacks caffeine although coffee has it).
+# brands:     brand -> the same fields; a brand is what its product is (pepsi is a cola).
+# properties: name -> how requests say it (adjectives, nouns after "with", negatives),
+#             which object words mark it, and how reasons name it.
+# needs:      words of a need ("I'm thirsty") -> the properties that meet it (any of them).
+version: 1
+
+properties:
+  drinkable: {consumable: true,noun: drinks, one: a drink, adjectives: [drinkable], source: general}
+  edible: {consumable: true,noun: food, one: something to eat, adjectives: [edible], source: general}
+  caffeinated:
+    consumable: true
+    noun: caffeinated
+    adjectives: [caffeinated]
+    negatives: [decaf, decaffeinated, caffeine-free, uncaffeinated]
+    nouns: [caffeine]
+    markers: [caffeinated]
+    anti_markers: [decaf, decaffeinated, caffeine-free, uncaffeinated, herbal]
+    source: general
+  carbonated:
+    consumable: true
+    noun: fizzy
+    one: fizzy
+    adjectives: [carbonated, fizzy, sparkling, bubbly, effervescent]
+    negatives: [flat, still, uncarbonated]
+    nouns: [bubbles, fizz, carbonation, gas]
+    markers: [sparkling, carbonated, fizzy]
+    anti_markers: [still, flat]
+    source: general
+  sweet:
+    consumable: true
+    noun: sweet
+    adjectives: [sweet, sugary, sweetened]
+    negatives: [unsweetened, sugar-free, diet, savory, savoury]
+    nouns: [sugar]
+    markers: [sweet, sweetened]
+    anti_markers: [unsweetened, sugar-free]
+    source: general
+  salty: {consumable: true,noun: salty, adjectives: [salty, savory, savoury], nouns: [salt], source: general}
+  sour: {consumable: true,noun: sour, adjectives: [sour, tart], source: general}
+  spicy:
+    consumable: true
+    noun: spicy
+    adjectives: [spicy, peppery, fiery]
+    negatives: [mild]
+    nouns: [spice, heat, chili, chilli]
+    markers: [spicy, jalapeno, chili, chilli, sriracha, habanero, peri-peri, jalapeño]
+    anti_markers: [mild]
+    source: general
+  hot:
+    noun: hot
+    adjectives: [hot, warm, heated, steaming]
+    negatives: [cold, iced, chilled, cool]
+    markers: [hot, warm, steaming, heated]
+    anti_markers: [cold, iced, chilled, frozen, cool]
+    source: general
+  cold:
+    noun: cold
+    adjectives: [cold, chilled, iced, cool, frozen]
+    negatives: [warm]
+    markers: [cold, chilled, iced, frozen, cool]
+    anti_markers: [hot, warm, steaming]
+    source: general
+  alcoholic:
+    consumable: true
+    noun: alcoholic
+    adjectives: [alcoholic, boozy]
+    negatives: [non-alcoholic, alcohol-free]
+    nouns: [alcohol, booze]
+    markers: [alcoholic]
+    anti_markers: [non-alcoholic, alcohol-free]
+    source: general
+  sharp:
+    noun: sharp
+    one: sharp
+    adjectives: [sharp, pointy, pointed, bladed]
+    negatives: [blunt, dull]
+    nouns: [blade, point, edge]
+    wordnet_anchors: [cutting_implement.n.01, edge_tool.n.01, saw.n.02]
+    source: wordnet
+  writing: {noun: things to write with, one: a thing to write with, source: general}
+  cutting: {noun: things to cut with, one: a thing to cut with, source: general}
+  cleaning:
+    noun: things to clean with
+    one: a thing to clean with
+    adjectives: [absorbent]
+    source: general
+  dirty:
+    noun: dirty
+    adjectives: [dirty, used, stained, filthy, greasy, muddy, grubby, soiled, mucky]
+    negatives: [clean, spotless]
+    markers: [dirty, used, stained, filthy, greasy, muddy, soiled, grubby, mucky]
+    anti_markers: [clean, washed, spotless, new, unused]
+    source: general
+  clean:
+    noun: clean
+    adjectives: [clean, washed, spotless]
+    negatives: [dirty, used]
+    markers: [clean, washed, spotless, unused, new]
+    anti_markers: [dirty, used, stained, filthy, greasy, muddy, soiled]
+    source: general
+  fragile:
+    noun: fragile
+    adjectives: [fragile, breakable, delicate]
+    negatives: [unbreakable, sturdy, shatterproof]
+    markers: [glass, porcelain, ceramic, china, crystal]
+    anti_markers: [plastic, steel, metal, wood, wooden, rubber, silicone, paper, cardboard]
+    source: general
+  kick:
+    consumable: true
+    noun: with a kick
+    nouns: [kick, punch, buzz]
+    any_of: [spicy, caffeinated, alcoholic]
+    source: general
+
+needs:
+  - {words: [thirsty, parched, dehydrated, dry], want: [drinkable], source: general}
+  - {words: [hungry, starving, peckish, famished, snack], want: [edible], source: general}
+  - {words: [tired, sleepy, exhausted, drowsy, "wake up", energy], want: [caffeinated], source: general}
+  - {words: [sticky, dirty, messy, spilled, spill, spilt, wipe, clean, greasy, mess, wet, mucky], want: [cleaning], source: general}
+  - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
+  - {words: [cut, open, trim, slice, chop], want: [cutting], source: general}
+  - {words: [cold, chilly, freezing, "warm up"], want: [hot], source: general}
+  - {words: [hot, overheated, "cool down", "cool off"], want: [cold], source: general}
+  - {words: ["sweet tooth", sugar], want: [sweet], source: general}
+  - {words: [cleaned, washed, "a wash", "a clean", "washing", "cleaning"], want: [dirty], source: general, after: [need, needs, needed, wants]}
+
+things:
+  # -- drinks ---------------------------------------------------------------------------
+  drink: {has: [drinkable], lacks: [edible, sharp, writing, cutting, cleaning], source: general}
+  beverage: {is: [drink], source: wordnet}
+  soft drink: {is: [drink], lacks: [alcoholic, hot], source: general}
+  soda: {is: [soft drink], has: [carbonated, sweet], source: general}
+  pop: {is: [soda], source: general}
+  fizzy drink: {is: [soda], source: general}
+  cola: {is: [soda], has: [caffeinated], source: general}
+  diet cola: {is: [cola], lacks: [sweet], source: general}
+  lemonade: {is: [soft drink], has: [sweet, sour], source: general}
+  orange soda: {is: [soda], lacks: [caffeinated], source: general}
+  lemon soda: {is: [soda], lacks: [caffeinated], source: general}
+  lemon-lime soda: {is: [soda], lacks: [caffeinated], source: general}
+  ginger ale: {is: [soda], lacks: [caffeinated], source: general}
+  root beer: {is: [soda], lacks: [alcoholic], source: general}
+  tonic water: {is: [soda], source: general}
+  energy drink: {is: [soft drink], has: [caffeinated, carbonated, sweet], source: general}
+  sports drink: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
+  iced tea: {is: [tea, soft drink], has: [cold, sweet], lacks: [hot], source: general}
+  water: {is: [drink], lacks: [caffeinated, sweet, carbonated, alcoholic, spicy], source: general}
+  mineral water: {is: [water], source: general}
+  still water: {is: [water], lacks: [carbonated], source: general}
+  sparkling water: {is: [water], has: [carbonated], source: general}
+  soda water: {is: [water], has: [carbonated], source: general}
+  seltzer: {is: [water], has: [carbonated], source: general}
+  juice: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
+  fruit juice: {is: [juice], source: general}
+  orange juice: {is: [juice], has: [sour], source: general}
+  apple juice: {is: [juice], source: general}
+  grape juice: {is: [juice], source: general}
+  cranberry juice: {is: [juice], source: general}
+  tomato juice: {is: [juice], lacks: [sweet], source: general}
+  smoothie: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
+  milk: {is: [drink], lacks: [caffeinated, carbonated, alcoholic, spicy], source: general}
+  chocolate milk: {is: [milk], has: [sweet], source: general}
+  milkshake: {is: [drink], has: [sweet, cold], lacks: [caffeinated, carbonated], source: general}
+  oat milk: {is: [milk], source: general}
+  soy milk: {is: [milk], source: general}
+  hot drink: {is: [drink], has: [hot], source: general}
+  coffee: {is: [hot drink], has: [caffeinated], lacks: [alcoholic, carbonated], source: general}
+  espresso: {is: [coffee], source: general}
+  latte: {is: [coffee], source: general}
+  cappuccino: {is: [coffee], source: general}
+  americano: {is: [coffee], source: general}
+  mocha: {is: [coffee], has: [sweet], source: general}
+  flat white: {is: [coffee], source: general}
+  iced coffee: {is: [coffee], has: [cold], lacks: [hot], source: general}
+  cold brew: {is: [coffee], has: [cold], lacks: [hot], source: general}
+  decaf: {is: [coffee], lacks: [caffeinated], source: general}
+  decaf coffee: {is: [coffee], lacks: [caffeinated], source: general}
+  tea: {is: [hot drink], has: [caffeinated], lacks: [alcoholic, carbonated], source: general}
+  black tea: {is: [tea], source: general}
+  green tea: {is: [tea], source: general}
+  earl grey: {is: [tea], source: general}
+  chai: {is: [tea], has: [sweet], source: general}
+  herbal tea: {is: [hot drink], lacks: [caffeinated], source: general}
+  peppermint tea: {is: [herbal tea], source: general}
+  chamomile tea: {is: [herbal tea], source: general}
+  rooibos: {is: [herbal tea], source: general}
+  hot chocolate: {is: [hot drink], has: [sweet], source: general}
+  cocoa: {is: [hot chocolate], source: wordnet}
+  broth: {is: [hot drink], lacks: [sweet, caffeinated], source: general}
+  alcoholic drink: {is: [drink], has: [alcoholic], lacks: [caffeinated], source: general}
+  beer: {is: [alcoholic drink], has: [carbonated], source: general}
+  lager: {is: [beer], source: general}
+  ale: {is: [beer], source: general}
+  cider: {is: [alcoholic drink], has: [carbonated, sweet], source: general}
+  wine: {is: [alcoholic drink], source: general}
+  red wine: {is: [wine], source: general}
+  white wine: {is: [wine], source: general}
+  champagne: {is: [wine], has: [carbonated], source: general}
+  prosecco: {is: [wine], has: [carbonated], source: general}
+  whisky: {is: [alcoholic drink], source: general}
+  whiskey: {is: [alcoholic drink], source: general}
+  vodka: {is: [alcoholic drink], source: general}
+  gin: {is: [alcoholic drink], source: general}
+  rum: {is: [alcoholic drink], source: general}
+  sake: {is: [alcoholic drink], source: general}
+  kombucha: {is: [soft drink], has: [carbonated, sour], source: general}
+  # -- food -----------------------------------------------------------------------------
+  food: {has: [edible], lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
+  fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy], source: general}
+  apple: {is: [fruit], has: [fragile], source: general}
+  banana: {is: [fruit], source: general}
+  orange: {is: [fruit], has: [sour], source: general}
+  lemon: {is: [fruit], has: [sour], lacks: [sweet], source: general}
+  lime: {is: [fruit], has: [sour], lacks: [sweet], source: general}
+  grapefruit: {is: [fruit], has: [sour], source: general}
+  pear: {is: [fruit], source: general}
+  peach: {is: [fruit], source: general}
+  plum: {is: [fruit], source: general}
+  grape: {is: [fruit], source: general}
+  grapes: {is: [fruit], source: general}
+  strawberry: {is: [fruit], source: general}
+  blueberry: {is: [fruit], source: general}
+  raspberry: {is: [fruit], source: general}
+  cherry: {is: [fruit], source: general}
+  mango: {is: [fruit], source: general}
+  pineapple: {is: [fruit], source: general}
+  kiwi: {is: [fruit], source: general}
+  melon: {is: [fruit], source: general}
+  watermelon: {is: [fruit], source: general}
+  apricot: {is: [fruit], source: general}
+  tangerine: {is: [fruit], source: general}
+  clementine: {is: [fruit], source: general}
+  mandarin: {is: [fruit], source: general}
+  avocado: {is: [fruit], lacks: [sweet], source: general}
+  vegetable: {is: [food], lacks: [sweet, caffeinated, alcoholic], source: general}
+  carrot: {is: [vegetable], source: general}
+  tomato: {is: [vegetable], source: general}
+  cucumber: {is: [vegetable], source: general}
+  potato: {is: [vegetable], source: general}
+  onion: {is: [vegetable], source: general}
+  garlic: {is: [vegetable], source: general}
+  broccoli: {is: [vegetable], source: general}
+  lettuce: {is: [vegetable], source: general}
+  bell pepper: {is: [vegetable], lacks: [spicy], source: general}
+  chili pepper: {is: [vegetable], has: [spicy], source: general}
+  chilli: {is: [chili pepper], source: general}
+  jalapeno: {is: [chili pepper], source: general}
+  jalapeño: {is: [chili pepper], source: general}
+  snack: {is: [food], source: general}
+  crisps: {is: [snack], has: [salty], lacks: [sweet], source: general}
+  chips: {is: [snack], has: [salty], lacks: [sweet], source: general}
+  potato chips: {is: [crisps], source: general}
+  jalapeno crisps: {is: [crisps], has: [spicy], source: general}
+  jalapeño crisps: {is: [crisps], has: [spicy], source: general}
+  jalapeno chips: {is: [chips], has: [spicy], source: general}
+  spicy crisps: {is: [crisps], has: [spicy], source: general}
+  chili crisps: {is: [crisps], has: [spicy], source: general}
+  tortilla chips: {is: [chips], source: general}
+  pretzel: {is: [snack], has: [salty], lacks: [sweet], source: general}
+  pretzels: {is: [snack], has: [salty], lacks: [sweet], source: general}
+  popcorn: {is: [snack], source: general}
+  nuts: {is: [snack], has: [salty], source: general}
+  peanuts: {is: [nuts], source: general}
+  almonds: {is: [nuts], source: general}
+  crackers: {is: [snack], has: [salty], source: general}
+  cracker: {is: [snack], has: [salty], source: general}
+  sweets: {is: [snack], has: [sweet], lacks: [salty], source: general}
+  candy: {is: [sweets], source: general}
+  chocolate: {is: [sweets], source: general}
+  chocolate bar: {is: [chocolate], source: general}
+  candy bar: {is: [sweets], source: general}
+  gum: {is: [sweets], source: general}
+  chewing gum: {is: [gum], source: general}
+  lollipop: {is: [sweets], source: general}
+  gummy bears: {is: [sweets], source: general}
+  cookie: {is: [snack], has: [sweet], source: general}
+  cookies: {is: [cookie], source: general}
+  biscuit: {is: [snack], has: [sweet], source: general}
+  biscuits: {is: [biscuit], source: general}
+  cake: {is: [food], has: [sweet], source: general}
+  muffin: {is: [cake], source: general}
+  cupcake: {is: [cake], source: general}
+  donut: {is: [cake], source: general}
+  doughnut: {is: [cake], source: general}
+  brownie: {is: [cake], source: general}
+  croissant: {is: [food], source: general}
+  granola bar: {is: [snack], has: [sweet], source: general}
+  cereal bar: {is: [snack], has: [sweet], source: general}
+  energy bar: {is: [snack], has: [sweet], source: general}
+  ice cream: {is: [food], has: [sweet, cold], lacks: [hot], source: general}
+  yogurt: {is: [food], has: [cold], source: general}
+  yoghurt: {is: [yogurt], source: general}
+  honey: {is: [food], has: [sweet], source: general}
+  jam: {is: [food], has: [sweet], source: general}
+  sugar: {is: [food], has: [sweet], source: general}
+  bread: {is: [food], lacks: [sweet], source: general}
+  toast: {is: [bread], source: general}
+  bagel: {is: [bread], source: general}
+  sandwich: {is: [food], source: general}
+  cheese: {is: [food], has: [salty], source: general}
+  egg: {is: [food], source: general}
+  butter: {is: [food], source: general}
+  soup: {is: [food], has: [hot], source: general}
+  pizza: {is: [food], source: general}
+  pasta: {is: [food], source: general}
+  noodles: {is: [food], source: general}
+  instant noodles: {is: [noodles], source: general}
+  rice: {is: [food], source: general}
+  salad: {is: [food], source: general}
+  cereal: {is: [food], source: general}
+  sushi: {is: [food], source: general}
+  burrito: {is: [food], source: general}
+  curry: {is: [food], has: [spicy], source: general}
+  salsa: {is: [sauce], has: [spicy], source: general}
+  sauce: {is: [food], source: general}
+  condiment: {is: [food], source: general}
+  hot sauce: {is: [sauce, condiment], has: [spicy], lacks: [sweet], source: general}
+  chili sauce: {is: [hot sauce], source: general}
+  sriracha: {is: [hot sauce], source: general}
+  wasabi: {is: [condiment], has: [spicy], source: general}
+  mustard: {is: [condiment], has: [spicy], source: general}
+  ketchup: {is: [sauce, condiment], has: [sweet], lacks: [spicy], source: general}
+  mayonnaise: {is: [sauce, condiment], lacks: [spicy, sweet], source: general}
+  soy sauce: {is: [sauce, condiment], has: [salty], source: general}
+  vinegar: {is: [condiment], has: [sour], source: general}
+  olive oil: {is: [condiment], source: general}
+  salt: {is: [condiment], has: [salty], lacks: [drinkable], source: general}
+  pepper: {is: [condiment], has: [spicy], source: general}
+  black pepper: {is: [pepper], source: general}
+  mints: {is: [sweets], source: general}
+  # -- writing and office ---------------------------------------------------------------
+  writing implement: {has: [writing], lacks: [edible, drinkable, cleaning, cutting, dirty], source: wordnet}
+  pen: {is: [writing implement], source: general}
+  ballpoint pen: {is: [pen], source: general}
+  ballpoint: {is: [pen], source: general}
+  fountain pen: {is: [pen], source: general}
+  gel pen: {is: [pen], source: general}
+  pencil: {is: [writing implement], source: general}
+  colored pencil: {is: [pencil], source: general}
+  marker: {is: [writing implement], source: general}
+  felt-tip pen: {is: [marker], source: general}
+  felt tip: {is: [marker], source: general}
+  permanent marker: {is: [marker], source: general}
+  whiteboard marker: {is: [marker], source: general}
+  highlighter: {is: [marker], source: general}
+  crayon: {is: [writing implement], source: general}
+  chalk: {is: [writing implement], source: general}
+  stylus: {is: [writing implement], source: general}
+  office supply: {lacks: [edible, drinkable, cleaning], source: general}
+  notebook: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  notepad: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  paper: {is: [office supply], lacks: [writing, sharp], source: general}
+  sticky notes: {is: [office supply], lacks: [writing], source: general}
+  post-it: {is: [office supply], lacks: [writing], source: general}
+  envelope: {is: [office supply], source: general}
+  stapler: {is: [office supply], lacks: [writing, cutting], source: general}
+  staples: {is: [office supply], has: [sharp], source: general}
+  paper clip: {is: [office supply], lacks: [writing, cutting], source: general}
+  tape: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  glue: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  glue stick: {is: [glue], source: general}
+  eraser: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  ruler: {is: [office supply], lacks: [writing, sharp], source: general}
+  calculator: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  hole punch: {is: [office supply], lacks: [writing], source: general}
+  thumbtack: {is: [office supply], has: [sharp], lacks: [writing, cutting], source: general}
+  pushpin: {is: [thumbtack], source: general}
+  drawing pin: {is: [thumbtack], source: general}
+  pin: {has: [sharp], lacks: [edible, drinkable, writing, cutting], source: general}
+  needle: {has: [sharp], lacks: [edible, drinkable, writing, cutting], source: general}
+  safety pin: {is: [pin], source: general}
+  pencil sharpener: {is: [office supply], lacks: [writing], source: general}
+  book: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  magazine: {is: [book], source: general}
+  newspaper: {is: [book], source: general}
+  letter opener: {is: [office supply], has: [sharp, cutting], source: general}
+  # -- cutting tools ------------------------------------------------------------------
+  cutting tool: {has: [cutting, sharp], lacks: [edible, drinkable, writing, cleaning], source: general}
+  knife: {is: [cutting tool], source: general}
+  kitchen knife: {is: [knife], source: general}
+  bread knife: {is: [knife], source: general}
+  chef's knife: {is: [knife], source: general}
+  paring knife: {is: [knife], source: general}
+  steak knife: {is: [knife], source: general}
+  butter knife: {is: [knife], lacks: [sharp], source: general}
+  pocket knife: {is: [knife], source: general}
+  utility knife: {is: [cutting tool], source: general}
+  box cutter: {is: [utility knife], source: general}
+  craft knife: {is: [cutting tool], source: general}
+  scalpel: {is: [cutting tool], source: general}
+  scissors: {is: [cutting tool], source: general}
+  shears: {is: [scissors], source: general}
+  razor: {is: [cutting tool], source: general}
+  razor blade: {is: [razor], source: general}
+  blade: {is: [cutting tool], source: general}
+  saw: {is: [cutting tool], source: general}
+  hacksaw: {is: [saw], source: general}
+  cleaver: {is: [knife], source: general}
+  peeler: {is: [cutting tool], source: general}
+  grater: {is: [cutting tool], source: general}
+  pizza cutter: {is: [cutting tool], source: general}
+  nail clippers: {is: [cutting tool], source: general}
+  wire cutters: {is: [cutting tool], source: general}
+  # -- cleaning -----------------------------------------------------------------------
+  cleaning supply: {has: [cleaning], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  napkin: {is: [cleaning supply], source: general}
+  paper towel: {is: [cleaning supply], source: general}
+  kitchen roll: {is: [paper towel], source: general}
+  tissue: {is: [cleaning supply], source: general}
+  tissues: {is: [tissue], source: general}
+  wet wipe: {is: [cleaning supply], source: general}
+  wet wipes: {is: [wet wipe], source: general}
+  wipes: {is: [wet wipe], source: general}
+  baby wipes: {is: [wet wipe], source: general}
+  towel: {is: [cleaning supply], source: general}
+  hand towel: {is: [towel], source: general}
+  tea towel: {is: [towel], source: general}
+  dish towel: {is: [towel], source: general}
+  washcloth: {is: [cleaning supply], source: general}
+  cloth: {is: [cleaning supply], source: general}
+  rag: {is: [cleaning supply], source: general}
+  dishcloth: {is: [cleaning supply], source: general}
+  microfiber cloth: {is: [cloth], source: general}
+  sponge: {is: [cleaning supply], source: general}
+  scrubber: {is: [cleaning supply], source: general}
+  brush: {is: [cleaning supply], source: general}
+  scrub brush: {is: [brush], source: general}
+  dish brush: {is: [brush], source: general}
+  soap: {is: [cleaning supply], source: general}
+  hand soap: {is: [soap], source: general}
+  dish soap: {is: [soap], source: general}
+  washing-up liquid: {is: [soap], source: general}
+  detergent: {is: [cleaning supply], source: general}
+  hand sanitizer: {is: [cleaning supply], source: general}
+  sanitizer: {is: [cleaning supply], source: general}
+  spray cleaner: {is: [cleaning supply], source: general}
+  cleaning spray: {is: [cleaning supply], source: general}
+  bleach: {is: [cleaning supply], source: general}
+  shampoo: {is: [soap], source: general}
+  body wash: {is: [soap], source: general}
+  # -- bathroom -----------------------------------------------------------------------
+  toiletry: {lacks: [edible, drinkable, writing, cutting], source: wordnet}
+  toothbrush: {is: [toiletry], lacks: [sharp, cleaning], source: general}
+  toothpaste: {is: [toiletry], lacks: [sharp, cleaning], source: general}
+  comb: {is: [toiletry], lacks: [cleaning], source: general}
+  hairbrush: {is: [toiletry], lacks: [cleaning], source: general}
+  deodorant: {is: [toiletry], source: general}
+  lotion: {is: [toiletry], source: general}
+  hand cream: {is: [toiletry], source: general}
+  sunscreen: {is: [toiletry], source: general}
+  lip balm: {is: [toiletry], source: general}
+  mouthwash: {is: [toiletry], lacks: [drinkable], source: general}
+  floss: {is: [toiletry], source: general}
+  cotton swab: {is: [toiletry], source: general}
+  cotton pads: {is: [toiletry], source: general}
+  tweezers: {is: [toiletry], has: [sharp], source: general}
+  nail file: {is: [toiletry], source: general}
+  perfume: {is: [toiletry], has: [fragile], lacks: [drinkable], source: general}
+  # -- tableware and kitchen -------------------------------------------------------------
+  tableware: {lacks: [edible, drinkable, writing, cleaning], source: wordnet}
+  container: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  cup: {is: [tableware, container], source: general}
+  teacup: {is: [cup], has: [fragile], source: general}
+  mug: {is: [tableware, container], source: general}
+  glass: {is: [tableware, container], has: [fragile], source: general}
+  wine glass: {is: [glass], source: general}
+  tumbler: {is: [glass], source: general}
+  plate: {is: [tableware], source: general}
+  saucer: {is: [tableware], source: general}
+  bowl: {is: [tableware, container], source: general}
+  fork: {is: [tableware], lacks: [cutting], source: general}
+  spoon: {is: [tableware], lacks: [cutting, sharp], source: general}
+  teaspoon: {is: [spoon], source: general}
+  chopsticks: {is: [tableware], lacks: [cutting, sharp], source: general}
+  straw: {is: [tableware], source: general}
+  bottle opener: {is: [kitchen tool], source: general}
+  corkscrew: {is: [kitchen tool], has: [sharp], source: general}
+  can opener: {is: [kitchen tool], source: general}
+  kitchen tool: {lacks: [edible, drinkable, writing, cleaning], source: general}
+  lid: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
+  spatula: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
+  whisk: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
+  ladle: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
+  tongs: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
+  rolling pin: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
+  cutting board: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
+  chopping board: {is: [cutting board], source: general}
+  pot: {is: [container], source: general}
+  pan: {is: [container], source: general}
+  kettle: {is: [container], source: general}
+  teapot: {is: [container], has: [fragile], source: general}
+  jug: {is: [container], source: general}
+  jar: {is: [container], source: general}
+  vase: {is: [container], has: [fragile], source: general}
+  bottle: {is: [container], source: general}
+  can: {is: [container], source: general}
+  box: {is: [container], source: general}
+  carton: {is: [container], source: general}
+  thermos: {is: [container], source: general}
+  flask: {is: [container], source: general}
+  lunchbox: {is: [container], source: general}
+  tupperware: {is: [container], source: general}
+  tray: {is: [tableware], source: general}
+  coaster: {is: [tableware], source: general}
+  placemat: {is: [tableware], source: general}
+  candle: {lacks: [edible, drinkable, writing, cutting], source: general}
+  lighter: {lacks: [edible, drinkable, writing, cutting], source: general}
+  matches: {lacks: [edible, drinkable, writing, cutting], source: general}
+  # -- workshop -----------------------------------------------------------------------
+  tool: {lacks: [edible, drinkable, writing, cleaning], source: general}
+  hammer: {is: [tool], lacks: [sharp, cutting], source: general}
+  screwdriver: {is: [tool], lacks: [cutting], source: general}
+  wrench: {is: [tool], lacks: [sharp, cutting], source: general}
+  spanner: {is: [wrench], source: general}
+  pliers: {is: [tool], lacks: [sharp], source: general}
+  tape measure: {is: [tool], lacks: [sharp, cutting], source: general}
+  level: {is: [tool], lacks: [sharp, cutting], source: general}
+  drill: {is: [tool], has: [sharp], source: general}
+  chisel: {is: [tool], has: [sharp, cutting], source: general}
+  file: {is: [tool], source: general}
+  sandpaper: {is: [tool], source: general}
+  nail: {is: [tool], has: [sharp], lacks: [cutting], source: general}
+  nails: {is: [nail], source: general}
+  screw: {is: [tool], has: [sharp], lacks: [cutting], source: general}
+  screws: {is: [screw], source: general}
+  bolt: {is: [tool], lacks: [sharp, cutting], source: general}
+  glasses: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
+  phone: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
+  remote: {lacks: [edible, drinkable, writing, cutting], source: general}
+  keys: {lacks: [edible, drinkable, writing, cutting], source: general}
+  wallet: {lacks: [edible, drinkable, writing, cutting], source: general}
+  light bulb: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
+  egg carton: {is: [carton], source: general}
+
+brands:
+  coke: {is: [cola], source: general}
+  coca-cola: {is: [cola], source: general}
+  coca cola: {is: [cola], source: general}
+  pepsi: {is: [cola], source: general}
+  diet coke: {is: [diet cola], source: general}
+  coke zero: {is: [diet cola], source: general}
+  pepsi max: {is: [diet cola], source: general}
+  diet pepsi: {is: [diet cola], source: general}
+  dr pepper: {is: [soda], has: [caffeinated], source: general}
+  mountain dew: {is: [soda], has: [caffeinated], source: general}
+  fanta: {is: [orange soda], source: general}
+  sprite: {is: [lemon-lime soda], source: general}
+  7up: {is: [lemon-lime soda], source: general}
+  7 up: {is: [lemon-lime soda], source: general}
+  schweppes: {is: [soda], source: general}
+  canada dry: {is: [ginger ale], source: general}
+  irn-bru: {is: [soda], has: [caffeinated], source: general}
+  red bull: {is: [energy drink], source: general}
+  monster: {is: [energy drink], source: general}
+  rockstar: {is: [energy drink], source: general}
+  relentless: {is: [energy drink], source: general}
+  lucozade: {is: [sports drink], source: general}
+  gatorade: {is: [sports drink], source: general}
+  powerade: {is: [sports drink], source: general}
+  evian: {is: [still water], source: general}
+  volvic: {is: [still water], source: general}
+  dasani: {is: [still water], source: general}
+  aquafina: {is: [still water], source: general}
+  perrier: {is: [sparkling water], source: general}
+  san pellegrino: {is: [sparkling water], source: general}
+  la croix: {is: [sparkling water], source: general}
+  tropicana: {is: [orange juice], source: general}
+  innocent: {is: [smoothie], source: general}
+  capri sun: {is: [juice], source: general}
+  snapple: {is: [iced tea], source: general}
+  lipton: {is: [tea], source: general}
+  twinings: {is: [tea], source: general}
+  nescafe: {is: [coffee], source: general}
+  nespresso: {is: [coffee], source: general}
+  starbucks: {is: [coffee], source: general}
+  lavazza: {is: [coffee], source: general}
+  heineken: {is: [lager], source: general}
+  budweiser: {is: [lager], source: general}
+  corona: {is: [lager], source: general}
+  guinness: {is: [beer], source: general}
+  stella artois: {is: [lager], source: general}
+  tabasco: {is: [hot sauce], source: general}
+  cholula: {is: [hot sauce], source: general}
+  frank's: {is: [hot sauce], source: general}
+  heinz: {is: [ketchup], source: general}
+  hellmann's: {is: [mayonnaise], source: general}
+  nutella: {is: [food], has: [sweet], source: general}
+  pringles: {is: [crisps], source: general}
+  lay's: {is: [crisps], source: general}
+  walkers: {is: [crisps], source: general}
+  doritos: {is: [tortilla chips], source: general}
+  cheetos: {is: [snack], has: [salty], source: general}
+  takis: {is: [tortilla chips], has: [spicy], source: general}
+  kitkat: {is: [chocolate bar], source: general}
+  kit kat: {is: [chocolate bar], source: general}
+  snickers: {is: [chocolate bar], source: general}
+  mars: {is: [chocolate bar], source: general}
+  twix: {is: [chocolate bar], source: general}
+  milka: {is: [chocolate], source: general}
+  cadbury: {is: [chocolate], source: general}
+  toblerone: {is: [chocolate bar], source: general}
+  hershey's: {is: [chocolate], source: general}
+  m&m's: {is: [sweets], source: general}
+  haribo: {is: [sweets], source: general}
+  skittles: {is: [sweets], source: general}
+  oreo: {is: [cookie], source: general}
+  oreos: {is: [cookie], source: general}
+  kellogg's: {is: [cereal], source: general}
+  sharpie: {is: [permanent marker], source: general}
+  bic: {is: [ballpoint pen], source: general}
+  stabilo: {is: [highlighter], source: general}
+  staedtler: {is: [pencil], source: general}
+  post-it notes: {is: [sticky notes], source: general}
+  pritt: {is: [glue stick], source: general}
+  sellotape: {is: [tape], source: general}
+  scotch tape: {is: [tape], source: general}
+  stanley: {is: [utility knife], source: general}
+  x-acto: {is: [craft knife], source: general}
+  gillette: {is: [razor], source: general}
+  kleenex: {is: [tissue], source: general}
+  bounty: {is: [paper towel], source: general}
+  dettol: {is: [cleaning spray], source: general}
+  fairy: {is: [dish soap], source: general}
+  dove: {is: [soap], source: general}
+  purell: {is: [hand sanitizer], source: general}
+  colgate: {is: [toothpaste], source: general}
+  oral-b: {is: [toothbrush], source: general}
+  listerine: {is: [mouthwash], source: general}
+  nivea: {is: [lotion], source: general}
+  vaseline: {is: [lotion], source: general}
+  pyrex: {is: [container], source: general}
