@@ -17,7 +17,7 @@ from whichone.bench.dialogue import DialogueSession, session_model_use
 from whichone.bench.episodes import Episode, episodes, objects_view
 from whichone.bench.language_scores import LanguageScores, language_scores
 from whichone.bench.robot import Session, TreeSession
-from whichone.bench.scoring import Mode, play
+from whichone.bench.scoring import Mode, Outcome, play
 from whichone.bench.users import FreeUser, OptionsUser, SimulatedUser
 from whichone.errors import BackendError, InputError, SceneError
 from whichone.features.space import placement_features
@@ -86,6 +86,8 @@ class RobotPlan:
     tokens: int = 0
     avoid: frozenset[str] = frozenset()
     truth_start: tuple[str, ...] | None = None  # text mode: the true objects its candidates stand for
+    held_back: tuple[str, ...] = ()  # what grounding left out ("none of those" brings it back)
+    grounding: str = ""  # why grounding chose what it chose
 
 
 _BACKENDS: dict[str, Backend | None] = {}
@@ -115,6 +117,8 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
     backend = backend_for(config)
     stats = stats_of(backend)
     before = stats.snapshot() if stats else None
+    held_back: tuple[str, ...] = ()
+    reason = ""
     if config.mode == "objects" and config.grounding == "oracle":
         view = objects_view(scene)
         plan = plan_targets(view, request, settings_for(planner, config), backend)
@@ -122,7 +126,9 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
         raise InputError("--grounding oracle works in objects mode only")
     else:
         view = objects_view(scene) if read is None else read.scene
-        plan = plan_for(view, request.text, settings_for(planner, config), backend, read).plan
+        grounded = plan_for(view, request.text, settings_for(planner, config), backend, read)
+        plan, reason = grounded.plan, grounded.grounding.reason
+        held_back = tuple(getattr(grounded.grounding, "excluded", ()))
     used = stats.since(before) if stats and before else None
     truth_start = None
     if read is not None:  # match the robot's objects to the true ones, as reading is scored
@@ -132,7 +138,7 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
                      model_calls=used.generations if used else 0,
                      tokens=used.total_tokens if used else 0,
                      avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
-                     truth_start=truth_start)
+                     truth_start=truth_start, held_back=held_back, grounding=reason)
 
 
 def make_user(config: BenchConfig, salt: int) -> SimulatedUser:
@@ -176,6 +182,7 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
             planning, calls, tokens = robot.seconds, robot.model_calls, robot.tokens
         session = make_session(robot, config)
         outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start)
+        outcome = left_out(outcome, episode, robot, config)
         calls_in_talk, tokens_in_talk = session_model_use(session)
         records.append(EpisodeRecord(
             scene=scene.name, request_index=episode.request_index, request=episode.request,
@@ -186,6 +193,20 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
             model_calls=calls + calls_in_talk, tokens=tokens + tokens_in_talk,
         ))
     return records, read
+
+
+GROUNDING_LEFT_OUT = "grounding left the target out"
+
+
+def left_out(outcome: Outcome, episode: Episode, robot: RobotPlan, config: BenchConfig) -> Outcome:
+    """A failed options-mode episode whose target grounding left out fails as that, with why:
+    the bench shows where recall was lost, not the question that could not find it."""
+    if outcome.success or config.answers != "options" or config.grounding == "oracle" or not episode.target:
+        return outcome
+    start = robot.plan.candidates if robot.truth_start is None else robot.truth_start
+    if episode.target in start:
+        return outcome
+    return replace(outcome, failure=f"{GROUNDING_LEFT_OUT} ({robot.grounding})")
 
 
 def _unread_record(scene: Scene, episode: Episode, planner: str, problem: str) -> EpisodeRecord:

@@ -110,9 +110,13 @@ class Engine:
     def start(
         self, scene: Scene, request: str, candidates: Sequence[str], *, mode: Mode = "objects",
         grounding: str = "", unread: Sequence[str] = (), max_options: int | None = None,
-        excluded: Sequence[str] = (),
+        excluded: Sequence[str] = (), held_back: Sequence[str] = (),
     ) -> SessionState:
-        """A new session for `request`, whose candidates the caller (or grounding) gave."""
+        """A new session for `request`, whose candidates the caller (or grounding) gave.
+
+        `held_back` are the objects grounding left out: when the person says none of the
+        options is what they mean, they come back as the candidates and the robot re-plans.
+        """
         unknown = [c for c in candidates if c not in scene.by_id]
         if unknown:
             raise RequestError(f"candidates: not in the scene: {', '.join(unknown)}")
@@ -124,9 +128,10 @@ class Engine:
         data = scene_to_data(scene)
         loaded = self._remember(scene, scene_key(data))
         ids = list(candidates)
+        back = [o.id for o in scene.objects if o.id in set(held_back) and o.id not in set(ids)]
         state = SessionState(mode=mode, scene=data, request=request, initial=ids, grounding=grounding,
                              unread=list(unread), max_options=options, planner=self.config.planner,
-                             remaining=ids, basis=ids)
+                             remaining=ids, basis=ids, held_back=back)
         if not ids:
             state.status = "nothing_fits"
             state.message = phrasing.nothing_fits(request, grounding)
@@ -216,14 +221,19 @@ class Engine:
             return state
         if kind == "any" and not reading.mentions_anything:
             reply = self._narrow(state, loaded, turn, reading, asked, text)
+        elif kind == "none_of_these" or self._means_other(state, reading):
+            turn.kind = "none_of_these"
+            brought = self._bring_back(state, loaded, turn)
+            if brought:
+                turn.kind = "brought_back"
+                reply = _BROUGHT_BACK.format(n=brought, them="it" if brought == 1 else f"these {brought}")
+            else:
+                state.failures += 1
+                reply = phrasing.none_of_these([o.label for o in asked.options] if asked else [])
         elif kind == "unclear":
             reply = phrasing.unclear(text, reading.unread)
             if reading.note:
                 reply = f"{reply} ({reading.note})"
-        elif kind == "none_of_these":
-            turn.kind = "none_of_these"
-            state.failures += 1
-            reply = phrasing.none_of_these([o.label for o in asked.options] if asked else [])
         elif kind == "dont_know":
             turn.kind = "dont_know"
             if asked is not None:
@@ -284,6 +294,34 @@ class Engine:
             left = frozenset({choice})
         self._set_remaining(state, loaded, left)
         return reply
+
+    @staticmethod
+    def _means_other(state: SessionState, reading: Interpretation) -> bool:
+        """'No, I meant a drink': a refusal the options cannot read, while objects are held back."""
+        return (reading.kind == "unclear" and reading.affirm is False and bool(reading.unread)
+                and not reading.mentions_anything and bool(state.held_back))
+
+    def _bring_back(self, state: SessionState, loaded: Loaded, turn: TurnRecord) -> int:
+        """The target is none of the candidates left: bring back what grounding left out, else
+        (once) what earlier answers ruled out; re-plan over those. How many came back."""
+        left = set(state.remaining)
+        back = [i for i in state.held_back if i not in left]
+        if back:
+            state.held_back = []
+        elif not state.recovered:
+            back = [i for i in state.initial if i not in left]
+            state.recovered = True
+            for earlier in state.turns:
+                earlier.in_force = False
+        if not back:
+            return 0
+        order = {o.id: n for n, o in enumerate(loaded.scene.objects)}
+        state.initial = sorted(dict.fromkeys([*state.initial, *back]), key=lambda i: order.get(i, 0))
+        state.remaining = [i for i in state.initial if i in set(back)]
+        state.basis = list(state.remaining)
+        state.excluded, state.failures = [], 0
+        turn.note = f"brought back {', '.join(state.remaining)}"
+        return len(back)
 
     def _set_remaining(self, state: SessionState, loaded: Loaded, left: frozenset[str]) -> None:
         state.remaining = [i for i in state.initial if i in left]
@@ -378,6 +416,9 @@ class Engine:
     @staticmethod
     def _objects(loaded: Loaded, ids: Sequence[str] | frozenset[str]) -> list[SceneObject]:
         return [loaded.scene.get(i) for i in sorted(ids)]
+
+
+_BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
 
 
 def _record(constraint: Constraint, left: frozenset[str], snapped: bool) -> ConstraintRecord:

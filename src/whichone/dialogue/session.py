@@ -34,7 +34,8 @@ class Session:
         """Objects mode: the candidates given, else those the request grounds to."""
         engine = engine or Engine()
         found = sources.from_objects(scene, request, candidates, grounder)
-        return cls(engine.start(found.scene, request, found.candidates, grounding=found.reason), engine)
+        return cls(engine.start(found.scene, request, found.candidates, grounding=found.reason,
+                                held_back=found.held_back), engine)
 
     @classmethod
     def from_text(
@@ -46,7 +47,8 @@ class Session:
         found = sources.from_text(description, request, reader or sources.default_reader(),
                                   grounder or sources.default_grounder())
         state = engine.start(found.scene, request, found.candidates, mode="text", grounding=found.reason,
-                             unread=found.unread, excluded=sorted(found.assumed_features))
+                             unread=found.unread, excluded=sorted(found.assumed_features),
+                             held_back=found.held_back)
         return cls(state, engine)
 
     @property

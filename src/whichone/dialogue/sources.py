@@ -61,6 +61,13 @@ class Grounded:
     reason: str = ""
     unread: tuple[str, ...] = ()
     assumed_features: frozenset[str] = frozenset()
+    held_back: tuple[str, ...] = ()
+    """Objects grounding left out: "none of those" brings them back."""
+
+
+def _held_back(found: GroundResult) -> tuple[str, ...]:
+    """What a grounder left out, when it says (`whichone.language.grounding.Grounding.excluded`)."""
+    return tuple(str(i) for i in getattr(found, "excluded", ()))
 
 
 def _language(module: str, factory: str) -> Any:
@@ -107,7 +114,7 @@ def from_text(description: str, request: str, reader: SceneReader, grounder: Req
     # Positions were laid out from words: features on absolute coordinates mean nothing.
     avoid = frozenset(assumed) | placement_features(read.scene)
     return Grounded(read.scene, tuple(found.candidates), found.reason,
-                    tuple(str(u) for u in read.unread), avoid)
+                    tuple(str(u) for u in read.unread), avoid, _held_back(found))
 
 
 def from_objects(
@@ -119,4 +126,4 @@ def from_objects(
     if grounder is None:
         grounder = default_grounder()
     found = grounder.ground(request, scene)
-    return Grounded(scene, tuple(found.candidates), found.reason)
+    return Grounded(scene, tuple(found.candidates), found.reason, held_back=_held_back(found))

@@ -52,8 +52,8 @@ class TurnRecord(BaseModel):
     options: list[OptionRecord] = Field(default_factory=list)
     answer: str
     kind: str = Field(description="how the answer was taken: option, narrowed, any, dont_know, "
-                                  "none_of_these, contradiction, correction, unclear, restart, "
-                                  "declined_restart")
+                                  "none_of_these, brought_back, contradiction, correction, unclear, "
+                                  "restart, declined_restart")
     tier: str = Field(description="which reader interpreted it: rules, embedding or llm")
     confidence: float
     option: str | None = Field(default=None, description="the asked option it picked, if it lies within one")
@@ -73,6 +73,10 @@ class SessionState(BaseModel):
     scene: dict[str, Any] = Field(description="the scene as SCENES.md data (the robot's own objects)")
     request: str
     initial: list[str] = Field(description="the candidates the request left before any question")
+    held_back: list[str] = Field(default_factory=list,
+                                 description="objects grounding left out: brought back on 'none of those'")
+    recovered: bool = Field(default=False,
+                            description="'none of those' already brought back what earlier answers ruled out")
     grounding: str = ""
     unread: list[str] = Field(default_factory=list, description="what the scene reader could not place")
     max_options: int = 3

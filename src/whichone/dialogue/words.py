@@ -163,7 +163,8 @@ NONE_OF_THESE = (("none", "of", "those"), ("none", "of", "these"), ("none", "of"
                  ("none", "of", "the", "above"), ("not", "any", "of", "those"),
                  ("not", "any", "of", "these"), ("not", "any", "of", "them"),
                  ("neither", "of", "them"), ("neither", "of", "those"), ("neither",), ("none",),
-                 ("nothing", "like", "that"))
+                 ("nothing", "like", "that"), ("something", "else"), ("anything", "else"),
+                 ("another", "thing"), ("not", "what", "i", "meant"), ("not", "what", "i", "want"))
 ANY = (("any", "of", "them"), ("any", "of", "those"), ("any", "one"), ("anyone",), ("any",),
        ("either", "one"), ("either",), ("whichever",), ("whatever",), ("dont", "mind"),
        ("do", "not", "mind"), ("doesnt", "matter"), ("does", "not", "matter"),

@@ -29,6 +29,7 @@ from whichone.language.grounding.query import (
     RankMod,
     RelationMod,
     ValueMod,
+    value_key,
 )
 from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
 from whichone.scene import Scene, SceneObject
@@ -256,8 +257,8 @@ class Evaluator:
 
     def value_filter(self, mod: ValueMod, out: Outcome, noun: str) -> None:
         objs = self.objects(out.ids)
-        wanted = mod.value.lower()
-        matches = [o.id for o in objs if wanted in {v.lower() for v in o.categorical().values()}]
+        wanted = value_key(mod.value)
+        matches = [o.id for o in objs if wanted in {value_key(v) for v in o.categorical().values()}]
         if not matches and mod.kind == "color":
             base = basic_color(wanted)
             matches = [o.id for o in objs if base in {basic_color(v) for v in o.categorical().values()}]

@@ -21,6 +21,7 @@ from whichone.language.grounding.concepts import (
     Concept,
 )
 from whichone.language.grounding.household import Household, household
+from whichone.language.grounding.query import NAME_KEYS
 from whichone.language.lexicon import SYNONYMS, phrase_key, synonym_keys, word_forms
 from whichone.language.wordnet import DEBIAN_WORDNET, Sense, WordNet, WordNetMissing, open_wordnet
 from whichone.scene import Scene, SceneObject
@@ -36,8 +37,7 @@ SEALED = frozenset(
     ("can", "bottle", "carton", "box", "jar", "flask", "thermos", "tin", "packet", "bag", "pouch", "tub")
 )
 """Packages perception cannot see into: with no contents given, what they hold is unknown."""
-NAME_KEYS = frozenset(("brand", "kind", "type", "product", "variety", "make"))
-"""Attribute keys whose values name what an object is ('brand: red bull' is an energy drink)."""
+
 
 
 @dataclass(frozen=True)
@@ -315,7 +315,10 @@ class Knowledge:
             return Verdict.unknown()
         named = self.words_of(obj, scene)
         verdicts: list[Verdict] = []
-        for phrase in named.own:
+        wanted_keys = key_forms(noun)
+        for phrase in (*named.own, *named.contents, *named.names):
+            if len(phrase.split()) > 1 and key_forms(phrase.split()[-1]) & wanted_keys:
+                return Verdict(True, "words")  # 'acrylic paint' is a paint
             sense = domain_sense(loaded, phrase)
             if sense is None:
                 verdicts.append(Verdict.unknown())

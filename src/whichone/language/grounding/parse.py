@@ -275,6 +275,8 @@ class RequestParser:
         """A scene value that names a thing ('container: can' -> 'a can'), not an adjective."""
         if word not in self.vocabulary.values or word in ADJECTIVE_CONCEPTS or basic_color(word) is not None:
             return False
+        if word in self.vocabulary.names:
+            return False  # a brand that is also a noun ('the crest', 'the baileys')
         adjective = self._adjective(word, False)
         return (adjective is None or (isinstance(adjective, ValueMod) and adjective.kind is None)) and bool(
             self.knowledge.knows_word(word)

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal
 
-from whichone.language.lexicon import Axis, Direction, OrdinalWord
+from whichone.language.lexicon import Axis, Direction, OrdinalWord, tokens
 from whichone.scene import Scene
 
 
@@ -118,10 +118,24 @@ class Vocabulary:
     values: frozenset[str]
     ids: dict[str, tuple[str, str]]
     """Lower-case object id -> (id, category), so a request may name an object by its id."""
+    names: frozenset[str] = frozenset()
+    """Brand and kind values: they name an object even when they are also nouns ('crest')."""
 
     @staticmethod
     def of(scene: Scene) -> Vocabulary:
         categories = tuple(dict.fromkeys(o.category for o in scene.objects))
-        values = frozenset(v.lower() for o in scene.objects for v in o.categorical().values())
+        values = frozenset(value_key(v) for o in scene.objects for v in o.categorical().values())
+        names = frozenset(
+            value_key(v) for o in scene.objects for k, v in o.categorical().items() if k.lower() in NAME_KEYS
+        )
         ids = {o.id.lower(): (o.id, o.category) for o in scene.objects}
-        return Vocabulary(categories, values, ids)
+        return Vocabulary(categories, values, ids, names)
+
+
+NAME_KEYS = frozenset(("brand", "kind", "type", "product", "variety", "make"))
+"""Attribute keys whose values name what an object is ('brand: red bull' is an energy drink)."""
+
+
+def value_key(value: str) -> str:
+    """A value as the request reader splits words ("Burt's Bees" -> "burt 's bees")."""
+    return " ".join(tokens(value)) or value.lower()

@@ -14,6 +14,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+import yaml
+
 from whichone.errors import SceneError
 from whichone.language.grounding.core import Grounder, make_grounder
 from whichone.scene_io import load_scene
@@ -34,6 +36,10 @@ class GroundingScore:
     confident: bool
     reason: str
     seconds: float
+    kind: str = ""
+    """The request's `kind:` key in the scene file (category, need, negation, ...), if any."""
+    lost: tuple[str, ...] = ()
+    """Targets the grounder left out."""
 
     @property
     def exact(self) -> bool:
@@ -52,6 +58,8 @@ class GroundingSummary:
     exact: int
     confident: int
     seconds: float
+    kept_all: int = 0
+    """Requests where no target was left out (recall 1)."""
 
 
 def precision_recall(candidates: Iterable[str], targets: Iterable[str]) -> tuple[float, float]:
@@ -79,13 +87,26 @@ def scene_paths(paths: Iterable[str | Path]) -> list[Path]:
     return out
 
 
+def request_kinds(path: Path) -> list[str]:
+    """The `kind:` of each request in a scene file ('' where none), read from the raw YAML."""
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError):
+        return []
+    requests = raw.get("requests") if isinstance(raw, dict) else None
+    if not isinstance(requests, list):
+        return []
+    return [str(r.get("kind", "")) if isinstance(r, dict) else "" for r in requests]
+
+
 def grounding_report(paths: Iterable[str | Path], grounder: Grounder | None = None) -> list[GroundingScore]:
     """For every request of every scene file, precision and recall of `grounder` (default: rules)."""
     chosen = grounder if grounder is not None else make_grounder("rules")
     scores: list[GroundingScore] = []
     for path in scene_paths(paths):
         scene = load_scene(path)
-        for request in scene.requests:
+        kinds = request_kinds(path)
+        for number, request in enumerate(scene.requests):
             start = time.perf_counter()
             grounding = chosen.ground(request.text, scene)
             seconds = time.perf_counter() - start
@@ -94,6 +115,8 @@ def grounding_report(paths: Iterable[str | Path], grounder: Grounder | None = No
                 GroundingScore(
                     str(path), scene.name, request.text, chosen.name, request.targets, grounding.candidates,
                     precision, recall, grounding.confident, grounding.reason, seconds,
+                    kinds[number] if number < len(kinds) else "",
+                    tuple(t for t in request.targets if t not in grounding.candidates),
                 )
             )  # fmt: skip
     return scores
@@ -112,4 +135,5 @@ def summarize(scores: Sequence[GroundingScore], label: str) -> GroundingSummary:
         sum(s.exact for s in scores),
         sum(s.confident for s in scores),
         sum(s.seconds for s in scores),
+        sum(not s.lost for s in scores),
     )
