@@ -202,6 +202,8 @@ def _from_household() -> None:
             ADJECTIVE_CONCEPTS.setdefault(word, (name, False))
         for word in entry.nouns:
             PROPERTY_NOUNS.setdefault(word, name)
+        for word in entry.verbs:
+            PURPOSE_VERBS.setdefault(word, name)
 
 
 ADJECTIVE_CONCEPTS.pop("sharp", None)  # 'sharp' is its own property now (pins, needles, knives)

@@ -139,6 +139,12 @@ class Evaluator:
                 [f"any object ({len(everything)})"],
                 doubts=["the request names nothing in particular, so every object fits"],
             )
+        if head.kind == "unknown":
+            out = Outcome(list(everything), [f"could not tell what {head.said!r} asks for"])
+            for i in everything:
+                out.unsure[i] = f"could not tell what {head.said!r} asks for"
+            out.doubts.append(f"could not tell what {head.said!r} asks for, so every object may be meant")
+            return out
         if head.kind == "object":
             out = Outcome(everything, [f"{join_words(head.ids)} by name"])
             out.keep(head.ids, lambda i: f"{i} is not {join_words(head.ids)}")

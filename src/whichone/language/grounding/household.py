@@ -39,6 +39,8 @@ class PropertyEntry(_Strict):
     markers: tuple[str, ...] = ()
     anti_markers: tuple[str, ...] = ()
     any_of: tuple[str, ...] = ()
+    verbs: tuple[str, ...] = ()
+    """Verbs of a purpose it serves ('something to wipe with' -> cleaning)."""
     consumable: bool = False
     """Judged through what a container holds; only food and drink can have it."""
     wordnet_anchors: tuple[str, ...] = ()
@@ -50,6 +52,8 @@ class ThingEntry(_Strict):
     """A thing or brand: what it is a kind of, which properties it has or lacks."""
 
     is_: tuple[str, ...] = Field(default=(), alias="is")
+    same: tuple[str, ...] = ()
+    """Other names of the same kind of thing (candy, sweets)."""
     has: tuple[str, ...] = ()
     lacks: tuple[str, ...] = ()
     source: SourceKind
@@ -59,9 +63,18 @@ class NeedEntry(_Strict):
     """Words of a need and the properties that meet it; `after` words must come before them."""
 
     words: tuple[str, ...] = Field(min_length=1)
-    want: tuple[str, ...] = Field(min_length=1)
+    want: tuple[str, ...] = ()
+    """Properties that meet the need (any of them)."""
+    kinds: tuple[str, ...] = ()
+    """Kinds of things that meet it (a toothbrush or toothpaste for 'brush my teeth')."""
     after: tuple[str, ...] = ()
     source: SourceKind
+
+    @model_validator(mode="after")
+    def _something(self) -> NeedEntry:
+        if not self.want and not self.kinds:
+            raise ValueError("a need must name properties (want) or kinds of things (kinds)")
+        return self
 
 
 class HouseholdFile(_Strict):
@@ -77,7 +90,7 @@ class HouseholdFile(_Strict):
         kinds = set(self.things) | set(self.brands)
         for section, table in (("things", self.things), ("brands", self.brands)):
             for name, entry in table.items():
-                for parent in entry.is_:
+                for parent in (*entry.is_, *entry.same):
                     if parent not in self.things:
                         raise ValueError(f"{section}.{name}.is: {parent!r} is not in things")
                 for prop in (*entry.has, *entry.lacks):
@@ -91,6 +104,9 @@ class HouseholdFile(_Strict):
             for want in need.want:
                 if want not in self.properties:
                     raise ValueError(f"needs[{n}].want: {want!r} is not in properties")
+            for kind in need.kinds:
+                if kind not in self.things:
+                    raise ValueError(f"needs[{n}].kinds: {kind!r} is not in things")
         overlap = sorted(set(self.things) & set(self.brands))
         if overlap:
             raise ValueError(f"brands: {', '.join(overlap)} also in things")
@@ -105,6 +121,10 @@ class Household:
         self.data = data
         self.entries: dict[str, ThingEntry] = {**data.things, **data.brands}
         self.brands = frozenset(data.brands)
+        self._same_as: dict[str, list[str]] = {}
+        for name, entry in self.entries.items():
+            for other in entry.same:
+                self._same_as.setdefault(other, []).append(name)
 
     def knows(self, name: str) -> bool:
         return name in self.entries
@@ -116,7 +136,9 @@ class Household:
         seen = [name]
         i = 0
         while i < len(seen):
-            for parent in self.entries[seen[i]].is_:
+            kind = seen[i]
+            same = [*self.entries[kind].same, *self._same_as.get(kind, ())]
+            for parent in (*same, *self.entries[kind].is_):
                 if parent not in seen:
                     seen.append(parent)
             i += 1
@@ -143,10 +165,29 @@ class Household:
         return entry.source if entry else None
 
 
+class _UniqueKeys(yaml.SafeLoader):
+    """A loader that refuses a key given twice (YAML would keep the last one silently)."""
+
+
+def _mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False) -> dict[object, object]:
+    seen: set[object] = set()
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"the key {key!r} is given twice", key_node.start_mark
+            )
+        seen.add(key)
+    return loader.construct_mapping(node, deep=deep)
+
+
+_UniqueKeys.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
+
+
 def parse_household(text: str, where: str) -> Household:
     """Validate the YAML `text` of a household file; errors name `where` and the field."""
     try:
-        raw = yaml.safe_load(text)
+        raw = yaml.load(text, Loader=_UniqueKeys)
     except yaml.YAMLError as error:
         raise InputError(f"{where}: not valid YAML: {error}") from None
     try:

@@ -211,10 +211,18 @@ class Knowledge:
 
     def household_verdict(self, obj: SceneObject, concept: Concept, scene: Scene | None) -> Verdict | None:
         """What the household file says of `obj` and `concept`: yes when any name has it."""
-        names = self.household_names(obj, scene, contents=concept.through_contents)
+        names = self.household_names(obj, scene)
         said = [self.household.has(n, concept.name) for n in names]
         if True in said:
             return Verdict(True, "household")
+        named = self.words_of(obj, scene)
+        inner = [*named.contents, *named.names]
+        if inner:  # a bottle of something: what it holds decides, and all of it must be known
+            known = [self.household_names(_named(p), None) for p in inner]
+            if all(known) and all(self.household.has(k[0], concept.name) is False for k in known):
+                return Verdict(False, "household")
+            if not all(known):
+                return None
         if concept.consumable and names and all(
             self.household.has(n, "edible") is False and self.household.has(n, "drinkable") is False
             for n in names
@@ -314,20 +322,30 @@ class Knowledge:
         if not wanted:
             return Verdict.unknown()
         named = self.words_of(obj, scene)
-        verdicts: list[Verdict] = []
         wanted_keys = key_forms(noun)
-        for phrase in (*named.own, *named.contents, *named.names):
+
+        def judge(phrase: str) -> Verdict:
             if len(phrase.split()) > 1 and key_forms(phrase.split()[-1]) & wanted_keys:
                 return Verdict(True, "words")  # 'acrylic paint' is a paint
             sense = domain_sense(loaded, phrase)
             if sense is None:
-                verdicts.append(Verdict.unknown())
-            elif loaded.closure(sense.name) & wanted:
-                return Verdict(True, "wordnet")
-            else:
-                verdicts.append(Verdict(False, "wordnet"))
-        decided = [v for v in verdicts if v.value is not None]
+                return Verdict.unknown()
+            return Verdict(bool(loaded.closure(sense.name) & wanted), "wordnet")
+
+        own = [judge(p) for p in named.own]
+        inner = [judge(p) for p in (*named.contents, *named.names)]
+        for verdict in (*own, *inner):
+            if verdict.value:
+                return verdict
+        if inner:  # a bottle of something: what it holds decides, and all of it must say no
+            return inner[0] if all(v.value is False for v in inner) else Verdict.unknown()
+        decided = [v for v in own if v.value is not None]
         return decided[0] if decided else Verdict.unknown()
+
+
+def _named(phrase: str) -> SceneObject:
+    """A bare object called `phrase`, to look a content or brand up by name."""
+    return SceneObject("_", phrase, (0.0, 0.0, 0.0))
 
 
 def domain_sense(wordnet: WordNet, phrase: str) -> Sense | None:

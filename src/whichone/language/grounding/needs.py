@@ -1,4 +1,4 @@
-"""Requests that state a need instead of naming a thing: "I'm thirsty", "my hands are sticky".
+"""Requests that state a need or a use instead of naming a thing: "I'm thirsty", "to measure".
 
 A need is read only when the request names nothing the grounder knows (no scene
 category, no concept, no household thing): "I'm thirsty, bring me a cola" asks for a
@@ -10,12 +10,16 @@ dirty). The need words and what meets them live in `data/household.yaml`.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from whichone.language.grounding.concepts import NEEDS
 from whichone.language.grounding.household import NeedEntry
 from whichone.language.grounding.knowledge import Knowledge
 from whichone.language.grounding.query import ConceptMod, Head, NounPhrase
 
 FIRST_PERSON = frozenset(("i", "we", "my", "me", "us", "our", "'m", "im", "i'm"))
+PURPOSE = frozenset(("to", "for"))
+"""'something to measure with', 'for lighting the candles': a use, read like a need."""
 
 
 def _find(words: list[str], phrase: str) -> int:
@@ -40,24 +44,42 @@ def _personal_need(words: list[str], need: NeedEntry) -> str | None:
     """'I'm thirsty', 'my hands are sticky': a need word after a first-person word."""
     for phrase in need.words:
         at = _find(words, phrase)
-        if at > 0 and any(w in FIRST_PERSON for w in words[:at]):
+        if at > 0 and any(w in FIRST_PERSON or w in PURPOSE for w in words[:at]):
             return phrase
     return None
 
 
-def need_phrases(words: list[str]) -> tuple[NounPhrase, ...]:
-    """What meets the need the words state (alternatives), or () when they state none."""
+def find_need(words: list[str]) -> tuple[NeedEntry, str] | None:
+    """The need the words state, and the words that said it; the longest phrase wins
+    ('nail polish' over 'nail'), an object's need ('it needs cleaning') before a person's."""
     shapes = ((_object_need, [n for n in NEEDS if n.after]),
               (_personal_need, [n for n in NEEDS if not n.after]))
     for rule, needs in shapes:
-        for need in needs:
-            said = rule(words, need)
-            if said is not None:
-                return tuple(
-                    NounPhrase(" ".join(words), Head("", "vague"), (ConceptMod(f"needs: {said}", want),))
-                    for want in need.want
-                )
-    return ()
+        found = [(need, said) for need in needs if (said := rule(words, need)) is not None]
+        if found:
+            return max(found, key=lambda pair: len(pair[1].split()))
+    return None
+
+
+def need_phrases(words: list[str], head: Callable[[list[str]], Head] | None = None) -> tuple[NounPhrase, ...]:
+    """What meets the need the words state (alternatives), or () when they state none.
+
+    `head` turns a kind's words into a head (the parser's, so a scene category matches)."""
+    found = find_need(words)
+    if found is None:
+        return ()
+    need, said = found
+    wants = tuple(
+        NounPhrase(" ".join(words), Head("", "vague"), (ConceptMod(f"needs: {said}", want),))
+        for want in need.want
+    )
+    make = head or (lambda kind: Head(" ".join(kind), "noun"))
+    return wants + tuple(NounPhrase(kind, make(kind.split())) for kind in need.kinds)
+
+
+def statement(words: list[str]) -> bool:
+    """'I've got a runny nose', 'my stomach is upset': the person says how things are."""
+    return bool(words) and words[0] in FIRST_PERSON and words[1:2] not in (["want"], ["need"], ["'d"])
 
 
 def informative(phrase: NounPhrase, knowledge: Knowledge) -> bool:
@@ -67,4 +89,4 @@ def informative(phrase: NounPhrase, knowledge: Knowledge) -> bool:
         return True
     if head.kind == "noun":
         return knowledge.household.knows(head.said) and not phrase.unresolved
-    return bool(phrase.modifiers) and not phrase.unresolved
+    return False  # 'something to hold these papers together': a need may say more

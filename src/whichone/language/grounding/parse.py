@@ -22,7 +22,7 @@ from whichone.language.grounding.concepts import (
     PURPOSE_VERBS,
 )
 from whichone.language.grounding.knowledge import Knowledge, same_category
-from whichone.language.grounding.needs import informative, need_phrases
+from whichone.language.grounding.needs import informative, need_phrases, statement
 from whichone.language.grounding.query import (
     RELATIVE_KINDS,
     ConceptMod,
@@ -146,15 +146,33 @@ class RequestParser:
             if (
                 word == "or"
                 and parts[-1]
-                and (after in DETERMINERS | VAGUE_HEADS or self._category_at(words, i + 1))
+                and (after in DETERMINERS | VAGUE_HEADS or self._category_at(words, i + 1)
+                     or self._thing_at(words, i + 1))
             ):
                 parts.append([])
             elif not (word == "either" and not parts[-1]):
                 parts[-1].append(word)
         phrases = tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
-        if not any(informative(p, self.knowledge) for p in phrases):
-            phrases = need_phrases(tokens(text)) or phrases
+        said = tokens(text)
+        known = any(informative(p, self.knowledge) for p in phrases)
+        if statement(said) or not known:
+            needed = need_phrases(said, self._noun_head)
+            described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
+            if needed and described and not statement(said):
+                phrases = (*described, *needed)  # 'something sweet to spread': sweet, or a spreader
+            elif needed:
+                phrases = needed
+            elif statement(said) and not known:
+                phrases = (NounPhrase(text, Head(text.strip(), "unknown")),)
         return Query(text, phrases)
+
+    def _thing_at(self, words: list[str], i: int) -> bool:
+        """A household thing or a scene value starts at words[i] ('ketchup or mustard')."""
+        for n in range(min(3, len(words) - i), 0, -1):
+            said = " ".join(words[i : i + n])
+            if self.knowledge.household.knows(said) or said in self.vocabulary.values:
+                return True
+        return False
 
     def _category_at(self, words: list[str], i: int) -> bool:
         return i < len(words) and any(same_category(words[i], c) for c in self.vocabulary.categories)

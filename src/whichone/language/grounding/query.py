@@ -19,7 +19,8 @@ class Head:
     """What kind of thing is asked for: scene categories, a concept, another noun, or anything."""
 
     said: str
-    kind: Literal["category", "concept", "noun", "vague", "object"]
+    kind: Literal["category", "concept", "noun", "vague", "object", "unknown"]
+    """`unknown`: a statement it could not read ('my nose is stuffed up'): every object is unsure."""
     categories: tuple[str, ...] = ()
     concept: str = ""
     ids: tuple[str, ...] = ()

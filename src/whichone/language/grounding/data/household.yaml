@@ -90,6 +90,7 @@ properties:
   cleaning:
     noun: things to clean with
     one: a thing to clean with
+    verbs: [clean, cleaning, wipe, wiping, wash, washing, scrub, mop, dry, disinfect]
     adjectives: [absorbent]
     source: general
   dirty:
@@ -121,6 +122,47 @@ properties:
     source: general
 
 needs:
+  # Specific needs first: the first entry whose words appear wins.
+  - {words: [teeth, tooth], kinds: [toothbrush, toothpaste, floss, mouthwash], source: general}
+  - {words: [runny nose, sneeze, sneezing, blow my nose, stuffy, stuffed up, congested, flu], kinds: [tissue, decongestant, cold medicine], source: general}
+  - {words: [headache, migraine, pain, ache, aches, hurts, sore, fever, cramps], kinds: [painkiller], source: general}
+  - {words: [stomach, heartburn, indigestion, upset, nauseous, nausea], kinds: [antacid, stomach medicine], source: general}
+  - {words: [allergic, allergy, allergies, hay fever, hives, stung, sting], kinds: [allergy medicine, epinephrine injector], source: general}
+  - {words: [splinter], kinds: [tweezers, needle], source: general}
+  - {words: [cut my, cut myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
+  - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
+  - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost], want: [caffeinated], source: general}
+  - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
+  - {words: [skin, lips, chapped, itchy, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
+  - {words: [hair, tangled], kinds: [comb, hairbrush, shampoo, conditioner, hair tie], source: general}
+  - {words: [see, dark, power cut, blackout], kinds: [flashlight, lamp, candle], source: general}
+  - {words: [squeak, squeaks, squeaking, squeaky, stuck, rusty, creaking, creaky], kinds: [lubricant], source: general}
+  - {words: [sums, math, maths, calculate, add up, arithmetic], kinds: [calculator], source: general}
+  - {words: [measure], kinds: [tape measure, ruler, measuring cup, measuring spoon], source: general}
+  - {words: [charge, charging, die, dying, dead, battery is low, low battery, flat battery], kinds: [charger, battery, power bank, cable], source: general}
+  - {words: [call, phone, text], kinds: [phone], source: general}
+  - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip], source: general}
+  - {words: [stick, glue, tape up, fix this tear, seal], kinds: [glue, tape], source: general}
+  - {words: [wipe my nose], kinds: [tissue], source: general}
+  # Uses: what a tool is for ("something to measure with").
+  - {words: [measure, measuring], kinds: [ruler, tape measure, measuring cup, measuring spoon, protractor], source: general}
+  - {words: [listen, music, hear], kinds: [headphones, earbuds, speaker], source: general}
+  - {words: [light the, light a, light up, lighting], kinds: [lighter, matches], source: general}
+  - {words: [rub out, erase, rubbing out], kinds: [eraser], source: general}
+  - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick], source: general}
+  - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
+  - {words: [colour, color, draw, paint, sketch], want: [writing], kinds: [paintbrush, paint, crayon], source: general}
+  - {words: [spread], kinds: [knife, spatula], source: general}
+  - {words: [scoop, serve], kinds: [spoon, ladle], source: general}
+  - {words: [flip], kinds: [spatula, tongs], source: general}
+  - {words: [hammer, nail, bang in], kinds: [hammer, mallet], source: general}
+  - {words: [screw, unscrew, tighten, loosen], kinds: [screwdriver, wrench, pliers], source: general}
+  - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
+  - {words: [pull apart, separate], kinds: [brick separator, pliers, tweezers], source: general}
+  - {words: [take off, remove, nail polish], kinds: [nail polish remover, cotton pads, cotton swab], source: general}
+  - {words: [cool, chill], want: [cold], source: general}
+  - {words: [hang, pin up], kinds: [thumbtack, tape, hook], source: general}
+  - {words: [dry, drying], kinds: [towel, hair dryer, paper towel, napkin, tissue], source: general}
   - {words: [thirsty, parched, dehydrated, dry], want: [drinkable], source: general}
   - {words: [hungry, starving, peckish, famished, snack], want: [edible], source: general}
   - {words: [tired, sleepy, exhausted, drowsy, "wake up", energy], want: [caffeinated], source: general}
@@ -140,15 +182,15 @@ things:
   soda: {is: [soft drink], has: [carbonated, sweet], source: general}
   pop: {is: [soda], source: general}
   fizzy drink: {is: [soda], source: general}
-  cola: {is: [soda], has: [caffeinated], source: general}
+  cola: {is: [soda, mixer], has: [caffeinated], source: general}
   diet cola: {is: [cola], lacks: [sweet], source: general}
   lemonade: {is: [soft drink], has: [sweet, sour], source: general}
   orange soda: {is: [soda], lacks: [caffeinated], source: general}
   lemon soda: {is: [soda], lacks: [caffeinated], source: general}
   lemon-lime soda: {is: [soda], lacks: [caffeinated], source: general}
-  ginger ale: {is: [soda], lacks: [caffeinated], source: general}
+  ginger ale: {is: [soda, mixer], lacks: [caffeinated], source: general}
   root beer: {is: [soda], lacks: [alcoholic], source: general}
-  tonic water: {is: [soda], source: general}
+  tonic water: {is: [soda, mixer], source: general}
   energy drink: {is: [soft drink], has: [caffeinated, carbonated, sweet], source: general}
   sports drink: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
   iced tea: {is: [tea, soft drink], has: [cold, sweet], lacks: [hot], source: general}
@@ -156,7 +198,7 @@ things:
   mineral water: {is: [water], source: general}
   still water: {is: [water], lacks: [carbonated], source: general}
   sparkling water: {is: [water], has: [carbonated], source: general}
-  soda water: {is: [water], has: [carbonated], source: general}
+  soda water: {is: [water, mixer], has: [carbonated], source: general}
   seltzer: {is: [water], has: [carbonated], source: general}
   juice: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
   fruit juice: {is: [juice], source: general}
@@ -205,13 +247,18 @@ things:
   white wine: {is: [wine], source: general}
   champagne: {is: [wine], has: [carbonated], source: general}
   prosecco: {is: [wine], has: [carbonated], source: general}
-  whisky: {is: [alcoholic drink], source: general}
-  whiskey: {is: [alcoholic drink], source: general}
-  vodka: {is: [alcoholic drink], source: general}
-  gin: {is: [alcoholic drink], source: general}
-  rum: {is: [alcoholic drink], source: general}
+  whisky: {is: [spirit], source: general}
+  whiskey: {is: [spirit], source: general}
+  vodka: {is: [spirit], source: general}
+  gin: {is: [spirit], source: general}
+  rum: {is: [spirit], source: general}
   sake: {is: [alcoholic drink], source: general}
   kombucha: {is: [soft drink], has: [carbonated, sour], source: general}
+  mixer: {is: [soft drink], source: wordnet}
+  tonic: {is: [tonic water], source: general}
+  irish cream: {is: [liqueur], source: general}
+  liqueur: {is: [alcoholic drink], has: [sweet], source: general}
+  spirit: {is: [alcoholic drink], source: general}
   # -- food -----------------------------------------------------------------------------
   food: {has: [edible], lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
   fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy], source: general}
@@ -273,7 +320,7 @@ things:
   crackers: {is: [snack], has: [salty], source: general}
   cracker: {is: [snack], has: [salty], source: general}
   sweets: {is: [snack], has: [sweet], lacks: [salty], source: general}
-  candy: {is: [sweets], source: general}
+  candy: {same: [sweets], source: general}
   chocolate: {is: [sweets], source: general}
   chocolate bar: {is: [chocolate], source: general}
   candy bar: {is: [sweets], source: general}
@@ -328,10 +375,26 @@ things:
   wasabi: {is: [condiment], has: [spicy], source: general}
   mustard: {is: [condiment], has: [spicy], source: general}
   ketchup: {is: [sauce, condiment], has: [sweet], lacks: [spicy], source: general}
+  barbecue sauce: {is: [sauce, condiment], has: [sweet], source: general}
+  bbq sauce: {same: [barbecue sauce], source: general}
+  relish: {is: [condiment], has: [sweet, sour], source: general}
+  pickle relish: {is: [relish], source: general}
+  pickles: {is: [condiment], has: [sour, salty], source: general}
+  meat: {is: [food], lacks: [sweet], source: general}
+  ham: {is: [meat], has: [salty], source: general}
+  turkey: {is: [meat], source: general}
+  sliced turkey: {is: [turkey], source: general}
+  chicken: {is: [meat], source: general}
+  salami: {is: [meat], has: [salty], source: general}
+  bacon: {is: [meat], has: [salty], source: general}
+  sausage: {is: [meat], source: general}
+  cooking oil: {is: [condiment], source: general}
+  vegetable oil: {is: [cooking oil], source: general}
+  sunflower oil: {is: [cooking oil], source: general}
   mayonnaise: {is: [sauce, condiment], lacks: [spicy, sweet], source: general}
   soy sauce: {is: [sauce, condiment], has: [salty], source: general}
   vinegar: {is: [condiment], has: [sour], source: general}
-  olive oil: {is: [condiment], source: general}
+  olive oil: {is: [cooking oil], source: general}
   salt: {is: [condiment], has: [salty], lacks: [drinkable], source: general}
   pepper: {is: [condiment], has: [spicy], source: general}
   black pepper: {is: [pepper], source: general}
@@ -409,6 +472,7 @@ things:
   pizza cutter: {is: [cutting tool], source: general}
   nail clippers: {is: [cutting tool], source: general}
   wire cutters: {is: [cutting tool], source: general}
+  wire strippers: {is: [tool], has: [cutting], source: general}
   # -- cleaning -----------------------------------------------------------------------
   cleaning supply: {has: [cleaning], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   napkin: {is: [cleaning supply], source: general}
@@ -514,6 +578,80 @@ things:
   candle: {lacks: [edible, drinkable, writing, cutting], source: general}
   lighter: {lacks: [edible, drinkable, writing, cutting], source: general}
   matches: {lacks: [edible, drinkable, writing, cutting], source: general}
+  kitchen utensil: {is: [kitchen tool], source: wordnet}
+  measuring cup: {is: [kitchen utensil], source: general}
+  measuring spoon: {is: [kitchen utensil], source: general}
+  wooden spoon: {is: [kitchen utensil, spoon], source: general}
+  # -- medicine and first aid ----------------------------------------------------------
+  medicine: {lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
+  painkiller: {is: [medicine], source: general}
+  pain reliever: {same: [painkiller], source: general}
+  ibuprofen: {is: [painkiller], source: general}
+  acetaminophen: {is: [painkiller], source: general}
+  paracetamol: {is: [painkiller], source: general}
+  aspirin: {is: [painkiller], source: general}
+  antacid: {is: [medicine], source: general}
+  antacid tablets: {is: [antacid], source: general}
+  stomach medicine: {same: [antacid], source: general}
+  allergy medicine: {is: [medicine], source: general}
+  antihistamine: {is: [allergy medicine], source: general}
+  epinephrine injector: {is: [medicine], source: general}
+  epipen: {is: [epinephrine injector], source: general}
+  decongestant: {is: [medicine], source: general}
+  cold medicine: {is: [medicine], source: general}
+  cough syrup: {is: [cold medicine], source: general}
+  cough drops: {is: [cold medicine], source: general}
+  sleep aid: {is: [medicine], source: general}
+  melatonin: {is: [sleep aid], source: general}
+  vitamins: {is: [medicine], source: general}
+  first aid supply: {lacks: [edible, drinkable, writing], source: general}
+  bandage: {is: [first aid supply], source: general}
+  bandages: {is: [bandage], source: general}
+  plaster: {same: [bandage], source: general}
+  plasters: {is: [bandage], source: general}
+  gauze: {is: [bandage], source: general}
+  antiseptic: {is: [first aid supply], has: [cleaning], source: general}
+  antiseptic wipes: {is: [antiseptic, wet wipe], source: general}
+  hydrogen peroxide: {is: [antiseptic], source: general}
+  rubbing alcohol: {is: [antiseptic], lacks: [drinkable], source: general}
+  first aid cream: {is: [first aid supply], source: general}
+  antibiotic ointment: {is: [first aid cream], source: general}
+  ointment: {is: [first aid cream], source: general}
+  aloe vera: {is: [first aid cream], source: general}
+  thermometer: {is: [first aid supply], source: general}
+  moisturizer: {is: [toiletry], source: general}
+  cream: {is: [toiletry], source: general}
+  conditioner: {is: [toiletry], source: general}
+  hair tie: {is: [toiletry], source: general}
+  # -- electronics and lights --------------------------------------------------------
+  flashlight: {lacks: [edible, drinkable, writing, cutting], source: general}
+  torch: {same: [flashlight], source: general}
+  lamp: {lacks: [edible, drinkable, writing, cutting], source: general}
+  battery: {lacks: [edible, drinkable, writing, cutting], source: general}
+  batteries: {is: [battery], source: general}
+  charger: {lacks: [edible, drinkable, writing, cutting], source: general}
+  power bank: {is: [charger], source: general}
+  cable: {lacks: [edible, drinkable, writing, cutting], source: general}
+  binder clip: {is: [office supply], source: general}
+  clip: {is: [office supply], source: general}
+  lubricant: {lacks: [edible, drinkable, writing, cutting], source: general}
+  oil can: {is: [lubricant], source: general}
+  headphones: {lacks: [edible, drinkable, writing, cutting], source: general}
+  earbuds: {is: [headphones], source: general}
+  speaker: {lacks: [edible, drinkable, writing, cutting], source: general}
+  multimeter: {is: [tool], source: general}
+  voltage tester: {is: [tool], source: general}
+  brick separator: {is: [tool], source: general}
+  crowbar: {is: [tool], source: general}
+  mallet: {is: [tool], lacks: [sharp], source: general}
+  hook: {lacks: [edible, drinkable], source: general}
+  hand mixer: {is: [kitchen tool], source: general}
+  stir stick: {is: [kitchen tool], source: general}
+  paintbrush: {lacks: [edible, drinkable, cutting], source: general}
+  paint: {lacks: [edible, drinkable], source: general}
+  hair dryer: {is: [toiletry], source: general}
+  nail polish remover: {is: [toiletry], source: general}
+  protractor: {is: [office supply], source: general}
   # -- workshop -----------------------------------------------------------------------
   tool: {lacks: [edible, drinkable, writing, cleaning], source: general}
   hammer: {is: [tool], lacks: [sharp, cutting], source: general}
@@ -637,3 +775,49 @@ brands:
   nivea: {is: [lotion], source: general}
   vaseline: {is: [lotion], source: general}
   pyrex: {is: [container], source: general}
+  wd-40: {is: [lubricant], source: general}
+  3-in-one: {is: [lubricant], source: general}
+  advil: {is: [ibuprofen], source: general}
+  motrin: {is: [ibuprofen], source: general}
+  nurofen: {is: [ibuprofen], source: general}
+  tylenol: {is: [acetaminophen], source: general}
+  panadol: {is: [paracetamol], source: general}
+  bayer: {is: [aspirin], source: general}
+  tums: {is: [antacid], source: general}
+  rennie: {is: [antacid], source: general}
+  pepto-bismol: {is: [stomach medicine], source: general}
+  claritin: {is: [antihistamine], source: general}
+  zyrtec: {is: [antihistamine], source: general}
+  benadryl: {is: [antihistamine], source: general}
+  sudafed: {is: [decongestant], source: general}
+  nyquil: {is: [cold medicine], source: general}
+  dayquil: {is: [cold medicine], source: general}
+  vicks: {is: [decongestant], source: general}
+  band-aid: {is: [bandage], source: general}
+  neosporin: {is: [antibiotic ointment], source: general}
+  savlon: {is: [antiseptic], source: general}
+  duracell: {is: [battery], source: general}
+  energizer: {is: [battery], source: general}
+  maglite: {is: [flashlight], source: general}
+  cetaphil: {is: [lotion], source: general}
+  chapstick: {is: [lip balm], source: general}
+  crest: {is: [toothpaste], source: general}
+  aquafresh: {is: [toothpaste], source: general}
+  sensodyne: {is: [toothpaste], source: general}
+  head & shoulders: {is: [shampoo], source: general}
+  pantene: {is: [shampoo], source: general}
+  baileys: {is: [irish cream], source: general}
+  smirnoff: {is: [vodka], source: general}
+  absolut: {is: [vodka], source: general}
+  bacardi: {is: [rum], source: general}
+  jack daniel's: {is: [whiskey], source: general}
+  jameson: {is: [whiskey], source: general}
+  gordon's: {is: [gin], source: general}
+  tanqueray: {is: [gin], source: general}
+  ocean spray: {is: [cranberry juice], source: general}
+  kikkoman: {is: [soy sauce], source: general}
+  french's: {is: [mustard], source: general}
+  grey poupon: {is: [mustard], source: general}
+  texas instruments: {is: [calculator], source: general}
+  casio: {is: [calculator], source: general}
+  swingline: {is: [stapler], source: general}
