@@ -16,6 +16,7 @@ from whichone.language.grounding.concepts import NEEDS
 from whichone.language.grounding.household import NeedEntry
 from whichone.language.grounding.knowledge import Knowledge
 from whichone.language.grounding.query import ConceptMod, Head, NounPhrase
+from whichone.language.lexicon import tokens
 
 FIRST_PERSON = frozenset(("i", "we", "my", "me", "us", "our", "'m", "im", "i'm"))
 PURPOSE = frozenset(("to", "for"))
@@ -90,3 +91,36 @@ def informative(phrase: NounPhrase, knowledge: Knowledge) -> bool:
     if head.kind == "noun":
         return knowledge.household.knows(head.said) and not phrase.unresolved
     return False  # 'something to hold these papers together': a need may say more
+
+
+def apply_needs(
+    text: str, phrases: tuple[NounPhrase, ...], knowledge: Knowledge, head: Callable[[list[str]], Head]
+) -> tuple[NounPhrase, ...]:
+    """The parsed phrases, with a need read in where the words name nothing known.
+
+    A need replaces a parse that names nothing ("I'm thirsty"); it joins one that only
+    describes ("something sweet to spread": sweet things, or things to spread with); a
+    statement it cannot read at all leaves one `unknown` phrase (every object unsure).
+    """
+    said = tokens(text)
+    known = any(informative(p, knowledge) for p in phrases)
+    if not statement(said) and known:
+        return phrases
+    needed = need_phrases(said, head)
+    described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
+    have = {m.concept for p in described for m in p.modifiers if isinstance(m, ConceptMod)}
+    if needed and all(_only_concepts(p, have) for p in needed):
+        needed = ()  # the need says what the words already said ('something I can write with')
+    if needed and described and not statement(said):
+        return (*described, *needed)
+    if needed:
+        return needed
+    if statement(said) and not known:
+        return (NounPhrase(text, Head(text.strip(), "unknown")),)
+    return phrases
+
+
+def _only_concepts(phrase: NounPhrase, concepts: set[str]) -> bool:
+    return phrase.head.kind == "vague" and all(
+        isinstance(m, ConceptMod) and m.concept in concepts for m in phrase.modifiers
+    )

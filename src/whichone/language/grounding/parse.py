@@ -22,7 +22,7 @@ from whichone.language.grounding.concepts import (
     PURPOSE_VERBS,
 )
 from whichone.language.grounding.knowledge import Knowledge, same_category
-from whichone.language.grounding.needs import informative, need_phrases, statement
+from whichone.language.grounding.needs import apply_needs
 from whichone.language.grounding.query import (
     RELATIVE_KINDS,
     ConceptMod,
@@ -153,17 +153,7 @@ class RequestParser:
             elif not (word == "either" and not parts[-1]):
                 parts[-1].append(word)
         phrases = tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
-        said = tokens(text)
-        known = any(informative(p, self.knowledge) for p in phrases)
-        if statement(said) or not known:
-            needed = need_phrases(said, self._noun_head)
-            described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
-            if needed and described and not statement(said):
-                phrases = (*described, *needed)  # 'something sweet to spread': sweet, or a spreader
-            elif needed:
-                phrases = needed
-            elif statement(said) and not known:
-                phrases = (NounPhrase(text, Head(text.strip(), "unknown")),)
+        phrases = apply_needs(text, phrases, self.knowledge, self._noun_head)
         return Query(text, phrases)
 
     def _thing_at(self, words: list[str], i: int) -> bool:
