@@ -186,7 +186,8 @@ def _text_json(grounded: GroundedPlan, request: str) -> dict[str, object]:
     data["assumptions"] = list(grounded.read.assumptions) if grounded.read else []
     data["grounding"] = {"reason": grounded.grounding.reason,
                          "unresolved": list(grounded.grounding.unresolved),
-                         "confident": grounded.grounding.confident}
+                         "confident": grounded.grounding.confident,
+                         "objects": [v.to_data() for v in getattr(grounded.grounding, "verdicts", ())]}
     return data
 
 

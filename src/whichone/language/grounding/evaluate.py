@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from whichone.features.colors import basic_color
 from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
-from whichone.language.grounding.concepts import CONCEPTS, PACKAGE_HEADS
+from whichone.language.grounding.concepts import CONCEPTS, PACKAGE_HEADS, Concept
 from whichone.language.grounding.knowledge import Knowledge, key_forms
 from whichone.language.grounding.query import (
     RELATIVE_KINDS,
@@ -303,11 +303,24 @@ class Evaluator:
                 said = "is" if verdict.value else "is not"
                 out.excluded.setdefault(i, f"{_a(category)} {said} {concept.called(1)} ({verdict.source})")
         self.note_wordnet(out)
+        marked = [i for i in kept if i not in unsure and self._marked(i, concept)]
+        if unsure and marked and not concept.closed_list and not negated:
+            # The scene says which ones are (state: dirty); the others it would have marked too.
+            for i in unsure:
+                out.unsure.pop(i, None)
+                out.excluded.setdefault(i, f"the scene marks {join_words(marked)} as {concept.called(1)}, "
+                                           f"and not this {self.scene.get(i).category}")
+            kept = [i for i in kept if i not in set(unsure)]
+            unsure = []
         if unsure:
             cats = self.categories(unsure)
             verb = "is" if "," not in cats and " and " not in cats else "are"
             out.doubts.append(f"could not tell whether {cats} {verb} {concept.called(len(unsure))}")
         return kept
+
+    def _marked(self, object_id: str, concept: Concept) -> bool:
+        """Whether one of the object's attribute values marks it as in `concept`."""
+        return bool(self.knowledge.words_of(self.scene.get(object_id), self.scene).values & concept.markers)
 
     def relation_filter(self, mod: RelationMod, out: Outcome, noun: str) -> None:
         ref = self.phrase(mod.ref)

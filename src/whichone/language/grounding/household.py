@@ -120,6 +120,8 @@ class Household:
     def __init__(self, data: HouseholdFile) -> None:
         self.data = data
         self.entries: dict[str, ThingEntry] = {**data.things, **data.brands}
+        for name in [n for n in self.entries if "-" in n]:  # 'band-aid' is also read 'band aid'
+            self.entries.setdefault(name.replace("-", " "), self.entries[name])
         self.brands = frozenset(data.brands)
         self._same_as: dict[str, list[str]] = {}
         for name, entry in self.entries.items():

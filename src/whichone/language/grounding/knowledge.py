@@ -181,7 +181,10 @@ class Knowledge:
         packages.extend(values)
         markers = frozenset(w for text in (category, *values) for w in (text, *text.replace(",", " ").split()))
         value_words = frozenset(w for text in values for w in (text, *text.replace(",", " ").split()))
-        names = tuple(v.lower() for k, v in obj.categorical().items() if k.lower() in NAME_KEYS)
+        names = tuple(
+            v.lower() for k, v in obj.categorical().items()
+            if k.lower() == "brand" or (k.lower() in NAME_KEYS and self.household.knows(v.lower()))
+        )  # 'kind: phillips' names nothing known; 'kind: hand towel' does
         return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers, names, value_words)
 
     @property
@@ -215,8 +218,7 @@ class Knowledge:
         said = [self.household.has(n, concept.name) for n in names]
         if True in said:
             return Verdict(True, "household")
-        named = self.words_of(obj, scene)
-        inner = [*named.contents, *named.names]
+        inner = self.inner(obj, scene)
         if inner:  # a bottle of something: what it holds decides, and all of it must be known
             known = [self.household_names(_named(p), None) for p in inner]
             if all(known) and all(self.household.has(k[0], concept.name) is False for k in known):
@@ -308,11 +310,26 @@ class Knowledge:
         if self.household_kind(obj, noun, scene):
             return Verdict(True, "household")
         by_wordnet = self._wordnet_kind(obj, noun, scene)
-        if by_wordnet.value is None and self.household_names(obj, scene, contents=False) and (
+        if by_wordnet.value is None and self._known_to_household(obj, scene) and (
             key_forms(noun) & {phrase_key(n) for n in self.household.entries}
         ):
             return Verdict(False, "household")  # both known to the household file, and not linked
         return by_wordnet
+
+    def inner(self, obj: SceneObject, scene: Scene | None) -> list[str]:
+        """What decides what a package is: its contents, and its brand (a can of Pepsi); an
+        object that is no package is what its category says (a Logitech mouse is a mouse)."""
+        named = self.words_of(obj, scene)
+        own = {k for n in self.household_names(obj, scene, contents=False) for k in self.household.kinds(n)}
+        package = bool(named.contents) or bool(set(named.own) & PACKAGE_HEADS) or "container" in own
+        return [*named.contents, *named.names] if package else list(named.contents)
+
+    def _known_to_household(self, obj: SceneObject, scene: Scene | None) -> bool:
+        """Whether the household file knows what `obj` is: what it holds, else the object itself."""
+        inner = self.inner(obj, scene)
+        if inner:
+            return all(self.household_names(_named(p), None) for p in inner)
+        return bool(self.household_names(obj, scene, contents=False))
 
     def _wordnet_kind(self, obj: SceneObject, noun: str, scene: Scene | None) -> Verdict:
         loaded = self.wordnet
@@ -333,8 +350,9 @@ class Knowledge:
             return Verdict(bool(loaded.closure(sense.name) & wanted), "wordnet")
 
         own = [judge(p) for p in named.own]
-        inner = [judge(p) for p in (*named.contents, *named.names)]
-        for verdict in (*own, *inner):
+        inner = [judge(p) for p in self.inner(obj, scene)]
+        names = [judge(p) for p in named.names]
+        for verdict in (*own, *inner, *names):
             if verdict.value:
                 return verdict
         if inner:  # a bottle of something: what it holds decides, and all of it must say no

@@ -266,6 +266,8 @@ class RequestParser:
         return 0
 
     def _compound(self, words: list[str]) -> bool:
+        if self.knowledge.household.knows(" ".join(words)):
+            return True  # 'hot sauce', 'sparkling water': a thing, not an adjective and a noun
         return not self._is_modifier(words[0]) and self.knowledge.knows_compound(" ".join(words))
 
     def _noun_head(self, words: list[str]) -> Head:
