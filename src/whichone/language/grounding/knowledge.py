@@ -34,7 +34,8 @@ REQUEST_LEXNAMES = frozenset((*DOMAIN_LEXNAMES, *LIVING_LEXNAMES, "noun.Tops"))
 
 Source = Literal["words", "household", "wordnet", "unknown"]
 SEALED = frozenset(
-    ("can", "bottle", "carton", "box", "jar", "flask", "thermos", "tin", "packet", "bag", "pouch", "tub")
+    ("can", "bottle", "carton", "box", "jar", "flask", "thermos", "tin", "packet", "bag", "pouch", "tub",
+     "pack", "package", "tube", "sachet")
 )
 """Packages perception cannot see into: with no contents given, what they hold is unknown."""
 
@@ -235,13 +236,19 @@ class Knowledge:
         return None
 
     def _holds_unknown(self, obj: SceneObject, scene: Scene | None, concept: Concept | None = None) -> bool:
-        """A container whose contents the scene does not give: what it holds cannot be judged."""
+        """A closed package whose contents the scene does not give, and whose brand is not
+        known: what it holds cannot be judged (a tin of something)."""
         if concept is not None and not concept.through_contents:
             return False
         named = self.words_of(obj, scene)
-        if named.contents or named.names or (scene is not None and scene.contents(obj.id)):
+        if named.contents or (scene is not None and scene.contents(obj.id)):
             return False
-        return any(k in SEALED for n in self.household_names(obj, scene) for k in self.household.kinds(n))
+        kinds = set(named.own) | {
+            k for n in self.household_names(obj, scene, contents=False) for k in self.household.kinds(n)
+        }
+        if not kinds & SEALED:
+            return False
+        return not any(self.household.knows(n.replace("-", " ")) for n in named.names)
 
     def phrase_in(self, phrase: str, concept: Concept) -> Verdict:
         """Whether a thing called `phrase` belongs to `concept`: word list, then WordNet.

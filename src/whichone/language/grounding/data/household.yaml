@@ -180,8 +180,7 @@ things:
   beverage: {is: [drink], source: wordnet}
   soft drink: {is: [drink], lacks: [alcoholic, hot], source: general}
   soda: {is: [soft drink], has: [carbonated, sweet], source: general}
-  pop: {is: [soda], source: general}
-  fizzy drink: {is: [soda], source: general}
+  pop: {same: [soda], source: general}
   cola: {is: [soda, mixer], has: [caffeinated], source: general}
   diet cola: {is: [cola], lacks: [sweet], source: general}
   lemonade: {is: [soft drink], has: [sweet, sour], source: general}
