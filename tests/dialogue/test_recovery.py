@@ -1,0 +1,94 @@
+"""'None of those' recovers: what grounding left out comes back, and the robot re-plans.
+
+The person wants something the grounder left out (a grounder that knew less, or a request
+read too narrowly). At any question, "none of those", "something else" or "no, I meant
+..." brings those objects back; it never ends in failure while an object could be meant.
+"""
+
+from __future__ import annotations
+
+from whichone.dialogue import Engine, Session
+from whichone.dialogue.state import SessionState
+from whichone.language.grounding import make_grounder
+from whichone.scene import Scene
+from whichone.scene_io import parse_scene
+
+SCENE: Scene = parse_scene("""
+name: recovery
+description: drinks and snacks
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: pepsi-1, category: can, brand: pepsi, position: [-0.3, 0.4, 0.06], color: blue}
+  - {id: fanta-1, category: can, brand: fanta, position: [-0.2, 0.4, 0.06], color: orange}
+  - {id: redbull-1, category: can, brand: red bull, position: [-0.1, 0.4, 0.06], color: silver}
+  - {id: water-1, category: bottle, contents: water, position: [0.0, 0.4, 0.1], color: clear}
+  - {id: apple-1, category: apple, position: [0.1, 0.4, 0.04], color: red}
+  - {id: pear-1, category: pear, position: [0.2, 0.4, 0.04], color: green}
+""", source="<test>")
+
+
+def start(candidates: list[str], held_back: list[str]) -> tuple[Engine, SessionState]:
+    engine = Engine()
+    return engine, engine.start(SCENE, "something with caffeine", candidates, held_back=held_back)
+
+
+def finish(engine: Engine, state: SessionState, target: str) -> SessionState:
+    """Answer each question with the target's colour until the robot acts."""
+    colour = str(SCENE.get(target).attributes["color"])
+    for _ in range(6):
+        if state.status != "asking":
+            break
+        state = engine.answer(state, f"the {colour} one")
+    return state
+
+
+def test_none_of_those_brings_back_what_grounding_left_out() -> None:
+    engine, state = start(["pepsi-1", "redbull-1"], ["fanta-1", "water-1", "apple-1", "pear-1"])
+    assert state.status == "asking" and state.held_back == ["fanta-1", "water-1", "apple-1", "pear-1"]
+    state = engine.answer(state, "none of those")
+    assert state.turns[-1].kind == "brought_back" and state.status == "asking"
+    assert state.remaining == ["fanta-1", "water-1", "apple-1", "pear-1"] and state.held_back == []
+    assert "left out" in state.message
+    state = finish(engine, state, "water-1")
+    assert state.status == "done" and state.delivered == "water-1"
+
+
+def test_something_else_and_no_i_meant_recover_too() -> None:
+    for answer in ("something else", "no, I meant a drink"):
+        engine, state = start(["pepsi-1", "redbull-1"], ["fanta-1", "water-1"])
+        state = engine.answer(state, answer)
+        assert state.turns[-1].kind == "brought_back", answer
+        assert state.remaining == ["fanta-1", "water-1"]
+
+
+def test_a_single_object_brought_back_is_delivered() -> None:
+    engine, state = start(["pepsi-1", "redbull-1"], ["water-1"])
+    state = engine.answer(state, "none of those")
+    assert state.status == "done" and state.delivered == "water-1"
+
+
+def test_then_what_earlier_answers_ruled_out_comes_back_once() -> None:
+    engine, state = start(["pepsi-1", "fanta-1", "redbull-1", "water-1"], [])
+    state = engine.answer(state, "not the blue one")  # misread, or misremembered
+    assert state.status == "asking" and "pepsi-1" not in state.remaining
+    state = engine.answer(state, "none of those")
+    assert state.turns[-1].kind == "brought_back"
+    assert not any(t.in_force for t in state.turns[:-1])  # the earlier answer no longer counts
+    assert state.status == "done" and state.delivered == "pepsi-1"
+
+
+def test_nothing_to_bring_back_says_so_without_failing() -> None:
+    engine, state = start(["pepsi-1", "redbull-1"], [])
+    state = engine.answer(state, "none of those")  # the candidates it started with are all there is
+    state = engine.answer(state, "none of those")
+    assert state.turns[-1].kind == "none_of_these" and state.status != "done"
+
+
+def test_sessions_from_grounding_hold_back_what_it_excluded() -> None:
+    grounder = make_grounder("rules", use_wordnet=False)
+    session = Session.from_objects(SCENE, "something with caffeine", grounder=grounder)
+    assert set(session.state.initial) == {"pepsi-1", "redbull-1"}
+    assert set(session.state.held_back) == {"fanta-1", "water-1", "apple-1", "pear-1"}
+    session.answer("none of those")
+    assert set(session.state.remaining) == {"fanta-1", "water-1", "apple-1", "pear-1"}
