@@ -74,6 +74,8 @@ def test_unknown_candidates_are_refused(scene_named: Callable[[str], Scene]) -> 
 def test_restart_offer_after_repeated_dead_ends_needs_a_yes(session_for: Callable[..., Session]) -> None:
     session = session_for("four-cups")
     session.answer("blue")
+    session.answer("none of those")  # first it brings back what the earlier answer ruled out
+    assert session.turns[-1].kind == "brought_back" and len(session.state.remaining) == 2
     session.answer("none of those")
     session.answer("none of those")
     assert session.state.status == "confirm_restart"

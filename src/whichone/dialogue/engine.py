@@ -18,9 +18,9 @@ from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from whichone.dialogue import phrasing
+from whichone.dialogue import phrasing, words
 from whichone.dialogue.interpret import Interpretation, Interpreter, read_rules
-from whichone.dialogue.mentions import Vocabulary
+from whichone.dialogue.mentions import Vocabulary, find_phrase
 from whichone.dialogue.planning import FilteredSpace, PlanCache, node_for
 from whichone.dialogue.resolve import Constraint, Resolution
 from whichone.dialogue.state import (
@@ -221,7 +221,7 @@ class Engine:
             return state
         if kind == "any" and not reading.mentions_anything:
             reply = self._narrow(state, loaded, turn, reading, asked, text)
-        elif kind == "none_of_these" or self._means_other(state, reading):
+        elif kind == "none_of_these" or self._means_other(state, reading, text):
             turn.kind = "none_of_these"
             brought = self._bring_back(state, loaded, turn)
             if brought:
@@ -296,10 +296,13 @@ class Engine:
         return reply
 
     @staticmethod
-    def _means_other(state: SessionState, reading: Interpretation) -> bool:
-        """'No, I meant a drink': a refusal the options cannot read, while objects are held back."""
-        return (reading.kind == "unclear" and reading.affirm is False and bool(reading.unread)
-                and not reading.mentions_anything and bool(state.held_back))
+    def _means_other(state: SessionState, reading: Interpretation, text: str) -> bool:
+        """'Something else', 'no, I meant a drink': an answer the options cannot read that says
+        the thing is none of them."""
+        if reading.kind != "unclear" or reading.mentions_anything:
+            return False
+        other = find_phrase(words.tokens(text), words.OTHER_THING) is not None
+        return other or (reading.affirm is False and bool(reading.unread) and bool(state.held_back))
 
     def _bring_back(self, state: SessionState, loaded: Loaded, turn: TurnRecord) -> int:
         """The target is none of the candidates left: bring back what grounding left out, else

@@ -163,8 +163,10 @@ NONE_OF_THESE = (("none", "of", "those"), ("none", "of", "these"), ("none", "of"
                  ("none", "of", "the", "above"), ("not", "any", "of", "those"),
                  ("not", "any", "of", "these"), ("not", "any", "of", "them"),
                  ("neither", "of", "them"), ("neither", "of", "those"), ("neither",), ("none",),
-                 ("nothing", "like", "that"), ("something", "else"), ("anything", "else"),
-                 ("another", "thing"), ("not", "what", "i", "meant"), ("not", "what", "i", "want"))
+                 ("nothing", "like", "that"))
+OTHER_THING = (("something", "else"), ("anything", "else"), ("another", "thing"), ("not", "what", "i", "meant"),
+               ("not", "what", "i", "want"), ("i", "meant"), ("i", "mean"))
+"""Said when no option is it, unless an option is called so ('block or something else?')."""
 ANY = (("any", "of", "them"), ("any", "of", "those"), ("any", "one"), ("anyone",), ("any",),
        ("either", "one"), ("either",), ("whichever",), ("whatever",), ("dont", "mind"),
        ("do", "not", "mind"), ("doesnt", "matter"), ("does", "not", "matter"),
