@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from whichone.language.grounding import dependency
 from whichone.language.grounding.concepts import NEEDS
 from whichone.language.grounding.household import NeedEntry
 from whichone.language.grounding.knowledge import Knowledge
@@ -50,23 +51,27 @@ def _personal_need(words: list[str], need: NeedEntry) -> str | None:
     return None
 
 
-def find_need(words: list[str]) -> tuple[NeedEntry, str] | None:
+def find_need(words: list[str], text: str = "") -> tuple[NeedEntry, str] | None:
     """The need the words state, and the words that said it; the longest phrase wins
-    ('nail polish' over 'nail'), an object's need ('it needs cleaning') before a person's."""
+    ('nail polish' over 'nail'), an object's need ('it needs cleaning') before a person's.
+    Need words are looked for as said and, where spaCy parses, as lemmas ('squeaking')."""
+    arcs = dependency.parse(text) if text else None
+    readings = [words] + ([dependency.lemmas(arcs)] if arcs is not None else [])
     shapes = ((_object_need, [n for n in NEEDS if n.after]),
               (_personal_need, [n for n in NEEDS if not n.after]))
     for rule, needs in shapes:
-        found = [(need, said) for need in needs if (said := rule(words, need)) is not None]
+        found = [(need, said) for need in needs for seq in readings if (said := rule(seq, need)) is not None]
         if found:
             return max(found, key=lambda pair: len(pair[1].split()))
     return None
 
 
-def need_phrases(words: list[str], head: Callable[[list[str]], Head] | None = None) -> tuple[NounPhrase, ...]:
+def need_phrases(words: list[str], head: Callable[[list[str]], Head] | None = None,
+                 text: str = "") -> tuple[NounPhrase, ...]:
     """What meets the need the words state (alternatives), or () when they state none.
 
     `head` turns a kind's words into a head (the parser's, so a scene category matches)."""
-    found = find_need(words)
+    found = find_need(words, text)
     if found is None:
         return ()
     need, said = found
@@ -78,9 +83,16 @@ def need_phrases(words: list[str], head: Callable[[list[str]], Head] | None = No
     return wants + tuple(NounPhrase(kind, make(kind.split())) for kind in need.kinds)
 
 
-def statement(words: list[str]) -> bool:
-    """'I've got a runny nose', 'my stomach is upset': the person says how things are."""
-    return bool(words) and words[0] in FIRST_PERSON and words[1:2] not in (["want"], ["need"], ["'d"])
+def statement(words: list[str], text: str = "") -> bool:
+    """'I've got a runny nose', 'my stomach is upset': the person says how things are.
+
+    By the dependency parse where spaCy is installed (the speaker is the subject, and the
+    root verb does not ask for a thing), else by the first words."""
+    lexical = bool(words) and words[0] in FIRST_PERSON and words[1:2] not in (["want"], ["need"], ["'d"])
+    arcs = dependency.parse(text) if text else None
+    if arcs is None:
+        return lexical
+    return lexical and dependency.speaker_is_subject(arcs) and not dependency.asks_for_a_thing(arcs)
 
 
 def informative(phrase: NounPhrase, knowledge: Knowledge) -> bool:
@@ -104,18 +116,19 @@ def apply_needs(
     """
     said = tokens(text)
     known = any(informative(p, knowledge) for p in phrases)
-    if not statement(said) and known:
+    stated = statement(said, text)
+    if not stated and known:
         return phrases
-    needed = need_phrases(said, head)
+    needed = need_phrases(said, head, text)
     described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
     have = {m.concept for p in described for m in p.modifiers if isinstance(m, ConceptMod)}
     if needed and all(_only_concepts(p, have) for p in needed):
         needed = ()  # the need says what the words already said ('something I can write with')
-    if needed and described and not statement(said):
+    if needed and described and not stated:
         return (*described, *needed)
     if needed:
         return needed
-    if statement(said) and not known:
+    if stated and not known:
         return (NounPhrase(text, Head(text.strip(), "unknown")),)
     return phrases
 

@@ -136,7 +136,7 @@ needs:
   - {words: [skin, lips, chapped, itchy, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
   - {words: [hair, tangled], kinds: [comb, hairbrush, shampoo, conditioner, hair tie], source: general}
   - {words: [see, dark, power cut, blackout], kinds: [flashlight, lamp, candle], source: general}
-  - {words: [squeak, squeaks, squeaking, squeaky, stuck, rusty, creaking, creaky], kinds: [lubricant], source: general}
+  - {words: [squeak, squeaks, squeaking, squeaky, stuck, rusty, creaking, creaky], kinds: [lubricant], source: general, after: [keeps, keep, is, are, "'s", been, squeak]}
   - {words: [sums, math, maths, calculate, add up, arithmetic], kinds: [calculator], source: general}
   - {words: [measure], kinds: [tape measure, ruler, measuring cup, measuring spoon], source: general}
   - {words: [charge, charging, die, dying, dead, battery is low, low battery, flat battery], kinds: [charger, battery, power bank, cable], source: general}
