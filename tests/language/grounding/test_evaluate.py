@@ -49,7 +49,8 @@ def test_rows_within_the_tolerance_are_one_level(evaluator: Evaluator) -> None:
 
 @pytest.mark.parametrize(
     ("relation", "expected"),
-    [("front-of", ["a", "b", "c"]), ("behind", []), ("near", ["b"]), ("left-of", ["a"]), ("right-of", ["c"])],
+    [("front-of", ["a", "b", "c"]), ("behind", []), ("near", ["a", "b", "c"]), ("left-of", ["a"]),
+     ("right-of", ["c"])],
 )
 def test_spatial_relations(evaluator: Evaluator, relation: str, expected: list[str]) -> None:
     out = evaluator.phrase(NounPhrase("cups", CUPS, (RelationMod(relation, relation, PLATE),)))

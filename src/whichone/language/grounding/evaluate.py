@@ -336,12 +336,15 @@ class Evaluator:
             others = [i for i in out.ids if i not in ref_ids]
             dist = {i: min((_flat_distance(self.scene.get(i), r) for r in refs), default=None) for i in others}
             known = [d for d in dist.values() if d is not None]
-            keep = [i for i, d in dist.items() if d is not None and d <= min(known) + tol] if known else []
+            # Recall first: the nearest, and any about as near (within half as far again).
+            reach = 1.5 * min(known) + tol if known else 0.0
+            keep = [i for i, d in dist.items() if d is not None and d <= reach] if known else []
         else:
             for i in out.ids:
                 obj = self.scene.get(i)
                 packed = mod.relation == "in" and self.packaged_in(obj, mod)
-                if packed or (i not in ref_ids and self.related(obj, mod, refs)):
+                topped = mod.relation == "has" and self.has_value(obj, mod)
+                if packed or topped or (i not in ref_ids and self.related(obj, mod, refs)):
                     keep.append(i)
         if mod.negated:
             keep = [i for i in out.ids if i not in set(keep)]
@@ -368,6 +371,14 @@ class Evaluator:
             return any(obj.id in self.scene.blockers(r.id) for r in refs)
         axis, sign = {"behind": (1, 1), "front-of": (1, -1), "left-of": (0, -1), "right-of": (0, 1)}[rel]
         return any(sign * (obj.position[axis] - r.position[axis]) > tol for r in refs)
+
+    def has_value(self, obj: SceneObject, mod: RelationMod) -> bool:
+        """'the one with the marshmallows' also fits `topping: marshmallows` or `contents: ...`."""
+        said = mod.ref.head.said
+        if mod.ref.head.kind in ("vague", "unknown") or not said:
+            return False
+        wanted = key_forms(said)
+        return any(key_forms(value_key(v)) & wanted for v in obj.categorical().values())
 
     def packaged_in(self, obj: SceneObject, mod: RelationMod) -> bool:
         """'in a can' also fits a 'cola can', a 'can of cola' or `container: can`."""

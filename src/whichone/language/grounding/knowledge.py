@@ -348,12 +348,13 @@ class Knowledge:
         named = self.words_of(obj, scene)
         wanted_keys = key_forms(noun)
 
-        def judge(phrase: str) -> Verdict:
+        def judge(phrase: str, depth: int = 0) -> Verdict:
             if len(phrase.split()) > 1 and key_forms(phrase.split()[-1]) & wanted_keys:
                 return Verdict(True, "words")  # 'acrylic paint' is a paint
             sense = domain_sense(loaded, phrase)
-            if sense is None:
-                return Verdict.unknown()
+            if sense is None:  # a brand WordNet lacks: judge what the household file says it is
+                parents = self.household.kinds(phrase.replace("-", " "))[1:2] if depth < 3 else ()
+                return judge(parents[0], depth + 1) if parents else Verdict.unknown()
             return Verdict(bool(loaded.closure(sense.name) & wanted), "wordnet")
 
         own = [judge(p) for p in named.own]

@@ -70,7 +70,8 @@ from whichone.language.lexicon import (
 )
 
 MEASURE_WORDS = frozenset(
-    ("pair", "piece", "slice", "bunch", "bit", "handful", "kind", "sort", "type", "couple")
+    ("pair", "piece", "slice", "bunch", "bit", "handful", "kind", "sort", "type", "couple", "roll", "sheet",
+     "stick")
 )
 _WITH_TAILS = (
     ("in", "it"),

@@ -168,7 +168,8 @@ needs:
   - {words: [tired, sleepy, exhausted, drowsy, "wake up", energy], want: [caffeinated], source: general}
   - {words: [sticky, dirty, messy, spilled, spill, spilt, wipe, clean, greasy, mess, wet, mucky], want: [cleaning], source: general}
   - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
-  - {words: [cut, open, trim, slice, chop], want: [cutting], source: general}
+  - {words: [cut, trim, slice, chop], want: [cutting], source: general}
+  - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener], source: general}
   - {words: [cold, chilly, freezing, "warm up"], want: [hot], source: general}
   - {words: [hot, overheated, "cool down", "cool off"], want: [cold], source: general}
   - {words: ["sweet tooth", sugar], want: [sweet], source: general}
@@ -522,6 +523,7 @@ things:
   lip balm: {is: [toiletry], source: general}
   mouthwash: {is: [toiletry], lacks: [drinkable], source: general}
   floss: {is: [toiletry], source: general}
+  dental floss: {same: [floss], source: general}
   cotton swab: {is: [toiletry], source: general}
   cotton pads: {is: [toiletry], source: general}
   tweezers: {is: [toiletry], has: [sharp], source: general}
