@@ -65,6 +65,8 @@ class ObjectWords:
     """Brand and kind values: more names for what it is."""
     values: frozenset[str] = frozenset()
     """The words of its attribute values alone (not its category)."""
+    compounds: tuple[str, ...] = ()
+    """A flavour with what it flavours ('chocolate milk'): evidence for, never against."""
 
 
 def key_forms(phrase: str) -> frozenset[str]:
@@ -182,11 +184,13 @@ class Knowledge:
         packages.extend(values)
         markers = frozenset(w for text in (category, *values) for w in (text, *text.replace(",", " ").split()))
         value_words = frozenset(w for text in values for w in (text, *text.replace(",", " ").split()))
+        flavours = [v.lower() for k, v in obj.categorical().items() if k.lower() in ("flavor", "flavour")]
+        compounds = tuple(f"{f} {c}" for f in flavours for c in contents)  # chocolate + milk
         names = tuple(
             v.lower() for k, v in obj.categorical().items()
             if k.lower() == "brand" or (k.lower() in NAME_KEYS and self.household.knows(v.lower()))
         )  # 'kind: phillips' names nothing known; 'kind: hand towel' does
-        return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers, names, value_words)
+        return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers, names, value_words, compounds)
 
     @property
     def household(self) -> Household:
@@ -195,7 +199,8 @@ class Knowledge:
     def household_names(self, obj: SceneObject, scene: Scene | None, *, contents: bool = True) -> list[str]:
         """The household entries an object is known by: category, its head, brand, kind, contents."""
         named = self.words_of(obj, scene)
-        phrases = [*named.own, *named.names, *(named.contents if contents else ())]
+        phrases = [*named.own, *named.names, *(named.contents if contents else ()),
+                   *(named.compounds if contents else ())]
         found: list[str] = []
         for phrase in phrases:
             for key in (phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))):

@@ -123,7 +123,7 @@ properties:
 
 needs:
   # Specific needs first: the first entry whose words appear wins.
-  - {words: [teeth, tooth], kinds: [toothbrush, toothpaste, floss, mouthwash], source: general}
+  - {words: [teeth, tooth, breath, dentist], kinds: [toothbrush, toothpaste, floss, mouthwash], source: general}
   - {words: [runny nose, sneeze, sneezing, blow my nose, stuffy, stuffed up, congested, flu], kinds: [tissue, decongestant, cold medicine], source: general}
   - {words: [headache, migraine, pain, ache, aches, hurts, sore, fever, cramps], kinds: [painkiller], source: general}
   - {words: [stomach, heartburn, indigestion, upset, nauseous, nausea], kinds: [antacid, stomach medicine], source: general}
@@ -133,12 +133,15 @@ needs:
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
   - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost], want: [caffeinated], source: general}
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
-  - {words: [skin, lips, chapped, itchy, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
+  - {words: [skin, lips, chapped, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
+  - {words: [itch, itches, itchy, itching, bites, bitten, rash], kinds: [anti-itch cream, first aid cream, aloe vera, lotion, antihistamine], source: general}
+  - {words: [undo, unpick, seam], kinds: [seam ripper, scissors], source: general}
+  - {words: [flat tyre, flat tire, tyre, tire, tyres, tires, pressure], kinds: [tyre gauge, pump], source: general}
+  - {words: [cold, chilly, freezing, shivering, "warm up"], kinds: [blanket, sweater, hot drink, soup], source: general}
   - {words: [hair, tangled], kinds: [comb, hairbrush, shampoo, conditioner, hair tie], source: general}
   - {words: [see, dark, power cut, blackout], kinds: [flashlight, lamp, candle], source: general}
   - {words: [squeak, squeaks, squeaking, squeaky, stuck, rusty, creaking, creaky], kinds: [lubricant], source: general, after: [keeps, keep, is, are, "'s", been, squeak]}
   - {words: [sums, math, maths, calculate, add up, arithmetic], kinds: [calculator], source: general}
-  - {words: [measure], kinds: [tape measure, ruler, measuring cup, measuring spoon], source: general}
   - {words: [charge, charging, die, dying, dead, battery is low, low battery, flat battery], kinds: [charger, battery, power bank, cable], source: general}
   - {words: [call, phone, text], kinds: [phone], source: general}
   - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip], source: general}
@@ -148,7 +151,7 @@ needs:
   - {words: [measure, measuring], kinds: [ruler, tape measure, measuring cup, measuring spoon, protractor], source: general}
   - {words: [listen, music, hear], kinds: [headphones, earbuds, speaker], source: general}
   - {words: [light the, light a, light up, lighting], kinds: [lighter, matches], source: general}
-  - {words: [rub out, erase, rubbing out], kinds: [eraser], source: general}
+  - {words: [rub out, erase, rubbing out, rub], kinds: [eraser], source: general}
   - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick], source: general}
   - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
   - {words: [colour, color, draw, paint, sketch], want: [writing], kinds: [paintbrush, paint, crayon], source: general}
@@ -158,7 +161,7 @@ needs:
   - {words: [hammer, nail, bang in], kinds: [hammer, mallet], source: general}
   - {words: [screw, unscrew, tighten, loosen], kinds: [screwdriver, wrench, pliers], source: general}
   - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
-  - {words: [pull apart, separate], kinds: [brick separator, pliers, tweezers], source: general}
+  - {words: [pull apart, separate, apart], kinds: [brick separator, pliers, tweezers], source: general}
   - {words: [take off, remove, nail polish], kinds: [nail polish remover, cotton pads, cotton swab], source: general}
   - {words: [cool, chill], want: [cold], source: general}
   - {words: [hang, pin up], kinds: [thumbtack, tape, hook], source: general}
@@ -170,7 +173,6 @@ needs:
   - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
   - {words: [cut, trim, slice, chop], want: [cutting], source: general}
   - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener], source: general}
-  - {words: [cold, chilly, freezing, "warm up"], want: [hot], source: general}
   - {words: [hot, overheated, "cool down", "cool off"], want: [cold], source: general}
   - {words: ["sweet tooth", sugar], want: [sweet], source: general}
   - {words: [cleaned, washed, "a wash", "a clean", "washing", "cleaning"], want: [dirty], source: general, after: [need, needs, needed, wants]}
@@ -461,7 +463,6 @@ things:
   scalpel: {is: [cutting tool], source: general}
   scissors: {is: [cutting tool], source: general}
   shears: {is: [scissors], source: general}
-  razor: {is: [cutting tool], source: general}
   razor blade: {is: [razor], source: general}
   blade: {is: [cutting tool], source: general}
   saw: {is: [cutting tool], source: general}
@@ -625,14 +626,58 @@ things:
   conditioner: {is: [toiletry], source: general}
   hair tie: {is: [toiletry], source: general}
   # -- electronics and lights --------------------------------------------------------
-  flashlight: {lacks: [edible, drinkable, writing, cutting], source: general}
+  device: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
+  flashlight: {is: [device], source: general}
   torch: {same: [flashlight], source: general}
-  lamp: {lacks: [edible, drinkable, writing, cutting], source: general}
-  battery: {lacks: [edible, drinkable, writing, cutting], source: general}
+  lamp: {is: [device], source: general}
+  battery: {is: [device], source: general}
   batteries: {is: [battery], source: general}
-  charger: {lacks: [edible, drinkable, writing, cutting], source: general}
+  charger: {is: [device], source: general}
   power bank: {is: [charger], source: general}
-  cable: {lacks: [edible, drinkable, writing, cutting], source: general}
+  cable: {is: [device], source: general}
+  charging cable: {is: [cable], source: general}
+  laptop: {is: [device], has: [fragile], source: general}
+  computer: {is: [device], source: general}
+  tablet: {is: [device], has: [fragile], source: general}
+  keyboard: {is: [device], source: general}
+  mouse: {is: [device], source: general}
+  game controller: {is: [device], source: general}
+  controller: {is: [device], source: general}
+  camera: {is: [device], has: [fragile], source: general}
+  clock: {is: [device], source: general}
+  alarm clock: {is: [clock], source: general}
+  watch: {is: [device], source: general}
+  soldering iron: {is: [tool], source: general}
+  solder: {is: [tool], source: general}
+  tyre gauge: {is: [tool], source: general}
+  tire gauge: {same: [tyre gauge], source: general}
+  pressure gauge: {same: [tyre gauge], source: general}
+  pump: {is: [tool], source: general}
+  bucket: {is: [container], source: general}
+  motor oil: {is: [lubricant], source: general}
+  antifreeze: {lacks: [edible, drinkable, cleaning], source: general}
+  washer fluid: {has: [cleaning], lacks: [edible, drinkable], source: general}
+  car wash soap: {is: [soap], source: general}
+  seam ripper: {is: [tool], has: [sharp], source: general}
+  thimble: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  thread: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  fabric: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  pincushion: {lacks: [edible, drinkable, writing, cutting], source: general}
+  blanket: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  throw: {same: [blanket], source: general}
+  sweater: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  jumper: {same: [sweater], source: general}
+  hoodie: {is: [sweater], source: general}
+  gloves: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  first aid kit: {is: [first aid supply], source: general}
+  ice pack: {is: [first aid supply], has: [cold], source: general}
+  cold pack: {same: [ice pack], source: general}
+  anti-itch cream: {is: [first aid cream], source: general}
+  hydrocortisone cream: {is: [anti-itch cream], source: general}
+  makeup: {is: [toiletry], source: general}
+  mascara: {is: [makeup], source: general}
+  lipstick: {is: [makeup], source: general}
+  razor: {is: [cutting tool, toiletry], source: general}
   binder clip: {is: [office supply], source: general}
   clip: {is: [office supply], source: general}
   lubricant: {lacks: [edible, drinkable, writing, cutting], source: general}
