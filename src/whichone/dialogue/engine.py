@@ -18,7 +18,7 @@ from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from whichone.dialogue import phrasing, words
+from whichone.dialogue import phrasing
 from whichone.dialogue.interpret import Interpretation, Interpreter, read_rules
 from whichone.dialogue.mentions import Vocabulary, find_phrase
 from whichone.dialogue.planning import FilteredSpace, PlanCache, node_for
@@ -31,6 +31,7 @@ from whichone.dialogue.state import (
     SessionState,
     TurnRecord,
 )
+from whichone.dialogue.words import OTHER_THING, tokens
 from whichone.errors import RequestError, SessionError
 from whichone.features.question import Question
 from whichone.features.values import FeatureContext
@@ -301,7 +302,7 @@ class Engine:
         the thing is none of them."""
         if reading.kind != "unclear" or reading.mentions_anything:
             return False
-        other = find_phrase(words.tokens(text), words.OTHER_THING) is not None
+        other = find_phrase(tokens(text), OTHER_THING) is not None
         return other or (reading.affirm is False and bool(reading.unread) and bool(state.held_back))
 
     def _bring_back(self, state: SessionState, loaded: Loaded, turn: TurnRecord) -> int:
