@@ -138,7 +138,7 @@ needs:
   - {words: [undo, unpick, seam], kinds: [seam ripper, scissors], source: general}
   - {words: [flat tyre, flat tire, tyre, tire, tyres, tires, pressure], kinds: [tyre gauge, pump], source: general}
   - {words: [cold, chilly, freezing, shivering, "warm up"], kinds: [blanket, sweater, hot drink, soup], source: general}
-  - {words: [hair, tangled], kinds: [comb, hairbrush, shampoo, conditioner, hair tie], source: general}
+  - {words: [hair, tangled], kinds: [comb, hairbrush, shampoo, conditioner, hair tie, hair dryer, towel], source: general}
   - {words: [see, dark, power cut, blackout], kinds: [flashlight, lamp, candle], source: general}
   - {words: [squeak, squeaks, squeaking, squeaky, stuck, rusty, creaking, creaky], kinds: [lubricant], source: general, after: [keeps, keep, is, are, "'s", been, squeak]}
   - {words: [sums, math, maths, calculate, add up, arithmetic], kinds: [calculator], source: general}
@@ -165,11 +165,11 @@ needs:
   - {words: [take off, remove, nail polish], kinds: [nail polish remover, cotton pads, cotton swab], source: general}
   - {words: [cool, chill], want: [cold], source: general}
   - {words: [hang, pin up], kinds: [thumbtack, tape, hook], source: general}
-  - {words: [dry, drying], kinds: [towel, hair dryer, paper towel, napkin, tissue], source: general}
+  - {words: [dry, drying, wet, soaking, soaked, damp], kinds: [towel, hair dryer, paper towel, napkin, tissue], source: general}
   - {words: [thirsty, parched, dehydrated, dry], want: [drinkable], source: general}
   - {words: [hungry, starving, peckish, famished, snack], want: [edible], source: general}
   - {words: [tired, sleepy, exhausted, drowsy, "wake up", energy], want: [caffeinated], source: general}
-  - {words: [sticky, dirty, messy, spilled, spill, spilt, wipe, clean, greasy, mess, wet, mucky], want: [cleaning], source: general}
+  - {words: [sticky, dirty, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky], want: [cleaning], source: general}
   - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
   - {words: [cut, trim, slice, chop], want: [cutting], source: general}
   - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener], source: general}
