@@ -264,7 +264,9 @@ class Evaluator:
     def value_filter(self, mod: ValueMod, out: Outcome, noun: str) -> None:
         objs = self.objects(out.ids)
         wanted = value_key(mod.value)
-        matches = [o.id for o in objs if wanted in {value_key(v) for v in o.categorical().values()}]
+        matches = [o.id for o in objs if wanted in {value_key(v) for v in o.categorical().values()}
+                   or any(value_key(v).endswith(f" {wanted}") for v in o.categorical().values())]
+        # 'water' also fits 'contents: sparkling water', 'red' fits 'dark red'.
         if not matches and mod.kind == "color":
             base = basic_color(wanted)
             matches = [o.id for o in objs if base in {basic_color(v) for v in o.categorical().values()}]
