@@ -145,7 +145,7 @@ needs:
   - {words: [charge, charging, die, dying, dead, battery is low, low battery, flat battery], kinds: [charger, battery, power bank, cable], source: general}
   - {words: [call, phone, text], kinds: [phone], source: general}
   - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip], source: general}
-  - {words: [stick, glue, tape up, fix this tear, seal], kinds: [glue, tape], source: general}
+  - {words: [stick, glue, tape up, fix this tear, seal], kinds: [glue, glue stick, glue gun, tape], source: general}
   - {words: [wipe my nose], kinds: [tissue], source: general}
   # Uses: what a tool is for ("something to measure with").
   - {words: [measure, measuring], kinds: [ruler, tape measure, measuring cup, measuring spoon, protractor], source: general}
@@ -156,10 +156,12 @@ needs:
   - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
   - {words: [colour, color, draw, paint, sketch], want: [writing], kinds: [paintbrush, paint, crayon], source: general}
   - {words: [spread], kinds: [knife, spatula], source: general}
+  - {words: [eat with, eat it with, eat this with, eat the, eat my], kinds: [spoon, fork, chopsticks, knife], source: general}
+  - {words: [put, put on, put it on, rest], kinds: [plate, tray, bowl, saucer, cutting board, coaster], source: general}
   - {words: [scoop, serve], kinds: [spoon, ladle], source: general}
   - {words: [flip], kinds: [spatula, tongs], source: general}
   - {words: [hammer, nail, bang in], kinds: [hammer, mallet], source: general}
-  - {words: [screw, unscrew, tighten, loosen], kinds: [screwdriver, wrench, pliers], source: general}
+  - {words: [screw, unscrew, tighten, loosen], kinds: [screwdriver, drill, wrench, pliers], source: general}
   - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
   - {words: [pull apart, separate, apart], kinds: [brick separator, pliers, tweezers], source: general}
   - {words: [take off, remove, nail polish], kinds: [nail polish remover, cotton pads, cotton swab], source: general}
@@ -432,6 +434,7 @@ things:
   tape: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   glue: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   glue stick: {is: [glue], source: general}
+  glue gun: {is: [office supply], source: general}
   eraser: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   ruler: {is: [office supply], lacks: [writing, sharp], source: general}
   calculator: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
