@@ -84,10 +84,10 @@ class RobotPlan:
     seconds: float
     model_calls: int = 0
     tokens: int = 0
-    avoid: frozenset[str] = frozenset()
-    truth_start: tuple[str, ...] | None = None  # text mode: the true objects its candidates stand for
     held_back: tuple[str, ...] = ()  # what grounding left out ("none of those" brings it back)
     grounding: str = ""  # why grounding chose what it chose
+    avoid: frozenset[str] = frozenset()
+    truth_start: tuple[str, ...] | None = None  # text mode: the true objects its candidates stand for
 
 
 _BACKENDS: dict[str, Backend | None] = {}
@@ -135,14 +135,29 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
         to_truth = dict(score(read, scene).matched)
         truth_start = tuple(to_truth[c] for c in plan.candidates if c in to_truth)
     return RobotPlan(plan, view, request.text, time.perf_counter() - started,
-                     model_calls=used.generations if used else 0,
+                     model_calls=used.generations if used else 0, held_back=held_back, grounding=reason,
                      tokens=used.total_tokens if used else 0,
                      avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
-                     truth_start=truth_start, held_back=held_back, grounding=reason)
+                     truth_start=truth_start)
 
 
 def make_user(config: BenchConfig, salt: int) -> SimulatedUser:
     return FreeUser(seed=config.seed * 1_000_003 + salt) if config.answers == "free" else OptionsUser()
+
+
+GROUNDING_LEFT_OUT = "grounding left the target out"
+
+
+def failure_of(outcome: Outcome, episode: Episode, robot: RobotPlan, config: BenchConfig) -> str | None:
+    """Why the episode failed; in options mode, an episode whose target grounding left out
+    fails as that, with grounding's reason: the bench shows where recall was lost, not the
+    question that could not find it."""
+    if outcome.success or config.answers != "options" or config.grounding == "oracle" or not episode.target:
+        return outcome.failure
+    start = robot.plan.candidates if robot.truth_start is None else robot.truth_start
+    if episode.target in start:
+        return outcome.failure
+    return f"{GROUNDING_LEFT_OUT} ({robot.grounding})"
 
 
 def make_session(robot: RobotPlan, config: BenchConfig) -> Session:
@@ -182,31 +197,17 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
             planning, calls, tokens = robot.seconds, robot.model_calls, robot.tokens
         session = make_session(robot, config)
         outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start)
-        outcome = left_out(outcome, episode, robot, config)
         calls_in_talk, tokens_in_talk = session_model_use(session)
         records.append(EpisodeRecord(
             scene=scene.name, request_index=episode.request_index, request=episode.request,
             target=episode.target, planner=planner, success=outcome.success,
-            questions=outcome.questions, failure=outcome.failure, delivered=outcome.delivered,
+            questions=outcome.questions, failure=failure_of(outcome, episode, robot, config),
+            delivered=outcome.delivered,
             moved=outcome.moved, seconds=planning + time.perf_counter() - started,
             leaf_share=leaf_share(robot.plan, episode),
             model_calls=calls + calls_in_talk, tokens=tokens + tokens_in_talk,
         ))
     return records, read
-
-
-GROUNDING_LEFT_OUT = "grounding left the target out"
-
-
-def left_out(outcome: Outcome, episode: Episode, robot: RobotPlan, config: BenchConfig) -> Outcome:
-    """A failed options-mode episode whose target grounding left out fails as that, with why:
-    the bench shows where recall was lost, not the question that could not find it."""
-    if outcome.success or config.answers != "options" or config.grounding == "oracle" or not episode.target:
-        return outcome
-    start = robot.plan.candidates if robot.truth_start is None else robot.truth_start
-    if episode.target in start:
-        return outcome
-    return replace(outcome, failure=f"{GROUNDING_LEFT_OUT} ({robot.grounding})")
 
 
 def _unread_record(scene: Scene, episode: Episode, planner: str, problem: str) -> EpisodeRecord:
