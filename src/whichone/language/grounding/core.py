@@ -132,7 +132,7 @@ def _reason(
     outcomes: list[Outcome], candidates: tuple[str, ...], unresolved: tuple[str, ...], doubts: list[str]
 ) -> str:
     if candidates:
-        parts = ["; or ".join("; ".join(out.steps) for out in outcomes if out.ids)]
+        parts = ["; or ".join(step for step in ("; ".join(out.steps) for out in outcomes if out.ids) if step)]
     else:
         why = [out.empty_reason for out in outcomes if out.empty_reason]
         parts = ["nothing fits" + (": " + "; ".join(dict.fromkeys(why)) if why else "")]
