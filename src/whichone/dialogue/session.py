@@ -33,7 +33,7 @@ class Session:
     ) -> Session:
         """Objects mode: the candidates given, else those the request grounds to."""
         engine = engine or Engine()
-        found = sources.from_objects(scene, request, candidates, grounder)
+        found = sources.ground_objects(scene, request, candidates, grounder)
         return cls(engine.start(found.scene, request, found.candidates, grounding=found.reason,
                                 held_back=found.held_back), engine)
 

@@ -106,6 +106,16 @@ def default_grounder(backend: Backend | None = None) -> RequestGrounder:
     return grounder
 
 
+def ground_objects(
+    scene: Scene, request: str, candidates: Sequence[str] | None, grounder: RequestGrounder | None
+) -> Grounded:
+    """`from_objects`, with what grounding left out held back for "none of those"."""
+    if candidates is not None:
+        return from_objects(scene, request, candidates, grounder)
+    found = (grounder or default_grounder()).ground(request, scene)
+    return Grounded(scene, tuple(found.candidates), found.reason, held_back=_held_back(found))
+
+
 def from_text(description: str, request: str, reader: SceneReader, grounder: RequestGrounder) -> Grounded:
     """Read the description, then ground the request on what was read."""
     read = reader.read(description)
@@ -126,4 +136,4 @@ def from_objects(
     if grounder is None:
         grounder = default_grounder()
     found = grounder.ground(request, scene)
-    return Grounded(scene, tuple(found.candidates), found.reason, held_back=_held_back(found))
+    return Grounded(scene, tuple(found.candidates), found.reason)

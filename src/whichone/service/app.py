@@ -94,15 +94,14 @@ class Sessions:
             scene = scene_from_data(data, source="scene")
             found = sources.from_objects(scene, body.request, body.candidates, None)
             return self.engine.start(found.scene, body.request, found.candidates, grounding=found.reason,
-                                     max_options=body.max_options, held_back=found.held_back)
+                                     max_options=body.max_options)
         if body.candidates is not None:
             raise RequestError("candidates: only for objects mode; in text mode the request is grounded")
         found = sources.from_text(scene_in.description or "", body.request, sources.default_reader(),
                                   sources.default_grounder())
         return self.engine.start(found.scene, body.request, found.candidates, mode="text",
                                  grounding=found.reason, unread=found.unread,
-                                 excluded=sorted(found.assumed_features), max_options=body.max_options,
-                                 held_back=found.held_back)
+                                 excluded=sorted(found.assumed_features), max_options=body.max_options)
 
     def answer(self, session_id: str, body: Answer) -> Stored:
         with self.lock(session_id):
