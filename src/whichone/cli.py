@@ -198,7 +198,8 @@ def _text_json(grounded: GroundedPlan, request: str) -> dict[str, object]:
     data["reading"] = grounded.read.summary() if grounded.read else None
     data["grounding"] = {"reason": grounded.grounding.reason,
                          "unresolved": list(grounded.grounding.unresolved),
-                         "confident": grounded.grounding.confident}
+                         "confident": grounded.grounding.confident,
+                         "objects": [v.to_data() for v in getattr(grounded.grounding, "verdicts", ())]}
     return data
 
 

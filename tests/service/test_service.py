@@ -232,3 +232,19 @@ def test_two_server_processes_share_one_database(start_service: Any) -> None:
     assert [v["delivered"] for v in views] == [target for _, target in work]
     listed = httpx.get(served.url + "/sessions", timeout=10).json()["sessions"]
     assert len(listed) == len(work) and all(s["status"] == "done" for s in listed)
+
+
+def test_none_of_those_brings_back_what_grounding_left_out(shared_service: Service) -> None:
+    """Objects mode without candidates: the service grounds the request and keeps what it
+    left out, so "none of those" reaches it."""
+    objects = [{"id": "coke", "category": "can", "position": [-0.2, 0.4, 0.06], "brand": "coke"},
+               {"id": "pepsi", "category": "can", "position": [0.0, 0.4, 0.06], "brand": "pepsi"},
+               {"id": "apple", "category": "apple", "position": [0.2, 0.4, 0.04], "color": "red"}]
+    created = httpx.post(shared_service.url + "/sessions", timeout=30,
+                         json={"request": "a cola", "scene": {"objects": objects}})
+    assert created.status_code == 201, created.text
+    view = created.json()
+    assert view["status"] != "done" and "apple" not in view["candidates_left"]
+    answered = httpx.post(f"{shared_service.url}/sessions/{view['id']}/answers", timeout=30,
+                          json={"text": "none of those", "turn": view["turn"]}).json()
+    assert "apple" in answered["candidates_left"] or answered["actions"][-1]["object"] == "apple"

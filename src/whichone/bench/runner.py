@@ -21,7 +21,7 @@ from whichone.bench.episodes import Episode, episodes, objects_view
 from whichone.bench.language_scores import LanguageScores, language_scores
 from whichone.bench.mapping import TruthMap, map_objects
 from whichone.bench.robot import Session, TreeSession
-from whichone.bench.scoring import Mode, play
+from whichone.bench.scoring import Mode, Outcome, play
 from whichone.bench.users import FreeUser, OptionsUser, SimulatedUser
 from whichone.errors import BackendError, InputError, SceneError
 from whichone.features.space import placement_features
@@ -91,6 +91,8 @@ class RobotPlan:
     seconds: float
     model_calls: int = 0
     tokens: int = 0
+    held_back: tuple[str, ...] = ()  # what grounding left out ("none of those" brings it back)
+    grounding: str = ""  # why grounding chose what it chose
     avoid: frozenset[str] = frozenset()
     truth_start: tuple[str, ...] | None = None  # text mode: the true objects its candidates stand for
     to_truth: TruthMap | None = None  # text mode: its objects mapped onto the true ones
@@ -123,6 +125,8 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
     backend = backend_for(config)
     stats = stats_of(backend)
     before = stats.snapshot() if stats else None
+    held_back: tuple[str, ...] = ()
+    reason = ""
     if config.mode == "objects" and config.grounding == "oracle":
         view = objects_view(scene)
         plan = plan_targets(view, request, settings_for(planner, config), backend)
@@ -130,14 +134,16 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
         raise InputError("--grounding oracle works in objects mode only")
     else:
         view = objects_view(scene) if read is None else read.scene
-        plan = plan_for(view, request.text, settings_for(planner, config), backend, read).plan
+        grounded = plan_for(view, request.text, settings_for(planner, config), backend, read)
+        plan, reason = grounded.plan, grounded.grounding.reason
+        held_back = tuple(getattr(grounded.grounding, "excluded", ()))
     used = stats.since(before) if stats and before else None
     truth_start = to_truth = None
     if read is not None:  # map the robot's objects onto the true ones, for replay and judge
         to_truth = map_objects(read.scene, scene, read.assumed_features)
         truth_start = tuple(dict.fromkeys(t for c in plan.candidates if (t := to_truth.truth(c)) is not None))
     return RobotPlan(plan, view, request.text, time.perf_counter() - started,
-                     model_calls=used.generations if used else 0,
+                     model_calls=used.generations if used else 0, held_back=held_back, grounding=reason,
                      tokens=used.total_tokens if used else 0,
                      avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
                      truth_start=truth_start, to_truth=to_truth)
@@ -145,6 +151,21 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
 
 def make_user(config: BenchConfig, salt: int) -> SimulatedUser:
     return FreeUser(seed=config.seed * 1_000_003 + salt) if config.answers == "free" else OptionsUser()
+
+
+GROUNDING_LEFT_OUT = "grounding left the target out"
+
+
+def failure_of(outcome: Outcome, episode: Episode, robot: RobotPlan, config: BenchConfig) -> str | None:
+    """Why the episode failed; in options mode, an episode whose target grounding left out
+    fails as that, with grounding's reason: the bench shows where recall was lost, not the
+    question that could not find it."""
+    if outcome.success or config.answers != "options" or config.grounding == "oracle" or not episode.target:
+        return outcome.failure
+    start = robot.plan.candidates if robot.truth_start is None else robot.truth_start
+    if episode.target in start:
+        return outcome.failure
+    return f"{GROUNDING_LEFT_OUT} ({robot.grounding})"
 
 
 def make_session(robot: RobotPlan, config: BenchConfig) -> Session:
@@ -209,7 +230,8 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
         records.append(EpisodeRecord(
             scene=scene.name, request_index=episode.request_index, request=episode.request,
             target=episode.target, planner=planner, success=outcome.success,
-            questions=outcome.questions, failure=outcome.failure, delivered=outcome.delivered,
+            questions=outcome.questions, failure=failure_of(outcome, episode, robot, config),
+            delivered=outcome.delivered,
             moved=outcome.moved, seconds=planning + time.perf_counter() - started,
             leaf_share=leaf_share(robot.plan, episode),
             model_calls=calls + calls_in_talk, tokens=tokens + tokens_in_talk,

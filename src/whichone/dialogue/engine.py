@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 from whichone import phrasing
 from whichone.dialogue.interpret import Interpretation, Interpreter, read_rules
-from whichone.dialogue.mentions import Vocabulary
+from whichone.dialogue.mentions import Vocabulary, find_phrase
 from whichone.dialogue.planning import FilteredSpace, PlanCache, node_for
 from whichone.dialogue.resolve import Constraint, Resolution
 from whichone.dialogue.state import (
@@ -31,6 +31,7 @@ from whichone.dialogue.state import (
     SessionState,
     TurnRecord,
 )
+from whichone.dialogue.words import OTHER_THING, tokens
 from whichone.errors import RequestError, SessionError
 from whichone.features.question import Question
 from whichone.features.values import FeatureContext
@@ -115,9 +116,13 @@ class Engine:
     def start(
         self, scene: Scene, request: str, candidates: Sequence[str], *, mode: Mode = "objects",
         grounding: str = "", unread: Sequence[str] = (), max_options: int | None = None,
-        excluded: Sequence[str] = (),
+        excluded: Sequence[str] = (), held_back: Sequence[str] = (),
     ) -> SessionState:
-        """A new session for `request`, whose candidates the caller (or grounding) gave."""
+        """A new session for `request`, whose candidates the caller (or grounding) gave.
+
+        `held_back` are the objects grounding left out: when the person says none of the
+        options is what they mean, they come back as the candidates and the robot re-plans.
+        """
         unknown = [c for c in candidates if c not in scene.by_id]
         if unknown:
             raise RequestError(f"candidates: not in the scene: {', '.join(unknown)}")
@@ -130,9 +135,10 @@ class Engine:
         data = scene_to_data(scene)
         loaded = self._remember(scene, scene_key(data))
         ids = list(candidates)
+        back = [o.id for o in scene.objects if o.id in set(held_back) and o.id not in set(ids)]
         state = SessionState(mode=mode, scene=data, request=request, initial=ids, grounding=grounding,
                              unread=list(unread), max_options=options, planner=self.config.planner,
-                             remaining=ids, basis=ids)
+                             remaining=ids, basis=ids, held_back=back)
         if not ids:
             state.status = "nothing_fits"
             state.message = phrasing.nothing_fits(request, grounding)
@@ -224,14 +230,19 @@ class Engine:
             return state
         if kind == "any" and not reading.mentions_anything:
             reply = self._narrow(state, loaded, turn, reading, asked, text)
+        elif kind == "none_of_these" or self._means_other(state, reading, text):
+            turn.kind = "none_of_these"
+            brought = self._bring_back(state, loaded, turn)
+            if brought:
+                turn.kind = "brought_back"
+                reply = _BROUGHT_BACK.format(n=brought, them="it" if brought == 1 else f"these {brought}")
+            else:
+                state.failures += 1
+                reply = phrasing.none_of_these([o.label for o in asked.options] if asked else [])
         elif kind == "unclear":
             reply = phrasing.unclear(text, reading.unread)
             if reading.note:
                 reply = f"{reply} ({reading.note})"
-        elif kind == "none_of_these":
-            turn.kind = "none_of_these"
-            state.failures += 1
-            reply = phrasing.none_of_these([o.label for o in asked.options] if asked else [])
         elif kind == "dont_know":
             turn.kind = "dont_know"
             if asked is not None:
@@ -292,6 +303,37 @@ class Engine:
             left = frozenset({choice})
         self._set_remaining(state, loaded, left)
         return reply
+
+    @staticmethod
+    def _means_other(state: SessionState, reading: Interpretation, text: str) -> bool:
+        """'Something else', 'no, I meant a drink': an answer the options cannot read that says
+        the thing is none of them."""
+        if reading.kind != "unclear" or reading.mentions_anything:
+            return False
+        other = find_phrase(tokens(text), OTHER_THING) is not None
+        return other or (reading.affirm is False and bool(reading.unread) and bool(state.held_back))
+
+    def _bring_back(self, state: SessionState, loaded: Loaded, turn: TurnRecord) -> int:
+        """The target is none of the candidates left: bring back what grounding left out, else
+        (once) what earlier answers ruled out; re-plan over those. How many came back."""
+        left = set(state.remaining)
+        back = [i for i in state.held_back if i not in left]
+        if back:
+            state.held_back = []
+        elif not state.recovered:
+            back = [i for i in state.initial if i not in left]
+            state.recovered = True
+            for earlier in state.turns:
+                earlier.in_force = False
+        if not back:
+            return 0
+        order = {o.id: n for n, o in enumerate(loaded.scene.objects)}
+        state.initial = sorted(dict.fromkeys([*state.initial, *back]), key=lambda i: order.get(i, 0))
+        state.remaining = [i for i in state.initial if i in set(back)]
+        state.basis = list(state.remaining)
+        state.excluded, state.failures = [], 0
+        turn.note = f"brought back {', '.join(state.remaining)}"
+        return len(back)
 
     def _set_remaining(self, state: SessionState, loaded: Loaded, left: frozenset[str]) -> None:
         state.remaining = [i for i in state.initial if i in left]
@@ -387,6 +429,9 @@ class Engine:
     @staticmethod
     def _objects(loaded: Loaded, ids: Sequence[str] | frozenset[str]) -> list[SceneObject]:
         return [loaded.scene.get(i) for i in sorted(ids)]
+
+
+_BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
 
 
 def _record(constraint: Constraint, left: frozenset[str], snapped: bool) -> ConstraintRecord:

@@ -63,6 +63,13 @@ class Grounded:
     reason: str = ""
     unread: tuple[str, ...] = ()
     assumed_features: frozenset[str] = frozenset()
+    held_back: tuple[str, ...] = ()
+    """Objects grounding left out: "none of those" brings them back."""
+
+
+def _held_back(found: GroundResult) -> tuple[str, ...]:
+    """What a grounder left out, when it says (`whichone.language.grounding.Grounding.excluded`)."""
+    return tuple(str(i) for i in getattr(found, "excluded", ()))
 
 
 def _language(module: str, factory: str) -> Any:
@@ -101,6 +108,16 @@ def default_grounder(backend: Backend | None = None) -> RequestGrounder:
     return grounder
 
 
+def ground_objects(
+    scene: Scene, request: str, candidates: Sequence[str] | None, grounder: RequestGrounder | None
+) -> Grounded:
+    """`from_objects`, with what grounding left out held back for "none of those"."""
+    if candidates is not None:
+        return from_objects(scene, request, candidates, grounder)
+    found = (grounder or default_grounder()).ground(request, scene)
+    return Grounded(scene, tuple(found.candidates), found.reason, held_back=_held_back(found))
+
+
 def from_text(description: str, request: str, reader: SceneReader, grounder: RequestGrounder) -> Grounded:
     """Read the description, then ground the request on what was read."""
     try:
@@ -112,7 +129,7 @@ def from_text(description: str, request: str, reader: SceneReader, grounder: Req
     # Positions were laid out from words: features on absolute coordinates mean nothing.
     avoid = frozenset(assumed) | placement_features(read.scene)
     return Grounded(read.scene, tuple(found.candidates), found.reason,
-                    tuple(str(u) for u in read.unread), avoid)
+                    tuple(str(u) for u in read.unread), avoid, _held_back(found))
 
 
 def from_objects(

@@ -20,7 +20,7 @@ whatever the spacing. Then:
 - exact count and exact categories: whether the number of objects, and the multiset of
   categories, are exactly the truth's.
 
-Both scenes are first put in one form for containers of something uncounted (SCENES.md's
+Both scenes are first put in one form for containers of something uncounted (docs/scenes.md's
 `category: jar` with `contents: honey`): an object of category C with `container: J`
 becomes a J holding C, and an X alone `in` a J, with nothing on it, becomes J's contents
 where the description says "J of X" ("a pot of soup"). Nothing else is rewritten.

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from whichone.language.grounding_eval import Evaluator, join_words, plural
-from whichone.language.grounding_knowledge import Knowledge
-from whichone.language.grounding_query import ExtremeMod, Head, MiddleMod, NounPhrase, RelationMod
+from whichone.language.grounding.evaluate import Evaluator, join_words, plural
+from whichone.language.grounding.knowledge import Knowledge
+from whichone.language.grounding.query import ExtremeMod, Head, MiddleMod, NounPhrase, RelationMod
 from whichone.scene_io import parse_scene
 
 ROW = parse_scene(
@@ -49,7 +49,8 @@ def test_rows_within_the_tolerance_are_one_level(evaluator: Evaluator) -> None:
 
 @pytest.mark.parametrize(
     ("relation", "expected"),
-    [("front-of", ["a", "b", "c"]), ("behind", []), ("near", ["b"]), ("left-of", ["a"]), ("right-of", ["c"])],
+    [("front-of", ["a", "b", "c"]), ("behind", []), ("near", ["a", "b", "c"]), ("left-of", ["a"]),
+     ("right-of", ["c"])],
 )
 def test_spatial_relations(evaluator: Evaluator, relation: str, expected: list[str]) -> None:
     out = evaluator.phrase(NounPhrase("cups", CUPS, (RelationMod(relation, relation, PLATE),)))

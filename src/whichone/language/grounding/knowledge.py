@@ -1,6 +1,6 @@
 """What the grounder knows about words: category matches, concepts, kinds of things.
 
-Word lists first (`lexicon`, `lexicon_concepts`), WordNet second, when it is installed.
+Word lists first (`lexicon`, `concepts`), WordNet second, when it is installed.
 WordNet is opened lazily, on the first question the word lists cannot answer, so exact
 category requests never pay for loading it. Every answer is a `Verdict` that says where
 it came from, so the grounder can tell the user when it only had the word list.
@@ -13,14 +13,16 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-from whichone.language.lexicon import SYNONYMS, phrase_key, synonym_keys, word_forms
-from whichone.language.lexicon_concepts import (
+from whichone.language.grounding.concepts import (
     CONCEPTS,
     CONTENT_KEYS,
     HEAD_CONCEPTS,
     PACKAGE_HEADS,
     Concept,
 )
+from whichone.language.grounding.household import Household, household
+from whichone.language.grounding.query import NAME_KEYS
+from whichone.language.lexicon import SYNONYMS, phrase_key, synonym_keys, word_forms
 from whichone.language.wordnet import DEBIAN_WORDNET, Sense, WordNet, WordNetMissing, open_wordnet
 from whichone.scene import Scene, SceneObject
 
@@ -30,7 +32,13 @@ LIVING_LEXNAMES = ("noun.plant", "noun.animal")
 REQUEST_LEXNAMES = frozenset((*DOMAIN_LEXNAMES, *LIVING_LEXNAMES, "noun.Tops"))
 """Senses of a request noun that may name a kind of tabletop thing."""
 
-Source = Literal["words", "wordnet", "unknown"]
+Source = Literal["words", "household", "wordnet", "unknown"]
+SEALED = frozenset(
+    ("can", "bottle", "carton", "box", "jar", "flask", "thermos", "tin", "packet", "bag", "pouch", "tub",
+     "pack", "package", "tube", "sachet")
+)
+"""Packages perception cannot see into: with no contents given, what they hold is unknown."""
+
 
 
 @dataclass(frozen=True)
@@ -53,6 +61,12 @@ class ObjectWords:
     contents: tuple[str, ...]
     packages: tuple[str, ...]
     markers: frozenset[str]
+    names: tuple[str, ...] = ()
+    """Brand and kind values: more names for what it is."""
+    values: frozenset[str] = frozenset()
+    """The words of its attribute values alone (not its category)."""
+    compounds: tuple[str, ...] = ()
+    """A flavour with what it flavours ('chocolate milk'): evidence for, never against."""
 
 
 def key_forms(phrase: str) -> frozenset[str]:
@@ -80,6 +94,7 @@ _KNOWN_WORDS = (
     | frozenset(phrase_key(p) for group in SYNONYMS for p in group)
     | frozenset(HEAD_CONCEPTS)
     | PACKAGE_HEADS
+    | frozenset(phrase_key(n) for n in household().entries)
 )
 
 
@@ -160,13 +175,85 @@ class Knowledge:
             packages.append(parts[-1])
             if not holds_objects:
                 contents.append(" ".join(parts[:-1]))
+        elif len(parts) == 1 and parts[0] in PACKAGE_HEADS:
+            packages.append(category)  # 'category: can' with 'contents: cola' comes in a can
         if len(parts) > 1 and not self.knows_in_word_list(category):
             own.append(parts[-1])
         values = [v.lower() for v in obj.categorical().values()]
         contents.extend(v.lower() for k, v in obj.categorical().items() if k.lower() in CONTENT_KEYS)
         packages.extend(values)
         markers = frozenset(w for text in (category, *values) for w in (text, *text.replace(",", " ").split()))
-        return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers)
+        value_words = frozenset(w for text in values for w in (text, *text.replace(",", " ").split()))
+        flavours = [v.lower() for k, v in obj.categorical().items() if k.lower() in ("flavor", "flavour")]
+        compounds = tuple(f"{f} {c}" for f in flavours for c in contents)  # chocolate + milk
+        names = tuple(
+            v.lower() for k, v in obj.categorical().items()
+            if k.lower() == "brand" or (k.lower() in NAME_KEYS and self.household.knows(v.lower()))
+        )  # 'kind: phillips' names nothing known; 'kind: hand towel' does
+        return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers, names, value_words, compounds)
+
+    @property
+    def household(self) -> Household:
+        return household()
+
+    def household_names(self, obj: SceneObject, scene: Scene | None, *, contents: bool = True) -> list[str]:
+        """The household entries an object is known by: category, its head, brand, kind, contents."""
+        named = self.words_of(obj, scene)
+        phrases = [*named.own, *named.names, *(named.contents if contents else ()),
+                   *(named.compounds if contents else ())]
+        found: list[str] = []
+        for phrase in phrases:
+            for key in (phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))):
+                if self.household.knows(key) and key not in found:
+                    found.append(key)
+                    break
+        return found
+
+    def household_kind(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> bool:
+        """Whether the household file makes `obj` a kind of `noun` (a pepsi is a cola)."""
+        wanted = key_forms(noun)
+        return any(
+            key_forms(kind) & wanted
+            for name in self.household_names(obj, scene)
+            for kind in self.household.kinds(name)
+        )
+
+    def household_verdict(self, obj: SceneObject, concept: Concept, scene: Scene | None) -> Verdict | None:
+        """What the household file says of `obj` and `concept`: yes when any name has it."""
+        names = self.household_names(obj, scene)
+        said = [self.household.has(n, concept.name) for n in names]
+        if True in said:
+            return Verdict(True, "household")
+        inner = self.inner(obj, scene)
+        if inner:  # a bottle of something: what it holds decides, and all of it must be known
+            known = [self.household_names(_named(p), None) for p in inner]
+            if all(known) and all(self.household.has(k[0], concept.name) is False for k in known):
+                return Verdict(False, "household")
+            if not all(known):
+                return None
+        if concept.consumable and names and all(
+            self.household.has(n, "edible") is False and self.household.has(n, "drinkable") is False
+            for n in names
+        ) and not self._holds_unknown(obj, scene):
+            return Verdict(False, "household")
+        if False in said and not self._holds_unknown(obj, scene, concept):
+            return Verdict(False, "household")
+        return None
+
+    def _holds_unknown(self, obj: SceneObject, scene: Scene | None, concept: Concept | None = None) -> bool:
+        """A closed package whose contents the scene does not give, and whose brand is not
+        known: what it holds cannot be judged (a tin of something)."""
+        if concept is not None and not concept.through_contents:
+            return False
+        named = self.words_of(obj, scene)
+        if named.contents or (scene is not None and scene.contents(obj.id)):
+            return False
+        kinds = set(named.own) | {
+            k for n in self.household_names(obj, scene, contents=False) for k in self.household.kinds(n)
+        }
+        if not kinds & SEALED:
+            return False
+        return not any(self.household.knows(n.replace("-", " ")) for n in named.names)
 
     def phrase_in(self, phrase: str, concept: Concept) -> Verdict:
         """Whether a thing called `phrase` belongs to `concept`: word list, then WordNet.
@@ -184,9 +271,12 @@ class Knowledge:
         sense = None if isinstance(loaded, WordNetMissing) else domain_sense(loaded, phrase)
         if sense is None or isinstance(loaded, WordNetMissing):
             # A word the lists file under other concepts only ('box cutter' is not food).
-            return Verdict(False, "words") if keys & _KNOWN_WORDS else Verdict.unknown()
+            closed = concept.closed_list and keys & _KNOWN_WORDS
+            return Verdict(False, "words") if closed else Verdict.unknown()
         if concept.lexnames and sense.lexname not in concept.lexnames:
             return Verdict(False, "wordnet")
+        if not concept.anchors:
+            return Verdict.unknown()
         above = loaded.closure(sense.name)
         if above & concept.excluded:
             return Verdict(False, "wordnet")
@@ -194,12 +284,28 @@ class Knowledge:
 
     def in_concept(self, obj: SceneObject, concept: Concept, scene: Scene | None = None) -> Verdict:
         """Whether `obj` belongs to `concept`: markers, then its names, contents and package."""
+        if concept.any_of:
+            parts = [self.in_concept(obj, CONCEPTS[p], scene) for p in concept.any_of]
+            if any(v.value for v in parts):
+                return next(v for v in parts if v.value)
+            if parts and all(v.value is False for v in parts):
+                return Verdict(False, parts[0].source)
+            return Verdict.unknown()
         named = self.words_of(obj, scene)
+        if named.values & concept.anti_markers:
+            return Verdict(False, "words")
+        if named.values & concept.markers:
+            return Verdict(True, "words")
+        known = self.household_verdict(obj, concept, scene)
+        if known is not None:
+            return known
         if named.markers & concept.anti_markers:
             return Verdict(False, "words")
         if named.markers & concept.markers:
             return Verdict(True, "words")
-        phrases = list(named.own)
+        if self._holds_unknown(obj, scene, concept):
+            return Verdict.unknown()
+        phrases = [*named.own, *named.names]
         if concept.through_contents:
             phrases.extend(named.contents)
         if concept.through_package:
@@ -213,6 +319,31 @@ class Knowledge:
 
     def kind_of(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> Verdict:
         """Whether `obj` is a kind of `noun` by WordNet ('a container' -> cup, bowl, pot)."""
+        if self.household_kind(obj, noun, scene):
+            return Verdict(True, "household")
+        by_wordnet = self._wordnet_kind(obj, noun, scene)
+        if by_wordnet.value is None and self._known_to_household(obj, scene) and (
+            key_forms(noun) & {phrase_key(n) for n in self.household.entries}
+        ):
+            return Verdict(False, "household")  # both known to the household file, and not linked
+        return by_wordnet
+
+    def inner(self, obj: SceneObject, scene: Scene | None) -> list[str]:
+        """What decides what a package is: its contents, and its brand (a can of Pepsi); an
+        object that is no package is what its category says (a Logitech mouse is a mouse)."""
+        named = self.words_of(obj, scene)
+        own = {k for n in self.household_names(obj, scene, contents=False) for k in self.household.kinds(n)}
+        package = bool(named.contents) or bool(set(named.own) & PACKAGE_HEADS) or "container" in own
+        return [*named.contents, *named.names] if package else list(named.contents)
+
+    def _known_to_household(self, obj: SceneObject, scene: Scene | None) -> bool:
+        """Whether the household file knows what `obj` is: what it holds, else the object itself."""
+        inner = self.inner(obj, scene)
+        if inner:
+            return all(self.household_names(_named(p), None) for p in inner)
+        return bool(self.household_names(obj, scene, contents=False))
+
+    def _wordnet_kind(self, obj: SceneObject, noun: str, scene: Scene | None) -> Verdict:
         loaded = self.wordnet
         if isinstance(loaded, WordNetMissing):
             return Verdict.unknown()
@@ -220,17 +351,32 @@ class Knowledge:
         if not wanted:
             return Verdict.unknown()
         named = self.words_of(obj, scene)
-        verdicts: list[Verdict] = []
-        for phrase in named.own:
+        wanted_keys = key_forms(noun)
+
+        def judge(phrase: str, depth: int = 0) -> Verdict:
+            if len(phrase.split()) > 1 and key_forms(phrase.split()[-1]) & wanted_keys:
+                return Verdict(True, "words")  # 'acrylic paint' is a paint
             sense = domain_sense(loaded, phrase)
-            if sense is None:
-                verdicts.append(Verdict.unknown())
-            elif loaded.closure(sense.name) & wanted:
-                return Verdict(True, "wordnet")
-            else:
-                verdicts.append(Verdict(False, "wordnet"))
-        decided = [v for v in verdicts if v.value is not None]
+            if sense is None:  # a brand WordNet lacks: judge what the household file says it is
+                parents = self.household.kinds(phrase.replace("-", " "))[1:2] if depth < 3 else ()
+                return judge(parents[0], depth + 1) if parents else Verdict.unknown()
+            return Verdict(bool(loaded.closure(sense.name) & wanted), "wordnet")
+
+        own = [judge(p) for p in named.own]
+        inner = [judge(p) for p in self.inner(obj, scene)]
+        names = [judge(p) for p in named.names]
+        for verdict in (*own, *inner, *names):
+            if verdict.value:
+                return verdict
+        if inner:  # a bottle of something: what it holds decides, and all of it must say no
+            return inner[0] if all(v.value is False for v in inner) else Verdict.unknown()
+        decided = [v for v in own if v.value is not None]
         return decided[0] if decided else Verdict.unknown()
+
+
+def _named(phrase: str) -> SceneObject:
+    """A bare object called `phrase`, to look a content or brand up by name."""
+    return SceneObject("_", phrase, (0.0, 0.0, 0.0))
 
 
 def domain_sense(wordnet: WordNet, phrase: str) -> Sense | None:

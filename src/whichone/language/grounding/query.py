@@ -1,6 +1,6 @@
 """What a request is read into: a head, modifiers, and the scene words it was read against.
 
-Plain frozen values: `grounding_parse` builds them, `grounding_eval` evaluates them. A
+Plain frozen values: `parse` builds them, `evaluate` evaluates them. A
 `RelationMod` or `ExclusionMod` holds another `NounPhrase` ("in the blue bowl"), so a
 query is a small tree; it is never sent to a model.
 """
@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal
 
-from whichone.language.lexicon import Axis, Direction, OrdinalWord
+from whichone.language.lexicon import Axis, Direction, OrdinalWord, tokens
 from whichone.scene import Scene
 
 
@@ -19,7 +19,8 @@ class Head:
     """What kind of thing is asked for: scene categories, a concept, another noun, or anything."""
 
     said: str
-    kind: Literal["category", "concept", "noun", "vague", "object"]
+    kind: Literal["category", "concept", "noun", "vague", "object", "unknown"]
+    """`unknown`: a statement it could not read ('my nose is stuffed up'): every object is unsure."""
     categories: tuple[str, ...] = ()
     concept: str = ""
     ids: tuple[str, ...] = ()
@@ -118,10 +119,24 @@ class Vocabulary:
     values: frozenset[str]
     ids: dict[str, tuple[str, str]]
     """Lower-case object id -> (id, category), so a request may name an object by its id."""
+    names: frozenset[str] = frozenset()
+    """Brand and kind values: they name an object even when they are also nouns ('crest')."""
 
     @staticmethod
     def of(scene: Scene) -> Vocabulary:
         categories = tuple(dict.fromkeys(o.category for o in scene.objects))
-        values = frozenset(v.lower() for o in scene.objects for v in o.categorical().values())
+        values = frozenset(value_key(v) for o in scene.objects for v in o.categorical().values())
+        names = frozenset(
+            value_key(v) for o in scene.objects for k, v in o.categorical().items() if k.lower() in NAME_KEYS
+        )
         ids = {o.id.lower(): (o.id, o.category) for o in scene.objects}
-        return Vocabulary(categories, values, ids)
+        return Vocabulary(categories, values, ids, names)
+
+
+NAME_KEYS = frozenset(("brand", "kind", "type", "product", "variety", "make"))
+"""Attribute keys whose values name what an object is ('brand: red bull' is an energy drink)."""
+
+
+def value_key(value: str) -> str:
+    """A value as the request reader splits words ("Burt's Bees" -> "burt 's bees")."""
+    return " ".join(tokens(value)) or value.lower()

@@ -1,0 +1,139 @@
+"""Requests that state a need or a use instead of naming a thing: "I'm thirsty", "to measure".
+
+A need is read only when the request names nothing the grounder knows (no scene
+category, no concept, no household thing): "I'm thirsty, bring me a cola" asks for a
+cola. Two shapes, each a small rule over the words: a first-person need ("I", "my",
+"we" before a need word: thirsty -> drinkable, sticky -> things to clean with), and an
+object's need ("it needs to be cleaned": the `after` words of the entry before it ->
+dirty). The need words and what meets them live in `data/household.yaml`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from whichone.language.grounding import dependency
+from whichone.language.grounding.concepts import NEEDS
+from whichone.language.grounding.household import NeedEntry
+from whichone.language.grounding.knowledge import Knowledge
+from whichone.language.grounding.query import ConceptMod, Head, NounPhrase
+from whichone.language.lexicon import tokens
+
+FIRST_PERSON = frozenset(("i", "we", "my", "me", "us", "our", "'m", "im", "i'm"))
+PURPOSE = frozenset(("to", "for"))
+"""'something to measure with', 'for lighting the candles': a use, read like a need."""
+
+
+def _find(words: list[str], phrase: str) -> int:
+    """Where the words of `phrase` start in `words`, or -1."""
+    parts = phrase.split()
+    for i in range(len(words) - len(parts) + 1):
+        if words[i : i + len(parts)] == parts:
+            return i
+    return -1
+
+
+def _object_need(words: list[str], need: NeedEntry) -> str | None:
+    """'it needs to be cleaned': a need word after one of the entry's `after` words."""
+    for phrase in need.words:
+        at = _find(words, phrase)
+        if at > 0 and any(w in need.after for w in words[:at]):
+            return phrase
+    return None
+
+
+def _personal_need(words: list[str], need: NeedEntry) -> str | None:
+    """'I'm thirsty', 'my hands are sticky': a need word after a first-person word."""
+    for phrase in need.words:
+        at = _find(words, phrase)
+        if at > 0 and any(w in FIRST_PERSON or w in PURPOSE for w in words[:at]):
+            return phrase
+    return None
+
+
+def find_need(words: list[str], text: str = "") -> tuple[NeedEntry, str] | None:
+    """The need the words state, and the words that said it; the longest phrase wins
+    ('nail polish' over 'nail'), an object's need ('it needs cleaning') before a person's.
+    Need words are looked for as said and, where spaCy parses, as lemmas ('squeaking')."""
+    arcs = dependency.parse(text) if text else None
+    readings = [words] + ([dependency.lemmas(arcs)] if arcs is not None else [])
+    shapes = ((_object_need, [n for n in NEEDS if n.after]),
+              (_personal_need, [n for n in NEEDS if not n.after]))
+    for rule, needs in shapes:
+        found = [(need, said) for need in needs for seq in readings if (said := rule(seq, need)) is not None]
+        if found:
+            return max(found, key=lambda pair: len(pair[1].split()))
+    return None
+
+
+def need_phrases(words: list[str], head: Callable[[list[str]], Head] | None = None,
+                 text: str = "") -> tuple[NounPhrase, ...]:
+    """What meets the need the words state (alternatives), or () when they state none.
+
+    `head` turns a kind's words into a head (the parser's, so a scene category matches)."""
+    found = find_need(words, text)
+    if found is None:
+        return ()
+    need, said = found
+    wants = tuple(
+        NounPhrase(" ".join(words), Head("", "vague"), (ConceptMod(f"needs: {said}", want),))
+        for want in need.want
+    )
+    make = head or (lambda kind: Head(" ".join(kind), "noun"))
+    return wants + tuple(NounPhrase(kind, make(kind.split())) for kind in need.kinds)
+
+
+def statement(words: list[str], text: str = "") -> bool:
+    """'I've got a runny nose', 'my stomach is upset': the person says how things are.
+
+    By the dependency parse where spaCy is installed (the speaker is the subject, and the
+    root verb does not ask for a thing), else by the first words."""
+    lexical = bool(words) and words[0] in FIRST_PERSON and words[1:2] not in (["want"], ["need"], ["'d"])
+    arcs = dependency.parse(text) if text else None
+    if arcs is None:
+        return lexical
+    return lexical and dependency.speaker_is_subject(arcs) and not dependency.asks_for_a_thing(arcs)
+
+
+def informative(phrase: NounPhrase, knowledge: Knowledge) -> bool:
+    """Whether a parsed phrase names something known, so a need word in it is only colour."""
+    head = phrase.head
+    if head.kind in ("category", "concept", "object"):
+        return True
+    if head.kind == "noun":
+        return knowledge.household.knows(head.said) and not phrase.unresolved
+    return False  # 'something to hold these papers together': a need may say more
+
+
+def apply_needs(
+    text: str, phrases: tuple[NounPhrase, ...], knowledge: Knowledge, head: Callable[[list[str]], Head]
+) -> tuple[NounPhrase, ...]:
+    """The parsed phrases, with a need read in where the words name nothing known.
+
+    A need replaces a parse that names nothing ("I'm thirsty"); it joins one that only
+    describes ("something sweet to spread": sweet things, or things to spread with); a
+    statement it cannot read at all leaves one `unknown` phrase (every object unsure).
+    """
+    said = tokens(text)
+    known = any(informative(p, knowledge) for p in phrases)
+    stated = statement(said, text)
+    if not stated and known:
+        return phrases
+    needed = need_phrases(said, head, text)
+    described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
+    have = {m.concept for p in described for m in p.modifiers if isinstance(m, ConceptMod)}
+    if needed and all(_only_concepts(p, have) for p in needed):
+        needed = ()  # the need says what the words already said ('something I can write with')
+    if needed and described and not stated:
+        return (*described, *needed)
+    if needed:
+        return needed
+    if stated and not known:
+        return (NounPhrase(text, Head(text.strip(), "unknown")),)
+    return phrases
+
+
+def _only_concepts(phrase: NounPhrase, concepts: set[str]) -> bool:
+    return phrase.head.kind == "vague" and all(
+        isinstance(m, ConceptMod) and m.concept in concepts for m in phrase.modifiers
+    )
