@@ -147,3 +147,12 @@ def test_text_mode_free_answers_replay_what_was_understood() -> None:
     # its car by what tells it apart, and the judge (which pairs the cars by colour and
     # size) passes only the right car.
     assert failed == []
+
+
+def test_attr_does_not_ask_colours_the_reader_assumed() -> None:
+    """"Two of them are blue and two are green" says not which cup is which: the attr
+    baseline once asked "blue or green?" on the reader's guess and delivered a wrong cup."""
+    for answers in ("options", "free"):
+        config = BenchConfig(planners=("attr",), mode="text", grounding="rules", answers=answers)
+        result = run_bench([EXAMPLES / "four-cups.yaml"], config)
+        assert result.records and all(r.success for r in result.records), answers

@@ -137,3 +137,15 @@ def test_option_meanings_select_exactly_the_option_members(
         for option in question.options:
             assert option.label
             assert select(option.meaning, in_play, space.context) == option.members
+
+
+def test_assumed_colours_are_not_asked_as_basic_colours_either() -> None:
+    """Text mode: the reader assumed which cup is blue, so neither the colour nor the
+    attr baseline's basic colour (computed from it) may be asked; the size still may."""
+    scene = load_scene(EXAMPLES / "four-cups.yaml")
+    families = {"attribute", "basic_color", "ordinal"}
+    asked = QuestionSpace(scene, scene.requests[0].targets, families=families)
+    assert {"attr:color", "basic_color"} <= {s.feature for s in asked.splits(asked.full, distinct=False)}
+    space = QuestionSpace(scene, scene.requests[0].targets, families=families, avoid=iter(["attr:color"]))
+    features = {s.feature for s in space.splits(space.full, distinct=False)}
+    assert features and not features & {"attr:color", "basic_color"}

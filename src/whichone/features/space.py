@@ -63,6 +63,10 @@ class Split(NamedTuple):
     rank: tuple[int, ...]
 
 
+DERIVED_FEATURES = {"basic_color": "attr:color"}
+"""Feature -> the feature its values are computed from."""
+
+
 def placement_features(scene: Scene) -> frozenset[str]:
     """Features that hang on absolute coordinates (the table's thirds, a distance for
     "next to"): meaningless when a reader laid the objects out from words."""
@@ -142,7 +146,10 @@ class QuestionSpace:
         unknown_families = self.families - ALL_FAMILIES
         if unknown_families:
             raise RequestError(f"unknown feature families: {', '.join(sorted(unknown_families))}")
-        self.avoid = frozenset(avoid)  # features whose per-object values were assumed, not read
+        # Features whose per-object values were assumed, not read, with what is derived
+        # from them: the attr baseline's basic colours are as unknown as the colours.
+        given = frozenset(avoid)
+        self.avoid = given | {d for d, f in DERIVED_FEATURES.items() if f in given}
         self._names: dict[str, str | None] = {}
         self._namer = Namer(self.context)
         self._categorical: list[tuple[str, int, list[str | None]]] = []
