@@ -108,3 +108,22 @@ def test_too_many_candidates_fails_those_episodes_as_input(folder: Path) -> None
     assert pyramid and all("limit of 4" in (r.failure or "") and r.error == "RequestError"
                            and not r.internal_error for r in pyramid)
     assert all(r.success for r in result.records if r.scene == "four-cups")
+
+
+def test_a_bug_while_loading_one_file_skips_that_file_and_the_run_goes_on(
+        folder: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from whichone.bench import runner
+
+    real = runner.load_scene
+
+    def load(path: str | Path) -> object:
+        if Path(path).stem == BROKEN_ON:
+            raise OverflowError("int too large to convert to float")
+        return real(path)
+
+    monkeypatch.setattr(runner, "load_scene", load)
+    result = run_bench([folder], BenchConfig(planners=("optimal",)))
+    assert {r.scene for r in result.records} == {"four-cups", "snack-table"}
+    assert all(r.success for r in result.records)
+    (problem,) = result.skipped
+    assert BROKEN_ON in problem and "internal error while loading: OverflowError" in problem

@@ -2,7 +2,8 @@
 
 Work is split by (scene file, planner), each part run independently and merged in a
 fixed order, so `--jobs N` gives the same figures as `--jobs 1` (wall times aside).
-A malformed scene file is reported by file and field and skipped. An error while reading,
+A malformed scene file is reported by file and field and skipped (a bug while loading one
+is reported with its kind and message and skips that file alike). An error while reading,
 planning or playing one episode is that episode's failure, with the error's kind and
 message: an input error (the planner refused the problem, e.g. too many candidates) or an
 internal error (a bug), which the report counts in a column of its own. The run goes on.
@@ -257,6 +258,8 @@ def _task(args: tuple[str, str, BenchConfig]) -> TaskOutput:
         scene = load_scene(path)
     except SceneError as exc:  # only the file itself: errors in its episodes are theirs
         return [], str(exc), None
+    except Exception as exc:  # a bug in the loader: this file is skipped, the run goes on
+        return [], f"{path}: internal error while loading: {type(exc).__name__}: {exc}", None
     records, read = _run_scene(scene, planner, config)
     scores, problem = None, None
     if read is not None and planner == config.planners[0]:  # once per scene
