@@ -154,3 +154,21 @@ def test_typed_tokens_line_up_with_tokens(text: str) -> None:
 def test_idioms_with_count_words_count_nothing(answer: str) -> None:
     session = talk(cups("white", "white", "green"), answer)
     assert delivered(session) == "cup-3", session.message
+
+
+def test_the_second_smallest_size_is_not_the_label_the_smallest_size_inside_it() -> None:
+    """Asked "the smallest size, one of the middle 2 sizes or the largest size?", the answer
+    "the 2nd smallest size" once read as its last two words, the first option."""
+    objects = tuple(SceneObject(f"cup-{i + 1}", "cup", (0.1 * i, 0.4, 0.05), attributes={"size": size})
+                    for i, size in enumerate((1, 2, 3, 4, 4)))
+    scene = Scene("sizes", "", objects)
+    asked = Question("ordinal:size", "Which one by size?", (
+        Option("the smallest size", frozenset({"cup-1"}), RankRange("ordinal:size", 0, 0, 4)),
+        Option("one of the middle 2 sizes", frozenset({"cup-2", "cup-3"}), RankRange("ordinal:size", 1, 2, 4)),
+        Option("the largest size", frozenset({"cup-4", "cup-5"}), RankRange("ordinal:size", 3, 3, 4))))
+    for answer in ("the second smallest size", "one of the 2nd smallest sizes", "the second largest size"):
+        reading = read_rules(answer, asked, scene.objects, Vocabulary(scene))
+        (step,) = reading.resolution.steps
+        expected = 1 if "smallest" in answer else 2
+        assert step.constraint.meaning == RankRange("ordinal:size", expected, expected, 4), answer
+    assert read("the smallest size", scene, asked)[0] == 0  # the label itself still picks its option

@@ -335,9 +335,21 @@ def _ranked(tokens: Sequence[str], start: int, end: int, feature: str, side: End
         count, last = words.number_value(tokens[end]), end + 1
     if last < len(tokens) and words.LEVEL_NOUNS.get(tokens[last]) == feature:
         last += 1
+    elif feature.startswith("ordinal:"):
+        last += _value_noun(tokens, last, feature)
     vague = nth is None and count is None
     descriptor = RankWords(feature, side, nth=nth, to_nth=to_nth, count=count, vague=vague)
     return Mention(first, last, 2 if not vague else 3, feature, descriptor, _phrase(tokens, first, last))
+
+
+def _value_noun(tokens: Sequence[str], at: int, feature: str) -> int:
+    """How many tokens at `at` name the value itself ("size", "sizes"): part of the rank, so
+    that "the 2nd smallest size" is not the label "the smallest size" inside it."""
+    noun = words.tokens(feature.partition(":")[2].replace("_", " "))
+    if not noun:
+        return 0
+    said = list(tokens[at:at + len(noun)])
+    return len(noun) if said in (noun, [*noun[:-1], noun[-1] + "s"]) else 0
 
 
 def _number(token: str) -> int | None:
