@@ -7,6 +7,8 @@ fails, with a failure of its own kind. The free user says true things in its own
 
 from __future__ import annotations
 
+import json
+import random
 from collections.abc import Callable
 from pathlib import Path
 
@@ -21,9 +23,10 @@ from whichone.bench.users import LABEL_MISFIT, NONE_OF_THOSE, FreeUser, NoAnswer
 from whichone.features.question import Option, Question
 from whichone.features.space import QuestionSpace
 from whichone.features.values import FeatureContext
+from whichone.generate import LAYOUTS, generate_scene
 from whichone.phrasing import labels
 from whichone.planners import Problem, make
-from whichone.scene_io import load_scene
+from whichone.scene_io import load_scene, scene_to_data
 
 ROOT = Path(__file__).resolve().parents[2]
 SETS = [ROOT / "benchmarks" / "scenes", ROOT / "examples"]
@@ -112,3 +115,22 @@ def test_free_user_robot_dialogue_reaches_every_target() -> None:
     data = to_json(run_bench(SETS, BenchConfig(planners=("optimal",), answers="free")))
     assert data["planners"]["optimal"]["success_rate"] == 1.0
 
+
+
+def test_free_dialogue_reaches_every_target_on_generated_scenes(tmp_path: Path) -> None:
+    """Beyond the hand-written sets: every layout, 3-25 objects, attributes or none, so the
+    user words ranks the sets above never need ("one of the 2nd smallest size")."""
+    for seed in range(36):
+        rng = random.Random(seed + 1000)
+        scene = generate_scene(seed + 1000, rng.randint(3, 25), LAYOUTS[seed % len(LAYOUTS)],
+                               attribute_rate=rng.choice([0.0, 0.5, 1.0]))
+        data = scene_to_data(scene)
+        data["name"] = f"generated-{seed}"
+        (tmp_path / f"generated-{seed}.json").write_text(json.dumps(data), encoding="utf-8")
+    result = to_json(run_bench([tmp_path], BenchConfig(planners=("optimal", "greedy"), answers="free")))
+    assert result["skipped"] == []
+    for name in ("optimal", "greedy"):
+        assert result["planners"][name]["episodes"] > 400
+        failed = [(e["scene"], e["target"], e["failure"]) for e in result["episodes"]
+                  if e["planner"] == name and not e["success"]]
+        assert not failed, failed[:5]
