@@ -193,3 +193,33 @@ def test_blue_is_not_asked_while_navy_hides_in_another_colour() -> None:
     assert reader.denoted(hue, 0, in_play) == {"b", "n"}
     exact = QuestionWords("Which colour: blue, navy or red?", ("blue", "navy", "red"))
     assert reader.denoted(exact, 0, in_play) == {"b"}
+
+
+DRINKS = """
+name: drinks
+description: A carton of orange juice, a mug of tea and a cup, with a tea cup beside it.
+requests: [{text: a drink, targets: [j, t]}]
+objects:
+  - {id: j, category: orange juice, position: [0.0, 0.3, 0.05]}
+  - {id: t, category: tea, position: [0.1, 0.3, 0.05], color: green}
+  - {id: c, category: cup, position: [0.2, 0.3, 0.05]}
+  - {id: tc, category: tea cup, position: [0.3, 0.3, 0.05]}
+"""
+
+
+def test_a_category_said_in_other_words_denotes_its_kind_unless_an_option_names_it() -> None:
+    """A robot that read "juice" asks "tea or juice?": a person wanting the orange juice
+    says juice. "Green tea" is the tea whose colour is green. But "cup or something else?"
+    is no question to ask of a cup and a tea cup: "cup" would hold both."""
+    scene = parse_scene(DRINKS)
+    reader = LabelReader(scene)
+    drinks = [scene.get("j"), scene.get("t")]
+    asked = QuestionWords("Which do you mean: tea or juice?", ("tea", "juice"))
+    assert reader.denoted(asked, 1, drinks) == {"j"} and reader.denoted(asked, 0, drinks) == {"t"}
+    green = QuestionWords("Which do you mean: green tea or orange juice?", ("green tea", "orange juice"))
+    assert reader.denoted(green, 0, drinks) == {"t"} and reader.denoted(green, 1, drinks) == {"j"}
+    cups = [scene.get("c"), scene.get("tc")]
+    vague = QuestionWords("Which do you mean: cup or something else?", ("cup", "something else"))
+    assert reader.denoted(vague, 0, cups) == {"c", "tc"}
+    exact = QuestionWords("Which do you mean: cup or tea cup?", ("cup", "tea cup"))
+    assert reader.denoted(exact, 0, cups) == {"c"} and reader.denoted(exact, 1, cups) == {"tc"}

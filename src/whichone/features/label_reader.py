@@ -183,7 +183,9 @@ class LabelReader:
                objects: list[SceneObject]) -> frozenset[str] | None:
         label = _key(words.labels[index])
         if about.kind == "category":
-            return frozenset(o.id for o in objects if _key(o.category) == label)
+            named = {_key(w) for w in words.labels if not _is_other(w)}
+            return frozenset(o.id for o in objects if _key(o.category) == label
+                             or (_key(o.category) not in named and _names_kind(label, o)))
         if about.kind == "attribute":
             return frozenset(o.id for o in objects if _key(str(o.attributes.get(about.name, ""))) == label)
         if about.kind == "colour":
@@ -414,6 +416,19 @@ def _select_run(run: _Run, groups: list[list[str]]) -> frozenset[str] | None:
         return None
     ordered = [i for g in groups for i in g]
     return frozenset(ordered[first:last + 1])
+
+
+def _names_kind(label: str, obj: SceneObject) -> bool:
+    """Whether a category label names `obj`'s kind in other words: its head noun ("juice"
+    of "orange juice"), or its category with one of its values before it ("orange juice"
+    of a juice whose colour is orange). Only where no option names its category itself."""
+    said, kind = _tokens(label), _tokens(obj.category)
+    if not said or not kind or said == kind:
+        return False
+    if len(kind) > len(said) and kind[-len(said):] == said:
+        return True
+    values = {_key(str(v)) for v in obj.categorical().values()}
+    return len(said) > len(kind) and said[-len(kind):] == kind and " ".join(said[:-len(kind)]) in values
 
 
 def _is_other(label: str) -> bool:
