@@ -832,3 +832,10 @@ def test_scene_files_expands_folders(tmp_path: Path) -> None:
 
 def test_scene_files_on_examples() -> None:
     assert scene_files([EXAMPLES]) == EXAMPLE_FILES
+
+
+def test_a_folder_yields_scene_files_whatever_the_case_of_their_suffix(tmp_path: Path) -> None:
+    """`load_scene` reads `X.JSON` as JSON; a folder search must not pass it by in silence."""
+    for name in ("a.yaml", "b.YML", "c.Json", "notes.txt"):
+        (tmp_path / name).write_text("", encoding="utf-8")
+    assert [p.name for p in scene_files([tmp_path])] == ["a.yaml", "b.YML", "c.Json"]

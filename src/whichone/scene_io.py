@@ -439,7 +439,7 @@ def scene_files(paths: list[str | Path]) -> list[Path]:
         path = Path(item)
         if path.is_dir():
             found.extend(
-                p for p in sorted(path.rglob("*")) if p.is_file() and p.suffix in SCENE_SUFFIXES
+                p for p in sorted(path.rglob("*")) if p.is_file() and p.suffix.lower() in SCENE_SUFFIXES
             )
         else:
             found.append(path)
