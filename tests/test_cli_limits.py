@@ -42,17 +42,17 @@ def test_paracetamol_is_a_plan_or_an_input_error(capsys: pytest.CaptureFixture[s
 
 
 @pytest.mark.parametrize(("description", "limit"), [
-    ("6000 marbles.", "count: Input should be less than or equal to 500"),
-    ("Cups stand in a 60 by 60 grid.", "rows: Input should be less than or equal to 50"),
+    ("6000 marbles.", "more than the 500 a description may hold"),
+    ("Cups stand in a 60 by 60 grid.", "rows, columns: 60: Input should be less than or equal to 50"),
     ("A " + " on a ".join(["cup", "plate", "book", "box", "tray", "bowl", "lid"] * 2) + ".",
-     "relations: List should have at most 12 items"),
+     "List should have at most 12 items"),
 ])
 def test_a_description_past_the_readers_limits_is_exit_2_naming_the_limit(
         description: str, limit: str, capsys: pytest.CaptureFixture[str]) -> None:
     """Once a pydantic ValidationError from inside the reader: `internal error`, exit 1."""
     code = main(["plan", "--description", description, "--request", "something"])
     err = capsys.readouterr().err
-    assert code == 2 and "the description goes past what the reader lays out" in err and limit in err, err
+    assert code == 2 and "description:" in err and limit in err, err
 
 
 def test_chat_over_the_limit_is_exit_2(capsys: pytest.CaptureFixture[str],

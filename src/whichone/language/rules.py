@@ -14,9 +14,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pydantic import ValidationError
-
-from whichone.errors import RequestError
 from whichone.language import scene_words as w
 from whichone.language.chunks import (
     CONTAINERS,
@@ -30,7 +27,6 @@ from whichone.language.chunks import (
 from whichone.language.drafts import Book, Draft, Part, finish
 from whichone.language.expand import expand
 from whichone.language.reading import ReadScene
-from whichone.llm.backend import describe_validation_error
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 
@@ -59,11 +55,7 @@ class RulesReader:
     def read(self, description: str) -> ReadScene:
         reading = _Reading(description)
         reading.run()
-        try:
-            groups = finish(reading.book)
-        except ValidationError as exc:  # more than a group may hold ("6000 marbles"): the input's fault
-            raise RequestError(f"the description goes past what the reader lays out: "
-                               f"{describe_validation_error(exc)}") from None
+        groups = finish(reading.book)
         return expand(
             groups,
             description=description,
