@@ -9,9 +9,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from itertools import combinations
+from math import comb
 
 DEFAULT_TOLERANCE = 0.02
 """Metres: coordinates closer than this (gap to the neighbour) belong to one level."""
+MAX_CUT_SETS = 5000
+"""Most ways to cut a line into one number of runs: all of C(levels-1, parts-1) grows past
+hundreds of millions for 8 options over 64 levels, and each is tried at every search node."""
 
 
 def cluster_levels(values: Sequence[float], tolerance: float | None) -> list[int]:
@@ -34,8 +38,9 @@ def cluster_levels(values: Sequence[float], tolerance: float | None) -> list[int
 def contiguous_runs(levels: int, max_parts: int, limit: int = 64) -> list[tuple[tuple[int, int], ...]]:
     """Every way to cut `levels` ordered levels into 2..max_parts contiguous runs.
 
-    Each result is a tuple of (first, last) level ranges. Beyond `limit` levels only
-    cuts near the balanced points are kept, so very long lines stay tractable.
+    Each result is a tuple of (first, last) level ranges. Beyond `limit` levels, or
+    beyond `MAX_CUT_SETS` ways for one number of runs, only cuts near the balanced points
+    are kept (the nearer, the more runs), so long lines and many options stay tractable.
     """
     if levels < 2:
         return []
@@ -48,17 +53,19 @@ def contiguous_runs(levels: int, max_parts: int, limit: int = 64) -> list[tuple[
 
 
 def _cut_sets(levels: int, parts: int, limit: int) -> list[tuple[int, ...]]:
-    if levels <= limit:
+    if levels <= limit and comb(levels - 1, parts - 1) <= MAX_CUT_SETS:
         return _combinations(range(1, levels), parts - 1)
-    window = 2
-    near = sorted(
-        {
-            c
-            for j in range(1, parts)
-            for c in range(round(j * levels / parts) - window, round(j * levels / parts) + window + 1)
-            if 0 < c < levels
-        }
-    )
+    for window in (2, 1, 0):
+        near = sorted(
+            {
+                c
+                for j in range(1, parts)
+                for c in range(round(j * levels / parts) - window, round(j * levels / parts) + window + 1)
+                if 0 < c < levels
+            }
+        )
+        if comb(len(near), parts - 1) <= MAX_CUT_SETS:
+            break
     return _combinations(near, parts - 1)
 
 
