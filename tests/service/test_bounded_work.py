@@ -162,3 +162,43 @@ def test_light_sessions_go_on_while_heavy_descriptions_are_read(start_service: C
         poster.join(timeout=120)
     assert len(heavy_done) == 3
     assert max(light_done) < min(heavy_done)  # the light sessions waited for none of the heavy work
+
+
+def many_objects(n: int) -> list[dict[str, object]]:
+    """`n` cups and bowls of a few colours at scattered places: seconds of planning."""
+    return [{"id": f"o{i}", "category": THINGS[i % 3], "color": COLOURS[(i * 7) % 6],
+             "position": [(i * 37 % 101) / 100, (i * 53 % 97) / 100, 0.1 * (i % 3)], "size": (i * 31 % 89) / 89}
+            for i in range(n)]
+
+
+def test_light_sessions_go_on_while_large_posted_scenes_are_planned(
+    start_service: Callable[..., Served],
+) -> None:
+    """A posted scene of many objects is heavy work too: two at once leave a worker for the
+    light requests, which finish while the large ones are still being planned."""
+    served = start_service("--pool", "2", "--request-timeout", "20")
+    heavy_done: list[float] = []
+
+    def heavy() -> None:
+        with served.client(timeout=60.0) as http:
+            http.post("/sessions", json={"request": "a cup", "max_options": 8,
+                                         "scene": {"objects": many_objects(1000)}})
+            heavy_done.append(time.perf_counter())
+
+    cups = [{"id": "c", "category": "cup", "position": [0, 0.4, 0.05], "color": "red"},
+            {"id": "d", "category": "cup", "position": [0.2, 0.4, 0.05], "color": "blue"}]
+    posters = [threading.Thread(target=heavy) for _ in range(2)]
+    for poster in posters:
+        poster.start()
+    time.sleep(0.5)  # the large scenes are posted and being planned
+    light_done = []
+    with served.client(timeout=60.0) as http:
+        for i in range(3):
+            created = http.post("/sessions", json={"id": f"light{i}", "request": "a cup",
+                                                   "scene": {"objects": cups}, "candidates": ["c", "d"]})
+            assert created.status_code == 201, created.text
+            light_done.append(time.perf_counter())
+    for poster in posters:
+        poster.join(timeout=120)
+    assert len(heavy_done) == 2
+    assert max(light_done) < min(heavy_done)

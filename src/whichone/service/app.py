@@ -37,6 +37,7 @@ INSTALL = "pip install 'whichone[serve]'"
 CONFIG_ENV = "WHICHONE_SERVE_CONFIG"
 LOG = logging.getLogger("whichone.service")
 HEALTH_PROBE_S = 0.15
+HEAVY_OBJECTS = 100  # a posted scene of more objects is heavy work, like a description
 
 Scope = MutableMapping[str, Any]
 Message = MutableMapping[str, Any]
@@ -123,6 +124,16 @@ async def _send(send: Send, status: int, body: Any) -> None:
     headers = [(b"content-type", b"application/json"), (b"content-length", str(len(data)).encode())]
     await send({"type": "http.response.start", "status": status, "headers": headers})
     await send({"type": "http.response.body", "body": data})
+
+
+def _heavy(body: Any) -> bool:
+    """Whether a request may hold a worker for long: a description to read, or a scene of
+    many objects to plan over (a thousand take seconds; two cups take milliseconds)."""
+    scene = body.get("scene") if isinstance(body, dict) else None
+    if not isinstance(scene, dict):
+        return False
+    objects = scene.get("objects")
+    return scene.get("description") is not None or (isinstance(objects, list) and len(objects) > HEAVY_OBJECTS)
 
 
 def _printable(text: str) -> str:
@@ -216,8 +227,7 @@ def create_app(config: ServiceConfig) -> Any:
         chosen = session_id if session_id is not None else body.get("id") if isinstance(body, dict) else None
         key = f"{who}/{chosen}" if chosen is not None else None
         try:
-            heavy = isinstance(body, dict) and isinstance(body.get("scene"), dict) and \
-                body["scene"].get("description") is not None
+            heavy = _heavy(body)
             reply = await pool.call(op, who, args, timeout, key, heavy)
         except Overloaded as error:
             return JSONResponse(status_code=503, headers={"Retry-After": str(math.ceil(timeout))}, content={
