@@ -118,3 +118,15 @@ def test_unsafe_or_unusable_starts_are_refused_with_exit_2(tmp_path: Path) -> No
     assert "internal error" not in bad_db.stderr
     folder = serve_exit("--db", str(tmp_path))
     assert folder.returncode == 2 and "is a folder" in folder.stderr, folder.stderr
+
+
+def test_host_names_a_wildcard_bind_accepts() -> None:
+    from whichone.service.config import ServiceConfig
+
+    open_bind = ServiceConfig(db="s.db", host="0.0.0.0")
+    assert open_bind.host_allowed("robot.lan:8000") and open_bind.host_allowed("10.0.0.5")
+    listed = ServiceConfig(db="s.db", host="0.0.0.0", allowed_hosts=("robot.lan",))
+    assert listed.host_allowed("robot.lan:8000") and listed.host_allowed("localhost:8000")
+    assert not listed.host_allowed("rebound.example") and not listed.host_allowed("10.0.0.5")
+    loopback = ServiceConfig(db="s.db", host="127.0.0.1")
+    assert loopback.host_allowed("[::1]:8000") and not loopback.host_allowed("127.0.0.1.rebound.example")
