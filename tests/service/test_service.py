@@ -232,3 +232,23 @@ def test_two_server_processes_share_one_database(start_service: Any) -> None:
     assert [v["delivered"] for v in views] == [target for _, target in work]
     listed = httpx.get(served.url + "/sessions", timeout=10).json()["sessions"]
     assert len(listed) == len(work) and all(s["status"] == "done" for s in listed)
+
+
+def test_server_processes_stop_when_their_supervisor_is_killed(start_service: Any) -> None:
+    """kill -9 of `serve --workers 2` must not leave its server processes holding the port:
+    they stop by themselves, and a restart on the same port and database serves again."""
+    served = start_service("--workers", "2", "--pool", "1")
+    created = httpx.post(served.url + "/sessions", timeout=30, json={**episodes()[0][0], "id": "kept"})
+    assert created.status_code == 201, created.text
+    served.kill()
+    deadline, answering = time.monotonic() + 30, True
+    while answering and time.monotonic() < deadline:
+        try:
+            httpx.get(served.url + "/health", timeout=1)
+            time.sleep(0.2)
+        except httpx.TransportError:
+            answering = False
+    assert not answering, "the server processes kept serving after their supervisor was killed"
+    served.start()
+    assert served.process is not None and served.process.poll() is None  # the restart holds the port
+    assert httpx.get(served.url + "/sessions/kept", timeout=10).status_code == 200

@@ -14,6 +14,7 @@ import logging
 import math
 import os
 import re
+import signal
 from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
 from contextlib import asynccontextmanager
 from typing import Annotated, Any
@@ -35,6 +36,7 @@ from whichone.service.workers import Overloaded, WorkerPool
 
 INSTALL = "pip install 'whichone[serve]'"
 CONFIG_ENV = "WHICHONE_SERVE_CONFIG"
+SUPERVISOR_ENV = "WHICHONE_SERVE_SUPERVISOR"  # the pid of the process that runs --workers N servers
 LOG = logging.getLogger("whichone.service")
 HEALTH_PROBE_S = 0.15
 HEAVY_OBJECTS = 100  # a posted scene of more objects is heavy work, like a description
@@ -170,14 +172,26 @@ def create_app(config: ServiceConfig) -> Any:
             if swept:
                 LOG.info("swept %d expired session(s)", swept)
 
+    async def watch_supervisor(pid: int) -> None:
+        """One of --workers N server processes stops when the process that started them is
+        gone (kill -9): left behind, it would keep the port and serve on unsupervised."""
+        while os.getppid() == pid:
+            await asyncio.sleep(1.0)
+        LOG.warning("the supervising process %d is gone; stopping", pid)
+        os.kill(os.getpid(), signal.SIGTERM)
+
     @asynccontextmanager
     async def lifespan(_: Any) -> AsyncIterator[None]:
         await pool.start()
-        sweeping = asyncio.create_task(sweep_forever())
+        tasks = [asyncio.create_task(sweep_forever())]
+        supervisor = os.environ.get(SUPERVISOR_ENV, "")
+        if supervisor.isdigit() and int(supervisor) == os.getppid():
+            tasks.append(asyncio.create_task(watch_supervisor(int(supervisor))))
         try:
             yield
         finally:
-            sweeping.cancel()
+            for task in tasks:
+                task.cancel()
             await pool.close()
 
     app = FastAPI(

@@ -116,7 +116,7 @@ def config_from(args: argparse.Namespace, environ: dict[str, str]) -> ServiceCon
 
 def run_serve(args: argparse.Namespace) -> int:
     from whichone.dialogue.chat import build_engine
-    from whichone.service.app import CONFIG_ENV, INSTALL
+    from whichone.service.app import CONFIG_ENV, INSTALL, SUPERVISOR_ENV
     from whichone.service.store import SessionStore
 
     try:
@@ -132,6 +132,8 @@ def run_serve(args: argparse.Namespace) -> int:
         raise InputError(f"--db {args.db}: {error.problem}") from None
     logging.basicConfig(level=logging.WARNING, format="whichone: %(levelname)s %(message)s")
     os.environ[CONFIG_ENV] = json.dumps(config.to_json())
+    if args.workers > 1:
+        os.environ[SUPERVISOR_ENV] = str(os.getpid())
     auth = f"{len(config.token_hashes)} token(s)" if config.token_hashes else "no token"
     print(f"whichone: serving on http://{args.host}:{args.port} (docs at /docs), sessions in {args.db}, "
           f"{args.workers} process(es) x {args.pool} worker(s), {auth}", flush=True)
