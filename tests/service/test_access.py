@@ -39,7 +39,9 @@ def test_tokens_owners_and_hosts(start_service: Callable[..., Served]) -> None:
     assert refused.status_code == 401 and refused.headers["www-authenticate"] == "Bearer"
     assert "Authorization" in refused.json()["detail"]
     assert wrong.post("/sessions", json=body("mine")).status_code == 401
-    assert anonymous.get("/health").status_code == 200  # health needs no token
+    health = anonymous.get("/health")
+    assert health.status_code == 200 and health.json()["store"] == "ok"  # health needs no token
+    assert "store_path" not in health.json() and str(served.db) not in health.text  # nor where its file is
 
     assert alpha.post("/sessions", json=body("mine")).status_code == 201
     assert alpha.post("/sessions", json=body("mine")).status_code == 200  # the id is an idempotency key

@@ -263,8 +263,10 @@ def create_app(config: ServiceConfig) -> Any:
             store = await asyncio.wait_for(asyncio.to_thread(probe.health), HEALTH_PROBE_S)
         except TimeoutError:
             store = "locked"
-        body = {"status": "ok" if store == "ok" else "degraded", "store": store, "store_path": config.db,
-                "workers": {"size": pool.size, "alive": pool.alive, "idle": pool.idle}}
+        body: dict[str, Any] = {"status": "ok" if store == "ok" else "degraded", "store": store,
+                                "workers": {"size": pool.size, "alive": pool.alive, "idle": pool.idle}}
+        if not config.token_hashes:  # /health needs no token: where the file lies is for clients that have one
+            body["store_path"] = config.db
         return JSONResponse(status_code=200 if store == "ok" else 503, content=body)
 
     @app.post("/sessions", response_model=SessionView, status_code=201,
