@@ -14,6 +14,7 @@ import logging
 import math
 import os
 import re
+import signal
 from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
 from contextlib import asynccontextmanager
 from typing import Annotated, Any
@@ -35,8 +36,10 @@ from whichone.service.workers import Overloaded, WorkerPool
 
 INSTALL = "pip install 'whichone[serve]'"
 CONFIG_ENV = "WHICHONE_SERVE_CONFIG"
+SUPERVISOR_ENV = "WHICHONE_SERVE_SUPERVISOR"  # the pid of the process that runs --workers N servers
 LOG = logging.getLogger("whichone.service")
 HEALTH_PROBE_S = 0.15
+HEAVY_OBJECTS = 100  # a posted scene of more objects is heavy work, like a description
 
 Scope = MutableMapping[str, Any]
 Message = MutableMapping[str, Any]
@@ -125,6 +128,16 @@ async def _send(send: Send, status: int, body: Any) -> None:
     await send({"type": "http.response.body", "body": data})
 
 
+def _heavy(body: Any) -> bool:
+    """Whether a request may hold a worker for long: a description to read, or a scene of
+    many objects to plan over (a thousand take seconds; two cups take milliseconds)."""
+    scene = body.get("scene") if isinstance(body, dict) else None
+    if not isinstance(scene, dict):
+        return False
+    objects = scene.get("objects")
+    return scene.get("description") is not None or (isinstance(objects, list) and len(objects) > HEAVY_OBJECTS)
+
+
 def _printable(text: str) -> str:
     """Text that encodes as UTF-8 (a field name from the body may hold a lone surrogate)."""
     return text.encode("utf-8", "backslashreplace").decode("utf-8")
@@ -159,14 +172,26 @@ def create_app(config: ServiceConfig) -> Any:
             if swept:
                 LOG.info("swept %d expired session(s)", swept)
 
+    async def watch_supervisor(pid: int) -> None:
+        """One of --workers N server processes stops when the process that started them is
+        gone (kill -9): left behind, it would keep the port and serve on unsupervised."""
+        while os.getppid() == pid:
+            await asyncio.sleep(1.0)
+        LOG.warning("the supervising process %d is gone; stopping", pid)
+        os.kill(os.getpid(), signal.SIGTERM)
+
     @asynccontextmanager
     async def lifespan(_: Any) -> AsyncIterator[None]:
         await pool.start()
-        sweeping = asyncio.create_task(sweep_forever())
+        tasks = [asyncio.create_task(sweep_forever())]
+        supervisor = os.environ.get(SUPERVISOR_ENV, "")
+        if supervisor.isdigit() and int(supervisor) == os.getppid():
+            tasks.append(asyncio.create_task(watch_supervisor(int(supervisor))))
         try:
             yield
         finally:
-            sweeping.cancel()
+            for task in tasks:
+                task.cancel()
             await pool.close()
 
     app = FastAPI(
@@ -216,8 +241,7 @@ def create_app(config: ServiceConfig) -> Any:
         chosen = session_id if session_id is not None else body.get("id") if isinstance(body, dict) else None
         key = f"{who}/{chosen}" if chosen is not None else None
         try:
-            heavy = isinstance(body, dict) and isinstance(body.get("scene"), dict) and \
-                body["scene"].get("description") is not None
+            heavy = _heavy(body)
             reply = await pool.call(op, who, args, timeout, key, heavy)
         except Overloaded as error:
             return JSONResponse(status_code=503, headers={"Retry-After": str(math.ceil(timeout))}, content={
@@ -239,8 +263,10 @@ def create_app(config: ServiceConfig) -> Any:
             store = await asyncio.wait_for(asyncio.to_thread(probe.health), HEALTH_PROBE_S)
         except TimeoutError:
             store = "locked"
-        body = {"status": "ok" if store == "ok" else "degraded", "store": store, "store_path": config.db,
-                "workers": {"size": pool.size, "alive": pool.alive, "idle": pool.idle}}
+        body: dict[str, Any] = {"status": "ok" if store == "ok" else "degraded", "store": store,
+                                "workers": {"size": pool.size, "alive": pool.alive, "idle": pool.idle}}
+        if not config.token_hashes:  # /health needs no token: where the file lies is for clients that have one
+            body["store_path"] = config.db
         return JSONResponse(status_code=200 if store == "ok" else 503, content=body)
 
     @app.post("/sessions", response_model=SessionView, status_code=201,
