@@ -110,8 +110,8 @@ def test_a_text_mode_session_continues_in_another_engine() -> None:
 
 
 def test_a_count_past_the_readers_limit_is_an_input_error_naming_it() -> None:
-    from whichone.errors import SceneError
+    from whichone.errors import DescriptionError
 
-    with pytest.raises(SceneError, match="100000"):
+    with pytest.raises(DescriptionError, match="100000"):
         sources.from_text("There are 100000 cups in a row.", "a cup", sources.default_reader(),
                           sources.default_grounder())

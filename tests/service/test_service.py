@@ -144,7 +144,7 @@ def test_malformed_requests_get_4xx_naming_the_field(shared_service: Service) ->
             content=b'{"request": "a cup", "scene": {"objects": [{"id": "c", "category": "cup", '
                     b'"position": [Infinity, 0, 0]}]}}', headers={"content-type": "application/json"})
     refused("GET", "/sessions/%ED%A0%80", 404, "no session")
-    refused("POST", "/sessions", 422, "a count of 100000 objects",
+    refused("POST", "/sessions", 422, "100000 objects",
             json={"request": "a cup", "scene": {"description": "There are 100000 cups in a row."}})
     cups = [cup, {**cup, "id": "d", "position": [0.2, 0.4, 0.05]}]
     created = http.post("/sessions", json={"id": "two", "request": "a cup", "candidates": ["c", "d"],

@@ -22,6 +22,7 @@ from whichone.dialogue.transcript import transcript
 from whichone.errors import (
     BackendConfigError,
     BackendError,
+    DescriptionError,
     InputError,
     LimitError,
     NotAvailableError,
@@ -201,8 +202,8 @@ def _status(error: InputError) -> int:
         return error.status
     if isinstance(error, SessionError):
         return 409
-    if isinstance(error, SceneError | RequestError | BackendConfigError):
-        return 422
+    if isinstance(error, SceneError | RequestError | DescriptionError | BackendConfigError):
+        return 422  # a description the reader refuses (not English, a count past its limit) too
     if isinstance(error, NotAvailableError):
         return 501
     return 400
