@@ -130,7 +130,10 @@ class ContradictionError(InputError):
 
 class DescriptionError(InputError):
     """A scene description the reader refuses as a whole: not English, no object in it, or a
-    count past the object limit; the message says which."""
+    count past the object limit; the message names the field and says which."""
+
+    def __init__(self, problem: str) -> None:
+        super().__init__(f"description: {problem}")
 
 
 class SessionError(InputError):

@@ -37,4 +37,4 @@ def test_text_over_the_limit_is_422_and_under_it_plans(client: httpx.Client) -> 
 
 def test_a_description_past_the_readers_limits_is_422(client: httpx.Client) -> None:
     response = client.post("/sessions", json={"request": "a marble", "scene": {"description": "6000 marbles."}})
-    assert response.status_code == 422 and "more than the 500" in response.json()["detail"]
+    assert response.status_code == 422 and "6000 objects in one group" in response.json()["detail"]
