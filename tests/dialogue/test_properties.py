@@ -117,6 +117,8 @@ def test_label_answers_take_exactly_the_planned_questions(seed: int, n: int, lay
        style=st.sampled_from(("paraphrase", "two at once")))
 @example(seed=3, n=14, layout="pyramid", k=3, style="two at once")
 @example(seed=11, n=14, layout="grid", k=3, style="paraphrase")
+@example(seed=624, n=22, layout="line", k=3, style="two at once")  # "one of the middle 2 sizes"
+@example(seed=4994, n=18, layout="line", k=3, style="two at once")
 def test_free_answers_reach_the_target_within_the_planned_depth(
     seed: int, n: int, layout: str, k: int, style: str
 ) -> None:

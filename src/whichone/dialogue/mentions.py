@@ -277,6 +277,8 @@ def _middle_feature(
             return words.LEVEL_NOUNS[tokens[j]]
         if 0 <= j < len(tokens) and tokens[j] in ordinal_names:
             return f"ordinal:{tokens[j]}"
+        if 0 <= j < len(tokens) and tokens[j].endswith("s") and tokens[j][:-1] in ordinal_names:
+            return f"ordinal:{tokens[j][:-1]}"  # "the middle 2 sizes"
     if asked is not None and (asked.feature in ("axis:x", "axis:y", "layer") or
                               asked.feature.startswith("ordinal:")):
         return asked.feature
