@@ -33,8 +33,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
-from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
-from whichone.features.values import FeatureContext
+from whichone.features.values import arrangement_order
 from whichone.language.wordnet import WordNet, open_wordnet
 from whichone.scene import Scene, SceneObject
 
@@ -115,8 +114,8 @@ class _Mapper:
         self.pairs: dict[str, str] = {}
         self.taken: set[str] = set()  # true ids paired in stages 1-3
         self.notes: list[tuple[str, tuple[str, ...]]] = []  # why, and the robot ids it is about
-        self.robot_order = _arrangement_order(robot)
-        self.truth_order = _arrangement_order(truth)
+        self.robot_order = arrangement_order(robot)
+        self.truth_order = arrangement_order(truth)
 
     def run(self) -> TruthMap:
         self.stage(self.lemma_keys, self.lemma_keys)
@@ -283,11 +282,3 @@ def _group(objects: Iterable[SceneObject], keys: Callable[[SceneObject], Iterabl
             out.setdefault(key, []).append(obj)
     return out
 
-
-def _arrangement_order(scene: Scene) -> dict[str, tuple[float, ...]]:
-    """Layer, front-to-back level, left-to-right level, height: the same for the same arrangement."""
-    context = FeatureContext(scene)
-    objects = scene.objects
-    xs = cluster_levels([o.x for o in objects], DEFAULT_TOLERANCE)
-    ys = cluster_levels([o.y for o in objects], DEFAULT_TOLERANCE)
-    return {o.id: (context.layer(o), ys[i], xs[i], o.z) for i, o in enumerate(objects)}

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from whichone.features.colors import basic_color
-from whichone.features.levels import DEFAULT_TOLERANCE
+from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
 from whichone.scene import TABLE, Scene, SceneObject
 
 NEXT_TO_DISTANCE = 0.15
@@ -132,3 +132,14 @@ def _third(value: float, low: float, high: float) -> int:
     if high - low < 1e-9:
         return 1
     return min(2, int(3 * (value - low) / (high - low)))
+
+
+def arrangement_order(scene: Scene) -> dict[str, tuple[float, ...]]:
+    """Layer, front-to-back level, left-to-right level, height of each object: equal for
+    objects in the same place of two scenes laid out alike (the judge's map and the
+    reading scorer pair objects in this order)."""
+    context = FeatureContext(scene)
+    objects = scene.objects
+    xs = cluster_levels([o.x for o in objects], DEFAULT_TOLERANCE)
+    ys = cluster_levels([o.y for o in objects], DEFAULT_TOLERANCE)
+    return {o.id: (context.layer(o), ys[i], xs[i], o.z) for i, o in enumerate(objects)}

@@ -33,8 +33,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from itertools import combinations
 
-from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
-from whichone.features.values import FeatureContext
+from whichone.features.levels import DEFAULT_TOLERANCE
+from whichone.features.values import FeatureContext, arrangement_order
 from whichone.language.reading.result import ReadScene
 from whichone.scene import AttributeValue, Scene, SceneObject
 
@@ -58,8 +58,8 @@ class ReadingScore:
 
 def match(read: Scene, truth: Scene) -> list[tuple[SceneObject, SceneObject]]:
     """Pairs (read, truth) of the same category, in the same place of the same arrangement."""
-    read_keys = _sort_keys(read)
-    true_keys = _sort_keys(truth)
+    read_keys = arrangement_order(read)
+    true_keys = arrangement_order(truth)
     pairs: list[tuple[SceneObject, SceneObject]] = []
     for category in sorted({o.category for o in read.objects} & {o.category for o in truth.objects}):
         mine = sorted((o for o in read.objects if o.category == category), key=lambda o: read_keys[o.id])
@@ -133,13 +133,6 @@ def canonical(scene: Scene) -> Scene:
         out.append(obj)
     return replace(scene, objects=tuple(out)) if len(out) != len(objects) or out != objects else scene
 
-
-def _sort_keys(scene: Scene) -> dict[str, tuple[float, ...]]:
-    context = FeatureContext(scene)
-    objects = scene.objects
-    xs = cluster_levels([o.x for o in objects], DEFAULT_TOLERANCE)
-    ys = cluster_levels([o.y for o in objects], DEFAULT_TOLERANCE)
-    return {o.id: (context.layer(o), ys[i], xs[i], o.z) for i, o in enumerate(objects)}
 
 
 def _attributes(
