@@ -16,27 +16,40 @@ from whichone.scene import Scene
 
 
 class NearIndex:
-    """For each object id, the ids of the objects `context.next_to` it, in scene order."""
+    """For each object id, the ids of the objects `context.next_to` it, in scene order.
+
+    Neighbours are found when first asked for: a search asks only about anchors that are
+    not candidates, so a heap of a thousand look-alikes, every one next to every other,
+    costs nothing until one of them is an anchor.
+    """
 
     def __init__(self, context: FeatureContext) -> None:
+        self._context = context
         scene, reach = context.scene, context.next_to_distance
-        cells: dict[tuple[int, int], list[int]] = defaultdict(list)
-        size = reach if reach > 0 else 1.0
-        keys = []
+        self._size = reach if reach > 0 else 1.0
+        self._cells: dict[tuple[int, int], list[int]] = defaultdict(list)
+        self._keys: dict[str, tuple[int, int]] = {}
         for i, obj in enumerate(scene.objects):
-            key = (math.floor(obj.x / size), math.floor(obj.y / size))
-            keys.append(key)
-            cells[key].append(i)
+            key = (math.floor(obj.x / self._size), math.floor(obj.y / self._size))
+            self._keys[obj.id] = key
+            self._cells[key].append(i)
         self._near: dict[str, tuple[str, ...]] = {}
-        for i, obj in enumerate(scene.objects):
-            cx, cy = keys[i]
-            found = [j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for j in cells.get((cx + dx, cy + dy), ())
-                     if context.next_to(obj, scene.objects[j])]
-            found.sort()
-            self._near[obj.id] = tuple(scene.objects[j].id for j in found)
 
     def near(self, object_id: str) -> tuple[str, ...]:
-        return self._near.get(object_id, ())
+        found = self._near.get(object_id)
+        if found is None:
+            found = self._near[object_id] = self._neighbours(object_id)
+        return found
+
+    def _neighbours(self, object_id: str) -> tuple[str, ...]:
+        key = self._keys.get(object_id)
+        if key is None:
+            return ()
+        scene, cx, cy = self._context.scene, key[0], key[1]
+        obj = scene.get(object_id)
+        found = sorted(j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for j in self._cells.get((cx + dx, cy + dy), ())
+                       if self._context.next_to(obj, scene.objects[j]))
+        return tuple(scene.objects[j].id for j in found)
 
 
 def near_index(context: FeatureContext) -> NearIndex:

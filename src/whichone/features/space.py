@@ -240,14 +240,17 @@ class QuestionSpace:
         for i, obj in enumerate(objs):
             for above in self.scene.resting_on(obj.id):  # the candidate is under `above`
                 under[above] = under.get(above, 0) | (1 << i)
-        in_play = set(self.ids)
+        in_play = {obj.id: i for i, obj in enumerate(objs)}
         index = near_index(self.context)
         near: dict[str, int] = {}
-        for i, obj in enumerate(objs):
-            for anchor_id in index.near(obj.id):
-                # "next to the other cup" would name a candidate by a candidate
-                if anchor_id not in in_play and f"next_to:{anchor_id}" not in self.avoid:
-                    near[anchor_id] = near.get(anchor_id, 0) | (1 << i)
+        for anchor in self.scene.objects:
+            # "next to the other cup" would name a candidate by a candidate; "next to" is
+            # symmetric, so the anchor's neighbours are the candidates next to it
+            if anchor.id in in_play or f"next_to:{anchor.id}" in self.avoid:
+                continue
+            mask = sum(1 << in_play[other] for other in index.near(anchor.id) if other in in_play)
+            if mask:
+                near[anchor.id] = mask
         for anchor in self.scene.objects:
             if anchor.id in under and self.name_of(anchor.id):
                 self._binary.append((f"under:{anchor.id}", 0, under[anchor.id], self.name_of(anchor.id) or ""))
