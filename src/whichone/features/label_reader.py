@@ -185,7 +185,8 @@ class LabelReader:
         if about.kind == "category":
             named = {_key(w) for w in words.labels if not _is_other(w)}
             return frozenset(o.id for o in objects if _key(o.category) == label
-                             or (_key(o.category) not in named and _names_kind(label, o)))
+                             or (_key(o.category) not in named
+                                 and (_names_kind(label, o) or label in _other_names(o))))
         if about.kind == "attribute":
             return frozenset(o.id for o in objects if _key(str(o.attributes.get(about.name, ""))) == label)
         if about.kind == "colour":
@@ -429,6 +430,13 @@ def _names_kind(label: str, obj: SceneObject) -> bool:
         return True
     values = {_key(str(v)) for v in obj.categorical().values()}
     return len(said) > len(kind) and said[-len(kind):] == kind and " ".join(said[:-len(kind)]) in values
+
+
+def _other_names(obj: SceneObject) -> set[str]:
+    """The names a container of something uncounted also answers to: "the honey" and "the
+    jar" are one jar of honey, whichever of the two a scene file calls its category
+    (`category: jar, contents: honey` or `category: honey, container: jar`)."""
+    return {_key(v) for k in ("contents", "container") if isinstance(v := obj.attributes.get(k), str)}
 
 
 def _is_other(label: str) -> bool:

@@ -122,6 +122,8 @@ def select(meaning: Meaning, in_play: Iterable[SceneObject], context: FeatureCon
     objects = list(in_play)
     if isinstance(meaning, ValueIn):
         wanted = set(meaning.values)
+        if foreign:
+            return frozenset(o.id for o in objects if wanted & _names(o, meaning.feature, context))
         return frozenset(o.id for o in objects if context.value(o, meaning.feature) in wanted)
     if isinstance(meaning, RankRange):
         levels = ordered_levels(objects, meaning.feature, context)
@@ -154,6 +156,21 @@ def select(meaning: Meaning, in_play: Iterable[SceneObject], context: FeatureCon
     if meaning.holds:
         return frozenset(pointed)
     return frozenset(o.id for o in objects if o.id not in pointed)
+
+
+def _names(obj: SceneObject, feature: str, context: FeatureContext) -> set[object]:
+    """The values `obj` answers to on `feature`, read on another reading of the scene. A
+    container of something uncounted is one object with two names, written either way in
+    scene files (`category: jar, contents: honey` or `category: honey, container: jar`),
+    so "the jar" and "the honey" both pick it, whichever way each reading wrote it."""
+    value = context.value(obj, feature)
+    names: set[object] = {value} if value is not None else set()
+    container, contents = obj.attributes.get("container"), obj.attributes.get("contents")
+    if feature == "category":
+        names |= {v for v in (container, contents) if isinstance(v, str)}
+    elif isinstance({"attr:contents": container, "attr:container": contents}.get(feature), str):
+        names.add(obj.category)  # the category names the other half of the pair
+    return names
 
 
 def _anchor(meaning: Related, context: FeatureContext, foreign: bool) -> SceneObject | None:

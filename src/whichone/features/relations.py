@@ -47,8 +47,8 @@ class NearIndex:
             return ()
         scene, cx, cy = self._context.scene, key[0], key[1]
         obj = scene.get(object_id)
-        found = sorted(j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for j in self._cells.get((cx + dx, cy + dy), ())
-                       if self._context.next_to(obj, scene.objects[j]))
+        around = (j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for j in self._cells.get((cx + dx, cy + dy), ()))
+        found = sorted(j for j in around if self._context.next_to(obj, scene.objects[j]))
         return tuple(scene.objects[j].id for j in found)
 
 
