@@ -171,3 +171,12 @@ def test_unordered_values_are_assumed_in_order() -> None:
     assert [o.attributes["size"] for o in objects] == [2, 4, 4]
     assert reading.assumed_features == {"ordinal:size"}
     assert "from front to back" in reading.assumptions[0]
+
+
+def test_a_size_is_kept_only_where_there_are_others_of_the_kind() -> None:
+    from whichone.language.reading import make_reader
+
+    reading = make_reader("rules").read("A small jug, a big bowl and a small bowl stand in a row.")
+    sizes = {o.id: o.attributes.get("size") for o in reading.scene.objects}
+    assert sizes["jug-1"] is None
+    assert sorted(v for k, v in sizes.items() if k.startswith("bowl")) == [2, 4]  # type: ignore[type-var]

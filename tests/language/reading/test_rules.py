@@ -59,10 +59,13 @@ def test_a_bare_plural_is_one_object_and_says_so() -> None:
 
 
 def test_adjectives_become_attributes() -> None:
-    reading = read("A small wooden striped box lies on the table. A large light blue cup stands next to it.")
-    box, cup = of(reading, "box")[0], of(reading, "cup")[0]
+    reading = read("A small wooden striped box lies on the table. A large light blue cup stands next to it. "
+                   "A large box stands behind it.")
+    box, other = of(reading, "box")
+    cup = of(reading, "cup")[0]
     assert dict(box.attributes) == {"size": 2, "material": "wood", "pattern": "striped"}
-    assert dict(cup.attributes) == {"size": 4, "color": "light blue"}
+    assert dict(other.attributes) == {"size": 4}
+    assert dict(cup.attributes) == {"color": "light blue"}  # the only cup: its size sets it apart from nothing
 
 
 def test_predicate_adjectives_apply_to_the_whole_group() -> None:

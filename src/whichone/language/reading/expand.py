@@ -19,7 +19,6 @@ from dataclasses import dataclass, field
 from whichone.errors import ContradictionError
 from whichone.language.reading.dimensions import Size, size_of
 from whichone.language.reading.groups import (
-    GroupAttribute,
     Layer,
     ObjectGroup,
     check_groups,
@@ -27,7 +26,8 @@ from whichone.language.reading.groups import (
     repair_groups,
 )
 from whichone.language.reading.result import ReadScene
-from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural
+from whichone.language.reading.values import _Notes, _values, drop_lone_ordinals
+from whichone.language.reading.words import plural
 from whichone.scene import AttributeValue, Scene, SceneObject
 
 TABLE_Y = 0.40
@@ -38,11 +38,6 @@ MIN_SPACING = 0.04
 PYRAMID_STEP = 0.75
 """Height gained per pyramid layer, as a share of an object's height (round things nest)."""
 
-ORDER_WORDS = {
-    "row": "from left to right", "column": "from front to back", "grid": "front row first, left to right",
-    "stack": "from bottom to top", "pile": "from bottom to top", "pyramid": "bottom layer first",
-    "scattered": "in the order given", "single": "",
-}  # fmt: skip
 _DIRECTIONS = {
     "right_of": (1, 0), "left_of": (-1, 0), "behind": (0, 1), "in_front_of": (0, -1), "next_to": (1, 0),
 }  # fmt: skip
@@ -70,18 +65,6 @@ class _Placed:
     @property
     def top(self) -> float:
         return self.position[2] + self.size.height / 2
-
-
-@dataclass
-class _Notes:
-    unread: list[str] = field(default_factory=list)
-    assumptions: list[str] = field(default_factory=list)
-    features: set[str] = field(default_factory=set)
-
-    def assume(self, text: str, *features: str) -> None:
-        if text not in self.assumptions:
-            self.assumptions.append(text)
-        self.features.update(features)
 
 
 def expand(
@@ -119,6 +102,7 @@ def expand(
         )
         for p in placed
     )
+    objects = drop_lone_ordinals(objects)
     scene = Scene(name=name, description=description, objects=objects)
     return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features))
 
@@ -245,49 +229,6 @@ def _pyramid(group: ObjectGroup, size: Size, notes: _Notes) -> list[_Member]:
             members.append(_Member(member.local, tuple(near), size))
         previous = list(range(start, len(members)))
     return members
-
-
-# --- attributes --------------------------------------------------------------------------------
-
-
-def _values(group: ObjectGroup, attribute: GroupAttribute, notes: _Notes) -> list[AttributeValue | None]:
-    n = group.count
-    key = attribute.name.strip().lower()
-    many = plural(group.category)
-    order = ORDER_WORDS[group.arrangement]
-    if attribute.all_different:
-        if key not in ORDINAL_KEYS:
-            notes.unread.append(f"the {n} {many} differ in {key}, but which {key}s was not said")
-            return [None] * n
-        if n > 1:
-            notes.assume(f"the {n} {many} differ in {key}, but which is which was not said: assumed "
-                         f"{key} growing {order}", f"ordinal:{key}")  # fmt: skip
-        return [k + 1 for k in range(n)]
-    texts = [v.strip().lower() for v in attribute.values]
-    if attribute.counts:
-        sequence = [t for t, c in zip(texts, attribute.counts, strict=True) for _ in range(c)]
-    elif len(texts) == 1:
-        sequence = texts * n
-    else:
-        sequence = texts
-    sequence = (sequence + [""] * n)[:n]
-    values = [_value(key, t) for t in sequence]
-    distinct = {v for v in values if v is not None}
-    if not attribute.in_order and len(distinct) > 1:
-        kind = "ordinal" if all(not isinstance(v, str) for v in distinct) else "attr"
-        shown = ", ".join(t or "?" for t in sequence)
-        notes.assume(f"which of the {n} {many} has which {key} was not said: assumed {shown} {order}".rstrip(),
-                     f"{kind}:{key}")  # fmt: skip
-    return values
-
-
-def _value(key: str, text: str) -> AttributeValue | None:
-    if not text:
-        return None
-    number = ordinal_value(key, text)
-    if number is None:
-        return text
-    return int(number) if number.is_integer() else number
 
 
 # --- placing the groups ------------------------------------------------------------------------

@@ -34,11 +34,13 @@ from whichone.language.reading.entities import (
     table,
 )
 from whichone.language.reading.expand import expand
+from whichone.language.reading.listing import give_listed
 from whichone.language.reading.ordinals import OrdinalFacts, read_ordinals
 from whichone.language.reading.parse import Token, parse
 from whichone.language.reading.predicates import Predicates
 from whichone.language.reading.result import ReadScene
 from whichone.language.reading.senses import is_thing, kind_of
+from whichone.language.reading.sequences import read_sequences
 from whichone.language.reading.spelling import correct
 
 
@@ -83,7 +85,10 @@ class _Reading(Predicates):
     def run(self) -> None:
         for sentence in self.sentences:
             facts = read_ordinals(sentence)
-            chunks = chunk_sentence([t for i, t in enumerate(sentence) if i not in facts.used])
+            listed = read_sequences(sentence, facts.used)
+            used = facts.used | listed.used
+            refs_before = len(self.refs)
+            chunks = chunk_sentence([t for i, t in enumerate(sentence) if i not in used])
             self.part_group = None
             self.direction = None
             self.subject = None
@@ -95,6 +100,8 @@ class _Reading(Predicates):
                 self.clause(clause)
             if not facts.empty:
                 self.ordinals(facts, sentence)
+            if not listed.empty:
+                give_listed(listed, self.listing_candidates(refs_before), self.book)
 
     def colon_group(self) -> Draft | None:
         """The group whose members a colon lists: the subject's, else the one in focus ('... on the
@@ -119,6 +126,13 @@ class _Reading(Predicates):
                 index = group.count + 1 - index
             group.indexed.setdefault(index, {}).update(said)
         group.rest_attrs.update(facts.rest)
+
+    def listing_candidates(self, refs_before: int) -> list[Draft]:
+        """Who a sentence's listed values may be of: the groups it named, latest first, then the focus."""
+        named = [e.single for e in reversed(self.refs[refs_before:]) if e.single is not None]
+        focus = self.focus()
+        earlier = [e.single for e in reversed(self.refs[:refs_before]) if e.single is not None][:1]
+        return list(dict.fromkeys([*named, *([focus] if focus is not None else []), *earlier]))
 
     def unread(self, chunks: list[Chunk]) -> None:
         """Report the text of chunks no rule used, one phrase per contiguous run."""

@@ -1,0 +1,88 @@
+"""Attribute values of expanded objects: a group's attribute spread over its objects, and
+what the expander notes while it does (defaults taken, features assumed)."""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field, replace
+
+from whichone.language.reading.groups import GroupAttribute, ObjectGroup
+from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural
+from whichone.scene import AttributeValue, SceneObject
+
+ORDER_WORDS = {
+    "row": "from left to right", "column": "from front to back", "grid": "front row first, left to right",
+    "stack": "from bottom to top", "pile": "from bottom to top", "pyramid": "bottom layer first",
+    "scattered": "in the order given", "single": "",
+}  # fmt: skip
+
+
+@dataclass
+class _Notes:
+    unread: list[str] = field(default_factory=list)
+    assumptions: list[str] = field(default_factory=list)
+    features: set[str] = field(default_factory=set)
+
+    def assume(self, text: str, *features: str) -> None:
+        if text not in self.assumptions:
+            self.assumptions.append(text)
+        self.features.update(features)
+
+
+# --- values --------------------------------------------------------------------------------
+
+
+def _values(group: ObjectGroup, attribute: GroupAttribute, notes: _Notes) -> list[AttributeValue | None]:
+    n = group.count
+    key = attribute.name.strip().lower()
+    many = plural(group.category)
+    order = ORDER_WORDS[group.arrangement]
+    if attribute.all_different:
+        if key not in ORDINAL_KEYS:
+            notes.unread.append(f"the {n} {many} differ in {key}, but which {key}s was not said")
+            return [None] * n
+        if n > 1:
+            notes.assume(f"the {n} {many} differ in {key}, but which is which was not said: assumed "
+                         f"{key} growing {order}", f"ordinal:{key}")  # fmt: skip
+        return [k + 1 for k in range(n)]
+    texts = [v.strip().lower() for v in attribute.values]
+    if attribute.counts:
+        sequence = [t for t, c in zip(texts, attribute.counts, strict=True) for _ in range(c)]
+    elif len(texts) == 1:
+        sequence = texts * n
+    else:
+        sequence = texts
+    sequence = (sequence + [""] * n)[:n]
+    values = [_value(key, t) for t in sequence]
+    distinct = {v for v in values if v is not None}
+    if not attribute.in_order and len(distinct) > 1:
+        kind = "ordinal" if all(not isinstance(v, str) for v in distinct) else "attr"
+        shown = ", ".join(t or "?" for t in sequence)
+        notes.assume(f"which of the {n} {many} has which {key} was not said: assumed {shown} {order}".rstrip(),
+                     f"{kind}:{key}")  # fmt: skip
+    return values
+
+
+def _value(key: str, text: str) -> AttributeValue | None:
+    if not text:
+        return None
+    number = ordinal_value(key, text)
+    if number is None:
+        return text
+    return int(number) if number.is_integer() else number
+
+
+
+def drop_lone_ordinals(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, ...]:
+    """Objects without ordinal values where they are the only one of their category.
+
+    An ordinal value means only its rank among objects of the same kind ("the larger of the
+    two boxes"); said of the only box ("a small box"), it sets it apart from nothing.
+    """
+    kinds = Counter(o.category for o in objects)
+    out = []
+    for obj in objects:
+        if kinds[obj.category] == 1 and any(k in ORDINAL_KEYS for k in obj.attributes):
+            obj = replace(obj, attributes={k: v for k, v in obj.attributes.items() if k not in ORDINAL_KEYS})
+        out.append(obj)
+    return tuple(out)
