@@ -187,7 +187,7 @@ class Chunker(Cursor):
             np.each, k = True, 1
         elif self.dimensions(0) and self.word(self.dimensions(0)[2]) in ARRANGEMENT_NOUNS:  # type: ignore[index]
             k = 0
-        elif not (self.word().isalpha() and (self._bare_noun_ok() or _adjective(word))):
+        elif not (self.word().replace(" ", "").isalpha() and (self._bare_noun_ok() or _adjective(word))):
             return False
         np.bare = k == 0 and np.count is None and not (np.definite or np.vague or np.each)
         self.i = start + k

@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from whichone.language.reading import words as w
+from whichone.language.reading.chunk_types import parse_number
 from whichone.language.reading.parse import Token
 from whichone.language.reading.wordlists import pairs
 
@@ -54,8 +55,75 @@ def _adjectives(tokens: list[Token], k: int) -> tuple[dict[str, str], int]:
     return found, k
 
 
-def read_ordinals(tokens: list[Token]) -> OrdinalFacts:
-    """The ordinal predicates of one sentence; the token indices it used are in `used`."""
+def _number(tokens: list[Token], j: int) -> int | None:
+    """A count right after an ordinal ('the first three'), when a copula, 'from' or 'ones' follows."""
+    if j >= len(tokens) or tokens[j].pos != "NUM":
+        return None
+    value = parse_number(tokens[j].text)
+    after = tokens[j + 1].text if j + 1 < len(tokens) else ""
+    counted = after in _COPULA or after in ("from", "ones", "of") or w.attribute_of(after) is not None
+    return value if value and counted else None
+
+
+def _skip_noun(tokens: list[Token], j: int) -> int:
+    """'the second spanner (in the line) is rusty': the noun after an ordinal, and where it is."""
+    if j < len(tokens) and tokens[j].pos == "NOUN" and tokens[j].text not in _ARRANGED \
+            and j + 1 < len(tokens) and tokens[j + 1].text in _COPULA | {"in", "on", "from"}:  # fmt: skip
+        j += 1
+        if tokens[j].text in ("in", "on") and j + 2 < len(tokens) and tokens[j + 1].text == "the" \
+                and tokens[j + 2].text in _ARRANGED | {"line", "stack", "pile", "tower"}:  # fmt: skip
+            j += 3
+    return j
+
+
+_EXCEPT_FILLERS = frozenset({"the", "one", "for", ",", "which", "that", "this", "who", "and", "it", "of",
+                             "them"})
+_SIDES = frozenset({"left", "right"})
+
+
+def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
+    """'all red except the last one, which is blue', 'all blue except the second from the left
+    which is white': the rest take the first value, the one named the second."""
+    at = next((k for k, t in enumerate(tokens) if t.text == "except" and k not in facts.used), None)
+    if at is None or at == 0 or facts.indexed:
+        return
+    before = w.attribute_of(tokens[at - 1].text)
+    start = at - 1
+    while start > 0 and tokens[start - 1].text in ("all", "of", "them", "are", "is"):
+        start -= 1
+    if before is None or "all" not in {t.text for t in tokens[start:at]}:
+        return
+    j = at + 1
+    places: list[int] = []
+    side = None
+    while j < len(tokens):
+        word = tokens[j].text
+        if word in ORDINALS:
+            places.append(ORDINALS[word])
+        elif word.isdigit() and text and text[tokens[j].start - 1] == "#":
+            places.append(int(word))
+        elif word in ("from", "on", "at") and j + 1 < len(tokens):
+            skip = 1 + (tokens[j + 1].text == "the" and j + 2 < len(tokens))
+            nxt = tokens[j + skip].text
+            if nxt in _SIDES:
+                side = nxt
+                j += skip
+        elif word not in _EXCEPT_FILLERS and word not in _SIDES and word not in _COPULA:
+            break
+        j += 1
+    said, end = _adjectives(tokens, j)
+    if not places or not said or next(iter(said)) != before[0]:
+        return
+    facts.from_right = side == "right" and -1 not in places
+    facts.rest.update([before])
+    for place in places:
+        facts.indexed.setdefault(place, {}).update(said)
+    facts.used.update(range(start, end))
+
+
+def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
+    """The ordinal predicates of one sentence (`text`: the description, for '#3'); the token
+    indices it used are in `used`."""
     facts = OrdinalFacts()
     last_said: dict[str, str] = {}
     k = 0
@@ -71,10 +139,19 @@ def read_ordinals(tokens: list[Token]) -> OrdinalFacts:
             if word in ("the", "and", ","):
                 j += 1
             elif word in ORDINALS and (j + 1 >= len(tokens) or tokens[j + 1].text not in _ARRANGED):
-                places.append(ORDINALS[word])
                 j += 1
+                span = _number(tokens, j)  # "the first three", "the last 2"
+                if span is not None:
+                    places.extend(range(1, span + 1) if ORDINALS[word] == 1 else range(-span, 0))
+                    j += 1
+                else:
+                    places.append(ORDINALS[word])
                 if j < len(tokens) and tokens[j].text in ("one", "ones"):
                     j += 1
+                j = _skip_noun(tokens, j)
+            elif word.isdigit() and text and tokens[j].start > 0 and text[tokens[j].start - 1] == "#":
+                places.append(int(word))  # "#1 and #3 full"
+                j += 1
             else:
                 break
         if j + 2 < len(tokens) and tokens[j].text == "from" and tokens[j + 1].text == "the" \
@@ -86,11 +163,15 @@ def read_ordinals(tokens: list[Token]) -> OrdinalFacts:
         if not places and facts.indexed and j < len(tokens) and (tokens[j].text in _REST or every_other):
             rest = True
             j += 2 if tokens[j].text == "every" else 1
-            while j < len(tokens) and (tokens[j].text in _REST_WORDS or tokens[j].pos == "NOUN"):
+            while j < len(tokens) and (tokens[j].text in _REST_WORDS or tokens[j].pos == "NOUN") \
+                    and w.attribute_of(tokens[j].text) is None:  # fmt: skip
                 j += 1  # "every other can", "the rest of them"
-        if (places or rest) and j < len(tokens) and tokens[j].text in _COPULA:
-            negated = j + 1 < len(tokens) and tokens[j + 1].text == "not"
-            said, end = _adjectives(tokens, j + 1 + negated)
+        bare = j < len(tokens) and tokens[j].text not in _COPULA and w.attribute_of(tokens[j].text) is not None
+        if (places or rest) and j < len(tokens) and (tokens[j].text in _COPULA or bare):
+            negated = not bare and j + 1 < len(tokens) and tokens[j + 1].text == "not"
+            said, end = _adjectives(tokens, j + (not bare) + negated)
+            if bare and end < len(tokens) and tokens[end].pos in ("NOUN", "PROPN"):
+                said = {}  # "the third red cup": a noun phrase, not a predicate
             if negated:
                 opposite = pairs("antonyms")
                 said = {key: opposite[v] for key, v in (said or last_said).items() if v in opposite}
@@ -104,4 +185,5 @@ def read_ordinals(tokens: list[Token]) -> OrdinalFacts:
                 k = end
                 continue
         k = max(k + 1, start + 1)
+    _exception(tokens, facts, text)
     return facts

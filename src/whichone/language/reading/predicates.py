@@ -139,6 +139,23 @@ class Predicates:
         for draft in subject.drafts[1:]:
             draft.attrs.update(np.attrs)
 
+    def trailing_adjectives(self, chunks: list[Chunk]) -> bool:
+        """'Water jug on the left, full.', 'two tumblers in front, both empty': a clause of only
+        adjectives describes the subject of the clause before it."""
+        words = [c for c in chunks if c.kind not in ("each", "filler")]
+        if self.subject is None or not words or len(words) > 2 or chunks[0].kind not in ("np", "each",
+                                                                                         "filler"):
+            return False
+        if not all(c.kind == "np" and c.np is not None and is_adjectives(c.np) and c.np.attrs for c in words):
+            return False
+        subject = self.subject
+        if len(subject.drafts) > 1 and not any(c.kind == "each" for c in chunks):
+            subject = Entity(subject.drafts[-1:])  # "salt, a candle (not lit), pepper": the candle
+        for chunk in words:
+            assert chunk.np is not None  # checked above
+            self.describe(subject, chunk.np)
+        return True
+
     def nominal(self, subject: Entity, chunk: Chunk) -> bool:
         """'The bottom layer is a three by three square of nine plums'; 'X has a different size'."""
         np = chunk.np

@@ -37,6 +37,7 @@ from whichone.language.reading.expand import expand
 from whichone.language.reading.listing import give_listed
 from whichone.language.reading.ordinals import OrdinalFacts, read_ordinals
 from whichone.language.reading.parse import Token, parse
+from whichone.language.reading.phrasal import merge_states
 from whichone.language.reading.predicates import Predicates
 from whichone.language.reading.result import ReadScene
 from whichone.language.reading.senses import is_thing, kind_of
@@ -83,8 +84,9 @@ class _Reading(Predicates):
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
-        for sentence in self.sentences:
-            facts = read_ordinals(sentence)
+        for said in self.sentences:
+            sentence = merge_states(said)
+            facts = read_ordinals(sentence, self.text)
             listed = read_sequences(sentence, facts.used)
             used = facts.used | listed.used
             refs_before = len(self.refs)
@@ -121,7 +123,7 @@ class _Reading(Predicates):
             self.book.unread.append(self.text[sentence[used[0]].start : sentence[used[-1]].end])
             return
         for place, said in facts.indexed.items():
-            index = group.count if place == -1 else place
+            index = group.count + 1 + place if place < 0 else place  # -1: the last
             if facts.from_right:
                 index = group.count + 1 - index
             group.indexed.setdefault(index, {}).update(said)
@@ -154,6 +156,8 @@ class _Reading(Predicates):
         if not chunks:
             return
         first = chunks[0]
+        if self.trailing_adjectives(chunks):
+            return
         if first.kind in ("with", "alt", "start", "arr") and self.subject is not None:
             self.predicate(self.subject, chunks)
         elif first.kind == "rel" and (first.target is not None or len(chunks) > 1):

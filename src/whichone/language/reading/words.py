@@ -69,9 +69,18 @@ def attribute_of(word: str) -> tuple[str, str] | None:
         return ("pattern", word)
     if word in _STATES:
         return ("state", word)
+    if " " in word and (state := _state_phrase(word)) is not None:
+        return ("state", state)
     if word in _SHAPES:
         return ("shape", word)
     return None
+
+
+def _state_phrase(text: str) -> str | None:
+    """'switched on' -> 'on': a state said in several words (`whichone.language.reading.phrasal`)."""
+    from whichone.language.reading.phrasal import state_values
+
+    return state_values().get(text)
 
 
 def is_material_noun(word: str) -> bool:

@@ -1,0 +1,83 @@
+"""Predicate rules (`predicates`, `phrasal`, `ordinals`): adjectives after the thing they
+describe, states said in several words, and values given by place in the order."""
+
+from __future__ import annotations
+
+import pytest
+
+from whichone.language.reading import ReadScene, make_reader
+from whichone.scene import SceneObject
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+def along(reading: ReadScene, category: str) -> list[SceneObject]:
+    return sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: o.position[0])
+
+
+def states(reading: ReadScene, category: str, key: str = "state") -> list[object]:
+    return [o.attributes.get(key) for o in along(reading, category)]
+
+
+def test_a_clause_of_only_adjectives_describes_the_thing_before_it() -> None:
+    reading = read("A teapot at the back, empty. Two saucers in front of it, both dirty.")
+    assert states(reading, "teapot") == ["empty"]
+    assert states(reading, "saucer") == ["dirty", "dirty"]
+    assert not reading.unread
+
+
+def test_a_trailing_adjective_after_a_list_is_said_of_its_last_item() -> None:
+    reading = read("On the shelf: a vase, a jar (not lit), a clock.")
+    assert states(reading, "vase") == [None]
+    assert states(reading, "clock") == [None]
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "state"),
+    [
+        ("A carafe stands on the left, half full.", "carafe", "half full"),
+        ("A bottle of ink, nearly empty.", "bottle", "nearly empty"),
+        ("Four tiles lie face down in a row.", "tile", "face down"),
+        ("A torch lies on the right and it is switched on.", "torch", "on"),
+        ("A lantern (not lit) stands at the back.", "lantern", "unlit"),
+    ],
+)
+def test_states_said_in_several_words_are_one_state(text: str, category: str, state: str) -> None:
+    reading = read(text)
+    assert set(states(reading, category)) == {state}
+
+
+def test_a_lid_on_a_pot_stays_an_object() -> None:
+    reading = read("A pot with a lid on it.")
+    assert sorted(o.category for o in reading.scene.objects) == ["lid", "pot"]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Six jars in a row; the first three are red, the rest green.",
+         ["red", "red", "red", "green", "green", "green"]),
+        ("Four jars in a row; the last two are red, the others are green.", ["green", "green", "red", "red"]),
+        ("Four jars in a row. All of them are green except the third, which is red.",
+         ["green", "green", "red", "green"]),
+        ("Four jars in a row, all green except the first one from the right, which is red.",
+         ["green", "green", "green", "red"]),
+        ("Three jars in a line. #1 and #3 red, #2 green.", ["red", "green", "red"]),
+    ],
+)  # fmt: skip
+def test_values_by_place_in_the_order(text: str, expected: list[str]) -> None:
+    reading = read(text)
+    assert states(reading, "jar", "color") == expected
+    assert not reading.unread
+
+
+def test_an_ordinal_noun_predicate_names_one_object() -> None:
+    reading = read("Five chisels lie in a line. The fourth chisel in the line is blunt.")
+    assert states(reading, "chisel") == [None, None, None, "blunt", None]
+
+
+def test_an_ordinal_before_an_adjective_and_a_noun_is_not_a_predicate() -> None:
+    reading = read("Three cups in a row. The second red cup is chipped.")
+    assert "color" not in {k for o in reading.scene.objects for k in o.attributes}
