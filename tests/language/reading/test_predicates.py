@@ -81,3 +81,30 @@ def test_an_ordinal_noun_predicate_names_one_object() -> None:
 def test_an_ordinal_before_an_adjective_and_a_noun_is_not_a_predicate() -> None:
     reading = read("Three cups in a row. The second red cup is chipped.")
     assert "color" not in {k for o in reading.scene.objects for k in o.attributes}
+
+
+def test_the_x_with_an_attribute_is_one_of_a_plural_group() -> None:
+    reading = read("Two boxes on the desk. The red box on the left has two pens in it. The blue box is empty.")
+    boxes = along(reading, "box")
+    assert [(b.attributes.get("color"), b.attributes.get("state")) for b in boxes] == [
+        ("red", None), ("blue", "empty")]
+    assert {o.inside for o in reading.scene.objects if o.category == "pen"} == {boxes[0].id}
+
+
+@pytest.mark.parametrize(
+    ("text", "brand"),
+    [
+        ("A Tip-Ex pen lies on the desk.", "tip-ex"),
+        ("A jar of Hellmann's mayonnaise stands on the shelf.", "hellmann's"),
+        ("A bottle of Marks & Spencer water.", "marks & spencer"),
+    ],
+)
+def test_a_brand_is_spelt_as_written(text: str, brand: str) -> None:
+    reading = read(text)
+    assert {o.attributes.get("brand") for o in reading.scene.objects} == {brand}
+
+
+def test_a_season_before_a_noun_is_not_a_brand() -> None:
+    reading = read("Three Christmas candles lie in a row.")
+    assert all("brand" not in o.attributes for o in reading.scene.objects)
+    assert [o.category for o in reading.scene.objects] == ["candle"] * 3

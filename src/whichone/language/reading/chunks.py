@@ -31,6 +31,7 @@ from whichone.language.reading.chunk_types import (
 )
 from whichone.language.reading.cursor import Cursor
 from whichone.language.reading.parse import Token
+from whichone.language.reading.sequences import names_a_time
 from whichone.language.reading.wordlists import words as words_of
 
 
@@ -323,7 +324,10 @@ class Chunker(Cursor):
                     and self.nounish(1)
                     and np.count is not None
                 ):
-                    np.attrs["brand"] = word
+                    if names_a_time(word):
+                        np.unknown.append(word)  # "ten Christmas baubles": a season, not a brand
+                    else:
+                        np.attrs["brand"] = word
                 elif not heads and w.looks_like_adjective(word) and self.nounish(1):
                     np.kinds.append(word)
                 else:

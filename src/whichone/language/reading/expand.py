@@ -26,7 +26,7 @@ from whichone.language.reading.groups import (
     repair_groups,
 )
 from whichone.language.reading.result import ReadScene
-from whichone.language.reading.values import _Notes, _values, drop_lone_ordinals
+from whichone.language.reading.values import _Notes, _values, brands_as_written, drop_lone_ordinals
 from whichone.language.reading.words import plural
 from whichone.scene import AttributeValue, Scene, SceneObject
 
@@ -102,7 +102,7 @@ def expand(
         )
         for p in placed
     )
-    objects = drop_lone_ordinals(objects)
+    objects = brands_as_written(drop_lone_ordinals(objects), description)
     scene = Scene(name=name, description=description, objects=objects)
     return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features))
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import CONTAINERS, COVERS, PARTS_OF_THINGS, Chunk, NounPhrase
-from whichone.language.reading.drafts import Book, Draft
+from whichone.language.reading.drafts import Book, Draft, Part
 from whichone.language.reading.entities import (
     Entity,
     copy_attribute,
@@ -139,6 +139,18 @@ class Predicates:
         for draft in subject.drafts[1:]:
             draft.attrs.update(np.attrs)
 
+    def member(self, group: Draft, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'The white bowl' of two bowls: the one already said to be white, or a new part of one
+        object that is; None when the group's parts are all said and none is white."""
+        for index, part in enumerate(group.parts):
+            if part.count == 1 and all(part.attrs.get(k) == v for k, v in np.attrs.items()):
+                return self._ref(Entity([group], index))
+        if group.count is None or sum(p.count or 0 for p in group.parts) >= group.count \
+                or any(k in group.attrs for k in np.attrs):  # fmt: skip
+            return None
+        part = Part(count=1, attrs=dict(np.attrs), span=span)
+        return self._ref(Entity([group], self.book.add_part(group, part)))
+
     def trailing_adjectives(self, chunks: list[Chunk]) -> bool:
         """'Water jug on the left, full.', 'two tumblers in front, both empty': a clause of only
         adjectives describes the subject of the clause before it."""
@@ -230,6 +242,8 @@ class Predicates:
                 draft.relations.append(("right_of", drafts[index - 1]))
             else:
                 draft.relations.append((kind, anchor))
+                if kind in ("in", "on") and target.part is not None and len(anchors) == 1:
+                    draft.in_part = anchor.parts[target.part]  # "in the big bowl (of two) are ..."
 
     def position(self, subject: Entity, chunk: Chunk) -> None:
         group = subject.single
@@ -273,6 +287,8 @@ class Predicates:
             if objects is not None:
                 for draft in objects.drafts:
                     draft.relations.append((kind, group))
+                    if subject.part is not None:  # "the white bowl (of two) has three apples in it"
+                        draft.in_part = group.parts[subject.part]
         if objects is None:
             self.unread(chunks[k : k + 1])
             return k + 1

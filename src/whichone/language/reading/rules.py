@@ -333,6 +333,10 @@ class _Reading(Predicates):
                 return TABLE
             found = self.find(np.head or "")
             if found is not None:
+                if np.attrs and not np.plural and not np.each and (found.count or 0) > 1:
+                    member = self.member(found, np, span)  # "two bowls ... the white bowl"
+                    if member is not None:
+                        return member
                 if np.attrs:
                     found.attrs.update(np.attrs)
                 return self._ref(Entity([found]))

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import parse_number
 from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import wordnet
 
 _JOINS = frozenset({",", "and", "then", ";"})
 _COUNT_WORDS = frozenset({"a", "an", "one"})
@@ -282,3 +283,11 @@ def _runs_with_direction(tokens: list[Token], facts: SequenceFacts) -> None:
     if not facts.runs and not facts.gradient:
         facts.used -= direction
         facts.backward = None
+
+
+def names_a_time(word: str) -> bool:
+    """Whether WordNet's first sense of `word` is a time ('Christmas', 'Monday'): such a capital
+    before a noun names a season or a day, not a brand."""
+    net = wordnet()
+    senses = net.senses(word.lower()) if net is not None else ()
+    return bool(senses) and senses[0].lexname == "noun.time"

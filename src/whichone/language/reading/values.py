@@ -3,6 +3,7 @@ what the expander notes while it does (defaults taken, features assumed)."""
 
 from __future__ import annotations
 
+import re
 from collections import Counter
 from dataclasses import dataclass, field, replace
 
@@ -84,5 +85,34 @@ def drop_lone_ordinals(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, .
     for obj in objects:
         if kinds[obj.category] == 1 and any(k in ORDINAL_KEYS for k in obj.attributes):
             obj = replace(obj, attributes={k: v for k, v in obj.attributes.items() if k not in ORDINAL_KEYS})
+        out.append(obj)
+    return tuple(out)
+
+
+_BETWEEN = r"(?:['\u2019]s)?[\s\-&+.]+"
+
+
+def as_written(value: str, text: str) -> str:
+    """A brand as the description writes it ('oral b' -> 'oral-b', 'hellmann' -> "hellmann's"),
+    lower case; `value` itself where the text does not hold it."""
+    words = value.split()
+    if not words:
+        return value
+    pattern = r"(?<![A-Za-z])" + _BETWEEN.join(map(re.escape, words)) + r"(?:['\u2019]s)?(?![A-Za-z])"
+    found = re.search(pattern, text, flags=re.IGNORECASE)
+    if found is None:
+        return value
+    joined = re.search(r"(?:[A-Z][A-Za-z]*-)+$", text[: found.start()])  # "Oral-B": one name
+    start = joined.start() if joined else found.start()
+    return " ".join(text[start : found.end()].lower().replace("\u2019", "'").split())
+
+
+def brands_as_written(objects: tuple[SceneObject, ...], text: str) -> tuple[SceneObject, ...]:
+    """`objects` with each brand spelt as in `text`: hyphens, '&' and a possessive 's are the name's."""
+    out = []
+    for obj in objects:
+        brand = obj.attributes.get("brand")
+        if isinstance(brand, str) and (written := as_written(brand, text)) != brand:
+            obj = replace(obj, attributes={**obj.attributes, "brand": written})
         out.append(obj)
     return tuple(out)
