@@ -40,6 +40,7 @@ from whichone.language.reading.parse import Token, parse
 from whichone.language.reading.phrasal import merge_states
 from whichone.language.reading.predicates import Predicates
 from whichone.language.reading.result import ReadScene
+from whichone.language.reading.rows import give_rows, read_rows
 from whichone.language.reading.senses import is_thing, kind_of
 from whichone.language.reading.sequences import read_sequences
 from whichone.language.reading.spelling import correct
@@ -87,8 +88,9 @@ class _Reading(Predicates):
         for said in self.sentences:
             sentence = merge_states(said)
             facts = read_ordinals(sentence, self.text)
-            listed = read_sequences(sentence, facts.used)
-            used = facts.used | listed.used
+            lines = read_rows(sentence, facts.used)
+            listed = read_sequences(sentence, facts.used | lines.used)
+            used = facts.used | lines.used | listed.used
             refs_before = len(self.refs)
             chunks = chunk_sentence([t for i, t in enumerate(sentence) if i not in used])
             self.part_group = None
@@ -102,6 +104,8 @@ class _Reading(Predicates):
                 self.clause(clause)
             if not facts.empty:
                 self.ordinals(facts, sentence)
+            if lines.lines:
+                give_rows(lines, self.book)
             if not listed.empty:
                 give_listed(listed, self.listing_candidates(refs_before), self.book)
 

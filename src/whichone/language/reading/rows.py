@@ -1,0 +1,177 @@
+"""What a sentence says of whole rows or columns of a grid: "Front row vanilla, second row
+chocolate", "the front two rows are filled with water", "the glasses in the leftmost column
+are blue; the others are clear", "the first column is tomato seedlings; the second is peppers".
+
+A rule over one sentence's tagged tokens, read before the chunker: at the start of a clause,
+a place word (front, back, middle, first, second, ..., last, leftmost, rightmost), perhaps
+a count ("the back two"), then "row(s)" or "column(s)" (or nothing, right after such a
+clause: "the second is peppers"), then "is"/"are"/":" and the value: known adjectives, or a
+noun phrase, which is what the objects hold ("chopped tomatoes"). "The others" after it
+gives the rest a value. `give_rows` sets the values by each object's place in the grid.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from whichone.language.reading import words as w
+from whichone.language.reading.drafts import Book, Draft
+from whichone.language.reading.ordinals import ORDINALS
+from whichone.language.reading.parse import Token
+
+_CLAUSE_START = frozenset({",", ";", ":", "and", "but", "while", "whereas", "then"})
+_NEAR = {"front": 1, "first": 1, "near": 1, "nearest": 1, "left": 1, "leftmost": 1, "bottom": 1}
+_FAR = {"back": -1, "last": -1, "far": -1, "furthest": -1, "rear": -1, "right": -1, "rightmost": -1, "top": -1}
+_AXES = {"row": "row", "rows": "row", "column": "column", "columns": "column"}
+_COPULA = frozenset({"is", "are", "was", "were", ":"})
+_FILLED = (("filled", "with"), ("full", "of"))
+_REST = frozenset({"others", "rest", "remaining"})
+_COUNTS = {"two": 2, "three": 3, "four": 4, "2": 2, "3": 3, "4": 4}
+
+
+@dataclass
+class LineFact:
+    """Rows or columns (1-based; negative from the far end) and what is said of their objects."""
+
+    axis: str
+    which: list[int]
+    attrs: dict[str, str]
+    contents: list[Token] = field(default_factory=list)  # a noun phrase: what they hold
+    span: tuple[int, int] = (0, 0)
+
+
+@dataclass
+class RowFacts:
+    lines: list[LineFact] = field(default_factory=list)
+    rest: dict[str, str] = field(default_factory=dict)
+    used: set[int] = field(default_factory=set)
+
+
+def _which(tokens: list[Token], j: int) -> tuple[list[int], int]:
+    """'front', 'second', 'back two', 'front two': the lines named at `j`."""
+    word = tokens[j].text if j < len(tokens) else ""
+    place = _NEAR.get(word) or _FAR.get(word) or ORDINALS.get(word)
+    if word == "middle":
+        return [0], j + 1  # resolved against the grid: its middle line
+    if place is None:
+        return [], j
+    j += 1
+    count = _COUNTS.get(tokens[j].text) if j < len(tokens) else None
+    if count is not None and j + 1 < len(tokens) and tokens[j + 1].text in ("rows", "columns"):
+        return (list(range(1, count + 1)) if place > 0 else list(range(-count, 0))), j + 1
+    return [place], j
+
+
+def _value(tokens: list[Token], j: int) -> tuple[dict[str, str], list[Token], int]:
+    """Adjectives, or a noun phrase, up to the clause's end."""
+    end = j
+    while end < len(tokens) and tokens[end].text not in (",", ";") and not (
+        tokens[end].text == "and" and end + 1 < len(tokens) and tokens[end + 1].text in ("the", *_NEAR, *_FAR)
+    ):
+        end += 1
+    words = [t for t in tokens[j:end] if t.text not in ("all", "the", "a", "an")]
+    attrs: dict[str, str] = {}
+    for pair in _FILLED:
+        if tuple(t.text for t in words[:2]) == pair:
+            attrs["state"] = "full"
+            words = words[2:]
+    known = [w.attribute_of(t.text) or (("flavor", t.text) if t.text in w.FLAVORS else None) for t in words]
+    nouns = [t for t, k in zip(words, known, strict=True) if k is None]
+    for attribute in known:
+        if attribute is not None:
+            attrs.setdefault(*attribute)
+    if nouns and any(t.pos not in ("NOUN", "PROPN", "ADJ", "VERB") for t in nouns):
+        return {}, [], j
+    return attrs, nouns, end
+
+
+def read_rows(tokens: list[Token], taken: set[int] | frozenset[int] = frozenset()) -> RowFacts:
+    """The row and column predicates of one sentence; the token indices read are in `used`."""
+    facts = RowFacts()
+    axis: str | None = None
+    k = 0
+    while k < len(tokens):
+        if (k > 0 and tokens[k - 1].text not in _CLAUSE_START) or k in taken:
+            k += 1
+            continue
+        j = k + (tokens[k].text == "the")
+        if j + 2 < len(tokens) and tokens[j].pos == "NOUN" and tokens[j + 1].text in ("in", "of") \
+                and tokens[j + 2].text == "the":  # fmt: skip
+            j += 3  # "the glasses in the leftmost column"
+        which, j = _which(tokens, j)
+        said_axis = _AXES.get(tokens[j].text) if which and j < len(tokens) else None
+        if said_axis is not None:
+            j += 1
+        elif not which or axis is None or tokens[k].text != "the":
+            if axis is not None and facts.lines and tokens[j].text in _REST if j < len(tokens) else False:
+                attrs, _, end = _value(tokens, j + 1 + (j + 1 < len(tokens) and tokens[j + 1].text in _COPULA))
+                if attrs:
+                    facts.rest.update(attrs)
+                    facts.used.update(range(k, end))
+                    k = end
+                    continue
+            k += 1
+            continue
+        line_axis = said_axis or axis
+        if j < len(tokens) and tokens[j].text == ",":  # "the first column, on the left, is"
+            close = next((m for m in range(j + 1, min(len(tokens), j + 6)) if tokens[m].text == ","), None)
+            if close is not None:
+                j = close + 1
+        j += j < len(tokens) and tokens[j].text in _COPULA
+        attrs, contents, end = _value(tokens, j)
+        if end == j or any(i in taken for i in range(k, end)) or line_axis is None:
+            k += 1
+            continue
+        facts.lines.append(LineFact(line_axis, which, attrs, contents, (tokens[k].start, tokens[end - 1].end)))
+        facts.used.update(range(k, end))
+        axis = line_axis
+        k = end
+    return facts
+
+
+def give_rows(facts: RowFacts, book: Book) -> None:
+    """Each line's values to the objects of the latest grid, by their place (front row first,
+    left to right); what fits no grid is reported unread."""
+    grid = next((d for d in reversed(book.drafts) if d.arrangement == "grid" and d.count and d.rows
+                 and not d.dropped and not d.parts), None)  # fmt: skip
+    if grid is None or grid.count is None or grid.rows is None:
+        book.unread.extend(f"{book.phrase(line.span)} (no grid of these rows was read)" for line in facts.lines)
+        return
+    rows = grid.rows
+    columns = grid.columns or grid.count // rows
+    for line in facts.lines:
+        size = rows if line.axis == "row" else columns
+        said = _said(line, grid)
+        for place in line.which:
+            index = (size + 1) // 2 if place == 0 and size % 2 else (size + 1 + place if place < 0 else place)
+            if not 1 <= index <= size or not said:
+                book.unread.append(f"{book.phrase(line.span)} (the grid has {size} {line.axis}s)")
+                continue
+            for member in _members(line.axis, index, rows, columns, grid.count):
+                grid.indexed.setdefault(member, {}).update(said)
+    grid.rest_attrs.update(facts.rest)
+
+
+def _said(line: LineFact, grid: Draft) -> dict[str, str]:
+    """What a line's value says: adjectives; a noun phrase is what the objects hold ("chopped
+    tomatoes"), unless adjectives describe it ("pink icing": icing pink); the grid's own noun
+    ("all empty pots") adds nothing."""
+    said = dict(line.attrs)
+    held = [t.text for t in line.contents]
+    own = grid.category or ""
+    if held and (held[-1] in (own, w.plural(own)) or w.singular(held[-1]) == own):
+        held = held[:-1]
+    if not held:
+        return said
+    noun = " ".join([*held[:-1], w.singular(held[-1])])
+    described = [k for k in said if k != "state" or "contents" in said]
+    if len(described) == 1 and "contents" not in said:
+        return {noun: said[described[0]]}
+    said["contents"] = noun
+    return said
+
+
+def _members(axis: str, index: int, rows: int, columns: int, count: int) -> list[int]:
+    if axis == "row":
+        return [m for m in range((index - 1) * columns + 1, index * columns + 1) if m <= count]
+    return [r * columns + index for r in range(rows) if r * columns + index <= count]

@@ -1,0 +1,49 @@
+"""Row and column predicates of a grid (`rows`): values by row or column, counted rows,
+the rest, noun phrases as contents, and rows the grid does not have."""
+
+from __future__ import annotations
+
+from whichone.language.reading import ReadScene, make_reader
+from whichone.scene import SceneObject
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+def grid(reading: ReadScene, category: str) -> list[list[SceneObject]]:
+    """The objects of `category` row by row, front row first, each left to right."""
+    objects = [o for o in reading.scene.objects if o.category == category]
+    ys = sorted({round(o.position[1], 2) for o in objects})
+    return [sorted((o for o in objects if round(o.position[1], 2) == y), key=lambda o: o.position[0])
+            for y in ys]
+
+
+def test_each_row_named_by_its_place_gets_its_value() -> None:
+    reading = read("Eight muffins in a grid, four rows of two. Front row lemon, second row banana, third row "
+                   "vanilla, and the back row chocolate.")
+    rows = grid(reading, "muffin")
+    assert [{o.attributes.get("flavor") for o in row} for row in rows] == [
+        {"lemon"}, {"banana"}, {"vanilla"}, {"chocolate"}]
+
+
+def test_counted_rows_a_column_and_the_others() -> None:
+    reading = read("Nine tumblers in a three by three grid. The front two rows are filled with juice, the back "
+                   "row is empty. The tumblers in the rightmost column are green; the others are clear.")
+    rows = grid(reading, "tumbler")
+    assert [o.attributes.get("contents") for o in rows[0] + rows[1]] == ["juice"] * 6
+    assert [o.attributes.get("state") for o in rows[2]] == ["empty"] * 3
+    assert [[o.attributes.get("color") for o in row] for row in rows] == [["clear", "clear", "green"]] * 3
+
+
+def test_a_noun_phrase_is_what_the_row_holds_and_an_adjective_on_it_names_the_key() -> None:
+    reading = read("Six jars in two rows of three. Front row: pickled onions. Back row: red lids.")
+    front, back = grid(reading, "jar")
+    assert {o.attributes.get("contents") for o in front} == {"pickled onion"}
+    assert {o.attributes.get("lid") for o in back} == {"red"}
+
+
+def test_a_row_the_grid_does_not_have_is_reported() -> None:
+    reading = read("Four cups in two rows of two. The middle row is blue.")
+    assert all("color" not in o.attributes for o in reading.scene.objects)
+    assert any("middle row" in u for u in reading.unread)
