@@ -218,6 +218,11 @@ class WordNet:
                 self._closures[sense] = frozenset(names)
             return self._closures[sense]
 
+    def definition(self, sense: str) -> str:
+        """The synset's gloss ('a disposable cup made of paper; for holding drinks')."""
+        with self._lock:
+            return str(self._reader.synset(sense).definition())
+
     def lemma_names(self, sense: str) -> tuple[str, ...]:
         """The words of a synset, with spaces ('chocolate bar')."""
         with self._lock:

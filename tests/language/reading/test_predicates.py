@@ -6,7 +6,10 @@ from __future__ import annotations
 import pytest
 
 from whichone.language.reading import ReadScene, make_reader
+from whichone.language.wordnet import wordnet_installed
 from whichone.scene import SceneObject
+
+needs_wordnet = pytest.mark.skipif(not wordnet_installed(), reason="WordNet (wordnet-base) is not installed")
 
 
 def read(text: str) -> ReadScene:
@@ -108,3 +111,25 @@ def test_a_season_before_a_noun_is_not_a_brand() -> None:
     reading = read("Three Christmas candles lie in a row.")
     assert all("brand" not in o.attributes for o in reading.scene.objects)
     assert [o.category for o in reading.scene.objects] == ["candle"] * 3
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "material"),
+    [
+        ("Three bowls from glass stand in a row.", "bowl", "glass"),
+        ("A beam of wood lies on the bench.", "beam", "wood"),
+        ("A jug made of steel stands on the left.", "jug", "steel"),
+    ],
+)
+def test_a_material_after_its_noun_is_the_nouns_material(text: str, category: str, material: str) -> None:
+    reading = read(text)
+    assert {o.category for o in reading.scene.objects} == {category}
+    assert {o.attributes.get("material") for o in reading.scene.objects} == {material}
+
+
+@needs_wordnet
+def test_a_compound_that_is_made_of_its_material_is_the_thing_with_that_material() -> None:
+    reading = read("A wicker basket, a paper bag and a box of paper clips.")
+    kinds = {(o.category, o.attributes.get("material")) for o in reading.scene.objects}
+    assert ("basket", "wicker") in kinds and ("bag", "paper") in kinds
+    assert any(o.attributes.get("contents") == "paper clip" for o in reading.scene.objects)

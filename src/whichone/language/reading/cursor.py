@@ -16,6 +16,7 @@ from whichone.language.reading.chunk_types import (
     parse_number,
 )
 from whichone.language.reading.parse import Token
+from whichone.language.reading.phrasal import made_of
 from whichone.language.reading.senses import known_noun
 
 
@@ -68,6 +69,8 @@ class Cursor:
         said = w.attribute_of(token.text)
         if said is not None and said[0] != "material":
             return False  # "small white" is a butterfly, but here a size and a colour
+        if said is not None and made_of(token.text, following.text):
+            return False  # "a paper cup" is a cup made of paper
         if not _nounish(token.text) or not _nounish(following.text):
             return False
         spaced = known_noun(following.text) and known_noun(f"{token.text} {following.text}")

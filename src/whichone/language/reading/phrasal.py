@@ -8,12 +8,14 @@ spans the words it replaces, so messages still quote the description.
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 from functools import cache
 
 from whichone.language.reading import words as w
 from whichone.language.reading.parse import Token
-from whichone.language.reading.wordlists import lines, pairs
+from whichone.language.reading.senses import wordnet
+from whichone.language.reading.wordlists import lines, pairs, words
 
 
 @cache
@@ -47,8 +49,45 @@ def _match(tokens: list[Token], k: int) -> tuple[int, str] | None:
     return None
 
 
+def _material_after(tokens: list[Token], k: int) -> tuple[int, str] | None:
+    """'cups from paper', 'a plank of wood', 'a bowl made of glass': (words used, material) after
+    the noun at `k`; not for portions ('a sheet of paper' is paper) or before a noun ('of glass jars')."""
+    noun = tokens[k]
+    if noun.pos not in ("NOUN", "PROPN") or noun.text in words("portions") or w.attribute_of(noun.text):
+        return None
+    j = k + 1
+    if j < len(tokens) and tokens[j].text == "made":
+        j += 1
+    if j + 1 >= len(tokens) or tokens[j].text not in ("of", "from"):
+        return None
+    attribute = w.attribute_of(tokens[j + 1].text)
+    following = tokens[j + 2] if j + 2 < len(tokens) else None
+    if attribute is None or attribute[0] != "material" or (following is not None and following.pos == "NOUN"):
+        return None
+    return j + 2 - k - 1, tokens[j + 1].text
+
+
+@cache
+def made_of(material: str, head: str) -> bool:
+    """Whether WordNet's '<material> <head>' is a <head> made of that material ('paper cup':
+    'a disposable cup made of paper'), so that the material is an attribute of a <head>;
+    not so 'paper clip' ('a wire or plastic clip for holding sheets of paper'), nor 'paper
+    plate' ('made of cardboard': the compound names a kind, not its material)."""
+    net = wordnet()
+    senses = net.senses(f"{material} {head}") if net is not None else ()
+    if not senses:
+        return False
+    gloss = net.definition(senses[0].name) if net is not None else ""
+    one = re.escape(w.singular(head))
+    said = re.search(rf"\b{one} (?:made|built) (?:of|from) ([^;,]*)", gloss)
+    stem = material[:4]  # "wicker" in "wickerwork", "wooden" and "wood"
+    return said is not None and stem in said.group(1)
+
+
 def merge_states(tokens: list[Token]) -> list[Token]:
-    """`tokens` with each state phrase as one adjective token."""
+    """`tokens` with each state phrase as one adjective token, and a material said after its
+    noun ('cups from paper') as an adjective before it."""
+    tokens = _materials_first(tokens)
     out: list[Token] = []
     moved: dict[int, int] = {}
     k = 0
@@ -66,6 +105,31 @@ def merge_states(tokens: list[Token]) -> list[Token]:
         first, last = tokens[k], tokens[k + n - 1]
         out.append(replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod"))
         k += n
+    if len(out) == len(tokens):
+        return tokens
+    return [replace(t, head=moved.get(t.head, -1)) for t in out]
+
+
+def _materials_first(tokens: list[Token]) -> list[Token]:
+    out: list[Token] = []
+    moved: dict[int, int] = {}
+    k = 0
+    while k < len(tokens):
+        found = _material_after(tokens, k)
+        if found is None:
+            moved[k] = len(out)
+            out.append(tokens[k])
+            k += 1
+            continue
+        used, material = found
+        noun = tokens[k]
+        adjective = replace(noun, text=material, end=noun.start, pos="ADJ", tag="JJ", lemma=material,
+                            dep="amod")
+        out.append(adjective)
+        for j in range(k, k + 1 + used):
+            moved[j] = len(out)
+        out.append(noun)
+        k += 1 + used
     if len(out) == len(tokens):
         return tokens
     return [replace(t, head=moved.get(t.head, -1)) for t in out]
