@@ -133,3 +133,17 @@ def test_a_compound_that_is_made_of_its_material_is_the_thing_with_that_material
     kinds = {(o.category, o.attributes.get("material")) for o in reading.scene.objects}
     assert ("basket", "wicker") in kinds and ("bag", "paper") in kinds
     assert any(o.attributes.get("contents") == "paper clip" for o in reading.scene.objects)
+
+
+def test_a_container_with_something_uncounted_holds_it() -> None:
+    reading = read("A mug with cocoa stands on the left. A tin with nails, and a bowl with two pears in it.")
+    kinds = {o.category: o.attributes.get("contents") for o in reading.scene.objects}
+    assert kinds["mug"] == "cocoa" and kinds["tin"] == "nail"
+    assert sorted(o.category for o in reading.scene.objects) == ["bowl", "mug", "pear", "pear", "tin"]
+
+
+def test_described_or_placed_things_with_a_container_are_objects() -> None:
+    reading = read("A jar with red beads in it.")
+    jar = next(o for o in reading.scene.objects if o.category == "jar")
+    assert "contents" not in jar.attributes
+    assert [o.attributes.get("color") for o in reading.scene.objects if o.inside == jar.id] == ["red"]

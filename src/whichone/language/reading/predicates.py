@@ -307,6 +307,20 @@ class Predicates:
         self.predicate(objects, rest)
         return len(chunks)
 
+    def held_stuff(self, owner: Draft | None, np: NounPhrase, placed: bool) -> bool:
+        """'A cup with tea', 'a box with screws': a container with something not counted holds it
+        (`contents`), like 'a cup of tea'; counted or described things ('a bowl with three apples',
+        'a cup with green grapes in it') are objects, and so are plurals said to be in it."""
+        head = np.head or ""
+        if owner is None or owner.category not in CONTAINERS or not head or np.count is not None or np.each \
+                or np.vague or head in COVERS or head in PARTS_OF_THINGS or np.partitive is not None \
+                or np.attrs or (placed and np.plural):  # fmt: skip
+            return False
+        if np.definite and w.is_plural(head):
+            return False  # "with the apples": ones already said
+        owner.attrs["contents"] = " ".join([*head.split()[:-1], w.singular(head.split()[-1])])
+        return True
+
     def with_phrase(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
         """'a pot with a lid on it', 'a cup with grapes in it', 'three pots with lids'."""
         if k >= len(chunks) or chunks[k].kind != "np" or chunks[k].np is None:
@@ -319,6 +333,12 @@ class Predicates:
             w.plural(c) for c in COVERS}  # fmt: skip
         if count_each and owner is not None and np.head is not None:
             np.head, np.count = w.singular(np.head), owner.count
+        placed = k + 1 < len(chunks) and chunks[k + 1].kind == "rel" and chunks[k + 1].word == "in"
+        if self.held_stuff(owner, np, placed):
+            k += 1  # "a cup with tea (in it)": what the cup holds, not an object of its own
+            if k < len(chunks) and chunks[k].kind == "rel" and chunks[k].word == "in":
+                k += 1 + (chunks[k].target is None and k + 1 < len(chunks) and chunks[k + 1].kind == "pron")
+            return k
         saved_part_group, self.part_group = self.part_group, None
         objects = self.noun_entity(chunks[k], np)
         self.part_group = saved_part_group
