@@ -147,3 +147,13 @@ def test_described_or_placed_things_with_a_container_are_objects() -> None:
     jar = next(o for o in reading.scene.objects if o.category == "jar")
     assert "contents" not in jar.attributes
     assert [o.attributes.get("color") for o in reading.scene.objects if o.inside == jar.id] == ["red"]
+
+
+def test_a_participle_is_part_of_what_a_container_holds() -> None:
+    reading = read("Two jars of pickled onions stand side by side.")
+    assert {o.attributes.get("contents") for o in reading.scene.objects} == {"pickled onion"}
+
+
+def test_lying_flat_is_how_a_thing_lies_not_its_shape() -> None:
+    reading = read("A ruler is lying flat on the bench. A notebook with the lid shut.")
+    assert all(o.attributes.get("shape") is None for o in reading.scene.objects)
