@@ -157,3 +157,9 @@ def test_a_participle_is_part_of_what_a_container_holds() -> None:
 def test_lying_flat_is_how_a_thing_lies_not_its_shape() -> None:
     reading = read("A ruler is lying flat on the bench. A notebook with the lid shut.")
     assert all(o.attributes.get("shape") is None for o in reading.scene.objects)
+
+
+def test_a_makers_possessive_splits_brand_and_product() -> None:
+    reading = read("A box of Jacob's Cream Crackers stands on the shelf.")
+    box = reading.scene.objects[0]
+    assert (box.attributes.get("brand"), box.attributes.get("contents")) == ("jacob's", "cream crackers")

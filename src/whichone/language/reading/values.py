@@ -113,6 +113,10 @@ def brands_as_written(objects: tuple[SceneObject, ...], text: str) -> tuple[Scen
     for obj in objects:
         brand = obj.attributes.get("brand")
         if isinstance(brand, str) and (written := as_written(brand, text)) != brand:
-            obj = replace(obj, attributes={**obj.attributes, "brand": written})
+            said = {**obj.attributes, "brand": written}
+            maker, _, product = written.partition("'s ")
+            if product and "contents" not in said:  # "Kellogg's Corn Flakes": the maker's product
+                said["brand"], said["contents"] = maker + "'s", product
+            obj = replace(obj, attributes=said)
         out.append(obj)
     return tuple(out)
