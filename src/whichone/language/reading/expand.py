@@ -308,10 +308,11 @@ def _plan_roots(
 ) -> dict[int, tuple[float, float]]:
     """Cells for the groups on the table, from their relations, then cells to coordinates."""
     edges: list[tuple[int, str, int, int, int]] = []  # (a root, kind, b root, a group, b group)
+    index = {g.id: k for k, g in enumerate(groups)}
     for i, group in enumerate(groups):
         for relation in group.relations:
             if relation.kind in _DIRECTIONS:
-                t = next(k for k, g in enumerate(groups) if g.id == relation.target)
+                t = index[relation.target]
                 a, b = _root(i, support), _root(t, support)
                 if a != b:
                     edges.append((a, relation.kind, b, i, t))

@@ -29,6 +29,14 @@ def state_phrases() -> dict[tuple[str, ...], str]:
 
 
 @cache
+def _by_first() -> dict[str, list[tuple[tuple[str, ...], str]]]:
+    out: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+    for phrase, value in state_phrases().items():
+        out.setdefault(phrase[0], []).append((phrase, value))
+    return out
+
+
+@cache
 def state_values() -> dict[str, str]:
     """A state phrase as written ('switched on') -> the state it says ('on'), for `words.attribute_of`."""
     return {" ".join(phrase): value for phrase, value in state_phrases().items()}
@@ -36,7 +44,7 @@ def state_values() -> dict[str, str]:
 
 def _match(tokens: list[Token], k: int) -> tuple[int, str] | None:
     """(words used, state) of a state phrase at `k`, or None."""
-    for phrase, value in state_phrases().items():
+    for phrase, value in _by_first().get(tokens[k].text, ()):
         if tuple(t.text for t in tokens[k : k + len(phrase)]) == phrase:
             return len(phrase), value
     if tokens[k].text == "not" and k + 1 < len(tokens):

@@ -93,16 +93,21 @@ def _at(tokens: list[Token], k: int, words: tuple[str, ...]) -> bool:
     return all(k + j < len(tokens) and tokens[k + j].text == x for j, x in enumerate(words))
 
 
+_DIRECTIONS: dict[str, list[tuple[bool, tuple[str, ...]]]] = {}
+for _backward, _phrases in ((False, _FORWARD), (True, _BACKWARD)):
+    for _phrase in _phrases:
+        _DIRECTIONS.setdefault(_phrase[0], []).append((_backward, _phrase))
+
+
 def _direction(tokens: list[Token], facts: SequenceFacts) -> None:
     """The first direction phrase of the sentence: its tokens are used, `backward` set."""
     for k in range(len(tokens)):
-        for backward, phrases in ((False, _FORWARD), (True, _BACKWARD)):
-            for phrase in phrases:
-                if _at(tokens, k, phrase):
-                    facts.backward = backward
-                    lead = k > 0 and tokens[k - 1].text in ("going", "running", "counting", "reading")
-                    facts.used.update(range(k - lead, k + len(phrase)))
-                    return
+        for backward, phrase in _DIRECTIONS.get(tokens[k].text, ()):
+            if _at(tokens, k, phrase):
+                facts.backward = backward
+                lead = k > 0 and tokens[k - 1].text in ("going", "running", "counting", "reading")
+                facts.used.update(range(k - lead, k + len(phrase)))
+                return
 
 
 def _value(tokens: list[Token], k: int) -> tuple[tuple[str, str] | None, int]:
