@@ -163,3 +163,11 @@ def test_a_makers_possessive_splits_brand_and_product() -> None:
     reading = read("A box of Jacob's Cream Crackers stands on the shelf.")
     box = reading.scene.objects[0]
     assert (box.attributes.get("brand"), box.attributes.get("contents")) == ("jacob's", "cream crackers")
+
+
+def test_a_lid_on_with_no_target_is_on_its_owner_and_in_it_means_under_the_lid() -> None:
+    reading = read("A crate with its lid on, and three jars inside it.")
+    by_category = {o.category: o for o in reading.scene.objects}
+    crate, lid = by_category["crate"], by_category["lid"]
+    assert lid.rests_on == (crate.id,)
+    assert {o.inside for o in reading.scene.objects if o.category == "jar"} == {crate.id}

@@ -66,7 +66,7 @@ class Predicates:
                 if target is None:
                     self.unread([chunk, target_chunk])
                 else:
-                    self.relate(subject, chunk.word, target)
+                    self.relate(subject, chunk.word, self.covered(target) if chunk.word == "in" else target)
             elif kind == "alt":
                 self.alternate(subject, chunk)
             elif kind == "start":
@@ -98,6 +98,14 @@ class Predicates:
             else:
                 self.unread([chunk])
             k += 1
+
+    def covered(self, target: Entity) -> Entity:
+        """What 'in it' means when 'it' is a lid on something: the thing the lid covers."""
+        lid = target.single
+        if lid is None or target.part is not None or (lid.category or "") not in COVERS:
+            return target
+        under = next((t for k, t in lid.relations if k == "on"), None)
+        return Entity([under]) if under is not None else target
 
     def alternate(self, subject: Entity, chunk: Chunk) -> None:
         """'Eight glasses stand in a line, alternating short and tall'."""
@@ -355,8 +363,8 @@ class Predicates:
                 k += 1
                 target_chunk = chunks[k]
             target = self.resolve(target_chunk, exclude=objects) if target_chunk else None
-            if target is None and target_chunk is None and relation.word == "in" and owner is not None:
-                self.relate(objects, "in", Entity([owner]))  # "a box with four bolts inside"
+            if target is None and target_chunk is None and relation.word in ("in", "on") and owner is not None:
+                self.relate(objects, relation.word, Entity([owner]))  # "a box with bolts inside", "its lid on"
             elif target is None:
                 self.unread([relation])
             else:
