@@ -31,6 +31,11 @@ def test_a_clause_of_only_adjectives_describes_the_thing_before_it() -> None:
     assert not reading.unread
 
 
+def test_all_of_them_with_an_adjective_describes_the_group() -> None:
+    reading = read("Four pegs on the line, all of them yellow.")
+    assert states(reading, "peg", "color") == ["yellow"] * 4
+
+
 def test_a_trailing_adjective_after_a_list_is_said_of_its_last_item() -> None:
     reading = read("On the shelf: a vase, a jar (not lit), a clock.")
     assert states(reading, "vase") == [None]

@@ -162,7 +162,9 @@ class Predicates:
     def trailing_adjectives(self, chunks: list[Chunk]) -> bool:
         """'Water jug on the left, full.', 'two tumblers in front, both empty': a clause of only
         adjectives describes the subject of the clause before it."""
-        words = [c for c in chunks if c.kind not in ("each", "filler")]
+        each = any(c.kind == "each" for c in chunks)
+        words = [c for c in chunks if c.kind not in ("each", "filler")
+                 and not (each and c.kind == "pron" and c.word in ("them", "they"))]  # "all of them orange"
         if self.subject is None or not words or len(words) > 2 or chunks[0].kind not in ("np", "each",
                                                                                          "filler"):
             return False
