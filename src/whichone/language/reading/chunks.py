@@ -31,6 +31,7 @@ from whichone.language.reading.chunk_types import (
 )
 from whichone.language.reading.cursor import Cursor
 from whichone.language.reading.parse import Token
+from whichone.language.reading.sequences import names_a_time
 from whichone.language.reading.wordlists import words as words_of
 
 
@@ -187,7 +188,7 @@ class Chunker(Cursor):
             np.each, k = True, 1
         elif self.dimensions(0) and self.word(self.dimensions(0)[2]) in ARRANGEMENT_NOUNS:  # type: ignore[index]
             k = 0
-        elif not (self.word().isalpha() and (self._bare_noun_ok() or _adjective(word))):
+        elif not (self.word().replace(" ", "").isalpha() and (self._bare_noun_ok() or _adjective(word))):
             return False
         np.bare = k == 0 and np.count is None and not (np.definite or np.vague or np.each)
         self.i = start + k
@@ -323,7 +324,10 @@ class Chunker(Cursor):
                     and self.nounish(1)
                     and np.count is not None
                 ):
-                    np.attrs["brand"] = word
+                    if names_a_time(word):
+                        np.unknown.append(word)  # "ten Christmas baubles": a season, not a brand
+                    else:
+                        np.attrs["brand"] = word
                 elif not heads and w.looks_like_adjective(word) and self.nounish(1):
                     np.kinds.append(word)
                 else:
@@ -357,7 +361,8 @@ class Chunker(Cursor):
         """How many words from `k` ahead name what a container holds ('olive oil', 'Heinz ketchup')."""
         n = 0
         while (token := self.token(k + n)) is not None and token.text.isalpha() and _nounish(token.text) \
-                and token.pos in ("NOUN", "PROPN", "ADJ") and token.text not in ARRANGEMENT_NOUNS:  # fmt: skip
+                and (token.pos in ("NOUN", "PROPN", "ADJ") or token.tag == "VBN") \
+                and token.text not in ARRANGEMENT_NOUNS:  # fmt: skip  # "baked beans", "chopped nuts"
             n += 1
         while n and (last := self.token(k + n - 1)) is not None and last.pos not in ("NOUN", "PROPN"):
             n -= 1

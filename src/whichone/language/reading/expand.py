@@ -1,6 +1,6 @@
 """Expand object groups into objects with coordinates (docs/scenes.md frame, metres).
 
-Each group is laid out on its own first (a row along x, a grid of rows front to back,
+Each group is laid out on its own first (`layout`: a row along x, a grid of rows front to back,
 a stack up z, a pyramid of centred layers whose objects rest on those below), then the
 groups are placed: what is on or in another group goes on top of or inside it, the
 groups standing on the table go into cells of a coarse plan (left/right/behind/in
@@ -17,42 +17,25 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from whichone.errors import ContradictionError
-from whichone.language.reading.dimensions import Size, size_of
+from whichone.language.reading.dimensions import Size
 from whichone.language.reading.groups import (
-    GroupAttribute,
-    Layer,
     ObjectGroup,
     check_groups,
-    pyramid_layers,
     repair_groups,
 )
+from whichone.language.reading.layout import _layout, _Member
 from whichone.language.reading.result import ReadScene
-from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural
+from whichone.language.reading.values import _Notes, _values, brands_as_written, drop_lone_ordinals
+from whichone.language.reading.words import plural
 from whichone.scene import AttributeValue, Scene, SceneObject
 
 TABLE_Y = 0.40
 """Metres from the near edge to the middle of the part of the table in use."""
 GROUP_GAP = 0.05
-MIN_SPACING = 0.04
-"""Centres in a row are at least this far apart, well beyond the 2 cm level tolerance."""
-PYRAMID_STEP = 0.75
-"""Height gained per pyramid layer, as a share of an object's height (round things nest)."""
 
-ORDER_WORDS = {
-    "row": "from left to right", "column": "from front to back", "grid": "front row first, left to right",
-    "stack": "from bottom to top", "pile": "from bottom to top", "pyramid": "bottom layer first",
-    "scattered": "in the order given", "single": "",
-}  # fmt: skip
 _DIRECTIONS = {
     "right_of": (1, 0), "left_of": (-1, 0), "behind": (0, 1), "in_front_of": (0, -1), "next_to": (1, 0),
 }  # fmt: skip
-
-
-@dataclass
-class _Member:
-    local: tuple[float, float, float]
-    below: tuple[int, ...]
-    size: Size
 
 
 @dataclass
@@ -70,18 +53,6 @@ class _Placed:
     @property
     def top(self) -> float:
         return self.position[2] + self.size.height / 2
-
-
-@dataclass
-class _Notes:
-    unread: list[str] = field(default_factory=list)
-    assumptions: list[str] = field(default_factory=list)
-    features: set[str] = field(default_factory=set)
-
-    def assume(self, text: str, *features: str) -> None:
-        if text not in self.assumptions:
-            self.assumptions.append(text)
-        self.features.update(features)
 
 
 def expand(
@@ -119,6 +90,7 @@ def expand(
         )
         for p in placed
     )
+    objects = brands_as_written(drop_lone_ordinals(objects), description)
     scene = Scene(name=name, description=description, objects=objects)
     return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features))
 
@@ -132,162 +104,6 @@ def _group_phrase(groups: Sequence[ObjectGroup], group_id: str) -> str:
         if group.id == group_id:
             return f"{group.count} {group.category if group.count == 1 else plural(group.category)}"
     return group_id
-
-
-# --- one group on its own -------------------------------------------------------------------
-
-
-def _layout(group: ObjectGroup, notes: _Notes) -> list[_Member]:
-    size = size_of(group.category)
-    n = group.count
-    kind = group.arrangement
-    if kind == "pile":
-        notes.assume(f"the pile of {n} {plural(group.category)} is read as a stack, one on top of another")
-    if kind in ("stack", "pile"):
-        return [_Member((0.0, 0.0, size.height * (k + 0.5)), (k - 1,) if k else (), size) for k in range(n)]
-    if kind == "pyramid":
-        return _pyramid(group, size, notes)
-    if kind == "grid":
-        rows, columns = _grid_shape(group, notes)
-        return _block(rows, columns, n, size, 0.0)
-    if kind == "column":
-        step = max(size.depth * 1.25, size.depth + 0.01, MIN_SPACING)
-        return [_Member((0.0, (k - (n - 1) / 2) * step, size.height / 2), (), size) for k in range(n)]
-    if kind == "scattered" and n > 1:
-        notes.assume(
-            f"where each of the {n} scattered {plural(group.category)} lies was not said: assumed a row",
-            "axis:x",
-        )
-    return _block(1, n, n, size, 0.0)
-
-
-def _spacing(size: Size) -> tuple[float, float]:
-    return (
-        max(size.width * 1.25, size.width + 0.01, MIN_SPACING),
-        max(size.depth * 1.25, size.depth + 0.01, MIN_SPACING),
-    )
-
-
-def _block(rows: int, columns: int, n: int, size: Size, z: float) -> list[_Member]:
-    """`n` objects in rows front to back, each row left to right, centred on the origin."""
-    sx, sy = _spacing(size)
-    members = []
-    for k in range(n):
-        i, j = divmod(k, columns)
-        in_row = min(columns, n - i * columns)
-        x = (j - (in_row - 1) / 2) * sx
-        y = (i - (rows - 1) / 2) * sy
-        members.append(_Member((x, y, z + size.height / 2), (), size))
-    return members
-
-
-def _grid_shape(group: ObjectGroup, notes: _Notes) -> tuple[int, int]:
-    n = group.count
-    if group.rows and group.columns:
-        return group.rows, group.columns
-    if group.rows:
-        return group.rows, math.ceil(n / group.rows)
-    if group.columns:
-        return math.ceil(n / group.columns), group.columns
-    rows = max(1, math.isqrt(n))
-    while n % rows:
-        rows -= 1
-    notes.assume(f"the grid of {n} {plural(group.category)} has no rows or columns given: assumed "
-                 f"{rows} rows of {n // rows}", "axis:x", "axis:y")  # fmt: skip
-    return rows, n // rows
-
-
-def _pyramid_shape(group: ObjectGroup, notes: _Notes) -> list[Layer] | None:
-    if group.layers:
-        return list(group.layers)
-    if group.rows and group.columns:
-        return pyramid_layers(group.rows, group.columns)
-    n = group.count
-    many = plural(group.category)
-    square = [side for side in range(2, 40) if sum(k * k for k in range(1, side + 1)) == n]
-    if square:
-        notes.assume(f"the pyramid of {n} {many} has no base given: assumed a square base of "
-                     f"{square[0]} by {square[0]}")  # fmt: skip
-        return pyramid_layers(square[0], square[0])
-    flat = [side for side in range(2, 200) if side * (side + 1) // 2 == n]
-    if flat:
-        notes.assume(f"the pyramid of {n} {many} has no base given: assumed a flat pyramid of {flat[0]} "
-                     f"at the bottom, {flat[0] - 1} on them, and so on")  # fmt: skip
-        return pyramid_layers(1, flat[0])
-    return None
-
-
-def _pyramid(group: ObjectGroup, size: Size, notes: _Notes) -> list[_Member]:
-    layers = _pyramid_shape(group, notes)
-    if layers is None:
-        notes.unread.append(
-            f"the pyramid of {group.count} {plural(group.category)}: its layers were not said and "
-            f"{group.count} is no pyramid number; laid out in a row instead"
-        )
-        return _block(1, group.count, group.count, size, 0.0)
-    sx, sy = _spacing(size)
-    members: list[_Member] = []
-    previous: list[int] = []
-    for k, layer in enumerate(layers):
-        z = k * size.height * PYRAMID_STEP
-        block = _block(layer.rows, layer.columns, layer.rows * layer.columns, size, z)
-        start = len(members)
-        for member in block:
-            x, y, _ = member.local
-            near = [
-                i
-                for i in previous
-                if abs(members[i].local[0] - x) <= sx / 2 + 1e-6
-                and abs(members[i].local[1] - y) <= sy / 2 + 1e-6
-            ]
-            if previous and not near:
-                near = [min(previous, key=lambda i: math.dist(members[i].local[:2], (x, y)))]
-            members.append(_Member(member.local, tuple(near), size))
-        previous = list(range(start, len(members)))
-    return members
-
-
-# --- attributes --------------------------------------------------------------------------------
-
-
-def _values(group: ObjectGroup, attribute: GroupAttribute, notes: _Notes) -> list[AttributeValue | None]:
-    n = group.count
-    key = attribute.name.strip().lower()
-    many = plural(group.category)
-    order = ORDER_WORDS[group.arrangement]
-    if attribute.all_different:
-        if key not in ORDINAL_KEYS:
-            notes.unread.append(f"the {n} {many} differ in {key}, but which {key}s was not said")
-            return [None] * n
-        if n > 1:
-            notes.assume(f"the {n} {many} differ in {key}, but which is which was not said: assumed "
-                         f"{key} growing {order}", f"ordinal:{key}")  # fmt: skip
-        return [k + 1 for k in range(n)]
-    texts = [v.strip().lower() for v in attribute.values]
-    if attribute.counts:
-        sequence = [t for t, c in zip(texts, attribute.counts, strict=True) for _ in range(c)]
-    elif len(texts) == 1:
-        sequence = texts * n
-    else:
-        sequence = texts
-    sequence = (sequence + [""] * n)[:n]
-    values = [_value(key, t) for t in sequence]
-    distinct = {v for v in values if v is not None}
-    if not attribute.in_order and len(distinct) > 1:
-        kind = "ordinal" if all(not isinstance(v, str) for v in distinct) else "attr"
-        shown = ", ".join(t or "?" for t in sequence)
-        notes.assume(f"which of the {n} {many} has which {key} was not said: assumed {shown} {order}".rstrip(),
-                     f"{kind}:{key}")  # fmt: skip
-    return values
-
-
-def _value(key: str, text: str) -> AttributeValue | None:
-    if not text:
-        return None
-    number = ordinal_value(key, text)
-    if number is None:
-        return text
-    return int(number) if number.is_integer() else number
 
 
 # --- placing the groups ------------------------------------------------------------------------
@@ -367,10 +183,11 @@ def _plan_roots(
 ) -> dict[int, tuple[float, float]]:
     """Cells for the groups on the table, from their relations, then cells to coordinates."""
     edges: list[tuple[int, str, int, int, int]] = []  # (a root, kind, b root, a group, b group)
+    index = {g.id: k for k, g in enumerate(groups)}
     for i, group in enumerate(groups):
         for relation in group.relations:
             if relation.kind in _DIRECTIONS:
-                t = next(k for k, g in enumerate(groups) if g.id == relation.target)
+                t = index[relation.target]
                 a, b = _root(i, support), _root(t, support)
                 if a != b:
                     edges.append((a, relation.kind, b, i, t))

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import CONTAINERS, COVERS, PARTS_OF_THINGS, Chunk, NounPhrase
-from whichone.language.reading.drafts import Book, Draft
+from whichone.language.reading.drafts import Book, Draft, Part
 from whichone.language.reading.entities import (
     Entity,
     copy_attribute,
@@ -66,7 +66,7 @@ class Predicates:
                 if target is None:
                     self.unread([chunk, target_chunk])
                 else:
-                    self.relate(subject, chunk.word, target)
+                    self.relate(subject, chunk.word, self.covered(target) if chunk.word == "in" else target)
             elif kind == "alt":
                 self.alternate(subject, chunk)
             elif kind == "start":
@@ -98,6 +98,14 @@ class Predicates:
             else:
                 self.unread([chunk])
             k += 1
+
+    def covered(self, target: Entity) -> Entity:
+        """What 'in it' means when 'it' is a lid on something: the thing the lid covers."""
+        lid = target.single
+        if lid is None or target.part is not None or (lid.category or "") not in COVERS:
+            return target
+        under = next((t for k, t in lid.relations if k == "on"), None)
+        return Entity([under]) if under is not None else target
 
     def alternate(self, subject: Entity, chunk: Chunk) -> None:
         """'Eight glasses stand in a line, alternating short and tall'."""
@@ -138,6 +146,37 @@ class Predicates:
             subject.single.different.extend(np.different)
         for draft in subject.drafts[1:]:
             draft.attrs.update(np.attrs)
+
+    def member(self, group: Draft, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'The white bowl' of two bowls: the one already said to be white, or a new part of one
+        object that is; None when the group's parts are all said and none is white."""
+        for index, part in enumerate(group.parts):
+            if part.count == 1 and all(part.attrs.get(k) == v for k, v in np.attrs.items()):
+                return self._ref(Entity([group], index))
+        if group.count is None or sum(p.count or 0 for p in group.parts) >= group.count \
+                or any(k in group.attrs for k in np.attrs):  # fmt: skip
+            return None
+        part = Part(count=1, attrs=dict(np.attrs), span=span)
+        return self._ref(Entity([group], self.book.add_part(group, part)))
+
+    def trailing_adjectives(self, chunks: list[Chunk]) -> bool:
+        """'Water jug on the left, full.', 'two tumblers in front, both empty': a clause of only
+        adjectives describes the subject of the clause before it."""
+        each = any(c.kind == "each" for c in chunks)
+        words = [c for c in chunks if c.kind not in ("each", "filler")
+                 and not (each and c.kind == "pron" and c.word in ("them", "they"))]  # "all of them orange"
+        if self.subject is None or not words or len(words) > 2 or chunks[0].kind not in ("np", "each",
+                                                                                         "filler"):
+            return False
+        if not all(c.kind == "np" and c.np is not None and is_adjectives(c.np) and c.np.attrs for c in words):
+            return False
+        subject = self.subject
+        if len(subject.drafts) > 1 and not any(c.kind == "each" for c in chunks):
+            subject = Entity(subject.drafts[-1:])  # "salt, a candle (not lit), pepper": the candle
+        for chunk in words:
+            assert chunk.np is not None  # checked above
+            self.describe(subject, chunk.np)
+        return True
 
     def nominal(self, subject: Entity, chunk: Chunk) -> bool:
         """'The bottom layer is a three by three square of nine plums'; 'X has a different size'."""
@@ -213,6 +252,8 @@ class Predicates:
                 draft.relations.append(("right_of", drafts[index - 1]))
             else:
                 draft.relations.append((kind, anchor))
+                if kind in ("in", "on") and target.part is not None and len(anchors) == 1:
+                    draft.in_part = anchor.parts[target.part]  # "in the big bowl (of two) are ..."
 
     def position(self, subject: Entity, chunk: Chunk) -> None:
         group = subject.single
@@ -256,6 +297,8 @@ class Predicates:
             if objects is not None:
                 for draft in objects.drafts:
                     draft.relations.append((kind, group))
+                    if subject.part is not None:  # "the white bowl (of two) has three apples in it"
+                        draft.in_part = group.parts[subject.part]
         if objects is None:
             self.unread(chunks[k : k + 1])
             return k + 1
@@ -274,6 +317,20 @@ class Predicates:
         self.predicate(objects, rest)
         return len(chunks)
 
+    def held_stuff(self, owner: Draft | None, np: NounPhrase, placed: bool) -> bool:
+        """'A cup with tea', 'a box with screws': a container with something not counted holds it
+        (`contents`), like 'a cup of tea'; counted or described things ('a bowl with three apples',
+        'a cup with green grapes in it') are objects, and so are plurals said to be in it."""
+        head = np.head or ""
+        if owner is None or owner.category not in CONTAINERS or not head or np.count is not None or np.each \
+                or np.vague or head in COVERS or head in PARTS_OF_THINGS or np.partitive is not None \
+                or np.attrs or (placed and np.plural):  # fmt: skip
+            return False
+        if np.definite and w.is_plural(head):
+            return False  # "with the apples": ones already said
+        owner.attrs["contents"] = " ".join([*head.split()[:-1], w.singular(head.split()[-1])])
+        return True
+
     def with_phrase(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
         """'a pot with a lid on it', 'a cup with grapes in it', 'three pots with lids'."""
         if k >= len(chunks) or chunks[k].kind != "np" or chunks[k].np is None:
@@ -286,6 +343,12 @@ class Predicates:
             w.plural(c) for c in COVERS}  # fmt: skip
         if count_each and owner is not None and np.head is not None:
             np.head, np.count = w.singular(np.head), owner.count
+        placed = k + 1 < len(chunks) and chunks[k + 1].kind == "rel" and chunks[k + 1].word == "in"
+        if self.held_stuff(owner, np, placed):
+            k += 1  # "a cup with tea (in it)": what the cup holds, not an object of its own
+            if k < len(chunks) and chunks[k].kind == "rel" and chunks[k].word == "in":
+                k += 1 + (chunks[k].target is None and k + 1 < len(chunks) and chunks[k + 1].kind == "pron")
+            return k
         saved_part_group, self.part_group = self.part_group, None
         objects = self.noun_entity(chunks[k], np)
         self.part_group = saved_part_group
@@ -302,8 +365,8 @@ class Predicates:
                 k += 1
                 target_chunk = chunks[k]
             target = self.resolve(target_chunk, exclude=objects) if target_chunk else None
-            if target is None and target_chunk is None and relation.word == "in" and owner is not None:
-                self.relate(objects, "in", Entity([owner]))  # "a box with four bolts inside"
+            if target is None and target_chunk is None and relation.word in ("in", "on") and owner is not None:
+                self.relate(objects, relation.word, Entity([owner]))  # "a box with bolts inside", "its lid on"
             elif target is None:
                 self.unread([relation])
             else:

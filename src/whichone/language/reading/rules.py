@@ -34,11 +34,15 @@ from whichone.language.reading.entities import (
     table,
 )
 from whichone.language.reading.expand import expand
+from whichone.language.reading.listing import give_listed
 from whichone.language.reading.ordinals import OrdinalFacts, read_ordinals
 from whichone.language.reading.parse import Token, parse
+from whichone.language.reading.phrasal import merge_states
 from whichone.language.reading.predicates import Predicates
 from whichone.language.reading.result import ReadScene
+from whichone.language.reading.rows import give_rows, read_rows
 from whichone.language.reading.senses import is_thing, kind_of
+from whichone.language.reading.sequences import read_sequences
 from whichone.language.reading.spelling import correct
 
 
@@ -81,9 +85,14 @@ class _Reading(Predicates):
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
-        for sentence in self.sentences:
-            facts = read_ordinals(sentence)
-            chunks = chunk_sentence([t for i, t in enumerate(sentence) if i not in facts.used])
+        for said in self.sentences:
+            sentence = merge_states(said)
+            facts = read_ordinals(sentence, self.text)
+            lines = read_rows(sentence, facts.used)
+            listed = read_sequences(sentence, facts.used | lines.used)
+            used = facts.used | lines.used | listed.used
+            refs_before = len(self.refs)
+            chunks = chunk_sentence([t for i, t in enumerate(sentence) if i not in used])
             self.part_group = None
             self.direction = None
             self.subject = None
@@ -95,6 +104,10 @@ class _Reading(Predicates):
                 self.clause(clause)
             if not facts.empty:
                 self.ordinals(facts, sentence)
+            if lines.lines:
+                give_rows(lines, self.book)
+            if not listed.empty:
+                give_listed(listed, self.listing_candidates(refs_before), self.book)
 
     def colon_group(self) -> Draft | None:
         """The group whose members a colon lists: the subject's, else the one in focus ('... on the
@@ -114,11 +127,18 @@ class _Reading(Predicates):
             self.book.unread.append(self.text[sentence[used[0]].start : sentence[used[-1]].end])
             return
         for place, said in facts.indexed.items():
-            index = group.count if place == -1 else place
+            index = group.count + 1 + place if place < 0 else place  # -1: the last
             if facts.from_right:
                 index = group.count + 1 - index
             group.indexed.setdefault(index, {}).update(said)
         group.rest_attrs.update(facts.rest)
+
+    def listing_candidates(self, refs_before: int) -> list[Draft]:
+        """Who a sentence's listed values may be of: the groups it named, latest first, then the focus."""
+        named = [e.single for e in reversed(self.refs[refs_before:]) if e.single is not None]
+        focus = self.focus()
+        earlier = [e.single for e in reversed(self.refs[:refs_before]) if e.single is not None][:1]
+        return list(dict.fromkeys([*named, *([focus] if focus is not None else []), *earlier]))
 
     def unread(self, chunks: list[Chunk]) -> None:
         """Report the text of chunks no rule used, one phrase per contiguous run."""
@@ -140,6 +160,8 @@ class _Reading(Predicates):
         if not chunks:
             return
         first = chunks[0]
+        if self.trailing_adjectives(chunks):
+            return
         if first.kind in ("with", "alt", "start", "arr") and self.subject is not None:
             self.predicate(self.subject, chunks)
         elif first.kind == "rel" and (first.target is not None or len(chunks) > 1):
@@ -315,6 +337,10 @@ class _Reading(Predicates):
                 return TABLE
             found = self.find(np.head or "")
             if found is not None:
+                if np.attrs and not np.plural and not np.each and (found.count or 0) > 1:
+                    member = self.member(found, np, span)  # "two bowls ... the white bowl"
+                    if member is not None:
+                        return member
                 if np.attrs:
                     found.attrs.update(np.attrs)
                 return self._ref(Entity([found]))

@@ -1,0 +1,143 @@
+"""States said in several words ("half full", "face down", "switched on", "not lit"), read
+as one adjective before the chunker sees the sentence.
+
+`_data/state_phrases.txt` lists the phrases and the state each gives; "not" before a state
+with an opposite (`_data/antonyms.txt`: lit, unlit) gives the opposite. The merged token
+spans the words it replaces, so messages still quote the description.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+from functools import cache
+
+from whichone.language.reading import words as w
+from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import wordnet
+from whichone.language.reading.wordlists import lines, pairs, words
+
+
+@cache
+def state_phrases() -> dict[tuple[str, ...], str]:
+    """Phrase words -> the state they say, longest first."""
+    out: dict[tuple[str, ...], str] = {}
+    for line in lines("state_phrases"):
+        phrase, _, value = line.partition("=")
+        out[tuple(phrase.split())] = " ".join(value.split())
+    return dict(sorted(out.items(), key=lambda item: -len(item[0])))
+
+
+@cache
+def _by_first() -> dict[str, list[tuple[tuple[str, ...], str]]]:
+    out: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+    for phrase, value in state_phrases().items():
+        out.setdefault(phrase[0], []).append((phrase, value))
+    return out
+
+
+@cache
+def state_values() -> dict[str, str]:
+    """A state phrase as written ('switched on') -> the state it says ('on'), for `words.attribute_of`."""
+    return {" ".join(phrase): value for phrase, value in state_phrases().items()}
+
+
+def _match(tokens: list[Token], k: int) -> tuple[int, str] | None:
+    """(words used, state) of a state phrase at `k`, or None."""
+    for phrase, value in _by_first().get(tokens[k].text, ()):
+        if tuple(t.text for t in tokens[k : k + len(phrase)]) == phrase:
+            return len(phrase), value
+    if tokens[k].text == "not" and k + 1 < len(tokens):
+        following = tokens[k + 1].text
+        opposite = pairs("antonyms").get(following)
+        attribute = w.attribute_of(following)
+        if opposite is not None and attribute is not None and attribute[0] == "state" \
+                and (k == 0 or tokens[k - 1].text not in ("is", "are", "was", "were")):  # fmt: skip
+            return 2, opposite  # "candle (not lit)"; "... are not" is the ordinal rule's
+    return None
+
+
+def _material_after(tokens: list[Token], k: int) -> tuple[int, str] | None:
+    """'cups from paper', 'a plank of wood', 'a bowl made of glass': (words used, material) after
+    the noun at `k`; not for portions ('a sheet of paper' is paper) or before a noun ('of glass jars')."""
+    noun = tokens[k]
+    if noun.pos not in ("NOUN", "PROPN") or noun.text in words("portions") or w.attribute_of(noun.text):
+        return None
+    j = k + 1
+    if j < len(tokens) and tokens[j].text == "made":
+        j += 1
+    if j + 1 >= len(tokens) or tokens[j].text not in ("of", "from"):
+        return None
+    attribute = w.attribute_of(tokens[j + 1].text)
+    following = tokens[j + 2] if j + 2 < len(tokens) else None
+    if attribute is None or attribute[0] != "material" or (following is not None and following.pos == "NOUN"):
+        return None
+    return j + 2 - k - 1, tokens[j + 1].text
+
+
+@cache
+def made_of(material: str, head: str) -> bool:
+    """Whether WordNet's '<material> <head>' is a <head> made of that material ('paper cup':
+    'a disposable cup made of paper'), so that the material is an attribute of a <head>;
+    not so 'paper clip' ('a wire or plastic clip for holding sheets of paper'), nor 'paper
+    plate' ('made of cardboard': the compound names a kind, not its material)."""
+    net = wordnet()
+    senses = net.senses(f"{material} {head}") if net is not None else ()
+    if not senses:
+        return False
+    gloss = net.definition(senses[0].name) if net is not None else ""
+    one = re.escape(w.singular(head))
+    said = re.search(rf"\b{one} (?:made|built) (?:of|from) ([^;,]*)", gloss)
+    stem = material[:4]  # "wicker" in "wickerwork", "wooden" and "wood"
+    return said is not None and stem in said.group(1)
+
+
+def merge_states(tokens: list[Token]) -> list[Token]:
+    """`tokens` with each state phrase as one adjective token, and a material said after its
+    noun ('cups from paper') as an adjective before it."""
+    tokens = _materials_first(tokens)
+    out: list[Token] = []
+    moved: dict[int, int] = {}
+    k = 0
+    while k < len(tokens):
+        found = _match(tokens, k)
+        if found is None:
+            moved[k] = len(out)
+            out.append(tokens[k])
+            k += 1
+            continue
+        n, value = found
+        text = " ".join(t.text for t in tokens[k : k + n]) if value in state_values().values() else value
+        for j in range(k, k + n):
+            moved[j] = len(out)
+        first, last = tokens[k], tokens[k + n - 1]
+        out.append(replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod"))
+        k += n
+    if len(out) == len(tokens):
+        return tokens
+    return [replace(t, head=moved.get(t.head, -1)) for t in out]
+
+
+def _materials_first(tokens: list[Token]) -> list[Token]:
+    out: list[Token] = []
+    moved: dict[int, int] = {}
+    k = 0
+    while k < len(tokens):
+        found = _material_after(tokens, k)
+        if found is None:
+            moved[k] = len(out)
+            out.append(tokens[k])
+            k += 1
+            continue
+        used, material = found
+        noun = tokens[k]
+        adjective = replace(noun, text=material, end=noun.start, pos="ADJ", tag="JJ", lemma=material,
+                            dep="amod")
+        out.append(adjective)
+        for j in range(k, k + 1 + used):
+            moved[j] = len(out)
+        out.append(noun)
+        k += 1 + used
+    if len(out) == len(tokens):
+        return tokens
+    return [replace(t, head=moved.get(t.head, -1)) for t in out]

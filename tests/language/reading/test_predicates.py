@@ -1,0 +1,178 @@
+"""Predicate rules (`predicates`, `phrasal`, `ordinals`): adjectives after the thing they
+describe, states said in several words, and values given by place in the order."""
+
+from __future__ import annotations
+
+import pytest
+
+from whichone.language.reading import ReadScene, make_reader
+from whichone.language.wordnet import wordnet_installed
+from whichone.scene import SceneObject
+
+needs_wordnet = pytest.mark.skipif(not wordnet_installed(), reason="WordNet (wordnet-base) is not installed")
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+def along(reading: ReadScene, category: str) -> list[SceneObject]:
+    return sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: o.position[0])
+
+
+def states(reading: ReadScene, category: str, key: str = "state") -> list[object]:
+    return [o.attributes.get(key) for o in along(reading, category)]
+
+
+def test_a_clause_of_only_adjectives_describes_the_thing_before_it() -> None:
+    reading = read("A teapot at the back, empty. Two saucers in front of it, both dirty.")
+    assert states(reading, "teapot") == ["empty"]
+    assert states(reading, "saucer") == ["dirty", "dirty"]
+    assert not reading.unread
+
+
+def test_all_of_them_with_an_adjective_describes_the_group() -> None:
+    reading = read("Four pegs on the line, all of them yellow.")
+    assert states(reading, "peg", "color") == ["yellow"] * 4
+
+
+def test_a_trailing_adjective_after_a_list_is_said_of_its_last_item() -> None:
+    reading = read("On the shelf: a vase, a jar (not lit), a clock.")
+    assert states(reading, "vase") == [None]
+    assert states(reading, "clock") == [None]
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "state"),
+    [
+        ("A carafe stands on the left, half full.", "carafe", "half full"),
+        ("A bottle of ink, nearly empty.", "bottle", "nearly empty"),
+        ("Four tiles lie face down in a row.", "tile", "face down"),
+        ("A torch lies on the right and it is switched on.", "torch", "on"),
+        ("A lantern (not lit) stands at the back.", "lantern", "unlit"),
+    ],
+)
+def test_states_said_in_several_words_are_one_state(text: str, category: str, state: str) -> None:
+    reading = read(text)
+    assert set(states(reading, category)) == {state}
+
+
+def test_a_lid_on_a_pot_stays_an_object() -> None:
+    reading = read("A pot with a lid on it.")
+    assert sorted(o.category for o in reading.scene.objects) == ["lid", "pot"]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Six jars in a row; the first three are red, the rest green.",
+         ["red", "red", "red", "green", "green", "green"]),
+        ("Four jars in a row; the last two are red, the others are green.", ["green", "green", "red", "red"]),
+        ("Four jars in a row. All of them are green except the third, which is red.",
+         ["green", "green", "red", "green"]),
+        ("Four jars in a row, all green except the first one from the right, which is red.",
+         ["green", "green", "green", "red"]),
+        ("Three jars in a line. #1 and #3 red, #2 green.", ["red", "green", "red"]),
+    ],
+)  # fmt: skip
+def test_values_by_place_in_the_order(text: str, expected: list[str]) -> None:
+    reading = read(text)
+    assert states(reading, "jar", "color") == expected
+    assert not reading.unread
+
+
+def test_an_ordinal_noun_predicate_names_one_object() -> None:
+    reading = read("Five chisels lie in a line. The fourth chisel in the line is blunt.")
+    assert states(reading, "chisel") == [None, None, None, "blunt", None]
+
+
+def test_an_ordinal_before_an_adjective_and_a_noun_is_not_a_predicate() -> None:
+    reading = read("Three cups in a row. The second red cup is chipped.")
+    assert "color" not in {k for o in reading.scene.objects for k in o.attributes}
+
+
+def test_the_x_with_an_attribute_is_one_of_a_plural_group() -> None:
+    reading = read("Two boxes on the desk. The red box on the left has two pens in it. The blue box is empty.")
+    boxes = along(reading, "box")
+    assert [(b.attributes.get("color"), b.attributes.get("state")) for b in boxes] == [
+        ("red", None), ("blue", "empty")]
+    assert {o.inside for o in reading.scene.objects if o.category == "pen"} == {boxes[0].id}
+
+
+@pytest.mark.parametrize(
+    ("text", "brand"),
+    [
+        ("A Tip-Ex pen lies on the desk.", "tip-ex"),
+        ("A jar of Hellmann's mayonnaise stands on the shelf.", "hellmann's"),
+        ("A bottle of Marks & Spencer water.", "marks & spencer"),
+    ],
+)
+def test_a_brand_is_spelt_as_written(text: str, brand: str) -> None:
+    reading = read(text)
+    assert {o.attributes.get("brand") for o in reading.scene.objects} == {brand}
+
+
+def test_a_season_before_a_noun_is_not_a_brand() -> None:
+    reading = read("Three Christmas candles lie in a row.")
+    assert all("brand" not in o.attributes for o in reading.scene.objects)
+    assert [o.category for o in reading.scene.objects] == ["candle"] * 3
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "material"),
+    [
+        ("Three bowls from glass stand in a row.", "bowl", "glass"),
+        ("A beam of wood lies on the bench.", "beam", "wood"),
+        ("A jug made of steel stands on the left.", "jug", "steel"),
+    ],
+)
+def test_a_material_after_its_noun_is_the_nouns_material(text: str, category: str, material: str) -> None:
+    reading = read(text)
+    assert {o.category for o in reading.scene.objects} == {category}
+    assert {o.attributes.get("material") for o in reading.scene.objects} == {material}
+
+
+@needs_wordnet
+def test_a_compound_that_is_made_of_its_material_is_the_thing_with_that_material() -> None:
+    reading = read("A wicker basket, a paper bag and a box of paper clips.")
+    kinds = {(o.category, o.attributes.get("material")) for o in reading.scene.objects}
+    assert ("basket", "wicker") in kinds and ("bag", "paper") in kinds
+    assert any(o.attributes.get("contents") == "paper clip" for o in reading.scene.objects)
+
+
+def test_a_container_with_something_uncounted_holds_it() -> None:
+    reading = read("A mug with cocoa stands on the left. A tin with nails, and a bowl with two pears in it.")
+    kinds = {o.category: o.attributes.get("contents") for o in reading.scene.objects}
+    assert kinds["mug"] == "cocoa" and kinds["tin"] == "nail"
+    assert sorted(o.category for o in reading.scene.objects) == ["bowl", "mug", "pear", "pear", "tin"]
+
+
+def test_described_or_placed_things_with_a_container_are_objects() -> None:
+    reading = read("A jar with red beads in it.")
+    jar = next(o for o in reading.scene.objects if o.category == "jar")
+    assert "contents" not in jar.attributes
+    assert [o.attributes.get("color") for o in reading.scene.objects if o.inside == jar.id] == ["red"]
+
+
+def test_a_participle_is_part_of_what_a_container_holds() -> None:
+    reading = read("Two jars of pickled onions stand side by side.")
+    assert {o.attributes.get("contents") for o in reading.scene.objects} == {"pickled onion"}
+
+
+def test_lying_flat_is_how_a_thing_lies_not_its_shape() -> None:
+    reading = read("A ruler is lying flat on the bench. A notebook with the lid shut.")
+    assert all(o.attributes.get("shape") is None for o in reading.scene.objects)
+
+
+def test_a_makers_possessive_splits_brand_and_product() -> None:
+    reading = read("A box of Jacob's Cream Crackers stands on the shelf.")
+    box = reading.scene.objects[0]
+    assert (box.attributes.get("brand"), box.attributes.get("contents")) == ("jacob's", "cream crackers")
+
+
+def test_a_lid_on_with_no_target_is_on_its_owner_and_in_it_means_under_the_lid() -> None:
+    reading = read("A crate with its lid on, and three jars inside it.")
+    by_category = {o.category: o for o in reading.scene.objects}
+    crate, lid = by_category["crate"], by_category["lid"]
+    assert lid.rests_on == (crate.id,)
+    assert {o.inside for o in reading.scene.objects if o.category == "jar"} == {crate.id}
