@@ -132,7 +132,7 @@ def _reason(
     outcomes: list[Outcome], candidates: tuple[str, ...], unresolved: tuple[str, ...], doubts: list[str]
 ) -> str:
     if candidates:
-        parts = ["; or ".join(step for step in ("; ".join(out.steps) for out in outcomes if out.ids) if step)]
+        parts = ["; or ".join(_said(out) for out in outcomes if out.ids)]
     else:
         why = [out.empty_reason for out in outcomes if out.empty_reason]
         parts = ["nothing fits" + (": " + "; ".join(dict.fromkeys(why)) if why else "")]
@@ -140,6 +140,16 @@ def _reason(
         parts.append("could not interpret " + ", ".join(repr(u) for u in unresolved))
     parts.extend(doubts)
     return "; ".join(p for p in parts if p)
+
+
+def _said(out: Outcome) -> str:
+    """What one alternative kept and why; kept only unjudged, the doubt says why."""
+    if out.steps:
+        return "; ".join(out.steps)
+    doubts = list(dict.fromkeys(out.unsure[i] for i in out.ids if i in out.unsure))
+    if doubts:
+        return f"kept {', '.join(out.ids)} as unsure: " + "; ".join(doubts)
+    return f"kept {', '.join(out.ids)}"
 
 
 def make_grounder(

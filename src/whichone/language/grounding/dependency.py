@@ -74,5 +74,34 @@ def asks_for_a_thing(words: tuple[Word, ...]) -> bool:
     return any(words[r].lemma in ASKING_VERBS and _children(words, r, "dobj") for r in roots)
 
 
+def acting_on_speaker(words: tuple[Word, ...]) -> frozenset[str]:
+    """Subjects (text and lemma) of a root verb whose object is the speaker ('the mosquitoes
+    are eating me alive', 'this glare is killing me')."""
+    out: set[str] = set()
+    for i, word in enumerate(words):
+        if word.dep == "ROOT" and any(o.text in SPEAKER for o in _children(words, i, "dobj")):
+            for subject in _children(words, i, "nsubj"):
+                out.update((subject.text, subject.lemma))
+    return frozenset(out)
+
+
+NOUN_MODIFIERS = frozenset(("compound", "amod"))
+
+
+def noun_modifiers(words: tuple[Word, ...]) -> tuple[tuple[str, str], ...]:
+    """(modifier, noun) for each word that modifies a noun after it ('hot' in 'a hot cup')
+    or an indefinite pronoun before it ('sticky' in 'something sticky')."""
+    out: list[tuple[str, str]] = []
+    for i, word in enumerate(words):
+        if word.dep in NOUN_MODIFIERS and word.head != i:
+            head = words[word.head]
+            if word.head > i or head.lemma in INDEFINITES:
+                out.append((word.text, head.lemma))
+    return tuple(out)
+
+
+INDEFINITES = frozenset(("something", "anything", "thing", "stuff", "one"))
+
+
 def lemmas(words: tuple[Word, ...]) -> list[str]:
     return [w.lemma for w in words]

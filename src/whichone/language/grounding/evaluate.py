@@ -14,7 +14,13 @@ from dataclasses import dataclass, field
 
 from whichone.features.colors import basic_color
 from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
-from whichone.language.grounding.concepts import CONCEPTS, PACKAGE_HEADS, Concept
+from whichone.language.grounding.concepts import (
+    ADJECTIVE_CONCEPTS,
+    CONCEPTS,
+    CONTENT_KEYS,
+    PACKAGE_HEADS,
+    Concept,
+)
 from whichone.language.grounding.knowledge import Knowledge, key_forms
 from whichone.language.grounding.query import (
     RELATIVE_KINDS,
@@ -265,7 +271,11 @@ class Evaluator:
         objs = self.objects(out.ids)
         wanted = value_key(mod.value)
         matches = [o.id for o in objs if wanted in {value_key(v) for v in o.categorical().values()}
-                   or any(value_key(v).endswith(f" {wanted}") for v in o.categorical().values())]
+                   or any(value_key(v).endswith(f" {wanted}") for v in o.categorical().values())
+                   or any(value_key(v).startswith(f"{wanted} ") for k, v in o.categorical().items()
+                          if k.lower() in CONTENT_KEYS)]  # 'lemon' fits 'contents: lemon slices'
+        if not mod.negated and matches and mod.said in ADJECTIVE_CONCEPTS:
+            matches = self._unmarked(mod, objs, matches, out)
         # 'water' also fits 'contents: sparkling water', 'red' fits 'dark red'.
         if not matches and mod.kind == "color":
             base = basic_color(wanted)
@@ -287,6 +297,23 @@ class Evaluator:
             return
         out.keep([], lambda i: f"it is not {mod.said}")
         out.empty_reason = f"no {noun} here is {mod.said}"
+
+    def _unmarked(self, mod: ValueMod, objs: list[SceneObject], matches: list[str], out: Outcome) -> list[str]:
+        """'a cold drink' where the scene marks some things `temperature: cold`: an object
+        without that attribute is not thereby not cold; what knowledge says of it decides
+        (a milkshake is cold), and where it cannot say, the object stays, unsure."""
+        wanted = value_key(mod.value)
+        keys = {k for o in objs if o.id in matches
+                for k, v in o.categorical().items() if value_key(v) == wanted}
+        concept, positive = (mod.said, True) if mod.said in CONCEPTS else ADJECTIVE_CONCEPTS[mod.said]
+        kept = list(matches)
+        for obj in objs:
+            if obj.id in matches or not keys or any(k in obj.attributes for k in keys):
+                continue
+            verdict = self.knowledge.in_concept(obj, CONCEPTS[concept], self.scene)
+            if verdict.value is positive:
+                kept.append(obj.id)  # unknown ones stay out: the scene marks the ones that are
+        return [o.id for o in objs if o.id in set(kept)]
 
     def concept_filter(self, ids: list[str], name: str, negated: bool, out: Outcome) -> list[str]:
         concept = CONCEPTS[name]
@@ -325,11 +352,15 @@ class Evaluator:
         return bool(self.knowledge.words_of(self.scene.get(object_id), self.scene).values & concept.markers)
 
     def relation_filter(self, mod: RelationMod, out: Outcome, noun: str) -> None:
+        if mod.other:  # 'the board underneath the other one': the others of the same kind
+            self.other_filter(mod, out)
+            return
         ref = self.phrase(mod.ref)
         out.unresolved.extend(ref.unresolved)
         out.doubts.extend(ref.doubts)
-        refs = self.objects(ref.ids)
-        ref_ids = set(ref.ids)
+        sure = [i for i in ref.ids if i not in ref.unsure] or ref.ids  # the ones known to be what is named
+        refs = self.objects(sure)
+        ref_ids = set(sure)
         tol = DEFAULT_TOLERANCE
         keep: list[str] = []
         if mod.relation == "is":
@@ -357,6 +388,17 @@ class Evaluator:
             noun = noun or "object"
             there = f"there is no {ref_said}" if not ref.ids else f"no {noun} is {mod.said}"
             out.empty_reason = there if not mod.negated else f"every {noun} is {mod.said}"
+
+    def other_filter(self, mod: RelationMod, out: Outcome) -> None:
+        """Each candidate against the other candidates ('the cup on the other one')."""
+        kin = self.objects(out.ids)
+        keep = [o.id for o in kin if self.related(o, mod, [r for r in kin if r.id != o.id])]
+        if mod.negated:
+            keep = [i for i in out.ids if i not in set(keep)]
+        out.keep(keep, lambda i: f"it is {'' if mod.negated else 'not '}{mod.said}")
+        out.steps.append(f"{'not ' if mod.negated else ''}{mod.said}: {self.listing(keep)}")
+        if not keep:
+            out.empty_reason = f"none is {mod.said}"
 
     def related(self, obj: SceneObject, mod: RelationMod, refs: list[SceneObject]) -> bool:
         tol = DEFAULT_TOLERANCE

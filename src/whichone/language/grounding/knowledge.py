@@ -38,6 +38,11 @@ SEALED = frozenset(
      "pack", "package", "tube", "sachet")
 )
 """Packages perception cannot see into: with no contents given, what they hold is unknown."""
+HOLDERS = frozenset(
+    ("shaker", "cellar", "mill", "grinder", "dispenser", "dish", "holder", "caddy", "rack", "stand", "boat",
+     "bucket", "cruet", "canister", "crock")
+)
+"""Heads of a category that hold what its first words name: 'pass the salt' means the salt shaker."""
 
 
 
@@ -165,13 +170,15 @@ class Knowledge:
         parts = category.split()
         own, contents, packages = [category], [], []
         holds_objects = scene is not None and bool(scene.contents(obj.id))
-        if " of " in f" {category} ":
+        if self.household.knows(category) and len(parts) > 1:
+            pass  # 'cold pack', 'ice bucket', 'egg carton': a thing of its own, not a package of 'cold'
+        elif " of " in f" {category} ":
             before, _, after = category.partition(" of ")
             if before.split() and before.split()[-1] in PACKAGE_HEADS:
                 packages.append(before)
                 if not holds_objects:
                     contents.append(after)
-        elif len(parts) > 1 and parts[-1] in PACKAGE_HEADS:
+        elif len(parts) > 1 and parts[-1] in PACKAGE_HEADS | HOLDERS:
             packages.append(parts[-1])
             if not holds_objects:
                 contents.append(" ".join(parts[:-1]))
@@ -203,10 +210,17 @@ class Knowledge:
                    *(named.compounds if contents else ())]
         found: list[str] = []
         for phrase in phrases:
-            for key in (phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))):
-                if self.household.knows(key) and key not in found:
-                    found.append(key)
-                    break
+            brand = phrase in named.names
+            keys = [phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))]
+            heads = [] if brand else [k for k in _head_keys(phrase) if self.household.knows(k)]
+            mods = [k for k in _modifier_keys(phrase) if self.household.knows(k)]
+            more = [*heads[:1], *mods] if heads else []
+            for key in keys + more:  # 'melatonin gummies': gummies, and melatonin, both known
+                if self.household.knows(key):
+                    if key not in found:
+                        found.append(key)
+                    if key in keys:
+                        break
         return found
 
     def household_kind(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> bool:
@@ -268,7 +282,9 @@ class Knowledge:
         if keys & non_members:
             return Verdict(False, "words")
         loaded = self.wordnet
-        sense = None if isinstance(loaded, WordNetMissing) else domain_sense(loaded, phrase)
+        sense = None if isinstance(loaded, WordNetMissing) else (
+            domain_sense(loaded, phrase) or head_sense(loaded, phrase)
+        )
         if sense is None or isinstance(loaded, WordNetMissing):
             # A word the lists file under other concepts only ('box cutter' is not food).
             closed = concept.closed_list and keys & _KNOWN_WORDS
@@ -314,6 +330,10 @@ class Knowledge:
         for verdict in verdicts:
             if verdict.value:
                 return verdict
+        if concept.through_contents and named.contents:
+            # A bowl of cashews is as salty as cashews: the bowl says nothing against it.
+            held = [self.phrase_in(p, concept) for p in named.contents]
+            return held[0] if held and all(v.value is False for v in held) else Verdict.unknown()
         decided = [v for v in verdicts if v.value is not None]
         return decided[0] if decided else Verdict.unknown()
 
@@ -338,7 +358,8 @@ class Knowledge:
 
     def _known_to_household(self, obj: SceneObject, scene: Scene | None) -> bool:
         """Whether the household file knows what `obj` is: what it holds, else the object itself."""
-        inner = self.inner(obj, scene)
+        named = self.words_of(obj, scene)
+        inner = list(named.contents) or self.inner(obj, scene)
         if inner:
             return all(self.household_names(_named(p), None) for p in inner)
         return bool(self.household_names(obj, scene, contents=False))
@@ -353,22 +374,25 @@ class Knowledge:
         named = self.words_of(obj, scene)
         wanted_keys = key_forms(noun)
 
-        def judge(phrase: str, depth: int = 0) -> Verdict:
+        def judge(phrase: str, depth: int = 0, backoff: bool = True) -> Verdict:
             if len(phrase.split()) > 1 and key_forms(phrase.split()[-1]) & wanted_keys:
                 return Verdict(True, "words")  # 'acrylic paint' is a paint
-            sense = domain_sense(loaded, phrase)
+            sense = domain_sense(loaded, phrase) or (head_sense(loaded, phrase) if backoff else None)
             if sense is None:  # a brand WordNet lacks: judge what the household file says it is
                 parents = self.household.kinds(phrase.replace("-", " "))[1:2] if depth < 3 else ()
                 return judge(parents[0], depth + 1) if parents else Verdict.unknown()
             return Verdict(bool(loaded.closure(sense.name) & wanted), "wordnet")
 
         own = [judge(p) for p in named.own]
-        inner = [judge(p) for p in self.inner(obj, scene)]
-        names = [judge(p) for p in named.names]
+        inner = [judge(p, backoff=p in named.contents) for p in self.inner(obj, scene)]
+        names = [judge(p, backoff=False) for p in named.names]  # a brand is no compound
         for verdict in (*own, *inner, *names):
             if verdict.value:
                 return verdict
-        if inner:  # a bottle of something: what it holds decides, and all of it must say no
+        held = [judge(p) for p in named.contents]
+        if held:  # a bottle of something: what it holds decides (a brand it does not know, never)
+            return held[0] if all(v.value is False for v in held) else Verdict.unknown()
+        if inner:
             return inner[0] if all(v.value is False for v in inner) else Verdict.unknown()
         decided = [v for v in own if v.value is not None]
         return decided[0] if decided else Verdict.unknown()
@@ -379,9 +403,35 @@ def _named(phrase: str) -> SceneObject:
     return SceneObject("_", phrase, (0.0, 0.0, 0.0))
 
 
+def _head_keys(phrase: str) -> list[str]:
+    """A compound's head word in its forms ('baby carrots' -> carrots, carrot): a kind of
+    the head, unless the compound itself is known (which the caller tries first)."""
+    parts = phrase.lower().replace("-", " ").split()
+    return sorted(word_forms(parts[-1])) if len(parts) > 1 else []
+
+
+def _modifier_keys(phrase: str) -> list[str]:
+    """A compound's first words, which often name what it holds ('melatonin gummies')."""
+    parts = phrase.lower().replace("-", " ").split()
+    return [" ".join(parts[:-1])] if len(parts) > 1 else []
+
+
+def head_sense(wordnet: WordNet, phrase: str) -> Sense | None:
+    """For a compound WordNet lacks ('wall anchors', 'chili flakes'), its head's sense, when
+    that is an artifact or food: a modifier narrows a thing, it does not change what it is.
+    Living senses are not taken ('gummy worms' are no worms)."""
+    parts = phrase.lower().replace("-", " ").split()
+    if len(parts) < 2 or wordnet.knows(phrase):
+        return None
+    for sense in wordnet.senses(parts[-1]):
+        if sense.lexname in DOMAIN_LEXNAMES:
+            return sense
+    return None
+
+
 def domain_sense(wordnet: WordNet, phrase: str) -> Sense | None:
     """The first artifact/food/object/substance sense of `phrase`, else its first plant/animal one."""
-    senses = wordnet.senses(phrase)
+    senses = wordnet.senses(phrase) or (wordnet.senses(phrase.replace("-", " ")) if "-" in phrase else ())
     for group in (DOMAIN_LEXNAMES, LIVING_LEXNAMES):
         for sense in senses:
             if sense.lexname in group:

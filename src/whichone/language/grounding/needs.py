@@ -33,45 +33,81 @@ def _find(words: list[str], phrase: str) -> int:
     return -1
 
 
-def _object_need(words: list[str], need: NeedEntry) -> str | None:
+def _object_need(words: list[str], need: NeedEntry, bound: frozenset[str] = frozenset()) -> str | None:
     """'it needs to be cleaned': a need word after one of the entry's `after` words."""
     for phrase in need.words:
         at = _find(words, phrase)
-        if at > 0 and any(w in need.after for w in words[:at]):
+        if at > 0 and phrase not in bound and any(w in need.after for w in words[:at]):
             return phrase
     return None
 
 
-def _personal_need(words: list[str], need: NeedEntry) -> str | None:
+def _personal_need(words: list[str], need: NeedEntry, bound: frozenset[str] = frozenset()) -> str | None:
     """'I'm thirsty', 'my hands are sticky': a need word after a first-person word."""
     for phrase in need.words:
         at = _find(words, phrase)
-        if at > 0 and any(w in FIRST_PERSON or w in PURPOSE for w in words[:at]):
+        if at > 0 and phrase not in bound and any(w in FIRST_PERSON or w in PURPOSE for w in words[:at]):
             return phrase
     return None
 
 
-def find_need(words: list[str], text: str = "") -> tuple[NeedEntry, str] | None:
+def _done_to_speaker(words: list[str], need: NeedEntry, arcs: tuple[dependency.Word, ...] | None) -> str | None:
+    """'the mosquitoes are eating me alive': the need word is what does it to the speaker."""
+    if arcs is None:
+        return None
+    doers = dependency.acting_on_speaker(arcs)
+    return next((p for p in need.words if p in doers), None)
+
+
+def bound_words(words: list[str], text: str, knowledge: Knowledge | None) -> frozenset[str]:
+    """Words that only modify a noun, so they state no need: the first word of a compound
+    WordNet knows ('hot dog', 'sleep mask'), and by the parse a compound or adjective on a
+    noun ('a hot cup', 'something sticky')."""
+    bound: set[str] = set()
+    if knowledge is not None:
+        for i in range(len(words) - 1):
+            pair = f"{words[i]} {words[i + 1]}"
+            if knowledge.knows_compound(pair):  # 'hot dog', 'phone number'
+                bound.add(words[i])
+    arcs = dependency.parse(text) if text else None
+    if arcs is not None:
+        for word, noun in dependency.noun_modifiers(arcs):
+            if noun in dependency.INDEFINITES or (knowledge is not None and (
+                knowledge.household.knows(noun) or knowledge.household.knows(f"{word} {noun}")
+            )):
+                bound.add(word)  # 'a hot cup': a cup, not a person who is hot ('a stuffy nose' is)
+    return frozenset(bound)
+
+
+def find_need(
+    words: list[str], text: str = "", knowledge: Knowledge | None = None
+) -> tuple[NeedEntry, str] | None:
     """The need the words state, and the words that said it; the longest phrase wins
     ('nail polish' over 'nail'), an object's need ('it needs cleaning') before a person's.
-    Need words are looked for as said and, where spaCy parses, as lemmas ('squeaking')."""
+    Need words are looked for as said and, where spaCy parses, as lemmas ('squeaking');
+    a word that only modifies a noun ('a hot dog') states none."""
     arcs = dependency.parse(text) if text else None
     readings = [words] + ([dependency.lemmas(arcs)] if arcs is not None else [])
+    bound = bound_words(words, text, knowledge)
     shapes = ((_object_need, [n for n in NEEDS if n.after]),
               (_personal_need, [n for n in NEEDS if not n.after]))
     for rule, needs in shapes:
-        found = [(need, said) for need in needs for seq in readings if (said := rule(seq, need)) is not None]
+        found = [(need, said) for need in needs for seq in readings
+                 if (said := rule(seq, need, bound)) is not None]
+        if not found and rule is _personal_need:
+            found = [(need, said) for need in needs
+                     if (said := _done_to_speaker(words, need, arcs)) is not None]
         if found:
             return max(found, key=lambda pair: len(pair[1].split()))
     return None
 
 
 def need_phrases(words: list[str], head: Callable[[list[str]], Head] | None = None,
-                 text: str = "") -> tuple[NounPhrase, ...]:
+                 text: str = "", knowledge: Knowledge | None = None) -> tuple[NounPhrase, ...]:
     """What meets the need the words state (alternatives), or () when they state none.
 
     `head` turns a kind's words into a head (the parser's, so a scene category matches)."""
-    found = find_need(words, text)
+    found = find_need(words, text, knowledge)
     if found is None:
         return ()
     need, said = found
@@ -119,7 +155,7 @@ def apply_needs(
     stated = statement(said, text)
     if not stated and known:
         return phrases
-    needed = need_phrases(said, head, text)
+    needed = need_phrases(said, head, text, knowledge)
     described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
     have = {m.concept for p in described for m in p.modifiers if isinstance(m, ConceptMod)}
     if needed and all(_only_concepts(p, have) for p in needed):

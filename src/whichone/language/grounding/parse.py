@@ -14,6 +14,7 @@ from collections.abc import Collection
 from dataclasses import replace
 
 from whichone.features.colors import basic_color
+from whichone.language.grounding import clauses
 from whichone.language.grounding.concepts import (
     ADJECTIVE_CONCEPTS,
     HEAD_CONCEPTS,
@@ -22,7 +23,7 @@ from whichone.language.grounding.concepts import (
     PURPOSE_VERBS,
 )
 from whichone.language.grounding.knowledge import Knowledge, same_category
-from whichone.language.grounding.needs import apply_needs
+from whichone.language.grounding.needs import apply_needs, informative, statement
 from whichone.language.grounding.query import (
     RELATIVE_KINDS,
     ConceptMod,
@@ -56,7 +57,6 @@ from whichone.language.lexicon import (
     PATTERN_ADJECTIVES,
     POSITION_PHRASES,
     POSITION_WORDS,
-    PREPOSITIONS,
     PRONOUNS,
     RELATIVE_PRONOUNS,
     STATE_ADJECTIVES,
@@ -68,12 +68,21 @@ from whichone.language.lexicon import (
     phrase_key,
     tokens,
 )
+from whichone.language.lexicon import PREPOSITIONS as _PREPOSITIONS
+
+PREPOSITIONS: dict[str, str] = {
+    **_PREPOSITIONS, "across": "on", "on top of": "on", "inside of": "in", "up against": "near",
+    "against": "near", "beside of": "near", "next door to": "near",
+}  # fmt: skip
+"""The shared relation words, and a few more a request uses ('lying across the paint can')."""
 
 MEASURE_WORDS = frozenset(
     ("pair", "piece", "slice", "bunch", "bit", "handful", "kind", "sort", "type", "couple", "roll", "sheet",
      "stick")
 )
 _WITH_TAILS = (
+    ("to", "it"),
+    ("to", "them"),
     ("in", "it"),
     ("inside", "it"),
     ("on", "it"),
@@ -87,6 +96,25 @@ DIMENSIONS: dict[str, Axis] = {
     "layer": "z", "level": "z", "tier": "z", "shelf": "z", "row": "y", "column": "x", "side": "x", "end": "x",
 }  # fmt: skip
 """'the bottom layer', 'the front row', 'the middle column': which axis the word counts along."""
+WHERE_AUX = frozenset(("'d", "did", "is", "'s", "are", "'re", "has", "have", "'ve", "does", "do"))
+GONE_WORDS = frozenset(("go", "gone", "went", "get", "got", "put", "end", "up", "to"))
+PLACE_TRAILERS = frozenset(("there", "here", "around", "somewhere", "anywhere", "about"))
+MORE_TRAILERS = (
+    "would be nice", "would be great", "would be good", "would be lovely", "would be perfect", "would help",
+    "in here somewhere", "in here", "around here", "over there", "somewhere", "anywhere", "if you have one",
+    "if there is one", "if you can find one", "if you have any", "if there are any", "for a sec",
+    "for a second", "real quick", "when you get a chance", "when you can",
+)
+"""Words after the request that say nothing about which thing ('a cold beer would be nice')."""
+AMOUNT_WORDS = frozenset(("little", "bit", "of", "touch", "dash", "hint", "splash", "lot", "lots", "real"))
+"""'with a little sweetness', 'with a bit of a kick': how much, not what."""
+LEAD_INS_BEFORE_PREPOSITION = frozenset(
+    ("right", "just", "directly", "straight", "immediately", "over", "sitting", "lying", "standing", "resting",
+     "placed", "kept", "sat", "located", "stood", "somewhere", "way")
+)
+"""'right behind the cheese', 'over by the milk', 'sitting in the stand': the preposition says where."""
+PREDICATE_VERBS = frozenset(("is", "are", "looks", "look", "seems", "seem", "smells", "tastes", "feels"))
+POSSESSIVES = frozenset(("my", "your", "our", "his", "her", "their"))
 _MODALS = frozenset(("can", "could", "might", "may", "will", "would", "should", "to", "be", "able"))
 
 
@@ -112,12 +140,26 @@ def strip_lead_in(words: list[str]) -> list[str]:
                 out = out[1:]
         elif out[:2] in (["where", "is"], ["where", "are"], ["is", "there"], ["are", "there"]):
             out, changed = out[2:], True
-        elif out[:3] == ["do", "you", "have"]:
+        elif out[0] == "where" and len(out) > 2 and out[1] in WHERE_AUX:
+            out, changed = out[2:], True  # "where'd the haribo go", "where's my phone gone"
+            while len(out) > 1 and out[-1] in GONE_WORDS:
+                out = out[:-1]
+        elif len(out) > 3 and out[0] in {"do", "does", "did"} and out[1] in {"you", "we", "i", "they"} and (
+            out[2] in {"have", "got", "see"}
+        ):
+            out, changed = out[3:], True  # "do we have an antihistamine", "do you see a pen"
+        elif len(out) > 3 and out[0] in {"have", "has"} and out[1] in {"you", "we", "i"} and out[2] == "got":
             out, changed = out[3:], True
+        elif len(out) > 1 and out[0] in {"got", "gotta", "gonna"}:
+            out, changed = out[1:], True  # "got a coke zero?", "gotta write this down"
+        elif len(out) > 1 and out[:2] in (["you", "got"], ["we", "got"], ["any", "chance"]):
+            out, changed = out[2:], True
+        elif len(out) > 2 and out[0] in {"is", "are"} and out[-1] in PLACE_TRAILERS:
+            out, changed = out[1:-1], True  # "is my sleep mask there?"
     changed = True
     while out and changed:
         changed = False
-        for tail in TRAILERS:
+        for tail in (*TRAILERS, *MORE_TRAILERS):
             size = len(tail.split())
             if len(out) > size and out[-size:] == tail.split():
                 out, changed = out[:-size], True
@@ -140,6 +182,28 @@ class RequestParser:
         self.knowledge = knowledge
 
     def parse(self, text: str) -> Query:
+        """The request's clauses that ask for a thing are read; the rest is talk around it
+        (`clauses`). Where no clause names a thing, the whole text is read as before, so a
+        need stated in any clause ("I spilled a bit") is found."""
+        found = clauses.roles(text, statement)
+        asks = [c.text for c in found if c.role == "asks"]
+        if len(found) > 1 and asks:
+            read = [(c, self._phrases(c)) for c in asks]
+            if any(_names_something(p, self.knowledge) for _, phrases in read for p in phrases):
+                merged = tuple(p for c, phrases in read for p in apply_needs(c, phrases, self.knowledge,
+                                                                               self._noun_head))
+                return Query(text, merged)
+        said = [c.text for c in found if c.role in ("asks", "states")]
+        if len(found) > 1 and said and len(said) < len(found):
+            # 'I need to protect my eyes while I solder': the main clauses say the need.
+            main = " , ".join(said)
+            phrases = apply_needs(main, self._phrases(main), self.knowledge, self._noun_head)
+            if any(_names_something(p, self.knowledge) or p.head.kind == "noun" for p in phrases):
+                return Query(text, phrases)
+        return Query(text, apply_needs(text, self._phrases(text), self.knowledge, self._noun_head))
+
+    def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
+        """The noun phrases of one clause, split at 'or' where an alternative starts."""
         words = strip_lead_in(tokens(text))
         parts: list[list[str]] = [[]]
         for i, word in enumerate(words):
@@ -153,9 +217,7 @@ class RequestParser:
                 parts.append([])
             elif not (word == "either" and not parts[-1]):
                 parts[-1].append(word)
-        phrases = tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
-        phrases = apply_needs(text, phrases, self.knowledge, self._noun_head)
-        return Query(text, phrases)
+        return tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
 
     def _thing_at(self, words: list[str], i: int) -> bool:
         """A household thing or a scene value starts at words[i] ('ketchup or mustard')."""
@@ -172,6 +234,14 @@ class RequestParser:
 
     def noun_phrase(self, words: list[str]) -> NounPhrase:
         said = " ".join(words)
+        words = _drop_before_prepositions(words)
+        relative = _reduced_relative(words)
+        if relative is not None:  # 'the thing the teapot's sitting on'
+            head_words, relation, ref_words = relative
+            inner = self.noun_phrase(head_words)
+            ref = self.noun_phrase(ref_words)
+            mod = RelationMod(" ".join(words[len(head_words):]), relation, ref)
+            return NounPhrase(said, inner.head, (*inner.modifiers, mod), inner.unresolved)
         while (
             len(words) > 2
             and words[0] in {"one", "any", "either", "some", "each", "all", "both"}
@@ -194,6 +264,8 @@ class RequestParser:
             return False
         if word in RELATIVE_PRONOUNS or word in {"to", "for", "from"} or _longest(words, i, EXCLUSIONS):
             return True
+        if word in PREDICATE_VERBS and i > 0 and before not in DETERMINERS | COPULAS:
+            return True  # 'that mug is gross': what follows says what the thing is like
         if (
             word in PRONOUNS
             and i + 1 < len(words)
@@ -380,8 +452,9 @@ class RequestParser:
                 ref = self.noun_phrase(words[i + exclusion :])
                 mods.append(ExclusionMod(" ".join(words[i:]), ref))
                 negated, i = False, len(words)
-            elif word in RELATIVE_PRONOUNS:
-                more_mods, more_side, more = self._clause(rest, negated)
+            elif word in RELATIVE_PRONOUNS or word in PREDICATE_VERBS:
+                more_mods, more_side, more = self._clause(rest if word in RELATIVE_PRONOUNS else words[i:],
+                                                          negated)
                 mods.extend(more_mods)
                 unresolved.extend(more)
                 side = side or more_side
@@ -407,7 +480,9 @@ class RequestParser:
                     len(words),
                 )
                 mod = self._purpose(words[i:end])
-                if mod is None:
+                if mod is None and _for_whom(words[i:end]):
+                    pass  # 'a condiment for my hot dog': what it is for, not which one
+                elif mod is None:
                     unresolved.extend(words[i:end])
                 else:
                     mods.append(replace(mod, negated=negated))
@@ -500,11 +575,61 @@ class RequestParser:
                     break
             if words[:1] and words[0] in NEGATIONS:
                 words, negated = words[1:], not negated
-            nouns = [w for w in words if w not in DETERMINERS]
+            nouns = [w for w in words if w not in DETERMINERS and w not in AMOUNT_WORDS]
             if len(nouns) == 1 and nouns[0] in PROPERTY_NOUNS:
                 return ConceptMod(" ".join([*prep, *words]), PROPERTY_NOUNS[nouns[0]], negated)
+        said = " ".join([*prep, *words])
+        if "other" in words and all(w in DETERMINERS | {"other", "one", "ones"} for w in words):
+            return RelationMod(said, relation, NounPhrase("", Head("", "vague")), negated, other=True)
         ref = self.noun_phrase(words)
-        return RelationMod(" ".join([*prep, *words]), relation, ref, negated)
+        return RelationMod(said, relation, ref, negated)
+
+
+def _drop_before_prepositions(words: list[str]) -> list[str]:
+    """Drop an intensifier or a posture verb right before a preposition ('right behind')."""
+    out = [w for i, w in enumerate(words)
+           if not (w in LEAD_INS_BEFORE_PREPOSITION and i + 1 < len(words) and i > 0
+                   and _longest(words, i + 1, PREPOSITIONS) and words[i + 1] not in {"the", "a"})]
+    return out
+
+
+INVERSE_RELATIONS = {"on": "under", "in": "has", "under": "on", "inside": "has", "behind": "front-of",
+                     "beside": "near", "by": "near", "near": "near", "next to": "near"}  # fmt: skip
+"""'the thing the teapot is on' is under the teapot; 'the box the pens are in' holds them."""
+_COPULA_FORMS = frozenset(("'s", "is", "are", "'re", "was", "were"))
+
+
+def _reduced_relative(words: list[str]) -> tuple[list[str], str, list[str]] | None:
+    """'the thing the teapot's sitting on' -> (['the', 'thing'], 'under', ['the', 'teapot']): a noun,
+    then a clause without 'that' whose subject rests on, in or by it, ending in the preposition."""
+    for n in (2, 1):
+        if len(words) < 5 or " ".join(words[-n:]) not in INVERSE_RELATIONS:
+            continue
+        body = words[:-n]
+        while body and body[-1] in LEAD_INS_BEFORE_PREPOSITION | {"stored", "put", "left"}:
+            body = body[:-1]
+        if not body or body[-1] not in _COPULA_FORMS:
+            continue
+        body = body[:-1]
+        starts = [i for i in range(1, len(body)) if body[i] in DETERMINERS and body[i - 1] not in DETERMINERS]
+        if not starts:
+            continue
+        at = starts[-1]
+        return body[:at], INVERSE_RELATIONS[" ".join(words[-n:])], body[at:]
+    return None
+
+
+def _for_whom(words: list[str]) -> bool:
+    """'for my hot dog', 'for the kids', 'for my old fashioned': a purpose named by a noun
+    phrase, which says what the thing is for but leaves out none that fit the head."""
+    return len(words) > 2 and words[0] == "for" and words[1] in POSSESSIVES | {"the", "a", "an", "this", "that"}
+
+
+def _names_something(phrase: NounPhrase, knowledge: Knowledge) -> bool:
+    """Whether a clause's phrase names a thing or a value, so that clause is the request."""
+    if informative(phrase, knowledge):
+        return True
+    return phrase.head.kind != "unknown" and any(isinstance(m, ValueMod | ConceptMod) for m in phrase.modifiers)
 
 
 def singular_dimension(word: str) -> str:

@@ -82,6 +82,8 @@ class RelationMod:
     relation: str
     ref: NounPhrase
     negated: bool = False
+    other: bool = False
+    """'the other one': the reference is the other candidates of the same kind."""
 
 
 @dataclass(frozen=True)

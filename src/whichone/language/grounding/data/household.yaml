@@ -39,11 +39,20 @@ properties:
     noun: sweet
     adjectives: [sweet, sugary, sweetened]
     negatives: [unsweetened, sugar-free, diet, savory, savoury]
-    nouns: [sugar]
+    nouns: [sugar, sweetness, sweetener]
     markers: [sweet, sweetened]
     anti_markers: [unsweetened, sugar-free]
     source: general
-  salty: {consumable: true,noun: salty, adjectives: [salty, savory, savoury], nouns: [salt], source: general}
+  salty:
+    consumable: true
+    noun: salty
+    adjectives: [salty, savory, savoury, salted]
+    negatives: [unsalted]
+    nouns: [salt, saltiness]
+    markers: [salted, salty]
+    anti_markers: [unsalted]
+    source: general
+  bitter: {consumable: true, noun: bitter, adjectives: [bitter], nouns: [bitterness], source: general}
   sour: {consumable: true,noun: sour, adjectives: [sour, tart], source: general}
   spicy:
     consumable: true
@@ -85,6 +94,7 @@ properties:
     nouns: [blade, point, edge]
     wordnet_anchors: [cutting_implement.n.01, edge_tool.n.01, saw.n.02]
     source: wordnet
+  reading: {noun: things to read, one: a thing to read, source: general}
   writing: {noun: things to write with, one: a thing to write with, source: general}
   cutting: {noun: things to cut with, one: a thing to cut with, source: general}
   cleaning:
@@ -123,6 +133,9 @@ properties:
 
 needs:
   # Specific needs first: the first entry whose words appear wins.
+  - {words: [floss, flossing], kinds: [floss, floss picks], source: general}
+  - {words: [protect my eyes, my eyes, eye protection, eyes], kinds: [safety glasses, goggles, eye drops], source: general}
+  - {words: [protect my hands, my hands safe], kinds: [gloves, work gloves], source: general}
   - {words: [teeth, tooth, breath, dentist], kinds: [toothbrush, toothpaste, floss, mouthwash], source: general}
   - {words: [runny nose, sneeze, sneezing, blow my nose, stuffy, stuffed up, congested, flu], kinds: [tissue, decongestant, cold medicine], source: general}
   - {words: [headache, migraine, pain, ache, aches, hurts, sore, fever, cramps], kinds: [painkiller], source: general}
@@ -138,7 +151,8 @@ needs:
   - {words: [undo, unpick, seam], kinds: [seam ripper, scissors], source: general}
   - {words: [flat tyre, flat tire, tyre, tire, tyres, tires, pressure], kinds: [tyre gauge, pump], source: general}
   - {words: [cold, chilly, freezing, shivering, "warm up"], kinds: [blanket, sweater, hot drink, soup], source: general}
-  - {words: [hair, tangled], kinds: [comb, hairbrush, shampoo, conditioner, hair tie, hair dryer, towel], source: general}
+  - {words: [hair, tangled], kinds: [comb, hairbrush, shampoo, conditioner, hair tie, hair dryer, towel, hairspray, hair gel, hair clip, bobby pins], source: general}
+  - {words: [mosquitoes, mosquito, midges, bugs are, insects are, bug bites, mozzies], kinds: [insect repellent], source: general}
   - {words: [see, dark, power cut, blackout], kinds: [flashlight, lamp, candle], source: general}
   - {words: [squeak, squeaks, squeaking, squeaky, stuck, rusty, creaking, creaky], kinds: [lubricant], source: general, after: [keeps, keep, is, are, "'s", been, squeak]}
   - {words: [sums, math, maths, calculate, add up, arithmetic], kinds: [calculator], source: general}
@@ -152,7 +166,7 @@ needs:
   - {words: [listen, music, hear], kinds: [headphones, earbuds, speaker], source: general}
   - {words: [light the, light a, light up, lighting], kinds: [lighter, matches], source: general}
   - {words: [rub out, erase, rubbing out, rub], kinds: [eraser], source: general}
-  - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick], source: general}
+  - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick, spatula], source: general}
   - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
   - {words: [colour, color, draw, paint, sketch], want: [writing], kinds: [paintbrush, paint, crayon], source: general}
   - {words: [spread], kinds: [knife, spatula], source: general}
@@ -188,13 +202,15 @@ things:
   pop: {same: [soda], source: general}
   cola: {is: [soda, mixer], has: [caffeinated], source: general}
   diet cola: {is: [cola], lacks: [sweet], source: general}
+  coke: {is: [cola], source: general}
   lemonade: {is: [soft drink], has: [sweet, sour], source: general}
   orange soda: {is: [soda], lacks: [caffeinated], source: general}
   lemon soda: {is: [soda], lacks: [caffeinated], source: general}
-  lemon-lime soda: {is: [soda], lacks: [caffeinated], source: general}
+  lemon-lime soda: {is: [soda, mixer], lacks: [caffeinated], source: general}
+  ginger beer: {is: [soda, mixer], lacks: [caffeinated, alcoholic], source: general}
   ginger ale: {is: [soda, mixer], lacks: [caffeinated], source: general}
   root beer: {is: [soda], lacks: [alcoholic], source: general}
-  tonic water: {is: [soda, mixer], source: general}
+  tonic water: {is: [soda, mixer], has: [bitter], source: general}
   energy drink: {is: [soft drink], has: [caffeinated, carbonated, sweet], source: general}
   sports drink: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
   iced tea: {is: [tea, soft drink], has: [cold, sweet], lacks: [hot], source: general}
@@ -206,11 +222,16 @@ things:
   seltzer: {is: [water], has: [carbonated], source: general}
   juice: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
   fruit juice: {is: [juice], source: general}
-  orange juice: {is: [juice], has: [sour], source: general}
+  orange juice: {is: [juice, mixer], has: [sour], source: general}
+  lime juice: {is: [juice, mixer], has: [sour], lacks: [sweet], source: general}
+  lemon juice: {is: [juice, mixer], has: [sour], lacks: [sweet], source: general}
+  pineapple juice: {is: [juice, mixer], source: general}
+  coconut water: {is: [drink], lacks: [caffeinated, carbonated, alcoholic], source: general}
   apple juice: {is: [juice], source: general}
   grape juice: {is: [juice], source: general}
-  cranberry juice: {is: [juice], source: general}
-  tomato juice: {is: [juice], lacks: [sweet], source: general}
+  cranberry juice: {is: [juice, mixer], has: [sour], source: general}
+  tomato juice: {is: [juice, mixer], lacks: [sweet], source: general}
+  grenadine: {is: [mixer], has: [sweet], lacks: [alcoholic, caffeinated], source: general}
   smoothie: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
   milk: {is: [drink], lacks: [caffeinated, carbonated, alcoholic, spicy], source: general}
   chocolate milk: {is: [milk], has: [sweet], source: general}
@@ -218,7 +239,7 @@ things:
   oat milk: {is: [milk], source: general}
   soy milk: {is: [milk], source: general}
   hot drink: {is: [drink], has: [hot], source: general}
-  coffee: {is: [hot drink], has: [caffeinated], lacks: [alcoholic, carbonated], source: general}
+  coffee: {is: [hot drink], has: [caffeinated, bitter], lacks: [alcoholic, carbonated], source: general}
   espresso: {is: [coffee], source: general}
   latte: {is: [coffee], source: general}
   cappuccino: {is: [coffee], source: general}
@@ -244,6 +265,10 @@ things:
   alcoholic drink: {is: [drink], has: [alcoholic], lacks: [caffeinated], source: general}
   beer: {is: [alcoholic drink], has: [carbonated], source: general}
   lager: {is: [beer], source: general}
+  light beer: {is: [beer], source: general}
+  stout: {is: [beer], source: general}
+  ipa: {is: [beer], has: [bitter], source: general}
+  hard seltzer: {is: [alcoholic drink], has: [carbonated], source: general}
   ale: {is: [beer], source: general}
   cider: {is: [alcoholic drink], has: [carbonated, sweet], source: general}
   wine: {is: [alcoholic drink], source: general}
@@ -256,6 +281,18 @@ things:
   vodka: {is: [spirit], source: general}
   gin: {is: [spirit], source: general}
   rum: {is: [spirit], source: general}
+  tequila: {is: [spirit], source: general}
+  mezcal: {is: [spirit], source: general}
+  brandy: {is: [spirit], source: general}
+  cognac: {is: [brandy], source: general}
+  bourbon: {is: [whiskey], source: general}
+  scotch: {is: [whisky], source: general}
+  vermouth: {is: [wine], source: general}
+  port: {is: [wine], has: [sweet], source: general}
+  sherry: {is: [wine], source: general}
+  sparkling wine: {is: [wine], has: [carbonated], source: general}
+  rose wine: {is: [wine], source: general}
+  bitters: {is: [alcoholic drink], has: [bitter], lacks: [sweet], source: general}
   sake: {is: [alcoholic drink], source: general}
   kombucha: {is: [soft drink], has: [carbonated, sour], source: general}
   mixer: {is: [soft drink], source: wordnet}
@@ -317,7 +354,21 @@ things:
   tortilla chips: {is: [chips], source: general}
   pretzel: {is: [snack], has: [salty], lacks: [sweet], source: general}
   pretzels: {is: [snack], has: [salty], lacks: [sweet], source: general}
-  popcorn: {is: [snack], source: general}
+  popcorn: {is: [snack], has: [salty], source: general}
+  kettle corn: {is: [popcorn], has: [sweet], source: general}
+  olives: {is: [food], has: [salty], lacks: [sweet], source: general}
+  beef jerky: {is: [meat], has: [salty], source: general}
+  jerky: {is: [beef jerky], source: general}
+  seaweed snack: {is: [snack], has: [salty], source: general}
+  rice cakes: {is: [snack], source: general}
+  trail mix: {is: [nuts], has: [sweet], source: general}
+  mixed nuts: {is: [nuts], source: general}
+  cashews: {is: [nuts], source: general}
+  pistachios: {is: [nuts], source: general}
+  walnuts: {is: [nuts], source: general}
+  hazelnuts: {is: [nuts], source: general}
+  pecans: {is: [nuts], source: general}
+  macadamia nuts: {is: [nuts], source: general}
   nuts: {is: [snack], has: [salty], source: general}
   peanuts: {is: [nuts], source: general}
   almonds: {is: [nuts], source: general}
@@ -331,10 +382,27 @@ things:
   gum: {is: [sweets], source: general}
   chewing gum: {is: [gum], source: general}
   lollipop: {is: [sweets], source: general}
-  gummy bears: {is: [sweets], source: general}
+  gummy bears: {is: [gummies], source: general}
+  gummies: {is: [sweets], source: general}
+  gummy worms: {is: [gummies], source: general}
+  gummy candy: {is: [gummies], source: general}
+  jelly beans: {is: [sweets], source: general}
+  jelly babies: {is: [sweets], source: general}
+  marshmallows: {is: [sweets], source: general}
+  licorice: {is: [sweets], source: general}
+  liquorice: {is: [licorice], source: general}
+  toffee: {is: [sweets], source: general}
+  fudge: {is: [sweets], source: general}
+  caramel: {is: [sweets], source: general}
+  hard candy: {is: [sweets], source: general}
+  sour candy: {is: [sweets], has: [sour], source: general}
+  sour sweets: {is: [sweets], has: [sour], source: general}
+  cotton candy: {is: [sweets], source: general}
+  dark chocolate: {is: [chocolate], has: [bitter], source: general}
+  milk chocolate: {is: [chocolate], source: general}
   cookie: {is: [snack], has: [sweet], source: general}
   cookies: {is: [cookie], source: general}
-  biscuit: {is: [snack], has: [sweet], source: general}
+  biscuit: {is: [snack], same: [cookie], has: [sweet], source: general}
   biscuits: {is: [biscuit], source: general}
   cake: {is: [food], has: [sweet], source: general}
   muffin: {is: [cake], source: general}
@@ -344,6 +412,8 @@ things:
   brownie: {is: [cake], source: general}
   croissant: {is: [food], source: general}
   granola bar: {is: [snack], has: [sweet], source: general}
+  snack bar: {is: [snack], has: [sweet], source: general}
+  protein bar: {is: [snack], source: general}
   cereal bar: {is: [snack], has: [sweet], source: general}
   energy bar: {is: [snack], has: [sweet], source: general}
   ice cream: {is: [food], has: [sweet, cold], lacks: [hot], source: general}
@@ -392,6 +462,12 @@ things:
   salami: {is: [meat], has: [salty], source: general}
   bacon: {is: [meat], has: [salty], source: general}
   sausage: {is: [meat], source: general}
+  hot dog: {is: [sausage], source: general}
+  hot dogs: {is: [hot dog], source: general}
+  burger patties: {is: [meat], source: general}
+  bun: {is: [bread], source: general}
+  buns: {is: [bun], source: general}
+  corn: {is: [vegetable], source: general}
   cooking oil: {is: [condiment], source: general}
   vegetable oil: {is: [cooking oil], source: general}
   sunflower oil: {is: [cooking oil], source: general}
@@ -399,8 +475,45 @@ things:
   soy sauce: {is: [sauce, condiment], has: [salty], source: general}
   vinegar: {is: [condiment], has: [sour], source: general}
   olive oil: {is: [cooking oil], source: general}
-  salt: {is: [condiment], has: [salty], lacks: [drinkable], source: general}
-  pepper: {is: [condiment], has: [spicy], source: general}
+  seasoning: {is: [condiment], source: general}
+  salt: {is: [seasoning], has: [salty], lacks: [drinkable], source: general}
+  pepper: {is: [seasoning], has: [spicy], source: general}
+  spice: {is: [seasoning], source: general}
+  herbs: {is: [seasoning], lacks: [sweet], source: general}
+  dried herbs: {is: [herbs], source: general}
+  mixed herbs: {is: [herbs], source: general}
+  cinnamon: {is: [spice], lacks: [spicy], source: general}
+  paprika: {is: [spice], source: general}
+  smoked paprika: {is: [paprika], source: general}
+  oregano: {is: [herbs], lacks: [spicy], source: general}
+  basil: {is: [herbs], lacks: [spicy], source: general}
+  thyme: {is: [herbs], lacks: [spicy], source: general}
+  rosemary: {is: [herbs], lacks: [spicy], source: general}
+  parsley: {is: [herbs], lacks: [spicy], source: general}
+  dill: {is: [herbs], lacks: [spicy], source: general}
+  bay leaves: {is: [herbs], lacks: [spicy], source: general}
+  cumin: {is: [spice], source: general}
+  turmeric: {is: [spice], source: general}
+  nutmeg: {is: [spice], lacks: [spicy], source: general}
+  cloves: {is: [spice], source: general}
+  ginger: {is: [spice], has: [spicy], source: general}
+  garlic powder: {is: [spice], lacks: [spicy, sweet], source: general}
+  onion powder: {is: [spice], lacks: [spicy, sweet], source: general}
+  chili powder: {is: [spice], has: [spicy], source: general}
+  chilli powder: {is: [chili powder], source: general}
+  chili flakes: {is: [spice], has: [spicy], source: general}
+  chilli flakes: {is: [chili flakes], source: general}
+  red pepper flakes: {is: [chili flakes], source: general}
+  cayenne: {is: [spice], has: [spicy], source: general}
+  cayenne pepper: {is: [cayenne], source: general}
+  curry powder: {is: [spice], has: [spicy], source: general}
+  vanilla: {is: [spice], lacks: [spicy], source: general}
+  vanilla extract: {is: [vanilla], source: general}
+  sugar cubes: {is: [sugar], source: general}
+  brown sugar: {is: [sugar], source: general}
+  sweetener: {is: [food], has: [sweet], source: general}
+  syrup: {is: [food], has: [sweet], source: general}
+  maple syrup: {is: [syrup], source: general}
   black pepper: {is: [pepper], source: general}
   mints: {is: [sweets], source: general}
   # -- writing and office ---------------------------------------------------------------
@@ -446,19 +559,28 @@ things:
   needle: {has: [sharp], lacks: [edible, drinkable, writing, cutting], source: general}
   safety pin: {is: [pin], source: general}
   pencil sharpener: {is: [office supply], lacks: [writing], source: general}
-  book: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  book: {is: [office supply], has: [reading], lacks: [writing, cutting, sharp], source: general}
+  textbook: {is: [book], source: general}
+  workbook: {is: [book], source: general}
+  novel: {is: [book], source: general}
+  diary: {is: [book], source: general}
+  journal: {is: [book], source: general}
+  folder: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  binder: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  e-reader: {is: [device], has: [reading], source: general}
   magazine: {is: [book], source: general}
   newspaper: {is: [book], source: general}
   letter opener: {is: [office supply], has: [sharp, cutting], source: general}
   # -- cutting tools ------------------------------------------------------------------
   cutting tool: {has: [cutting, sharp], lacks: [edible, drinkable, writing, cleaning], source: general}
-  knife: {is: [cutting tool], source: general}
+  knife: {is: [cutting tool, utensil], source: general}
+  table knife: {is: [knife, cutlery], source: general}
   kitchen knife: {is: [knife], source: general}
   bread knife: {is: [knife], source: general}
   chef's knife: {is: [knife], source: general}
   paring knife: {is: [knife], source: general}
-  steak knife: {is: [knife], source: general}
-  butter knife: {is: [knife], lacks: [sharp], source: general}
+  steak knife: {is: [knife, cutlery], source: general}
+  butter knife: {is: [knife, cutlery], lacks: [sharp], source: general}
   pocket knife: {is: [knife], source: general}
   utility knife: {is: [cutting tool], source: general}
   box cutter: {is: [utility knife], source: general}
@@ -475,9 +597,13 @@ things:
   grater: {is: [cutting tool], source: general}
   pizza cutter: {is: [cutting tool], source: general}
   nail clippers: {is: [cutting tool], source: general}
+  nail clipper: {is: [nail clippers], source: general}
+  nail scissors: {is: [scissors], source: general}
   wire cutters: {is: [cutting tool], source: general}
   wire strippers: {is: [tool], has: [cutting], source: general}
   # -- cleaning -----------------------------------------------------------------------
+  cleaning product: {same: [cleaning supply], source: general}
+  cleaner: {is: [cleaning supply], source: general}
   cleaning supply: {has: [cleaning], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   napkin: {is: [cleaning supply], source: general}
   paper towel: {is: [cleaning supply], source: general}
@@ -530,9 +656,33 @@ things:
   dental floss: {same: [floss], source: general}
   cotton swab: {is: [toiletry], source: general}
   cotton pads: {is: [toiletry], source: general}
+  cotton balls: {is: [toiletry], source: general}
+  cotton wool: {is: [toiletry], source: general}
+  shaving foam: {is: [toiletry], source: general}
+  shaving cream: {is: [shaving foam], source: general}
+  shaving gel: {is: [shaving foam], source: general}
+  aftershave: {is: [perfume], source: general}
   tweezers: {is: [toiletry], has: [sharp], source: general}
   nail file: {is: [toiletry], source: general}
   perfume: {is: [toiletry], has: [fragile], lacks: [drinkable], source: general}
+  cologne: {is: [perfume], source: general}
+  eau de toilette: {is: [perfume], source: general}
+  body spray: {is: [toiletry], source: general}
+  hairspray: {is: [toiletry], source: general}
+  hair spray: {is: [hairspray], source: general}
+  hair gel: {is: [toiletry], source: general}
+  hair clip: {is: [toiletry], source: general}
+  bobby pins: {is: [hair clip], source: general}
+  insect repellent: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  bug spray: {is: [insect repellent], source: general}
+  mosquito repellent: {is: [insect repellent], source: general}
+  dry shampoo: {is: [toiletry], source: general}
+  mirror: {lacks: [edible, drinkable, writing, cutting, cleaning], has: [fragile], source: general}
+  jewellery box: {is: [container], source: general}
+  jewelry box: {is: [jewellery box], source: general}
+  sleep mask: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  eye mask: {same: [sleep mask], source: general}
+  floss picks: {is: [floss], source: general}
   # -- tableware and kitchen -------------------------------------------------------------
   tableware: {lacks: [edible, drinkable, writing, cleaning], source: wordnet}
   container: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
@@ -545,15 +695,19 @@ things:
   plate: {is: [tableware], source: general}
   saucer: {is: [tableware], source: general}
   bowl: {is: [tableware, container], source: general}
-  fork: {is: [tableware], lacks: [cutting], source: general}
-  spoon: {is: [tableware], lacks: [cutting, sharp], source: general}
+  fork: {is: [cutlery], lacks: [cutting], source: general}
+  spoon: {is: [cutlery], lacks: [cutting, sharp], source: general}
   teaspoon: {is: [spoon], source: general}
-  chopsticks: {is: [tableware], lacks: [cutting, sharp], source: general}
+  chopsticks: {is: [cutlery], lacks: [cutting, sharp], source: general}
   straw: {is: [tableware], source: general}
   bottle opener: {is: [kitchen tool], source: general}
   corkscrew: {is: [kitchen tool], has: [sharp], source: general}
   can opener: {is: [kitchen tool], source: general}
-  kitchen tool: {lacks: [edible, drinkable, writing, cleaning], source: general}
+  kitchen tool: {is: [utensil], lacks: [edible, drinkable, writing, cleaning], source: general}
+  utensil: {lacks: [edible, drinkable, writing], source: wordnet}
+  cutlery: {is: [tableware, utensil], source: general}
+  silverware: {same: [cutlery], source: general}
+  flatware: {same: [cutlery], source: general}
   lid: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
   spatula: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
   whisk: {is: [kitchen tool], lacks: [sharp, cutting], source: general}
@@ -671,7 +825,17 @@ things:
   sweater: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   jumper: {same: [sweater], source: general}
   hoodie: {is: [sweater], source: general}
-  gloves: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  gloves: {is: [protective gear], source: general}
+  work gloves: {is: [gloves], source: general}
+  protective gear: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  safety glasses: {is: [protective gear], source: general}
+  goggles: {same: [safety glasses], source: general}
+  safety goggles: {is: [safety glasses], source: general}
+  ear plugs: {is: [protective gear], source: general}
+  earplugs: {is: [ear plugs], source: general}
+  dust mask: {is: [protective gear], source: general}
+  face mask: {is: [protective gear], source: general}
+  eye drops: {is: [medicine], source: general}
   first aid kit: {is: [first aid supply], source: general}
   ice pack: {is: [first aid supply], has: [cold], source: general}
   cold pack: {same: [ice pack], source: general}
@@ -680,6 +844,16 @@ things:
   makeup: {is: [toiletry], source: general}
   mascara: {is: [makeup], source: general}
   lipstick: {is: [makeup], source: general}
+  lip gloss: {is: [makeup], source: general}
+  eyeliner: {is: [makeup], lacks: [writing], source: general}
+  eyebrow pencil: {is: [makeup], lacks: [writing], source: general}
+  eyeshadow: {is: [makeup], source: general}
+  eyeshadow palette: {is: [eyeshadow], source: general}
+  foundation: {is: [makeup], source: general}
+  concealer: {is: [makeup], source: general}
+  blush: {is: [makeup], source: general}
+  nail polish: {is: [makeup], lacks: [drinkable], source: general}
+  makeup brush: {is: [makeup], source: general}
   razor: {is: [cutting tool, toiletry], source: general}
   binder clip: {is: [office supply], source: general}
   clip: {is: [office supply], source: general}
@@ -697,7 +871,19 @@ things:
   hand mixer: {is: [kitchen tool], source: general}
   stir stick: {is: [kitchen tool], source: general}
   paintbrush: {lacks: [edible, drinkable, cutting], source: general}
-  paint: {lacks: [edible, drinkable], source: general}
+  paint: {is: [craft supply], source: general}
+  craft supply: {lacks: [edible, drinkable], source: general}
+  glitter: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
+  construction paper: {is: [paper, craft supply], source: general}
+  pipe cleaners: {is: [craft supply], source: general}
+  pom poms: {is: [craft supply], source: general}
+  googly eyes: {is: [craft supply], source: general}
+  beads: {is: [craft supply], source: general}
+  yarn: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
+  stickers: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
+  modelling clay: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
+  play-doh: {is: [modelling clay], source: general}
+  playdough: {is: [modelling clay], source: general}
   hair dryer: {is: [toiletry], source: general}
   nail polish remover: {is: [toiletry], source: general}
   protractor: {is: [office supply], source: general}
@@ -709,6 +895,7 @@ things:
   spanner: {is: [wrench], source: general}
   pliers: {is: [tool], lacks: [sharp], source: general}
   tape measure: {is: [tool], lacks: [sharp, cutting], source: general}
+  measuring tape: {same: [tape measure], source: general}
   level: {is: [tool], lacks: [sharp, cutting], source: general}
   drill: {is: [tool], has: [sharp], source: general}
   chisel: {is: [tool], has: [sharp, cutting], source: general}
@@ -728,9 +915,8 @@ things:
   egg carton: {is: [carton], source: general}
 
 brands:
-  coke: {is: [cola], source: general}
-  coca-cola: {is: [cola], source: general}
-  coca cola: {is: [cola], source: general}
+  coca-cola: {is: [coke], source: general}
+  coca cola: {is: [coke], source: general}
   pepsi: {is: [cola], source: general}
   diet coke: {is: [diet cola], source: general}
   coke zero: {is: [diet cola], source: general}
@@ -770,6 +956,17 @@ brands:
   starbucks: {is: [coffee], source: general}
   lavazza: {is: [coffee], source: general}
   heineken: {is: [lager], source: general}
+  bud light: {is: [light beer], source: general}
+  coors: {is: [lager], source: general}
+  coors light: {is: [light beer], source: general}
+  miller lite: {is: [light beer], source: general}
+  michelob ultra: {is: [light beer], source: general}
+  modelo: {is: [lager], source: general}
+  peroni: {is: [lager], source: general}
+  carlsberg: {is: [lager], source: general}
+  asahi: {is: [lager], source: general}
+  blue moon: {is: [beer], source: general}
+  white claw: {is: [hard seltzer], source: general}
   budweiser: {is: [lager], source: general}
   corona: {is: [lager], source: general}
   guinness: {is: [beer], source: general}
@@ -778,6 +975,15 @@ brands:
   cholula: {is: [hot sauce], source: general}
   frank's: {is: [hot sauce], source: general}
   heinz: {is: [ketchup], source: general}
+  sweet baby ray's: {is: [barbecue sauce], source: general}
+  mccormick: {is: [spice], source: general}
+  chanel: {is: [perfume], source: general}
+  jo malone: {is: [perfume], source: general}
+  elnett: {is: [hairspray], source: general}
+  maybelline: {is: [makeup], source: general}
+  revlon: {is: [makeup], source: general}
+  airpods: {is: [earbuds], source: general}
+  kindle: {is: [e-reader], source: general}
   hellmann's: {is: [mayonnaise], source: general}
   nutella: {is: [food], has: [sweet], source: general}
   pringles: {is: [crisps], source: general}
@@ -859,6 +1065,23 @@ brands:
   smirnoff: {is: [vodka], source: general}
   absolut: {is: [vodka], source: general}
   bacardi: {is: [rum], source: general}
+  captain morgan: {is: [rum], source: general}
+  malibu: {is: [rum], has: [sweet], source: general}
+  patron: {is: [tequila], source: general}
+  jose cuervo: {is: [tequila], source: general}
+  hennessy: {is: [cognac], source: general}
+  grey goose: {is: [vodka], source: general}
+  bombay sapphire: {is: [gin], source: general}
+  hendrick's: {is: [gin], source: general}
+  johnnie walker: {is: [scotch], source: general}
+  jim beam: {is: [bourbon], source: general}
+  maker's mark: {is: [bourbon], source: general}
+  kahlua: {is: [liqueur], source: general}
+  jagermeister: {is: [liqueur], source: general}
+  aperol: {is: [liqueur], has: [bitter], source: general}
+  campari: {is: [liqueur], has: [bitter], source: general}
+  angostura: {is: [bitters], source: general}
+  martini: {is: [vermouth], source: general}
   jack daniel's: {is: [whiskey], source: general}
   jameson: {is: [whiskey], source: general}
   gordon's: {is: [gin], source: general}

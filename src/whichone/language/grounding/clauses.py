@@ -1,0 +1,119 @@
+"""A request's clauses: which ones ask for a thing, and which only say how things are.
+
+People wrap a request in talk: "um, a napkin or a paper towel? I spilled a bit", "my
+AirPods or the headphones, I've got a call in a minute", "a Phillips or a flathead,
+doesn't matter", "where'd the Haribo go? pass it over". The clause that names a thing is
+the request; the others are fillers ("um"), indifference ("doesn't matter"), warnings
+("careful, it's hot"), reference back ("pass it over": the thing already named), the
+speaker's purpose ("so I can wash it") or a statement of a need ("I spilled a bit"),
+which counts only when the request itself names nothing. Clauses end at punctuation, at
+a spaced dash, and before a subordinating word that opens a clause of its own
+("... before I forget it"). Each rule is a small named function over the words.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal
+
+from whichone.language.lexicon import LEAD_VERBS, tokens, words
+
+Role = Literal["asks", "states", "purpose", "filler", "indifferent", "warning", "reference"]
+
+_BREAKS = re.compile(r"\s+[-\u2013\u2014]+\s+|[,;:?!]+|\.(?:\s|$)|\u2026")
+"""Punctuation that ends a clause, and a dash with spaces around it ('stand - careful')."""
+SUBORDINATORS = (("so", "that"), ("so",), ("because",), ("cause",), ("'cause",), ("since",), ("while",),
+                 ("before",), ("after",), ("until",), ("in", "case"), ("as", "soon", "as"))  # fmt: skip
+"""Words that open a clause of the speaker's own ('so I can wash it', 'while I solder')."""
+CLAUSE_SUBJECTS = words("i we you it they he she that this my our there i'm im")
+"""What follows a subordinating word when it opens a clause (not 'before the exam')."""
+FILLERS = words(
+    "um umm uh uhh er erm hmm hm oh ah well ok okay sorry thanks thank you please yeah yes yep no nope hey "
+    "hi so right alright quick quickly now cheers ta"
+)
+INDIFFERENCE = words(
+    "does do did not matter mind care either whichever whatever one is 's it fine ok okay works i really "
+    "any will both which"
+)
+INDIFFERENCE_CORE = words("matter mind care whichever whatever fine works")
+WARNINGS = (("careful",), ("be", "careful"), ("watch", "out"), ("mind", "out"), ("caution",))
+POINTERS = words("it them that this one these those")
+PARTICLES = words("over up across along back here there please to me us now again")
+
+
+@dataclass(frozen=True)
+class Clause:
+    text: str
+    role: Role
+
+
+def split(text: str) -> list[str]:
+    """The clauses of `text`, at punctuation, spaced dashes and subordinating words."""
+    out: list[str] = []
+    for piece in _BREAKS.split(text):
+        out.extend(_at_subordinators(piece))
+    return [c for c in (c.strip() for c in out) if tokens(c)]
+
+
+def _at_subordinators(piece: str) -> list[str]:
+    """'write this down before I forget it' -> ['write this down', 'before I forget it']."""
+    said = piece.split()
+    lower = [w.lower().strip("'\"") for w in said]
+    for i in range(1, len(said)):
+        for sub in SUBORDINATORS:
+            n = len(sub)
+            if tuple(lower[i : i + n]) == sub and i + n < len(said) and lower[i + n] in CLAUSE_SUBJECTS:
+                return [" ".join(said[:i]), *_at_subordinators(" ".join(said[i:]))]
+    return [piece]
+
+
+def _starts(words_: list[str], options: tuple[tuple[str, ...], ...]) -> bool:
+    return any(tuple(words_[: len(o)]) == o for o in options)
+
+
+def is_filler(said: list[str]) -> bool:
+    return all(w in FILLERS for w in said)
+
+
+def is_indifferent(said: list[str]) -> bool:
+    """'doesn't matter', 'either is fine', 'I don't mind': no preference, nothing named."""
+    return all(w in INDIFFERENCE for w in said) and any(w in INDIFFERENCE_CORE for w in said)
+
+
+def is_warning(said: list[str]) -> bool:
+    return _starts(said, WARNINGS)
+
+
+def is_purpose(said: list[str]) -> bool:
+    return _starts(said, SUBORDINATORS)
+
+
+def is_reference(said: list[str]) -> bool:
+    """'pass it over', 'hand them here': a verb and a pronoun for what was named before."""
+    rest = [w for w in said if w not in PARTICLES and w not in LEAD_VERBS and w not in FILLERS
+            and w not in {"can", "could", "would", "will", "you"}]
+    return bool(rest) and all(w in POINTERS for w in rest)
+
+
+def roles(text: str, states: Callable[[list[str], str], bool] | None = None) -> list[Clause]:
+    """Each clause of `text` with its role; `states` tells a statement ('I spilled a bit')."""
+    out: list[Clause] = []
+    for clause in split(text):
+        said = tokens(clause)
+        role: Role = "asks"
+        if is_filler(said):
+            role = "filler"
+        elif is_indifferent(said):
+            role = "indifferent"
+        elif is_warning(said):
+            role = "warning"
+        elif is_purpose(said):
+            role = "purpose"
+        elif is_reference(said):
+            role = "reference"
+        elif states is not None and states(said, clause):
+            role = "states"
+        out.append(Clause(clause, role))
+    return out
