@@ -8,14 +8,17 @@ not installed (scripts/install-local-model.sh installs both).
 from __future__ import annotations
 
 import importlib.util
+from collections.abc import Sequence
 from pathlib import Path
+from typing import TypeVar
 
 import pytest
 
-from whichone.errors import BackendConfigError, BackendRetryError
+from whichone.errors import BackendConfigError, BackendRetryError, BackendUnreachableError
 from whichone.language.grounding import Grounding, make_grounder
 from whichone.language.grounding.model import ModelGrounder, choice_schema, grounding_messages
 from whichone.llm import BackendOptions, ScriptedBackend, backend_from_spec, json_schema_for
+from whichone.llm.backend import Message
 from whichone.llm.embedded import embedded_model_path
 from whichone.scene import Scene
 from whichone.scene_io import load_scene, parse_scene
@@ -82,10 +85,31 @@ def test_a_model_that_never_answers_validly_falls_back_to_the_rules() -> None:
     found = model_only(backend).ground("give me something to eat", SNACK)
     assert set(found.candidates) == {"apple-1", "choc-1", "choc-2", "grapes-1"}  # the rules' answer
     assert not found.confident
-    assert found.reason.startswith("the model failed (no valid answer after 3 attempt(s)")
+    assert found.reason.startswith("the model could not be used (no valid answer after 3 attempt(s)")
+    assert "not json" not in found.reason  # the model's raw output stays out of the reason
     without = ModelGrounder(ScriptedBackend(["{}"] * 2, max_attempts=2))
     with pytest.raises(BackendRetryError):
         without.ground("give me something to eat", SNACK)
+
+
+T = TypeVar("T")
+
+
+class Unreachable:
+    """A backend whose server never answers; its error names the server, as the log needs."""
+
+    def complete(self, messages: Sequence[Message], schema: type[T]) -> T:
+        raise BackendUnreachableError("http://10.1.2.3:8080/v1/chat/completions: connection refused")
+
+
+def test_a_backend_error_becomes_a_clean_reason_and_a_typed_kind() -> None:
+    grounder = ModelGrounder(Unreachable(), fallback=make_grounder("rules", use_wordnet=False))
+    found = grounder.ground("give me something to eat", SNACK)
+    assert "http" not in found.reason and "10.1.2.3" not in found.reason
+    assert found.reason.startswith("the model could not be used (model server unreachable); by the rules")
+    assert found.backend_error == "BackendUnreachableError"
+    rules = make_grounder("rules", use_wordnet=False).ground("give me something to eat", SNACK)
+    assert found.verdicts == rules.verdicts and found.verdicts  # 'none of those' still has the rules' verdicts
 
 
 def test_the_model_grounder_asks_only_when_the_rules_are_unsure() -> None:

@@ -63,6 +63,8 @@ class Grounding:
     """False when it fell back, guessed, or could not read part of the request."""
     verdicts: tuple[ObjectVerdict, ...] = ()
     """For every object of the scene, in scene order (empty when the grounder gives none)."""
+    backend_error: str | None = None
+    """The kind of model failure the rules stood in for ('BackendUnreachableError'), else None."""
 
     @property
     def unsure(self) -> tuple[str, ...]:

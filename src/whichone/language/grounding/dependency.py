@@ -85,6 +85,19 @@ def acting_on_speaker(words: tuple[Word, ...]) -> frozenset[str]:
     return frozenset(out)
 
 
+def states_a_fact(words: tuple[Word, ...]) -> bool:
+    """'these papers keep falling apart', 'that plate looks filthy': a clause whose root verb
+    has a subject other than the listener and does not ask for a thing."""
+    for i, word in enumerate(words):
+        if word.dep != "ROOT":
+            continue
+        subjects = _children(words, i, "nsubj", "nsubjpass", "expl")
+        if not subjects or any(s.text in ("you", "u") for s in subjects) or word.lemma in ASKING_VERBS:
+            return False
+        return not any(w.text in ("you", "u") for w in words)  # 'could you pass it' asks
+    return False
+
+
 NOUN_MODIFIERS = frozenset(("compound", "amod"))
 
 

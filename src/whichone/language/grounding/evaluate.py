@@ -112,6 +112,16 @@ class Evaluator:
         cats = list(dict.fromkeys(self.scene.get(i).category for i in ids))
         return f"{len(ids)} " + join_words([plural(c) for c in cats])
 
+    def thing(self, object_id: str) -> str:
+        """An object as a reason names it: 'a bottle of gin', 'a Sharpie marker', 'a cup'."""
+        obj = self.scene.get(object_id)
+        named = self.knowledge.words_of(obj, self.scene)
+        held = [v for v in named.contents if v not in obj.category.lower()]
+        if held:
+            return f"{_a(obj.category)} of {held[0]}"
+        brand = next((v for k, v in obj.categorical().items() if k.lower() == "brand"), None)
+        return f"{_a(brand)} {obj.category}" if brand else _a(obj.category)
+
     def categories(self, ids: Sequence[str]) -> str:
         return join_words(list(dict.fromkeys(self.scene.get(i).category for i in ids)))
 
@@ -162,7 +172,7 @@ class Evaluator:
             cats = join_words([c if len(ids) == 1 else plural(c) for c in head.categories] or [head.said])
             listed = f": {join_words(ids)}" if len(ids) <= 6 else ""
             out = Outcome(everything, [f"{len(ids)} {cats}{listed}"])
-            out.keep(ids, lambda i: f"{_a(self.scene.get(i).category)} is not {_a(head.said)}")
+            out.keep(ids, lambda i: f"{self.thing(i)} is not {_a(head.said)}")
             return out
         if head.kind == "concept":
             concept = CONCEPTS[head.concept]
@@ -197,9 +207,9 @@ class Evaluator:
         }
         for i in everything:
             if verdicts[i].value is None and i not in packed:
-                out.unsure[i] = f"could not tell whether {_a(self.scene.get(i).category)} is {_a(noun)}"
+                out.unsure[i] = f"could not tell whether {self.thing(i)} is {_a(noun)}"
         out.keep([i for i in everything if verdicts[i].value is not False or i in packed],
-                 lambda i: f"{_a(self.scene.get(i).category)} is not {_a(noun)} ({verdicts[i].source})")
+                 lambda i: f"{self.thing(i)} is not {_a(noun)} ({verdicts[i].source})")
         if known is None:
             out.unresolved.append(noun)
             self.note_wordnet(out)
@@ -321,16 +331,15 @@ class Evaluator:
         unsure: list[str] = []
         for i in ids:
             verdict = self.knowledge.in_concept(self.scene.get(i), concept, self.scene)
-            category = self.scene.get(i).category
             if verdict.value is None:
                 unsure.append(i)
                 kept.append(i)
-                out.unsure.setdefault(i, f"could not tell whether {_a(category)} is {concept.called(1)}")
+                out.unsure.setdefault(i, f"could not tell whether {self.thing(i)} is {concept.called(1)}")
             elif verdict.value != negated:
                 kept.append(i)
             else:
                 said = "is" if verdict.value else "is not"
-                out.excluded.setdefault(i, f"{_a(category)} {said} {concept.called(1)} ({verdict.source})")
+                out.excluded.setdefault(i, f"{self.thing(i)} {said} {concept.called(1)} ({verdict.source})")
         self.note_wordnet(out)
         marked = [i for i in kept if i not in unsure and self._marked(i, concept)]
         if unsure and marked and not concept.closed_list and not negated:
@@ -403,8 +412,9 @@ class Evaluator:
     def related(self, obj: SceneObject, mod: RelationMod, refs: list[SceneObject]) -> bool:
         tol = DEFAULT_TOLERANCE
         rel = mod.relation
-        if rel == "in":
-            return any(obj.inside == r.id for r in refs)
+        if rel == "in":  # 'in the stand', 'in the tray': resting on a holder that holds nothing inside
+            return any(obj.inside == r.id or (r.id in obj.rests_on and not self.scene.contents(r.id))
+                       for r in refs)
         if rel == "on":
             return any(r.id in obj.rests_on for r in refs)
         if rel == "under":

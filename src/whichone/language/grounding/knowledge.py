@@ -240,7 +240,7 @@ class Knowledge:
             return Verdict(True, "household")
         inner = self.inner(obj, scene)
         if inner:  # a bottle of something: what it holds decides, and all of it must be known
-            known = [self.household_names(_named(p), None) for p in inner]
+            known = [self._names_of(p, obj, scene) for p in inner]
             if all(known) and all(self.household.has(k[0], concept.name) is False for k in known):
                 return Verdict(False, "household")
             if not all(known):
@@ -361,8 +361,15 @@ class Knowledge:
         named = self.words_of(obj, scene)
         inner = list(named.contents) or self.inner(obj, scene)
         if inner:
-            return all(self.household_names(_named(p), None) for p in inner)
+            return all(self._names_of(p, obj, scene) for p in inner)
         return bool(self.household_names(obj, scene, contents=False))
+
+    def _names_of(self, phrase: str, obj: SceneObject, scene: Scene | None) -> list[str]:
+        """The household entries one of `obj`'s inner words names: a content as a compound
+        ('roasted pistachios' -> pistachios), a brand only as it is ('jolly jumpers' is no jumper)."""
+        if phrase in self.words_of(obj, scene).names:
+            return [k for k in (phrase, phrase.replace("-", " ")) if self.household.knows(k)][:1]
+        return self.household_names(_named(phrase), None)
 
     def _wordnet_kind(self, obj: SceneObject, noun: str, scene: Scene | None) -> Verdict:
         loaded = self.wordnet

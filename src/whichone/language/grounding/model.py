@@ -14,8 +14,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
-from whichone.errors import BackendConfigError, BackendError
-from whichone.language.grounding.core import Grounder, Grounding
+from whichone.errors import BackendConfigError, BackendError, BackendRetryError
+from whichone.language.grounding.core import Grounder, Grounding, ObjectVerdict
 from whichone.language.grounding.evaluate import join_words
 from whichone.llm.backend import Backend, Message
 from whichone.scene import Scene, SceneObject
@@ -101,10 +101,18 @@ class ModelGrounder:
             if self.fallback is None:
                 raise
             ruled = ruled or self.fallback.ground(request, scene)
-            reason = f"the model failed ({error}); by the rules instead: {ruled.reason}"
-            return Grounding(request, ruled.candidates, reason, ruled.unresolved, False)
+            # The error's message names the server (for the log); the reason says only its kind.
+            reason = (f"the model could not be used ({failure_kind(error)}); "
+                      f"by the rules instead: {ruled.reason}")
+            return Grounding(request, ruled.candidates, reason, ruled.unresolved, False, ruled.verdicts,
+                             backend_error=type(error).__name__)
         said = answer.model_dump(by_alias=True)
         chosen = tuple(obj.id for obj in scene.objects if said.get(obj.id) == "yes")
+        verdicts = tuple(
+            ObjectVerdict(obj.id, "fits", "the model said it fits") if obj.id in chosen
+            else ObjectVerdict(obj.id, "excluded", "the model said it does not fit")
+            for obj in scene.objects
+        )
         if chosen:
             cats = join_words(list(dict.fromkeys(scene.get(i).category for i in chosen)))
             reason = f"the model chose {join_words(list(chosen))} ({cats})"
@@ -114,4 +122,12 @@ class ModelGrounder:
         if ruled is not None:
             reason += f"; the rules alone were not sure: {ruled.reason}"
             unresolved = ruled.unresolved
-        return Grounding(request, chosen, reason, unresolved, not unresolved)
+        return Grounding(request, chosen, reason, unresolved, not unresolved, verdicts)
+
+
+def failure_kind(error: BackendError) -> str:
+    """What may be said of a failed model call: its category, or the retry count; never the
+    server's address, the request body or the model's raw output."""
+    if isinstance(error, BackendRetryError):
+        return f"no valid answer after {error.attempts} attempt(s)"
+    return error.category

@@ -14,7 +14,7 @@ from collections.abc import Collection
 from dataclasses import replace
 
 from whichone.features.colors import basic_color
-from whichone.language.grounding import clauses
+from whichone.language.grounding import clauses, dependency
 from whichone.language.grounding.concepts import (
     ADJECTIVE_CONCEPTS,
     HEAD_CONCEPTS,
@@ -185,7 +185,7 @@ class RequestParser:
         """The request's clauses that ask for a thing are read; the rest is talk around it
         (`clauses`). Where no clause names a thing, the whole text is read as before, so a
         need stated in any clause ("I spilled a bit") is found."""
-        found = clauses.roles(text, statement)
+        found = clauses.roles(text, _says_how_things_are)
         asks = [c.text for c in found if c.role == "asks"]
         if len(found) > 1 and asks:
             read = [(c, self._phrases(c)) for c in asks]
@@ -587,9 +587,10 @@ class RequestParser:
 
 def _drop_before_prepositions(words: list[str]) -> list[str]:
     """Drop an intensifier or a posture verb right before a preposition ('right behind')."""
-    out = [w for i, w in enumerate(words)
-           if not (w in LEAD_INS_BEFORE_PREPOSITION and i + 1 < len(words) and i > 0
-                   and _longest(words, i + 1, PREPOSITIONS) and words[i + 1] not in {"the", "a"})]
+    out = list(words)
+    for i in range(len(out) - 2, 0, -1):  # from the right: 'sitting just behind'
+        if out[i] in LEAD_INS_BEFORE_PREPOSITION and _longest(out, i + 1, PREPOSITIONS):
+            del out[i]
     return out
 
 
@@ -619,6 +620,15 @@ def _reduced_relative(words: list[str]) -> tuple[list[str], str, list[str]] | No
     return None
 
 
+def _says_how_things_are(words: list[str], text: str) -> bool:
+    """A clause that states a need or a fact rather than asking ('I spilled a bit', 'these
+    papers keep falling apart'); by the parse where spaCy is installed."""
+    if statement(words, text):
+        return True
+    arcs = dependency.parse(text)
+    return arcs is not None and dependency.states_a_fact(arcs)
+
+
 def _for_whom(words: list[str]) -> bool:
     """'for my hot dog', 'for the kids', 'for my old fashioned': a purpose named by a noun
     phrase, which says what the thing is for but leaves out none that fit the head."""
@@ -629,7 +639,11 @@ def _names_something(phrase: NounPhrase, knowledge: Knowledge) -> bool:
     """Whether a clause's phrase names a thing or a value, so that clause is the request."""
     if informative(phrase, knowledge):
         return True
-    return phrase.head.kind != "unknown" and any(isinstance(m, ValueMod | ConceptMod) for m in phrase.modifiers)
+    return phrase.head.kind != "unknown" and any(
+        isinstance(m, ValueMod | ConceptMod)
+        or (isinstance(m, RelationMod) and _names_something(m.ref, knowledge))
+        for m in phrase.modifiers
+    )
 
 
 def singular_dimension(word: str) -> str:
