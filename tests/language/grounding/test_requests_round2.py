@@ -27,6 +27,11 @@ def ground(request: str, where: Scene, *, wordnet: bool = True) -> Grounding:
     return make_grounder("rules", use_wordnet=wordnet).ground(request, where)
 
 
+def fitting(found: Grounding) -> list[str]:
+    """The objects knowledge says fit (not the unsure ones kept for recall)."""
+    return [v.id for v in found.verdicts if v.status == "fits"]
+
+
 DESK = scene("""
   - {id: stapler-1, category: stapler, position: [-0.3, 0.3, 0.03], color: black}
   - {id: tape-1, category: tape, position: [-0.2, 0.3, 0.02]}
@@ -223,3 +228,45 @@ def test_no_object_is_left_out_or_kept_without_a_reason(where: Scene) -> None:
         for verdict in found.verdicts:
             assert verdict.reason, (request, verdict)
             assert verdict.reason != "the request does not name it", (request, verdict)
+
+
+# -- narrowing pieces, tag questions, plural brands, packages named by their use -----------------
+
+KITCHEN = scene("""
+  - {id: apple-1, category: apple, position: [-0.3, 0.3, 0.04], color: red}
+  - {id: pear-1, category: pear, position: [-0.2, 0.3, 0.04], color: green}
+  - {id: fizz-1, category: bottle, brand: lemon fizzers, position: [-0.1, 0.3, 0.1]}
+  - {id: fizz-2, category: bottle, brand: lemon fizzers, position: [0.0, 0.3, 0.1]}
+  - {id: beaker-1, category: beaker cup, contents: milk, position: [0.1, 0.3, 0.05]}
+  - {id: cream-1, category: tube, contents: hand cream, position: [0.2, 0.3, 0.02]}
+  - {id: towel-1, category: towel, position: [0.3, 0.3, 0.01]}
+""")
+
+
+def test_a_piece_after_a_comma_that_narrows_stays_with_the_thing_it_narrows() -> None:
+    assert clauses.split("some fruit, but no apples") == ["some fruit but no apples"]
+    assert clauses.split("a pear, the green one") == ["a pear the green one"]
+    for request in ("some fruit, but no apples", "fruit, anything but the apple"):
+        found = ground(request, KITCHEN, wordnet=False)
+        assert fitting(found) == ["pear-1"] and "apple-1" in found.excluded, request
+
+
+def test_a_tag_question_asks_for_nothing_more() -> None:
+    assert ground("hand me the pear, would you", KITCHEN, wordnet=False).candidates == ("pear-1",)
+
+
+def test_a_brand_said_in_the_plural_is_the_brand() -> None:
+    assert ground("one of the lemon fizzers", KITCHEN, wordnet=False).candidates == ("fizz-1", "fizz-2")
+
+
+@needs_wordnet
+def test_the_first_word_of_a_package_names_its_contents_only_when_it_is_a_thing() -> None:
+    # a 'beaker cup' holds milk, not 'beaker': it is no fruit, and nothing to wonder about
+    found = ground("a piece of fruit", KITCHEN)
+    assert fitting(found) == ["apple-1", "pear-1"] and "beaker-1" in found.excluded
+
+
+def test_dry_hands_want_cream_not_a_towel() -> None:
+    dry = ground("my hands are so dry", KITCHEN, wordnet=False)
+    assert fitting(dry) == ["cream-1"] and "towel-1" in dry.excluded
+    assert "towel-1" in ground("my hands are soaking wet", KITCHEN, wordnet=False).candidates

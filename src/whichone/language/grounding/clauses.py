@@ -31,8 +31,9 @@ CLAUSE_SUBJECTS = words("i we you it they he she that this my our there i'm im")
 """What follows a subordinating word when it opens a clause (not 'before the exam')."""
 FILLERS = words(
     "um umm uh uhh er erm hmm hm oh ah well ok okay sorry thanks thank you please yeah yes yep no nope hey "
-    "hi so right alright quick quickly now cheers ta"
+    "hi so right alright quick quickly now cheers ta would could can will you if pretty pls"
 )
+"""Words of a clause that asks nothing by itself ('um', 'would you', 'thanks')."""
 INDIFFERENCE = words(
     "does do did not matter mind care either whichever whatever one is 's it fine ok okay works i really "
     "any will both which"
@@ -50,11 +51,38 @@ class Clause:
 
 
 def split(text: str) -> list[str]:
-    """The clauses of `text`, at punctuation, spaced dashes and subordinating words."""
+    """The clauses of `text`, at punctuation, spaced dashes and subordinating words; a piece
+    that narrows the one before ('some fruit, but no apples', 'a pen, the blue one') stays
+    with it."""
     out: list[str] = []
     for piece in _BREAKS.split(text):
-        out.extend(_at_subordinators(piece))
-    return [c for c in (c.strip() for c in out) if tokens(c)]
+        for part in _at_subordinators(piece):
+            part = part.strip()
+            if not tokens(part):
+                continue
+            if out and narrows(tokens(part)):
+                said = part.split()
+                if tokens(said[0])[:1] and tokens(said[0])[0] in VAGUE_STARTS and len(said) > 1:
+                    part = " ".join(said[1:])  # 'a snack, anything but chocolate': the snack, but not
+                out[-1] = f"{out[-1]} {part}"
+            else:
+                out.append(part)
+    return out
+
+
+NARROWING_STARTS = words("but not except excluding without apart other no preferably ideally only")
+"""Words that open a piece which narrows the thing just named, not a clause of its own."""
+VAGUE_STARTS = words("anything something any one")
+REFINING_HEADS = words("one ones kind sort type")
+
+
+def narrows(said: list[str]) -> bool:
+    """'but no apples', 'not the red one', 'anything but white', 'the blue one', 'any kind'."""
+    if said[0] in NARROWING_STARTS:
+        return True
+    if said[0] in VAGUE_STARTS and said[1:2] and said[1] in {"but", "except", "other", "apart", "without"}:
+        return True
+    return said[-1] in REFINING_HEADS and len(said) <= 4 and said[0] in {"the", "a", "an", "that", "this"}
 
 
 def _at_subordinators(piece: str) -> list[str]:

@@ -180,8 +180,8 @@ class Knowledge:
                     contents.append(after)
         elif len(parts) > 1 and parts[-1] in PACKAGE_HEADS | HOLDERS:
             packages.append(parts[-1])
-            if not holds_objects:
-                contents.append(" ".join(parts[:-1]))
+            if not holds_objects and self._names_a_thing(" ".join(parts[:-1])):
+                contents.append(" ".join(parts[:-1]))  # 'cola can', not 'sippy cup' or 'travel mug'
         elif len(parts) == 1 and parts[0] in PACKAGE_HEADS:
             packages.append(category)  # 'category: can' with 'contents: cola' comes in a can
         if len(parts) > 1 and not self.knows_in_word_list(category):
@@ -198,6 +198,17 @@ class Knowledge:
             if k.lower() == "brand" or (k.lower() in NAME_KEYS and self.household.knows(v.lower()))
         )  # 'kind: phillips' names nothing known; 'kind: hand towel' does
         return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers, names, value_words, compounds)
+
+    def _names_a_thing(self, words: str) -> bool:
+        """Whether a category's first words name a thing it may hold ('cola', 'salt'), not a
+        kind of package ('sippy', 'travel')."""
+        if self.household.knows(words) or self.knows_in_word_list(words):
+            return True
+        loaded = self.wordnet
+        if isinstance(loaded, WordNetMissing):
+            return True  # without WordNet, as before: the words are taken as contents
+        sense = domain_sense(loaded, words)
+        return sense is not None and sense.lexname in ("noun.food", "noun.substance", "noun.plant")
 
     @property
     def household(self) -> Household:

@@ -67,6 +67,7 @@ from whichone.language.lexicon import (
     Direction,
     phrase_key,
     tokens,
+    word_forms,
 )
 from whichone.language.lexicon import PREPOSITIONS as _PREPOSITIONS
 
@@ -192,7 +193,8 @@ class RequestParser:
             if any(_names_something(p, self.knowledge) for _, phrases in read for p in phrases):
                 merged = tuple(p for c, phrases in read for p in apply_needs(c, phrases, self.knowledge,
                                                                                self._noun_head))
-                return Query(text, merged)
+                named = tuple(p for p in merged if p.head.kind != "vague" or p.modifiers)
+                return Query(text, named or merged)  # a clause that names nothing adds nothing
         said = [c.text for c in found if c.role in ("asks", "states")]
         if len(found) > 1 and said and len(said) < len(found):
             # 'I need to protect my eyes while I solder': the main clauses say the need.
@@ -200,7 +202,8 @@ class RequestParser:
             phrases = apply_needs(main, self._phrases(main), self.knowledge, self._noun_head)
             if any(_names_something(p, self.knowledge) or p.head.kind == "noun" for p in phrases):
                 return Query(text, phrases)
-        return Query(text, apply_needs(text, self._phrases(text), self.knowledge, self._noun_head))
+        whole = found[0].text if len(found) == 1 else text  # 'a snack, anything but chocolate' joined
+        return Query(text, apply_needs(text, self._phrases(whole), self.knowledge, self._noun_head))
 
     def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
         """The noun phrases of one clause, split at 'or' where an alternative starts."""
@@ -291,6 +294,7 @@ class RequestParser:
                 package = NounPhrase(before[-1], self._noun_head([before[-1]]))
                 extra.append(RelationMod(f"in a {before[-1]}", "in", package))
                 content = before[:-1] + after
+        content = self._singular_value(content)
         if content and content[-1] in self.vocabulary.ids:
             object_id, category = self.vocabulary.ids[content[-1]]
             head = Head(content[-1], "object", (category,), ids=(object_id,))
@@ -312,6 +316,15 @@ class RequestParser:
             head, pre = self._noun_head(content[-n:]), content[:-n]
         mods, unresolved = self._premods(pre)
         return head, [*extra, *mods], unresolved
+
+    def _singular_value(self, content: list[str]) -> list[str]:
+        """'the San Pellegrinos', 'two Snickers bars': a brand said in the plural is the brand."""
+        if not content or self._value_suffix(content):
+            return content
+        for form in sorted(word_forms(content[-1])):
+            if form != content[-1] and self._value_suffix([*content[:-1], form]) > 1:
+                return [*content[:-1], form]
+        return content
 
     def _value_suffix(self, content: list[str]) -> int:
         """Length of the longest scene value that ends the words ('red bull'), or 0."""

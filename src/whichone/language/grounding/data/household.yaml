@@ -134,6 +134,7 @@ properties:
 needs:
   # Specific needs first: the first entry whose words appear wins.
   - {words: [floss, flossing], kinds: [floss, floss picks], source: general}
+  - {words: [dry, cracked, rough], kinds: [lotion, hand cream, moisturizer, lip balm], after: [hands, hand, skin, lips, face, feet], source: general}
   - {words: [protect my eyes, my eyes, eye protection, eyes], kinds: [safety glasses, goggles, eye drops], source: general}
   - {words: [protect my hands, my hands safe], kinds: [gloves, work gloves], source: general}
   - {words: [teeth, tooth, breath, dentist], kinds: [toothbrush, toothpaste, floss, mouthwash], source: general}
@@ -442,7 +443,7 @@ things:
   curry: {is: [food], has: [spicy], source: general}
   salsa: {is: [sauce], has: [spicy], source: general}
   sauce: {is: [food], source: general}
-  condiment: {is: [food], source: general}
+  condiment: {is: [food], lacks: [caffeinated, alcoholic, carbonated], source: general}
   hot sauce: {is: [sauce, condiment], has: [spicy], lacks: [sweet], source: general}
   chili sauce: {is: [hot sauce], source: general}
   sriracha: {is: [hot sauce], source: general}
@@ -468,7 +469,7 @@ things:
   bun: {is: [bread], source: general}
   buns: {is: [bun], source: general}
   corn: {is: [vegetable], source: general}
-  cooking oil: {is: [condiment], source: general}
+  cooking oil: {is: [condiment], lacks: [spicy, sweet], source: general}
   vegetable oil: {is: [cooking oil], source: general}
   sunflower oil: {is: [cooking oil], source: general}
   mayonnaise: {is: [sauce, condiment], lacks: [spicy, sweet], source: general}
