@@ -270,3 +270,39 @@ def test_dry_hands_want_cream_not_a_towel() -> None:
     dry = ground("my hands are so dry", KITCHEN, wordnet=False)
     assert fitting(dry) == ["cream-1"] and "towel-1" in dry.excluded
     assert "towel-1" in ground("my hands are soaking wet", KITCHEN, wordnet=False).candidates
+
+
+# -- what a verb acts on, how a thing is changing, parts, kinds --------------------------------------
+
+BENCH = scene("""
+  - {id: cutter-1, category: box cutter, position: [-0.3, 0.3, 0.01]}
+  - {id: sd-1, category: screwdriver, color: red, kind: flathead, position: [-0.2, 0.3, 0.01]}
+  - {id: sd-2, category: screwdriver, color: red, kind: phillips, position: [-0.1, 0.3, 0.01]}
+  - {id: mug-1, category: mug, contents: coffee, temperature: hot, position: [0.0, 0.3, 0.05]}
+  - {id: can-1, category: can, contents: cola, temperature: cold, position: [0.1, 0.3, 0.06]}
+  - {id: knife-1, category: knife, kind: butter, position: [0.2, 0.3, 0.01]}
+  - {id: spoon-1, category: spoon, position: [0.3, 0.3, 0.01]}
+  - {id: bread-1, category: bread, position: [0.4, 0.3, 0.05]}
+""")
+
+
+def test_a_verb_and_what_it_acts_on_asks_for_a_thing_to_do_it_with() -> None:
+    assert ground("I need to open this parcel", BENCH, wordnet=False).candidates == ("cutter-1", "knife-1")
+
+
+def test_how_a_thing_is_changing_says_nothing_about_which() -> None:
+    assert ground("that coffee is getting cold, pass it here", BENCH, wordnet=False).candidates == ("mug-1",)
+
+
+def test_a_part_the_scene_does_not_list_leaves_none_out() -> None:
+    found = ground("the red screwdriver with the flat tip", BENCH, wordnet=False)
+    assert found.candidates == ("sd-1", "sd-2") and not found.confident
+
+
+def test_something_to_eat_with_is_a_utensil_not_food() -> None:
+    found = ground("something to eat my soup with", BENCH, wordnet=False)
+    assert "bread-1" not in found.candidates and "spoon-1" in found.candidates
+
+
+def test_a_kind_names_the_thing_with_its_category_a_butter_knife_is_no_butter() -> None:
+    assert "knife-1" not in ground("I'm starving", BENCH, wordnet=False).candidates

@@ -361,6 +361,10 @@ class Evaluator:
         return bool(self.knowledge.words_of(self.scene.get(object_id), self.scene).values & concept.markers)
 
     def relation_filter(self, mod: RelationMod, out: Outcome, noun: str) -> None:
+        if mod.relation == "part":  # 'with the flat tip': the scene lists no parts, so none is left out
+            out.doubts.append(f"the scene does not say what {mod.ref.said!r} is like, "
+                              f"so {mod.said!r} leaves none out")
+            return
         if mod.other:  # 'the board underneath the other one': the others of the same kind
             self.other_filter(mod, out)
             return

@@ -194,10 +194,16 @@ class Knowledge:
         flavours = [v.lower() for k, v in obj.categorical().items() if k.lower() in ("flavor", "flavour")]
         compounds = tuple(f"{f} {c}" for f in flavours for c in contents)  # chocolate + milk
         names = tuple(
-            v.lower() for k, v in obj.categorical().items()
+            self._kind_name(v.lower(), category) for k, v in obj.categorical().items()
             if k.lower() == "brand" or (k.lower() in NAME_KEYS and self.household.knows(v.lower()))
         )  # 'kind: phillips' names nothing known; 'kind: hand towel' does
         return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers, names, value_words, compounds)
+
+    def _kind_name(self, value: str, category: str) -> str:
+        """A kind value with its category when the two name a known thing: a knife of kind
+        butter is a butter knife, not butter."""
+        joined = f"{value} {category}"
+        return joined if self.household.knows(joined) else value
 
     def _names_a_thing(self, words: str) -> bool:
         """Whether a category's first words name a thing it may hold ('cola', 'salt'), not a

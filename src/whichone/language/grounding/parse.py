@@ -18,6 +18,7 @@ from whichone.language.grounding import clauses, dependency
 from whichone.language.grounding.concepts import (
     ADJECTIVE_CONCEPTS,
     HEAD_CONCEPTS,
+    NEEDS,
     PACKAGE_HEADS,
     PROPERTY_NOUNS,
     PURPOSE_VERBS,
@@ -114,6 +115,14 @@ LEAD_INS_BEFORE_PREPOSITION = frozenset(
      "placed", "kept", "sat", "located", "stood", "somewhere", "way")
 )
 """'right behind the cheese', 'over by the milk', 'sitting in the stand': the preposition says where."""
+CONSUMED = frozenset(("edible", "drinkable"))
+INSTRUMENT_ENDS = frozenset(("with", "from", "out", "on", "off"))
+"""'something to eat it with', 'something to drink out of': the thing is a tool, not food."""
+CHANGE_VERBS = frozenset(("getting", "going", "becoming", "turning", "starting", "gone", "got", "gotten"))
+"""'that coffee is getting cold': how it is changing, which says nothing about which one."""
+PART_NOUNS = frozenset(("tip", "tips", "handle", "handles", "lid", "cap", "top", "blade", "edge", "head", "end",
+                        "spout", "strap", "label", "base", "nozzle", "grip", "bristles", "nib"))
+"""'with the flat tip', 'with a wooden handle': what a part is like, which scenes rarely say."""
 PREDICATE_VERBS = frozenset(("is", "are", "looks", "look", "seems", "seem", "smells", "tastes", "feels"))
 POSSESSIVES = frozenset(("my", "your", "our", "his", "her", "their"))
 _MODALS = frozenset(("can", "could", "might", "may", "will", "would", "should", "to", "be", "able"))
@@ -208,6 +217,8 @@ class RequestParser:
     def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
         """The noun phrases of one clause, split at 'or' where an alternative starts."""
         words = strip_lead_in(tokens(text))
+        if len(words) > 2 and _acts_on(words):
+            words = ["something", "to", *words]  # 'I need to open this box': a thing to open it with
         parts: list[list[str]] = [[]]
         for i, word in enumerate(words):
             after = words[i + 1] if i + 1 < len(words) else ""
@@ -551,6 +562,8 @@ class RequestParser:
         rest = words[i:]
         if not rest:
             return [], None, []
+        if rest[0] in CHANGE_VERBS:
+            return [], None, []  # 'is getting cold': a change, not which one
         if rest[0] in PRONOUNS or rest[0] in PURPOSE_VERBS:
             mod = self._purpose(rest)
             return ([] if mod is None else [replace(mod, negated=negated)]), None, ([] if mod else rest)
@@ -571,10 +584,14 @@ class RequestParser:
         return [*mods, *post], side, unresolved + more
 
     def _purpose(self, words: list[str]) -> ConceptMod | None:
-        """'to eat', 'I can write with', 'for cutting': the first purpose verb names the concept."""
+        """'to eat', 'I can write with', 'for cutting': the first purpose verb names the concept.
+        'to eat my cereal with' asks for what one eats with, not for food: a need says what."""
         for word in words:
             if word in PURPOSE_VERBS:
-                return ConceptMod(" ".join(words), PURPOSE_VERBS[word])
+                concept = PURPOSE_VERBS[word]
+                if concept in CONSUMED and words[-1] in INSTRUMENT_ENDS and len(words) > 2:
+                    return None
+                return ConceptMod(" ".join(words), concept)
         return None
 
     def _relation(self, prep: list[str], words: list[str], negated: bool) -> Modifier:
@@ -592,6 +609,9 @@ class RequestParser:
             if len(nouns) == 1 and nouns[0] in PROPERTY_NOUNS:
                 return ConceptMod(" ".join([*prep, *words]), PROPERTY_NOUNS[nouns[0]], negated)
         said = " ".join([*prep, *words])
+        if relation == "has" and words and words[-1] in PART_NOUNS:
+            # 'the screwdriver with the flat tip': parts the scene does not list; nothing left out
+            return RelationMod(said, "part", NounPhrase(" ".join(words), Head("", "vague")))
         if "other" in words and all(w in DETERMINERS | {"other", "one", "ones"} for w in words):
             return RelationMod(said, relation, NounPhrase("", Head("", "vague")), negated, other=True)
         ref = self.noun_phrase(words)
@@ -640,6 +660,15 @@ def _says_how_things_are(words: list[str], text: str) -> bool:
         return True
     arcs = dependency.parse(text)
     return arcs is not None and dependency.states_a_fact(arcs)
+
+
+NEED_VERBS = frozenset(w for need in NEEDS for w in need.words if " " not in w) | frozenset(PURPOSE_VERBS)
+
+
+def _acts_on(words: list[str]) -> bool:
+    """'open this box', 'write this number down', 'fix my glasses': a verb of a use or need
+    and then the thing it acts on, so the request is for something to do it with."""
+    return words[0] in NEED_VERBS and words[1] in {"this", "these", "that", "those", "my", "our", "the", "it"}
 
 
 def _for_whom(words: list[str]) -> bool:

@@ -76,7 +76,8 @@ class RankMod:
 
 @dataclass(frozen=True)
 class RelationMod:
-    """A relation to other objects: in, on, under, above, has, near, behind, front-of, left-of, right-of."""
+    """A relation to other objects: in, on, under, above, has, near, behind, front-of, left-of, right-of;
+    `part` for a part of the object itself ('with the flat tip'), which the scene does not list."""
 
     said: str
     relation: str

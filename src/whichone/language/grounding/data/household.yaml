@@ -189,7 +189,7 @@ needs:
   - {words: [sticky, dirty, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky], want: [cleaning], source: general}
   - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
   - {words: [cut, trim, slice, chop], want: [cutting], source: general}
-  - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener], source: general}
+  - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener, box cutter, utility knife], source: general}
   - {words: [hot, overheated, "cool down", "cool off"], want: [cold], source: general}
   - {words: ["sweet tooth", sugar], want: [sweet], source: general}
   - {words: [cleaned, washed, "a wash", "a clean", "washing", "cleaning"], want: [dirty], source: general, after: [need, needs, needed, wants]}
