@@ -306,3 +306,35 @@ def test_something_to_eat_with_is_a_utensil_not_food() -> None:
 
 def test_a_kind_names_the_thing_with_its_category_a_butter_knife_is_no_butter() -> None:
     assert "knife-1" not in ground("I'm starving", BENCH, wordnet=False).candidates
+
+
+# -- a relation ends where a purpose starts; needs of the body and of sewing ---------------------------
+
+CABINET = scene("""
+  - {id: cola-1, category: can, contents: cola, position: [-0.3, 0.3, 0.06]}
+  - {id: water-1, category: bottle, contents: sparkling water, position: [-0.2, 0.3, 0.1]}
+  - {id: mouse-1, category: mouse, position: [-0.1, 0.3, 0.02]}
+  - {id: swabs-1, category: box, contents: cotton buds, position: [0.0, 0.3, 0.03]}
+  - {id: wrap-1, category: elastic bandage, position: [0.1, 0.3, 0.02]}
+  - {id: pad-1, category: heat pack, position: [0.2, 0.3, 0.02]}
+  - {id: needle-1, category: needle, position: [0.3, 0.3, 0.01]}
+  - {id: whisk-1, category: whisk, position: [0.4, 0.3, 0.02]}
+""")
+
+
+def test_a_relation_ends_where_a_purpose_starts() -> None:
+    assert ground("something without caffeine to drink", CABINET, wordnet=False).candidates == ("water-1",)
+
+
+def test_keep_me_going_is_a_need_not_a_container() -> None:
+    tired = ground("I'm knackered, need something to keep me going", CABINET, wordnet=False)
+    assert tired.candidates == ("cola-1",)
+    assert ground("I need to beat the eggs", CABINET, wordnet=False).candidates == ("whisk-1",)
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("I think I sprained my wrist", "wrap-1"), ("I need to clean my ears", "swabs-1"),
+    ("I pulled a muscle lifting boxes", "pad-1"), ("I need to mend this sock", "needle-1"),
+])
+def test_needs_of_the_body_and_of_mending(request_: str, wanted: str) -> None:
+    assert wanted in ground(request_, CABINET, wordnet=False).candidates

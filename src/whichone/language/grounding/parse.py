@@ -519,8 +519,9 @@ class RequestParser:
             else:
                 n_prep, n_pos = _longest(words, i, PREPOSITIONS), _longest(words, i, POSITION_PHRASES)
                 if n_prep and (n_prep > n_pos or (n_prep == n_pos and i + n_prep < len(words))):
-                    mods.append(self._relation(words[i : i + n_prep], words[i + n_prep :], negated))
-                    negated, i = False, len(words)
+                    end = _purpose_at(words, i + n_prep + 1)  # 'without caffeine | to drink'
+                    mods.append(self._relation(words[i : i + n_prep], words[i + n_prep : end], negated))
+                    negated, i = False, end
                 elif n_pos:
                     said = " ".join(words[i : i + n_pos])
                     target = POSITION_PHRASES[said]
@@ -586,8 +587,8 @@ class RequestParser:
     def _purpose(self, words: list[str]) -> ConceptMod | None:
         """'to eat', 'I can write with', 'for cutting': the first purpose verb names the concept.
         'to eat my cereal with' asks for what one eats with, not for food: a need says what."""
-        for word in words:
-            if word in PURPOSE_VERBS:
+        for at, word in enumerate(words):
+            if word in PURPOSE_VERBS and words[at + 1 : at + 2] not in (["me"], ["us"]):  # not 'keep me going'
                 concept = PURPOSE_VERBS[word]
                 if concept in CONSUMED and words[-1] in INSTRUMENT_ENDS and len(words) > 2:
                     return None
@@ -663,6 +664,14 @@ def _says_how_things_are(words: list[str], text: str) -> bool:
 
 
 NEED_VERBS = frozenset(w for need in NEEDS for w in need.words if " " not in w) | frozenset(PURPOSE_VERBS)
+
+
+def _purpose_at(words: list[str], start: int) -> int:
+    """Where a purpose ('to drink', 'for cutting') starts at or after `start`, else the end."""
+    for j in range(start, len(words) - 1):
+        if words[j] in {"to", "for"} and words[j + 1] in NEED_VERBS:
+            return j
+    return len(words)
 
 
 def _acts_on(words: list[str]) -> bool:

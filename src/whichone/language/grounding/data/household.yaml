@@ -138,14 +138,20 @@ needs:
   - {words: [protect my eyes, my eyes, eye protection, eyes], kinds: [safety glasses, goggles, eye drops], source: general}
   - {words: [protect my hands, my hands safe], kinds: [gloves, work gloves], source: general}
   - {words: [teeth, tooth, breath, dentist], kinds: [toothbrush, toothpaste, floss, mouthwash], source: general}
-  - {words: [runny nose, sneeze, sneezing, blow my nose, stuffy, stuffed up, congested, flu], kinds: [tissue, decongestant, cold medicine], source: general}
+  - {words: [ears, ear, earwax, ear wax], kinds: [cotton swab, ear drops], source: general}
+  - {words: [protect my finger, protect my fingers, prick my finger, pricking my finger], kinds: [thimble, gloves], source: general}
+  - {words: [twisted, sprained, sprain, swollen, swelling, bruise, bruised, rolled my ankle], kinds: [ice pack, elastic bandage, bandage, painkiller], source: general}
+  - {words: [pulled a muscle, sore muscles, stiff, back hurts, my back, cramp], kinds: [heating pad, painkiller], source: general}
+  - {words: [wrap, strap up, support my], kinds: [elastic bandage, bandage, medical tape], source: general}
+  - {words: [sew, sewing, mend, hem, darn, stitch up], kinds: [needle, thread, sewing kit], source: general}
+  - {words: [runny nose, sneeze, sneezing, blow my nose, stuffy, stuffed up, blocked up, bunged up, congested, flu], kinds: [tissue, decongestant, cold medicine], source: general}
   - {words: [headache, migraine, pain, ache, aches, hurts, sore, fever, cramps], kinds: [painkiller], source: general}
   - {words: [stomach, heartburn, indigestion, upset, nauseous, nausea], kinds: [antacid, stomach medicine], source: general}
   - {words: [allergic, allergy, allergies, hay fever, hives, stung, sting], kinds: [allergy medicine, epinephrine injector], source: general}
-  - {words: [splinter], kinds: [tweezers, needle], source: general}
+  - {words: [splinter], kinds: [tweezers, needle, pin], source: general}
   - {words: [cut my, cut myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
-  - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost], want: [caffeinated], source: general}
+  - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
   - {words: [skin, lips, chapped, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
   - {words: [itch, itches, itchy, itching, bites, bitten, rash], kinds: [anti-itch cream, first aid cream, aloe vera, lotion, antihistamine], source: general}
@@ -303,7 +309,7 @@ things:
   spirit: {is: [alcoholic drink], source: general}
   # -- food -----------------------------------------------------------------------------
   food: {has: [edible], lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
-  fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy], source: general}
+  fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy, salty], source: general}
   apple: {is: [fruit], has: [fragile], source: general}
   banana: {is: [fruit], source: general}
   orange: {is: [fruit], has: [sour], source: general}
@@ -656,6 +662,8 @@ things:
   floss: {is: [toiletry], source: general}
   dental floss: {same: [floss], source: general}
   cotton swab: {is: [toiletry], source: general}
+  cotton swabs: {is: [cotton swab], source: general}
+  cotton buds: {is: [cotton swab], source: general}
   cotton pads: {is: [toiletry], source: general}
   cotton balls: {is: [toiletry], source: general}
   cotton wool: {is: [toiletry], source: general}
@@ -758,6 +766,20 @@ things:
   epinephrine injector: {is: [medicine], source: general}
   epipen: {is: [epinephrine injector], source: general}
   decongestant: {is: [medicine], source: general}
+  vaporub: {is: [decongestant], source: general}
+  vapor rub: {is: [vaporub], source: general}
+  vapour rub: {is: [vaporub], source: general}
+  pills: {is: [medicine], source: general}
+  tablets: {same: [pills], source: general}
+  capsules: {same: [pills], source: general}
+  allergy pills: {is: [allergy medicine, pills], source: general}
+  allergy tablets: {is: [allergy pills], source: general}
+  ear drops: {is: [medicine], source: general}
+  heating pad: {is: [first aid supply], has: [hot], source: general}
+  heat pack: {is: [heating pad], source: general}
+  elastic bandage: {is: [bandage], source: general}
+  medical tape: {is: [first aid supply], source: general}
+  sewing kit: {lacks: [edible, drinkable, writing], source: general}
   cold medicine: {is: [medicine], source: general}
   cough syrup: {is: [cold medicine], source: general}
   cough drops: {is: [cold medicine], source: general}
@@ -1050,6 +1072,8 @@ brands:
   dayquil: {is: [cold medicine], source: general}
   vicks: {is: [decongestant], source: general}
   band-aid: {is: [bandage], source: general}
+  q-tips: {is: [cotton swab], source: general}
+  ace: {is: [elastic bandage], source: general}
   neosporin: {is: [antibiotic ointment], source: general}
   savlon: {is: [antiseptic], source: general}
   duracell: {is: [battery], source: general}
