@@ -338,3 +338,35 @@ def test_keep_me_going_is_a_need_not_a_container() -> None:
 ])
 def test_needs_of_the_body_and_of_mending(request_: str, wanted: str) -> None:
     assert wanted in ground(request_, CABINET, wordnet=False).candidates
+
+
+# -- the first word of a brand, a subject named bare, states of things, food-or-drink negations ------
+
+CART = scene("""
+  - {id: jw-1, category: bottle, brand: johnnie walker, contents: whisky, position: [-0.3, 0.3, 0.12]}
+  - {id: rb-1, category: can, brand: red bull, position: [-0.2, 0.3, 0.06], color: blue}
+  - {id: juice-1, category: carton, contents: apple juice, color: red, position: [-0.1, 0.3, 0.1]}
+  - {id: jigger-1, category: jigger, position: [0.0, 0.3, 0.03]}
+  - {id: atlas-1, category: textbook, subject: geography, position: [0.1, 0.3, 0.02]}
+  - {id: sharp-1, category: pencil sharpener, position: [0.2, 0.3, 0.01]}
+  - {id: torch-1, category: flashlight, position: [0.3, 0.3, 0.02]}
+""")
+
+
+def test_the_first_word_of_a_brand_names_it_but_a_colour_word_does_not() -> None:
+    assert ground("the Johnnie, please", CART, wordnet=False).candidates == ("jw-1",)
+    assert "rb-1" not in ground("the red one", CART, wordnet=False).candidates  # not 'red' of Red Bull
+
+
+def test_a_negated_food_property_asks_for_food_or_drink() -> None:
+    found = ground("something non-alcoholic", CART, wordnet=False)
+    assert "juice-1" in found.candidates and "jigger-1" in found.excluded and "torch-1" in found.excluded
+
+
+def test_for_and_a_bare_noun_says_what_it_is_for() -> None:
+    assert ground("the book for geography", CART, wordnet=False).candidates == ("atlas-1",)
+
+
+def test_states_of_things_that_call_for_a_tool() -> None:
+    assert ground("ugh, my pencil's gone blunt", CART, wordnet=False).candidates == ("sharp-1",)
+    assert ground("it's getting really dark in here", CART, wordnet=False).candidates == ("torch-1",)

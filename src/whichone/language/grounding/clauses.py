@@ -30,7 +30,8 @@ SUBORDINATORS = (("so", "that"), ("so",), ("because",), ("cause",), ("'cause",),
 CLAUSE_SUBJECTS = words("i we you it they he she that this my our there i'm im")
 """What follows a subordinating word when it opens a clause (not 'before the exam')."""
 FILLERS = words(
-    "um umm uh uhh er erm hmm hm oh ah well ok okay sorry thanks thank you please yeah yes yep no nope hey "
+    "um umm uh uhh er erm hmm hm oh ah ugh argh ooh oops whoops damn darn gosh blimey phew well ok okay "
+    "sorry thanks thank you please yeah yes yep no nope hey "
     "hi so right alright quick quickly now cheers ta would could can will you if pretty pls"
 )
 """Words of a clause that asks nothing by itself ('um', 'would you', 'thanks')."""

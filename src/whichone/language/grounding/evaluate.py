@@ -35,6 +35,7 @@ from whichone.language.grounding.query import (
     RankMod,
     RelationMod,
     ValueMod,
+    first_words,
     value_key,
 )
 from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
@@ -283,7 +284,9 @@ class Evaluator:
         matches = [o.id for o in objs if wanted in {value_key(v) for v in o.categorical().values()}
                    or any(value_key(v).endswith(f" {wanted}") for v in o.categorical().values())
                    or any(value_key(v).startswith(f"{wanted} ") for k, v in o.categorical().items()
-                          if k.lower() in CONTENT_KEYS)]  # 'lemon' fits 'contents: lemon slices'
+                          if k.lower() in CONTENT_KEYS
+                          or (k.lower() == "brand" and wanted in first_words(frozenset((value_key(v),)))))]
+        # 'lemon' fits 'contents: lemon slices'; 'the jack' fits 'brand: jack daniel's'
         if not mod.negated and matches and mod.said in ADJECTIVE_CONCEPTS:
             matches = self._unmarked(mod, objs, matches, out)
         # 'water' also fits 'contents: sparkling water', 'red' fits 'dark red'.
@@ -331,6 +334,10 @@ class Evaluator:
         unsure: list[str] = []
         for i in ids:
             verdict = self.knowledge.in_concept(self.scene.get(i), concept, self.scene)
+            if negated and concept.consumable and verdict.value is False and self._inedible(i):
+                # 'something non-alcoholic' asks for food or drink: a jigger is neither
+                out.excluded.setdefault(i, f"{self.thing(i)} is neither food nor drink")
+                continue
             if verdict.value is None:
                 unsure.append(i)
                 kept.append(i)
@@ -355,6 +362,12 @@ class Evaluator:
             verb = "is" if "," not in cats and " and " not in cats else "are"
             out.doubts.append(f"could not tell whether {cats} {verb} {concept.called(len(unsure))}")
         return kept
+
+    def _inedible(self, object_id: str) -> bool:
+        """Knowledge says the object is neither food nor drink."""
+        obj = self.scene.get(object_id)
+        return all(self.knowledge.in_concept(obj, CONCEPTS[c], self.scene).value is False
+                   for c in ("edible", "drinkable"))
 
     def _marked(self, object_id: str, concept: Concept) -> bool:
         """Whether one of the object's attribute values marks it as in `concept`."""

@@ -382,8 +382,8 @@ class RequestParser:
         """A scene value that names a thing ('container: can' -> 'a can'), not an adjective."""
         if word not in self.vocabulary.values or word in ADJECTIVE_CONCEPTS or basic_color(word) is not None:
             return False
-        if word in self.vocabulary.names:
-            return False  # a brand that is also a noun ('the crest', 'the baileys')
+        if word in self.vocabulary.names or any(n.startswith(f"{word} ") for n in self.vocabulary.names):
+            return False  # a brand that is also a noun ('the crest', 'the baileys', 'the jack')
         adjective = self._adjective(word, False)
         return (adjective is None or (isinstance(adjective, ValueMod) and adjective.kind is None)) and bool(
             self.knowledge.knows_word(word)
@@ -683,6 +683,8 @@ def _acts_on(words: list[str]) -> bool:
 def _for_whom(words: list[str]) -> bool:
     """'for my hot dog', 'for the kids', 'for my old fashioned': a purpose named by a noun
     phrase, which says what the thing is for but leaves out none that fit the head."""
+    if len(words) == 2 and words[0] == "for":  # 'the book for maths', not 'for cutting'
+        return words[1] not in PURPOSE_VERBS and not words[1].endswith("ing")
     return len(words) > 2 and words[0] == "for" and words[1] in POSSESSIVES | {"the", "a", "an", "this", "that"}
 
 

@@ -133,7 +133,27 @@ class Vocabulary:
             value_key(v) for o in scene.objects for k, v in o.categorical().items() if k.lower() in NAME_KEYS
         )
         ids = {o.id.lower(): (o.id, o.category) for o in scene.objects}
-        return Vocabulary(categories, values, ids, names)
+        return Vocabulary(categories, values | first_words(names), ids, names)
+
+
+def first_words(names: frozenset[str]) -> frozenset[str]:
+    """'the Jack' for Jack Daniel's: the first word of a brand of several, where it is no
+    word of its own kind (a colour, an adjective, a short word: not 'red' of Red Bull)."""
+    from whichone.features.colors import basic_color
+    from whichone.language.lexicon import DETERMINERS, MATERIAL_ADJECTIVES, STATE_ADJECTIVES
+
+    out = set()
+    for name in names:
+        first, *rest = name.split()
+        if rest and len(first) > 3 and basic_color(first) is None and first not in DETERMINERS \
+                and first not in MATERIAL_ADJECTIVES and first not in STATE_ADJECTIVES and first not in _PLAIN:
+            out.add(first)
+    return frozenset(out)
+
+
+_PLAIN = frozenset(("sweet", "diet", "light", "fresh", "extra", "super", "mini", "classic", "original", "pure",
+                    "natural", "little", "big", "baby", "ocean", "texas", "head", "canada", "grey", "blue"))
+"""First words of brands that are common words in requests ('sweet' of Sweet Baby Ray's)."""
 
 
 NAME_KEYS = frozenset(("brand", "kind", "type", "product", "variety", "make"))

@@ -163,6 +163,8 @@ needs:
   - {words: [see, dark, power cut, blackout], kinds: [flashlight, lamp, candle], source: general}
   - {words: [squeak, squeaks, squeaking, squeaky, stuck, rusty, creaking, creaky], kinds: [lubricant], source: general, after: [keeps, keep, is, are, "'s", been, squeak]}
   - {words: [sums, math, maths, calculate, add up, arithmetic], kinds: [calculator], source: general}
+  - {words: [blunt], kinds: [pencil sharpener, sharpener, knife sharpener], source: general}
+  - {words: [dark, gloomy], kinds: [flashlight, lamp, candle], after: [getting, is, "'s", too, so, really], source: general}
   - {words: [charge, charging, die, dying, dead, battery is low, low battery, flat battery], kinds: [charger, battery, power bank, cable], source: general}
   - {words: [call, phone, text], kinds: [phone], source: general}
   - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip], source: general}
@@ -173,7 +175,8 @@ needs:
   - {words: [listen, music, hear], kinds: [headphones, earbuds, speaker], source: general}
   - {words: [light the, light a, light up, lighting], kinds: [lighter, matches], source: general}
   - {words: [rub out, erase, rubbing out, rub], kinds: [eraser], source: general}
-  - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick, spatula], source: general}
+  - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick, spatula, cocktail shaker, bar spoon], source: general}
+  - {words: [a shot, shots, pour a measure], kinds: [jigger, shot glass], source: general}
   - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
   - {words: [colour, color, draw, paint, sketch], want: [writing], kinds: [paintbrush, paint, crayon], source: general}
   - {words: [spread], kinds: [knife, spatula], source: general}
@@ -192,7 +195,7 @@ needs:
   - {words: [thirsty, parched, dehydrated, dry], want: [drinkable], source: general}
   - {words: [hungry, starving, peckish, famished, snack], want: [edible], source: general}
   - {words: [tired, sleepy, exhausted, drowsy, "wake up", energy], want: [caffeinated], source: general}
-  - {words: [sticky, dirty, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky], want: [cleaning], source: general}
+  - {words: [sticky, dirty, filthy, grimy, grubby, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky], want: [cleaning], source: general}
   - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
   - {words: [cut, trim, slice, chop], want: [cutting], source: general}
   - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener, box cutter, utility knife], source: general}
@@ -631,6 +634,9 @@ things:
   dishcloth: {is: [cleaning supply], source: general}
   microfiber cloth: {is: [cloth], source: general}
   sponge: {is: [cleaning supply], source: general}
+  scouring pad: {is: [scrubber], source: general}
+  steel wool: {is: [scrubber], source: general}
+  scrubbing brush: {is: [scrub brush], source: general}
   scrubber: {is: [cleaning supply], source: general}
   brush: {is: [cleaning supply], source: general}
   scrub brush: {is: [brush], source: general}
@@ -710,6 +716,14 @@ things:
   chopsticks: {is: [cutlery], lacks: [cutting, sharp], source: general}
   straw: {is: [tableware], source: general}
   bottle opener: {is: [kitchen tool], source: general}
+  bar tool: {is: [kitchen tool], source: general}
+  jigger: {is: [bar tool], source: general}
+  cocktail shaker: {is: [bar tool, container], source: general}
+  muddler: {is: [bar tool], source: general}
+  bar spoon: {is: [bar tool, spoon], source: general}
+  shot glass: {is: [glass], source: general}
+  sharpener: {same: [pencil sharpener], source: general}
+  knife sharpener: {is: [kitchen tool], source: general}
   corkscrew: {is: [kitchen tool], has: [sharp], source: general}
   can opener: {is: [kitchen tool], source: general}
   kitchen tool: {is: [utensil], lacks: [edible, drinkable, writing, cleaning], source: general}
@@ -831,6 +845,8 @@ things:
   solder: {is: [tool], source: general}
   tyre gauge: {is: [tool], source: general}
   tire gauge: {same: [tyre gauge], source: general}
+  tire pressure gauge: {is: [tyre gauge], source: general}
+  tyre pressure gauge: {is: [tyre gauge], source: general}
   pressure gauge: {same: [tyre gauge], source: general}
   pump: {is: [tool], source: general}
   bucket: {is: [container], source: general}
