@@ -370,3 +370,18 @@ def test_for_and_a_bare_noun_says_what_it_is_for() -> None:
 def test_states_of_things_that_call_for_a_tool() -> None:
     assert ground("ugh, my pencil's gone blunt", CART, wordnet=False).candidates == ("sharp-1",)
     assert ground("it's getting really dark in here", CART, wordnet=False).candidates == ("torch-1",)
+
+
+@needs_wordnet
+def test_a_word_that_is_nothing_alone_joins_its_noun_duct_tape() -> None:
+    # 'duct' alone names nothing here: 'duct tape' is one name, and an electrical tape is no duct tape;
+    # a tape the scene says nothing more of may be one, so it stays, unsure.
+    tapes = scene("""
+  - {id: tape-1, category: tape, kind: electrical, position: [0.1, 0.3, 0.01]}
+  - {id: tape-2, category: tape, position: [0.2, 0.3, 0.01]}
+  - {id: cup-1, category: cup, position: [0.3, 0.3, 0.05]}
+""")
+    found = ground("a roll of duct tape", tapes)
+    status = {v.id: v.status for v in found.verdicts}
+    assert status == {"tape-1": "excluded", "tape-2": "unsure", "cup-1": "excluded"}
+    assert ground("some tape", tapes).candidates == ("tape-1", "tape-2")

@@ -21,8 +21,9 @@ from whichone.language.grounding.concepts import (
     PACKAGE_HEADS,
     Concept,
 )
-from whichone.language.grounding.knowledge import Knowledge, key_forms
+from whichone.language.grounding.knowledge import Knowledge, Verdict, key_forms
 from whichone.language.grounding.query import (
+    NAME_KEYS,
     RELATIVE_KINDS,
     ConceptMod,
     ExclusionMod,
@@ -113,6 +114,14 @@ class Evaluator:
         cats = list(dict.fromkeys(self.scene.get(i).category for i in ids))
         return f"{len(ids)} " + join_words([plural(c) for c in cats])
 
+    @staticmethod
+    def _plain_head(obj: SceneObject, noun: str) -> bool:
+        """The object's category is the compound's head ('towel' for 'beach towel') and the
+        scene says no kind of it that would tell it apart."""
+        parts = noun.split()
+        return (len(parts) > 1 and bool(key_forms(obj.category) & key_forms(parts[-1]))
+                and not any(k.lower() in NAME_KEYS for k in obj.categorical()))
+
     def thing(self, object_id: str) -> str:
         """An object as a reason names it: 'a bottle of gin', 'a Sharpie marker', 'a cup'."""
         obj = self.scene.get(object_id)
@@ -199,6 +208,11 @@ class Evaluator:
             out.doubts.append(f"I do not know the word {noun!r}")
             return out
         verdicts = {i: self.knowledge.kind_of(self.scene.get(i), noun, self.scene) for i in everything}
+        for i in everything:
+            if verdicts[i].value is False and verdicts[i].source == "wordnet" and self._plain_head(
+                self.scene.get(i), noun
+            ):  # a plain towel may be the beach towel; an electrical tape is no duct tape
+                verdicts[i] = Verdict.unknown()
         wanted = key_forms(noun)
         packed = {
             i

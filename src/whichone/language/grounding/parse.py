@@ -316,6 +316,8 @@ class RequestParser:
             head, pre = Head("", "vague"), content
         elif self._thing_noun(words, content):
             head, pre = self._noun_head(content[-1:]), content[:-1]
+        elif len(content) >= 2 and self._bare_compound(content[-2:]):
+            head, pre = Head(" ".join(content[-2:]), "noun"), content[:-2]  # 'duct tape' is a kind of its own
         elif (n := self._category_suffix(content)) > 0:
             said = " ".join(content[-n:])
             cats = tuple(c for c in self.vocabulary.categories if same_category(said, c))
@@ -336,6 +338,17 @@ class RequestParser:
             if form != content[-1] and self._value_suffix([*content[:-1], form]) > 1:
                 return [*content[:-1], form]
         return content
+
+    def _bare_compound(self, words: list[str]) -> bool:
+        """'duct tape', 'beach towel': a first word that is nothing by itself here (no scene
+        word, no adjective, no thing the household file knows) and that WordNet joins with the
+        noun into one name. Read as a word on its own it would be dropped, and any tape would do."""
+        first = words[0]
+        if self._is_modifier(first) or self.knowledge.household.knows(first) or first in DETERMINERS:
+            return False
+        if any(same_category(first, c) for c in self.vocabulary.categories):
+            return False
+        return self.knowledge.knows_compound(" ".join(words))
 
     def _value_suffix(self, content: list[str]) -> int:
         """Length of the longest scene value that ends the words ('red bull'), or 0."""
