@@ -385,3 +385,25 @@ def test_a_word_that_is_nothing_alone_joins_its_noun_duct_tape() -> None:
     status = {v.id: v.status for v in found.verdicts}
     assert status == {"tape-1": "excluded", "tape-2": "unsure", "cup-1": "excluded"}
     assert ground("some tape", tapes).candidates == ("tape-1", "tape-2")
+
+
+WORKROOM = scene("""
+  - {id: level-1, category: spirit level, position: [-0.3, 0.3, 0.02]}
+  - {id: meter-1, category: multimeter, position: [-0.2, 0.3, 0.03]}
+  - {id: therm-1, category: meat thermometer, position: [-0.1, 0.3, 0.01]}
+  - {id: ripper-1, category: seam ripper, position: [0.0, 0.3, 0.01]}
+  - {id: thread-1, category: thread, position: [0.1, 0.3, 0.02]}
+  - {id: compass-1, category: compass, position: [0.2, 0.3, 0.01]}
+  - {id: paint-1, category: tube, contents: paint, color: blue, position: [0.3, 0.3, 0.02]}
+  - {id: canvas-1, category: canvas, position: [0.4, 0.3, 0.01]}
+""")
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("I need to check if it is straight", "level-1"), ("something to see if the chicken is cooked", "therm-1"),
+    ("I stitched it wrong, something to undo the stitches", "ripper-1"), ("something to draw a circle", "compass-1"),
+    ("I want to mix some green", "paint-1"),
+])
+def test_the_longer_more_particular_need_wins(request_: str, wanted: str) -> None:
+    found = ground(request_, WORKROOM, wordnet=False)
+    assert wanted in found.candidates and "canvas-1" not in found.candidates

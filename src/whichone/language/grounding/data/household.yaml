@@ -143,7 +143,6 @@ needs:
   - {words: [twisted, sprained, sprain, swollen, swelling, bruise, bruised, rolled my ankle], kinds: [ice pack, elastic bandage, bandage, painkiller], source: general}
   - {words: [pulled a muscle, sore muscles, stiff, back hurts, my back, cramp], kinds: [heating pad, painkiller], source: general}
   - {words: [wrap, strap up, support my], kinds: [elastic bandage, bandage, medical tape], source: general}
-  - {words: [sew, sewing, mend, hem, darn, stitch up], kinds: [needle, thread, sewing kit], source: general}
   - {words: [runny nose, sneeze, sneezing, blow my nose, stuffy, stuffed up, blocked up, bunged up, congested, flu], kinds: [tissue, decongestant, cold medicine], source: general}
   - {words: [headache, migraine, pain, ache, aches, hurts, sore, fever, cramps], kinds: [painkiller], source: general}
   - {words: [stomach, heartburn, indigestion, upset, nauseous, nausea], kinds: [antacid, stomach medicine], source: general}
@@ -155,7 +154,8 @@ needs:
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
   - {words: [skin, lips, chapped, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
   - {words: [itch, itches, itchy, itching, bites, bitten, rash], kinds: [anti-itch cream, first aid cream, aloe vera, lotion, antihistamine], source: general}
-  - {words: [undo, unpick, seam], kinds: [seam ripper, scissors], source: general}
+  - {words: [undo, unpick, seam, unstitch, stitches out], kinds: [seam ripper, scissors], source: general}
+  - {words: [sew, sewing, mend, hem, darn, stitch up], kinds: [needle, thread, sewing kit], source: general}
   - {words: [flat tyre, flat tire, tyre, tire, tyres, tires, pressure], kinds: [tyre gauge, pump], source: general}
   - {words: [cold, chilly, freezing, shivering, "warm up"], kinds: [blanket, sweater, hot drink, soup], source: general}
   - {words: [hair, tangled], kinds: [comb, hairbrush, shampoo, conditioner, hair tie, hair dryer, towel, hairspray, hair gel, hair clip, bobby pins], source: general}
@@ -178,7 +178,9 @@ needs:
   - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick, spatula, cocktail shaker, bar spoon], source: general}
   - {words: [a shot, shots, pour a measure], kinds: [jigger, shot glass], source: general}
   - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
-  - {words: [colour, color, draw, paint, sketch], want: [writing], kinds: [paintbrush, paint, crayon], source: general}
+  - {words: [draw a circle, circles], want: [writing], kinds: [compass], source: general}
+  - {words: [mix some purple, mix some green, mix some orange, mix some brown, mix some pink, mix some grey, mix some gray, mix colours, mix colors, mix the paint, mix paint], kinds: [paint, palette], source: general}
+  - {words: [colour, color, draw, paint, sketch], want: [writing], kinds: [paintbrush, paint, crayon, palette, watercolours], source: general}
   - {words: [spread], kinds: [knife, spatula], source: general}
   - {words: [eat with, eat it with, eat this with, eat the, eat my], kinds: [spoon, fork, chopsticks, knife], source: general}
   - {words: [put, put on, put it on, rest], kinds: [plate, tray, bowl, saucer, cutting board, coaster], source: general}
@@ -186,6 +188,8 @@ needs:
   - {words: [flip], kinds: [spatula, tongs], source: general}
   - {words: [hammer, nail, bang in], kinds: [hammer, mallet], source: general}
   - {words: [screw, unscrew, tighten, loosen], kinds: [screwdriver, drill, wrench, pliers], source: general}
+  - {words: [is straight, is level, straight, crooked, wonky, level], kinds: [level, spirit level, ruler], source: general}
+  - {words: [are done, is done, cooked through, is cooked, are cooked], kinds: [meat thermometer, thermometer], source: general}
   - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
   - {words: [pull apart, separate, apart], kinds: [brick separator, pliers, tweezers], source: general}
   - {words: [take off, remove, nail polish], kinds: [nail polish remover, cotton pads, cotton swab], source: general}
@@ -582,7 +586,7 @@ things:
   newspaper: {is: [book], source: general}
   letter opener: {is: [office supply], has: [sharp, cutting], source: general}
   # -- cutting tools ------------------------------------------------------------------
-  cutting tool: {has: [cutting, sharp], lacks: [edible, drinkable, writing, cleaning], source: general}
+  cutting tool: {is: [tool], has: [cutting, sharp], lacks: [edible, drinkable, writing, cleaning], source: general}
   knife: {is: [cutting tool, utensil], source: general}
   table knife: {is: [knife, cutlery], source: general}
   kitchen knife: {is: [knife], source: general}
@@ -936,6 +940,14 @@ things:
   tape measure: {is: [tool], lacks: [sharp, cutting], source: general}
   measuring tape: {same: [tape measure], source: general}
   level: {is: [tool], lacks: [sharp, cutting], source: general}
+  spirit level: {is: [level], source: general}
+  compass: {is: [office supply], has: [sharp], lacks: [writing], source: general}
+  meat thermometer: {is: [thermometer], source: general}
+  palette: {is: [craft supply], source: general}
+  canvas: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
+  easel: {is: [craft supply], source: general}
+  watercolours: {is: [paint], source: general}
+  watercolors: {is: [paint], source: general}
   drill: {is: [tool], has: [sharp], source: general}
   chisel: {is: [tool], has: [sharp, cutting], source: general}
   file: {is: [tool], source: general}
