@@ -400,7 +400,8 @@ WORKROOM = scene("""
 
 
 @pytest.mark.parametrize(("request_", "wanted"), [
-    ("I need to check if it is straight", "level-1"), ("something to see if the chicken is cooked", "therm-1"),
+    ("I need to check if it is straight", "level-1"),
+    ("something to see if the chicken is cooked", "therm-1"),
     ("I stitched it wrong, something to undo the stitches", "ripper-1"), ("something to draw a circle", "compass-1"),
     ("I want to mix some green", "paint-1"),
 ])
