@@ -402,7 +402,8 @@ WORKROOM = scene("""
 @pytest.mark.parametrize(("request_", "wanted"), [
     ("I need to check if it is straight", "level-1"),
     ("something to see if the chicken is cooked", "therm-1"),
-    ("I stitched it wrong, something to undo the stitches", "ripper-1"), ("something to draw a circle", "compass-1"),
+    ("I stitched it wrong, something to undo the stitches", "ripper-1"),
+    ("something to draw a circle", "compass-1"),
     ("I want to mix some green", "paint-1"),
 ])
 def test_the_longer_more_particular_need_wins(request_: str, wanted: str) -> None:
