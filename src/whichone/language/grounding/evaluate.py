@@ -14,9 +14,16 @@ from dataclasses import dataclass, field
 
 from whichone.features.colors import basic_color
 from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
-from whichone.language.grounding.concepts import CONCEPTS, PACKAGE_HEADS, Concept
-from whichone.language.grounding.knowledge import Knowledge, key_forms
+from whichone.language.grounding.concepts import (
+    ADJECTIVE_CONCEPTS,
+    CONCEPTS,
+    CONTENT_KEYS,
+    PACKAGE_HEADS,
+    Concept,
+)
+from whichone.language.grounding.knowledge import Knowledge, Verdict, key_forms
 from whichone.language.grounding.query import (
+    NAME_KEYS,
     RELATIVE_KINDS,
     ConceptMod,
     ExclusionMod,
@@ -29,6 +36,7 @@ from whichone.language.grounding.query import (
     RankMod,
     RelationMod,
     ValueMod,
+    first_words,
     value_key,
 )
 from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
@@ -106,6 +114,24 @@ class Evaluator:
         cats = list(dict.fromkeys(self.scene.get(i).category for i in ids))
         return f"{len(ids)} " + join_words([plural(c) for c in cats])
 
+    @staticmethod
+    def _plain_head(obj: SceneObject, noun: str) -> bool:
+        """The object's category is the compound's head ('towel' for 'beach towel') and the
+        scene says no kind of it that would tell it apart."""
+        parts = noun.split()
+        return (len(parts) > 1 and bool(key_forms(obj.category) & key_forms(parts[-1]))
+                and not any(k.lower() in NAME_KEYS for k in obj.categorical()))
+
+    def thing(self, object_id: str) -> str:
+        """An object as a reason names it: 'a bottle of gin', 'a Sharpie marker', 'a cup'."""
+        obj = self.scene.get(object_id)
+        named = self.knowledge.words_of(obj, self.scene)
+        held = [v for v in named.contents if v not in obj.category.lower()]
+        if held:
+            return f"{_a(obj.category)} of {held[0]}"
+        brand = next((v for k, v in obj.categorical().items() if k.lower() == "brand"), None)
+        return f"{_a(brand)} {obj.category}" if brand else _a(obj.category)
+
     def categories(self, ids: Sequence[str]) -> str:
         return join_words(list(dict.fromkeys(self.scene.get(i).category for i in ids)))
 
@@ -156,7 +182,7 @@ class Evaluator:
             cats = join_words([c if len(ids) == 1 else plural(c) for c in head.categories] or [head.said])
             listed = f": {join_words(ids)}" if len(ids) <= 6 else ""
             out = Outcome(everything, [f"{len(ids)} {cats}{listed}"])
-            out.keep(ids, lambda i: f"{_a(self.scene.get(i).category)} is not {_a(head.said)}")
+            out.keep(ids, lambda i: f"{self.thing(i)} is not {_a(head.said)}")
             return out
         if head.kind == "concept":
             concept = CONCEPTS[head.concept]
@@ -182,6 +208,11 @@ class Evaluator:
             out.doubts.append(f"I do not know the word {noun!r}")
             return out
         verdicts = {i: self.knowledge.kind_of(self.scene.get(i), noun, self.scene) for i in everything}
+        for i in everything:
+            if verdicts[i].value is False and verdicts[i].source == "wordnet" and self._plain_head(
+                self.scene.get(i), noun
+            ):  # a plain towel may be the beach towel; an electrical tape is no duct tape
+                verdicts[i] = Verdict.unknown()
         wanted = key_forms(noun)
         packed = {
             i
@@ -191,9 +222,9 @@ class Evaluator:
         }
         for i in everything:
             if verdicts[i].value is None and i not in packed:
-                out.unsure[i] = f"could not tell whether {_a(self.scene.get(i).category)} is {_a(noun)}"
+                out.unsure[i] = f"could not tell whether {self.thing(i)} is {_a(noun)}"
         out.keep([i for i in everything if verdicts[i].value is not False or i in packed],
-                 lambda i: f"{_a(self.scene.get(i).category)} is not {_a(noun)} ({verdicts[i].source})")
+                 lambda i: f"{self.thing(i)} is not {_a(noun)} ({verdicts[i].source})")
         if known is None:
             out.unresolved.append(noun)
             self.note_wordnet(out)
@@ -265,7 +296,13 @@ class Evaluator:
         objs = self.objects(out.ids)
         wanted = value_key(mod.value)
         matches = [o.id for o in objs if wanted in {value_key(v) for v in o.categorical().values()}
-                   or any(value_key(v).endswith(f" {wanted}") for v in o.categorical().values())]
+                   or any(value_key(v).endswith(f" {wanted}") for v in o.categorical().values())
+                   or any(value_key(v).startswith(f"{wanted} ") for k, v in o.categorical().items()
+                          if k.lower() in CONTENT_KEYS
+                          or (k.lower() == "brand" and wanted in first_words(frozenset((value_key(v),)))))]
+        # 'lemon' fits 'contents: lemon slices'; 'the jack' fits 'brand: jack daniel's'
+        if not mod.negated and matches and mod.said in ADJECTIVE_CONCEPTS:
+            matches = self._unmarked(mod, objs, matches, out)
         # 'water' also fits 'contents: sparkling water', 'red' fits 'dark red'.
         if not matches and mod.kind == "color":
             base = basic_color(wanted)
@@ -288,22 +325,42 @@ class Evaluator:
         out.keep([], lambda i: f"it is not {mod.said}")
         out.empty_reason = f"no {noun} here is {mod.said}"
 
+    def _unmarked(self, mod: ValueMod, objs: list[SceneObject], matches: list[str], out: Outcome) -> list[str]:
+        """'a cold drink' where the scene marks some things `temperature: cold`: an object
+        without that attribute is not thereby not cold; what knowledge says of it decides
+        (a milkshake is cold), and where it cannot say, the object stays, unsure."""
+        wanted = value_key(mod.value)
+        keys = {k for o in objs if o.id in matches
+                for k, v in o.categorical().items() if value_key(v) == wanted}
+        concept, positive = (mod.said, True) if mod.said in CONCEPTS else ADJECTIVE_CONCEPTS[mod.said]
+        kept = list(matches)
+        for obj in objs:
+            if obj.id in matches or not keys or any(k in obj.attributes for k in keys):
+                continue
+            verdict = self.knowledge.in_concept(obj, CONCEPTS[concept], self.scene)
+            if verdict.value is positive:
+                kept.append(obj.id)  # unknown ones stay out: the scene marks the ones that are
+        return [o.id for o in objs if o.id in set(kept)]
+
     def concept_filter(self, ids: list[str], name: str, negated: bool, out: Outcome) -> list[str]:
         concept = CONCEPTS[name]
         kept: list[str] = []
         unsure: list[str] = []
         for i in ids:
             verdict = self.knowledge.in_concept(self.scene.get(i), concept, self.scene)
-            category = self.scene.get(i).category
+            if negated and concept.consumable and verdict.value is False and self._inedible(i):
+                # 'something non-alcoholic' asks for food or drink: a jigger is neither
+                out.excluded.setdefault(i, f"{self.thing(i)} is neither food nor drink")
+                continue
             if verdict.value is None:
                 unsure.append(i)
                 kept.append(i)
-                out.unsure.setdefault(i, f"could not tell whether {_a(category)} is {concept.called(1)}")
+                out.unsure.setdefault(i, f"could not tell whether {self.thing(i)} is {concept.called(1)}")
             elif verdict.value != negated:
                 kept.append(i)
             else:
                 said = "is" if verdict.value else "is not"
-                out.excluded.setdefault(i, f"{_a(category)} {said} {concept.called(1)} ({verdict.source})")
+                out.excluded.setdefault(i, f"{self.thing(i)} {said} {concept.called(1)} ({verdict.source})")
         self.note_wordnet(out)
         marked = [i for i in kept if i not in unsure and self._marked(i, concept)]
         if unsure and marked and not concept.closed_list and not negated:
@@ -320,16 +377,30 @@ class Evaluator:
             out.doubts.append(f"could not tell whether {cats} {verb} {concept.called(len(unsure))}")
         return kept
 
+    def _inedible(self, object_id: str) -> bool:
+        """Knowledge says the object is neither food nor drink."""
+        obj = self.scene.get(object_id)
+        return all(self.knowledge.in_concept(obj, CONCEPTS[c], self.scene).value is False
+                   for c in ("edible", "drinkable"))
+
     def _marked(self, object_id: str, concept: Concept) -> bool:
         """Whether one of the object's attribute values marks it as in `concept`."""
         return bool(self.knowledge.words_of(self.scene.get(object_id), self.scene).values & concept.markers)
 
     def relation_filter(self, mod: RelationMod, out: Outcome, noun: str) -> None:
+        if mod.relation == "part":  # 'with the flat tip': the scene lists no parts, so none is left out
+            out.doubts.append(f"the scene does not say what {mod.ref.said!r} is like, "
+                              f"so {mod.said!r} leaves none out")
+            return
+        if mod.other:  # 'the board underneath the other one': the others of the same kind
+            self.other_filter(mod, out)
+            return
         ref = self.phrase(mod.ref)
         out.unresolved.extend(ref.unresolved)
         out.doubts.extend(ref.doubts)
-        refs = self.objects(ref.ids)
-        ref_ids = set(ref.ids)
+        sure = [i for i in ref.ids if i not in ref.unsure] or ref.ids  # the ones known to be what is named
+        refs = self.objects(sure)
+        ref_ids = set(sure)
         tol = DEFAULT_TOLERANCE
         keep: list[str] = []
         if mod.relation == "is":
@@ -358,11 +429,23 @@ class Evaluator:
             there = f"there is no {ref_said}" if not ref.ids else f"no {noun} is {mod.said}"
             out.empty_reason = there if not mod.negated else f"every {noun} is {mod.said}"
 
+    def other_filter(self, mod: RelationMod, out: Outcome) -> None:
+        """Each candidate against the other candidates ('the cup on the other one')."""
+        kin = self.objects(out.ids)
+        keep = [o.id for o in kin if self.related(o, mod, [r for r in kin if r.id != o.id])]
+        if mod.negated:
+            keep = [i for i in out.ids if i not in set(keep)]
+        out.keep(keep, lambda i: f"it is {'' if mod.negated else 'not '}{mod.said}")
+        out.steps.append(f"{'not ' if mod.negated else ''}{mod.said}: {self.listing(keep)}")
+        if not keep:
+            out.empty_reason = f"none is {mod.said}"
+
     def related(self, obj: SceneObject, mod: RelationMod, refs: list[SceneObject]) -> bool:
         tol = DEFAULT_TOLERANCE
         rel = mod.relation
-        if rel == "in":
-            return any(obj.inside == r.id for r in refs)
+        if rel == "in":  # 'in the stand', 'in the tray': resting on a holder that holds nothing inside
+            return any(obj.inside == r.id or (r.id in obj.rests_on and not self.scene.contents(r.id))
+                       for r in refs)
         if rel == "on":
             return any(r.id in obj.rests_on for r in refs)
         if rel == "under":

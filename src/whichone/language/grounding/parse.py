@@ -14,15 +14,17 @@ from collections.abc import Collection
 from dataclasses import replace
 
 from whichone.features.colors import basic_color
+from whichone.language.grounding import clauses, dependency
 from whichone.language.grounding.concepts import (
     ADJECTIVE_CONCEPTS,
     HEAD_CONCEPTS,
+    NEEDS,
     PACKAGE_HEADS,
     PROPERTY_NOUNS,
     PURPOSE_VERBS,
 )
 from whichone.language.grounding.knowledge import Knowledge, same_category
-from whichone.language.grounding.needs import apply_needs
+from whichone.language.grounding.needs import apply_needs, informative, statement
 from whichone.language.grounding.query import (
     RELATIVE_KINDS,
     ConceptMod,
@@ -56,7 +58,6 @@ from whichone.language.lexicon import (
     PATTERN_ADJECTIVES,
     POSITION_PHRASES,
     POSITION_WORDS,
-    PREPOSITIONS,
     PRONOUNS,
     RELATIVE_PRONOUNS,
     STATE_ADJECTIVES,
@@ -67,13 +68,23 @@ from whichone.language.lexicon import (
     Direction,
     phrase_key,
     tokens,
+    word_forms,
 )
+from whichone.language.lexicon import PREPOSITIONS as _PREPOSITIONS
+
+PREPOSITIONS: dict[str, str] = {
+    **_PREPOSITIONS, "across": "on", "on top of": "on", "inside of": "in", "up against": "near",
+    "against": "near", "beside of": "near", "next door to": "near",
+}  # fmt: skip
+"""The shared relation words, and a few more a request uses ('lying across the paint can')."""
 
 MEASURE_WORDS = frozenset(
     ("pair", "piece", "slice", "bunch", "bit", "handful", "kind", "sort", "type", "couple", "roll", "sheet",
      "stick")
 )
 _WITH_TAILS = (
+    ("to", "it"),
+    ("to", "them"),
     ("in", "it"),
     ("inside", "it"),
     ("on", "it"),
@@ -87,6 +98,33 @@ DIMENSIONS: dict[str, Axis] = {
     "layer": "z", "level": "z", "tier": "z", "shelf": "z", "row": "y", "column": "x", "side": "x", "end": "x",
 }  # fmt: skip
 """'the bottom layer', 'the front row', 'the middle column': which axis the word counts along."""
+WHERE_AUX = frozenset(("'d", "did", "is", "'s", "are", "'re", "has", "have", "'ve", "does", "do"))
+GONE_WORDS = frozenset(("go", "gone", "went", "get", "got", "put", "end", "up", "to"))
+PLACE_TRAILERS = frozenset(("there", "here", "around", "somewhere", "anywhere", "about"))
+MORE_TRAILERS = (
+    "would be nice", "would be great", "would be good", "would be lovely", "would be perfect", "would help",
+    "in here somewhere", "in here", "around here", "over there", "somewhere", "anywhere", "if you have one",
+    "if there is one", "if you can find one", "if you have any", "if there are any", "for a sec",
+    "for a second", "real quick", "when you get a chance", "when you can",
+)
+"""Words after the request that say nothing about which thing ('a cold beer would be nice')."""
+AMOUNT_WORDS = frozenset(("little", "bit", "of", "touch", "dash", "hint", "splash", "lot", "lots", "real"))
+"""'with a little sweetness', 'with a bit of a kick': how much, not what."""
+LEAD_INS_BEFORE_PREPOSITION = frozenset(
+    ("right", "just", "directly", "straight", "immediately", "over", "sitting", "lying", "standing", "resting",
+     "placed", "kept", "sat", "located", "stood", "somewhere", "way")
+)
+"""'right behind the cheese', 'over by the milk', 'sitting in the stand': the preposition says where."""
+CONSUMED = frozenset(("edible", "drinkable"))
+INSTRUMENT_ENDS = frozenset(("with", "from", "out", "on", "off"))
+"""'something to eat it with', 'something to drink out of': the thing is a tool, not food."""
+CHANGE_VERBS = frozenset(("getting", "going", "becoming", "turning", "starting", "gone", "got", "gotten"))
+"""'that coffee is getting cold': how it is changing, which says nothing about which one."""
+PART_NOUNS = frozenset(("tip", "tips", "handle", "handles", "lid", "cap", "top", "blade", "edge", "head", "end",
+                        "spout", "strap", "label", "base", "nozzle", "grip", "bristles", "nib"))
+"""'with the flat tip', 'with a wooden handle': what a part is like, which scenes rarely say."""
+PREDICATE_VERBS = frozenset(("is", "are", "looks", "look", "seems", "seem", "smells", "tastes", "feels"))
+POSSESSIVES = frozenset(("my", "your", "our", "his", "her", "their"))
 _MODALS = frozenset(("can", "could", "might", "may", "will", "would", "should", "to", "be", "able"))
 
 
@@ -112,12 +150,26 @@ def strip_lead_in(words: list[str]) -> list[str]:
                 out = out[1:]
         elif out[:2] in (["where", "is"], ["where", "are"], ["is", "there"], ["are", "there"]):
             out, changed = out[2:], True
-        elif out[:3] == ["do", "you", "have"]:
+        elif out[0] == "where" and len(out) > 2 and out[1] in WHERE_AUX:
+            out, changed = out[2:], True  # "where'd the haribo go", "where's my phone gone"
+            while len(out) > 1 and out[-1] in GONE_WORDS:
+                out = out[:-1]
+        elif len(out) > 3 and out[0] in {"do", "does", "did"} and out[1] in {"you", "we", "i", "they"} and (
+            out[2] in {"have", "got", "see"}
+        ):
+            out, changed = out[3:], True  # "do we have an antihistamine", "do you see a pen"
+        elif len(out) > 3 and out[0] in {"have", "has"} and out[1] in {"you", "we", "i"} and out[2] == "got":
             out, changed = out[3:], True
+        elif len(out) > 1 and out[0] in {"got", "gotta", "gonna"}:
+            out, changed = out[1:], True  # "got a coke zero?", "gotta write this down"
+        elif len(out) > 1 and out[:2] in (["you", "got"], ["we", "got"], ["any", "chance"]):
+            out, changed = out[2:], True
+        elif len(out) > 2 and out[0] in {"is", "are"} and out[-1] in PLACE_TRAILERS:
+            out, changed = out[1:-1], True  # "is my sleep mask there?"
     changed = True
     while out and changed:
         changed = False
-        for tail in TRAILERS:
+        for tail in (*TRAILERS, *MORE_TRAILERS):
             size = len(tail.split())
             if len(out) > size and out[-size:] == tail.split():
                 out, changed = out[:-size], True
@@ -140,7 +192,33 @@ class RequestParser:
         self.knowledge = knowledge
 
     def parse(self, text: str) -> Query:
+        """The request's clauses that ask for a thing are read; the rest is talk around it
+        (`clauses`). Where no clause names a thing, the whole text is read as before, so a
+        need stated in any clause ("I spilled a bit") is found."""
+        found = clauses.roles(text, _says_how_things_are)
+        asks = [c.text for c in found if c.role == "asks"]
+        if len(found) > 1 and asks:
+            read = [(c, self._phrases(c)) for c in asks]
+            if any(_names_something(p, self.knowledge) for _, phrases in read for p in phrases):
+                merged = tuple(p for c, phrases in read for p in apply_needs(c, phrases, self.knowledge,
+                                                                               self._noun_head))
+                named = tuple(p for p in merged if p.head.kind != "vague" or p.modifiers)
+                return Query(text, named or merged)  # a clause that names nothing adds nothing
+        said = [c.text for c in found if c.role in ("asks", "states")]
+        if len(found) > 1 and said and len(said) < len(found):
+            # 'I need to protect my eyes while I solder': the main clauses say the need.
+            main = " , ".join(said)
+            phrases = apply_needs(main, self._phrases(main), self.knowledge, self._noun_head)
+            if any(_names_something(p, self.knowledge) or p.head.kind == "noun" for p in phrases):
+                return Query(text, phrases)
+        whole = found[0].text if len(found) == 1 else text  # 'a snack, anything but chocolate' joined
+        return Query(text, apply_needs(text, self._phrases(whole), self.knowledge, self._noun_head))
+
+    def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
+        """The noun phrases of one clause, split at 'or' where an alternative starts."""
         words = strip_lead_in(tokens(text))
+        if len(words) > 2 and _acts_on(words):
+            words = ["something", "to", *words]  # 'I need to open this box': a thing to open it with
         parts: list[list[str]] = [[]]
         for i, word in enumerate(words):
             after = words[i + 1] if i + 1 < len(words) else ""
@@ -153,9 +231,7 @@ class RequestParser:
                 parts.append([])
             elif not (word == "either" and not parts[-1]):
                 parts[-1].append(word)
-        phrases = tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
-        phrases = apply_needs(text, phrases, self.knowledge, self._noun_head)
-        return Query(text, phrases)
+        return tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
 
     def _thing_at(self, words: list[str], i: int) -> bool:
         """A household thing or a scene value starts at words[i] ('ketchup or mustard')."""
@@ -172,6 +248,14 @@ class RequestParser:
 
     def noun_phrase(self, words: list[str]) -> NounPhrase:
         said = " ".join(words)
+        words = _drop_before_prepositions(words)
+        relative = _reduced_relative(words)
+        if relative is not None:  # 'the thing the teapot's sitting on'
+            head_words, relation, ref_words = relative
+            inner = self.noun_phrase(head_words)
+            ref = self.noun_phrase(ref_words)
+            mod = RelationMod(" ".join(words[len(head_words):]), relation, ref)
+            return NounPhrase(said, inner.head, (*inner.modifiers, mod), inner.unresolved)
         while (
             len(words) > 2
             and words[0] in {"one", "any", "either", "some", "each", "all", "both"}
@@ -194,6 +278,8 @@ class RequestParser:
             return False
         if word in RELATIVE_PRONOUNS or word in {"to", "for", "from"} or _longest(words, i, EXCLUSIONS):
             return True
+        if word in PREDICATE_VERBS and i > 0 and before not in DETERMINERS | COPULAS:
+            return True  # 'that mug is gross': what follows says what the thing is like
         if (
             word in PRONOUNS
             and i + 1 < len(words)
@@ -219,6 +305,7 @@ class RequestParser:
                 package = NounPhrase(before[-1], self._noun_head([before[-1]]))
                 extra.append(RelationMod(f"in a {before[-1]}", "in", package))
                 content = before[:-1] + after
+        content = self._singular_value(content)
         if content and content[-1] in self.vocabulary.ids:
             object_id, category = self.vocabulary.ids[content[-1]]
             head = Head(content[-1], "object", (category,), ids=(object_id,))
@@ -229,6 +316,8 @@ class RequestParser:
             head, pre = Head("", "vague"), content
         elif self._thing_noun(words, content):
             head, pre = self._noun_head(content[-1:]), content[:-1]
+        elif len(content) >= 2 and self._bare_compound(content[-2:]):
+            head, pre = Head(" ".join(content[-2:]), "noun"), content[:-2]  # 'duct tape' is a kind of its own
         elif (n := self._category_suffix(content)) > 0:
             said = " ".join(content[-n:])
             cats = tuple(c for c in self.vocabulary.categories if same_category(said, c))
@@ -240,6 +329,26 @@ class RequestParser:
             head, pre = self._noun_head(content[-n:]), content[:-n]
         mods, unresolved = self._premods(pre)
         return head, [*extra, *mods], unresolved
+
+    def _singular_value(self, content: list[str]) -> list[str]:
+        """'the San Pellegrinos', 'two Snickers bars': a brand said in the plural is the brand."""
+        if not content or self._value_suffix(content):
+            return content
+        for form in sorted(word_forms(content[-1])):
+            if form != content[-1] and self._value_suffix([*content[:-1], form]) > 1:
+                return [*content[:-1], form]
+        return content
+
+    def _bare_compound(self, words: list[str]) -> bool:
+        """'duct tape', 'beach towel': a first word that is nothing by itself here (no scene
+        word, no adjective, no thing the household file knows) and that WordNet joins with the
+        noun into one name. Read as a word on its own it would be dropped, and any tape would do."""
+        first = words[0]
+        if self._is_modifier(first) or self.knowledge.household.knows(first) or first in DETERMINERS:
+            return False
+        if any(same_category(first, c) for c in self.vocabulary.categories):
+            return False
+        return self.knowledge.knows_compound(" ".join(words))
 
     def _value_suffix(self, content: list[str]) -> int:
         """Length of the longest scene value that ends the words ('red bull'), or 0."""
@@ -286,8 +395,8 @@ class RequestParser:
         """A scene value that names a thing ('container: can' -> 'a can'), not an adjective."""
         if word not in self.vocabulary.values or word in ADJECTIVE_CONCEPTS or basic_color(word) is not None:
             return False
-        if word in self.vocabulary.names:
-            return False  # a brand that is also a noun ('the crest', 'the baileys')
+        if word in self.vocabulary.names or any(n.startswith(f"{word} ") for n in self.vocabulary.names):
+            return False  # a brand that is also a noun ('the crest', 'the baileys', 'the jack')
         adjective = self._adjective(word, False)
         return (adjective is None or (isinstance(adjective, ValueMod) and adjective.kind is None)) and bool(
             self.knowledge.knows_word(word)
@@ -380,8 +489,9 @@ class RequestParser:
                 ref = self.noun_phrase(words[i + exclusion :])
                 mods.append(ExclusionMod(" ".join(words[i:]), ref))
                 negated, i = False, len(words)
-            elif word in RELATIVE_PRONOUNS:
-                more_mods, more_side, more = self._clause(rest, negated)
+            elif word in RELATIVE_PRONOUNS or word in PREDICATE_VERBS:
+                more_mods, more_side, more = self._clause(rest if word in RELATIVE_PRONOUNS else words[i:],
+                                                          negated)
                 mods.extend(more_mods)
                 unresolved.extend(more)
                 side = side or more_side
@@ -407,7 +517,9 @@ class RequestParser:
                     len(words),
                 )
                 mod = self._purpose(words[i:end])
-                if mod is None:
+                if mod is None and _for_whom(words[i:end]):
+                    pass  # 'a condiment for my hot dog': what it is for, not which one
+                elif mod is None:
                     unresolved.extend(words[i:end])
                 else:
                     mods.append(replace(mod, negated=negated))
@@ -420,8 +532,9 @@ class RequestParser:
             else:
                 n_prep, n_pos = _longest(words, i, PREPOSITIONS), _longest(words, i, POSITION_PHRASES)
                 if n_prep and (n_prep > n_pos or (n_prep == n_pos and i + n_prep < len(words))):
-                    mods.append(self._relation(words[i : i + n_prep], words[i + n_prep :], negated))
-                    negated, i = False, len(words)
+                    end = _purpose_at(words, i + n_prep + 1)  # 'without caffeine | to drink'
+                    mods.append(self._relation(words[i : i + n_prep], words[i + n_prep : end], negated))
+                    negated, i = False, end
                 elif n_pos:
                     said = " ".join(words[i : i + n_pos])
                     target = POSITION_PHRASES[said]
@@ -463,6 +576,8 @@ class RequestParser:
         rest = words[i:]
         if not rest:
             return [], None, []
+        if rest[0] in CHANGE_VERBS:
+            return [], None, []  # 'is getting cold': a change, not which one
         if rest[0] in PRONOUNS or rest[0] in PURPOSE_VERBS:
             mod = self._purpose(rest)
             return ([] if mod is None else [replace(mod, negated=negated)]), None, ([] if mod else rest)
@@ -483,10 +598,14 @@ class RequestParser:
         return [*mods, *post], side, unresolved + more
 
     def _purpose(self, words: list[str]) -> ConceptMod | None:
-        """'to eat', 'I can write with', 'for cutting': the first purpose verb names the concept."""
-        for word in words:
-            if word in PURPOSE_VERBS:
-                return ConceptMod(" ".join(words), PURPOSE_VERBS[word])
+        """'to eat', 'I can write with', 'for cutting': the first purpose verb names the concept.
+        'to eat my cereal with' asks for what one eats with, not for food: a need says what."""
+        for at, word in enumerate(words):
+            if word in PURPOSE_VERBS and words[at + 1 : at + 2] not in (["me"], ["us"]):  # not 'keep me going'
+                concept = PURPOSE_VERBS[word]
+                if concept in CONSUMED and words[-1] in INSTRUMENT_ENDS and len(words) > 2:
+                    return None
+                return ConceptMod(" ".join(words), concept)
         return None
 
     def _relation(self, prep: list[str], words: list[str], negated: bool) -> Modifier:
@@ -500,11 +619,97 @@ class RequestParser:
                     break
             if words[:1] and words[0] in NEGATIONS:
                 words, negated = words[1:], not negated
-            nouns = [w for w in words if w not in DETERMINERS]
+            nouns = [w for w in words if w not in DETERMINERS and w not in AMOUNT_WORDS]
             if len(nouns) == 1 and nouns[0] in PROPERTY_NOUNS:
                 return ConceptMod(" ".join([*prep, *words]), PROPERTY_NOUNS[nouns[0]], negated)
+        said = " ".join([*prep, *words])
+        if relation == "has" and words and words[-1] in PART_NOUNS:
+            # 'the screwdriver with the flat tip': parts the scene does not list; nothing left out
+            return RelationMod(said, "part", NounPhrase(" ".join(words), Head("", "vague")))
+        if "other" in words and all(w in DETERMINERS | {"other", "one", "ones"} for w in words):
+            return RelationMod(said, relation, NounPhrase("", Head("", "vague")), negated, other=True)
         ref = self.noun_phrase(words)
-        return RelationMod(" ".join([*prep, *words]), relation, ref, negated)
+        return RelationMod(said, relation, ref, negated)
+
+
+def _drop_before_prepositions(words: list[str]) -> list[str]:
+    """Drop an intensifier or a posture verb right before a preposition ('right behind')."""
+    out = list(words)
+    for i in range(len(out) - 2, 0, -1):  # from the right: 'sitting just behind'
+        if out[i] in LEAD_INS_BEFORE_PREPOSITION and _longest(out, i + 1, PREPOSITIONS):
+            del out[i]
+    return out
+
+
+INVERSE_RELATIONS = {"on": "under", "in": "has", "under": "on", "inside": "has", "behind": "front-of",
+                     "beside": "near", "by": "near", "near": "near", "next to": "near"}  # fmt: skip
+"""'the thing the teapot is on' is under the teapot; 'the box the pens are in' holds them."""
+_COPULA_FORMS = frozenset(("'s", "is", "are", "'re", "was", "were"))
+
+
+def _reduced_relative(words: list[str]) -> tuple[list[str], str, list[str]] | None:
+    """'the thing the teapot's sitting on' -> (['the', 'thing'], 'under', ['the', 'teapot']): a noun,
+    then a clause without 'that' whose subject rests on, in or by it, ending in the preposition."""
+    for n in (2, 1):
+        if len(words) < 5 or " ".join(words[-n:]) not in INVERSE_RELATIONS:
+            continue
+        body = words[:-n]
+        while body and body[-1] in LEAD_INS_BEFORE_PREPOSITION | {"stored", "put", "left"}:
+            body = body[:-1]
+        if not body or body[-1] not in _COPULA_FORMS:
+            continue
+        body = body[:-1]
+        starts = [i for i in range(1, len(body)) if body[i] in DETERMINERS and body[i - 1] not in DETERMINERS]
+        if not starts:
+            continue
+        at = starts[-1]
+        return body[:at], INVERSE_RELATIONS[" ".join(words[-n:])], body[at:]
+    return None
+
+
+def _says_how_things_are(words: list[str], text: str) -> bool:
+    """A clause that states a need or a fact rather than asking ('I spilled a bit', 'these
+    papers keep falling apart'); by the parse where spaCy is installed."""
+    if statement(words, text):
+        return True
+    arcs = dependency.parse(text)
+    return arcs is not None and dependency.states_a_fact(arcs)
+
+
+NEED_VERBS = frozenset(w for need in NEEDS for w in need.words if " " not in w) | frozenset(PURPOSE_VERBS)
+
+
+def _purpose_at(words: list[str], start: int) -> int:
+    """Where a purpose ('to drink', 'for cutting') starts at or after `start`, else the end."""
+    for j in range(start, len(words) - 1):
+        if words[j] in {"to", "for"} and words[j + 1] in NEED_VERBS:
+            return j
+    return len(words)
+
+
+def _acts_on(words: list[str]) -> bool:
+    """'open this box', 'write this number down', 'fix my glasses': a verb of a use or need
+    and then the thing it acts on, so the request is for something to do it with."""
+    return words[0] in NEED_VERBS and words[1] in {"this", "these", "that", "those", "my", "our", "the", "it"}
+
+
+def _for_whom(words: list[str]) -> bool:
+    """'for my hot dog', 'for the kids', 'for my old fashioned': a purpose named by a noun
+    phrase, which says what the thing is for but leaves out none that fit the head."""
+    if len(words) == 2 and words[0] == "for":  # 'the book for maths', not 'for cutting'
+        return words[1] not in PURPOSE_VERBS and not words[1].endswith("ing")
+    return len(words) > 2 and words[0] == "for" and words[1] in POSSESSIVES | {"the", "a", "an", "this", "that"}
+
+
+def _names_something(phrase: NounPhrase, knowledge: Knowledge) -> bool:
+    """Whether a clause's phrase names a thing or a value, so that clause is the request."""
+    if informative(phrase, knowledge):
+        return True
+    return phrase.head.kind != "unknown" and any(
+        isinstance(m, ValueMod | ConceptMod)
+        or (isinstance(m, RelationMod) and _names_something(m.ref, knowledge))
+        for m in phrase.modifiers
+    )
 
 
 def singular_dimension(word: str) -> str:
