@@ -260,16 +260,8 @@ class Chunker(Cursor):
             nxt = self.word(1)
             if heads and (word in _NOT_NOUNS or word in _RELATIONS or _adjective(word)):
                 break
-            if self.compound(closed=True):  # "tooth brush": WordNet writes it "toothbrush"
-                heads.append(word + nxt)
-                last_token = self.token(1)
-                self.i += 2
-                if self.plural(-1):
-                    heads[-1] = _singular(last_token, nxt) if last_token is not None else nxt
-                    heads[-1] = word + heads[-1]
-                    break
-                continue
-            if self.compound():  # "watering can", "paper clips", "cutting board": one WordNet noun
+            if self.compound() or self.compound(closed=True):
+                # "watering can", "paper clips", "wine glasses" (WordNet's "wineglass"): one noun, as written
                 heads.extend([word, nxt])
                 last_token = self.token(1)
                 self.i += 2

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
+from whichone.language.reading.senses import known_noun
 
 
 @dataclass
@@ -127,7 +128,17 @@ def same_kind(head: str, draft: Draft) -> bool:
     category = draft.category
     if category is None:
         return True
-    return head == category or category.endswith(" " + head) or w.singular(head) == category
+    return names_kind(head, category)
+
+
+def names_kind(head: str, category: str) -> bool:
+    """Whether `head` names things of `category`: the same noun, its plural, the compound's head
+    ('the bowls' are 'dessert bowls'), or the head of a closed compound ('each cup' of 'teacups')."""
+    head = w.singular(head) if head != category else head
+    if head == category or category.endswith(" " + head):
+        return True
+    prefix = category[: -len(head)] if category.endswith(head) and " " not in category else ""
+    return len(prefix) >= 3 and known_noun(prefix)
 
 
 def is_plural(entity: Entity) -> bool:

@@ -85,6 +85,16 @@ def sentences(text: str) -> list[tuple[int, int]]:
     return spans
 
 
+_GLUED = {"s": "is", "nt": "not", "m": "am", "re": "are", "ve": "have", "ll": "will"}
+"""What a contraction written without its apostrophe stands for ('theres', 'dont', 'thats')."""
+
+
+def _glued(token: Any) -> bool:
+    """A contraction's second half glued to the word before it, without an apostrophe."""
+    return token.i > 0 and token.text.lower() in _GLUED and token.doc[token.i - 1].idx + len(
+        token.doc[token.i - 1].text) == token.idx and not token.doc[token.i - 1].whitespace_  # fmt: skip
+
+
 def parse(text: str) -> list[list[Token]]:
     """The tokens of each sentence of `text`, words and clause punctuation only."""
     clean = normalise(text)
@@ -106,7 +116,8 @@ def parse(text: str) -> list[list[Token]]:
         position = {t.i: k for k, t in enumerate(sentence)}
         out.append([
             Token(
-                t.text.lower().removesuffix("'s"), t.idx, t.idx + len(t.text), t.text[0].isupper(), t.pos_,
+                _GLUED.get(t.text.lower(), t.text.lower()) if _glued(t) else t.text.lower().removesuffix("'s"),
+                t.idx, t.idx + len(t.text), t.text[0].isupper(), t.pos_,
                 t.tag_, t.lemma_.lower(), t.dep_, position.get(t.head.i, -1),
             )
             for t in sentence

@@ -28,6 +28,8 @@ class Predicates:
     subject: Entity | None
     listing: bool
 
+    each: bool
+
     def unread(self, chunks: list[Chunk]) -> None:
         raise NotImplementedError
 
@@ -256,6 +258,8 @@ class Predicates:
             if objects is not None:
                 for draft in objects.drafts:
                     draft.relations.append((kind, group))
+                    if self.each and draft.count == 1 and (group.count or 0) > 1:
+                        draft.count = group.count  # "each cup has a teabag in it": one teabag per cup
         if objects is None:
             self.unread(chunks[k : k + 1])
             return k + 1

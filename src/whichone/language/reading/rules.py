@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import replace
 
 from whichone.errors import DescriptionError
-from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.chunks import chunk_sentence
 from whichone.language.reading.drafts import Book, Draft, Part, finish
@@ -29,6 +28,7 @@ from whichone.language.reading.entities import (
     is_adjectives,
     is_apposition,
     is_plural,
+    names_kind,
     position_index,
     same_kind,
     table,
@@ -78,6 +78,7 @@ class _Reading(Predicates):
         self.direction: str | None = None
         self.subject: Entity | None = None
         self.listing = False  # noun phrases now list the members of part_group, in reading order
+        self.each = False  # the clause's subject is 'each cup': what it has, each one has
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
@@ -147,19 +148,30 @@ class _Reading(Predicates):
         elif first.kind == "pos" and len(chunks) > 1 and chunks[1].kind == "np":
             subjects, rest = self.subjects(chunks[1:])
             if subjects is None:
-                self.unread(chunks)
+                self.salvage(chunks)
                 return
             self.subject = subjects
             self.predicate(subjects, [first, *rest])
         elif first.kind in ("np", "pron", "others", "each"):
+            self.each = first.kind == "each" or (first.np is not None and first.np.each and not first.np.count)
             subjects, rest = self.subjects(chunks)
             if subjects is None:
-                self.unread(chunks)
+                self.salvage(chunks)
                 return
             self.subject = subjects
             self.predicate(subjects, rest)
         else:
+            self.salvage(chunks)
+
+    def salvage(self, chunks: list[Chunk]) -> None:
+        """A clause no rule reads ('Off to the right stands an open box', 'you find a saw'): what
+        it says before its first indefinite noun phrase is unread, the rest is read as a clause."""
+        k = next((i for i, c in enumerate(chunks) if i > 0 and _introduces(c)), None)
+        if k is None:
             self.unread(chunks)
+            return
+        self.unread(chunks[:k])
+        self.clause(chunks[k:])
 
     def fronted_relation(self, chunks: list[Chunk]) -> None:
         """'Next to the apple are two chocolate bars', 'beside them stands a cup'."""
@@ -176,11 +188,11 @@ class _Reading(Predicates):
             if c.kind not in ("dir", "filler", "table") or (c.kind == "dir" and self._set_direction(c))
         ]
         if target is None or not rest or rest[0].kind not in ("np", "pron"):
-            self.unread(chunks)
+            self.salvage(chunks)
             return
         subjects, after = self.subjects(rest)
         if subjects is None:
-            self.unread(chunks)
+            self.salvage(chunks)
             return
         self.subject = subjects
         self.relate(subjects, relation.word, target)
@@ -417,8 +429,7 @@ class _Reading(Predicates):
 
     def find(self, head: str) -> Draft | None:
         for draft in reversed(self.book.drafts):
-            if draft.category is not None and (draft.category == head or w.singular(head) == draft.category
-                                               or draft.category.endswith(" " + head)):  # fmt: skip
+            if draft.category is not None and not draft.dropped and names_kind(head, draft.category):
                 return draft
         return None
 
@@ -440,3 +451,10 @@ class _Reading(Predicates):
         return None
 
     # --- predicates ----------------------------------------------------------------------------
+
+
+def _introduces(chunk: Chunk) -> bool:
+    """An indefinite noun phrase with a head ('an open box', 'three clamps'): it brings in objects."""
+    np = chunk.np
+    return chunk.kind == "np" and np is not None and np.head is not None and not np.definite \
+        and not np.one and np.partitive is None and (np.count is not None or np.bare)

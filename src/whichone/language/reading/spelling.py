@@ -16,7 +16,7 @@ from functools import cache
 
 from whichone.language.reading.english import _reader_words, _stop_words, is_english_word
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import known_noun, wordnet
+from whichone.language.reading.senses import is_thing, known_noun, wordnet
 from whichone.language.reading.wordlists import words
 from whichone.language.reading.words import plural
 
@@ -41,18 +41,27 @@ def edits(word: str) -> list[set[str]]:
 def suggestion(word: str) -> str | None:
     """The word `word` was most likely meant to be, or None."""
     groups = edits(word)
-    near = set().union(*groups)
     for candidates in groups:
         for vocabulary in (_household(), words("numbers"), _stop_words() | _reader_words()):
             found = sorted(candidates & vocabulary, key=lambda x: (x[0] != word[0], abs(len(x) - len(word)), x))
             if found:
                 return found[0]
     if len(word) >= 5:
-        found = sorted((x for x in near if x.isalpha() and known_noun(x)),
-                       key=lambda x: (x[0] != word[0], x))  # fmt: skip
-        if found:
-            return found[0]
+        for physical in (True, False):  # a thing on a table before a person ('speekers': speakers)
+            for candidates in groups:  # the commonest slip first: 'chisles' is 'chisels', not 'chicle'
+                found = sorted((x for x in candidates if x.isalpha() and known_noun(x)
+                                and (not physical or is_thing(x))),
+                               key=lambda x: (x[0] != word[0], x))  # fmt: skip
+                if found:
+                    return found[0]
     return None
+
+
+def is_closed_compound(word: str) -> bool:
+    """'teabag', 'placemats': two known nouns written as one word, a word and no typo."""
+    return any(
+        known_noun(word[:i]) and is_thing(word[i:]) and known_noun(word[i:]) for i in range(3, len(word) - 2)
+    )
 
 
 def correct(text: str, sentences: Iterable[list[Token]]) -> tuple[str, tuple[str, ...]]:
@@ -64,7 +73,8 @@ def correct(text: str, sentences: Iterable[list[Token]]) -> tuple[str, tuple[str
     for sentence in sentences:
         for index, token in enumerate(sentence):
             word = token.text
-            if len(word) < 3 or not word.isalpha() or (token.capital and index > 0) or is_english_word(word):
+            if len(word) < 3 or not word.isalpha() or (token.capital and index > 0) or is_english_word(word) \
+                    or is_closed_compound(word):  # fmt: skip
                 continue
             better = suggestion(word)
             if better is None:

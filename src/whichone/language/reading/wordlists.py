@@ -5,6 +5,9 @@ from __future__ import annotations
 from functools import cache
 from importlib import resources
 
+_WORD_PER_ITEM = frozenset({"household"})
+"""Lists of single words, many to a line."""
+
 
 @cache
 def lines(name: str) -> tuple[str, ...]:
@@ -13,7 +16,9 @@ def lines(name: str) -> tuple[str, ...]:
     out = []
     for line in text.splitlines():
         entry = line.split("#", 1)[0].strip().lower()
-        if entry:
+        if entry and name in _WORD_PER_ITEM:
+            out.extend(entry.split())
+        elif entry:
             out.append(entry)
     return tuple(out)
 
