@@ -60,3 +60,56 @@ def test_two_nouns_written_as_one_are_no_typo() -> None:
 def test_a_contraction_without_its_apostrophe_is_read() -> None:
     reading = read("theres a ruler and two pencils on my desk")
     assert categories(reading) == Counter({"ruler": 1, "pencil": 2})
+
+
+def test_a_colon_after_what_a_container_holds_lists_those_things() -> None:
+    reading = read("There's a mug with three brushes in it: a red one, a green one and a blue one.")
+    brushes = [o for o in reading.scene.objects if o.category == "brush"]
+    assert categories(reading) == Counter({"mug": 1, "brush": 3})
+    assert sorted(str(b.attributes["color"]) for b in brushes) == ["blue", "green", "red"]
+
+
+def test_what_each_one_of_a_set_is_made_of() -> None:
+    reading = read("Three place settings in a row. Each one: plate, fork on the left, spoon behind plate.")
+    assert categories(reading) == Counter({"plate": 3, "fork": 3, "spoon": 3})
+
+
+def test_a_bare_noun_after_a_relation_refers_back_in_terse_notes() -> None:
+    reading = read("Lamp at the back. Cup in front of lamp.")
+    assert categories(reading) == Counter({"lamp": 1, "cup": 1})
+
+
+def test_arrangement_nouns_are_never_things() -> None:
+    reading = read("Two towers stand side by side. The left tower is three blocks. A ball lies by the towers.")
+    assert categories(reading)["tower"] == 0 and categories(reading)["towers"] == 0
+    assert categories(reading)["ball"] == 1
+
+
+def test_attribute_nouns_are_never_things() -> None:
+    reading = read("Three bowls in a line. Colours, left to right: blue, blue, green.")
+    assert categories(reading) == Counter({"bowl": 3})
+
+
+def test_an_uncounted_plural_on_its_own_is_not_one_object() -> None:
+    reading = read("Biscuits and a cup on the counter.")
+    assert categories(reading) == Counter({"cup": 1})
+    assert any("Biscuits" in u for u in reading.unread)
+
+
+def test_a_plural_that_is_one_thing_stays_one() -> None:
+    reading = read("Safety goggles lie beside a pair of headphones.")
+    assert categories(reading) == Counter({"safety goggles": 1, "headphones": 1})
+    assert not any("how many" in a for a in reading.assumptions)
+
+
+def test_what_a_row_holds_after_a_colon_is_its_contents() -> None:
+    reading = read("Four jars stand in two rows of two. Front row: rice. Back row: lentils.")
+    assert categories(reading) == Counter({"jar": 4})
+    assert sorted(str(o.attributes.get("contents")) for o in reading.scene.objects) == [
+        "lentil", "lentil", "rice", "rice"]  # fmt: skip
+
+
+def test_a_grid_written_with_x_keeps_the_spans_of_what_follows() -> None:
+    reading = read("Six cakes in a 3 x 2 grid, glistening in the sun.")
+    assert len(reading.scene.objects) == 6
+    assert reading.unread == ("glistening in the sun",)

@@ -237,7 +237,9 @@ class Chunker(Cursor):
             return False
         previous = self.t[self.i - 1].text if self.i > 0 else ""
         token = self.t[self.i]
-        listed = previous in (",", "and", ";", ":") and token.pos in ("NOUN", "PROPN")
+        # "plate, fork on the left": a thing in a list, whatever the tagger made of it
+        thing = token.pos in ("NOUN", "PROPN") or word in words_of("household")
+        listed = previous in (",", "and", ";", ":", "+") and thing
         return self.i == 0 or self.plural(0) or listed or previous in ("of", "with") or previous in _RELATIONS
 
     def _unknown_adjective(self) -> bool:

@@ -19,6 +19,10 @@ from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import NounPhrase
 from whichone.language.reading.groups import MAX_COUNT, GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
 
+LAYOUT_NOUNS = frozenset({"row", "line", "column", "stack", "tower", "pile", "heap", "pyramid", "grid", "layer",
+                          "base", "rectangle"})  # fmt: skip
+"""Arrangement nouns that never name a thing: a group still called so at the end named no members."""
+
 _START = frozenset({"bottom", "left", "front", "first", "front-left"})
 _END = frozenset({"top", "right", "back", "last", "back-right"})
 _PLACES = frozenset(get_args(Place))
@@ -161,6 +165,10 @@ def finish(book: Book) -> list[ObjectGroup]:
         if not draft.dropped and (any(p.category for p in draft.parts) or placed):
             _split(book, draft)
     for draft in book.drafts:
+        if not draft.dropped and w.singular(draft.category or "") in LAYOUT_NOUNS:
+            draft.dropped = True  # "three towers in a row", "beside the grid": the members are the things
+            book.unread.append(f"{_phrase(book, draft)} (an arrangement, not a thing on the table)")
+    for draft in book.drafts:
         if not draft.dropped:
             _settle_count(book, draft)
     kept = [d for d in book.drafts if not d.dropped]
@@ -226,9 +234,13 @@ def _settle_count(book: Book, draft: Draft) -> None:
     if draft.count is None:
         if parts and all(p.count for p in parts if not p.rest) and not any(p.rest for p in parts):
             draft.count = known
-        elif draft.mass and draft.category:
+        elif draft.mass and draft.rows and draft.columns:
+            draft.count = draft.rows * draft.columns  # "pots set out in four columns of five"
+        elif draft.mass and draft.category and (not w.is_plural(draft.category) or _paired(draft.category)
+                                                or any(k in ("in", "on") for k, _ in draft.relations)):
             draft.count = 1
-            book.assumptions.append(f"'{draft.category}' is read as one object: how many was not said")
+            if not _paired(draft.category):
+                book.assumptions.append(f"'{draft.category}' is read as one object: how many was not said")
         else:
             book.unread.append(f"{_phrase(book, draft)} (how many was not said)")
             draft.dropped = True
@@ -255,6 +267,11 @@ def _settle_count(book: Book, draft: Draft) -> None:
     if any(p.count is None for p in parts):
         book.unread.extend(f"{book.phrase(p.span)} (how many was not said)" for p in parts if p.count is None)
         draft.parts = [p for p in parts if p.count is not None]
+
+
+def _paired(category: str) -> bool:
+    """'safety goggles', 'headphones': one object, plural in form."""
+    return category.rsplit(" ", 1)[-1] in w.PAIRED_NOUNS
 
 
 def _phrase(book: Book, draft: Draft) -> str:

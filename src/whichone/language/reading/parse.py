@@ -65,9 +65,20 @@ def pipeline() -> Any:
         return _pipeline()
 
 
+def _by(first: str, second: str, said: str) -> str:
+    """'3  x  3' as '3 by 3' where it fits in the same length (`spell_times` makes room first)."""
+    spaced = f"{first} by {second}"
+    return spaced.ljust(len(said)) if len(spaced) <= len(said) else said
+
+
+def spell_times(text: str) -> str:
+    """'3x4', '3 x 4' written '3 by 4', before parsing: the text the reader's spans refer to."""
+    return _TIMES.sub(lambda m: f"{m.group(1)} by {m.group(2)}", text)
+
+
 def normalise(text: str) -> str:
     """Hyphens between letters as spaces, '3x3' as '3 by 3' (padded): the same length, so spans still match."""
-    text = _TIMES.sub(lambda m: f"{m.group(1)} by {m.group(2)}".ljust(len(m.group(0))), text)
+    text = _TIMES.sub(lambda m: _by(m.group(1), m.group(2), m.group(0)), text)
     text = re.sub(r"(?<=[A-Za-z])-(?=[A-Za-z])", " ", text)  # "twenty-one", "medium-sized"; not "WD-40"
     return text.replace("’", "'")
 

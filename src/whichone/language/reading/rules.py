@@ -16,9 +16,10 @@ from __future__ import annotations
 from dataclasses import replace
 
 from whichone.errors import DescriptionError
+from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.chunks import chunk_sentence
-from whichone.language.reading.drafts import Book, Draft, Part, finish
+from whichone.language.reading.drafts import LAYOUT_NOUNS, Book, Draft, Part, finish
 from whichone.language.reading.english import MESSAGE, check_english
 from whichone.language.reading.entities import (
     TABLE,
@@ -35,11 +36,12 @@ from whichone.language.reading.entities import (
 )
 from whichone.language.reading.expand import expand
 from whichone.language.reading.ordinals import OrdinalFacts, read_ordinals
-from whichone.language.reading.parse import Token, parse
+from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.predicates import Predicates
 from whichone.language.reading.result import ReadScene
 from whichone.language.reading.senses import is_thing, kind_of
 from whichone.language.reading.spelling import correct
+from whichone.language.reading.wordlists import words
 
 
 class RulesReader:
@@ -49,9 +51,10 @@ class RulesReader:
 
     def read(self, description: str) -> ReadScene:
         """The objects of `description`; `DescriptionError` when it is not English or holds none."""
-        sentences = parse(description)
-        check_english(description, sentences)
-        text, corrections = correct(description, sentences)
+        spelled = spell_times(description)
+        sentences = parse(spelled)
+        check_english(spelled, sentences)
+        text, corrections = correct(spelled, sentences)
         reading = _Reading(text, parse(text) if corrections else sentences)
         reading.run()
         groups = finish(reading.book)
@@ -89,18 +92,48 @@ class _Reading(Predicates):
             self.direction = None
             self.subject = None
             self.listing = False
+            sets: Draft | None = None
+            clause_before: list[Chunk] = []
+            mark = 0
             for boundary, clause in clauses(chunks):
-                if boundary == ":" and (group := self.colon_group()) is not None:
+                if boundary == ":" and sets is None and (sets := self.each_one(clause_before)) is not None:
+                    mark = len(self.book.drafts)
+                elif boundary == ":" and (group := self.colon_group()) is not None:
                     self.part_group = group
                     self.listing = True
                 self.clause(clause)
+                clause_before = clause
+            if sets is not None:
+                self.sets_of(sets, mark)
             if not facts.empty:
                 self.ordinals(facts, sentence)
+
+    def each_one(self, chunks: list[Chunk]) -> Draft | None:
+        """'4 place settings in a row. Each one: plate, fork, knife': the group 'each one' is."""
+        np = chunks[0].np if len(chunks) == 1 else None
+        if np is None or not np.each or not (np.one or np.head is None) or np.count:
+            return None
+        group = self.focus()
+        return group if group is not None and (group.count or 0) > 1 and not group.parts else None
+
+    def sets_of(self, group: Draft, mark: int) -> None:
+        """What 'each one:' lists is in every one of the group's objects: as many of each as there
+        are of them; a group of sets ('place settings', 'kits') is only those things."""
+        for draft in self.book.drafts[mark:]:
+            if draft.count == 1 and not draft.dropped and not draft.parts:
+                draft.count = group.count
+                draft.one_by_default = False
+        if (group.category or "").rsplit(" ", 1)[-1] in words("collectives"):
+            group.dropped = True
 
     def colon_group(self) -> Draft | None:
         """The group whose members a colon lists: the subject's, else the one in focus ('... on the
         workbench, left to right: white, grey')."""
         if self.subject is not None and self.subject.single is not None:
+            held = self.book.drafts[-1]
+            if self.subject.single.count == 1 and (held.count or 0) > 1 \
+                    and any(t is self.subject.single for _, t in held.relations):  # fmt: skip
+                return held  # "a pot with four pens in it: two blue, a black and a red"
             return self.subject.single
         if self.subject is not None and self.subject.table:
             return self.focus()
@@ -332,6 +365,16 @@ class _Reading(Predicates):
                 return self._ref(Entity([found]))
         if table(np.head):
             return TABLE
+        if (held := self.row_contents(np, span)) is not None:
+            return held
+        layout = w.singular(np.head or "") in LAYOUT_NOUNS
+        if np.arrangement and np.bare and np.count is None and not np.units and layout:
+            return None  # "rows 0.10 m apart", "grid centred on ...": about the layout, not its members
+        if np.head is not None and not np.one and not is_thing(np.head):
+            why = kind_of(np.head)
+            said = self.book.phrase(span)
+            self.book.unread.append(f"{said} ({_article(why)} {why}, not a thing on the table)")
+            return None
         group = self.part_target(np)
         if group is not None:
             other = None if same_kind(np.head or "", group) else np.head
@@ -343,11 +386,21 @@ class _Reading(Predicates):
                 inside.in_part = part
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
-        if np.head is not None and not np.one and not is_thing(np.head):
-            why = kind_of(np.head)
-            self.book.unread.append(f"{self.book.phrase(span)} (a {why}, not a thing on the table)")
-            return None
         return self._ref(Entity(self.book.new_groups(np, span)))
+
+    def row_contents(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'Front row: chopped tomatoes': after a colon, an uncounted noun other than the group's own
+        says what that part of the group holds (the tins of the front row hold chopped tomatoes)."""
+        subject = self.subject
+        group = self.part_group
+        if not self.listing or subject is None or subject.part is None or group is None \
+                or subject.single is not group or np.count is not None or np.definite or np.head is None \
+                or same_kind(np.head, group):  # fmt: skip
+            return None
+        said = self.book.phrase(span).lower().split()
+        said[-1] = w.singular(said[-1])
+        group.parts[subject.part].attrs["contents"] = " ".join(said)
+        return subject
 
     def the_one(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
         """'The blue one' of a group: the part already said to be blue, or a new part of one
@@ -447,7 +500,10 @@ class _Reading(Predicates):
                     return entity
             return None
         if chunk.kind == "np" and chunk.np is not None:
-            return self.noun_entity(chunk, chunk.np)
+            np = chunk.np
+            if np.bare and np.count is None and np.head and (found := self.find(np.head)) is not None:
+                return self._ref(Entity([found]))  # terse notes: "wine glass behind knife" is the knife
+            return self.noun_entity(chunk, np)
         return None
 
     # --- predicates ----------------------------------------------------------------------------
@@ -458,3 +514,7 @@ def _introduces(chunk: Chunk) -> bool:
     np = chunk.np
     return chunk.kind == "np" and np is not None and np.head is not None and not np.definite \
         and not np.one and np.partitive is None and (np.count is not None or np.bare)
+
+
+def _article(word: str) -> str:
+    return "an" if word[:1] in "aeiou" else "a"

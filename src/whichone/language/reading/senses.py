@@ -15,7 +15,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from whichone.language.reading.wordlists import words
-from whichone.language.reading.words import singular
+from whichone.language.reading.words import ATTRIBUTE_NOUNS, singular
 from whichone.language.wordnet import WordNet, WordNetMissing, open_wordnet
 
 PHYSICAL = frozenset(
@@ -47,6 +47,8 @@ def kind_of(noun: str) -> str:
     listed = _listed(noun) or (_listed(last) if last != noun else None)
     if listed is not None:
         return listed
+    if last in ATTRIBUTE_NOUNS:
+        return "abstract"  # "colours left to right: ...", "of different sizes": what things are like
     if last in words("household"):
         return "thing"  # an everyday thing, whatever WordNet's first sense ("wrench": a twist)
     net = wordnet()

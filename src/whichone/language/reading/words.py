@@ -48,7 +48,10 @@ HOLD_VERBS = frozenset({"holds", "hold", "holding", "contains", "contain", "cont
 VAGUE_COUNTS = frozenset({"several", "many", "few", "various", "numerous", "lots", "plenty"})
 TABLE_WORDS = frozenset({"table", "desk", "counter", "tabletop", "worktop", "surface", "floor", "bench",
                          "workbench", "shelf", "countertop"})
-PAIRED_NOUNS = frozenset({"scissors", "glasses", "pliers", "tongs", "tweezers", "trousers", "jeans", "shorts"})
+PAIRED_NOUNS = frozenset({"scissors", "glasses", "pliers", "tongs", "tweezers", "trousers", "jeans", "shorts",
+                          "goggles", "headphones", "earphones", "earbuds", "binoculars", "clippers",
+                          "secateurs", "shears", "spectacles", "sunglasses", "pyjamas", "pajamas", "tights", "leggings",
+                          "snips", "nutcrackers", "pincers", "protectors", "earmuffs"})  # fmt: skip
 """One object, plural in form: 'a pair of scissors' is one object."""
 
 _IRREGULAR = mapping("irregular_plurals")
