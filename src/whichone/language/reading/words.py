@@ -50,8 +50,8 @@ TABLE_WORDS = frozenset({"table", "desk", "counter", "tabletop", "worktop", "sur
                          "workbench", "shelf", "countertop"})
 PAIRED_NOUNS = frozenset({"scissors", "glasses", "pliers", "tongs", "tweezers", "trousers", "jeans", "shorts",
                           "goggles", "headphones", "earphones", "earbuds", "binoculars", "clippers",
-                          "secateurs", "shears", "spectacles", "sunglasses", "pyjamas", "pajamas", "tights", "leggings",
-                          "snips", "nutcrackers", "pincers", "protectors", "earmuffs"})  # fmt: skip
+                          "secateurs", "shears", "spectacles", "sunglasses", "pyjamas", "pajamas", "tights",
+                          "leggings", "snips", "nutcrackers", "pincers", "protectors", "earmuffs"})  # fmt: skip
 """One object, plural in form: 'a pair of scissors' is one object."""
 
 _IRREGULAR = mapping("irregular_plurals")
