@@ -113,3 +113,32 @@ def test_a_grid_written_with_x_keeps_the_spans_of_what_follows() -> None:
     reading = read("Six cakes in a 3 x 2 grid, glistening in the sun.")
     assert len(reading.scene.objects) == 6
     assert reading.unread == ("glistening in the sun",)
+
+
+def test_whose_it_is_is_not_what_it_is() -> None:
+    reading = read("Maria's phone lies beside grandpas mug.")
+    assert categories(reading) == Counter({"phone": 1, "mug": 1})
+
+
+def test_its_lid_is_part_of_the_thing_said_before() -> None:
+    reading = read("A tin of paint with its lid open stands beside a pot with a lid on it.")
+    assert categories(reading) == Counter({"tin": 1, "pot": 1, "lid": 1})
+
+
+def test_a_definite_plural_that_is_one_thing_is_one() -> None:
+    reading = read("My glasses are beside the lamp.")
+    assert categories(reading) == Counter({"glasses": 1, "lamp": 1})
+
+
+def test_two_modifiers_share_a_plural_head() -> None:
+    reading = read("Oil and vinegar bottles stand at the back, vinegar on the right.")
+    bottles = [o for o in reading.scene.objects if o.category == "bottle"]
+    assert sorted(str(b.attributes["kind"]) for b in bottles) == ["oil", "vinegar"]
+    assert len(reading.scene.objects) == 2
+
+
+@pytest.mark.parametrize("noun", ["drill bit", "fabric square", "tape measure"])
+def test_a_compound_that_is_a_thing_is_read_whatever_its_head_alone_is(noun: str) -> None:
+    from whichone.language.reading.senses import kind_of
+
+    assert kind_of(noun) == "thing"

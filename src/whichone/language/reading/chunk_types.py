@@ -50,6 +50,7 @@ class NounPhrase:
 
     count: int | None = None
     definite: bool = False
+    possessive: bool = False  # "its lid", "their handles": said of the thing just named
     vague: bool = False
     head: str | None = None
     plural: bool = False

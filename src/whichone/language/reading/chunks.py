@@ -31,6 +31,7 @@ from whichone.language.reading.chunk_types import (
 )
 from whichone.language.reading.cursor import Cursor
 from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import kind_of
 from whichone.language.reading.wordlists import words as words_of
 
 
@@ -166,6 +167,7 @@ class Chunker(Cursor):
         word = self.word()
         if word in ("the", "its", "their", "my", "his", "her", "our", "your"):
             np.definite, k = True, 1
+            np.possessive = word in ("its", "their")
             if self.word(1) in ("other", "others", "rest", "remaining"):
                 return False
             if (n := self.number(1)) is not None and not self.dimensions(1):
@@ -240,7 +242,19 @@ class Chunker(Cursor):
         # "plate, fork on the left": a thing in a list, whatever the tagger made of it
         thing = token.pos in ("NOUN", "PROPN") or word in words_of("household")
         listed = previous in (",", "and", ";", ":", "+") and thing
-        return self.i == 0 or self.plural(0) or listed or previous in ("of", "with") or previous in _RELATIONS
+        return self.i == 0 or self.plural(0) or listed or previous in ("of", "with") or previous in _RELATIONS \
+            or self.possessor()
+
+    def possessor(self) -> bool:
+        """Whose it is, not what it is: the parser's possessive arc ("Dave's desk"), or a person's
+        name written without its apostrophe before a noun ("grandpas cup")."""
+        token, following = self.token(), self.token(1)
+        if token is None or following is None or following.text in _NOT_NOUNS or not following.text.isalpha():
+            return False
+        if token.dep == "poss" and token.pos in ("NOUN", "PROPN"):
+            return True
+        return token.text.endswith("s") and len(token.text) > 3 and kind_of(token.text[:-1]) == "person" \
+            and self.nounish(1)  # fmt: skip
 
     def _unknown_adjective(self) -> bool:
         """An adjective the parser tagged, before a noun, that names no attribute we know ('thick')."""
@@ -262,6 +276,10 @@ class Chunker(Cursor):
             nxt = self.word(1)
             if heads and (word in _NOT_NOUNS or word in _RELATIONS or _adjective(word)):
                 break
+            if not heads and not np.attrs and self.possessor():  # "Pauline's glasses", "grandpas cup"
+                np.definite, np.bare = True, False
+                self.i += 1
+                continue
             if self.compound() or self.compound(closed=True):
                 # "watering can", "paper clips", "wine glasses" (WordNet's "wineglass"): one noun, as written
                 heads.extend([word, nxt])

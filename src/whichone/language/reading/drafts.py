@@ -106,7 +106,8 @@ class Book:
             if np.arrangement:
                 draft.arrangement, draft.arrangement_said = np.arrangement, True
                 draft.rows, draft.columns = np.rows, np.columns
-            if count is None and not np.plural and not np.vague and (np.definite or np.bare):
+            paired = category is not None and _paired(category)
+            if count is None and (not np.plural or paired) and not np.vague and (np.definite or np.bare):
                 draft.count, draft.one_by_default = 1, True
             if np.vague:
                 draft.dropped = True

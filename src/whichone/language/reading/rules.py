@@ -17,7 +17,7 @@ from dataclasses import replace
 
 from whichone.errors import DescriptionError
 from whichone.language.reading import words as w
-from whichone.language.reading.chunk_types import Chunk, NounPhrase
+from whichone.language.reading.chunk_types import COVERS, Chunk, NounPhrase
 from whichone.language.reading.chunks import chunk_sentence
 from whichone.language.reading.drafts import LAYOUT_NOUNS, Book, Draft, Part, finish
 from whichone.language.reading.english import MESSAGE, check_english
@@ -28,20 +28,16 @@ from whichone.language.reading.entities import (
     clauses,
     is_adjectives,
     is_apposition,
-    is_plural,
-    names_kind,
-    position_index,
     same_kind,
     table,
 )
 from whichone.language.reading.expand import expand
 from whichone.language.reading.ordinals import OrdinalFacts, read_ordinals
 from whichone.language.reading.parse import Token, parse, spell_times
-from whichone.language.reading.predicates import Predicates
+from whichone.language.reading.referents import Referents
 from whichone.language.reading.result import ReadScene
 from whichone.language.reading.senses import is_thing, kind_of
 from whichone.language.reading.spelling import correct
-from whichone.language.reading.wordlists import words
 
 
 class RulesReader:
@@ -71,7 +67,7 @@ class RulesReader:
         return replace(read, corrections=corrections)
 
 
-class _Reading(Predicates):
+class _Reading(Referents):
     def __init__(self, text: str, sentences: list[list[Token]]) -> None:
         self.text = text
         self.sentences = sentences
@@ -107,24 +103,6 @@ class _Reading(Predicates):
                 self.sets_of(sets, mark)
             if not facts.empty:
                 self.ordinals(facts, sentence)
-
-    def each_one(self, chunks: list[Chunk]) -> Draft | None:
-        """'4 place settings in a row. Each one: plate, fork, knife': the group 'each one' is."""
-        np = chunks[0].np if len(chunks) == 1 else None
-        if np is None or not np.each or not (np.one or np.head is None) or np.count:
-            return None
-        group = self.focus()
-        return group if group is not None and (group.count or 0) > 1 and not group.parts else None
-
-    def sets_of(self, group: Draft, mark: int) -> None:
-        """What 'each one:' lists is in every one of the group's objects: as many of each as there
-        are of them; a group of sets ('place settings', 'kits') is only those things."""
-        for draft in self.book.drafts[mark:]:
-            if draft.count == 1 and not draft.dropped and not draft.parts:
-                draft.count = group.count
-                draft.one_by_default = False
-        if (group.category or "").rsplit(" ", 1)[-1] in words("collectives"):
-            group.dropped = True
 
     def colon_group(self) -> Draft | None:
         """The group whose members a colon lists: the subject's, else the one in focus ('... on the
@@ -258,6 +236,7 @@ class _Reading(Predicates):
         if is_apposition(phrases):
             return self.apposition(phrases), rest
         if len(phrases) > 1:
+            self.share_plural_head(phrases)
             borrow_heads([p.np for p in phrases if p.np is not None])
         entities = [self.subject_entity(p, phrases) for p in phrases]
         if any(e is None for e in entities):
@@ -302,17 +281,6 @@ class _Reading(Predicates):
             return None
         return self.noun_entity(chunk, chunk.np)
 
-    def focus(self) -> Draft | None:
-        """The group a headless phrase ('two are green') is about."""
-        if self.part_group is not None:
-            return self.part_group
-        for entity in reversed(self.refs):
-            if entity.single is not None and entity.part is None and not entity.table:
-                return entity.single
-            if entity.part is not None and entity.single is not None:
-                return entity.single
-        return None
-
     def noun_entity(self, chunk: Chunk, np: NounPhrase) -> Entity | None:
         span = (chunk.start, chunk.end)
         for word in np.unknown:
@@ -325,6 +293,9 @@ class _Reading(Predicates):
             whole_group = whole.single
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
+        cover = (np.head or "") in COVERS
+        if np.possessive and np.count is None and cover and self.find(np.head or "") is None:
+            return None  # "a box with its lid open": the box is open; its lid is part of it
         if np.one and np.definite:
             return self.the_one(np, span)  # "the blue one is open"; "the right one": None
         if np.head is None or np.one:
@@ -355,7 +326,9 @@ class _Reading(Predicates):
                 for draft in family:
                     draft.count = np.count
                 return self._ref(Entity(family))
-        if np.definite or np.each:
+        said_before = np.bare and not np.plural and np.count is None and not self.listing \
+            and self.find(np.head or "") is not None  # terse notes: "Salt and pepper shakers. Salt on the left"
+        if np.definite or np.each or said_before:
             if table(np.head):
                 return TABLE
             found = self.find(np.head or "")
@@ -387,126 +360,6 @@ class _Reading(Predicates):
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
-
-    def row_contents(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'Front row: chopped tomatoes': after a colon, an uncounted noun other than the group's own
-        says what that part of the group holds (the tins of the front row hold chopped tomatoes)."""
-        subject = self.subject
-        group = self.part_group
-        if not self.listing or subject is None or subject.part is None or group is None \
-                or subject.single is not group or np.count is not None or np.definite or np.head is None \
-                or same_kind(np.head, group):  # fmt: skip
-            return None
-        said = self.book.phrase(span).lower().split()
-        said[-1] = w.singular(said[-1])
-        group.parts[subject.part].attrs["contents"] = " ".join(said)
-        return subject
-
-    def the_one(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'The blue one' of a group: the part already said to be blue, or a new part of one
-        object that is; None for 'the right one' (which one, the rules cannot pick)."""
-        focus = self.focus()
-        many = [d for d in reversed(self.book.drafts) if d.count and d.count > 1 and not d.dropped]
-        group = focus if focus is not None and focus.count and focus.count > 1 else next(iter(many), None)
-        if not np.attrs or np.plural or group is None or not group.count:
-            return None
-        for index, part in enumerate(group.parts):
-            if part.count == 1 and all(part.attrs.get(k) == v for k, v in np.attrs.items()):
-                return self._ref(Entity([group], index))
-        if sum(p.count or 0 for p in group.parts) >= group.count or any(k in group.attrs for k in np.attrs):
-            return None
-        part = Part(count=1, attrs=dict(np.attrs), span=span)
-        return self._ref(Entity([group], self.book.add_part(group, part)))
-
-    def _ref(self, entity: Entity) -> Entity:
-        self.refs.append(entity)
-        return entity
-
-    def arrangement_ref(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'the bottom layer' (a part of a pyramid), 'the left stack' (one of two stacks)."""
-        if np.head == "base" and np.rows and np.columns:  # "a pyramid with a three by three base"
-            base_of = next((d for d in reversed(self.book.drafts) if d.arrangement == "pyramid"), None)
-            if base_of is None:
-                return None
-            base_of.rows, base_of.columns = np.columns, np.rows
-            return self._ref(Entity([base_of]))
-        if np.head in ("row", "line") and (row := self.grid_row(np, span)) is not None:
-            return row
-        if np.head == "layer" or np.head == "base":
-            group = next((d for d in reversed(self.book.drafts) if d.arrangement in ("pyramid", "stack")), None)
-            if group is None:
-                return None
-            part = Part(count=None, span=span, order=np.position or ("bottom" if np.head == "base" else None))
-            self.part_group = group
-            return self._ref(Entity([group], self.book.add_part(group, part)))
-        family = self.book.latest_family()
-        if not family:
-            return None
-        index = position_index(np.position, len(family), self.book.family_next)
-        if index is None:
-            return None
-        self.book.family_next = index + 1
-        unit = family[index]
-        unit.attrs.update(np.attrs)
-        self.part_group = unit
-        return self._ref(Entity([unit]))
-
-    def grid_row(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'the front row' of a grid said in rows ('six eggs in two rows of three'): one row's objects."""
-        grid = next((d for d in reversed(self.book.drafts) if d.arrangement == "grid"), None)
-        if grid is None or not grid.count or not grid.rows or grid.rows > 3:
-            return None
-        columns = grid.columns or grid.count // grid.rows
-        order = {"first": "front", "last": "back", "second": "middle" if grid.rows == 3 else "back"}.get(
-            np.position or "", np.position)  # fmt: skip
-        if order not in ("front", "middle", "back") or (order == "middle" and grid.rows != 3):
-            return None
-        if any(p.order == order for p in grid.parts):
-            index = next(i for i, p in enumerate(grid.parts) if p.order == order)
-        else:
-            index = self.book.add_part(grid, Part(count=columns, span=span, order=order))
-        return self._ref(Entity([grid], index))
-
-    def part_target(self, np: NounPhrase) -> Draft | None:
-        """The group a phrase with a head is a part of, or None when it opens a new group."""
-        head = np.head or ""
-        if self.part_group is not None:
-            return self.part_group
-        for draft in reversed(self.book.drafts):
-            if draft.arrangement in ("stack", "pyramid", "pile") and draft.count and same_kind(head, draft):
-                used = sum(p.count or 0 for p in draft.parts)
-                if used + (np.count or 1) <= draft.count and used < draft.count:
-                    return draft
-            break
-        return None
-
-    def find(self, head: str) -> Draft | None:
-        for draft in reversed(self.book.drafts):
-            if draft.category is not None and not draft.dropped and names_kind(head, draft.category):
-                return draft
-        return None
-
-    def resolve(self, chunk: Chunk, exclude: Entity | None) -> Entity | None:
-        """What a relation's target or a pronoun refers to (a new group for 'an apple')."""
-        if chunk.kind == "table":
-            return TABLE
-        if chunk.kind == "pron":
-            plural = chunk.word in ("they", "them", "their", "themselves")
-            for entity in reversed(self.refs):
-                if entity.table or (exclude is not None and entity.drafts == exclude.drafts
-                                    and entity.part == exclude.part):  # fmt: skip
-                    continue
-                if is_plural(entity) == plural:
-                    return entity
-            return None
-        if chunk.kind == "np" and chunk.np is not None:
-            np = chunk.np
-            if np.bare and np.count is None and np.head and (found := self.find(np.head)) is not None:
-                return self._ref(Entity([found]))  # terse notes: "wine glass behind knife" is the knife
-            return self.noun_entity(chunk, np)
-        return None
-
-    # --- predicates ----------------------------------------------------------------------------
 
 
 def _introduces(chunk: Chunk) -> bool:

@@ -44,20 +44,28 @@ def kind_of(noun: str) -> str:
     """'thing', or why not: 'measure', 'place', 'part', 'person' (people, time, abstractions), 'abstract'."""
     noun = " ".join(noun.lower().split())
     last = noun.rsplit(" ", 1)[-1]
-    listed = _listed(noun) or (_listed(last) if last != noun else None)
+    listed = _listed(noun)
+    if listed is not None:
+        return listed
+    net = wordnet()
+    whole = net.senses(noun) if net is not None and last != noun else ()
+    if whole and whole[0].lexname in PHYSICAL:
+        return "thing"  # "drill bit", "tape measure": the compound is a thing, whatever its head alone is
+    listed = _listed(last) if last != noun else None
     if listed is not None:
         return listed
     if last in ATTRIBUTE_NOUNS:
         return "abstract"  # "colours left to right: ...", "of different sizes": what things are like
     if last in words("household"):
         return "thing"  # an everyday thing, whatever WordNet's first sense ("wrench": a twist)
-    net = wordnet()
     if net is None:
         return "thing"
     senses = net.senses(noun) or (net.senses(last) if last != noun else ())
     if not senses:
         return "thing"  # a brand, a title, a word WordNet does not know: in a noun's slot, a thing
     first = senses[0].lexname
+    if first == "noun.shape" and last != noun:
+        return "thing"  # "fabric squares", "a Rubik's cube": a shape of something is a thing
     if first in PHYSICAL or first == "noun.possession":  # a coin is money, and money is a possession
         return "thing"
     if first in WEAK and any(s.lexname in PHYSICAL - {"noun.animal"} for s in senses[1:5]):

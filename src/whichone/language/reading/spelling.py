@@ -73,7 +73,8 @@ def correct(text: str, sentences: Iterable[list[Token]]) -> tuple[str, tuple[str
     for sentence in sentences:
         for index, token in enumerate(sentence):
             word = token.text
-            if len(word) < 3 or not word.isalpha() or (token.capital and index > 0) or is_english_word(word) \
+            if len(word) < 3 or not word.isalpha() or (token.capital and (index > 0 or token.dep == "poss")) \
+                    or is_english_word(word) \
                     or is_closed_compound(word):  # fmt: skip
                 continue
             better = suggestion(word)

@@ -1,0 +1,182 @@
+"""What the rules reader's phrases refer to: the group in focus, a group said before ('the
+cups', 'it', 'salt' after 'salt and pepper shakers'), a part of one ('the blue one', 'the left
+stack', 'the front row'), and the sets and shared heads that lists name ('Each one: plate,
+fork'; 'salt and pepper shakers')."""
+
+from __future__ import annotations
+
+from itertools import pairwise
+
+from whichone.language.reading import words as w
+from whichone.language.reading.chunk_types import Chunk, NounPhrase
+from whichone.language.reading.drafts import Draft, Part
+from whichone.language.reading.entities import TABLE, Entity, is_plural, names_kind, position_index, same_kind
+from whichone.language.reading.predicates import Predicates
+from whichone.language.reading.wordlists import words
+
+
+class Referents(Predicates):
+    """The reference rules, over the reading's state."""
+
+    def each_one(self, chunks: list[Chunk]) -> Draft | None:
+        """'4 place settings in a row. Each one: plate, fork, knife': the group 'each one' is."""
+        np = chunks[0].np if len(chunks) == 1 else None
+        if np is None or not np.each or not (np.one or np.head is None) or np.count:
+            return None
+        group = self.focus()
+        return group if group is not None and (group.count or 0) > 1 and not group.parts else None
+
+    def sets_of(self, group: Draft, mark: int) -> None:
+        """What 'each one:' lists is in every one of the group's objects: as many of each as there
+        are of them; a group of sets ('place settings', 'kits') is only those things."""
+        for draft in self.book.drafts[mark:]:
+            if draft.count == 1 and not draft.dropped and not draft.parts:
+                draft.count = group.count
+                draft.one_by_default = False
+        if (group.category or "").rsplit(" ", 1)[-1] in words("collectives"):
+            group.dropped = True
+
+    def share_plural_head(self, phrases: list[Chunk]) -> None:
+        """'salt and pepper shakers': two shakers, one of each kind; the first noun borrows the head."""
+        for first, second in pairwise(phrases):
+            a, b = first.np, second.np
+            if a is None or b is None or not (a.bare and b.bare) or a.count is not None or b.count is not None \
+                    or a.plural or not b.plural or a.head is None or b.head is None or " " in a.head \
+                    or len(b.head.split()) != 2 or self.text[first.end : second.start].strip() != "and":
+                continue  # fmt: skip
+            kind, head = b.head.split()
+            a.head, a.kinds, a.bare = w.singular(head), [*a.kinds, a.head], False
+            b.head, b.kinds, b.plural, b.count = w.singular(head), [*b.kinds, kind], False, 1
+            a.count = 1
+
+    def focus(self) -> Draft | None:
+        """The group a headless phrase ('two are green') is about."""
+        if self.part_group is not None:
+            return self.part_group
+        for entity in reversed(self.refs):
+            if entity.single is not None and entity.part is None and not entity.table:
+                return entity.single
+            if entity.part is not None and entity.single is not None:
+                return entity.single
+        return None
+
+    def row_contents(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'Front row: chopped tomatoes': after a colon, an uncounted noun other than the group's own
+        says what that part of the group holds (the tins of the front row hold chopped tomatoes)."""
+        subject = self.subject
+        group = self.part_group
+        if not self.listing or subject is None or subject.part is None or group is None \
+                or subject.single is not group or np.count is not None or np.definite or np.head is None \
+                or same_kind(np.head, group):  # fmt: skip
+            return None
+        said = self.book.phrase(span).lower().split()
+        said[-1] = w.singular(said[-1])
+        group.parts[subject.part].attrs["contents"] = " ".join(said)
+        return subject
+
+    def the_one(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'The blue one' of a group: the part already said to be blue, or a new part of one
+        object that is; None for 'the right one' (which one, the rules cannot pick)."""
+        focus = self.focus()
+        many = [d for d in reversed(self.book.drafts) if d.count and d.count > 1 and not d.dropped]
+        group = focus if focus is not None and focus.count and focus.count > 1 else next(iter(many), None)
+        if not np.attrs or np.plural or group is None or not group.count:
+            return None
+        for index, part in enumerate(group.parts):
+            if part.count == 1 and all(part.attrs.get(k) == v for k, v in np.attrs.items()):
+                return self._ref(Entity([group], index))
+        if sum(p.count or 0 for p in group.parts) >= group.count or any(k in group.attrs for k in np.attrs):
+            return None
+        part = Part(count=1, attrs=dict(np.attrs), span=span)
+        return self._ref(Entity([group], self.book.add_part(group, part)))
+
+    def _ref(self, entity: Entity) -> Entity:
+        self.refs.append(entity)
+        return entity
+
+    def arrangement_ref(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'the bottom layer' (a part of a pyramid), 'the left stack' (one of two stacks)."""
+        if np.head == "base" and np.rows and np.columns:  # "a pyramid with a three by three base"
+            base_of = next((d for d in reversed(self.book.drafts) if d.arrangement == "pyramid"), None)
+            if base_of is None:
+                return None
+            base_of.rows, base_of.columns = np.columns, np.rows
+            return self._ref(Entity([base_of]))
+        if np.head in ("row", "line") and (row := self.grid_row(np, span)) is not None:
+            return row
+        if np.head == "layer" or np.head == "base":
+            group = next((d for d in reversed(self.book.drafts) if d.arrangement in ("pyramid", "stack")), None)
+            if group is None:
+                return None
+            part = Part(count=None, span=span, order=np.position or ("bottom" if np.head == "base" else None))
+            self.part_group = group
+            return self._ref(Entity([group], self.book.add_part(group, part)))
+        family = self.book.latest_family()
+        if not family:
+            return None
+        index = position_index(np.position, len(family), self.book.family_next)
+        if index is None:
+            return None
+        self.book.family_next = index + 1
+        unit = family[index]
+        unit.attrs.update(np.attrs)
+        self.part_group = unit
+        return self._ref(Entity([unit]))
+
+    def grid_row(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'the front row' of a grid said in rows ('six eggs in two rows of three'): one row's objects."""
+        grid = next((d for d in reversed(self.book.drafts) if d.arrangement == "grid"), None)
+        if grid is None or not grid.count or not grid.rows or grid.rows > 3:
+            return None
+        columns = grid.columns or grid.count // grid.rows
+        order = {"first": "front", "last": "back", "second": "middle" if grid.rows == 3 else "back"}.get(
+            np.position or "", np.position)  # fmt: skip
+        if order not in ("front", "middle", "back") or (order == "middle" and grid.rows != 3):
+            return None
+        if any(p.order == order for p in grid.parts):
+            index = next(i for i, p in enumerate(grid.parts) if p.order == order)
+        else:
+            index = self.book.add_part(grid, Part(count=columns, span=span, order=order))
+        return self._ref(Entity([grid], index))
+
+    def part_target(self, np: NounPhrase) -> Draft | None:
+        """The group a phrase with a head is a part of, or None when it opens a new group."""
+        head = np.head or ""
+        if self.part_group is not None:
+            return self.part_group
+        for draft in reversed(self.book.drafts):
+            if draft.arrangement in ("stack", "pyramid", "pile") and draft.count and same_kind(head, draft):
+                used = sum(p.count or 0 for p in draft.parts)
+                if used + (np.count or 1) <= draft.count and used < draft.count:
+                    return draft
+            break
+        return None
+
+    def find(self, head: str) -> Draft | None:
+        for draft in reversed(self.book.drafts):
+            if draft.category is not None and not draft.dropped and (names_kind(head, draft.category)
+                                                                     or head in draft.kinds):  # fmt: skip
+                return draft
+        return None
+
+    def resolve(self, chunk: Chunk, exclude: Entity | None) -> Entity | None:
+        """What a relation's target or a pronoun refers to (a new group for 'an apple')."""
+        if chunk.kind == "table":
+            return TABLE
+        if chunk.kind == "pron":
+            plural = chunk.word in ("they", "them", "their", "themselves")
+            for entity in reversed(self.refs):
+                if entity.table or (exclude is not None and entity.drafts == exclude.drafts
+                                    and entity.part == exclude.part):  # fmt: skip
+                    continue
+                if is_plural(entity) == plural:
+                    return entity
+            return None
+        if chunk.kind == "np" and chunk.np is not None:
+            np = chunk.np
+            if np.bare and np.count is None and np.head and (found := self.find(np.head)) is not None:
+                return self._ref(Entity([found]))  # terse notes: "wine glass behind knife" is the knife
+            return self.noun_entity(chunk, np)
+        return None
+
+    # --- predicates ----------------------------------------------------------------------------
