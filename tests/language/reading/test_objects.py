@@ -142,3 +142,27 @@ def test_a_compound_that_is_a_thing_is_read_whatever_its_head_alone_is(noun: str
     from whichone.language.reading.senses import kind_of
 
     assert kind_of(noun) == "thing"
+
+
+def test_towers_are_what_each_one_is_said_to_be() -> None:
+    reading = read("Two towers stand side by side. The left tower is three blocks. The right one is two cans.")
+    blocks = [o for o in reading.scene.objects if o.category == "block"]
+    cans = [o for o in reading.scene.objects if o.category == "can"]
+    assert len(blocks) == 3 and len(cans) == 2
+    assert sum(1 for b in blocks if b.rests_on) == 2  # a stack: each on the one below
+    assert max(b.x for b in blocks) < min(c.x for c in cans)
+
+
+def test_a_stack_of_things_said_later_gets_its_count_once() -> None:
+    reading = read("Two stacks of bowls on the shelf. The left stack has three bowls: red, red, blue. "
+                   "The right stack has two, all white.")  # fmt: skip
+    assert categories(reading) == Counter({"bowl": 5})
+
+
+def test_a_pile_of_n_described_things_is_those_things() -> None:
+    reading = read("Behind the jug is a pile of three folded napkins.")
+    assert categories(reading) == Counter({"jug": 1, "napkin": 3})
+
+
+def test_a_single_thing_is_one() -> None:
+    assert categories(read("A single spoon lies beside the jug.")) == Counter({"spoon": 1, "jug": 1})

@@ -113,7 +113,10 @@ class Chunker(Cursor):
             return False
         if self.word(k + 1) == "of":  # "two rows of six" is an arrangement; "a square of nine plums" is not
             n = self.number(k + 2)
-            if n is None or self.nounish(k + 2 + n[1]):
+            after = k + 2 + (n[1] if n else 0)
+            while n is not None and _adjective(self.word(after)) and self.word(after + 1).isalpha():
+                after += 1  # "a pile of three folded towels"
+            if n is None or self.nounish(after):
                 return False
         kind = ARRANGEMENT_NOUNS[noun]
         if noun == "tray" and not dims:
@@ -178,7 +181,7 @@ class Chunker(Cursor):
                 and self.word(1) in ARRANGEMENT_NOUNS:  # "Left tower, from the bottom up: ..."
             np.definite, k = True, 0
         elif word in ("a", "an", "another", "single") and self.number() is None:
-            np.count, k = 1, 1
+            np.count, k = 1, 1 + (word != "single" and self.word(1) in ("single", "lone", "solitary"))
         elif (n := self.number()) is not None and not self.dimensions(0):
             np.count, k = n
             if self.word(k) in ("single", "more", "other", "additional", "further", "extra"):

@@ -22,6 +22,8 @@ from whichone.language.reading.groups import MAX_COUNT, GroupAttribute, GroupRel
 LAYOUT_NOUNS = frozenset({"row", "line", "column", "stack", "tower", "pile", "heap", "pyramid", "grid", "layer",
                           "base", "rectangle"})  # fmt: skip
 """Arrangement nouns that never name a thing: a group still called so at the end named no members."""
+STACK_NOUNS = frozenset({"tower", "stack", "pile", "heap"})
+"""'Three towers': three groups, each of things one on another, what things said later."""
 
 _START = frozenset({"bottom", "left", "front", "first", "front-left"})
 _END = frozenset({"top", "right", "back", "last", "back-right"})
@@ -96,6 +98,9 @@ class Book:
         category = np.head
         units = np.units or 1
         count = np.count
+        stacks = w.singular(category or "") in STACK_NOUNS and not np.definite and not np.vague
+        if stacks:  # "three towers in a row": three stacks whose members are said later
+            units, count, category = count or 1, None, None
         if np.vague:
             self.unread.append(f"{self.phrase(span)} (how many was not said)")
         made = []
@@ -106,6 +111,8 @@ class Book:
             if np.arrangement:
                 draft.arrangement, draft.arrangement_said = np.arrangement, True
                 draft.rows, draft.columns = np.rows, np.columns
+            if stacks:
+                draft.arrangement = "pile" if w.singular(np.head or "") in ("pile", "heap") else "stack"
             paired = category is not None and _paired(category)
             if count is None and (not np.plural or paired) and not np.vague and (np.definite or np.bare):
                 draft.count, draft.one_by_default = 1, True

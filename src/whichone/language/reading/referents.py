@@ -77,6 +77,9 @@ class Referents(Predicates):
     def the_one(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
         """'The blue one' of a group: the part already said to be blue, or a new part of one
         object that is; None for 'the right one' (which one, the rules cannot pick)."""
+        family = self.book.latest_family()
+        if np.position and not np.attrs and any(d.arrangement in ("stack", "pile") for d in family):
+            return self.arrangement_ref(np, span)  # "three towers ... the right one"
         focus = self.focus()
         many = [d for d in reversed(self.book.drafts) if d.count and d.count > 1 and not d.dropped]
         group = focus if focus is not None and focus.count and focus.count > 1 else next(iter(many), None)

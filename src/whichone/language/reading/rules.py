@@ -188,11 +188,13 @@ class _Reading(Referents):
         """'Next to the apple are two chocolate bars', 'beside them stands a cup'."""
         relation = chunks[0]
         rest = chunks[1:]
+        saved = self.part_group  # "in front of the middle tower is ...": the tower is no group being filled
         if relation.target is None:
             target = self.resolve(rest[0], exclude=None)
             rest = rest[1:]
         else:
             target = self.resolve(relation.target, exclude=None)
+        self.part_group = saved
         rest = [
             c
             for c in rest
@@ -302,6 +304,9 @@ class _Reading(Referents):
             focus = self.focus()
             if focus is None:
                 return None
+            if np.head is None and not np.one and focus.category is None and focus.count is None and np.count:
+                focus.count = np.count  # "the right one is two high"
+                return self._ref(Entity([focus]))
             if np.head is None and np.one and focus.category is not None:
                 np.head = focus.category
             if np.head is None:
@@ -349,6 +354,17 @@ class _Reading(Referents):
             self.book.unread.append(f"{said} ({_article(why)} {why}, not a thing on the table)")
             return None
         group = self.part_target(np)
+        if group is not None and group.count is None and not group.parts and np.count and np.head \
+                and not np.attrs and same_kind(np.head, group):  # fmt: skip
+            group.category = group.category or np.head  # "two stacks of plates. The left stack has four plates"
+            group.count = np.count
+            return self._ref(Entity([group]))
+        if group is not None and group.category is None and np.head:
+            group.category = np.head  # "the left tower is five blocks"; "two high, a green block ..."
+            if group.count is None or (not group.parts and group.count == np.count):
+                group.count = group.count or np.count
+                group.attrs.update(np.attrs)
+                return self._ref(Entity([group]))
         if group is not None:
             other = None if same_kind(np.head or "", group) else np.head
             part = Part(count=np.count if np.count is not None else 1, attrs=dict(np.attrs), span=span,
