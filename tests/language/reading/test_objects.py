@@ -166,3 +166,20 @@ def test_a_pile_of_n_described_things_is_those_things() -> None:
 
 def test_a_single_thing_is_one() -> None:
     assert categories(read("A single spoon lies beside the jug.")) == Counter({"spoon": 1, "jug": 1})
+
+
+def test_fewer_of_a_kind_just_counted_are_some_of_them() -> None:
+    reading = read("There are five pebbles. Four pebbles are grey and one pebble is white.")
+    assert categories(reading) == Counter({"pebble": 5})
+    colours = Counter(str(o.attributes.get("color")) for o in reading.scene.objects)
+    assert colours == Counter({"grey": 4, "white": 1})
+
+
+def test_another_one_said_with_an_article_is_more_of_them() -> None:
+    reading = read("Two jars of jam at the front, and a jar of honey next to them.")
+    assert categories(reading) == Counter({"jar": 3})
+
+
+def test_the_other_one_is_the_rest() -> None:
+    reading = read("Two mugs on a tray. One mug is chipped. The other one is fine.")
+    assert categories(reading) == Counter({"mug": 2, "tray": 1})

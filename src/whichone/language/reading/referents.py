@@ -183,3 +183,22 @@ class Referents(Predicates):
         return None
 
     # --- predicates ----------------------------------------------------------------------------
+
+    def some_of(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'Four rocks. Three rocks are grey and one rock is white': fewer of a kind just counted
+        are some of them, not more of them."""
+        if np.count is None or np.definite or self.listing or self.part_group is not None or np.head is None \
+                or np.contents is not None:
+            return None
+        said = self.book.phrase(span).lower().split()
+        if said[0] in ("a", "an", "another", "single") and said[-1] not in ("one", "ones"):
+            return None  # "two cans ... a can of Pepsi": another one
+        group = next((d for d in reversed(self.book.drafts) if not d.dropped and d.category is not None
+                      and same_kind(np.head, d)), None)  # fmt: skip
+        if group is None or group.count is None or np.count >= group.count or group.arrangement == "pyramid":
+            return None
+        used = sum(p.count or 0 for p in group.parts)
+        if used + np.count > group.count:
+            return None
+        part = Part(count=np.count, attrs=dict(np.attrs), span=span)
+        return self._ref(Entity([group], self.book.add_part(group, part)))

@@ -224,6 +224,10 @@ class _Reading(Referents):
             if chunks[k].kind == "each" and k + 1 < len(chunks) and chunks[k + 1].kind in ("np", "pron"):
                 k += 1  # "all of them" is them
                 continue
+            if phrases and phrases[-1].kind == "others" and self.text[chunks[k].start : chunks[k].end] in (
+                    "one", "ones"):  # fmt: skip
+                k += 1  # "the other one" is the others
+                continue
             phrases.append(chunks[k])
             k += 1
             last = phrases[-1].np
@@ -343,6 +347,8 @@ class _Reading(Referents):
                 return self._ref(Entity([found]))
         if table(np.head):
             return TABLE
+        if (some := self.some_of(np, span)) is not None:
+            return some
         if (held := self.row_contents(np, span)) is not None:
             return held
         layout = w.singular(np.head or "") in LAYOUT_NOUNS
