@@ -183,3 +183,43 @@ def test_another_one_said_with_an_article_is_more_of_them() -> None:
 def test_the_other_one_is_the_rest() -> None:
     reading = read("Two mugs on a tray. One mug is chipped. The other one is fine.")
     assert categories(reading) == Counter({"mug": 2, "tray": 1})
+
+
+def test_its_lid_on_is_a_lid_resting_on_it() -> None:
+    reading = read("A kettle with its lid on stands beside a jar with its lid open.")
+    lids = [o for o in reading.scene.objects if o.category == "lid"]
+    kettle = next(o for o in reading.scene.objects if o.category == "kettle")
+    assert len(lids) == 1 and lids[0].rests_on == (kettle.id,)
+
+
+def test_a_pile_said_to_be_a_kind_of_its_things_keeps_the_kind() -> None:
+    reading = read("Two piles of towels. The left pile is two beach towels. "
+                   "The right one is three hand towels.")  # fmt: skip
+    kinds = Counter(str(o.attributes.get("kind")) for o in reading.scene.objects if o.category == "towel")
+    assert kinds == Counter({"beach": 2, "hand": 3})
+
+
+def test_on_top_of_the_right_hand_pile() -> None:
+    reading = read("Two piles of plates. The left pile is two plates. The right pile is three plates. "
+                   "A cup is sitting on top of the right-hand pile.")  # fmt: skip
+    plates = sorted((o for o in reading.scene.objects if o.category == "plate"), key=lambda o: (o.x, o.z))
+    cup = next(o for o in reading.scene.objects if o.category == "cup")
+    assert cup.rests_on == (plates[-1].id,)
+    assert len(reading.scene.objects) == 6
+
+
+def test_a_dash_between_words_is_a_break() -> None:
+    reading = read("Shelf - candle, vase, two bowls.")
+    assert categories(reading) == Counter({"candle": 1, "vase": 1, "bowl": 2})
+
+
+def test_each_one_with_something_on_it_is_one_on_each() -> None:
+    reading = read("Three saucers in a row, each one with a cup on it.")
+    saucers = {o.id for o in reading.scene.objects if o.category == "saucer"}
+    cups = [o for o in reading.scene.objects if o.category == "cup"]
+    assert len(cups) == 3 and {c.rests_on[0] for c in cups} == saucers
+
+
+def test_one_either_side_is_two() -> None:
+    reading = read("A clock stands in the middle, with a candle either side of it.")
+    assert categories(reading) == Counter({"clock": 1, "candle": 2})

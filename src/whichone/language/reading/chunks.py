@@ -306,8 +306,9 @@ class Chunker(Cursor):
                 and (nxt in ARRANGEMENT_NOUNS or self.nounish(1) or nxt in ("one", "ones"))
             ):
                 np.position = POSITION_WORDS[word]
-                self.i += 1
-            elif word in ARRANGEMENT_NOUNS and (np.rows or nxt == "of" or not self.nounish(1)):
+                self.i += 1 + (word in ("left", "right") and nxt == "hand" and self.nounish(2))  # "right-hand"
+            elif word in ARRANGEMENT_NOUNS and (np.rows or nxt == "of" or not self.nounish(1)
+                                                or (np.position is not None and not heads)):  # "front row: ..."
                 heads.append(word)
                 self.i += 1
                 break
@@ -368,6 +369,19 @@ class Chunker(Cursor):
         heads[-1] = last if keep_plural else _singular(last_token, last)
         np.head = " ".join(heads)
 
+    def either_side(self, np: NounPhrase) -> bool:
+        """'a basket either side of the tureen', 'a lamp on each side of it': two of them, beside it."""
+        skip = 1 if self.word() == "on" else 0
+        if (self.word(skip), self.word(skip + 1)) not in _either_side_words() or np.count not in (None, 1):
+            return False
+        np.count, np.plural = 2, True
+        if np.head is not None and not np.one:
+            np.head = w.singular(np.head) if np.head not in w.PAIRED_NOUNS else np.head
+        self.i += skip + 2
+        if self.word() == "of":
+            self.emit("rel", 1, word="next_to")
+        return True
+
     def contents_length(self, k: int) -> int:
         """How many words from `k` ahead name what a container holds ('olive oil', 'Heinz ketchup')."""
         n = 0
@@ -426,6 +440,9 @@ class Chunker(Cursor):
                 np.contents = inner.np
             else:
                 self.i = inner_start - 1
+        self.out[-1].end = self.t[self.i - 1].end
+        if self.either_side(np):
+            return
         if self.word() == "each" and np.count is not None:
             np.each = True
             self.i += 1
@@ -433,6 +450,10 @@ class Chunker(Cursor):
             np.each = True  # "four plates in each": so many in each of the groups just named
             self.i += 2
         self.out[-1].end = self.t[self.i - 1].end
+
+
+def _either_side_words() -> tuple[tuple[str, ...], ...]:
+    return tuple((first, second) for first in ("either", "each", "both") for second in ("side", "sides"))
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

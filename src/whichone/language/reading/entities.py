@@ -135,8 +135,8 @@ def names_kind(head: str, category: str) -> bool:
     """Whether `head` names things of `category`: the same noun, its plural, the compound's head
     ('the bowls' are 'dessert bowls'), or the head of a closed compound ('each cup' of 'teacups')."""
     head = w.singular(head) if head != category else head
-    if head == category or category.endswith(" " + head):
-        return True
+    if head == category or category.endswith(" " + head) or head.endswith(" " + category):
+        return True  # "the bowls" of "dessert bowls"; "three bath towels" of "towels"
     prefix = category[: -len(head)] if category.endswith(head) and " " not in category else ""
     return len(prefix) >= 3 and known_noun(prefix)
 

@@ -106,6 +106,12 @@ def _glued(token: Any) -> bool:
         token.doc[token.i - 1].text) == token.idx and not token.doc[token.i - 1].whitespace_  # fmt: skip
 
 
+def _dash(token: Any) -> bool:
+    """A dash between spaces ('Workbench - hammer, ...', 'a pile - three on the bottom'): a comma."""
+    dash = token.text in ("-", "--", "\u2013", "\u2014")
+    return dash and token.i > 0 and bool(token.doc[token.i - 1].whitespace_)
+
+
 def parse(text: str) -> list[list[Token]]:
     """The tokens of each sentence of `text`, words and clause punctuation only."""
     clean = normalise(text)
@@ -116,7 +122,7 @@ def parse(text: str) -> list[list[Token]]:
     with _LOCK:
         doc = nlp(clean)
     out: list[list[Token]] = []
-    words = [t for t in doc if _KEEP.fullmatch(t.text) and t.tag_ != "POS"]
+    words = [t for t in doc if (_KEEP.fullmatch(t.text) and t.tag_ != "POS") or _dash(t)]
     index = 0
     for start, end in spans:
         sentence: list[Any] = []
@@ -127,7 +133,8 @@ def parse(text: str) -> list[list[Token]]:
         position = {t.i: k for k, t in enumerate(sentence)}
         out.append([
             Token(
-                _GLUED.get(t.text.lower(), t.text.lower()) if _glued(t) else t.text.lower().removesuffix("'s"),
+                "," if _dash(t) else _GLUED.get(t.text.lower(), t.text.lower()) if _glued(t)
+                else t.text.lower().removesuffix("'s"),
                 t.idx, t.idx + len(t.text), t.text[0].isupper(), t.pos_,
                 t.tag_, t.lemma_.lower(), t.dep_, position.get(t.head.i, -1),
             )

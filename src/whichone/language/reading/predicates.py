@@ -290,6 +290,8 @@ class Predicates:
             w.plural(c) for c in COVERS}  # fmt: skip
         if count_each and owner is not None and np.head is not None:
             np.head, np.count = w.singular(np.head), owner.count
+        elif self.each and owner is not None and (owner.count or 0) > 1 and np.count == 1:
+            np.count = owner.count  # "four placemats, each one with a bowl on it": four bowls
         saved_part_group, self.part_group = self.part_group, None
         objects = self.noun_entity(chunks[k], np)
         self.part_group = saved_part_group
@@ -306,8 +308,8 @@ class Predicates:
                 k += 1
                 target_chunk = chunks[k]
             target = self.resolve(target_chunk, exclude=objects) if target_chunk else None
-            if target is None and target_chunk is None and relation.word == "in" and owner is not None:
-                self.relate(objects, "in", Entity([owner]))  # "a box with four bolts inside"
+            if target is None and target_chunk is None and relation.word in ("in", "on") and owner is not None:
+                self.relate(objects, relation.word, Entity([owner]))  # "four bolts inside", "its lid on"
             elif target is None:
                 self.unread([relation])
             else:

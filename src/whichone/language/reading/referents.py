@@ -168,6 +168,9 @@ class Referents(Predicates):
             return TABLE
         if chunk.kind == "pron":
             plural = chunk.word in ("they", "them", "their", "themselves")
+            if not plural and self.each and self.subject is not None and exclude is not None \
+                    and exclude.drafts != self.subject.drafts:  # fmt: skip
+                return self.subject  # "each one with a bowl on it": on each one
             for entity in reversed(self.refs):
                 if entity.table or (exclude is not None and entity.drafts == exclude.drafts
                                     and entity.part == exclude.part):  # fmt: skip
@@ -179,7 +182,10 @@ class Referents(Predicates):
             np = chunk.np
             if np.bare and np.count is None and np.head and (found := self.find(np.head)) is not None:
                 return self._ref(Entity([found]))  # terse notes: "wine glass behind knife" is the knife
-            return self.noun_entity(chunk, np)
+            saved = self.part_group  # "on top of the right-hand pile": a target, not the group being filled
+            read = self.noun_entity(chunk, np)
+            self.part_group = saved
+            return read
         return None
 
     # --- predicates ----------------------------------------------------------------------------

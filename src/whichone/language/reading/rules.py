@@ -300,8 +300,9 @@ class _Reading(Referents):
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
         cover = (np.head or "") in COVERS
-        if np.possessive and np.count is None and cover and self.find(np.head or "") is None:
-            return None  # "a box with its lid open": the box is open; its lid is part of it
+        after = [x.strip(",.;:!?") for x in self.text[span[1] :].split()[:1]]
+        if np.possessive and np.count is None and cover and not self.find(np.head or "") and after != ["on"]:
+            return None  # "a box with its lid open": its lid is part of it ("its lid on" is a lid)
         if np.one and np.definite:
             return self.the_one(np, span)  # "the blue one is open"; "the right one": None
         if np.head is None or np.one:
@@ -364,6 +365,8 @@ class _Reading(Referents):
                 and not np.attrs and same_kind(np.head, group):  # fmt: skip
             group.category = group.category or np.head  # "two stacks of plates. The left stack has four plates"
             group.count = np.count
+            if np.head != group.category and np.head.endswith(" " + group.category):
+                group.kinds.append(np.head[: -len(group.category) - 1])  # "the left pile is three bath towels"
             return self._ref(Entity([group]))
         if group is not None and group.category is None and np.head:
             group.category = np.head  # "the left tower is five blocks"; "two high, a green block ..."
