@@ -223,3 +223,15 @@ def test_each_one_with_something_on_it_is_one_on_each() -> None:
 def test_one_either_side_is_two() -> None:
     reading = read("A clock stands in the middle, with a candle either side of it.")
     assert categories(reading) == Counter({"clock": 1, "candle": 2})
+
+
+@pytest.mark.parametrize("text", ["We had breakfast in the kitchen; a mug stands on the counter.",
+                                  "The sun is shining on a mug by the window.",
+                                  "I'm in bed, and a mug is on the bedside table."])  # fmt: skip
+def test_rooms_buildings_furniture_and_the_sun_are_no_things_on_the_table(text: str) -> None:
+    assert categories(read(text)) == Counter({"mug": 1})
+
+
+def test_a_toy_of_a_place_is_a_thing() -> None:
+    reading = read("A toy garage and a globe stand on the shelf.")
+    assert categories(reading) == Counter({"toy garage": 1, "globe": 1})

@@ -24,6 +24,12 @@ PHYSICAL = frozenset(
 WEAK = frozenset({"noun.quantity", "noun.group", "noun.body", "noun.person", "noun.communication",
                   "noun.Tops", "noun.possession"})  # fmt: skip
 KINDS = ("measure", "place", "part", "person")
+PLACE_SENSES = frozenset({"building.n.01", "room.n.01", "facility.n.01", "establishment.n.04", "location.n.01",
+                          "geographical_area.n.01", "celestial_body.n.01", "furniture.n.01",
+                          "body_of_water.n.01"})  # fmt: skip
+"""WordNet senses whose nouns are no tabletop thing: buildings and rooms, places, the sun, furniture."""
+TOY_WORDS = frozenset({"toy", "model", "miniature", "lego", "play"})
+"""A toy or a model of a place is a thing: 'a toy garage', 'a Lego fire station'."""
 
 
 @lru_cache(maxsize=1)
@@ -64,6 +70,8 @@ def kind_of(noun: str) -> str:
     if not senses:
         return "thing"  # a brand, a title, a word WordNet does not know: in a noun's slot, a thing
     first = senses[0].lexname
+    if net.closure(senses[0].name) & PLACE_SENSES and not any(w in TOY_WORDS for w in noun.split()):
+        return "place"  # a room, a building, a shop, a garden, the sun: where things are, or far away
     if first == "noun.shape" and last != noun:
         return "thing"  # "fabric squares", "a Rubik's cube": a shape of something is a thing
     if first in PHYSICAL or first == "noun.possession":  # a coin is money, and money is a possession
