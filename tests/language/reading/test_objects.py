@@ -235,3 +235,25 @@ def test_rooms_buildings_furniture_and_the_sun_are_no_things_on_the_table(text: 
 def test_a_toy_of_a_place_is_a_thing() -> None:
     reading = read("A toy garage and a globe stand on the shelf.")
     assert categories(reading) == Counter({"toy garage": 1, "globe": 1})
+
+
+def test_a_predicate_noun_says_what_the_thing_is() -> None:
+    reading = read("A lamp stands on the desk. The lamp is a mushroom.")
+    assert categories(reading) == Counter({"lamp": 1})
+
+
+def test_sheets_of_it_are_the_stuff_said_before() -> None:
+    reading = read("There is a pile of paper, three sheets of it.")
+    assert categories(reading) == Counter({"paper": 3})
+
+
+def test_a_thing_with_a_thing_whose_place_is_unclear_is_still_read() -> None:
+    reading = read("A stack of books with a pencil lying along the spines.")
+    assert categories(reading)["pencil"] == 1
+
+
+def test_a_container_with_something_uncounted_holds_it() -> None:
+    reading = read("A mug with coffee and a tin with nails stand by a glass with marbles in it.")
+    by = {o.category: o for o in reading.scene.objects}
+    assert by["mug"].attributes["contents"] == "coffee" and by["tin"].attributes["contents"] == "nail"
+    assert by["marbles"].inside == by["glass"].id

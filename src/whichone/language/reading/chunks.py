@@ -204,7 +204,7 @@ class Chunker(Cursor):
         if (
             np.count is not None
             and self.word() == "of"
-            and self.word(1) in ("them", "these", "those", "the", "its")
+            and self.word(1) in ("them", "these", "those", "the", "its", "it")
         ):
             self.i += 1
             saved = len(self.out)
@@ -429,6 +429,12 @@ class Chunker(Cursor):
         if self.word() in ("of", "in") and self.word(1) in w.DIFFERENCE and self.word(2) in w.ATTRIBUTE_NOUNS:
             np.different.append(w.ATTRIBUTE_NOUNS[self.word(2)])
             self.i += 3
+        elif self.word() == "of" and self.word(1) in ("it", "them") and np.head in words_of("portions") \
+                and np.count is not None:  # fmt: skip
+            # "a stack of card, three sheets of it": the card is three sheets
+            np.partitive = Chunk("pron", self.t[self.i + 1].start, self.t[self.i + 1].end, word=self.word(1))
+            np.head = None
+            self.i += 2
         elif self.word() == "of" and (n := self.contents_length(1)):
             self.of_contents(np, self.t[self.i + 1 : self.i + 1 + n])
             self.i += 1 + n

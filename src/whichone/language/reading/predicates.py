@@ -13,6 +13,7 @@ from whichone.language.reading.entities import (
     is_adjectives,
     same_kind,
 )
+from whichone.language.reading.senses import is_thing
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 
@@ -29,6 +30,12 @@ class Predicates:
     listing: bool
 
     each: bool
+
+    def what_it_is(self, subject: Entity, chunks: list[Chunk], k: int) -> bool:
+        raise NotImplementedError
+
+    def held_substance(self, owner: Draft, chunks: list[Chunk], k: int) -> bool:
+        raise NotImplementedError
 
     def unread(self, chunks: list[Chunk]) -> None:
         raise NotImplementedError
@@ -92,7 +99,7 @@ class Predicates:
             elif kind == "with":
                 k = self.with_phrase(subject, chunks, k + 1)
                 continue
-            elif kind in ("each", "filler", "table"):
+            elif kind in ("each", "filler", "table") or (kind == "np" and self.what_it_is(subject, chunks, k)):
                 pass
             elif kind == "np":
                 self.clause(chunks[k:])  # a new clause the boundaries did not show
@@ -292,6 +299,8 @@ class Predicates:
             np.head, np.count = w.singular(np.head), owner.count
         elif self.each and owner is not None and (owner.count or 0) > 1 and np.count == 1:
             np.count = owner.count  # "four placemats, each one with a bowl on it": four bowls
+        if owner is not None and self.held_substance(owner, chunks, k):
+            return k + 1
         saved_part_group, self.part_group = self.part_group, None
         objects = self.noun_entity(chunks[k], np)
         self.part_group = saved_part_group
@@ -323,6 +332,8 @@ class Predicates:
             self.relate(objects, "on", Entity([owner]))
         elif owner.category in CONTAINERS and head not in PARTS_OF_THINGS:
             self.relate(objects, "in", Entity([owner]))
+        elif head not in PARTS_OF_THINGS and is_thing(head) and (np.count or 0) >= 1:
+            self.relate(objects, "next_to", Entity([owner]))  # "a stack of card with a ruler lying along it"
         else:
             self.book.unread.append(
                 self.text[chunks[k - 2].start : chunks[k - 1].end] + " (where was not said)"

@@ -8,10 +8,11 @@ from __future__ import annotations
 from itertools import pairwise
 
 from whichone.language.reading import words as w
-from whichone.language.reading.chunk_types import Chunk, NounPhrase
+from whichone.language.reading.chunk_types import CONTAINERS, Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
 from whichone.language.reading.entities import TABLE, Entity, is_plural, names_kind, position_index, same_kind
 from whichone.language.reading.predicates import Predicates
+from whichone.language.reading.senses import is_container
 from whichone.language.reading.wordlists import words
 
 
@@ -208,3 +209,29 @@ class Referents(Predicates):
             return None
         part = Part(count=np.count, attrs=dict(np.attrs), span=span)
         return self._ref(Entity([group], self.book.add_part(group, part)))
+
+    def what_it_is(self, subject: Entity, chunks: list[Chunk], k: int) -> bool:
+        """'The night light is a moon', 'the big one is a T. rex': after 'is', one more noun says
+        what the one thing is like, and brings in no object."""
+        np, group = chunks[k].np, subject.single
+        if np is None or group is None or group.category is None or group.count != 1 \
+                or subject.part is not None or k == 0 or self.text[chunks[k - 1].start : chunks[k - 1].end].lower() not in ("is", "was") \
+                or np.count != 1 or np.definite or np.head is None or np.contents is not None:  # fmt: skip
+            return False
+        if k + 1 < len(chunks) and chunks[k + 1].kind in ("with", "rel", "hold"):
+            return False  # "the cup is a mug with a handle": more than what it is
+        self.book.unread.append(f"{self.book.phrase((chunks[k].start, chunks[k].end))} (what the "
+                                f"{group.category} is, not another thing)")  # fmt: skip
+        return True
+
+    def held_substance(self, owner: Draft, chunks: list[Chunk], k: int) -> bool:
+        """'a cup with tea', 'a bowl with chips', 'a box with screws': a container with something
+        not counted, and no 'in it' after, is one container holding it."""
+        np = chunks[k].np
+        if np is None or np.count is not None or np.one or np.head is None or np.partitive is not None \
+                or np.vague or owner.category is None \
+                or not (owner.category.rsplit(" ", 1)[-1] in CONTAINERS or is_container(owner.category)) \
+                or (k + 1 < len(chunks) and chunks[k + 1].kind == "rel"):  # fmt: skip
+            return False
+        owner.attrs["contents"] = w.singular(np.head) if np.plural else np.head
+        return True

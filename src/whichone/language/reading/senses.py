@@ -62,7 +62,7 @@ def kind_of(noun: str) -> str:
         return listed
     if last in ATTRIBUTE_NOUNS:
         return "abstract"  # "colours left to right: ...", "of different sizes": what things are like
-    if last in words("household"):
+    if last in words("household") or singular(last) in words("household"):
         return "thing"  # an everyday thing, whatever WordNet's first sense ("wrench": a twist)
     if net is None:
         return "thing"
@@ -90,6 +90,20 @@ def kind_of(noun: str) -> str:
     if first == "noun.body":
         return "part"
     return "abstract"
+
+
+@lru_cache(maxsize=4096)
+def is_container(noun: str) -> bool:
+    """Whether a noun names a container (a cup, a tin, a basket), by WordNet's first sense."""
+    net = wordnet()
+    if net is None:
+        return noun.rsplit(" ", 1)[-1] in ("cup", "mug", "bowl", "box", "jar", "tin", "pot", "bottle", "basket")
+    senses = net.senses(noun) or net.senses(noun.lower().rsplit(" ", 1)[-1])
+    return any(net.closure(s.name) & _CONTAINER_SENSES for s in senses[:3] if s.lexname == "noun.artifact")
+
+
+_CONTAINER_SENSES = frozenset({"container.n.01", "vessel.n.03", "receptacle.n.01",
+                               "drinking_vessel.n.01", "crockery.n.01"})  # fmt: skip
 
 
 def is_thing(noun: str) -> bool:
