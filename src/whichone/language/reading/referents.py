@@ -214,8 +214,9 @@ class Referents(Predicates):
         """'The night light is a moon', 'the big one is a T. rex': after 'is', one more noun says
         what the one thing is like, and brings in no object."""
         np, group = chunks[k].np, subject.single
+        copula = k > 0 and self.text[chunks[k - 1].start : chunks[k - 1].end].lower() in ("is", "was")
         if np is None or group is None or group.category is None or group.count != 1 \
-                or subject.part is not None or k == 0 or self.text[chunks[k - 1].start : chunks[k - 1].end].lower() not in ("is", "was") \
+                or subject.part is not None or not copula \
                 or np.count != 1 or np.definite or np.head is None or np.contents is not None:  # fmt: skip
             return False
         if k + 1 < len(chunks) and chunks[k + 1].kind in ("with", "rel", "hold"):
