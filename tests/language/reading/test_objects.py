@@ -257,3 +257,18 @@ def test_a_container_with_something_uncounted_holds_it() -> None:
     by = {o.category: o for o in reading.scene.objects}
     assert by["mug"].attributes["contents"] == "coffee" and by["tin"].attributes["contents"] == "nail"
     assert by["marbles"].inside == by["glass"].id
+
+
+def test_columns_of_n_count_things_not_counted_before() -> None:
+    reading = read("Flower pots on the bench, set out in three columns of two.")
+    assert categories(reading) == Counter({"flower pot": 6})
+
+
+def test_things_first_named_without_a_count_get_it_when_counted() -> None:
+    reading = read("I have biscuits and a cup. The biscuits are on a plate. There are four biscuits.")
+    assert categories(reading) == Counter({"biscuit": 4, "cup": 1, "plate": 1})
+
+
+def test_stuff_not_counted_is_it() -> None:
+    reading = read("A stapler stands on the left. In the middle is a heap of paper, four sheets of it.")
+    assert categories(reading) == Counter({"stapler": 1, "paper": 4})

@@ -130,6 +130,8 @@ class Chunker(Cursor):
             end += 1 + n[1]
         if kind == "row" and units and units > 1:
             kind, rows = "grid", units
+        elif kind == "column" and units and units > 1:  # "in four columns of five": 5 rows of 4
+            kind, rows, columns = "grid", columns, units
         chunk = self.emit("arr", end, word=kind, rows=rows, columns=columns, count=units)
         if kind == "grid" and rows is None and columns is None:
             chunk.count = None

@@ -244,6 +244,9 @@ def _settle_count(book: Book, draft: Draft) -> None:
             draft.count = known
         elif draft.mass and draft.rows and draft.columns:
             draft.count = draft.rows * draft.columns  # "pots set out in four columns of five"
+            if draft.category and not _paired(draft.category):
+                words = draft.category.split()
+                draft.category = " ".join([*words[:-1], w.singular(words[-1])])
         elif draft.mass and draft.category and (not w.is_plural(draft.category) or _paired(draft.category)
                                                 or any(k in ("in", "on") for k, _ in draft.relations)):
             draft.count = 1

@@ -134,7 +134,11 @@ def same_kind(head: str, draft: Draft) -> bool:
 def names_kind(head: str, category: str) -> bool:
     """Whether `head` names things of `category`: the same noun, its plural, the compound's head
     ('the bowls' are 'dessert bowls'), or the head of a closed compound ('each cup' of 'teacups')."""
-    head = w.singular(head) if head != category else head
+    if head == category:
+        return True
+    head = w.singular(head)
+    words = category.split()
+    category = " ".join([*words[:-1], w.singular(words[-1])]) if words and w.is_plural(words[-1]) else category
     if head == category or category.endswith(" " + head) or head.endswith(" " + category):
         return True  # "the bowls" of "dessert bowls"; "three bath towels" of "towels"
     prefix = category[: -len(head)] if category.endswith(head) and " " not in category else ""
@@ -150,6 +154,9 @@ def is_plural(entity: Entity) -> bool:
     if entity.part is not None:
         count = draft.parts[entity.part].count
         return count is None or count > 1
+    uncounted = draft.count is None and draft.category is not None and not draft.parts
+    if uncounted and not w.is_plural(draft.category or ""):
+        return False  # "a stack of card, three sheets of it": stuff not counted is 'it'
     return draft.count is None or draft.count > 1
 
 

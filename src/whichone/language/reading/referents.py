@@ -157,7 +157,11 @@ class Referents(Predicates):
         return None
 
     def find(self, head: str) -> Draft | None:
-        for draft in reversed(self.book.drafts):
+        counted = [d for d in self.book.drafts if not (d.mass and d.count is None and not d.parts)]
+        return self._find(head, counted) or self._find(head, self.book.drafts)
+
+    def _find(self, head: str, drafts: list[Draft]) -> Draft | None:
+        for draft in reversed(drafts):
             if draft.category is not None and not draft.dropped and (names_kind(head, draft.category)
                                                                      or head in draft.kinds):  # fmt: skip
                 return draft
@@ -202,6 +206,10 @@ class Referents(Predicates):
             return None  # "two cans ... a can of Pepsi": another one
         group = next((d for d in reversed(self.book.drafts) if not d.dropped and d.category is not None
                       and same_kind(np.head, d)), None)  # fmt: skip
+        if group is not None and group.count is None and group.mass and not group.parts:
+            group.count, group.category, group.mass = np.count, np.head, False  # "crackers ... three crackers"
+            group.attrs.update(np.attrs)
+            return self._ref(Entity([group]))
         if group is None or group.count is None or np.count >= group.count or group.arrangement == "pyramid":
             return None
         used = sum(p.count or 0 for p in group.parts)

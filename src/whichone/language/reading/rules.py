@@ -151,6 +151,10 @@ class _Reading(Referents):
             chunks = chunks[1:]
         if not chunks:
             return
+        lead = next((i for i, c in enumerate(chunks) if c.kind not in ("other", "filler")), len(chunks))
+        if 0 < lead < len(chunks) and chunks[lead].kind == "arr" and self.subject is not None:
+            self.unread(chunks[:lead])  # ", set out in four columns of five": the subject's arrangement
+            chunks = chunks[lead:]
         first = chunks[0]
         if first.kind in ("with", "alt", "start", "arr") and self.subject is not None:
             self.predicate(self.subject, chunks)
@@ -337,7 +341,7 @@ class _Reading(Referents):
                     draft.count = np.count
                 return self._ref(Entity(family))
         said_before = np.bare and not np.plural and np.count is None and not self.listing \
-            and self.find(np.head or "") is not None  # terse notes: "Salt and pepper shakers. Salt on the left"
+            and not np.arrangement and self.find(np.head or "") is not None  # "Salt and pepper shakers. Salt ..."
         if np.definite or np.each or said_before:
             if table(np.head):
                 return TABLE
