@@ -341,7 +341,7 @@ class _Reading(Referents):
                     draft.count = np.count
                 return self._ref(Entity(family))
         said_before = np.bare and not np.plural and np.count is None and not self.listing \
-            and not np.arrangement and self.find(np.head or "") is not None  # "Salt and pepper shakers. Salt ..."
+            and not np.arrangement and self.find(np.head or "") is not None  # "Salt and pepper shakers. Salt"
         if np.definite or np.each or said_before:
             if table(np.head):
                 return TABLE
