@@ -272,3 +272,8 @@ def test_things_first_named_without_a_count_get_it_when_counted() -> None:
 def test_stuff_not_counted_is_it() -> None:
     reading = read("A stapler stands on the left. In the middle is a heap of paper, four sheets of it.")
     assert categories(reading) == Counter({"stapler": 1, "paper": 4})
+
+
+def test_a_participle_with_its_particle_is_how_things_are() -> None:
+    reading = read("A tray holds four rolled-up napkins.")
+    assert categories(reading) == Counter({"tray": 1, "napkin": 4})

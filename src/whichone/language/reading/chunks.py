@@ -35,6 +35,10 @@ from whichone.language.reading.senses import kind_of
 from whichone.language.reading.wordlists import words as words_of
 
 
+_PARTICLES = frozenset({"up", "out", "down", "over", "off", "in"})
+"""The particle of a participle before a noun ('rolled-up', 'laid-out', 'worn-down')."""
+
+
 class Chunker(Cursor):
     """Cuts one sentence's tokens into chunks, left to right."""
 
@@ -281,6 +285,12 @@ class Chunker(Cursor):
             nxt = self.word(1)
             if heads and (word in _NOT_NOUNS or word in _RELATIONS or _adjective(word)):
                 break
+            token = self.token()
+            if not heads and token is not None and token.tag in ("VBN", "VBD") and nxt in _PARTICLES \
+                    and self.nounish(2):  # fmt: skip
+                np.unknown.append(f"{word} {nxt}")  # "three rolled-up flannels": how they are, not what
+                self.i += 2
+                continue
             if not heads and not np.attrs and self.possessor():  # "Pauline's glasses", "grandpas cup"
                 np.definite, np.bare = True, False
                 self.i += 1
