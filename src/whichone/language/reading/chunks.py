@@ -34,7 +34,6 @@ from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import kind_of
 from whichone.language.reading.wordlists import words as words_of
 
-
 _PARTICLES = frozenset({"up", "out", "down", "over", "off", "in"})
 """The particle of a participle before a noun ('rolled-up', 'laid-out', 'worn-down')."""
 
