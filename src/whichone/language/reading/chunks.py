@@ -29,7 +29,7 @@ from whichone.language.reading.chunk_types import (
     _plural,
     _singular,
 )
-from whichone.language.reading.cursor import Cursor
+from whichone.language.reading.heads import HeadTail
 from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import kind_of
 from whichone.language.reading.wordlists import words as words_of
@@ -38,7 +38,7 @@ _PARTICLES = frozenset({"up", "out", "down", "over", "off", "in"})
 """The particle of a participle before a noun ('rolled-up', 'laid-out', 'worn-down')."""
 
 
-class Chunker(Cursor):
+class Chunker(HeadTail):
     """Cuts one sentence's tokens into chunks, left to right."""
 
     def run(self) -> list[Chunk]:
@@ -379,98 +379,6 @@ class Chunker(Cursor):
         )
         heads[-1] = last if keep_plural else _singular(last_token, last)
         np.head = " ".join(heads)
-
-    def either_side(self, np: NounPhrase) -> bool:
-        """'a basket either side of the tureen', 'a lamp on each side of it': two of them, beside it."""
-        skip = 1 if self.word() == "on" else 0
-        if (self.word(skip), self.word(skip + 1)) not in _either_side_words() or np.count not in (None, 1):
-            return False
-        np.count, np.plural = 2, True
-        if np.head is not None and not np.one:
-            np.head = w.singular(np.head) if np.head not in w.PAIRED_NOUNS else np.head
-        self.i += skip + 2
-        if self.word() == "of":
-            self.emit("rel", 1, word="next_to")
-        return True
-
-    def contents_length(self, k: int) -> int:
-        """How many words from `k` ahead name what a container holds ('olive oil', 'Heinz ketchup')."""
-        n = 0
-        while (token := self.token(k + n)) is not None and token.text.isalpha() and _nounish(token.text) \
-                and token.pos in ("NOUN", "PROPN", "ADJ") and token.text not in ARRANGEMENT_NOUNS:  # fmt: skip
-            n += 1
-        while n and (last := self.token(k + n - 1)) is not None and last.pos not in ("NOUN", "PROPN"):
-            n -= 1
-        return n
-
-    def of_contents(self, np: NounPhrase, words: list[Token]) -> None:
-        """'a jar of honey': one object, the jar, holding honey; 'a can of Coke': a can, brand
-        coke; 'a roll of tape': the tape itself."""
-        brand = [t.text for t in words if t.capital and t.pos == "PROPN"]
-        rest = [t for t in words if not (t.capital and t.pos == "PROPN")]
-        held = " ".join([*(t.text for t in rest[:-1]), _singular(rest[-1], rest[-1].text)]) if rest else ""
-        if np.head in words_of("portions") and held:
-            np.head = held
-            if brand:
-                np.attrs["brand"] = " ".join(brand)
-            return
-        if brand:
-            np.attrs["brand"] = " ".join(brand)
-        if held:
-            np.attrs["contents"] = held
-
-    def after_head(self, np: NounPhrase) -> None:
-        """What may follow a head: 'of three books', 'of different sizes', 'of coffee', 'each'."""
-        if np.arrangement and self.word() == "of":
-            self.i += 1
-            if self.noun_phrase():
-                inner = self.out.pop()
-                assert inner.np is not None  # noun_phrase() only emits np chunks with one
-                members = inner.np
-                members.arrangement = np.arrangement
-                members.rows, members.columns = np.rows, np.columns
-                members.units = np.count if np.plural else None
-                members.definite = np.definite
-                members.position = np.position
-                members.attrs = {**np.attrs, **members.attrs}
-                if members.head and members.plural and members.head not in w.PAIRED_NOUNS:
-                    members.head = w.singular(members.head)
-                self.out[-1] = Chunk("np", self.out[-1].start, inner.end, np=members)
-            return
-        if self.word() in ("of", "in") and self.word(1) in w.DIFFERENCE and self.word(2) in w.ATTRIBUTE_NOUNS:
-            np.different.append(w.ATTRIBUTE_NOUNS[self.word(2)])
-            self.i += 3
-        elif self.word() == "of" and self.word(1) in ("it", "them") and np.head in words_of("portions") \
-                and np.count is not None:  # fmt: skip
-            # "a stack of card, three sheets of it": the card is three sheets
-            np.partitive = Chunk("pron", self.t[self.i + 1].start, self.t[self.i + 1].end, word=self.word(1))
-            np.head = None
-            self.i += 2
-        elif self.word() == "of" and (n := self.contents_length(1)):
-            self.of_contents(np, self.t[self.i + 1 : self.i + 1 + n])
-            self.i += 1 + n
-        elif self.word() == "of" and self.number(1) is not None and np.count in (None, 1):
-            self.i += 1  # "a box of 48 crayons": the crayons are objects, in the box
-            inner_start = self.i
-            if self.noun_phrase():
-                inner = self.out.pop()
-                np.contents = inner.np
-            else:
-                self.i = inner_start - 1
-        self.out[-1].end = self.t[self.i - 1].end
-        if self.either_side(np):
-            return
-        if self.word() == "each" and np.count is not None:
-            np.each = True
-            self.i += 1
-        elif self.word() in ("in", "on") and self.word(1) == "each" and np.count is not None:
-            np.each = True  # "four plates in each": so many in each of the groups just named
-            self.i += 2
-        self.out[-1].end = self.t[self.i - 1].end
-
-
-def _either_side_words() -> tuple[tuple[str, ...], ...]:
-    return tuple((first, second) for first in ("either", "each", "both") for second in ("side", "sides"))
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:
