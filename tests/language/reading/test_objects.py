@@ -277,3 +277,13 @@ def test_stuff_not_counted_is_it() -> None:
 def test_a_participle_with_its_particle_is_how_things_are() -> None:
     reading = read("A tray holds four rolled-up napkins.")
     assert categories(reading) == Counter({"tray": 1, "napkin": 4})
+
+
+def test_what_each_person_has_is_one_per_person() -> None:
+    reading = read("The table is laid for three guests. Each guest has a plate, and a cup on the right of it.")
+    assert categories(reading) == Counter({"plate": 3, "cup": 3})
+
+
+def test_a_list_of_counted_groups_is_not_some_of_the_first() -> None:
+    reading = read("Twelve marbles, five marbles and a cup.")
+    assert categories(reading) == Counter({"marble": 17, "cup": 1})

@@ -210,13 +210,21 @@ class Referents(Predicates):
             group.count, group.category, group.mass = np.count, np.head, False  # "crackers ... three crackers"
             group.attrs.update(np.attrs)
             return self._ref(Entity([group]))
-        if group is None or group.count is None or np.count >= group.count or group.arrangement == "pyramid":
-            return None
+        if group is None or group.count is None or np.count >= group.count or group.arrangement == "pyramid" \
+                or (group.span[0] >= self.sentence_start and said[-1] not in ("one", "ones")):  # fmt: skip
+            return None  # "500 marbles, 100 marbles": a list of groups, not some of the first
         used = sum(p.count or 0 for p in group.parts)
         if used + np.count > group.count:
             return None
         part = Part(count=np.count, attrs=dict(np.attrs), span=span)
         return self._ref(Entity([group], self.book.add_part(group, part)))
+
+    people: dict[str, int]
+    sentence_start: int
+    per_person: tuple[int, int] | None
+
+    def salvage(self, chunks: list[Chunk]) -> None:
+        raise NotImplementedError
 
     def what_it_is(self, subject: Entity, chunks: list[Chunk], k: int) -> bool:
         """'The night light is a moon', 'the big one is a T. rex': after 'is', one more noun says
@@ -244,3 +252,20 @@ class Referents(Predicates):
             return False
         owner.attrs["contents"] = w.singular(np.head) if np.plural else np.head
         return True
+
+    def each_person(self, chunks: list[Chunk]) -> None:
+        """'A table for two persons. Each person has a plate and a glass': a plate and a glass for
+        each of them, though the people are no things on the table."""
+        head = chunks[0].np.head if chunks[0].np is not None else None
+        self.per_person = (self.people[w.singular(head or "")], len(self.book.drafts))
+        self.salvage(chunks)
+
+    def for_each_person(self) -> None:
+        """What the rest of the sentence after 'each person has' names, each of them has."""
+        if self.per_person is None:
+            return
+        count, mark = self.per_person
+        self.per_person = None
+        for draft in self.book.drafts[mark:]:
+            if draft.count == 1 and not draft.dropped and not draft.parts:
+                draft.count, draft.one_by_default = count, False

@@ -78,10 +78,14 @@ class _Reading(Referents):
         self.subject: Entity | None = None
         self.listing = False  # noun phrases now list the members of part_group, in reading order
         self.each = False  # the clause's subject is 'each cup': what it has, each one has
+        self.people: dict[str, int] = {}  # people counted ("for four guests"), though no things
+        self.sentence_start = 0
+        self.per_person: tuple[int, int] | None = None  # (people, first draft) after "each person has"
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
         for sentence in self.sentences:
+            self.sentence_start = sentence[0].start if sentence else 0
             facts = read_ordinals(sentence)
             chunks = chunk_sentence([t for i, t in enumerate(sentence) if i not in facts.used])
             self.part_group = None
@@ -101,6 +105,7 @@ class _Reading(Referents):
                 clause_before = clause
             if sets is not None:
                 self.sets_of(sets, mark)
+            self.for_each_person()
             if not facts.empty:
                 self.ordinals(facts, sentence)
 
@@ -167,6 +172,8 @@ class _Reading(Referents):
                 return
             self.subject = subjects
             self.predicate(subjects, [first, *rest])
+        elif first.np is not None and first.np.each and w.singular(first.np.head or "") in self.people:
+            self.each_person(chunks)
         elif first.kind in ("np", "pron", "others", "each"):
             self.each = first.kind == "each" or (first.np is not None and first.np.each and not first.np.count)
             subjects, rest = self.subjects(chunks)
@@ -361,6 +368,8 @@ class _Reading(Referents):
             return None  # "rows 0.10 m apart", "grid centred on ...": about the layout, not its members
         if np.head is not None and not np.one and not is_thing(np.head):
             why = kind_of(np.head)
+            if why == "person" and (np.count or 0) > 1:
+                self.people[w.singular(np.head)] = np.count or 0  # "a table for two persons": each one has
             said = self.book.phrase(span)
             self.book.unread.append(f"{said} ({_article(why)} {why}, not a thing on the table)")
             return None
