@@ -33,7 +33,8 @@ class HeadTail(Cursor):
         """How many words from `k` ahead name what a container holds ('olive oil', 'Heinz ketchup')."""
         n = 0
         while (token := self.token(k + n)) is not None and token.text.isalpha() and _nounish(token.text) \
-                and token.pos in ("NOUN", "PROPN", "ADJ") and token.text not in ARRANGEMENT_NOUNS:  # fmt: skip
+                and (token.pos in ("NOUN", "PROPN", "ADJ") or token.tag == "VBN") \
+                and token.text not in ARRANGEMENT_NOUNS:  # fmt: skip  # "baked beans", "chopped nuts"
             n += 1
         while n and (last := self.token(k + n - 1)) is not None and last.pos not in ("NOUN", "PROPN"):
             n -= 1
