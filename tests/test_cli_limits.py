@@ -43,7 +43,7 @@ def test_paracetamol_is_a_plan_or_an_input_error(capsys: pytest.CaptureFixture[s
 
 @pytest.mark.parametrize(("description", "limit"), [
     ("6000 marbles.", "6000 objects in one group is more than the reader takes (at most 500)"),
-    ("Cups stand in a 60 by 60 grid.", "rows, columns: 60: Input should be less than or equal to 50"),
+    ("Cups stand in a 60 by 60 grid.", "3600 objects in one group is more than the reader takes (at most 500)"),
     ("A " + " on a ".join(["cup", "plate", "book", "box", "tray", "bowl", "lid"] * 2) + ".",
      "List should have at most 12 items"),
 ])
