@@ -29,13 +29,17 @@ from whichone.language.reading.chunk_types import (
     _plural,
     _singular,
 )
-from whichone.language.reading.cursor import Cursor
+from whichone.language.reading.heads import HeadTail
 from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import kind_of
 from whichone.language.reading.sequences import names_a_time
 from whichone.language.reading.wordlists import words as words_of
 
+_PARTICLES = frozenset({"up", "out", "down", "over", "off", "in"})
+"""The particle of a participle before a noun ('rolled-up', 'laid-out', 'worn-down')."""
 
-class Chunker(Cursor):
+
+class Chunker(HeadTail):
     """Cuts one sentence's tokens into chunks, left to right."""
 
     def run(self) -> list[Chunk]:
@@ -113,7 +117,10 @@ class Chunker(Cursor):
             return False
         if self.word(k + 1) == "of":  # "two rows of six" is an arrangement; "a square of nine plums" is not
             n = self.number(k + 2)
-            if n is None or self.nounish(k + 2 + n[1]):
+            after = k + 2 + (n[1] if n else 0)
+            while n is not None and _adjective(self.word(after)) and self.word(after + 1).isalpha():
+                after += 1  # "a pile of three folded towels"
+            if n is None or self.nounish(after):
                 return False
         kind = ARRANGEMENT_NOUNS[noun]
         if noun == "tray" and not dims:
@@ -127,6 +134,8 @@ class Chunker(Cursor):
             end += 1 + n[1]
         if kind == "row" and units and units > 1:
             kind, rows = "grid", units
+        elif kind == "column" and units and units > 1:  # "in four columns of five": 5 rows of 4
+            kind, rows, columns = "grid", columns, units
         chunk = self.emit("arr", end, word=kind, rows=rows, columns=columns, count=units)
         if kind == "grid" and rows is None and columns is None:
             chunk.count = None
@@ -167,6 +176,7 @@ class Chunker(Cursor):
         word = self.word()
         if word in ("the", "its", "their", "my", "his", "her", "our", "your"):
             np.definite, k = True, 1
+            np.possessive = word in ("its", "their")
             if self.word(1) in ("other", "others", "rest", "remaining"):
                 return False
             if (n := self.number(1)) is not None and not self.dimensions(1):
@@ -177,7 +187,7 @@ class Chunker(Cursor):
                 and self.word(1) in ARRANGEMENT_NOUNS:  # "Left tower, from the bottom up: ..."
             np.definite, k = True, 0
         elif word in ("a", "an", "another", "single") and self.number() is None:
-            np.count, k = 1, 1
+            np.count, k = 1, 1 + (word != "single" and self.word(1) in ("single", "lone", "solitary"))
         elif (n := self.number()) is not None and not self.dimensions(0):
             np.count, k = n
             if self.word(k) in ("single", "more", "other", "additional", "further", "extra"):
@@ -200,7 +210,7 @@ class Chunker(Cursor):
         if (
             np.count is not None
             and self.word() == "of"
-            and self.word(1) in ("them", "these", "those", "the", "its")
+            and self.word(1) in ("them", "these", "those", "the", "its", "it")
         ):
             self.i += 1
             saved = len(self.out)
@@ -238,8 +248,22 @@ class Chunker(Cursor):
             return False
         previous = self.t[self.i - 1].text if self.i > 0 else ""
         token = self.t[self.i]
-        listed = previous in (",", "and", ";", ":") and token.pos in ("NOUN", "PROPN")
-        return self.i == 0 or self.plural(0) or listed or previous in ("of", "with") or previous in _RELATIONS
+        # "plate, fork on the left": a thing in a list, whatever the tagger made of it
+        thing = token.pos in ("NOUN", "PROPN") or word in words_of("household")
+        listed = previous in (",", "and", ";", ":", "+") and thing
+        return self.i == 0 or self.plural(0) or listed or previous in ("of", "with") or previous in _RELATIONS \
+            or self.possessor()
+
+    def possessor(self) -> bool:
+        """Whose it is, not what it is: the parser's possessive arc ("Dave's desk"), or a person's
+        name written without its apostrophe before a noun ("grandpas cup")."""
+        token, following = self.token(), self.token(1)
+        if token is None or following is None or following.text in _NOT_NOUNS or not following.text.isalpha():
+            return False
+        if token.dep == "poss" and token.pos in ("NOUN", "PROPN"):
+            return True
+        return token.text.endswith("s") and len(token.text) > 3 and kind_of(token.text[:-1]) == "person" \
+            and self.nounish(1)  # fmt: skip
 
     def _unknown_adjective(self) -> bool:
         """An adjective the parser tagged, before a noun, that names no attribute we know ('thick')."""
@@ -261,16 +285,18 @@ class Chunker(Cursor):
             nxt = self.word(1)
             if heads and (word in _NOT_NOUNS or word in _RELATIONS or _adjective(word)):
                 break
-            if self.compound(closed=True):  # "tooth brush": WordNet writes it "toothbrush"
-                heads.append(word + nxt)
-                last_token = self.token(1)
+            token = self.token()
+            if not heads and token is not None and token.tag in ("VBN", "VBD") and nxt in _PARTICLES \
+                    and self.nounish(2):  # fmt: skip
+                np.unknown.append(f"{word} {nxt}")  # "three rolled-up flannels": how they are, not what
                 self.i += 2
-                if self.plural(-1):
-                    heads[-1] = _singular(last_token, nxt) if last_token is not None else nxt
-                    heads[-1] = word + heads[-1]
-                    break
                 continue
-            if self.compound():  # "watering can", "paper clips", "cutting board": one WordNet noun
+            if not heads and not np.attrs and self.possessor():  # "Pauline's glasses", "grandpas cup"
+                np.definite, np.bare = True, False
+                self.i += 1
+                continue
+            if self.compound() or self.compound(closed=True):
+                # "watering can", "paper clips", "wine glasses" (WordNet's "wineglass"): one noun, as written
                 heads.extend([word, nxt])
                 last_token = self.token(1)
                 self.i += 2
@@ -292,8 +318,9 @@ class Chunker(Cursor):
                 and (nxt in ARRANGEMENT_NOUNS or self.nounish(1) or nxt in ("one", "ones"))
             ):
                 np.position = POSITION_WORDS[word]
-                self.i += 1
-            elif word in ARRANGEMENT_NOUNS and (np.rows or nxt == "of" or not self.nounish(1)):
+                self.i += 1 + (word in ("left", "right") and nxt == "hand" and self.nounish(2))  # "right-hand"
+            elif word in ARRANGEMENT_NOUNS and (np.rows or nxt == "of" or not self.nounish(1)
+                                                or (np.position is not None and not heads)):  # "front row: ..."
                 heads.append(word)
                 self.i += 1
                 break
@@ -356,73 +383,6 @@ class Chunker(Cursor):
         )
         heads[-1] = last if keep_plural else _singular(last_token, last)
         np.head = " ".join(heads)
-
-    def contents_length(self, k: int) -> int:
-        """How many words from `k` ahead name what a container holds ('olive oil', 'Heinz ketchup')."""
-        n = 0
-        while (token := self.token(k + n)) is not None and token.text.isalpha() and _nounish(token.text) \
-                and (token.pos in ("NOUN", "PROPN", "ADJ") or token.tag == "VBN") \
-                and token.text not in ARRANGEMENT_NOUNS:  # fmt: skip  # "baked beans", "chopped nuts"
-            n += 1
-        while n and (last := self.token(k + n - 1)) is not None and last.pos not in ("NOUN", "PROPN"):
-            n -= 1
-        return n
-
-    def of_contents(self, np: NounPhrase, words: list[Token]) -> None:
-        """'a jar of honey': one object, the jar, holding honey; 'a can of Coke': a can, brand
-        coke; 'a roll of tape': the tape itself."""
-        brand = [t.text for t in words if t.capital and t.pos == "PROPN"]
-        rest = [t for t in words if not (t.capital and t.pos == "PROPN")]
-        held = " ".join([*(t.text for t in rest[:-1]), _singular(rest[-1], rest[-1].text)]) if rest else ""
-        if np.head in words_of("portions") and held:
-            np.head = held
-            if brand:
-                np.attrs["brand"] = " ".join(brand)
-            return
-        if brand:
-            np.attrs["brand"] = " ".join(brand)
-        if held:
-            np.attrs["contents"] = held
-
-    def after_head(self, np: NounPhrase) -> None:
-        """What may follow a head: 'of three books', 'of different sizes', 'of coffee', 'each'."""
-        if np.arrangement and self.word() == "of":
-            self.i += 1
-            if self.noun_phrase():
-                inner = self.out.pop()
-                assert inner.np is not None  # noun_phrase() only emits np chunks with one
-                members = inner.np
-                members.arrangement = np.arrangement
-                members.rows, members.columns = np.rows, np.columns
-                members.units = np.count if np.plural else None
-                members.definite = np.definite
-                members.position = np.position
-                members.attrs = {**np.attrs, **members.attrs}
-                if members.head and members.plural and members.head not in w.PAIRED_NOUNS:
-                    members.head = w.singular(members.head)
-                self.out[-1] = Chunk("np", self.out[-1].start, inner.end, np=members)
-            return
-        if self.word() in ("of", "in") and self.word(1) in w.DIFFERENCE and self.word(2) in w.ATTRIBUTE_NOUNS:
-            np.different.append(w.ATTRIBUTE_NOUNS[self.word(2)])
-            self.i += 3
-        elif self.word() == "of" and (n := self.contents_length(1)):
-            self.of_contents(np, self.t[self.i + 1 : self.i + 1 + n])
-            self.i += 1 + n
-        elif self.word() == "of" and self.number(1) is not None and np.count in (None, 1):
-            self.i += 1  # "a box of 48 crayons": the crayons are objects, in the box
-            inner_start = self.i
-            if self.noun_phrase():
-                inner = self.out.pop()
-                np.contents = inner.np
-            else:
-                self.i = inner_start - 1
-        if self.word() == "each" and np.count is not None:
-            np.each = True
-            self.i += 1
-        elif self.word() in ("in", "on") and self.word(1) == "each" and np.count is not None:
-            np.each = True  # "four plates in each": so many in each of the groups just named
-            self.i += 2
-        self.out[-1].end = self.t[self.i - 1].end
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
+from whichone.language.reading.senses import known_noun
 
 
 @dataclass
@@ -127,7 +128,21 @@ def same_kind(head: str, draft: Draft) -> bool:
     category = draft.category
     if category is None:
         return True
-    return head == category or category.endswith(" " + head) or w.singular(head) == category
+    return names_kind(head, category)
+
+
+def names_kind(head: str, category: str) -> bool:
+    """Whether `head` names things of `category`: the same noun, its plural, the compound's head
+    ('the bowls' are 'dessert bowls'), or the head of a closed compound ('each cup' of 'teacups')."""
+    if head == category:
+        return True
+    head = w.singular(head)
+    words = category.split()
+    category = " ".join([*words[:-1], w.singular(words[-1])]) if words and w.is_plural(words[-1]) else category
+    if head == category or category.endswith(" " + head) or head.endswith(" " + category):
+        return True  # "the bowls" of "dessert bowls"; "three bath towels" of "towels"
+    prefix = category[: -len(head)] if category.endswith(head) and " " not in category else ""
+    return len(prefix) >= 3 and known_noun(prefix)
 
 
 def is_plural(entity: Entity) -> bool:
@@ -139,6 +154,9 @@ def is_plural(entity: Entity) -> bool:
     if entity.part is not None:
         count = draft.parts[entity.part].count
         return count is None or count > 1
+    uncounted = draft.count is None and draft.category is not None and not draft.parts
+    if uncounted and not w.is_plural(draft.category or ""):
+        return False  # "a stack of card, three sheets of it": stuff not counted is 'it'
     return draft.count is None or draft.count > 1
 
 

@@ -65,9 +65,20 @@ def pipeline() -> Any:
         return _pipeline()
 
 
+def _by(first: str, second: str, said: str) -> str:
+    """'3  x  3' as '3 by 3' where it fits in the same length (`spell_times` makes room first)."""
+    spaced = f"{first} by {second}"
+    return spaced.ljust(len(said)) if len(spaced) <= len(said) else said
+
+
+def spell_times(text: str) -> str:
+    """'3x4', '3 x 4' written '3 by 4', before parsing: the text the reader's spans refer to."""
+    return _TIMES.sub(lambda m: f"{m.group(1)} by {m.group(2)}", text)
+
+
 def normalise(text: str) -> str:
     """Hyphens between letters as spaces, '3x3' as '3 by 3' (padded): the same length, so spans still match."""
-    text = _TIMES.sub(lambda m: f"{m.group(1)} by {m.group(2)}".ljust(len(m.group(0))), text)
+    text = _TIMES.sub(lambda m: _by(m.group(1), m.group(2), m.group(0)), text)
     text = re.sub(r"(?<=[A-Za-z])-(?=[A-Za-z])", " ", text)  # "twenty-one", "medium-sized"; not "WD-40"
     return text.replace("’", "'")
 
@@ -85,6 +96,22 @@ def sentences(text: str) -> list[tuple[int, int]]:
     return spans
 
 
+_GLUED = {"s": "is", "nt": "not", "m": "am", "re": "are", "ve": "have", "ll": "will"}
+"""What a contraction written without its apostrophe stands for ('theres', 'dont', 'thats')."""
+
+
+def _glued(token: Any) -> bool:
+    """A contraction's second half glued to the word before it, without an apostrophe."""
+    return token.i > 0 and token.text.lower() in _GLUED and token.doc[token.i - 1].idx + len(
+        token.doc[token.i - 1].text) == token.idx and not token.doc[token.i - 1].whitespace_  # fmt: skip
+
+
+def _dash(token: Any) -> bool:
+    """A dash between spaces ('Workbench - hammer, ...', 'a pile - three on the bottom'): a comma."""
+    dash = token.text in ("-", "--", "\u2013", "\u2014")
+    return dash and token.i > 0 and bool(token.doc[token.i - 1].whitespace_)
+
+
 def parse(text: str) -> list[list[Token]]:
     """The tokens of each sentence of `text`, words and clause punctuation only."""
     clean = normalise(text)
@@ -95,7 +122,7 @@ def parse(text: str) -> list[list[Token]]:
     with _LOCK:
         doc = nlp(clean)
     out: list[list[Token]] = []
-    words = [t for t in doc if _KEEP.fullmatch(t.text) and t.tag_ != "POS"]
+    words = [t for t in doc if (_KEEP.fullmatch(t.text) and t.tag_ != "POS") or _dash(t)]
     index = 0
     for start, end in spans:
         sentence: list[Any] = []
@@ -106,7 +133,9 @@ def parse(text: str) -> list[list[Token]]:
         position = {t.i: k for k, t in enumerate(sentence)}
         out.append([
             Token(
-                t.text.lower().removesuffix("'s"), t.idx, t.idx + len(t.text), t.text[0].isupper(), t.pos_,
+                "," if _dash(t) else _GLUED.get(t.text.lower(), t.text.lower()) if _glued(t)
+                else t.text.lower().removesuffix("'s"),
+                t.idx, t.idx + len(t.text), t.text[0].isupper(), t.pos_,
                 t.tag_, t.lemma_.lower(), t.dep_, position.get(t.head.i, -1),
             )
             for t in sentence

@@ -13,6 +13,7 @@ from whichone.language.reading.entities import (
     is_adjectives,
     same_kind,
 )
+from whichone.language.reading.senses import is_thing
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 
@@ -27,6 +28,11 @@ class Predicates:
     direction: str | None
     subject: Entity | None
     listing: bool
+
+    each: bool
+
+    def what_it_is(self, subject: Entity, chunks: list[Chunk], k: int) -> bool:
+        raise NotImplementedError
 
     def unread(self, chunks: list[Chunk]) -> None:
         raise NotImplementedError
@@ -90,7 +96,7 @@ class Predicates:
             elif kind == "with":
                 k = self.with_phrase(subject, chunks, k + 1)
                 continue
-            elif kind in ("each", "filler", "table"):
+            elif kind in ("each", "filler", "table") or (kind == "np" and self.what_it_is(subject, chunks, k)):
                 pass
             elif kind == "np":
                 self.clause(chunks[k:])  # a new clause the boundaries did not show
@@ -299,6 +305,8 @@ class Predicates:
                     draft.relations.append((kind, group))
                     if subject.part is not None:  # "the white bowl (of two) has three apples in it"
                         draft.in_part = group.parts[subject.part]
+                    if self.each and draft.count == 1 and (group.count or 0) > 1:
+                        draft.count = group.count  # "each cup has a teabag in it": one teabag per cup
         if objects is None:
             self.unread(chunks[k : k + 1])
             return k + 1
@@ -343,6 +351,8 @@ class Predicates:
             w.plural(c) for c in COVERS}  # fmt: skip
         if count_each and owner is not None and np.head is not None:
             np.head, np.count = w.singular(np.head), owner.count
+        elif self.each and owner is not None and (owner.count or 0) > 1 and np.count == 1:
+            np.count = owner.count  # "four placemats, each one with a bowl on it": four bowls
         placed = k + 1 < len(chunks) and chunks[k + 1].kind == "rel" and chunks[k + 1].word == "in"
         if self.held_stuff(owner, np, placed):
             k += 1  # "a cup with tea (in it)": what the cup holds, not an object of its own
@@ -380,6 +390,8 @@ class Predicates:
             self.relate(objects, "on", Entity([owner]))
         elif owner.category in CONTAINERS and head not in PARTS_OF_THINGS:
             self.relate(objects, "in", Entity([owner]))
+        elif head not in PARTS_OF_THINGS and is_thing(head) and (np.count or 0) >= 1:
+            self.relate(objects, "next_to", Entity([owner]))  # "a stack of card with a ruler lying along it"
         else:
             self.book.unread.append(
                 self.text[chunks[k - 2].start : chunks[k - 1].end] + " (where was not said)"

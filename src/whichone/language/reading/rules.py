@@ -17,9 +17,9 @@ from dataclasses import replace
 
 from whichone.errors import DescriptionError
 from whichone.language.reading import words as w
-from whichone.language.reading.chunk_types import Chunk, NounPhrase
+from whichone.language.reading.chunk_types import COVERS, Chunk, NounPhrase
 from whichone.language.reading.chunks import chunk_sentence
-from whichone.language.reading.drafts import Book, Draft, Part, finish
+from whichone.language.reading.drafts import LAYOUT_NOUNS, Book, Draft, Part, finish
 from whichone.language.reading.english import MESSAGE, check_english
 from whichone.language.reading.entities import (
     TABLE,
@@ -28,17 +28,15 @@ from whichone.language.reading.entities import (
     clauses,
     is_adjectives,
     is_apposition,
-    is_plural,
-    position_index,
     same_kind,
     table,
 )
 from whichone.language.reading.expand import expand
 from whichone.language.reading.listing import give_listed
 from whichone.language.reading.ordinals import OrdinalFacts, read_ordinals
-from whichone.language.reading.parse import Token, parse
+from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.phrasal import merge_states
-from whichone.language.reading.predicates import Predicates
+from whichone.language.reading.referents import Referents
 from whichone.language.reading.result import ReadScene
 from whichone.language.reading.rows import give_rows, read_rows
 from whichone.language.reading.senses import is_thing, kind_of
@@ -53,9 +51,10 @@ class RulesReader:
 
     def read(self, description: str) -> ReadScene:
         """The objects of `description`; `DescriptionError` when it is not English or holds none."""
-        sentences = parse(description)
-        check_english(description, sentences)
-        text, corrections = correct(description, sentences)
+        spelled = spell_times(description)
+        sentences = parse(spelled)
+        check_english(spelled, sentences)
+        text, corrections = correct(spelled, sentences)
         reading = _Reading(text, parse(text) if corrections else sentences)
         reading.run()
         groups = finish(reading.book)
@@ -72,7 +71,7 @@ class RulesReader:
         return replace(read, corrections=corrections)
 
 
-class _Reading(Predicates):
+class _Reading(Referents):
     def __init__(self, text: str, sentences: list[list[Token]]) -> None:
         self.text = text
         self.sentences = sentences
@@ -82,11 +81,16 @@ class _Reading(Predicates):
         self.direction: str | None = None
         self.subject: Entity | None = None
         self.listing = False  # noun phrases now list the members of part_group, in reading order
+        self.each = False  # the clause's subject is 'each cup': what it has, each one has
+        self.people: dict[str, int] = {}  # people counted ("for four guests"), though no things
+        self.sentence_start = 0
+        self.per_person: tuple[int, int] | None = None  # (people, first draft) after "each person has"
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
         for said in self.sentences:
             sentence = merge_states(said)
+            self.sentence_start = sentence[0].start if sentence else 0
             facts = read_ordinals(sentence, self.text)
             lines = read_rows(sentence, facts.used)
             listed = read_sequences(sentence, facts.used | lines.used)
@@ -97,11 +101,20 @@ class _Reading(Predicates):
             self.direction = None
             self.subject = None
             self.listing = False
+            sets: Draft | None = None
+            clause_before: list[Chunk] = []
+            mark = 0
             for boundary, clause in clauses(chunks):
-                if boundary == ":" and (group := self.colon_group()) is not None:
+                if boundary == ":" and sets is None and (sets := self.each_one(clause_before)) is not None:
+                    mark = len(self.book.drafts)
+                elif boundary == ":" and (group := self.colon_group()) is not None:
                     self.part_group = group
                     self.listing = True
                 self.clause(clause)
+                clause_before = clause
+            if sets is not None:
+                self.sets_of(sets, mark)
+            self.for_each_person()
             if not facts.empty:
                 self.ordinals(facts, sentence)
             if lines.lines:
@@ -113,6 +126,10 @@ class _Reading(Predicates):
         """The group whose members a colon lists: the subject's, else the one in focus ('... on the
         workbench, left to right: white, grey')."""
         if self.subject is not None and self.subject.single is not None:
+            held = self.book.drafts[-1]
+            if self.subject.single.count == 1 and (held.count or 0) > 1 \
+                    and any(t is self.subject.single for _, t in held.relations):  # fmt: skip
+                return held  # "a pot with four pens in it: two blue, a black and a red"
             return self.subject.single
         if self.subject is not None and self.subject.table:
             return self.focus()
@@ -159,6 +176,10 @@ class _Reading(Predicates):
             chunks = chunks[1:]
         if not chunks:
             return
+        lead = next((i for i, c in enumerate(chunks) if c.kind not in ("other", "filler")), len(chunks))
+        if 0 < lead < len(chunks) and chunks[lead].kind == "arr" and self.subject is not None:
+            self.unread(chunks[:lead])  # ", set out in four columns of five": the subject's arrangement
+            chunks = chunks[lead:]
         first = chunks[0]
         if self.trailing_adjectives(chunks):
             return
@@ -169,40 +190,55 @@ class _Reading(Predicates):
         elif first.kind == "pos" and len(chunks) > 1 and chunks[1].kind == "np":
             subjects, rest = self.subjects(chunks[1:])
             if subjects is None:
-                self.unread(chunks)
+                self.salvage(chunks)
                 return
             self.subject = subjects
             self.predicate(subjects, [first, *rest])
+        elif first.np is not None and first.np.each and w.singular(first.np.head or "") in self.people:
+            self.each_person(chunks)
         elif first.kind in ("np", "pron", "others", "each"):
+            self.each = first.kind == "each" or (first.np is not None and first.np.each and not first.np.count)
             subjects, rest = self.subjects(chunks)
             if subjects is None:
-                self.unread(chunks)
+                self.salvage(chunks)
                 return
             self.subject = subjects
             self.predicate(subjects, rest)
         else:
+            self.salvage(chunks)
+
+    def salvage(self, chunks: list[Chunk]) -> None:
+        """A clause no rule reads ('Off to the right stands an open box', 'you find a saw'): what
+        it says before its first indefinite noun phrase is unread, the rest is read as a clause."""
+        k = next((i for i, c in enumerate(chunks) if i > 0 and _introduces(c)), None)
+        if k is None:
             self.unread(chunks)
+            return
+        self.unread(chunks[:k])
+        self.clause(chunks[k:])
 
     def fronted_relation(self, chunks: list[Chunk]) -> None:
         """'Next to the apple are two chocolate bars', 'beside them stands a cup'."""
         relation = chunks[0]
         rest = chunks[1:]
+        saved = self.part_group  # "in front of the middle tower is ...": the tower is no group being filled
         if relation.target is None:
             target = self.resolve(rest[0], exclude=None)
             rest = rest[1:]
         else:
             target = self.resolve(relation.target, exclude=None)
+        self.part_group = saved
         rest = [
             c
             for c in rest
             if c.kind not in ("dir", "filler", "table") or (c.kind == "dir" and self._set_direction(c))
         ]
         if target is None or not rest or rest[0].kind not in ("np", "pron"):
-            self.unread(chunks)
+            self.salvage(chunks)
             return
         subjects, after = self.subjects(rest)
         if subjects is None:
-            self.unread(chunks)
+            self.salvage(chunks)
             return
         self.subject = subjects
         self.relate(subjects, relation.word, target)
@@ -221,6 +257,10 @@ class _Reading(Predicates):
             if chunks[k].kind == "each" and k + 1 < len(chunks) and chunks[k + 1].kind in ("np", "pron"):
                 k += 1  # "all of them" is them
                 continue
+            if phrases and phrases[-1].kind == "others" and self.text[chunks[k].start : chunks[k].end] in (
+                    "one", "ones"):  # fmt: skip
+                k += 1  # "the other one" is the others
+                continue
             phrases.append(chunks[k])
             k += 1
             last = phrases[-1].np
@@ -235,6 +275,7 @@ class _Reading(Predicates):
         if is_apposition(phrases):
             return self.apposition(phrases), rest
         if len(phrases) > 1:
+            self.share_plural_head(phrases)
             borrow_heads([p.np for p in phrases if p.np is not None])
         entities = [self.subject_entity(p, phrases) for p in phrases]
         if any(e is None for e in entities):
@@ -279,17 +320,6 @@ class _Reading(Predicates):
             return None
         return self.noun_entity(chunk, chunk.np)
 
-    def focus(self) -> Draft | None:
-        """The group a headless phrase ('two are green') is about."""
-        if self.part_group is not None:
-            return self.part_group
-        for entity in reversed(self.refs):
-            if entity.single is not None and entity.part is None and not entity.table:
-                return entity.single
-            if entity.part is not None and entity.single is not None:
-                return entity.single
-        return None
-
     def noun_entity(self, chunk: Chunk, np: NounPhrase) -> Entity | None:
         span = (chunk.start, chunk.end)
         for word in np.unknown:
@@ -302,12 +332,19 @@ class _Reading(Predicates):
             whole_group = whole.single
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
+        cover = (np.head or "") in COVERS
+        after = [x.strip(",.;:!?") for x in self.text[span[1] :].split()[:1]]
+        if np.possessive and np.count is None and cover and not self.find(np.head or "") and after != ["on"]:
+            return None  # "a box with its lid open": its lid is part of it ("its lid on" is a lid)
         if np.one and np.definite:
             return self.the_one(np, span)  # "the blue one is open"; "the right one": None
         if np.head is None or np.one:
             focus = self.focus()
             if focus is None:
                 return None
+            if np.head is None and not np.one and focus.category is None and focus.count is None and np.count:
+                focus.count = np.count  # "the right one is two high"
+                return self._ref(Entity([focus]))
             if np.head is None and np.one and focus.category is not None:
                 np.head = focus.category
             if np.head is None:
@@ -332,7 +369,9 @@ class _Reading(Predicates):
                 for draft in family:
                     draft.count = np.count
                 return self._ref(Entity(family))
-        if np.definite or np.each:
+        said_before = np.bare and not np.plural and np.count is None and not self.listing \
+            and not np.arrangement and self.find(np.head or "") is not None  # "Salt and pepper shakers. Salt"
+        if np.definite or np.each or said_before:
             if table(np.head):
                 return TABLE
             found = self.find(np.head or "")
@@ -346,7 +385,34 @@ class _Reading(Predicates):
                 return self._ref(Entity([found]))
         if table(np.head):
             return TABLE
+        if (some := self.some_of(np, span)) is not None:
+            return some
+        if (held := self.row_contents(np, span)) is not None:
+            return held
+        layout = w.singular(np.head or "") in LAYOUT_NOUNS
+        if np.arrangement and np.bare and np.count is None and not np.units and layout:
+            return None  # "rows 0.10 m apart", "grid centred on ...": about the layout, not its members
+        if np.head is not None and not np.one and not is_thing(np.head):
+            why = kind_of(np.head)
+            if why == "person" and (np.count or 0) > 1:
+                self.people[w.singular(np.head)] = np.count or 0  # "a table for two persons": each one has
+            said = self.book.phrase(span)
+            self.book.unread.append(f"{said} ({_article(why)} {why}, not a thing on the table)")
+            return None
         group = self.part_target(np)
+        if group is not None and group.count is None and not group.parts and np.count and np.head \
+                and not np.attrs and same_kind(np.head, group):  # fmt: skip
+            group.category = group.category or np.head  # "two stacks of plates. The left stack has four plates"
+            group.count = np.count
+            if np.head != group.category and np.head.endswith(" " + group.category):
+                group.kinds.append(np.head[: -len(group.category) - 1])  # "the left pile is three bath towels"
+            return self._ref(Entity([group]))
+        if group is not None and group.category is None and np.head:
+            group.category = np.head  # "the left tower is five blocks"; "two high, a green block ..."
+            if group.count is None or (not group.parts and group.count == np.count):
+                group.count = group.count or np.count
+                group.attrs.update(np.attrs)
+                return self._ref(Entity([group]))
         if group is not None:
             other = None if same_kind(np.head or "", group) else np.head
             part = Part(count=np.count if np.count is not None else 1, attrs=dict(np.attrs), span=span,
@@ -357,112 +423,15 @@ class _Reading(Predicates):
                 inside.in_part = part
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
-        if np.head is not None and not np.one and not is_thing(np.head):
-            why = kind_of(np.head)
-            self.book.unread.append(f"{self.book.phrase(span)} (a {why}, not a thing on the table)")
-            return None
         return self._ref(Entity(self.book.new_groups(np, span)))
 
-    def the_one(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'The blue one' of a group: the part already said to be blue, or a new part of one
-        object that is; None for 'the right one' (which one, the rules cannot pick)."""
-        focus = self.focus()
-        many = [d for d in reversed(self.book.drafts) if d.count and d.count > 1 and not d.dropped]
-        group = focus if focus is not None and focus.count and focus.count > 1 else next(iter(many), None)
-        if not np.attrs or np.plural or group is None or not group.count:
-            return None
-        for index, part in enumerate(group.parts):
-            if part.count == 1 and all(part.attrs.get(k) == v for k, v in np.attrs.items()):
-                return self._ref(Entity([group], index))
-        if sum(p.count or 0 for p in group.parts) >= group.count or any(k in group.attrs for k in np.attrs):
-            return None
-        part = Part(count=1, attrs=dict(np.attrs), span=span)
-        return self._ref(Entity([group], self.book.add_part(group, part)))
 
-    def _ref(self, entity: Entity) -> Entity:
-        self.refs.append(entity)
-        return entity
+def _introduces(chunk: Chunk) -> bool:
+    """An indefinite noun phrase with a head ('an open box', 'three clamps'): it brings in objects."""
+    np = chunk.np
+    return chunk.kind == "np" and np is not None and np.head is not None and not np.definite \
+        and not np.one and np.partitive is None and (np.count is not None or np.bare)
 
-    def arrangement_ref(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'the bottom layer' (a part of a pyramid), 'the left stack' (one of two stacks)."""
-        if np.head == "base" and np.rows and np.columns:  # "a pyramid with a three by three base"
-            base_of = next((d for d in reversed(self.book.drafts) if d.arrangement == "pyramid"), None)
-            if base_of is None:
-                return None
-            base_of.rows, base_of.columns = np.columns, np.rows
-            return self._ref(Entity([base_of]))
-        if np.head in ("row", "line") and (row := self.grid_row(np, span)) is not None:
-            return row
-        if np.head == "layer" or np.head == "base":
-            group = next((d for d in reversed(self.book.drafts) if d.arrangement in ("pyramid", "stack")), None)
-            if group is None:
-                return None
-            part = Part(count=None, span=span, order=np.position or ("bottom" if np.head == "base" else None))
-            self.part_group = group
-            return self._ref(Entity([group], self.book.add_part(group, part)))
-        family = self.book.latest_family()
-        if not family:
-            return None
-        index = position_index(np.position, len(family), self.book.family_next)
-        if index is None:
-            return None
-        self.book.family_next = index + 1
-        unit = family[index]
-        unit.attrs.update(np.attrs)
-        self.part_group = unit
-        return self._ref(Entity([unit]))
 
-    def grid_row(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'the front row' of a grid said in rows ('six eggs in two rows of three'): one row's objects."""
-        grid = next((d for d in reversed(self.book.drafts) if d.arrangement == "grid"), None)
-        if grid is None or not grid.count or not grid.rows or grid.rows > 3:
-            return None
-        columns = grid.columns or grid.count // grid.rows
-        order = {"first": "front", "last": "back", "second": "middle" if grid.rows == 3 else "back"}.get(
-            np.position or "", np.position)  # fmt: skip
-        if order not in ("front", "middle", "back") or (order == "middle" and grid.rows != 3):
-            return None
-        if any(p.order == order for p in grid.parts):
-            index = next(i for i, p in enumerate(grid.parts) if p.order == order)
-        else:
-            index = self.book.add_part(grid, Part(count=columns, span=span, order=order))
-        return self._ref(Entity([grid], index))
-
-    def part_target(self, np: NounPhrase) -> Draft | None:
-        """The group a phrase with a head is a part of, or None when it opens a new group."""
-        head = np.head or ""
-        if self.part_group is not None:
-            return self.part_group
-        for draft in reversed(self.book.drafts):
-            if draft.arrangement in ("stack", "pyramid", "pile") and draft.count and same_kind(head, draft):
-                used = sum(p.count or 0 for p in draft.parts)
-                if used + (np.count or 1) <= draft.count and used < draft.count:
-                    return draft
-            break
-        return None
-
-    def find(self, head: str) -> Draft | None:
-        for draft in reversed(self.book.drafts):
-            if draft.category is not None and (draft.category == head or w.singular(head) == draft.category
-                                               or draft.category.endswith(" " + head)):  # fmt: skip
-                return draft
-        return None
-
-    def resolve(self, chunk: Chunk, exclude: Entity | None) -> Entity | None:
-        """What a relation's target or a pronoun refers to (a new group for 'an apple')."""
-        if chunk.kind == "table":
-            return TABLE
-        if chunk.kind == "pron":
-            plural = chunk.word in ("they", "them", "their", "themselves")
-            for entity in reversed(self.refs):
-                if entity.table or (exclude is not None and entity.drafts == exclude.drafts
-                                    and entity.part == exclude.part):  # fmt: skip
-                    continue
-                if is_plural(entity) == plural:
-                    return entity
-            return None
-        if chunk.kind == "np" and chunk.np is not None:
-            return self.noun_entity(chunk, chunk.np)
-        return None
-
-    # --- predicates ----------------------------------------------------------------------------
+def _article(word: str) -> str:
+    return "an" if word[:1] in "aeiou" else "a"

@@ -15,7 +15,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from whichone.language.reading.wordlists import words
-from whichone.language.reading.words import singular
+from whichone.language.reading.words import ATTRIBUTE_NOUNS, singular
 from whichone.language.wordnet import WordNet, WordNetMissing, open_wordnet
 
 PHYSICAL = frozenset(
@@ -24,6 +24,12 @@ PHYSICAL = frozenset(
 WEAK = frozenset({"noun.quantity", "noun.group", "noun.body", "noun.person", "noun.communication",
                   "noun.Tops", "noun.possession"})  # fmt: skip
 KINDS = ("measure", "place", "part", "person")
+PLACE_SENSES = frozenset({"building.n.01", "room.n.01", "facility.n.01", "establishment.n.04", "location.n.01",
+                          "geographical_area.n.01", "celestial_body.n.01", "furniture.n.01",
+                          "body_of_water.n.01"})  # fmt: skip
+"""WordNet senses whose nouns are no tabletop thing: buildings and rooms, places, the sun, furniture."""
+TOY_WORDS = frozenset({"toy", "model", "miniature", "lego", "play"})
+"""A toy or a model of a place is a thing: 'a toy garage', 'a Lego fire station'."""
 
 
 @lru_cache(maxsize=1)
@@ -44,18 +50,30 @@ def kind_of(noun: str) -> str:
     """'thing', or why not: 'measure', 'place', 'part', 'person' (people, time, abstractions), 'abstract'."""
     noun = " ".join(noun.lower().split())
     last = noun.rsplit(" ", 1)[-1]
-    listed = _listed(noun) or (_listed(last) if last != noun else None)
+    listed = _listed(noun)
     if listed is not None:
         return listed
-    if last in words("household"):
-        return "thing"  # an everyday thing, whatever WordNet's first sense ("wrench": a twist)
     net = wordnet()
+    whole = net.senses(noun) if net is not None and last != noun else ()
+    if whole and whole[0].lexname in PHYSICAL:
+        return "thing"  # "drill bit", "tape measure": the compound is a thing, whatever its head alone is
+    listed = _listed(last) if last != noun else None
+    if listed is not None:
+        return listed
+    if last in ATTRIBUTE_NOUNS:
+        return "abstract"  # "colours left to right: ...", "of different sizes": what things are like
+    if last in words("household") or singular(last) in words("household"):
+        return "thing"  # an everyday thing, whatever WordNet's first sense ("wrench": a twist)
     if net is None:
         return "thing"
     senses = net.senses(noun) or (net.senses(last) if last != noun else ())
     if not senses:
         return "thing"  # a brand, a title, a word WordNet does not know: in a noun's slot, a thing
     first = senses[0].lexname
+    if net.closure(senses[0].name) & PLACE_SENSES and not any(w in TOY_WORDS for w in noun.split()):
+        return "place"  # a room, a building, a shop, a garden, the sun: where things are, or far away
+    if first == "noun.shape" and last != noun:
+        return "thing"  # "fabric squares", "a Rubik's cube": a shape of something is a thing
     if first in PHYSICAL or first == "noun.possession":  # a coin is money, and money is a possession
         return "thing"
     if first in WEAK and any(s.lexname in PHYSICAL - {"noun.animal"} for s in senses[1:5]):
@@ -72,6 +90,20 @@ def kind_of(noun: str) -> str:
     if first == "noun.body":
         return "part"
     return "abstract"
+
+
+@lru_cache(maxsize=4096)
+def is_container(noun: str) -> bool:
+    """Whether a noun names a container (a cup, a tin, a basket), by WordNet's first sense."""
+    net = wordnet()
+    if net is None:
+        return noun.rsplit(" ", 1)[-1] in ("cup", "mug", "bowl", "box", "jar", "tin", "pot", "bottle", "basket")
+    senses = net.senses(noun) or net.senses(noun.lower().rsplit(" ", 1)[-1])
+    return any(net.closure(s.name) & _CONTAINER_SENSES for s in senses[:3] if s.lexname == "noun.artifact")
+
+
+_CONTAINER_SENSES = frozenset({"container.n.01", "vessel.n.03", "receptacle.n.01",
+                               "drinking_vessel.n.01", "crockery.n.01"})  # fmt: skip
 
 
 def is_thing(noun: str) -> bool:
