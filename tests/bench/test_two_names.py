@@ -1,6 +1,6 @@
 """A container of something uncounted is one object with two names, written either way.
 
-SCENES.md lets a file call a jar of honey `category: jar, contents: honey` or
+The scene format (docs/scenes.md) lets a file call a jar of honey `category: jar, contents: honey` or
 `category: honey, container: jar`, and a pot of soup may hold its soup as an object of its
 own. The robot reads "a jar of honey" one way; the text-mode judge and the simulated user
 must take "the jar" and "the honey" to mean the same object whichever way the file wrote

@@ -13,8 +13,9 @@ from dataclasses import replace
 from functools import cache
 
 from whichone.language.reading import words as w
+from whichone.language.reading.chunk_types import ARRANGEMENT_NOUNS, CONTAINERS
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import wordnet
+from whichone.language.reading.senses import is_container, wordnet
 from whichone.language.reading.wordlists import lines, pairs, words
 
 
@@ -66,6 +67,8 @@ def _material_after(tokens: list[Token], k: int) -> tuple[int, str] | None:
     j = k + 1
     if j < len(tokens) and tokens[j].text == "made":
         j += 1
+    elif noun.text in ARRANGEMENT_NOUNS or noun.text in CONTAINERS or is_container(noun.text):
+        return None  # "a pile of paper" is paper, "a bag of plastic" holds it; "a box made of wood" is wood
     if j + 1 >= len(tokens) or tokens[j].text not in ("of", "from"):
         return None
     attribute = w.attribute_of(tokens[j + 1].text)
