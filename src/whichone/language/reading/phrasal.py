@@ -65,12 +65,13 @@ def _material_after(tokens: list[Token], k: int) -> tuple[int, str] | None:
     if noun.pos not in ("NOUN", "PROPN") or noun.text in words("portions") or w.attribute_of(noun.text):
         return None
     j = k + 1
-    if j < len(tokens) and tokens[j].text == "made":
-        j += 1
-    elif noun.text in ARRANGEMENT_NOUNS or noun.text in CONTAINERS or is_container(noun.text):
-        return None  # "a pile of paper" is paper, "a bag of plastic" holds it; "a box made of wood" is wood
+    made = j < len(tokens) and tokens[j].text == "made"
+    j += made
     if j + 1 >= len(tokens) or tokens[j].text not in ("of", "from"):
         return None
+    if tokens[j].text == "of" and not made and (
+            noun.text in ARRANGEMENT_NOUNS or noun.text in CONTAINERS or is_container(noun.text)):
+        return None  # "a pile of paper" is paper, "a bag of plastic" holds it; "a box made of wood" is wood
     attribute = w.attribute_of(tokens[j + 1].text)
     following = tokens[j + 2] if j + 2 < len(tokens) else None
     if attribute is None or attribute[0] != "material" or (following is not None and following.pos == "NOUN"):

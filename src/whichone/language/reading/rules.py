@@ -33,7 +33,7 @@ from whichone.language.reading.entities import (
 )
 from whichone.language.reading.expand import expand
 from whichone.language.reading.listing import give_listed
-from whichone.language.reading.ordinals import OrdinalFacts, read_ordinals
+from whichone.language.reading.ordinals import ORDINALS, OrdinalFacts, read_ordinals
 from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.phrasal import merge_states
 from whichone.language.reading.referents import Referents
@@ -210,8 +210,9 @@ class _Reading(Referents):
     def salvage(self, chunks: list[Chunk]) -> None:
         """A clause no rule reads ('Off to the right stands an open box', 'you find a saw'): what
         it says before its first indefinite noun phrase is unread, the rest is read as a clause."""
-        k = next((i for i, c in enumerate(chunks) if i > 0 and _introduces(c)), None)
-        if k is None:
+        k = next((i for i, c in enumerate(chunks) if i > 0 and _introduces(c)
+                  and self.text[chunks[i - 1].start : chunks[i - 1].end].lower() not in ORDINALS), None)
+        if k is None:  # "the second red cup is chipped": which cup is not read, so nothing is
             self.unread(chunks)
             return
         self.unread(chunks[:k])
