@@ -214,3 +214,26 @@ def test_wordnet_only_adds_to_the_household_file(wordnet_cache: Path) -> None:
     assert set(rules.ground("something with caffeine in it", FIVE_DRINKS).candidates) == {
         "pepsi-1", "redbull-1", "coffee-1"}
     assert set(rules.ground("I'm thirsty", FIVE_DRINKS).candidates) == set(DRINKS)
+
+
+TWO_MUGS = scene("""
+name: two-mugs
+description: two mugs, one of them chipped, and a spoon
+objects:
+  - {id: mug-1, category: mug, position: [-0.2, 0.4, 0.05], color: white}
+  - {id: mug-2, category: travel mug, position: [0.0, 0.4, 0.08], color: black}
+  - {id: spoon-1, category: spoon, position: [0.2, 0.4, 0.01]}
+""")
+
+
+@pytest.mark.parametrize("request_text", ["a mug, but not the enamel one", "a mug but not the speckled one"])
+def test_an_exception_that_would_leave_nothing_keeps_them_all(grounder: Grounder, request_text: str) -> None:
+    """Nobody asks for "a mug but not the X one" meaning none of the mugs: the exception was
+    misread (no mug here is said to be enamel), so recall first keeps both and the planner asks."""
+    grounding = grounder.ground(request_text, TWO_MUGS)
+    assert {"mug-1", "mug-2"} <= set(grounding.candidates)
+    assert "spoon-1" not in grounding.candidates
+
+
+def test_an_exception_that_picks_one_still_leaves_it_out(grounder: Grounder) -> None:
+    assert fits(grounder, "a mug, but not the black one", TWO_MUGS) == {"mug-1"}

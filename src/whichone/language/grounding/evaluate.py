@@ -265,12 +265,15 @@ class Evaluator:
             ref = self.phrase(mod.ref)
             out.unresolved.extend(ref.unresolved)
             out.doubts.extend(ref.doubts)
-            sure = [i for i in ref.ids if i not in ref.unsure]
-            out.keep([i for i in out.ids if i not in set(sure)],
-                     lambda i: f"the request leaves out {mod.ref.said}")
-            out.steps.append(f"{mod.said}: {self.listing(out.ids)}")
-            if not out.ids:
-                out.empty_reason = f"nothing is left once {mod.ref.said} is left out"
+            sure = set(i for i in ref.ids if i not in ref.unsure)
+            if out.ids and all(i in sure for i in out.ids):
+                # "a pencil, but not the mechanical one" never asks for none of the pencils: the
+                # exception was misread, so recall first keeps them all and the planner asks
+                out.doubts.append(f"{mod.said!r} would leave out every candidate; all are kept")
+            else:
+                out.keep([i for i in out.ids if i not in sure],
+                         lambda i: f"the request leaves out {mod.ref.said}")
+                out.steps.append(f"{mod.said}: {self.listing(out.ids)}")
         elif isinstance(mod, OrdinalMod):
             self.ordinal_filter(mod, out)
         elif isinstance(mod, ExtremeMod):
