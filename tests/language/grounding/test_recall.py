@@ -237,3 +237,23 @@ def test_an_exception_that_would_leave_nothing_keeps_them_all(grounder: Grounder
 
 def test_an_exception_that_picks_one_still_leaves_it_out(grounder: Grounder) -> None:
     assert fits(grounder, "a mug, but not the black one", TWO_MUGS) == {"mug-1"}
+
+
+TRAY = scene("""
+name: tray
+description: a cup on a tray, another cup beside it
+objects:
+  - {id: tray-1, category: tray, position: [0.0, 0.4, 0.01]}
+  - {id: cup-1, category: cup, position: [0.0, 0.4, 0.05], rests_on: tray-1}
+  - {id: cup-2, category: cup, position: [0.3, 0.4, 0.05]}
+""")
+
+
+@pytest.mark.parametrize("where", ["on the table", "on the counter", "on the desk"])
+def test_the_surface_everything_stands_on_leaves_nothing_out(grounder: Grounder, where: str) -> None:
+    assert fits(grounder, f"a cup {where}", TRAY) == {"cup-1", "cup-2"}
+    assert fits(grounder, f"is there a cup {where}?", TRAY) == {"cup-1", "cup-2"}
+
+
+def test_a_surface_that_is_an_object_of_the_scene_still_places(grounder: Grounder) -> None:
+    assert fits(grounder, "the cup on the tray", TRAY) == {"cup-1"}

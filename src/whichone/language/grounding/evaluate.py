@@ -40,6 +40,7 @@ from whichone.language.grounding.query import (
     value_key,
 )
 from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
+from whichone.language.reading.wordlists import words
 from whichone.scene import Scene, SceneObject
 
 _AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
@@ -390,6 +391,14 @@ class Evaluator:
         """Whether one of the object's attribute values marks it as in `concept`."""
         return bool(self.knowledge.words_of(self.scene.get(object_id), self.scene).values & concept.markers)
 
+    def on_the_surface(self, mod: RelationMod) -> bool:
+        """'anything cold on the table?', 'on the counter': the surface everything stands on,
+        where the scene holds no object of that name, leaves nothing out."""
+        head = mod.ref.head.said.split()[-1] if mod.ref.head.said else ""
+        if mod.relation != "on" or mod.negated or head not in words("places"):
+            return False
+        return not any(o.category.split()[-1] == head for o in self.scene.objects)
+
     def relation_filter(self, mod: RelationMod, out: Outcome, noun: str) -> None:
         if mod.relation == "part":  # 'with the flat tip': the scene lists no parts, so none is left out
             out.doubts.append(f"the scene does not say what {mod.ref.said!r} is like, "
@@ -397,6 +406,8 @@ class Evaluator:
             return
         if mod.other:  # 'the board underneath the other one': the others of the same kind
             self.other_filter(mod, out)
+            return
+        if self.on_the_surface(mod):
             return
         ref = self.phrase(mod.ref)
         out.unresolved.extend(ref.unresolved)
