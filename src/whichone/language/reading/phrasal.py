@@ -9,6 +9,7 @@ spans the words it replaces, so messages still quote the description.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import replace
 from functools import cache
 
@@ -99,49 +100,55 @@ def made_of(material: str, head: str) -> bool:
 def merge_states(tokens: list[Token]) -> list[Token]:
     """`tokens` with each state phrase as one adjective token, and a material said after its
     noun ('cups from paper') as an adjective before it."""
-    tokens = _materials_first(tokens)
+    return _rewrite(_rewrite(tokens, _material_first), _state_token)
+
+
+# A rewrite at `k`: (tokens it replaces, the tokens put in their place, which of those the
+# replaced ones' arcs now point at), or None to keep the token at `k` as it is.
+_Rewrite = Callable[[list[Token], int], tuple[int, list[Token], int] | None]
+
+
+def _rewrite(tokens: list[Token], at: _Rewrite) -> list[Token]:
+    """`tokens` with every rewrite `at` finds made, left to right; arcs that pointed into a
+    replaced run point at its anchor token."""
     out: list[Token] = []
     moved: dict[int, int] = {}
-    k = 0
+    k, changed = 0, False
     while k < len(tokens):
-        found = _match(tokens, k)
+        found = at(tokens, k)
         if found is None:
             moved[k] = len(out)
             out.append(tokens[k])
             k += 1
             continue
-        n, value = found
-        text = " ".join(t.text for t in tokens[k : k + n]) if value in state_values().values() else value
-        for j in range(k, k + n):
-            moved[j] = len(out)
-        first, last = tokens[k], tokens[k + n - 1]
-        out.append(replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod"))
-        k += n
-    if len(out) == len(tokens):
+        used, new, anchor = found
+        for j in range(k, k + used):
+            moved[j] = len(out) + anchor
+        out.extend(new)
+        k += used
+        changed = True
+    if not changed:
         return tokens
     return [replace(t, head=moved.get(t.head, -1)) for t in out]
 
 
-def _materials_first(tokens: list[Token]) -> list[Token]:
-    out: list[Token] = []
-    moved: dict[int, int] = {}
-    k = 0
-    while k < len(tokens):
-        found = _material_after(tokens, k)
-        if found is None:
-            moved[k] = len(out)
-            out.append(tokens[k])
-            k += 1
-            continue
-        used, material = found
-        noun = tokens[k]
-        adjective = replace(noun, text=material, end=noun.start, pos="ADJ", tag="JJ", lemma=material,
-                            dep="amod")
-        out.append(adjective)
-        for j in range(k, k + 1 + used):
-            moved[j] = len(out)
-        out.append(noun)
-        k += 1 + used
-    if len(out) == len(tokens):
-        return tokens
-    return [replace(t, head=moved.get(t.head, -1)) for t in out]
+def _state_token(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | None:
+    """'half full', 'switched on', 'not lit' at `k`, as one adjective."""
+    found = _match(tokens, k)
+    if found is None:
+        return None
+    n, value = found
+    text = " ".join(t.text for t in tokens[k : k + n]) if value in state_values().values() else value
+    first, last = tokens[k], tokens[k + n - 1]
+    return n, [replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod")], 0
+
+
+def _material_first(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | None:
+    """'cups from paper' at `k`: the material as an adjective before its noun."""
+    found = _material_after(tokens, k)
+    if found is None:
+        return None
+    used, material = found
+    noun = tokens[k]
+    adjective = replace(noun, text=material, end=noun.start, pos="ADJ", tag="JJ", lemma=material, dep="amod")
+    return 1 + used, [adjective, noun], 1
