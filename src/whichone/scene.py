@@ -105,7 +105,7 @@ class Scene:
         contents) and what it rests on (an egg `in` a pot that also `rests_on` the pot
         blocks neither the pot nor an egg lying on it).
         """
-        roots = tuple(self._roots_to_clear(object_id))
+        roots = self.holders(object_id)
         found: set[str] = set()
         stack = list(roots)
         while stack:
@@ -141,14 +141,15 @@ class Scene:
                     stack.append(item)
         return held
 
-    def _roots_to_clear(self, object_id: str) -> Iterable[str]:
-        """The object and every container it is (transitively) inside."""
-        seen: set[str] = set()
+    def holders(self, object_id: str) -> tuple[str, ...]:
+        """The object and every container it is (transitively) inside, innermost first:
+        delivering any of them delivers it, and what rests on any of them blocks it."""
+        seen: list[str] = []
         current: str | None = object_id
         while current is not None and current not in seen:
-            seen.add(current)
-            yield current
+            seen.append(current)
             current = self.by_id[current].inside
+        return tuple(seen)
 
     @cached_property
     def _above(self) -> dict[str, frozenset[str]]:

@@ -22,7 +22,7 @@ from whichone.bench.episodes import Episode, episodes, objects_view
 from whichone.bench.language_scores import LanguageScores, language_scores
 from whichone.bench.mapping import TruthMap, map_objects
 from whichone.bench.robot import Session, TreeSession
-from whichone.bench.scoring import Mode, Outcome, holders, play
+from whichone.bench.scoring import Mode, Outcome, play
 from whichone.bench.users import FreeUser, OptionsUser, SimulatedUser
 from whichone.errors import BackendError, InputError, SceneError
 from whichone.features.space import placement_features
@@ -164,7 +164,7 @@ def failure_of(outcome: Outcome, episode: Episode, robot: RobotPlan, config: Ben
     if outcome.success or config.answers != "options" or config.grounding == "oracle" or not episode.target:
         return outcome.failure
     start = robot.plan.candidates if robot.truth_start is None else robot.truth_start
-    if holders(episode.scene, episode.target) & set(start):
+    if set(episode.scene.holders(episode.target)) & set(start):
         return outcome.failure
     return f"{GROUNDING_LEFT_OUT} ({robot.grounding})"
 

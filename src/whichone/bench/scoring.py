@@ -66,7 +66,7 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
             in_play = [scene.get(i) for i in truth_in_play]
         answer = user.answer(turn.question, in_play, target, context, foreign=mode == "text")
         if isinstance(answer, NoAnswer):
-            if holders(scene, target.id) & set(start):
+            if set(scene.holders(target.id)) & set(start):
                 return Outcome(False, questions, answer.reason, None, ())
             # Lost before the first question (reading or grounding), not by a label's words.
             reason = "no option of the question holds the target"
@@ -131,13 +131,13 @@ def judge(episode: Episode, finish: Finish, questions: int, mode: Mode,
     if true_delivered is None:
         return fail(f"delivered {_named(delivered, mode)}, which maps to no object of the ground truth"
                     f"{_why(mapping)}")
-    if true_delivered not in holders(scene, episode.target):
+    if true_delivered not in scene.holders(episode.target):
         return fail(f"delivered {_named(delivered, mode, true_delivered)}, not {episode.target}")
     problem = _wrong_moves(scene, episode.target, moved, mapping, mode)
     if problem:
         return fail(problem)
     # The answers single out the target, or the container it is in (which delivers it).
-    if mode == "text" and (len(truth_in_play) != 1 or truth_in_play[0] not in holders(scene, episode.target)):
+    if mode == "text" and (len(truth_in_play) != 1 or truth_in_play[0] not in scene.holders(episode.target)):
         return fail(f"the answers leave {len(truth_in_play)} objects on the ground truth")
     return Outcome(True, questions, None, delivered, moved)
 
@@ -178,16 +178,6 @@ def _wrong_moves(scene: Scene, target: str, moved: tuple[str, ...], mapping: Tru
             return f"moved {_named(obj, mode, truth)} twice"
         true_moved.append(truth)
     return _unmoved_or_out_of_order(scene, blockers, tuple(true_moved))
-
-
-def holders(scene: Scene, target: str) -> set[str]:
-    """The target and every container it is inside: delivering any of them delivers it."""
-    found = {target}
-    current = scene.get(target).inside
-    while current is not None and current not in found:
-        found.add(current)
-        current = scene.get(current).inside
-    return found
 
 
 def _unmoved_or_out_of_order(scene: Scene, blockers: tuple[str, ...], moved: tuple[str, ...]) -> str:

@@ -71,19 +71,9 @@ def meant_option(question: Question, in_play: Sequence[SceneObject], target: Sce
     denoted = [reader.denoted(words, index, in_play, pointed=pointed) for index in range(len(question.options))]
     holding = [i for i, ids in enumerate(denoted) if ids is not None and target.id in ids]
     if not holding:  # "the red pot" holds the soup in it: the one way to get at it
-        around = _containers(target, context)
+        around = set(context.scene.holders(target.id)[1:])
         holding = [i for i, ids in enumerate(denoted) if ids is not None and around & ids]
     return holding[0] if len(holding) == 1 else None
-
-
-def _containers(target: SceneObject, context: FeatureContext) -> set[str]:
-    """The containers the target is inside, innermost first."""
-    found: set[str] = set()
-    current = target.inside
-    while current is not None and current not in found and current in context.scene.by_id:
-        found.add(current)
-        current = context.scene.get(current).inside
-    return found
 
 
 def _by_meaning(question: Question, in_play: Sequence[SceneObject], target: SceneObject,
