@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 from whichone.features.colors import basic_color
 from whichone.features.levels import cluster_levels
-from whichone.features.question import Question
+from whichone.features.question import Question, other_names
 from whichone.features.values import FeatureContext
 from whichone.scene import Scene, SceneObject
 
@@ -186,7 +186,7 @@ class LabelReader:
             named = {_key(w) for w in words.labels if not _is_other(w)}
             return frozenset(o.id for o in objects if _key(o.category) == label
                              or (_key(o.category) not in named
-                                 and (_names_kind(label, o) or label in _other_names(o))))
+                                 and (_names_kind(label, o) or label in {_key(v) for v in other_names(o)})))
         if about.kind == "attribute":
             return frozenset(o.id for o in objects if _key(str(o.attributes.get(about.name, ""))) == label)
         if about.kind == "colour":
@@ -430,13 +430,6 @@ def _names_kind(label: str, obj: SceneObject) -> bool:
         return True
     values = {_key(str(v)) for v in obj.categorical().values()}
     return len(said) > len(kind) and said[-len(kind):] == kind and " ".join(said[:-len(kind)]) in values
-
-
-def _other_names(obj: SceneObject) -> set[str]:
-    """The names a container of something uncounted also answers to: "the honey" and "the
-    jar" are one jar of honey, whichever of the two a scene file calls its category
-    (`category: jar, contents: honey` or `category: honey, container: jar`)."""
-    return {_key(v) for k in ("contents", "container") if isinstance(v := obj.attributes.get(k), str)}
 
 
 def _is_other(label: str) -> bool:

@@ -158,16 +158,21 @@ def select(meaning: Meaning, in_play: Iterable[SceneObject], context: FeatureCon
     return frozenset(o.id for o in objects if o.id not in pointed)
 
 
+def other_names(obj: SceneObject) -> set[str]:
+    """The names a container of something uncounted answers to besides its category. It is
+    one object with two names, written either way in scene files (`category: jar,
+    contents: honey` or `category: honey, container: jar`), so "the jar" and "the honey"
+    both pick it, whichever way each reading wrote it."""
+    return {v for k in ("contents", "container") if isinstance(v := obj.attributes.get(k), str)}
+
+
 def _names(obj: SceneObject, feature: str, context: FeatureContext) -> set[object]:
-    """The values `obj` answers to on `feature`, read on another reading of the scene. A
-    container of something uncounted is one object with two names, written either way in
-    scene files (`category: jar, contents: honey` or `category: honey, container: jar`),
-    so "the jar" and "the honey" both pick it, whichever way each reading wrote it."""
+    """The values `obj` answers to on `feature`, read on another reading of the scene."""
     value = context.value(obj, feature)
     names: set[object] = {value} if value is not None else set()
     container, contents = obj.attributes.get("container"), obj.attributes.get("contents")
     if feature == "category":
-        names |= {v for v in (container, contents) if isinstance(v, str)}
+        names |= other_names(obj)
     elif isinstance({"attr:contents": container, "attr:container": contents}.get(feature), str):
         names.add(obj.category)  # the category names the other half of the pair
     return names
