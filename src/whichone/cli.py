@@ -185,6 +185,7 @@ def _show_scene(grounded: GroundedPlan) -> str:
     if read is not None:
         lines.extend(f"  not read: {item}" for item in read.unread)
         lines.extend(f"  assumed: {item}" for item in read.assumptions)
+        lines.extend(f"  conflict: {item}" for item in read.conflicts)
     lines.append(f"Grounding: {', '.join(grounded.grounding.candidates) or 'nothing fits'} "
                  f"({grounded.grounding.reason})")
     return "\n".join(lines)

@@ -62,9 +62,16 @@ def test_scene_groups_validator_rejects_inconsistent_answers() -> None:
         SceneGroups.model_validate({"groups": [{"id": "a", "category": "cup", "count": 10**15}]})
 
 
-def test_expand_refuses_contradictions() -> None:
+def test_expand_refuses_contradictions_when_strict() -> None:
     with pytest.raises(ContradictionError, match="3 by 3 grid holds 9"):
-        expand([group(count=8, arrangement="grid", rows=3, columns=3)])
+        expand([group(count=8, arrangement="grid", rows=3, columns=3)], strict=True)
+
+
+def test_expand_keeps_the_objects_of_a_clash_and_says_so() -> None:
+    read = expand([group(count=8, arrangement="grid", rows=3, columns=3)])
+    assert len(read.scene.objects) == 8
+    assert len(read.conflicts) == 1 and "3 by 3 grid holds 9" in read.conflicts[0]
+    assert read.summary()["conflicts"] == list(read.conflicts)
 
 
 def test_pyramid_layers_from_a_base() -> None:

@@ -9,6 +9,7 @@ from whichone.errors import ContradictionError, DescriptionError
 from whichone.features.levels import cluster_levels
 from whichone.features.values import FeatureContext
 from whichone.language.reading import ReadScene, make_reader
+from whichone.language.reading.rules import RulesReader
 from whichone.scene import SceneObject
 
 
@@ -144,9 +145,15 @@ def test_grids(text: str, rows: int, columns: int) -> None:
     assert levels([o.y for o in objects]) == rows and levels([o.x for o in objects]) == columns
 
 
-def test_grid_that_does_not_add_up_is_refused() -> None:
+def test_grid_that_does_not_add_up_is_refused_when_strict() -> None:
     with pytest.raises(ContradictionError, match="holds 9"):
-        read("A three by three square of eight plums lies on the table.")
+        RulesReader(strict=True).read("A three by three square of eight plums lies on the table.")
+
+
+def test_grid_that_does_not_add_up_keeps_its_count_and_says_so() -> None:
+    reading = read("A three by three square of eight plums lies on the table.")
+    assert len(reading.scene.objects) == 8
+    assert any("holds 9" in c for c in reading.conflicts)
 
 
 @pytest.mark.parametrize(
@@ -209,9 +216,16 @@ def test_pyramid_of_no_pyramid_number_is_unread() -> None:
     assert any("pyramid" in u for u in reading.unread)
 
 
-def test_pyramid_layers_that_do_not_add_up_are_refused() -> None:
+def test_pyramid_layers_that_do_not_add_up_are_refused_when_strict() -> None:
     with pytest.raises(ContradictionError, match="layers hold 10"):
-        read("Twelve plums form a pyramid: nine plums lie at the bottom and one plum sits at the top.")
+        RulesReader(strict=True).read(
+            "Twelve plums form a pyramid: nine plums lie at the bottom and one plum sits at the top.")
+
+
+def test_pyramid_layers_that_do_not_add_up_are_read_as_layered_and_noted() -> None:
+    reading = read("Twelve plums form a pyramid: nine plums lie at the bottom and one plum sits at the top.")
+    assert len(reading.scene.objects) == 10
+    assert any("layers hold 10" in c and "read the 10" in c for c in reading.conflicts)
 
 
 def test_side_by_side_groups_keep_the_listed_order_as_an_assumption() -> None:
@@ -319,17 +333,40 @@ def test_a_lid_for_each_pot() -> None:
         "Two cups stand in a row. One of them is red and the others are blue. The rest are green.",
     ],
 )
-def test_contradictions_are_refused(text: str) -> None:
+def test_contradictions_are_refused_when_strict(text: str) -> None:
     with pytest.raises(ContradictionError) as caught:
-        read(text)
+        RulesReader(strict=True).read(text)
     assert caught.value.phrase and caught.value.problem
+
+
+@pytest.mark.parametrize(
+    ("text", "cups"),
+    [
+        ("Three cups stand in a row. Two of them are blue and two are green.", 4),
+        ("Three books lie in a stack: a red book at the bottom, a green book on it, a white book on it and a "
+         "blue book on top.", 4),
+        ("Three cups: two blue and two green.", 3),
+    ],
+)
+def test_a_clash_keeps_every_object_listed_and_is_noted(text: str, cups: int) -> None:
+    """Recall first: a misread number must not cost the target; the note says what was taken."""
+    reading = read(text)
+    assert len(reading.scene.objects) == cups
+    assert len(reading.conflicts) == 1
+    assert "4" in reading.conflicts[0] and "3" in reading.conflicts[0]
 
 
 def test_contradiction_message_names_the_phrase_and_the_numbers() -> None:
     with pytest.raises(ContradictionError) as caught:
-        read("Three cups: two blue and two green.")
+        RulesReader(strict=True).read("Three cups: two blue and two green.")
     assert "Three cups: two blue and two green" in str(caught.value)
     assert "4" in caught.value.problem and "3" in caught.value.problem
+
+
+def test_values_that_outnumber_their_objects_are_unread_not_guessed() -> None:
+    reading = read("Three cups: two blue and two green.")
+    assert all("color" not in o.attributes for o in reading.scene.objects)
+    assert any("two blue and two green" in u for u in reading.unread)
 
 
 def test_unread_words_are_reported() -> None:

@@ -4,8 +4,9 @@ Two readers share one interface and one expander (`whichone.language.reading.exp
 deterministic rules reader (`rules`, the default: no model) and the model reader
 (`model`: a language model emits object groups). Both say what they could not read
 (`unread`) and what they assumed (`assumptions`, `assumed_features`) rather than
-guessing silently; a description that contradicts itself raises `ContradictionError`
-from the rules reader.
+guessing silently. Where a description contradicts itself ("three cups: two blue and two
+green") the reading keeps every object listed and says so in `conflicts`; the rules reader
+made with `strict=True` raises `ContradictionError` instead.
 """
 
 from __future__ import annotations
@@ -28,16 +29,18 @@ class SceneReader(Protocol):
     name: str
 
     def read(self, description: str) -> ReadScene:
-        """The objects the description gives, or `ContradictionError`/`BackendError`."""
+        """The objects the description gives; `DescriptionError` or `BackendError` when none."""
         ...
 
 
-def make_reader(name: str = "rules", backend: Backend | None = None) -> SceneReader:
-    """The reader called `name`: 'rules' (no model) or 'model' (needs `backend`)."""
+def make_reader(name: str = "rules", backend: Backend | None = None, strict: bool = False) -> SceneReader:
+    """The reader called `name`: 'rules' (no model) or 'model' (needs `backend`).
+
+    `strict`: the rules reader refuses a description whose numbers clash."""
     if name == "rules":
         from whichone.language.reading.rules import RulesReader
 
-        return RulesReader()
+        return RulesReader(strict=strict)
     if name == "model":
         if backend is None:
             raise BackendConfigError(

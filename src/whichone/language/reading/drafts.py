@@ -3,7 +3,8 @@
 A draft may still lack its count ("two stacks of books" before the stacks are
 described), hold parts (layers of a pyramid, the books of a stack, "two of them are
 blue") and name other drafts in its relations. `finish` checks that the parts add up
-(raising `ContradictionError` when they cannot), orders them (bottom to top, left to
+(where they do not, `Book.clash` notes the reading taken, or raises `ContradictionError`
+when strict), orders them (bottom to top, left to
 right) and writes flat `ObjectGroup`s for the expander.
 """
 
@@ -86,12 +87,23 @@ class Book:
     unread: list[str] = field(default_factory=list)
     assumptions: list[str] = field(default_factory=list)
     features: set[str] = field(default_factory=set)
+    strict: bool = False  # raise `ContradictionError` where the numbers clash, instead of a note
+    conflicts: list[str] = field(default_factory=list)
     families: list[list[Draft]] = field(default_factory=list)
     family_next: int = 0
     _chained: set[tuple[str, str]] = field(default_factory=set)
 
     def phrase(self, span: tuple[int, int]) -> str:
         return " ".join(self.text[span[0] : span[1]].split())
+
+    def clash(self, phrase: str, problem: str, taken: str) -> None:
+        """The text's numbers clash at `phrase`: refuse when strict, else note the reading `taken`.
+
+        Recall first: the reading taken keeps every object the text lists, so that a
+        misread number ("3pm: 16 cupcakes") costs a question, not the target."""
+        if self.strict:
+            raise ContradictionError(phrase, problem)
+        self.conflicts.append(f"{phrase!r}: {problem}; {taken}")
 
     def new_groups(self, np: NounPhrase, span: tuple[int, int]) -> list[Draft]:
         """The drafts a noun phrase opens: one, or one per unit ('two stacks of books')."""
@@ -162,7 +174,7 @@ class Book:
 
 
 def finish(book: Book) -> list[ObjectGroup]:
-    """The groups of a finished reading; `ContradictionError` when a group's numbers clash."""
+    """The groups of a finished reading; clashing numbers go through `Book.clash`."""
     for draft in book.drafts:
         if draft.one_by_default and draft.parts:
             draft.count = None  # "Cutlery lies in three rows: three forks, ...": its parts say how many
@@ -187,7 +199,9 @@ def _split(book: Book, draft: Draft) -> None:
     """A collective with parts of other kinds ('cutlery: three forks, three knives...')."""
     total = sum(p.count or 1 for p in draft.parts)
     if draft.count is not None and total != draft.count:
-        raise ContradictionError(_phrase(book, draft), f"{total} objects listed for {draft.count}")
+        book.clash(_phrase(book, draft), f"{total} objects listed for {draft.count}",
+                   f"read the {total} listed")
+        draft.count = total
     by_rows = draft.arrangement == "grid" and all(p.order in ("front", "middle", "back") for p in draft.parts)
     members = []
     scattered = draft.arrangement == "scattered"
@@ -260,21 +274,28 @@ def _settle_count(book: Book, draft: Draft) -> None:
         if part.rest:
             part.count = draft.count - known
             if part.count < 1:
-                raise ContradictionError(_phrase(book, draft), f"no {w.plural(draft.category or 'object')} "
-                                                               "are left for 'the others'")  # fmt: skip
+                many = w.plural(draft.category or "object")
+                book.clash(_phrase(book, draft), f"no {many} are left for 'the others'",
+                           "'the others' read as none")
+    parts = draft.parts = [p for p in parts if not (p.rest and (p.count or 0) < 1)]
     for part in parts:
         if part.count is None and part.rows and part.columns:
             part.count = part.rows * part.columns
         if part.rows and part.columns and part.count != part.rows * part.columns:
             holds = part.rows * part.columns
             problem = f"a {part.rows} by {part.columns} square holds {holds}, not {part.count}"
-            raise ContradictionError(book.phrase(part.span), problem)
+            book.clash(book.phrase(part.span), problem, f"read {part.count}, the square's shape left out")
+            part.rows = part.columns = None
     total = sum(p.count or 0 for p in parts)
     many = w.plural(draft.category or "object")
     if total > draft.count:
-        raise ContradictionError(_phrase(book, draft), f"the parts add up to {total} {many}, not {draft.count}")
+        book.clash(_phrase(book, draft), f"the parts add up to {total} {many}, not {draft.count}",
+                   f"read the {total} of the parts")
+        draft.count = total
     if draft.arrangement == "pyramid" and parts and total != draft.count:
-        raise ContradictionError(_phrase(book, draft), f"the layers hold {total} {many}, not {draft.count}")
+        book.clash(_phrase(book, draft), f"the layers hold {total} {many}, not {draft.count}",
+                   f"read the {total} of the layers")
+        draft.count = total
     if any(p.count is None for p in parts):
         book.unread.extend(f"{book.phrase(p.span)} (how many was not said)" for p in parts if p.count is None)
         draft.parts = [p for p in parts if p.count is not None]

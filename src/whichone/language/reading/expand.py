@@ -63,19 +63,26 @@ def expand(
     unread: Sequence[str] = (),
     assumptions: Sequence[str] = (),
     assumed_features: Sequence[str] = (),
+    conflicts: Sequence[str] = (),
+    strict: bool = False,
 ) -> ReadScene:
-    """The objects of `groups`; `ContradictionError` when their numbers clash.
+    """The objects of `groups`, with every problem reported.
 
-    Other problems (a relation to an unknown group) drop the part at fault and are
-    reported in `unread`; `unread`, `assumptions` and `assumed_features` given by the
-    caller come first in the result.
+    A part whose numbers clash (a 3 by 3 grid of eight) is dropped and noted in
+    `conflicts`, or raises `ContradictionError` when `strict`. Other problems (a relation
+    to an unknown group) drop the part at fault and are reported in `unread`; the notes
+    given by the caller come first in the result.
     """
     notes = _Notes(list(unread), list(assumptions), set(assumed_features))
+    clashes = list(conflicts)
     problems = check_groups(list(groups))
     for problem in problems:
-        if problem.contradiction:
+        if problem.contradiction and strict:
             raise ContradictionError(_group_phrase(groups, problem.group), problem.message)
-    notes.unread.extend(p.message for p in problems)
+        if problem.contradiction:
+            clashes.append(f"{_group_phrase(groups, problem.group)!r}: {problem.message}; that part left out")
+        else:
+            notes.unread.append(problem.message)
     clean = repair_groups(list(groups), problems)
     layouts = [_layout(g, notes) for g in clean]
     placed = _place(clean, layouts, notes)
@@ -92,7 +99,8 @@ def expand(
     )
     objects = brands_as_written(drop_lone_ordinals(objects), description)
     scene = Scene(name=name, description=description, objects=objects)
-    return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features))
+    return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features),
+                     conflicts=tuple(clashes))
 
 
 def _round(value: float) -> float:

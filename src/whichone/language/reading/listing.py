@@ -9,7 +9,6 @@ without a direction are only a distribution, and the expander says it assumed wh
 
 from __future__ import annotations
 
-from whichone.errors import ContradictionError
 from whichone.language.reading.drafts import Book, Draft, Part
 from whichone.language.reading.sequences import Sequence, SequenceFacts
 
@@ -31,8 +30,10 @@ def give_listed(facts: SequenceFacts, candidates: list[Draft], book: Book) -> No
         first = next(iter(before), None)
         if target is None and run.after_colon and not run.one_by_one and first is not None \
                 and (count := _count(first)) is not None:  # fmt: skip
-            listed = f"{run.total} objects listed for {count}"
-            raise ContradictionError(book.phrase((first.span[0], run.end)), listed)
+            listed = f"{run.total} values listed for {count} objects"
+            book.clash(book.phrase((first.span[0], run.end)), listed, "the values left unread")
+            book.unread.append(f"{book.phrase((run.start, run.end))} ({listed})")
+            continue
         if target is None or not _give(target, run, facts.backward):
             phrase = book.phrase((run.start, run.end))
             book.unread.append(f"{phrase} (which objects have these values was not said)")

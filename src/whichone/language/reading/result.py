@@ -16,7 +16,10 @@ class ReadScene:
     the text was silent; `assumed_features` the feature names (as in
     `whichone.features.values`: "attr:color", "ordinal:size", "axis:x") whose per-object
     values were assumed, not read, so that a planner can avoid asking about them;
-    `corrections` each misspelt word the reader read as another ("'spon' read as 'spoon'").
+    `corrections` each misspelt word the reader read as another ("'spon' read as 'spoon'");
+    `conflicts` each place where the text's numbers clash, with the reading taken instead
+    ("'three cups: two blue and two green': 4 objects listed for 3; read the 4 listed").
+    A reader told to be strict raises `ContradictionError` there instead.
     """
 
     scene: Scene
@@ -24,12 +27,15 @@ class ReadScene:
     assumptions: tuple[str, ...] = ()
     assumed_features: frozenset[str] = frozenset()
     corrections: tuple[str, ...] = ()
+    conflicts: tuple[str, ...] = ()
 
     def summary(self) -> dict[str, object]:
-        """The reading in brief, for text-mode JSON: what was read, left unread, corrected, assumed."""
+        """The reading in brief, for text-mode JSON: what was read, left unread, corrected, assumed,
+        and where the text contradicted itself."""
         return {
             "objects": len(self.scene.objects),
             "unread": list(self.unread),
             "corrections": list(self.corrections),
             "assumptions": list(self.assumptions),
+            "conflicts": list(self.conflicts),
         }

@@ -45,9 +45,16 @@ from whichone.language.reading.spelling import correct
 
 
 class RulesReader:
-    """Reads descriptions with rules; `read` raises `ContradictionError` on clashing numbers."""
+    """Reads descriptions with rules.
+
+    Where the text's numbers clash, the reading keeps every object listed and says so in
+    `conflicts`; `strict=True` raises `ContradictionError` there instead.
+    """
 
     name = "rules"
+
+    def __init__(self, strict: bool = False) -> None:
+        self.strict = strict
 
     def read(self, description: str) -> ReadScene:
         """The objects of `description`; `DescriptionError` when it is not English or holds none."""
@@ -56,6 +63,7 @@ class RulesReader:
         check_english(spelled, sentences)
         text, corrections = correct(spelled, sentences)
         reading = _Reading(text, parse(text) if corrections else sentences)
+        reading.book.strict = self.strict
         reading.run()
         groups = finish(reading.book)
         read = expand(
@@ -64,6 +72,8 @@ class RulesReader:
             unread=reading.book.unread,
             assumptions=list(dict.fromkeys(reading.book.assumptions)),
             assumed_features=sorted(reading.book.features),
+            conflicts=reading.book.conflicts,
+            strict=self.strict,
         )
         if not read.scene.objects:
             raise DescriptionError(f"{MESSAGE}, and name the objects on the table: no object was found in "
