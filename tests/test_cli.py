@@ -126,6 +126,15 @@ def test_text_json_carries_a_reading_summary() -> None:
     assert isinstance(reading["assumptions"], list)
 
 
+def test_a_description_whose_numbers_clash_is_planned_and_the_clash_reported() -> None:
+    result = run("plan", "--description", "Three mugs stand in a row. Two of them are red and two are white.",
+                 "--request", "a red mug", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["reading"]["objects"] == 4
+    assert any("4 mugs, not 3" in c for c in data["reading"]["conflicts"])
+
+
 def test_a_description_not_in_english_is_refused_with_exit_code_2() -> None:
     result = run("plan", "--description", "deux pommes rouges et une poire verte", "--request", "une pomme")
     assert result.returncode == 2
