@@ -126,6 +126,20 @@ def test_text_json_carries_a_reading_summary() -> None:
     assert isinstance(reading["assumptions"], list)
 
 
+def test_objects_mode_with_grounding_grounds_a_request_the_file_does_not_hold() -> None:
+    """A robot stack passes perceived objects and what the person said: no targets."""
+    result = run("plan", str(EXAMPLES / "snack-table.yaml"), "--request", "something to eat",
+                 "--grounding", "rules", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    statuses = {o["id"]: o["status"] for o in data["grounding"]["objects"]}
+    assert statuses["toothbrush-1"] == "excluded" and statuses["apple-1"] == "fits"
+    assert data["grounding"]["backend_error"] is None
+    assert "toothbrush-1" not in data["candidates"] and "apple-1" in data["candidates"]
+    refused = run("plan", str(EXAMPLES / "snack-table.yaml"), "--request", "something to eat")
+    assert refused.returncode == 2 and "--grounding rules" in refused.stderr
+
+
 def test_a_description_whose_numbers_clash_is_planned_and_the_clash_reported() -> None:
     result = run("plan", "--description", "Three mugs stand in a row. Two of them are red and two are white.",
                  "--request", "a red mug", "--format", "json")

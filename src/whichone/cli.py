@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 from whichone.bench import cli as bench_cli
 from whichone.dialogue import commands as chat_cli
 from whichone.errors import SCENE_FORMAT_HINT, InputError, RequestError, SceneError
-from whichone.pipeline import GroundedPlan, PlanSettings, plan_from_text, plan_targets
+from whichone.pipeline import GroundedPlan, PlanSettings, plan_for, plan_from_text, plan_targets
 from whichone.planners import Plan, registered
 from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 from whichone.render.dot import write_dot
@@ -134,7 +134,8 @@ def find_request(scene: Scene, source: str, text: str | None, index: int | None)
             return request
     raise RequestError(
         f"{source}: no request {text!r} in the file (objects mode takes the candidates from a "
-        f"request's targets); the file has: {listing}"
+        f"request's targets; add --grounding rules to ground it on the file's objects instead); "
+        f"the file has: {listing}"
     )
 
 
@@ -173,7 +174,8 @@ def _text_plan(description: str, request: str, args: argparse.Namespace,
 
 
 def _show_scene(grounded: GroundedPlan) -> str:
-    lines = [f"Read {len(grounded.scene.objects)} objects:"]
+    verb = "Read" if grounded.read is not None else "Given"
+    lines = [f"{verb} {len(grounded.scene.objects)} objects:"]
     for obj in grounded.scene.objects:
         where = f" on {', '.join(obj.rests_on)}" if obj.rests_on else ""
         where += f" in {obj.inside}" if obj.inside else ""
@@ -200,6 +202,7 @@ def _text_json(grounded: GroundedPlan, request: str) -> dict[str, object]:
     data["grounding"] = {"reason": grounded.grounding.reason,
                          "unresolved": list(grounded.grounding.unresolved),
                          "confident": grounded.grounding.confident,
+                         "backend_error": grounded.grounding.backend_error,
                          "objects": [v.to_data() for v in getattr(grounded.grounding, "verdicts", ())]}
     return data
 
@@ -228,6 +231,12 @@ def cmd_plan(args: argparse.Namespace) -> int:
             request_text = (args.request if args.request is not None
                             else find_request(scene, args.scene, None, args.request_index).text)
             description = scene.description
+        elif args.grounding is not None:  # objects as from perception: the request is grounded on them
+            request_text = (args.request if args.request is not None
+                            else find_request(scene, args.scene, None, args.request_index).text)
+            grounded = plan_for(scene, request_text, _settings(args), _backend(args))
+            _print_plan(grounded.plan, request_text, args, grounded)
+            return 0
         else:
             request = find_request(scene, args.scene, args.request, args.request_index)
             plan = plan_request(scene, request, args, _backend(args))
