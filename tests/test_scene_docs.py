@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from whichone import scene_io
+from whichone import scene_check, scene_io
 from whichone.errors import SceneError
 from whichone.scene_io import parse_scene, scene_from_data
 
@@ -50,7 +50,7 @@ def keys_the_loader_reads() -> set[str]:
     def literal(node: ast.AST) -> str | None:
         return node.value if isinstance(node, ast.Constant) and isinstance(node.value, str) else None
 
-    for node in ast.walk(ast.parse(inspect.getsource(scene_io))):
+    for node in ast.walk(ast.parse(inspect.getsource(scene_check))):
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute):
             if node.func.attr == "text" and len(node.args) >= 2 and literal(node.args[1]):
                 found.add(literal(node.args[1]) or "")
