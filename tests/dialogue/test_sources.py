@@ -115,3 +115,14 @@ def test_a_count_past_the_readers_limit_is_an_input_error_naming_it() -> None:
     with pytest.raises(DescriptionError, match="100000"):
         sources.from_text("There are 100000 cups in a row.", "a cup", sources.default_reader(),
                           sources.default_grounder())
+
+
+def test_a_clash_of_numbers_in_the_description_is_said_with_what_was_not_read() -> None:
+    """The rules reader keeps every object of a clash and notes it; the session says so."""
+    from whichone.language.grounding import make_grounder
+    from whichone.language.reading import make_reader
+
+    found = sources.from_text("Three mugs stand in a row. Two of them are red and two are white.", "a red mug",
+                              make_reader("rules"), make_grounder("rules"))
+    assert len(found.scene.objects) == 4
+    assert any(u.startswith("numbers that clash:") and "4 mugs, not 3" in u for u in found.unread)
