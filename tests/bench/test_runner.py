@@ -156,3 +156,12 @@ def test_attr_does_not_ask_colours_the_reader_assumed() -> None:
         config = BenchConfig(planners=("attr",), mode="text", grounding="rules", answers=answers)
         result = run_bench([EXAMPLES / "four-cups.yaml"], config)
         assert result.records and all(r.success for r in result.records), answers
+
+
+def test_each_episode_carries_its_dialogue_as_said() -> None:
+    config = BenchConfig(planners=("optimal",), mode="objects", answers="free")
+    data = to_json(run_bench([EXAMPLES / "four-cups.yaml"], config))
+    for record in data["episodes"]:
+        assert len(record["dialogue"]) == record["questions"]
+        assert all(question.endswith("?") and answer for question, answer in record["dialogue"])
+    assert any(record["dialogue"] for record in data["episodes"])

@@ -72,6 +72,7 @@ class EpisodeRecord:
     tokens: int = 0
     error: str | None = None  # the exception's kind when reading, planning or playing raised
     internal_error: bool = False  # that exception was a bug, not refused input nor a model failure
+    dialogue: tuple[tuple[str, str], ...] = ()  # each (question, the simulated user's answer)
 
 
 @dataclass
@@ -235,7 +236,7 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
             delivered=outcome.delivered,
             moved=outcome.moved, seconds=planning + time.perf_counter() - started,
             leaf_share=leaf_share(robot.plan, episode),
-            model_calls=calls + calls_in_talk, tokens=tokens + tokens_in_talk,
+            model_calls=calls + calls_in_talk, tokens=tokens + tokens_in_talk, dialogue=outcome.dialogue,
         ))
     return records, read
 

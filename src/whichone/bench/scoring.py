@@ -13,13 +13,13 @@ A `targets: []` request succeeds when the robot says nothing fits and delivers n
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 from whichone.bench.episodes import Episode
 from whichone.bench.mapping import TruthMap
 from whichone.bench.robot import Finish, Session
-from whichone.bench.users import NoAnswer, SimulatedUser
+from whichone.bench.users import NoAnswer, SimulatedUser, UserAnswer
 from whichone.features.question import Meaning, select
 from whichone.features.values import FeatureContext
 from whichone.scene import Scene
@@ -37,6 +37,7 @@ class Outcome:
     failure: str | None
     delivered: str | None
     moved: tuple[str, ...]
+    dialogue: tuple[tuple[str, str], ...] = ()  # (question, answer) as said, for reading failures
 
 
 def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
@@ -47,6 +48,14 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
     true objects that the robot's own candidates stand for (default: the targets), and
     judges the actions through `to_truth` (no map: no robot object maps to anything).
     """
+    said: list[tuple[str, str]] = []
+    outcome = _play(episode, session, user, mode, truth_start, to_truth, said)
+    return replace(outcome, dialogue=tuple(said))
+
+
+def _play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
+          truth_start: Sequence[str] | None, to_truth: TruthMap | None,
+          said: list[tuple[str, str]]) -> Outcome:
     scene = episode.scene
     context = FeatureContext(scene)
     target = scene.get(episode.target) if episode.target else None
@@ -65,6 +74,8 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
         else:
             in_play = [scene.get(i) for i in truth_in_play]
         answer = user.answer(turn.question, in_play, target, context, foreign=mode == "text")
+        heard = answer.text if isinstance(answer, UserAnswer) else f"({answer.reason})"
+        said.append((turn.question.text, heard))
         if isinstance(answer, NoAnswer):
             if set(scene.holders(target.id)) & set(start):
                 return Outcome(False, questions, answer.reason, None, ())
