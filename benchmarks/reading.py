@@ -20,8 +20,9 @@ matched to the file's ground-truth objects and scored (`whichone.language.readin
 - support R / P: recall and precision of `rests_on` and `in` links between matched objects;
 - unread, assumed: how many phrases the reader says it could not read, and assumptions made.
 
-A description that contradicts itself, or a model that gives no usable answer, shows as an
-error row. The model reader runs only with --llm (e.g. `--llm local`, the embedded
+A description the reader refuses (not English, no object in it), or a model that gives no
+usable answer, shows as an error row; numbers that clash are read as the reader notes in its
+`conflicts` and scored like any reading. The model reader runs only with --llm (e.g. `--llm local`, the embedded
 SmolLM2, which reads poorly; `--llm openai:MODEL@URL` for a capable model).
 
 The report is a list of sections, each a function of the scenes and the options that

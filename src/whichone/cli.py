@@ -227,13 +227,12 @@ def cmd_plan(args: argparse.Namespace) -> int:
         scene = load_scene(args.scene)
         if args.request is None and args.request_index is None:
             raise RequestError("give --request TEXT or --request-index N")
+        said = (args.request if args.request is not None
+                else find_request(scene, args.scene, None, args.request_index).text)
         if mode == "text":
-            request_text = (args.request if args.request is not None
-                            else find_request(scene, args.scene, None, args.request_index).text)
-            description = scene.description
+            request_text, description = said, scene.description
         elif args.grounding is not None:  # objects as from perception: the request is grounded on them
-            request_text = (args.request if args.request is not None
-                            else find_request(scene, args.scene, None, args.request_index).text)
+            request_text = said
             grounded = plan_for(scene, request_text, _settings(args), _backend(args))
             _print_plan(grounded.plan, request_text, args, grounded)
             return 0

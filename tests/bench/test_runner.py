@@ -165,3 +165,29 @@ def test_each_episode_carries_its_dialogue_as_said() -> None:
         assert len(record["dialogue"]) == record["questions"]
         assert all(question.endswith("?") and answer for question, answer in record["dialogue"])
     assert any(record["dialogue"] for record in data["episodes"])
+
+
+def test_a_question_where_nothing_fits_is_in_the_dialogue() -> None:
+    from whichone.bench.episodes import Episode
+    from whichone.bench.robot import Ask
+    from whichone.bench.scoring import play
+    from whichone.bench.users import OptionsUser
+    from whichone.features.question import Option, Question, ValueIn
+
+    scene = load_scene(EXAMPLES / "four-cups.yaml")
+    ids = [o.id for o in scene.objects]
+    question = Question(feature="attr:color", text="Which colour: blue or red?",
+                        options=(Option("blue", frozenset(ids[:2]), ValueIn("attr:color", ("blue",))),
+                                 Option("red", frozenset(ids[2:]), ValueIn("attr:color", ("red",)))))
+
+    class AsksOnce:
+        def turn(self) -> Ask:
+            return Ask(question)
+
+        def answer(self, option: int | None, text: str) -> None:
+            raise AssertionError("no answer is given where nothing fits")
+
+    outcome = play(Episode(scene, 0, None), AsksOnce(), OptionsUser(), "objects")
+    assert outcome.failure == "asked a question although nothing fits"
+    assert outcome.questions == len(outcome.dialogue) == 1
+    assert outcome.dialogue[0][0] == "Which colour: blue or red?"

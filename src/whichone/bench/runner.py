@@ -215,18 +215,19 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
                 continue
             plans[episode.request_index] = robot
             planning, calls, tokens = robot.seconds, robot.model_calls, robot.tokens
+        said: list[tuple[str, str]] = []
         try:
             session = make_session(robot, config)
             outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start,
-                           robot.to_truth)
+                           robot.to_truth, said)
         except BackendError as exc:
-            records.append(_unread_record(scene, episode, planner, f"model error: {exc}", exc))
+            records.append(_unread_record(scene, episode, planner, f"model error: {exc}", exc, said=said))
             continue
         except InputError as exc:  # the dialogue refused this problem
-            records.append(_unread_record(scene, episode, planner, f"dialogue refused: {exc}", exc))
+            records.append(_unread_record(scene, episode, planner, f"dialogue refused: {exc}", exc, said=said))
             continue
         except Exception as exc:  # a bug in the dialogue or the judge: this episode fails
-            records.append(_error_record(scene, episode, planner, "playing", exc))
+            records.append(_error_record(scene, episode, planner, "playing", exc, said))
             continue
         calls_in_talk, tokens_in_talk = session_model_use(session)
         records.append(EpisodeRecord(
@@ -242,20 +243,23 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
 
 
 def _unread_record(scene: Scene, episode: Episode, planner: str, problem: str,
-                   error: Exception | None = None, internal: bool = False) -> EpisodeRecord:
+                   error: Exception | None = None, internal: bool = False,
+                   said: Sequence[tuple[str, str]] = ()) -> EpisodeRecord:
+    """An episode that ended without a judged outcome, with the questions asked before it did."""
     return EpisodeRecord(
         scene=scene.name, request_index=episode.request_index, request=episode.request,
-        target=episode.target, planner=planner, success=False, questions=0,
+        target=episode.target, planner=planner, success=False, questions=len(said),
         failure=problem, delivered=None, moved=(),
         seconds=0.0, leaf_share=0.0,
-        error=None if error is None else type(error).__name__, internal_error=internal)
+        error=None if error is None else type(error).__name__, internal_error=internal,
+        dialogue=tuple(said))
 
 
 def _error_record(scene: Scene, episode: Episode, planner: str, stage: str,
-                  error: Exception) -> EpisodeRecord:
+                  error: Exception, said: Sequence[tuple[str, str]] = ()) -> EpisodeRecord:
     """An episode that a bug ended: its failure names the stage, the error's kind and message."""
     message = f"internal error while {stage}: {type(error).__name__}: {error}"
-    return _unread_record(scene, episode, planner, message, error, internal=True)
+    return _unread_record(scene, episode, planner, message, error, internal=True, said=said)
 
 
 def leaf_share(plan: Plan, episode: Episode) -> float:

@@ -41,14 +41,17 @@ class Outcome:
 
 
 def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
-         truth_start: Sequence[str] | None = None, to_truth: TruthMap | None = None) -> Outcome:
+         truth_start: Sequence[str] | None = None, to_truth: TruthMap | None = None,
+         said: list[tuple[str, str]] | None = None) -> Outcome:
     """Let the simulated user answer the robot until it finishes, then judge.
 
     Text mode replays each answer on the ground truth, starting from `truth_start`: the
     true objects that the robot's own candidates stand for (default: the targets), and
     judges the actions through `to_truth` (no map: no robot object maps to anything).
+    `said` collects each (question, answer) as it is said, so that a caller keeps the
+    dialogue even when the robot raises midway.
     """
-    said: list[tuple[str, str]] = []
+    said = [] if said is None else said
     outcome = _play(episode, session, user, mode, truth_start, to_truth, said)
     return replace(outcome, dialogue=tuple(said))
 
@@ -68,6 +71,7 @@ def _play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
             return judge(episode, turn, questions, mode, truth_in_play, to_truth)
         questions += 1
         if target is None:
+            said.append((turn.question.text, "(nothing fits: the user has no answer)"))
             return Outcome(False, questions, "asked a question although nothing fits", None, ())
         if mode == "objects":
             in_play = [scene.get(i) for i in sorted(turn.question.candidates) if i in scene.by_id]

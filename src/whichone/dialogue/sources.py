@@ -128,7 +128,7 @@ def from_text(description: str, request: str, reader: SceneReader, grounder: Req
     assumed: Collection[str] = getattr(read, "assumed_features", frozenset())
     # Positions were laid out from words: features on absolute coordinates mean nothing.
     avoid = frozenset(assumed) | placement_features(read.scene)
-    # A clash of numbers was read one way; the person should hear that it was.
+    # A clash of numbers was read one way: whoever reads the session's `unread` learns which.
     clashes = tuple(f"numbers that clash: {c}" for c in getattr(read, "conflicts", ()))
     return Grounded(read.scene, tuple(found.candidates), found.reason,
                     tuple(str(u) for u in read.unread) + clashes, avoid, _held_back(found))

@@ -222,10 +222,27 @@ def test_pyramid_layers_that_do_not_add_up_are_refused_when_strict() -> None:
             "Twelve plums form a pyramid: nine plums lie at the bottom and one plum sits at the top.")
 
 
-def test_pyramid_layers_that_do_not_add_up_are_read_as_layered_and_noted() -> None:
+def test_pyramid_layers_that_hold_fewer_keep_the_count_said_and_ask_nothing_of_their_places() -> None:
     reading = read("Twelve plums form a pyramid: nine plums lie at the bottom and one plum sits at the top.")
-    assert len(reading.scene.objects) == 10
-    assert any("layers hold 10" in c and "read the 10" in c for c in reading.conflicts)
+    assert len(reading.scene.objects) == 12
+    assert any("layers hold 10" in c and "read the 12 said" in c for c in reading.conflicts)
+    assert {"axis:x", "axis:y", "layer"} <= reading.assumed_features
+
+
+def test_pyramid_layers_that_hold_more_are_all_read_and_their_places_assumed() -> None:
+    reading = read("Fourteen plums form a pyramid: nine in a three by three square, five on them and one "
+                   "on top.")
+    assert len(reading.scene.objects) == 15
+    assert [c.count("layers hold 15") for c in reading.conflicts] == [1]
+    assert {"axis:x", "axis:y"} <= reading.assumed_features
+
+
+def test_a_square_that_does_not_hold_its_count_keeps_the_count_and_names_the_text() -> None:
+    reading = read("A two by two square of five eggs lies on the table.")
+    assert len(reading.scene.objects) == 5
+    assert reading.conflicts == ("'A two by two square of five eggs': a 2 by 2 square holds 4, not 5; "
+                                 "read 5, the square's shape left out",)
+    assert {"axis:x", "axis:y"} <= reading.assumed_features
 
 
 def test_side_by_side_groups_keep_the_listed_order_as_an_assumption() -> None:
@@ -345,15 +362,17 @@ def test_contradictions_are_refused_when_strict(text: str) -> None:
         ("Three cups stand in a row. Two of them are blue and two are green.", 4),
         ("Three books lie in a stack: a red book at the bottom, a green book on it, a white book on it and a "
          "blue book on top.", 4),
-        ("Three cups: two blue and two green.", 3),
+        ("Three cups: two blue and two green.", 4),
+        ("Three cups stand in a row: two are blue and the other two are green.", 4),
     ],
 )
-def test_a_clash_keeps_every_object_listed_and_is_noted(text: str, cups: int) -> None:
+def test_a_clash_keeps_every_object_listed_and_is_noted_once(text: str, cups: int) -> None:
     """Recall first: a misread number must not cost the target; the note says what was taken."""
     reading = read(text)
     assert len(reading.scene.objects) == cups
     assert len(reading.conflicts) == 1
-    assert "4" in reading.conflicts[0] and "3" in reading.conflicts[0]
+    assert "not 3" in reading.conflicts[0] or "for 3" in reading.conflicts[0]
+    assert f"read the {cups}" in reading.conflicts[0]
 
 
 def test_contradiction_message_names_the_phrase_and_the_numbers() -> None:
@@ -363,10 +382,10 @@ def test_contradiction_message_names_the_phrase_and_the_numbers() -> None:
     assert "4" in caught.value.problem and "3" in caught.value.problem
 
 
-def test_values_that_outnumber_their_objects_are_unread_not_guessed() -> None:
+def test_values_listed_past_the_count_are_all_read() -> None:
     reading = read("Three cups: two blue and two green.")
-    assert all("color" not in o.attributes for o in reading.scene.objects)
-    assert any("two blue and two green" in u for u in reading.unread)
+    colours = sorted(str(o.attributes.get("color")) for o in reading.scene.objects)
+    assert colours == ["blue", "blue", "green", "green"]
 
 
 def test_unread_words_are_reported() -> None:

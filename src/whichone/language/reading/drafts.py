@@ -273,10 +273,10 @@ def _settle_count(book: Book, draft: Draft) -> None:
     for part in parts:
         if part.rest:
             part.count = draft.count - known
-            if part.count < 1:
+            if part.count < 1 and known <= draft.count:  # more than all: the total's clash says it
                 many = w.plural(draft.category or "object")
-                book.clash(_phrase(book, draft), f"no {many} are left for 'the others'",
-                           "'the others' read as none")
+                book.clash(_phrase(book, draft), f"no {many} are left for the others (the rest)",
+                           "the others read as none")
     parts = draft.parts = [p for p in parts if not (p.rest and (p.count or 0) < 1)]
     for part in parts:
         if part.count is None and part.rows and part.columns:
@@ -286,19 +286,51 @@ def _settle_count(book: Book, draft: Draft) -> None:
             problem = f"a {part.rows} by {part.columns} square holds {holds}, not {part.count}"
             book.clash(book.phrase(part.span), problem, f"read {part.count}, the square's shape left out")
             part.rows = part.columns = None
+    if not parts:
+        _grid_clash(book, draft)
     total = sum(p.count or 0 for p in parts)
     many = w.plural(draft.category or "object")
-    if total > draft.count:
+    if total > draft.count and draft.arrangement == "pyramid":
+        _pyramid_clash(book, draft, total)
+    elif total > draft.count:
         book.clash(_phrase(book, draft), f"the parts add up to {total} {many}, not {draft.count}",
                    f"read the {total} of the parts")
         draft.count = total
     if draft.arrangement == "pyramid" and parts and total != draft.count:
-        book.clash(_phrase(book, draft), f"the layers hold {total} {many}, not {draft.count}",
-                   f"read the {total} of the layers")
-        draft.count = total
+        _pyramid_clash(book, draft, total)
     if any(p.count is None for p in parts):
         book.unread.extend(f"{book.phrase(p.span)} (how many was not said)" for p in parts if p.count is None)
         draft.parts = [p for p in parts if p.count is not None]
+
+
+def _pyramid_clash(book: Book, draft: Draft, total: int) -> None:
+    """Layers that do not hold the pyramid's count: keep the larger number (recall first),
+    and since the layers' shapes no longer follow from the words, place them by assumption."""
+    many = w.plural(draft.category or "object")
+    phrase = _phrase(book, draft)
+    if total < (draft.count or 0):
+        book.clash(phrase, f"the layers hold {total} {many}, not {draft.count}",
+                   f"read the {draft.count} said, the layers' places left unread")
+        book.unread.append(f"{phrase} (layers that do not add up)")
+        draft.parts = []
+        book.features.update(("axis:x", "axis:y", "layer"))  # wherever they are laid, it was not read
+    else:
+        book.clash(phrase, f"the layers hold {total} {many}, not {draft.count}",
+                   f"read the {total} of the layers")
+        draft.count = total
+        book.assumptions.append(f"the layers of {phrase} were laid out by assumption: their numbers clash")
+        book.features.update(("axis:x", "axis:y"))
+
+
+def _grid_clash(book: Book, draft: Draft) -> None:
+    """'A two by two square of five eggs': the count said is kept, the shape left out."""
+    if draft.arrangement != "grid" or not (draft.rows and draft.columns and draft.count):
+        return
+    holds = draft.rows * draft.columns
+    if holds != draft.count:
+        problem = f"a {draft.rows} by {draft.columns} square holds {holds}, not {draft.count}"
+        book.clash(_phrase(book, draft), problem, f"read {draft.count}, the square's shape left out")
+        draft.rows = draft.columns = None
 
 
 def _paired(category: str) -> bool:

@@ -81,8 +81,8 @@ def _grid_shape(group: ObjectGroup, notes: _Notes) -> tuple[int, int]:
     rows = max(1, math.isqrt(n))
     while n % rows:
         rows -= 1
-    notes.assume(f"the grid of {n} {plural(group.category)} has no rows or columns given: assumed "
-                 f"{rows} rows of {n // rows}", "axis:x", "axis:y")  # fmt: skip
+    notes.assume(f"the grid of {n} {plural(group.category)} has no rows or columns that hold them: assumed "
+                 f"{rows} {'row' if rows == 1 else 'rows'} of {n // rows}", "axis:x", "axis:y")  # fmt: skip
     return rows, n // rows
 
 

@@ -30,10 +30,14 @@ def give_listed(facts: SequenceFacts, candidates: list[Draft], book: Book) -> No
         first = next(iter(before), None)
         if target is None and run.after_colon and not run.one_by_one and first is not None \
                 and (count := _count(first)) is not None:  # fmt: skip
-            listed = f"{run.total} values listed for {count} objects"
-            book.clash(book.phrase((first.span[0], run.end)), listed, "the values left unread")
-            book.unread.append(f"{book.phrase((run.start, run.end))} ({listed})")
-            continue
+            listed = f"{run.total} objects listed for {count}"
+            if first.parts or first.dropped:
+                book.clash(book.phrase((first.span[0], run.end)), listed, "the values left unread")
+                book.unread.append(f"{book.phrase((run.start, run.end))} ({listed})")
+                continue
+            # Recall first, as where parts outnumber their count: every object listed is kept.
+            book.clash(book.phrase((first.span[0], run.end)), listed, f"read the {run.total} listed")
+            first.count, target = run.total, first
         if target is None or not _give(target, run, facts.backward):
             phrase = book.phrase((run.start, run.end))
             book.unread.append(f"{phrase} (which objects have these values was not said)")
