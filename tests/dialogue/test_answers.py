@@ -80,12 +80,14 @@ def test_dont_know_asks_about_another_feature(session_for: Callable[..., Session
     assert asked.feature in session.state.excluded
 
 
-def test_none_of_those_is_said_and_asked_again(session_for: Callable[..., Session]) -> None:
+def test_none_of_those_is_said_and_another_question_asked(session_for: Callable[..., Session]) -> None:
     session = session_for("plum-pyramid")
     before = session.question
+    assert before is not None
     turn = session.answer("none of those")
     assert turn.kind == "none_of_these" and turn.candidates_left == session.state.initial
-    assert "only ones" in turn.reply and session.question == before
+    after = session.question
+    assert "only ones" in turn.reply and after is not None and after.feature != before.feature
 
 
 def test_contradiction_is_said_and_asked_again(session_for: Callable[..., Session]) -> None:

@@ -36,7 +36,8 @@ class DialogueSession:
         stats = stats_of(backend)
         self._before: BackendStats | None = stats.snapshot() if stats else None
         self.state = engine.start(robot.view, robot.request, robot.plan.candidates, mode=mode,
-                                  excluded=sorted(robot.avoid), held_back=robot.held_back)
+                                  excluded=sorted(robot.avoid), held_back=robot.held_back,
+                                  unsure=robot.unsure)
 
     @classmethod
     def start(cls, robot: RobotPlan, max_options: int, mode: Mode,

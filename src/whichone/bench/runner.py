@@ -93,6 +93,7 @@ class RobotPlan:
     model_calls: int = 0
     tokens: int = 0
     held_back: tuple[str, ...] = ()  # what grounding left out ("none of those" brings it back)
+    unsure: tuple[str, ...] = ()  # candidates grounding kept without judging them
     grounding: str = ""  # why grounding chose what it chose
     avoid: frozenset[str] = frozenset()
     truth_start: tuple[str, ...] | None = None  # text mode: the true objects its candidates stand for
@@ -127,6 +128,7 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
     stats = stats_of(backend)
     before = stats.snapshot() if stats else None
     held_back: tuple[str, ...] = ()
+    unsure: tuple[str, ...] = ()
     reason = ""
     if config.mode == "objects" and config.grounding == "oracle":
         view = objects_view(scene)
@@ -138,20 +140,26 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
         grounded = plan_for(view, request.text, settings_for(planner, config), backend, read)
         plan, reason = grounded.plan, grounded.grounding.reason
         held_back = tuple(getattr(grounded.grounding, "excluded", ()))
+        unsure = tuple(getattr(grounded.grounding, "unsure", ()))
     used = stats.since(before) if stats and before else None
     truth_start = to_truth = None
     if read is not None:  # map the robot's objects onto the true ones, for replay and judge
         to_truth = map_objects(read.scene, scene, read.assumed_features)
         truth_start = tuple(dict.fromkeys(t for c in plan.candidates if (t := to_truth.truth(c)) is not None))
     return RobotPlan(plan, view, request.text, time.perf_counter() - started,
-                     model_calls=used.generations if used else 0, held_back=held_back, grounding=reason,
+                     model_calls=used.generations if used else 0, held_back=held_back, unsure=unsure,
+                     grounding=reason,
                      tokens=used.total_tokens if used else 0,
                      avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
                      truth_start=truth_start, to_truth=to_truth)
 
 
-def make_user(config: BenchConfig, salt: int) -> SimulatedUser:
-    return FreeUser(seed=config.seed * 1_000_003 + salt) if config.answers == "free" else OptionsUser()
+def make_user(config: BenchConfig, salt: int, sees: TruthMap | None = None) -> SimulatedUser:
+    """The simulated user; `sees` (text mode) is which true object each robot object is,
+    so that a gesture at one is seen for what it points at."""
+    if config.answers == "free":
+        return FreeUser(seed=config.seed * 1_000_003 + salt, sees=sees)
+    return OptionsUser(sees=sees)
 
 
 GROUNDING_LEFT_OUT = "grounding left the target out"
@@ -216,8 +224,8 @@ def _run_scene(scene: Scene, planner: str, config: BenchConfig) -> tuple[list[Ep
             planning, calls, tokens = robot.seconds, robot.model_calls, robot.tokens
         try:
             session = make_session(robot, config)
-            outcome = play(episode, session, make_user(config, number), config.mode, robot.truth_start,
-                           robot.to_truth)
+            outcome = play(episode, session, make_user(config, number, robot.to_truth), config.mode,
+                           robot.truth_start, robot.to_truth)
         except BackendError as exc:
             records.append(_unread_record(scene, episode, planner, f"model error: {exc}", exc))
             continue

@@ -12,8 +12,11 @@ of the middle ones"), yes or no. It never tells the robot the option index.
 
 Questions the reader has no grammar for (a language model's own wording, as the
 `llm-*` planners write) are answered from their meaning, as nothing else can read them;
-a robot's pointing gesture is seen, not read, so in text mode (where its ids are not the
-truth's) the place it points at is found from the gesture's ranks.
+a robot's pointing gesture is seen, not read: in text mode (where its ids are not the
+truth's) the user is given the judge's map (`whichone.bench.mapping`) and sees the true
+object the pointed one maps to, as a person sees what a finger points at; a robot
+object that maps to nothing is not the target ("no"), as delivering it would fail.
+Without a map, the place pointed at is found from the gesture's ranks.
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from whichone.features.label_reader import LabelReader, QuestionWords, Topic, topic
 from whichone.features.levels import cluster_levels
@@ -30,6 +33,9 @@ from whichone.features.question import IsObject, Question, select
 from whichone.features.values import FeatureContext
 from whichone.phrasing.labels import ordinal, ordinal_digits
 from whichone.scene import TABLE, SceneObject
+
+if TYPE_CHECKING:
+    from whichone.bench.mapping import TruthMap
 
 LABEL_MISFIT = "label does not denote the target"
 
@@ -60,11 +66,14 @@ class SimulatedUser(Protocol):
 
 
 def meant_option(question: Question, in_play: Sequence[SceneObject], target: SceneObject,
-                 context: FeatureContext, foreign: bool = False) -> int | None:
+                 context: FeatureContext, foreign: bool = False, sees: TruthMap | None = None) -> int | None:
     """The one option whose words denote a set holding the target among the true objects
-    in play; None when none or several do."""
-    if topic(question.text, in_play) is None:
+    in play; None when none or several do. `sees`: the true object each robot object is."""
+    about = topic(question.text, in_play)
+    if about is None:
         return _by_meaning(question, in_play, target, context, foreign)
+    if about.kind == "pointing" and foreign and sees is not None:
+        return _seen_gesture(question, target, sees)
     reader = LabelReader(context.scene, context)
     words = QuestionWords.of(question)
     pointed = _gesture(question, in_play, context) if foreign else None
@@ -93,12 +102,27 @@ def _gesture(question: Question, in_play: Sequence[SceneObject], context: Featur
     return None
 
 
+def _seen_gesture(question: Question, target: SceneObject, sees: TruthMap) -> int | None:
+    """'This one' when the robot points at the target, else the other option."""
+    pointed = next((o.meaning.object for o in question.options
+                    if isinstance(o.meaning, IsObject) and o.meaning.holds), None)
+    if pointed is None:
+        return None
+    yes = sees.truth(pointed) == target.id
+    wanted = [i for i, o in enumerate(question.options)
+              if isinstance(o.meaning, IsObject) and o.meaning.holds == yes]
+    return wanted[0] if len(wanted) == 1 else None
+
+
 class OptionsUser:
     """Answers with the label of the option whose words hold the target."""
 
+    def __init__(self, sees: TruthMap | None = None) -> None:
+        self.sees = sees
+
     def answer(self, question: Question, in_play: Sequence[SceneObject], target: SceneObject,
                context: FeatureContext, foreign: bool = False) -> UserAnswer | NoAnswer:
-        index = meant_option(question, in_play, target, context, foreign)
+        index = meant_option(question, in_play, target, context, foreign, self.sees)
         if index is None:
             return NoAnswer(LABEL_MISFIT)
         return UserAnswer(option=index, text=question.options[index].label, meant=index)
@@ -145,12 +169,13 @@ class FreeUser:
 
     EXTRA_RATE = 0.25
 
-    def __init__(self, seed: int = 0) -> None:
+    def __init__(self, seed: int = 0, sees: TruthMap | None = None) -> None:
         self.rng = random.Random(seed)
+        self.sees = sees
 
     def answer(self, question: Question, in_play: Sequence[SceneObject], target: SceneObject,
                context: FeatureContext, foreign: bool = False) -> UserAnswer | NoAnswer:
-        index = meant_option(question, in_play, target, context, foreign)
+        index = meant_option(question, in_play, target, context, foreign, self.sees)
         if index is None:
             return UserAnswer(option=None, text=NONE_OF_THOSE, meant=None)
         about = topic(question.text, in_play)

@@ -19,8 +19,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from whichone import phrasing
+from whichone.dialogue import recovery
 from whichone.dialogue.interpret import Interpretation, Interpreter, read_rules
-from whichone.dialogue.mentions import Vocabulary, find_phrase
+from whichone.dialogue.mentions import Vocabulary
 from whichone.dialogue.planning import FilteredSpace, PlanCache, node_for
 from whichone.dialogue.resolve import Constraint, Resolution
 from whichone.dialogue.state import (
@@ -31,7 +32,6 @@ from whichone.dialogue.state import (
     SessionState,
     TurnRecord,
 )
-from whichone.dialogue.words import OTHER_THING, tokens
 from whichone.errors import RequestError, SessionError
 from whichone.features.question import Question
 from whichone.features.values import FeatureContext
@@ -116,12 +116,14 @@ class Engine:
     def start(
         self, scene: Scene, request: str, candidates: Sequence[str], *, mode: Mode = "objects",
         grounding: str = "", unread: Sequence[str] = (), max_options: int | None = None,
-        excluded: Sequence[str] = (), held_back: Sequence[str] = (),
+        excluded: Sequence[str] = (), held_back: Sequence[str] = (), unsure: Sequence[str] = (),
     ) -> SessionState:
         """A new session for `request`, whose candidates the caller (or grounding) gave.
 
         `held_back` are the objects grounding left out: when the person says none of the
         options is what they mean, they come back as the candidates and the robot re-plans.
+        `unsure` are candidates grounding kept without judging them: a lone one is asked
+        about ("Is it this one?") before it is delivered.
         """
         unknown = [c for c in candidates if c not in scene.by_id]
         if unknown:
@@ -138,16 +140,22 @@ class Engine:
         back = [o.id for o in scene.objects if o.id in set(held_back) and o.id not in set(ids)]
         state = SessionState(mode=mode, scene=data, request=request, initial=ids, grounding=grounding,
                              unread=list(unread), max_options=options, planner=self.config.planner,
-                             remaining=ids, basis=ids, held_back=back)
+                             remaining=ids, basis=ids, held_back=back, avoided=sorted(set(excluded)),
+                             unsure=[i for i in ids if i in set(unsure)])
+        if len(ids) == 1 and state.unsure and back:  # not judged: ask before delivering it
+            state.confirm = ids[0]
+            state.initial = [o.id for o in scene.objects if o.id in {*ids, *back}]
+            state.remaining, state.basis = list(state.initial), list(state.initial)
+            state.held_back = []
         if not ids:
             state.status = "nothing_fits"
             state.message = phrasing.nothing_fits(request, grounding)
-        elif len(ids) == 1:
+        elif len(state.remaining) == 1:
             self._finish(state, loaded, ids[0], "")
         else:
             if excluded:  # features the reader assumed: not worth asking (one space for all)
                 self._exclude(state, loaded, *excluded)
-            state.basis = list(ids)
+            state.basis = list(state.remaining)
             state.message = self._ask(state, loaded, "")
         return state
 
@@ -159,23 +167,37 @@ class Engine:
             return None
         return self._question(state, self.load(state))
 
-    def _question(self, state: SessionState, loaded: Loaded) -> Question:
-        plan = self.plans.plan(loaded.scene, loaded.key, state.basis, state.excluded, state.max_options,
-                               state.planner, self.config.time_budget,
-                               self.config.max_candidates)
+    def _question(self, state: SessionState, loaded: Loaded) -> Question | None:
+        """The next question: the plan's, unless it was already answered in a way that asking
+        again cannot change; then one about another feature. None when none is left."""
+        spent = recovery.spent(state.turns)
+        confirm = recovery.confirmation(state, loaded.scene, loaded.context)
+        if confirm is not None and recovery.signature_of(confirm) not in spent:
+            return confirm
+        question = self._planned(state, loaded, state.basis, state.excluded)
+        excluded = list(state.excluded)
+        while question is not None and recovery.signature_of(question) in spent:
+            if question.feature in excluded:  # the planner has nothing else (pointing stays)
+                return None
+            excluded.append(question.feature)
+            question = self._planned(state, loaded, state.remaining, excluded)
+        return question
+
+    def _planned(self, state: SessionState, loaded: Loaded, basis: Sequence[str],
+                 excluded: Sequence[str]) -> Question | None:
+        plan = self.plans.plan(loaded.scene, loaded.key, basis, excluded, state.max_options,
+                               state.planner, self.config.time_budget, self.config.max_candidates)
         node = node_for(plan, state.remaining)
-        if node is None or node.question is None:  # the basis no longer holds what is left
-            state.basis = list(state.remaining)
-            plan = self.plans.plan(loaded.scene, loaded.key, state.basis, state.excluded,
-                                   state.max_options, state.planner, self.config.time_budget,
-                                   self.config.max_candidates)
-            node = node_for(plan, state.remaining)
-        if node is None or node.question is None:
-            raise SessionError(f"no question splits the {len(state.remaining)} candidates left")
-        return node.question
+        if (node is None or node.question is None) and list(basis) != state.remaining:
+            state.basis = list(state.remaining)  # the basis no longer holds what is left
+            return self._planned(state, loaded, state.remaining, excluded)
+        return None if node is None else node.question
 
     def _ask(self, state: SessionState, loaded: Loaded, reply: str) -> str:
         question = self._question(state, loaded)
+        if question is None:  # every question is spent: an honest end, not a loop
+            state.status = "nothing_fits"
+            return f"{reply} {phrasing.cannot_find(len(state.remaining))}".strip()
         text = phrasing.question_text(question, loaded.scene, state.remaining, loaded.context)
         text = self.rephraser.rephrase(text, question)
         return f"{reply} {text}".strip()
@@ -230,11 +252,13 @@ class Engine:
             return state
         if kind == "any" and not reading.mentions_anything:
             reply = self._narrow(state, loaded, turn, reading, asked, text)
-        elif kind == "none_of_these" or self._means_other(state, reading, text):
+        elif kind == "none_of_these" or recovery.means_other(state, reading, text):
             turn.kind = "none_of_these"
-            brought = self._bring_back(state, loaded, turn)
+            state.confirm = None
+            brought = len(recovery.bring_back(state, loaded.scene))
             if brought:
                 turn.kind = "brought_back"
+                turn.note = f"brought back {', '.join(state.remaining)}"
                 reply = _BROUGHT_BACK.format(n=brought, them="it" if brought == 1 else f"these {brought}")
             else:
                 state.failures += 1
@@ -251,6 +275,7 @@ class Engine:
         else:
             reply = self._narrow(state, loaded, turn, reading, asked, text)
         turn.candidates_left = list(state.remaining)
+        state.turns.append(turn)  # before the next question: this answer may have spent one
         if state.status == "asking" and len(state.remaining) == 1:
             self._finish(state, loaded, state.remaining[0], reply)
         elif state.status == "asking":
@@ -260,7 +285,6 @@ class Engine:
             else:
                 state.message = self._ask(state, loaded, reply)
         turn.reply = state.message
-        state.turns.append(turn)
         return state
 
     def _narrow(
@@ -274,6 +298,12 @@ class Engine:
         if reading.correction and corrects and self._correct(state, loaded, text, turn):
             return "Understood."
         if resolution.failed is not None:
+            named = recovery.named_elsewhere(state, loaded.scene, loaded.vocabulary, text)
+            if named is not None:  # a kind the candidates had lost: those objects come back
+                turn.kind = "brought_back"
+                turn.constraints = [_record(s.constraint, s.left, s.snapped) for s in named.steps]
+                turn.note = f"named what was set aside: {', '.join(named.ids)}"
+                return _BROUGHT_BACK.format(them="it" if len(named.ids) == 1 else f"these {len(named.ids)}")
             turn.kind = "contradiction"
             turn.note = f"{resolution.failed.phrase!r} fits none of the candidates left"
             state.failures += 1
@@ -304,37 +334,6 @@ class Engine:
         self._set_remaining(state, loaded, left)
         return reply
 
-    @staticmethod
-    def _means_other(state: SessionState, reading: Interpretation, text: str) -> bool:
-        """'Something else', 'no, I meant a drink': an answer the options cannot read that says
-        the thing is none of them."""
-        if reading.kind != "unclear" or reading.mentions_anything:
-            return False
-        other = find_phrase(tokens(text), OTHER_THING) is not None
-        return other or (reading.affirm is False and bool(reading.unread) and bool(state.held_back))
-
-    def _bring_back(self, state: SessionState, loaded: Loaded, turn: TurnRecord) -> int:
-        """The target is none of the candidates left: bring back what grounding left out, else
-        (once) what earlier answers ruled out; re-plan over those. How many came back."""
-        left = set(state.remaining)
-        back = [i for i in state.held_back if i not in left]
-        if back:
-            state.held_back = []
-        elif not state.recovered:
-            back = [i for i in state.initial if i not in left]
-            state.recovered = True
-            for earlier in state.turns:
-                earlier.in_force = False
-        if not back:
-            return 0
-        order = {o.id: n for n, o in enumerate(loaded.scene.objects)}
-        state.initial = sorted(dict.fromkeys([*state.initial, *back]), key=lambda i: order.get(i, 0))
-        state.remaining = [i for i in state.initial if i in set(back)]
-        state.basis = list(state.remaining)
-        state.excluded, state.failures = [], 0
-        turn.note = f"brought back {', '.join(state.remaining)}"
-        return len(back)
-
     def _set_remaining(self, state: SessionState, loaded: Loaded, left: frozenset[str]) -> None:
         state.remaining = [i for i in state.initial if i in left]
         if len(state.remaining) > 1:
@@ -357,7 +356,7 @@ class Engine:
         turn.kind, turn.in_force = "restart", False
         state.remaining = list(state.initial)
         state.basis = list(state.initial)
-        state.excluded, state.failures, state.status = [], 0, "asking"
+        state.excluded, state.failures, state.status = list(state.avoided), 0, "asking"
         turn.candidates_left = list(state.remaining)
         state.message = self._ask(state, loaded, phrasing.restarted())
 

@@ -35,7 +35,7 @@ class Session:
         engine = engine or Engine()
         found = sources.ground_objects(scene, request, candidates, grounder)
         return cls(engine.start(found.scene, request, found.candidates, grounding=found.reason,
-                                held_back=found.held_back), engine)
+                                held_back=found.held_back, unsure=found.unsure), engine)
 
     @classmethod
     def from_text(
@@ -48,7 +48,7 @@ class Session:
                                   grounder or sources.default_grounder())
         state = engine.start(found.scene, request, found.candidates, mode="text", grounding=found.reason,
                              unread=found.unread, excluded=sorted(found.assumed_features),
-                             held_back=found.held_back)
+                             held_back=found.held_back, unsure=found.unsure)
         return cls(state, engine)
 
     @property

@@ -65,6 +65,13 @@ class Grounded:
     assumed_features: frozenset[str] = frozenset()
     held_back: tuple[str, ...] = ()
     """Objects grounding left out: "none of those" brings them back."""
+    unsure: tuple[str, ...] = ()
+    """Candidates grounding kept without judging them: a lone one is asked about."""
+
+
+def _unsure(found: GroundResult) -> tuple[str, ...]:
+    """The candidates a grounder kept unjudged (`whichone.language.grounding.Grounding.unsure`)."""
+    return tuple(str(i) for i in getattr(found, "unsure", ()))
 
 
 def _held_back(found: GroundResult) -> tuple[str, ...]:
@@ -115,7 +122,8 @@ def ground_objects(
     if candidates is not None:
         return from_objects(scene, request, candidates, grounder)
     found = (grounder or default_grounder()).ground(request, scene)
-    return Grounded(scene, tuple(found.candidates), found.reason, held_back=_held_back(found))
+    return Grounded(scene, tuple(found.candidates), found.reason, held_back=_held_back(found),
+                    unsure=_unsure(found))
 
 
 def from_text(description: str, request: str, reader: SceneReader, grounder: RequestGrounder) -> Grounded:
@@ -129,7 +137,7 @@ def from_text(description: str, request: str, reader: SceneReader, grounder: Req
     # Positions were laid out from words: features on absolute coordinates mean nothing.
     avoid = frozenset(assumed) | placement_features(read.scene)
     return Grounded(read.scene, tuple(found.candidates), found.reason,
-                    tuple(str(u) for u in read.unread), avoid, _held_back(found))
+                    tuple(str(u) for u in read.unread), avoid, _held_back(found), _unsure(found))
 
 
 def from_objects(

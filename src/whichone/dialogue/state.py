@@ -84,6 +84,12 @@ class SessionState(BaseModel):
     remaining: list[str]
     basis: list[str] = Field(description="the candidates the current plan was made for")
     excluded: list[str] = Field(default_factory=list, description="features the person could not answer")
+    avoided: list[str] = Field(default_factory=list,
+                               description="features never asked (the reader assumed them): kept on re-plans")
+    unsure: list[str] = Field(default_factory=list,
+                              description="candidates grounding kept without judging them")
+    confirm: str | None = Field(default=None,
+                                description="the one unsure candidate the robot asks about before delivering")
     status: Status = "asking"
     failures: int = 0
     turns: list[TurnRecord] = Field(default_factory=list)

@@ -10,6 +10,7 @@ from whichone.phrasing.objects import action_text, describe
 from whichone.phrasing.questions import noun_for, plan_question_text, question_text
 from whichone.phrasing.replies import (
     any_chosen,
+    cannot_find,
     contradiction,
     dont_know,
     no_information,
@@ -21,7 +22,7 @@ from whichone.phrasing.replies import (
 )
 
 __all__ = [
-    "action_text", "any_chosen", "contradiction", "describe", "dont_know", "join_or",
+    "action_text", "any_chosen", "cannot_find", "contradiction", "describe", "dont_know", "join_or",
     "no_information", "none_of_these", "nothing_fits", "noun_for", "offer_restart", "ordinal",
     "plan_question_text", "plural", "question_text", "restarted", "unclear",
 ]

@@ -52,3 +52,9 @@ def restarted() -> str:
 
 def any_chosen(description: str) -> str:
     return f"Then I'll take {description}."
+
+
+def cannot_find(left: int) -> str:
+    among = f" among the {left} I had left" if left > 1 else ""
+    return (f"I'm sorry, I cannot find what you mean{among}, and I have no other question that could "
+            "tell me. Please ask me again in other words.")

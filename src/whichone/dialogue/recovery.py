@@ -1,0 +1,136 @@
+"""After an answer that settled nothing: what comes back, and which questions are spent.
+
+A person who says none of the options holds their thing, or names a kind the robot had
+set aside, tells the robot that its candidates are wrong: the objects grounding left out
+(or earlier answers ruled out, or the kind named) come back and the robot re-plans over
+them. A question that has had its answer is never asked again in the same words over the
+same candidates: after "none of those" once, after a reply it could not use twice (the
+person already rephrased it once). When no other question is left, the robot ends
+saying it cannot find what is meant instead of going round in circles.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from whichone.dialogue.interpret import Interpretation, read_rules
+from whichone.dialogue.mentions import Vocabulary, find_phrase
+from whichone.dialogue.resolve import Step
+from whichone.dialogue.state import SessionState, TurnRecord
+from whichone.dialogue.words import OTHER_THING, tokens
+from whichone.features.question import IsObject, Option, Question, point_ranks
+from whichone.features.values import FeatureContext
+from whichone.scene import Scene
+
+Signature = tuple[str, tuple[tuple[str, tuple[str, ...]], ...]]
+"""A question as the person met it: its feature and each option's label and members."""
+
+SPENT_AT_ONCE = frozenset({"none_of_these", "brought_back"})
+"""Answers saying no option holds the thing: the same question can only get them again."""
+SPENT_ON_REPEAT = frozenset({"contradiction", "unclear"})
+"""Answers the robot could not use: the person may rephrase once, not forever."""
+
+
+def signature_of(question: Question) -> Signature:
+    return _signature(question.feature, ((o.label, o.members) for o in question.options))
+
+
+def _signature(feature: str, options: Iterable[tuple[str, Iterable[str]]]) -> Signature:
+    return feature, tuple((label, tuple(sorted(members))) for label, members in options)
+
+
+def spent(turns: Sequence[TurnRecord]) -> frozenset[Signature]:
+    """The questions already answered in a way that asking them again cannot change."""
+    seen: Counter[Signature] = Counter()
+    out: set[Signature] = set()
+    for turn in turns:
+        if turn.feature is None or not turn.options:
+            continue
+        sig = _signature(turn.feature, ((o.label, o.members) for o in turn.options))
+        if turn.kind in SPENT_AT_ONCE:
+            out.add(sig)
+        elif turn.kind in SPENT_ON_REPEAT:
+            seen[sig] += 1
+            if seen[sig] >= 2:
+                out.add(sig)
+    return frozenset(out)
+
+
+def means_other(state: SessionState, reading: Interpretation, text: str) -> bool:
+    """'Something else', 'no, I meant a drink': an answer the options cannot read that says
+    the thing is none of them."""
+    if reading.kind != "unclear" or reading.mentions_anything:
+        return False
+    other = find_phrase(tokens(text), OTHER_THING) is not None
+    return other or (reading.affirm is False and bool(reading.unread) and bool(state.held_back))
+
+
+def bring_back(state: SessionState, scene: Scene) -> list[str]:
+    """The target is none of the candidates left: bring back what grounding left out, else
+    (once) what earlier answers ruled out, as the candidates. The ids that came back."""
+    left = set(state.remaining)
+    back = [i for i in state.held_back if i not in left]
+    if back:
+        state.held_back = []
+    elif not state.recovered:
+        back = [i for i in state.initial if i not in left]
+        state.recovered = True
+        for earlier in state.turns:
+            earlier.in_force = False
+    if back:
+        _take(state, scene, back)
+    return back
+
+
+@dataclass(frozen=True)
+class Named:
+    """A kind the person named that the candidates had lost: the objects it picks."""
+
+    ids: list[str]
+    steps: tuple[Step, ...]
+
+
+def named_elsewhere(state: SessionState, scene: Scene, vocabulary: Vocabulary, text: str) -> Named | None:
+    """An answer naming a kind none of the candidates is ("it's a paper clip" after the paper
+    clips were set aside) means those objects: they come back and are the candidates,
+    and the earlier answers that ruled them out no longer count."""
+    reading = read_rules(text, None, list(scene.objects), vocabulary)
+    resolution = reading.resolution
+    if resolution.failed is not None or not any(s.constraint.feature == "category" for s in resolution.steps):
+        return None
+    picked = resolution.left(frozenset(o.id for o in scene.objects))
+    if not picked or picked & set(state.remaining):
+        return None
+    for earlier in state.turns:
+        earlier.in_force = False
+    state.recovered = True
+    state.held_back = [i for i in state.held_back if i not in picked]
+    ids = [o.id for o in scene.objects if o.id in picked]
+    _take(state, scene, ids)
+    return Named(ids, resolution.steps)
+
+
+def _take(state: SessionState, scene: Scene, ids: Sequence[str]) -> None:
+    """`ids` become the candidates, part of the session's from now on; re-plan over them."""
+    order = {o.id: n for n, o in enumerate(scene.objects)}
+    state.initial = sorted(dict.fromkeys([*state.initial, *ids]), key=lambda i: order.get(i, 0))
+    state.remaining = [i for i in state.initial if i in set(ids)]
+    state.basis = list(state.remaining)
+    state.excluded, state.failures = list(state.avoided), 0
+
+
+def confirmation(state: SessionState, scene: Scene, context: FeatureContext) -> Question | None:
+    """'Is it this one?' about the one unsure candidate, before it is delivered blind; the
+    other option is every other object in play."""
+    target = state.confirm
+    if target is None or target not in state.remaining or len(state.remaining) < 2:
+        return None
+    objects = [scene.get(i) for i in state.remaining]
+    ranks = point_ranks(objects, context)[state.remaining.index(target)]
+    position = scene.get(target).position
+    others = frozenset(i for i in state.remaining if i != target)
+    options = (Option("this one", frozenset({target}), IsObject(target, position, True, ranks)),
+               Option("another one", others, IsObject(target, position, False, ranks)))
+    return Question(feature=f"point:{target}", text=f"Is it this one? (pointing at {target})", options=options)

@@ -1,0 +1,64 @@
+"""In text mode the simulated user sees what the robot points at.
+
+The robot's ids are its own, and where its layout differs from the truth's (eight clips
+in a line where the truth has two rows of four), the place pointed at names no single
+true object. A person still sees the clip under the finger: the judge's map says which
+true object each robot object is, so the user answers yes or no by it.
+"""
+
+from __future__ import annotations
+
+from whichone.bench.mapping import TruthMap
+from whichone.bench.users import NONE_OF_THOSE, FreeUser, OptionsUser, UserAnswer
+from whichone.features.question import IsObject, Option, Question
+from whichone.features.values import FeatureContext
+from whichone.scene_io import parse_scene
+
+TRUTH = parse_scene("""
+name: clips
+description: four paper clips in a dish, two rows of two
+requests:
+  - {text: a paper clip, targets: [clip-a, clip-b, clip-c, clip-d]}
+objects:
+  - {id: clip-a, category: paper clip, position: [-0.01, 0.29, 0.02]}
+  - {id: clip-b, category: paper clip, position: [0.01, 0.29, 0.02]}
+  - {id: clip-c, category: paper clip, position: [-0.01, 0.31, 0.02]}
+  - {id: clip-d, category: paper clip, position: [0.01, 0.31, 0.02]}
+""", source="<test>")
+
+# The robot read them in a line, left to right; the map pairs them in that order.
+SEES = TruthMap({"clip-1": "clip-a", "clip-2": "clip-b", "clip-3": "clip-c", "clip-4": "clip-d"})
+
+
+def pointing(at: str, rank: int) -> Question:
+    ranks = (rank, 0, 0)
+    position = (rank * 0.075, 0.4, 0.03)
+    return Question(
+        feature=f"point:{at}", text=f"Is it this one, the paper clip at the left end? (pointing at {at})",
+        options=(Option("this one", frozenset({at}), IsObject(at, position, True, ranks)),
+                 Option("another one", frozenset({"clip-2", "clip-3", "clip-4"}),
+                        IsObject(at, position, False, ranks))))
+
+
+def ask(user: FreeUser | OptionsUser, question: Question, target: str) -> UserAnswer:
+    answer = user.answer(question, list(TRUTH.objects), TRUTH.get(target), FeatureContext(TRUTH), foreign=True)
+    assert isinstance(answer, UserAnswer)
+    return answer
+
+
+def test_without_the_map_the_place_names_no_single_clip() -> None:
+    assert ask(FreeUser(seed=1), pointing("clip-1", 0), "clip-a").text == NONE_OF_THOSE
+
+
+def test_the_user_sees_the_clip_pointed_at() -> None:
+    user = FreeUser(seed=1, sees=SEES)
+    yes = ask(user, pointing("clip-1", 0), "clip-a")
+    assert yes.meant == 0 and yes.text != NONE_OF_THOSE
+    no = ask(user, pointing("clip-1", 0), "clip-c")
+    assert no.meant == 1 and no.text != NONE_OF_THOSE
+    assert ask(OptionsUser(sees=SEES), pointing("clip-3", 2), "clip-c").text == "this one"
+
+
+def test_an_object_that_maps_to_nothing_is_not_the_target() -> None:
+    user = OptionsUser(sees=TruthMap({"clip-1": "clip-a"}, unmapped=("clip-9",)))
+    assert ask(user, pointing("clip-9", 3), "clip-a").text == "another one"
