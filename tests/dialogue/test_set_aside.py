@@ -3,10 +3,17 @@ an unjudged lone candidate that is asked about before it is delivered."""
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
+from typing import Any
+
 from whichone.dialogue import Engine
 from whichone.dialogue.engine import EngineConfig
+from whichone.dialogue.planning import PlanCache
 from whichone.dialogue.recovery import signature_of
 from whichone.dialogue.state import SessionState
+from whichone.errors import RequestError
+from whichone.planners import Plan
+from whichone.scene import Scene
 from whichone.scene_io import parse_scene
 
 DESK = parse_scene("""
@@ -95,3 +102,22 @@ def test_a_lone_judged_candidate_is_delivered_at_once() -> None:
     engine = Engine()
     state = engine.start(DESK, "the stapler", ["stapler-1"], held_back=CLIPS)
     assert state.status == "done" and state.delivered == "stapler-1"
+
+
+
+class NoOtherQuestion(PlanCache):
+    """A planner that finds no question once any feature is ruled out (as when spent
+    pointing questions leave two candidates with nothing else between them)."""
+
+    def plan(self, scene: Scene, scene_key: str, candidates: Sequence[str], excluded: Iterable[str],
+             *args: Any, **kwargs: Any) -> Plan:
+        if list(excluded):
+            raise RequestError(f"no question separates {', '.join(candidates)}")
+        return super().plan(scene, scene_key, candidates, excluded, *args, **kwargs)
+
+
+def test_when_no_other_question_separates_them_it_ends_instead_of_failing() -> None:
+    engine = Engine(plans=NoOtherQuestion())
+    state = engine.start(DESK, "a notebook", ["notebook-1", "notebook-2"])
+    state = engine.answer(state, "none of those")
+    assert state.status == "nothing_fits" and "cannot find what you mean" in state.message

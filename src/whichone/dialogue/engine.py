@@ -180,7 +180,10 @@ class Engine:
             if question.feature in excluded:  # the planner has nothing else (pointing stays)
                 return None
             excluded.append(question.feature)
-            question = self._planned(state, loaded, state.remaining, excluded)
+            try:
+                question = self._planned(state, loaded, state.remaining, excluded)
+            except RequestError:  # no question of the features left separates them
+                return None
         return question
 
     def _planned(self, state: SessionState, loaded: Loaded, basis: Sequence[str],
