@@ -72,7 +72,6 @@ def test_a_question_answered_none_of_those_is_never_asked_again() -> None:
     asked = [(t.feature, tuple((o.label, tuple(o.members)) for o in t.options))
              for t in state.turns if t.feature]
     assert len(asked) == len(set(asked)) and len(state.turns) < 20
-    assert not any(t.kind == "restart" for t in state.turns)  # nothing narrowed: nothing to undo
 
 
 def test_the_reply_it_cannot_use_is_asked_again_once_then_another_question() -> None:

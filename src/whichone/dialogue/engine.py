@@ -6,8 +6,7 @@ engine follows it, so a person answering with the option labels gets exactly the
 questions; when an answer settles more or less than was asked, or takes a turn the plan
 did not foresee, it re-plans from the candidates left. It never delivers while two
 candidates remain: an answer that would leave none is refused and explained, and after
-repeated dead ends the robot offers to start over (only with the person's yes, and only
-when earlier answers narrowed something that starting over would undo). A question is
+repeated dead ends the robot offers to start over (only with the person's yes). A question is
 never asked again once answered in a way asking cannot change (`recovery.spent`); when
 none is left, the robot ends saying it cannot find what is meant.
 """
@@ -285,8 +284,7 @@ class Engine:
         if state.status == "asking" and len(state.remaining) == 1:
             self._finish(state, loaded, state.remaining[0], reply)
         elif state.status == "asking":
-            undo = set(state.remaining) != set(state.initial)  # else starting over changes nothing
-            if undo and state.failures >= self.config.failures_before_restart_offer:
+            if state.failures >= self.config.failures_before_restart_offer:
                 state.status = "confirm_restart"
                 state.message = f"{reply} {phrasing.offer_restart()}".strip()
             else:
