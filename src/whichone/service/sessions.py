@@ -160,7 +160,8 @@ class Sessions:
             scene = scene_from_data(data, source="scene")
             found = sources.ground_objects(scene, body.request, body.candidates, None)
             return self.engine.start(found.scene, body.request, found.candidates, grounding=found.reason,
-                                     max_options=body.max_options, held_back=found.held_back)
+                                     max_options=body.max_options, held_back=found.held_back,
+                                     unsure=found.unsure)
         if body.candidates is not None:
             raise RequestError("candidates: only for objects mode; in text mode the request is grounded")
         found = sources.from_text(scene_in.description or "", body.request, sources.default_reader(),
@@ -171,7 +172,7 @@ class Sessions:
         return self.engine.start(found.scene, body.request, found.candidates, mode="text",
                                  grounding=found.reason, unread=found.unread,
                                  excluded=sorted(found.assumed_features), max_options=body.max_options,
-                                 held_back=found.held_back)
+                                 held_back=found.held_back, unsure=found.unsure)
 
     def op_answer(self, owner: str, session_id: str, body: dict[str, Any]) -> Reply:
         """Apply an answer to the turn it names, once: a retry of that turn gets the same
