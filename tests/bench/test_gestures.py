@@ -62,3 +62,44 @@ def test_the_user_sees_the_clip_pointed_at() -> None:
 def test_an_object_that_maps_to_nothing_is_not_the_target() -> None:
     user = OptionsUser(sees=TruthMap({"clip-1": "clip-a"}, unmapped=("clip-9",)))
     assert ask(user, pointing("clip-9", 3), "clip-a").text == "another one"
+
+
+def test_the_judge_replays_a_pointing_answer_on_the_object_the_user_saw() -> None:
+    """Rule 4 of docs/scenes.md replays the answers on the truth; a gesture picks what the map
+    says it points at, as the user saw it, not the place the robot's own layout gave it."""
+    from whichone.bench.episodes import Episode
+    from whichone.bench.robot import Ask, Finish
+    from whichone.bench.scoring import play
+    from whichone.features.question import Meaning
+
+    said: list[Meaning] = []
+
+    class PointsInTurn:  # the robot's line of four, pointed at from the left until a yes
+        def __init__(self) -> None:
+            self.at = 0
+            self.done = False
+
+        def turn(self) -> Ask | Finish:
+            if self.done:
+                from whichone.planners.tree import Action
+
+                return Finish((Action("deliver", f"clip-{self.at + 1}", "it is the one"),), False,
+                              (f"clip-{self.at + 1}",))
+            return Ask(pointing(f"clip-{self.at + 1}", self.at))
+
+        def answer(self, option: int | None, text: str) -> None:
+            held = text.startswith("yes") or text in ("that's it", "this one")
+            said.append(IsObject(f"clip-{self.at + 1}", (0.0, 0.0, 0.0), held, (self.at, 0, 0)))
+            if held:
+                self.done = True
+            else:
+                self.at += 1
+
+        def understood(self) -> list[tuple[Meaning, bool]]:
+            return [(m, False) for m in said]
+
+    for target in ("clip-a", "clip-b", "clip-c", "clip-d"):
+        said.clear()
+        outcome = play(Episode(TRUTH, 0, target), PointsInTurn(), FreeUser(seed=1, sees=SEES), "text",
+                       None, SEES)
+        assert outcome.success, (target, outcome.failure, outcome.dialogue)

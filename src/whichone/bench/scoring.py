@@ -6,7 +6,8 @@ An episode succeeds when the robot, with one candidate left, delivers an object 
 maps to the target (or to a container holding it), after moving away objects that map
 to the target's blockers, all of them, each once, topmost first. A delivered or moved
 object that maps to nothing is a failure named as such. In text mode the answered
-questions are also replayed on the ground truth and must single out the target.
+questions are also replayed on the ground truth and must single out the target; a gesture
+is replayed on the true object the pointed one maps to, the one the simulated user saw.
 A `targets: []` request succeeds when the robot says nothing fits and delivers nothing.
 """
 
@@ -20,9 +21,9 @@ from whichone.bench.episodes import Episode
 from whichone.bench.mapping import TruthMap
 from whichone.bench.robot import Finish, Session
 from whichone.bench.users import NoAnswer, SimulatedUser, UserAnswer
-from whichone.features.question import Meaning, select
+from whichone.features.question import IsObject, Meaning, select
 from whichone.features.values import FeatureContext
-from whichone.scene import Scene
+from whichone.scene import Scene, SceneObject
 
 Mode = Literal["objects", "text"]
 MAX_TURNS = 60
@@ -91,12 +92,12 @@ def _play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
         session.answer(answer.option, answer.text)
         if mode == "text":
             meant = None if answer.meant is None else turn.question.options[answer.meant].meaning
-            truth_in_play = _replay(session, meant, truth_in_play, start, context)
+            truth_in_play = _replay(session, meant, truth_in_play, start, context, to_truth)
     return Outcome(False, questions, f"no end after {MAX_TURNS} questions", None, ())
 
 
 def _replay(session: Session, meant: Meaning | None, truth_in_play: list[str], start: list[str],
-            context: FeatureContext) -> list[str]:
+            context: FeatureContext, to_truth: TruthMap | None = None) -> list[str]:
     """The true objects left. A session that reports what it understood (the dialogue
     engine: answers may settle more than was asked, or correct earlier ones) is replayed
     from the start; otherwise the option the user meant narrows what was left."""
@@ -105,14 +106,28 @@ def _replay(session: Session, meant: Meaning | None, truth_in_play: list[str], s
     if understood is None:
         if meant is None:  # the user said none of those: nothing narrowed
             return truth_in_play
-        picked = select(meant, [scene.get(i) for i in truth_in_play], context, foreign=True)
+        picked = _picked(meant, [scene.get(i) for i in truth_in_play], context, to_truth)
         return [i for i in truth_in_play if i in picked]
     left = list(start)
     for meaning, negated in understood():
         in_play = [scene.get(i) for i in left]
-        picked = select(meaning, in_play, context, foreign=True)
+        picked = _picked(meaning, in_play, context, to_truth)
         left = [i for i in left if (i not in picked) == negated]
     return left
+
+
+def _picked(meaning: Meaning, in_play: Sequence[SceneObject], context: FeatureContext,
+            to_truth: TruthMap | None) -> frozenset[str]:
+    """What `meaning` picks among the true objects in play. What the robot pointed at is the
+    true object its own maps to, as the simulated user saw it (`users.meant_option`): the
+    same map the delivery is judged by, not the place the robot's reading gave it."""
+    if isinstance(meaning, IsObject) and to_truth is not None:
+        pointed = to_truth.truth(meaning.object)
+        ids = {o.id for o in in_play}
+        if meaning.holds:
+            return frozenset({pointed} & ids) if pointed else frozenset()
+        return frozenset(ids - {pointed}) if pointed else frozenset(ids)
+    return select(meaning, in_play, context, foreign=True)
 
 
 def judge(episode: Episode, finish: Finish, questions: int, mode: Mode,
