@@ -190,6 +190,12 @@ class WordNet:
         with self._lock:
             return any(self._reader.morphy(key, pos) is not None for pos in ("n", "v", "a", "r"))
 
+    def known_as(self, word: str, pos: str) -> bool:
+        """Whether `word` (any inflection) is a WordNet word of part of speech `pos` ('n', 'v', 'a', 'r')."""
+        key = "_".join(word.lower().split())
+        with self._lock:
+            return self._reader.morphy(key, pos) is not None
+
     def singular_form(self, word: str) -> str | None:
         """The noun's base form by WordNet's morphology, preferring a form other than the word
         ('plums' -> 'plum', 'glasses' -> 'glass', 'teeth' -> 'tooth': morphy alone keeps

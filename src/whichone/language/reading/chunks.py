@@ -29,9 +29,10 @@ from whichone.language.reading.chunk_types import (
     _plural,
     _singular,
 )
+from whichone.language.reading.compounds import name_compound
 from whichone.language.reading.heads import HeadTail
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import kind_of
+from whichone.language.reading.senses import kind_of, noun_only
 from whichone.language.reading.sequences import names_a_time
 from whichone.language.reading.wordlists import words as words_of
 
@@ -272,7 +273,7 @@ class Chunker(HeadTail):
         adjective = token is not None and (token.pos == "ADJ" or participle)
         return (
             token is not None and adjective and _nounish(token.text) and token.text not in COLOR_NOUNS
-            and token.text not in _NOT_ATTRIBUTES
+            and token.text not in _NOT_ATTRIBUTES and not (token.pos == "ADJ" and noun_only(token.text))
             and following is not None and (following.pos in ("NOUN", "PROPN", "ADJ") or self.nounish(1))
         )  # fmt: skip
 
@@ -283,7 +284,8 @@ class Chunker(HeadTail):
         while self.i < len(self.t):
             word = self.word()
             nxt = self.word(1)
-            if heads and (word in _NOT_NOUNS or word in _RELATIONS or _adjective(word)):
+            ends_noun = w.is_material_noun(word) and not self.nounish(1)  # "a biscuit tin", "a pint glass"
+            if heads and (word in _NOT_NOUNS or word in _RELATIONS or (_adjective(word) and not ends_noun)):
                 break
             token = self.token()
             if not heads and token is not None and token.tag in ("VBN", "VBD") and nxt in _PARTICLES \
@@ -382,7 +384,12 @@ class Chunker(HeadTail):
             np.count is None and not np.definite and np.plural and not np.arrangement
         )
         heads[-1] = last if keep_plural else _singular(last_token, last)
-        np.head = " ".join(heads)
+        said = self.t[self.i - len(heads) : self.i]
+        naming = name_compound(heads, said if [t.text for t in said[:-1]] == heads[:-1] else None)
+        np.kinds.extend(naming.kinds)
+        if naming.brand is not None:
+            np.attrs.setdefault("brand", naming.brand)
+        np.head = " ".join(naming.head)
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

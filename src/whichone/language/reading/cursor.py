@@ -17,7 +17,7 @@ from whichone.language.reading.chunk_types import (
 )
 from whichone.language.reading.parse import Token
 from whichone.language.reading.phrasal import made_of
-from whichone.language.reading.senses import known_noun
+from whichone.language.reading.senses import known_noun, noun_only
 from whichone.language.reading.wordlists import words
 
 
@@ -58,6 +58,9 @@ class Cursor:
         if token.pos == "VERB" and before is not None and before.pos in ("NUM", "DET") and after is not None \
                 and after.pos in ("NOUN", "PROPN") and known_noun(token.text):  # fmt: skip
             return True  # "sixteen shot glasses": a noun the tagger took for a verb
+        if token.pos == "ADJ" and after is not None and after.pos in ("NOUN", "PROPN") \
+                and noun_only(token.text):  # fmt: skip
+            return True  # "a glue gun": a noun, never an adjective, the tagger took for one
         if token.pos in ("VERB", "AUX") and before is not None and before.text in (",", ";", ":", "+") \
                 and token.text in words("household"):  # fmt: skip
             return True  # "plate, fork on the left": a thing in a list the tagger took for a verb

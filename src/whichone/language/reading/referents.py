@@ -12,6 +12,7 @@ from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
 from whichone.language.reading.entities import TABLE, Entity, is_plural, names_kind, position_index, same_kind
 from whichone.language.reading.predicates import Predicates
+from whichone.language.reading.senses import known_noun
 from whichone.language.reading.wordlists import words
 
 
@@ -157,7 +158,21 @@ class Referents(Predicates):
 
     def find(self, head: str) -> Draft | None:
         counted = [d for d in self.book.drafts if not (d.mass and d.count is None and not d.parts)]
-        return self._find(head, counted) or self._find(head, self.book.drafts)
+        return self._find(head, counted) or self._find(head, self.book.drafts) or self._by_other_name(head)
+
+    def _by_other_name(self, head: str) -> Draft | None:
+        """'a can of Coke ... the Coke', 'a cup of coffee ... coffee', 'a salt shaker ... the salt': a
+        thing said again by its brand, by what it holds, or by the first word of its compound."""
+        for draft in reversed(self.book.drafts):
+            if draft.category is None or draft.dropped:
+                continue
+            names = [draft.attrs.get("brand", ""), draft.attrs.get("contents", ""), *draft.kinds]
+            words = draft.category.split()
+            if len(words) > 1 and known_noun(words[0]):
+                names.append(words[0])
+            if any(name and (names_kind(head, name) or names_kind(name, head)) for name in names):
+                return draft
+        return None
 
     def _find(self, head: str, drafts: list[Draft]) -> Draft | None:
         for draft in reversed(drafts):

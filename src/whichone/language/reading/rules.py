@@ -370,8 +370,8 @@ class _Reading(Referents):
                 for draft in family:
                     draft.count = np.count
                 return self._ref(Entity(family))
-        said_before = np.bare and not np.plural and np.count is None and not self.listing \
-            and not np.arrangement and self.find(np.head or "") is not None  # "Salt and pepper shakers. Salt"
+        said_before = np.bare and np.count is None and not self.listing and not np.arrangement \
+            and self._said_before(np)  # "Salt and pepper shakers. Salt"; "two spoons ... spoons to the right"
         if np.definite or np.each or said_before:
             if table(np.head):
                 return TABLE
@@ -425,6 +425,12 @@ class _Reading(Referents):
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
+
+
+    def _said_before(self, np: NounPhrase) -> bool:
+        """A bare noun naming things already counted is those things: one of one, or several of many."""
+        found = self.find(np.head or "")
+        return found is not None and (not np.plural or (found.count or 0) > 1)
 
 
 def _introduces(chunk: Chunk) -> bool:

@@ -118,6 +118,15 @@ def known_noun(word: str) -> bool:
 
 
 @lru_cache(maxsize=8192)
+def noun_only(word: str) -> bool:
+    """Whether WordNet knows `word` as a thing and never as an adjective ('glue', 'tape'), so that
+    before another noun it is a modifier noun ('a glue gun'), whatever the tagger said."""
+    net = wordnet()
+    senses = net.senses(word) if net is not None else ()
+    return net is not None and bool(senses) and senses[0].lexname in PHYSICAL and not net.known_as(word, "a")
+
+
+@lru_cache(maxsize=8192)
 def noun_lemma(word: str, parsed: str) -> str:
     """The singular of a noun tagged plural: the parser's lemma where WordNet knows it as a
     noun, else WordNet's own base form ('atlas' stays 'atlas', 'knives' is 'knife')."""

@@ -1,0 +1,70 @@
+"""What a compound noun phrase is called: 'watering can' stays one name, 'shampoo bottle' is a bottle.
+
+A person names a thing by the compound when the compound is a word of its own (WordNet
+has it as a lemma, spaced or closed: "tape measure", "paper clip", "jam jar" as
+"jamjar"). A compound English makes up on the spot for a food ("sourdough loaf",
+"shortbread biscuits") names the food by its head, the modifier saying which kind; so
+does a container sized by a measure ("a pint glass"). Any other made-up compound keeps
+its words ("glue gun", "label printer", "egg carton", "juice box"): its head alone would
+name something else, or people name it by the whole.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+from whichone.language.reading.chunk_types import CONTAINERS
+from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import TOY_WORDS, is_container, known_noun, wordnet
+
+
+@dataclass
+class Naming:
+    """The name a compound gives its thing, and what its dropped modifiers say."""
+
+    head: list[str]
+    kinds: list[str] = field(default_factory=list)
+    brand: str | None = None
+
+
+def lexical(words: list[str]) -> bool:
+    """Whether these words are one noun of English: a WordNet lemma, spaced or closed."""
+    if len(words) < 2:
+        return True
+    return known_noun(" ".join(words)) or known_noun("".join(words)) or known_noun("-".join(words))
+
+
+@lru_cache(maxsize=4096)
+def _first_lexnames(noun: str) -> tuple[str, ...]:
+    net = wordnet()
+    return tuple(s.lexname for s in net.senses(noun)[:3]) if net is not None else ()
+
+
+def named_by_head(modifier: str, head: str) -> bool:
+    """Whether a made-up compound is named by its head alone: a food ('a sourdough loaf' is a
+    loaf: its first senses are food, none a made thing), or a container sized by a measure
+    ('a pint glass' is a glass holding a pint)."""
+    heads = _first_lexnames(head)
+    if heads and heads[0] == "noun.food" and "noun.artifact" not in heads:
+        return True
+    measure = _first_lexnames(modifier)[:1] == ("noun.quantity",)
+    return measure and (head in CONTAINERS or is_container(head))
+
+
+def name_compound(words: list[str], tokens: list[Token] | None = None) -> Naming:
+    """The name of a thing said with the nouns `words` (last: the head, already singular)."""
+    if len(words) < 2 or lexical(words) or words[0] in TOY_WORDS:  # a toy car is no car
+        return Naming(list(words))
+    suffix = next((k for k in range(1, len(words) - 1) if lexical(words[k:])), len(words) - 1)
+    head, modifiers = words[suffix:], words[:suffix]
+    if not named_by_head(modifiers[-1], head[-1]):
+        return Naming(list(words))
+    naming = Naming(head)
+    for k, word in enumerate(modifiers):
+        token = tokens[k] if tokens is not None and k < len(tokens) else None
+        if token is not None and token.capital and token.pos == "PROPN" and k == 0:
+            naming.brand = word  # "my Brita water bottle": a water bottle, brand Brita
+        else:
+            naming.kinds.append(word)
+    return naming

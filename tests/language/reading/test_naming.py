@@ -1,0 +1,59 @@
+"""What objects are called and when a phrase names an object said before: rules of English,
+each shown on a sentence of its own."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+from whichone.language.reading import ReadScene, make_reader
+from whichone.language.reading.compounds import name_compound
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+def categories(reading: ReadScene) -> Counter[str]:
+    return Counter(o.category for o in reading.scene.objects)
+
+
+def test_a_group_counted_after_it_was_named_in_the_plural_is_named_in_the_singular() -> None:
+    reading = read("There are lots of pebbles, I counted them, there are three. grey and white and black.")
+    assert categories(reading) == Counter({"pebble": 3})
+
+
+def test_a_made_up_compound_for_a_food_is_named_by_its_head_with_its_kind() -> None:
+    reading = read("Two rye loaves lie next to a glue gun.")
+    assert categories(reading) == Counter({"loaf": 2, "glue gun": 1})
+    loaf = next(o for o in reading.scene.objects if o.category == "loaf")
+    assert loaf.attributes.get("kind") == "rye"
+
+
+def test_a_container_sized_by_a_measure_is_the_container() -> None:
+    reading = read("A litre jug stands next to a biscuit tin.")
+    assert categories(reading) == Counter({"jug": 1, "biscuit tin": 1})
+
+
+def test_a_compound_english_has_as_one_word_keeps_its_name() -> None:
+    assert name_compound(["tape", "measure"]).head == ["tape", "measure"]
+    assert name_compound(["toy", "lorry"]).head == ["toy", "lorry"]
+    assert name_compound(["rye", "loaf"]).head == ["loaf"]
+
+
+def test_a_bare_plural_naming_things_already_counted_is_those_things() -> None:
+    reading = read("Ruler, three chisels, a mallet. Ruler at the back, chisels left of the mallet.")
+    assert categories(reading) == Counter({"ruler": 1, "chisel": 3, "mallet": 1})
+    assert not any("how many" in said for said in reading.unread)
+
+
+def test_a_thing_said_again_by_its_brand_or_contents_is_the_same_thing() -> None:
+    reading = read("A carton of Tropicana and a mug of cocoa. The Tropicana is behind the cocoa.")
+    assert categories(reading) == Counter({"carton": 1, "mug": 1})
+    carton = next(o for o in reading.scene.objects if o.category == "carton")
+    mug = next(o for o in reading.scene.objects if o.category == "mug")
+    assert carton.position[1] > mug.position[1]
+
+
+def test_the_first_word_of_a_compound_names_the_thing_again() -> None:
+    reading = read("a pepper grinder, a teapot. pepper at the back, teapot in front.")
+    assert categories(reading) == Counter({"pepper grinder": 1, "teapot": 1})
