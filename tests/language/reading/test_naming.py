@@ -7,6 +7,7 @@ from collections import Counter
 
 from whichone.language.reading import ReadScene, make_reader
 from whichone.language.reading.compounds import name_compound
+from whichone.language.reading.spelling import suggestion
 
 
 def read(text: str) -> ReadScene:
@@ -57,3 +58,19 @@ def test_a_thing_said_again_by_its_brand_or_contents_is_the_same_thing() -> None
 def test_the_first_word_of_a_compound_names_the_thing_again() -> None:
     reading = read("a pepper grinder, a teapot. pepper at the back, teapot in front.")
     assert categories(reading) == Counter({"pepper grinder": 1, "teapot": 1})
+
+
+def test_a_letter_left_out_of_a_double_is_the_commonest_slip() -> None:
+    assert suggestion("choping") == "chopping"
+    assert suggestion("stiring") == "stirring"
+
+
+def test_a_typo_of_a_word_that_is_no_noun_is_corrected_to_that_word() -> None:
+    assert suggestion("turnd") == "turned"
+
+
+def test_a_short_unknown_word_is_only_corrected_by_a_swap_or_a_letter_added() -> None:
+    assert suggestion("usb") is None
+    assert suggestion("teh") == "the" and suggestion("blu") == "blue"
+    reading = read("two usb sticks lie by the laptop")
+    assert categories(reading) == Counter({"usb stick": 2, "laptop": 1})

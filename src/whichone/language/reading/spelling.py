@@ -39,22 +39,44 @@ def edits(word: str) -> list[set[str]]:
 
 
 def suggestion(word: str) -> str | None:
-    """The word `word` was most likely meant to be, or None."""
+    """The word `word` was most likely meant to be, or None. A word of three letters is
+    corrected only by a swap or a letter added ('teh', 'blu'): one letter less or changed makes
+    another short word of it, and a short word the lists lack is more often a name or an
+    abbreviation ('usb')."""
     groups = edits(word)
+    if len(word) <= 3:
+        groups = groups[:2]
     for candidates in groups:
         for vocabulary in (_household(), words("numbers"), _stop_words() | _reader_words()):
-            found = sorted(candidates & vocabulary, key=lambda x: (x[0] != word[0], abs(len(x) - len(word)), x))
+            found = sorted(candidates & vocabulary, key=lambda x: (x[0] != word[0], abs(len(x) - len(word)),
+                                                                     not _doubled(word, x), x))
             if found:
                 return found[0]
     if len(word) >= 5:
-        for physical in (True, False):  # a thing on a table before a person ('speekers': speakers)
-            for candidates in groups:  # the commonest slip first: 'chisles' is 'chisels', not 'chicle'
-                found = sorted((x for x in candidates if x.isalpha() and known_noun(x)
-                                and (not physical or is_thing(x))),
-                               key=lambda x: (x[0] != word[0], x))  # fmt: skip
-                if found:
-                    return found[0]
+        for candidates in groups:  # the commonest slip first: 'chisles' is 'chisels', not 'chicle'
+            ranked = [(x[0] != word[0], not _doubled(word, x), fit, x) for x in candidates
+                      if x.isalpha() and (fit := _fit(x)) is not None]  # fmt: skip
+            if ranked:
+                return min(ranked)[3]
     return None
+
+
+def _fit(word: str) -> int | None:
+    """How well a candidate fits a table: 0 a thing ('speekers' is speakers, not a person), 1
+    another noun, 2 any other English word ('turnd' is 'turned'); None if WordNet lacks it."""
+    if known_noun(word):
+        return 0 if is_thing(word) else 1
+    net = wordnet()
+    return 2 if net is not None and net.known_word(word) else None
+
+
+def _doubled(word: str, candidate: str) -> bool:
+    """Whether `candidate` is `word` with one of its letters doubled: the commonest letter left
+    out ('choping' is 'chopping' before 'chomping')."""
+    return len(candidate) == len(word) + 1 and any(
+        candidate[:i] + candidate[i + 1 :] == word and candidate[i] == candidate[i - 1]
+        for i in range(1, len(candidate))
+    )
 
 
 def is_closed_compound(word: str) -> bool:
