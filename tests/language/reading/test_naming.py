@@ -74,3 +74,14 @@ def test_a_short_unknown_word_is_only_corrected_by_a_swap_or_a_letter_added() ->
     assert suggestion("teh") == "the" and suggestion("blu") == "blue"
     reading = read("two usb sticks lie by the laptop")
     assert categories(reading) == Counter({"usb stick": 2, "laptop": 1})
+
+
+def test_a_definite_phrase_after_there_is_brings_in_a_thing_not_said_before() -> None:
+    reading = read("On the left there's the toaster. In the middle is the fruit bowl, and behind it "
+                   "the kettle.")
+    assert categories(reading) == Counter({"toaster": 1, "fruit bowl": 1, "kettle": 1})
+
+
+def test_a_definite_phrase_in_a_clause_about_something_else_brings_in_nothing() -> None:
+    reading = read("A kettle stands on the left. My cousin drove here on the motorway.")
+    assert categories(reading) == Counter({"kettle": 1})

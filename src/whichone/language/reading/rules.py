@@ -33,6 +33,7 @@ from whichone.language.reading.entities import (
 )
 from whichone.language.reading.expand import expand
 from whichone.language.reading.listing import give_listed
+from whichone.language.reading.mentions import first_mention, introduces, said_before
 from whichone.language.reading.ordinals import ORDINALS, OrdinalFacts, read_ordinals
 from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.phrasal import merge_states
@@ -187,6 +188,8 @@ class _Reading(Referents):
             self.predicate(self.subject, chunks)
         elif first.kind == "rel" and (first.target is not None or len(chunks) > 1):
             self.fronted_relation(chunks)
+        elif first.kind == "pos" and len(chunks) > 2 and chunks[1].kind == "filler" and chunks[2].kind == "np":
+            self.clause([first, *chunks[2:]])  # "in the middle there's the bowl", "at the back is a jug"
         elif first.kind == "pos" and len(chunks) > 1 and chunks[1].kind == "np":
             subjects, rest = self.subjects(chunks[1:])
             if subjects is None:
@@ -210,7 +213,7 @@ class _Reading(Referents):
     def salvage(self, chunks: list[Chunk]) -> None:
         """A clause no rule reads ('Off to the right stands an open box', 'you find a saw'): what
         it says before its first indefinite noun phrase is unread, the rest is read as a clause."""
-        k = next((i for i, c in enumerate(chunks) if i > 0 and _introduces(c)
+        k = next((i for i, c in enumerate(chunks) if i > 0 and (introduces(c) or first_mention(chunks, i, self))
                   and self.text[chunks[i - 1].start : chunks[i - 1].end].lower() not in ORDINALS), None)
         if k is None:  # "the second red cup is chipped": which cup is not read, so nothing is
             self.unread(chunks)
@@ -370,9 +373,9 @@ class _Reading(Referents):
                 for draft in family:
                     draft.count = np.count
                 return self._ref(Entity(family))
-        said_before = np.bare and np.count is None and not self.listing and not np.arrangement \
-            and self._said_before(np)  # "Salt and pepper shakers. Salt"; "two spoons ... spoons to the right"
-        if np.definite or np.each or said_before:
+        again = np.bare and np.count is None and not self.listing and not np.arrangement \
+            and said_before(np, self)  # "Salt and pepper shakers. Salt"; "two spoons ... spoons to the right"
+        if np.definite or np.each or again:
             if table(np.head):
                 return TABLE
             found = self.find(np.head or "")
@@ -425,19 +428,6 @@ class _Reading(Referents):
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
-
-
-    def _said_before(self, np: NounPhrase) -> bool:
-        """A bare noun naming things already counted is those things: one of one, or several of many."""
-        found = self.find(np.head or "")
-        return found is not None and (not np.plural or (found.count or 0) > 1)
-
-
-def _introduces(chunk: Chunk) -> bool:
-    """An indefinite noun phrase with a head ('an open box', 'three clamps'): it brings in objects."""
-    np = chunk.np
-    return chunk.kind == "np" and np is not None and np.head is not None and not np.definite \
-        and not np.one and np.partitive is None and (np.count is not None or np.bare)
 
 
 def _article(word: str) -> str:
