@@ -85,3 +85,20 @@ def test_a_definite_phrase_after_there_is_brings_in_a_thing_not_said_before() ->
 def test_a_definite_phrase_in_a_clause_about_something_else_brings_in_nothing() -> None:
     reading = read("A kettle stands on the left. My cousin drove here on the motorway.")
     assert categories(reading) == Counter({"kettle": 1})
+
+
+def test_the_subject_of_a_past_action_is_no_thing_on_the_table() -> None:
+    reading = read("A jug stood by the toaster. The neighbour's dog barked all morning, and a kettle is on "
+                   "the left.")
+    assert categories(reading) == Counter({"jug": 1, "toaster": 1, "kettle": 1})
+    assert any("what happened" in said for said in reading.unread)
+
+
+def test_an_adverb_that_looks_like_a_number_is_no_count() -> None:
+    reading = read("Once the oven pinged I set the muffins on the table in a grid, two rows of three.")
+    assert categories(reading) == Counter({"muffin": 6})
+
+
+def test_a_definite_plural_in_piles_of_so_many_is_counted_by_its_arrangement() -> None:
+    reading = read("The saucers are in three piles of two.")
+    assert categories(reading) == Counter({"saucer": 6})

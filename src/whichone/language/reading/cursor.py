@@ -112,8 +112,8 @@ class Cursor:
             return 12, 2
         if first == "half" and [x.text for x in self.t[j + 1 : j + 3]] == ["a", "dozen"]:
             return 6, 3
-        if parse_number(first) is None or first in ("a", "an"):
-            return None
+        if parse_number(first) is None or first in ("a", "an") or self.t[j].pos in ("ADV", "SCONJ"):
+            return None  # "once the kettle boiled", "twice": no count
         end = j + 1
         while end < len(self.t):
             nxt = self.t[end].text

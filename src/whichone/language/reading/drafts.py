@@ -243,8 +243,9 @@ def _settle_count(book: Book, draft: Draft) -> None:
     if draft.count is None:
         if parts and all(p.count for p in parts if not p.rest) and not any(p.rest for p in parts):
             draft.count = known
-        elif draft.mass and draft.rows and draft.columns:
-            draft.count = draft.rows * draft.columns  # "pots set out in four columns of five"
+        elif draft.rows and draft.columns and (draft.mass or draft.category is not None):
+            draft.count = draft.rows * draft.columns  # "pots set out in four columns of five"; "the cupcakes
+            # are in a grid, three rows of four": the arrangement says how many
             if draft.category and not _paired(draft.category):
                 words = draft.category.split()
                 draft.category = " ".join([*words[:-1], w.singular(words[-1])])

@@ -218,6 +218,8 @@ class Predicates:
             if chunk.word == "grid" and chunk.count and not chunk.rows:  # "in three rows"
                 group.arrangement, group.rows = "grid", chunk.count
                 return
+            if group.count is None and chunk.word != "grid" and chunk.count and chunk.columns:
+                group.count = chunk.count * chunk.columns  # "the plates are in two piles of four": eight
             if group.arrangement != "pyramid" or chunk.word == "pyramid":
                 group.arrangement = chunk.word
             group.rows = chunk.rows or group.rows

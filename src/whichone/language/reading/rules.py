@@ -31,6 +31,7 @@ from whichone.language.reading.entities import (
     same_kind,
     table,
 )
+from whichone.language.reading.events import tells_a_story
 from whichone.language.reading.expand import expand
 from whichone.language.reading.listing import give_listed
 from whichone.language.reading.mentions import first_mention, introduces, said_before
@@ -85,6 +86,7 @@ class _Reading(Referents):
         self.each = False  # the clause's subject is 'each cup': what it has, each one has
         self.people: dict[str, int] = {}  # people counted ("for four guests"), though no things
         self.sentence_start = 0
+        self.sentence: list[Token] = []
         self.per_person: tuple[int, int] | None = None  # (people, first draft) after "each person has"
 
     # --- driving -----------------------------------------------------------------------------
@@ -92,6 +94,7 @@ class _Reading(Referents):
         for said in self.sentences:
             sentence = merge_states(said)
             self.sentence_start = sentence[0].start if sentence else 0
+            self.sentence = sentence
             facts = read_ordinals(sentence, self.text)
             lines = read_rows(sentence, facts.used)
             listed = read_sequences(sentence, facts.used | lines.used)
@@ -396,6 +399,9 @@ class _Reading(Referents):
         layout = w.singular(np.head or "") in LAYOUT_NOUNS
         if np.arrangement and np.bare and np.count is None and not np.units and layout:
             return None  # "rows 0.10 m apart", "grid centred on ...": about the layout, not its members
+        if np.head is not None and not np.one and tells_a_story(self.sentence, span):
+            self.book.unread.append(f"{self.book.phrase(span)} (what happened, not a thing on the table)")
+            return None
         if np.head is not None and not np.one and not is_thing(np.head):
             why = kind_of(np.head)
             if why == "person" and (np.count or 0) > 1:

@@ -1,0 +1,25 @@
+"""Noun phrases that say what happened, not what is on the table.
+
+A noun phrase whose head noun is the subject of a verb in the past tense that places
+nothing ("once the dishwasher finished", "the dog dug up the lawn", "his van broke
+down") tells a story: its thing is not on the table. Verbs that say where or how a
+thing is (`_data/placing_verbs.txt`: "a cup stood by the jug", "a bowl held three
+plums") keep their subject a thing.
+"""
+
+from __future__ import annotations
+
+from whichone.language.reading.parse import Token
+from whichone.language.reading.wordlists import words
+
+
+def tells_a_story(sentence: list[Token], span: tuple[int, int]) -> bool:
+    """Whether the noun phrase at character `span` of `sentence` is the subject of a past action."""
+    nouns = [t for t in sentence if span[0] <= t.start and t.end <= span[1] and t.pos in ("NOUN", "PROPN")]
+    if not nouns:
+        return False
+    head = nouns[-1]
+    if head.dep != "nsubj" or not 0 <= head.head < len(sentence):
+        return False
+    verb = sentence[head.head]
+    return verb.pos == "VERB" and verb.tag == "VBD" and (verb.lemma or verb.text) not in words("placing_verbs")
