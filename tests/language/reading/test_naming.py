@@ -102,3 +102,20 @@ def test_an_adverb_that_looks_like_a_number_is_no_count() -> None:
 def test_a_definite_plural_in_piles_of_so_many_is_counted_by_its_arrangement() -> None:
     reading = read("The saucers are in three piles of two.")
     assert categories(reading) == Counter({"saucer": 6})
+
+
+def test_a_brand_said_for_the_thing_is_that_thing_of_the_brand() -> None:
+    reading = read("A Thermos, two Twixes and my MacBook.")
+    assert categories(reading) == Counter({"flask": 1, "chocolate bar": 2, "laptop": 1})
+    laptop = next(o for o in reading.scene.objects if o.category == "laptop")
+    assert laptop.attributes.get("brand") == "macbook"
+
+
+def test_a_brand_of_two_words_is_one_brand() -> None:
+    reading = read("Three Milky Ways lie by a cup.")
+    assert categories(reading) == Counter({"chocolate bar": 3, "cup": 1})
+
+
+def test_a_thing_a_colon_listed_is_the_same_thing_when_named_again() -> None:
+    reading = read("Garden tools: a trowel and a rake. The trowel is on the left, the rake on the right.")
+    assert categories(reading) == Counter({"trowel": 1, "rake": 1})

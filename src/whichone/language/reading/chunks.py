@@ -12,6 +12,7 @@ character span in the description, for messages.
 from __future__ import annotations
 
 from whichone.language.reading import words as w
+from whichone.language.reading.brands import thing_of_brand
 from whichone.language.reading.chunk_types import (
     _NOT_ATTRIBUTES,
     _NOT_NOUNS,
@@ -390,6 +391,11 @@ class Chunker(HeadTail):
         if naming.brand is not None:
             np.attrs.setdefault("brand", naming.brand)
         np.head = " ".join(naming.head)
+        before = np.attrs.get("brand")
+        whole = thing_of_brand(f"{before} {np.head}") if before else None  # "two Kit Kats"
+        if (branded := whole or thing_of_brand(np.head)) is not None:  # "a Sharpie" is a marker, brand Sharpie
+            np.head = branded[0]
+            np.attrs["brand"] = branded[1] if whole or not before else before
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

@@ -160,6 +160,21 @@ class Referents(Predicates):
         counted = [d for d in self.book.drafts if not (d.mass and d.count is None and not d.parts)]
         return self._find(head, counted) or self._find(head, self.book.drafts) or self._by_other_name(head)
 
+    def listed_part(self, head: str) -> Entity | None:
+        """'Tools: a hammer and a saw. The hammer ...': one of the things a colon listed as parts of
+        a group, named again by its category, brand or contents."""
+        if self._find(head, self.book.drafts) is not None:
+            return None
+        for draft in reversed(self.book.drafts):
+            if draft.dropped:
+                continue
+            for index in reversed(range(len(draft.parts))):
+                part = draft.parts[index]
+                names = [part.category or "", part.attrs.get("brand", ""), part.attrs.get("contents", "")]
+                if part.category and any(name and names_kind(head, name) for name in names):
+                    return Entity([draft], index)
+        return None
+
     def _by_other_name(self, head: str) -> Draft | None:
         """'a can of Coke ... the Coke', 'a cup of coffee ... coffee', 'a salt shaker ... the salt': a
         thing said again by its brand, by what it holds, or by the first word of its compound."""

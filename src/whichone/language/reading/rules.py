@@ -381,6 +381,8 @@ class _Reading(Referents):
         if np.definite or np.each or again:
             if table(np.head):
                 return TABLE
+            if (listed := self.listed_part(np.head or "")) is not None:
+                return self._ref(listed)
             found = self.find(np.head or "")
             if found is not None:
                 if np.attrs and not np.plural and not np.each and (found.count or 0) > 1:

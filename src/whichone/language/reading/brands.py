@@ -1,0 +1,32 @@
+"""Brands that name the thing: 'a Sharpie' is a marker of brand Sharpie, 'two Kit Kats' two
+chocolate bars. Only brands people say instead of the thing's name are listed
+(`_data/brands.txt`); any other brand in a noun's slot is a thing of that name."""
+
+from __future__ import annotations
+
+from functools import cache
+
+from whichone.language.reading import words as w
+from whichone.language.reading.wordlists import lines
+
+
+@cache
+def _brands() -> dict[str, str]:
+    out: dict[str, str] = {}
+    for line in lines("brands"):
+        brand, _, thing = line.partition("=")
+        out[" ".join(brand.split())] = " ".join(thing.split())
+    return out
+
+
+def thing_of_brand(said: str) -> tuple[str, str] | None:
+    """(category, brand) for a noun phrase head that is a brand of that thing, or None."""
+    said = " ".join(said.lower().split())
+    words = said.split()
+    if not words:
+        return None
+    singular = " ".join([*words[:-1], w.singular(words[-1])])
+    for form in (said, singular, said + "s"):
+        if form in _brands():
+            return _brands()[form], form
+    return None
