@@ -119,3 +119,8 @@ def test_a_brand_of_two_words_is_one_brand() -> None:
 def test_a_thing_a_colon_listed_is_the_same_thing_when_named_again() -> None:
     reading = read("Garden tools: a trowel and a rake. The trowel is on the left, the rake on the right.")
     assert categories(reading) == Counter({"trowel": 1, "rake": 1})
+
+
+def test_a_case_is_a_thing_unless_it_is_a_thing_s_own() -> None:
+    reading = read("My tablet lies in its grey case. A watch is inside the case, and the case is red.")
+    assert categories(reading) == Counter({"tablet": 1, "watch": 1, "case": 1})

@@ -339,7 +339,7 @@ class _Reading(Referents):
             whole_group = whole.single
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
-        cover = (np.head or "") in COVERS
+        cover = (np.head or "") in COVERS | _SLEEVES
         after = [x.strip(",.;:!?") for x in self.text[span[1] :].split()[:1]]
         if np.possessive and np.count is None and cover and not self.find(np.head or "") and after != ["on"]:
             return None  # "a box with its lid open": its lid is part of it ("its lid on" is a lid)
@@ -436,6 +436,10 @@ class _Reading(Referents):
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
+
+
+_SLEEVES = frozenset({"case", "sleeve", "holster", "sheath", "pouch"})
+"""What a thing is kept in as its own: 'my phone in its case' is the phone (its case says how it is)."""
 
 
 def _article(word: str) -> str:
