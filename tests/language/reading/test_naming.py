@@ -124,3 +124,19 @@ def test_a_thing_a_colon_listed_is_the_same_thing_when_named_again() -> None:
 def test_a_case_is_a_thing_unless_it_is_a_thing_s_own() -> None:
     reading = read("My tablet lies in its grey case. A watch is inside the case, and the case is red.")
     assert categories(reading) == Counter({"tablet": 1, "watch": 1, "case": 1})
+
+
+def test_a_consonant_left_undoubled_before_ing_is_a_typo() -> None:
+    reading = read("A shoping bag and a wraped parcel.")
+    assert categories(reading) == Counter({"shopping bag": 1, "parcel": 1})
+    assert "'shoping' read as 'shopping'" in reading.corrections
+
+
+def test_a_verb_with_its_e_dropped_before_ing_is_no_typo() -> None:
+    reading = read("A baking tray is hoping for cookies.")
+    assert not any("hoping" in note for note in reading.corrections)
+
+
+def test_a_number_is_never_a_thing() -> None:
+    reading = read("Six mugs stand in two rows of three. In the back row the first two are blue.")
+    assert categories(reading) == Counter({"mug": 6})

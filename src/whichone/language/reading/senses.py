@@ -62,6 +62,8 @@ def kind_of(noun: str) -> str:
         return listed
     if last in ATTRIBUTE_NOUNS:
         return "abstract"  # "colours left to right: ...", "of different sizes": what things are like
+    if noun in words("numbers"):
+        return "measure"  # "the first three have basil": a number is how many, never a thing
     if last in words("household") or singular(last) in words("household"):
         return "thing"  # an everyday thing, whatever WordNet's first sense ("wrench": a twist)
     if net is None:

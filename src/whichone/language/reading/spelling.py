@@ -79,6 +79,27 @@ def _doubled(word: str, candidate: str) -> bool:
     )
 
 
+_VOWELS = frozenset("aeiou")
+
+
+def undoubled(word: str) -> str | None:
+    """'choping' -> 'chopping': a verb of one short vowel before one consonant doubles it before
+    '-ing' and '-ed'; WordNet's morphology reads the undoubled form as the verb too. None when
+    the word is right as written ('hoping' is hope + ing)."""
+    net = wordnet()
+    if net is None:
+        return None
+    for suffix in ("ing", "ed"):
+        stem = word[: -len(suffix)]
+        if not word.endswith(suffix) or len(stem) < 3 or stem[-1] in _VOWELS | {"w", "x", "y"} \
+                or stem[-2] not in _VOWELS or stem[-3] in _VOWELS:  # fmt: skip
+            continue
+        doubled = stem + stem[-1] + suffix
+        if not net.known_as(stem + "e", "v") and net.known_as(stem, "v") and net.known_as(doubled, "v"):
+            return doubled
+    return None
+
+
 def is_closed_compound(word: str) -> bool:
     """'teabag', 'placemats': two known nouns written as one word, a word and no typo."""
     return any(
@@ -96,10 +117,10 @@ def correct(text: str, sentences: Iterable[list[Token]]) -> tuple[str, tuple[str
         for index, token in enumerate(sentence):
             word = token.text
             if len(word) < 3 or not word.isalpha() or (token.capital and (index > 0 or token.dep == "poss")) \
-                    or is_english_word(word) \
+                    or (is_english_word(word) and undoubled(word) is None) \
                     or is_closed_compound(word):  # fmt: skip
                 continue
-            better = suggestion(word)
+            better = undoubled(word) or suggestion(word)
             if better is None:
                 continue
             written = text[token.start : token.end]
