@@ -140,3 +140,15 @@ def test_a_verb_with_its_e_dropped_before_ing_is_no_typo() -> None:
 def test_a_number_is_never_a_thing() -> None:
     reading = read("Six mugs stand in two rows of three. In the back row the first two are blue.")
     assert categories(reading) == Counter({"mug": 6})
+
+
+def test_a_number_word_after_a_bare_noun_is_its_count() -> None:
+    reading = read("On the shelf I have: candle three, one is red and two are white, and a kettle.")
+    assert categories(reading) == Counter({"candle": 3, "kettle": 1})
+
+
+def test_a_noun_the_tagger_took_for_a_comparative_is_a_noun() -> None:
+    reading = read("A Zippo lighter is on the left and an ashtray on the right.")
+    assert categories(reading) == Counter({"lighter": 1, "ashtray": 1})
+    reading = read("The cup is lighter than the jug.")
+    assert categories(reading) == Counter({"cup": 1, "jug": 1})

@@ -288,6 +288,11 @@ class Chunker(HeadTail):
             ends_noun = w.is_material_noun(word) and not self.nounish(1)  # "a biscuit tin", "a pint glass"
             if heads and (word in _NOT_NOUNS or word in _RELATIONS or (_adjective(word) and not ends_noun)):
                 break
+            if heads and word.isalpha() and (n := self.number()) is not None:
+                if np.count is None and not np.definite:  # "toothbrush two": the count after the noun
+                    np.count, np.bare = n[0], False
+                    self.i += n[1]
+                break
             token = self.token()
             if not heads and token is not None and token.tag in ("VBN", "VBD") and nxt in _PARTICLES \
                     and self.nounish(2):  # fmt: skip

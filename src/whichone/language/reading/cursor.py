@@ -17,7 +17,7 @@ from whichone.language.reading.chunk_types import (
 )
 from whichone.language.reading.parse import Token
 from whichone.language.reading.phrasal import made_of
-from whichone.language.reading.senses import known_noun, noun_only
+from whichone.language.reading.senses import is_thing, known_noun, noun_only
 from whichone.language.reading.wordlists import words
 
 
@@ -58,6 +58,11 @@ class Cursor:
         if token.pos == "VERB" and before is not None and before.pos in ("NUM", "DET") and after is not None \
                 and after.pos in ("NOUN", "PROPN") and known_noun(token.text):  # fmt: skip
             return True  # "sixteen shot glasses": a noun the tagger took for a verb
+        if token.pos == "ADJ" and before is not None and (before.pos == "DET" or before.capital) \
+                and (after is None or after.pos not in ("NOUN", "PROPN", "ADJ", "NUM", "PRON")) \
+                and (after is None or after.text not in ("one", "ones")) and known_noun(token.text) \
+                and is_thing(token.text):  # fmt: skip
+            return True  # "a lighter on the right", "a Bic lighter": a noun the tagger took for a comparative
         if token.pos == "ADJ" and after is not None and after.pos in ("NOUN", "PROPN") \
                 and noun_only(token.text):  # fmt: skip
             return True  # "a glue gun": a noun, never an adjective, the tagger took for one
