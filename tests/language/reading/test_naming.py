@@ -152,3 +152,8 @@ def test_a_noun_the_tagger_took_for_a_comparative_is_a_noun() -> None:
     assert categories(reading) == Counter({"lighter": 1, "ashtray": 1})
     reading = read("The cup is lighter than the jug.")
     assert categories(reading) == Counter({"cup": 1, "jug": 1})
+
+
+def test_the_subject_of_a_verb_with_a_past_auxiliary_tells_a_story() -> None:
+    reading = read("A teapot is on the left, and my phone didn't ring all day.")
+    assert categories(reading) == Counter({"teapot": 1})

@@ -22,4 +22,11 @@ def tells_a_story(sentence: list[Token], span: tuple[int, int]) -> bool:
     if head.dep != "nsubj" or not 0 <= head.head < len(sentence):
         return False
     verb = sentence[head.head]
-    return verb.pos == "VERB" and verb.tag == "VBD" and (verb.lemma or verb.text) not in words("placing_verbs")
+    if verb.pos != "VERB" or (verb.lemma or verb.text) in words("placing_verbs"):
+        return False
+    return verb.tag == "VBD" or any(
+        t.head == head.head and t.dep == "aux" and t.text in _PAST_AUXILIARIES for t in sentence
+    )  # "his alarm didn't go off", "the kettle had boiled"
+
+
+_PAST_AUXILIARIES = frozenset({"did", "had", "'d"})
