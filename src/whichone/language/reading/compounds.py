@@ -14,9 +14,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import lru_cache
 
+from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import CONTAINERS
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import TOY_WORDS, is_container, known_noun, wordnet
+from whichone.language.reading.senses import TOY_WORDS, is_container, known_noun, noun_lemma, wordnet
 
 
 @dataclass
@@ -68,3 +69,14 @@ def name_compound(words: list[str], tokens: list[Token] | None = None) -> Naming
         else:
             naming.kinds.append(word)
     return naming
+
+
+def counted_name(category: str, count: int) -> str:
+    """A category is a singular noun: a group read as a plural before its count was known
+    ("lots of crayons ... seven") is named in the singular once counted, as any other; one
+    object named in the plural ("some grapes") and a paired noun ("pliers") stay as said."""
+    words = category.split()
+    last = words[-1]
+    if last in w.PAIRED_NOUNS or count == 1 or not w.is_plural(last):
+        return category
+    return " ".join([*words[:-1], noun_lemma(last, w.singular(last))])

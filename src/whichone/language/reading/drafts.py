@@ -17,8 +17,8 @@ from typing import get_args
 from whichone.errors import ContradictionError, DescriptionError
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import NounPhrase
+from whichone.language.reading.compounds import counted_name
 from whichone.language.reading.groups import MAX_COUNT, GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
-from whichone.language.reading.senses import noun_lemma
 
 LAYOUT_NOUNS = frozenset({"row", "line", "column", "stack", "tower", "pile", "heap", "pyramid", "grid", "layer",
                           "base", "rectangle"})  # fmt: skip
@@ -282,17 +282,6 @@ def _settle_count(book: Book, draft: Draft) -> None:
         draft.parts = [p for p in parts if p.count is not None]
 
 
-def _counted_name(category: str, count: int) -> str:
-    """A category is a singular noun: a group read as a plural before its count was known
-    ("lots of crayons ... seven") is named in the singular once counted, as any other."""
-    if _paired(category) or count == 1:
-        return category  # "some grapes" is one object
-    words = category.split()
-    last = words[-1]
-    one = noun_lemma(last, w.singular(last)) if w.is_plural(last) else last
-    return " ".join([*words[:-1], one])
-
-
 def _paired(category: str) -> bool:
     """'safety goggles', 'headphones': one object, plural in form."""
     return category.rsplit(" ", 1)[-1] in w.PAIRED_NOUNS
@@ -340,7 +329,7 @@ def _group(book: Book, draft: Draft, kept: list[Draft]) -> ObjectGroup:
     if count > MAX_COUNT:
         raise DescriptionError(f"{_phrase(book, draft)!r}: {count} objects in one group is more than the "
                                f"reader takes (at most {MAX_COUNT})")  # fmt: skip
-    category = _counted_name(draft.category or "object", count)
+    category = counted_name(draft.category or "object", count)
     arrangement = draft.arrangement
     parts = _ordered(draft)
     if arrangement is None:
