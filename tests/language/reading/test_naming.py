@@ -157,3 +157,8 @@ def test_a_noun_the_tagger_took_for_a_comparative_is_a_noun() -> None:
 def test_the_subject_of_a_verb_with_a_past_auxiliary_tells_a_story() -> None:
     reading = read("A teapot is on the left, and my phone didn't ring all day.")
     assert categories(reading) == Counter({"teapot": 1})
+
+
+def test_a_cover_said_where_it_is_is_an_object() -> None:
+    reading = read("A biscuit jar with its lid resting on top, and a teapot.")
+    assert categories(reading) == Counter({"biscuit jar": 1, "lid": 1, "teapot": 1})

@@ -341,7 +341,8 @@ class _Reading(Referents):
             return self._ref(Entity([whole_group], index))
         cover = (np.head or "") in COVERS | _SLEEVES
         after = [x.strip(",.;:!?") for x in self.text[span[1] :].split()[:1]]
-        if np.possessive and np.count is None and cover and not self.find(np.head or "") and after != ["on"]:
+        if np.possessive and np.count is None and cover and not self.find(np.head or "") \
+                and not set(after) & _PLACED_APART:
             return None  # "a box with its lid open": its lid is part of it ("its lid on" is a lid)
         if np.one and np.definite:
             return self.the_one(np, span)  # "the blue one is open"; "the right one": None
@@ -438,6 +439,9 @@ class _Reading(Referents):
         return self._ref(Entity(self.book.new_groups(np, span)))
 
 
+_PLACED_APART = frozenset({"on", "sitting", "lying", "resting", "standing", "leaning", "propped", "placed",
+                           "beside", "next", "off", "upside"})  # fmt: skip
+"""'Its lid sitting on top', 'its lid lying off to the side': said where it is, a cover is an object."""
 _SLEEVES = frozenset({"case", "sleeve", "holster", "sheath", "pouch"})
 """What a thing is kept in as its own: 'my phone in its case' is the phone (its case says how it is)."""
 
