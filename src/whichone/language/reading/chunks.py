@@ -12,6 +12,7 @@ character span in the description, for messages.
 from __future__ import annotations
 
 from whichone.language.reading import words as w
+from whichone.language.reading.brands import thing_of_brand
 from whichone.language.reading.chunk_types import (
     _NOT_ATTRIBUTES,
     _NOT_NOUNS,
@@ -29,9 +30,10 @@ from whichone.language.reading.chunk_types import (
     _plural,
     _singular,
 )
+from whichone.language.reading.compounds import name_compound
 from whichone.language.reading.heads import HeadTail
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import kind_of
+from whichone.language.reading.senses import kind_of, noun_only
 from whichone.language.reading.sequences import names_a_time
 from whichone.language.reading.wordlists import words as words_of
 
@@ -272,7 +274,7 @@ class Chunker(HeadTail):
         adjective = token is not None and (token.pos == "ADJ" or participle)
         return (
             token is not None and adjective and _nounish(token.text) and token.text not in COLOR_NOUNS
-            and token.text not in _NOT_ATTRIBUTES
+            and token.text not in _NOT_ATTRIBUTES and not (token.pos == "ADJ" and noun_only(token.text))
             and following is not None and (following.pos in ("NOUN", "PROPN", "ADJ") or self.nounish(1))
         )  # fmt: skip
 
@@ -283,7 +285,13 @@ class Chunker(HeadTail):
         while self.i < len(self.t):
             word = self.word()
             nxt = self.word(1)
-            if heads and (word in _NOT_NOUNS or word in _RELATIONS or _adjective(word)):
+            ends_noun = w.is_material_noun(word) and not self.nounish(1)  # "a biscuit tin", "a pint glass"
+            if heads and (word in _NOT_NOUNS or word in _RELATIONS or (_adjective(word) and not ends_noun)):
+                break
+            if heads and word.isalpha() and (n := self.number()) is not None:
+                if np.count is None and not np.definite:  # "toothbrush two": the count after the noun
+                    np.count, np.bare = n[0], False
+                    self.i += n[1]
                 break
             token = self.token()
             if not heads and token is not None and token.tag in ("VBN", "VBD") and nxt in _PARTICLES \
@@ -382,7 +390,17 @@ class Chunker(HeadTail):
             np.count is None and not np.definite and np.plural and not np.arrangement
         )
         heads[-1] = last if keep_plural else _singular(last_token, last)
-        np.head = " ".join(heads)
+        said = self.t[self.i - len(heads) : self.i]
+        naming = name_compound(heads, said if [t.text for t in said[:-1]] == heads[:-1] else None)
+        np.kinds.extend(naming.kinds)
+        if naming.brand is not None:
+            np.attrs.setdefault("brand", naming.brand)
+        np.head = " ".join(naming.head)
+        before = np.attrs.get("brand")
+        whole = thing_of_brand(f"{before} {np.head}") if before else None  # "two Kit Kats"
+        if (branded := whole or thing_of_brand(np.head)) is not None:  # "a Sharpie" is a marker, brand Sharpie
+            np.head = branded[0]
+            np.attrs["brand"] = branded[1] if whole or not before else before
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

@@ -18,6 +18,7 @@ from typing import get_args
 from whichone.errors import ContradictionError, DescriptionError
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import NounPhrase
+from whichone.language.reading.compounds import counted_name
 from whichone.language.reading.groups import MAX_COUNT, GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
 
 LAYOUT_NOUNS = frozenset({"row", "line", "column", "stack", "tower", "pile", "heap", "pyramid", "grid", "layer",
@@ -256,8 +257,9 @@ def _settle_count(book: Book, draft: Draft) -> None:
     if draft.count is None:
         if parts and all(p.count for p in parts if not p.rest) and not any(p.rest for p in parts):
             draft.count = known
-        elif draft.mass and draft.rows and draft.columns:
-            draft.count = draft.rows * draft.columns  # "pots set out in four columns of five"
+        elif draft.rows and draft.columns and (draft.mass or draft.category is not None):
+            draft.count = draft.rows * draft.columns  # "pots set out in four columns of five"; "the cupcakes
+            # are in a grid, three rows of four": the arrangement says how many
             if draft.category and not _paired(draft.category):
                 words = draft.category.split()
                 draft.category = " ".join([*words[:-1], w.singular(words[-1])])
@@ -380,7 +382,7 @@ def _group(book: Book, draft: Draft, kept: list[Draft]) -> ObjectGroup:
     if count > MAX_COUNT:
         raise DescriptionError(f"{_phrase(book, draft)!r}: {count} objects in one group is more than the "
                                f"reader takes (at most {MAX_COUNT})")  # fmt: skip
-    category = draft.category or "object"
+    category = counted_name(draft.category or "object", count)
     arrangement = draft.arrangement
     parts = _ordered(draft)
     if arrangement is None:

@@ -31,8 +31,10 @@ from whichone.language.reading.entities import (
     same_kind,
     table,
 )
+from whichone.language.reading.events import tells_a_story
 from whichone.language.reading.expand import expand
 from whichone.language.reading.listing import give_listed
+from whichone.language.reading.mentions import first_mention, introduces, said_before
 from whichone.language.reading.ordinals import ORDINALS, OrdinalFacts, read_ordinals
 from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.phrasal import merge_states
@@ -94,6 +96,7 @@ class _Reading(Referents):
         self.each = False  # the clause's subject is 'each cup': what it has, each one has
         self.people: dict[str, int] = {}  # people counted ("for four guests"), though no things
         self.sentence_start = 0
+        self.sentence: list[Token] = []
         self.per_person: tuple[int, int] | None = None  # (people, first draft) after "each person has"
 
     # --- driving -----------------------------------------------------------------------------
@@ -101,6 +104,7 @@ class _Reading(Referents):
         for said in self.sentences:
             sentence = merge_states(said)
             self.sentence_start = sentence[0].start if sentence else 0
+            self.sentence = sentence
             facts = read_ordinals(sentence, self.text)
             lines = read_rows(sentence, facts.used)
             listed = read_sequences(sentence, facts.used | lines.used)
@@ -197,6 +201,8 @@ class _Reading(Referents):
             self.predicate(self.subject, chunks)
         elif first.kind == "rel" and (first.target is not None or len(chunks) > 1):
             self.fronted_relation(chunks)
+        elif first.kind == "pos" and len(chunks) > 2 and chunks[1].kind == "filler" and chunks[2].kind == "np":
+            self.clause([first, *chunks[2:]])  # "in the middle there's the bowl", "at the back is a jug"
         elif first.kind == "pos" and len(chunks) > 1 and chunks[1].kind == "np":
             subjects, rest = self.subjects(chunks[1:])
             if subjects is None:
@@ -220,7 +226,7 @@ class _Reading(Referents):
     def salvage(self, chunks: list[Chunk]) -> None:
         """A clause no rule reads ('Off to the right stands an open box', 'you find a saw'): what
         it says before its first indefinite noun phrase is unread, the rest is read as a clause."""
-        k = next((i for i, c in enumerate(chunks) if i > 0 and _introduces(c)
+        k = next((i for i, c in enumerate(chunks) if i > 0 and (introduces(c) or first_mention(chunks, i, self))
                   and self.text[chunks[i - 1].start : chunks[i - 1].end].lower() not in ORDINALS), None)
         if k is None:  # "the second red cup is chipped": which cup is not read, so nothing is
             self.unread(chunks)
@@ -343,9 +349,10 @@ class _Reading(Referents):
             whole_group = whole.single
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
-        cover = (np.head or "") in COVERS
+        cover = (np.head or "") in COVERS | _SLEEVES
         after = [x.strip(",.;:!?") for x in self.text[span[1] :].split()[:1]]
-        if np.possessive and np.count is None and cover and not self.find(np.head or "") and after != ["on"]:
+        if np.possessive and np.count is None and cover and not self.find(np.head or "") \
+                and not set(after) & _PLACED_APART:
             return None  # "a box with its lid open": its lid is part of it ("its lid on" is a lid)
         if np.one and np.definite:
             return self.the_one(np, span)  # "the blue one is open"; "the right one": None
@@ -380,11 +387,13 @@ class _Reading(Referents):
                 for draft in family:
                     draft.count = np.count
                 return self._ref(Entity(family))
-        said_before = np.bare and not np.plural and np.count is None and not self.listing \
-            and not np.arrangement and self.find(np.head or "") is not None  # "Salt and pepper shakers. Salt"
-        if np.definite or np.each or said_before:
+        again = np.bare and np.count is None and not self.listing and not np.arrangement \
+            and said_before(np, self)  # "Salt and pepper shakers. Salt"; "two spoons ... spoons to the right"
+        if np.definite or np.each or again:
             if table(np.head):
                 return TABLE
+            if (listed := self.listed_part(np.head or "")) is not None:
+                return self._ref(listed)
             found = self.find(np.head or "")
             if found is not None:
                 if np.attrs and not np.plural and not np.each and (found.count or 0) > 1:
@@ -403,6 +412,9 @@ class _Reading(Referents):
         layout = w.singular(np.head or "") in LAYOUT_NOUNS
         if np.arrangement and np.bare and np.count is None and not np.units and layout:
             return None  # "rows 0.10 m apart", "grid centred on ...": about the layout, not its members
+        if np.head is not None and not np.one and tells_a_story(self.sentence, span):
+            self.book.unread.append(f"{self.book.phrase(span)} (what happened, not a thing on the table)")
+            return None
         if np.head is not None and not np.one and not is_thing(np.head):
             why = kind_of(np.head)
             if why == "person" and (np.count or 0) > 1:
@@ -437,11 +449,11 @@ class _Reading(Referents):
         return self._ref(Entity(self.book.new_groups(np, span)))
 
 
-def _introduces(chunk: Chunk) -> bool:
-    """An indefinite noun phrase with a head ('an open box', 'three clamps'): it brings in objects."""
-    np = chunk.np
-    return chunk.kind == "np" and np is not None and np.head is not None and not np.definite \
-        and not np.one and np.partitive is None and (np.count is not None or np.bare)
+_PLACED_APART = frozenset({"on", "sitting", "lying", "resting", "standing", "leaning", "propped", "placed",
+                           "beside", "next", "off", "upside"})  # fmt: skip
+"""'Its lid sitting on top', 'its lid lying off to the side': said where it is, a cover is an object."""
+_SLEEVES = frozenset({"case", "sleeve", "holster", "sheath", "pouch"})
+"""What a thing is kept in as its own: 'my phone in its case' is the phone (its case says how it is)."""
 
 
 def _article(word: str) -> str:

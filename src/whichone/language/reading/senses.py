@@ -62,6 +62,8 @@ def kind_of(noun: str) -> str:
         return listed
     if last in ATTRIBUTE_NOUNS:
         return "abstract"  # "colours left to right: ...", "of different sizes": what things are like
+    if noun in words("numbers"):
+        return "measure"  # "the first three have basil": a number is how many, never a thing
     if last in words("household") or singular(last) in words("household"):
         return "thing"  # an everyday thing, whatever WordNet's first sense ("wrench": a twist)
     if net is None:
@@ -115,6 +117,15 @@ def known_noun(word: str) -> bool:
     """Whether WordNet knows `word` (any form) as a noun; False without WordNet."""
     net = wordnet()
     return net is not None and bool(net.senses(word))
+
+
+@lru_cache(maxsize=8192)
+def noun_only(word: str) -> bool:
+    """Whether WordNet knows `word` as a thing and never as an adjective ('glue', 'tape'), so that
+    before another noun it is a modifier noun ('a glue gun'), whatever the tagger said."""
+    net = wordnet()
+    senses = net.senses(word) if net is not None else ()
+    return net is not None and bool(senses) and senses[0].lexname in PHYSICAL and not net.known_as(word, "a")
 
 
 @lru_cache(maxsize=8192)

@@ -1,0 +1,164 @@
+"""What objects are called and when a phrase names an object said before: rules of English,
+each shown on a sentence of its own."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+from whichone.language.reading import ReadScene, make_reader
+from whichone.language.reading.compounds import name_compound
+from whichone.language.reading.spelling import suggestion
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+def categories(reading: ReadScene) -> Counter[str]:
+    return Counter(o.category for o in reading.scene.objects)
+
+
+def test_a_group_counted_after_it_was_named_in_the_plural_is_named_in_the_singular() -> None:
+    reading = read("There are lots of pebbles, I counted them, there are three. grey and white and black.")
+    assert categories(reading) == Counter({"pebble": 3})
+
+
+def test_a_made_up_compound_for_a_food_is_named_by_its_head_with_its_kind() -> None:
+    reading = read("Two rye loaves lie next to a glue gun.")
+    assert categories(reading) == Counter({"loaf": 2, "glue gun": 1})
+    loaf = next(o for o in reading.scene.objects if o.category == "loaf")
+    assert loaf.attributes.get("kind") == "rye"
+
+
+def test_a_container_sized_by_a_measure_is_the_container() -> None:
+    reading = read("A litre jug stands next to a biscuit tin.")
+    assert categories(reading) == Counter({"jug": 1, "biscuit tin": 1})
+
+
+def test_a_compound_english_has_as_one_word_keeps_its_name() -> None:
+    assert name_compound(["tape", "measure"]).head == ["tape", "measure"]
+    assert name_compound(["toy", "lorry"]).head == ["toy", "lorry"]
+    assert name_compound(["rye", "loaf"]).head == ["loaf"]
+
+
+def test_a_bare_plural_naming_things_already_counted_is_those_things() -> None:
+    reading = read("Ruler, three chisels, a mallet. Ruler at the back, chisels left of the mallet.")
+    assert categories(reading) == Counter({"ruler": 1, "chisel": 3, "mallet": 1})
+    assert not any("how many" in said for said in reading.unread)
+
+
+def test_a_thing_said_again_by_its_brand_or_contents_is_the_same_thing() -> None:
+    reading = read("A carton of Tropicana and a mug of cocoa. The Tropicana is behind the cocoa.")
+    assert categories(reading) == Counter({"carton": 1, "mug": 1})
+    carton = next(o for o in reading.scene.objects if o.category == "carton")
+    mug = next(o for o in reading.scene.objects if o.category == "mug")
+    assert carton.position[1] > mug.position[1]
+
+
+def test_the_first_word_of_a_compound_names_the_thing_again() -> None:
+    reading = read("a pepper grinder, a teapot. pepper at the back, teapot in front.")
+    assert categories(reading) == Counter({"pepper grinder": 1, "teapot": 1})
+
+
+def test_a_letter_left_out_of_a_double_is_the_commonest_slip() -> None:
+    assert suggestion("choping") == "chopping"
+    assert suggestion("stiring") == "stirring"
+
+
+def test_a_typo_of_a_word_that_is_no_noun_is_corrected_to_that_word() -> None:
+    assert suggestion("turnd") == "turned"
+
+
+def test_a_short_unknown_word_is_only_corrected_by_a_swap_or_a_letter_added() -> None:
+    assert suggestion("usb") is None
+    assert suggestion("teh") == "the" and suggestion("blu") == "blue"
+    reading = read("two usb sticks lie by the laptop")
+    assert categories(reading) == Counter({"usb stick": 2, "laptop": 1})
+
+
+def test_a_definite_phrase_after_there_is_brings_in_a_thing_not_said_before() -> None:
+    reading = read("On the left there's the toaster. In the middle is the fruit bowl, and behind it "
+                   "the kettle.")
+    assert categories(reading) == Counter({"toaster": 1, "fruit bowl": 1, "kettle": 1})
+
+
+def test_a_definite_phrase_in_a_clause_about_something_else_brings_in_nothing() -> None:
+    reading = read("A kettle stands on the left. My cousin drove here on the motorway.")
+    assert categories(reading) == Counter({"kettle": 1})
+
+
+def test_the_subject_of_a_past_action_is_no_thing_on_the_table() -> None:
+    reading = read("A jug stood by the toaster. The neighbour's dog barked all morning, and a kettle is on "
+                   "the left.")
+    assert categories(reading) == Counter({"jug": 1, "toaster": 1, "kettle": 1})
+    assert any("what happened" in said for said in reading.unread)
+
+
+def test_an_adverb_that_looks_like_a_number_is_no_count() -> None:
+    reading = read("Once the oven pinged I set the muffins on the table in a grid, two rows of three.")
+    assert categories(reading) == Counter({"muffin": 6})
+
+
+def test_a_definite_plural_in_piles_of_so_many_is_counted_by_its_arrangement() -> None:
+    reading = read("The saucers are in three piles of two.")
+    assert categories(reading) == Counter({"saucer": 6})
+
+
+def test_a_brand_said_for_the_thing_is_that_thing_of_the_brand() -> None:
+    reading = read("A Thermos, two Twixes and my MacBook.")
+    assert categories(reading) == Counter({"flask": 1, "chocolate bar": 2, "laptop": 1})
+    laptop = next(o for o in reading.scene.objects if o.category == "laptop")
+    assert laptop.attributes.get("brand") == "macbook"
+
+
+def test_a_brand_of_two_words_is_one_brand() -> None:
+    reading = read("Three Milky Ways lie by a cup.")
+    assert categories(reading) == Counter({"chocolate bar": 3, "cup": 1})
+
+
+def test_a_thing_a_colon_listed_is_the_same_thing_when_named_again() -> None:
+    reading = read("Garden tools: a trowel and a rake. The trowel is on the left, the rake on the right.")
+    assert categories(reading) == Counter({"trowel": 1, "rake": 1})
+
+
+def test_a_case_is_a_thing_unless_it_is_a_thing_s_own() -> None:
+    reading = read("My tablet lies in its grey case. A watch is inside the case, and the case is red.")
+    assert categories(reading) == Counter({"tablet": 1, "watch": 1, "case": 1})
+
+
+def test_a_consonant_left_undoubled_before_ing_is_a_typo() -> None:
+    reading = read("A shoping bag and a wraped parcel.")
+    assert categories(reading) == Counter({"shopping bag": 1, "parcel": 1})
+    assert "'shoping' read as 'shopping'" in reading.corrections
+
+
+def test_a_verb_with_its_e_dropped_before_ing_is_no_typo() -> None:
+    reading = read("A baking tray is hoping for cookies.")
+    assert not any("hoping" in note for note in reading.corrections)
+
+
+def test_a_number_is_never_a_thing() -> None:
+    reading = read("Six mugs stand in two rows of three. In the back row the first two are blue.")
+    assert categories(reading) == Counter({"mug": 6})
+
+
+def test_a_number_word_after_a_bare_noun_is_its_count() -> None:
+    reading = read("On the shelf I have: candle three, one is red and two are white, and a kettle.")
+    assert categories(reading) == Counter({"candle": 3, "kettle": 1})
+
+
+def test_a_noun_the_tagger_took_for_a_comparative_is_a_noun() -> None:
+    reading = read("A Zippo lighter is on the left and an ashtray on the right.")
+    assert categories(reading) == Counter({"lighter": 1, "ashtray": 1})
+    reading = read("The cup is lighter than the jug.")
+    assert categories(reading) == Counter({"cup": 1, "jug": 1})
+
+
+def test_the_subject_of_a_verb_with_a_past_auxiliary_tells_a_story() -> None:
+    reading = read("A teapot is on the left, and my phone didn't ring all day.")
+    assert categories(reading) == Counter({"teapot": 1})
+
+
+def test_a_cover_said_where_it_is_is_an_object() -> None:
+    reading = read("A biscuit jar with its lid resting on top, and a teapot.")
+    assert categories(reading) == Counter({"biscuit jar": 1, "lid": 1, "teapot": 1})
