@@ -68,7 +68,7 @@ def test_category_value_and_relative_word(parse_on: Parse) -> None:
 def test_multi_word_category_and_colour(parse_on: Parse) -> None:
     np = parse_on("the purple chocolate bars", "snack-table.yaml")
     assert np.head.categories == ("chocolate bar",) and np.head.said == "chocolate bars"
-    assert np.modifiers == (ValueMod("purple", "purple"),)
+    assert np.modifiers == (ValueMod("purple", "purple", "color"),)  # a scene value still a colour
 
 
 def test_vague_head_with_purpose(parse_on: Parse) -> None:
@@ -100,7 +100,7 @@ def test_container_relation_with_its_own_modifiers(parse_on: Parse) -> None:
     np = parse_on("the grapes in the white cup", "snack-table.yaml")
     (mod,) = np.modifiers
     assert isinstance(mod, RelationMod) and mod.relation == "in"
-    assert mod.ref.head.categories == ("cup",) and mod.ref.modifiers == (ValueMod("white", "white"),)
+    assert mod.ref.head.categories == ("cup",) and mod.ref.modifiers == (ValueMod("white", "white", "color"),)
     np = parse_on("the cup with grapes in it", "snack-table.yaml")
     (mod,) = np.modifiers
     assert isinstance(mod, RelationMod) and mod.relation == "has" and mod.ref.head.categories == ("grapes",)

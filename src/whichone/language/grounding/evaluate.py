@@ -323,8 +323,20 @@ class Evaluator:
             return
         keys = ATTRIBUTE_KINDS.get(mod.kind or "", ())
         if keys and not any(k in o.attributes for o in objs for k in keys):
+            for o in objs:
+                out.unsure.setdefault(o.id, f"the scene does not say whether {self.thing(o.id)} is {mod.said}")
             out.unresolved.append(mod.said)
             out.doubts.append(f"the scene says nothing about the {mod.kind} of the {plural(noun)}")
+            return
+        said_of = {o.category for o in objs if any(k in o.attributes for k in keys)}
+        unstated = [o.id for o in objs if keys and not any(k in o.attributes for k in keys)
+                    and (noun or o.category in said_of)]
+        if unstated:  # no cup here is said to be red: a cup whose colour is not given may be
+            for i in unstated:
+                out.unsure.setdefault(i, f"the scene does not say whether {self.thing(i)} is {mod.said}")
+            out.keep(unstated, lambda i: f"it is not {mod.said}")
+            out.doubts.append(f"no {noun or 'object'} here is said to be {mod.said}; "
+                              f"{self.listing(unstated)} may be")
             return
         out.keep([], lambda i: f"it is not {mod.said}")
         out.empty_reason = f"no {noun} here is {mod.said}"

@@ -433,7 +433,10 @@ class RequestParser:
                 negated, i = not negated, i + 1
                 continue
             if n:
-                mods.append(ValueMod(" ".join(words[i : i + n]), " ".join(words[i : i + n]), None, negated))
+                said = " ".join(words[i : i + n])
+                known = self._adjective(said, negated) if n == 1 else None  # 'blue' is a colour
+                kind = known.kind if isinstance(known, ValueMod) and known.value == said else None
+                mods.append(ValueMod(said, said, kind, negated))
                 i += n
             else:
                 mod = self._adjective(word.removeprefix("non-"), negated != word.startswith("non-"))
