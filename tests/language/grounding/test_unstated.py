@@ -64,7 +64,7 @@ def test_a_colour_the_scene_gives_for_none_of_its_kind_marks_them_unsure(grounde
     assert set(found.unsure) == {"n1", "n2"}
 
 
-def test_the_one_of_a_colour_keeps_things_of_a_kind_whose_colours_were_read_for_some(grounder: Grounder) -> None:
+def test_the_red_one_keeps_things_of_a_kind_whose_colours_were_read_for_some(grounder: Grounder) -> None:
     # the markers' colours were read for one of them: "the red one" may be another marker;
     # the notepad's colour was read, and no other notepad's, so it is left out
     found = grounder.ground("the red one", MARKERS)
