@@ -39,8 +39,8 @@ from whichone.language.grounding.query import (
     first_words,
     value_key,
 )
+from whichone.language.grounding.relations import flat_distance, on_the_surface, related, unstated_relation
 from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
-from whichone.language.reading.wordlists import words
 from whichone.scene import Scene, SceneObject
 
 _AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
@@ -403,14 +403,6 @@ class Evaluator:
         """Whether one of the object's attribute values marks it as in `concept`."""
         return bool(self.knowledge.words_of(self.scene.get(object_id), self.scene).values & concept.markers)
 
-    def on_the_surface(self, mod: RelationMod) -> bool:
-        """'anything cold on the table?', 'on the counter': the surface everything stands on,
-        where the scene holds no object of that name, leaves nothing out."""
-        head = mod.ref.head.said.split()[-1] if mod.ref.head.said else ""
-        if mod.relation != "on" or mod.negated or head not in words("places"):
-            return False
-        return not any(o.category.split()[-1] == head for o in self.scene.objects)
-
     def relation_filter(self, mod: RelationMod, out: Outcome, noun: str) -> None:
         if mod.relation == "part":  # 'with the flat tip': the scene lists no parts, so none is left out
             out.doubts.append(f"the scene does not say what {mod.ref.said!r} is like, "
@@ -419,7 +411,7 @@ class Evaluator:
         if mod.other:  # 'the board underneath the other one': the others of the same kind
             self.other_filter(mod, out)
             return
-        if self.on_the_surface(mod):
+        if on_the_surface(self.scene, mod):
             return
         ref = self.phrase(mod.ref)
         out.unresolved.extend(ref.unresolved)
@@ -433,7 +425,7 @@ class Evaluator:
             keep = [i for i in out.ids if i in ref_ids]
         elif mod.relation == "near":
             others = [i for i in out.ids if i not in ref_ids]
-            dist = {i: min((_flat_distance(self.scene.get(i), r) for r in refs), default=None) for i in others}
+            dist = {i: min((flat_distance(self.scene.get(i), r) for r in refs), default=None) for i in others}
             known = [d for d in dist.values() if d is not None]
             # Recall first: the nearest, and any about as near (within half as far again).
             reach = 1.5 * min(known) + tol if known else 0.0
@@ -443,8 +435,13 @@ class Evaluator:
                 obj = self.scene.get(i)
                 packed = mod.relation == "in" and self.packaged_in(obj, mod)
                 topped = mod.relation == "has" and self.has_value(obj, mod)
-                if packed or topped or (i not in ref_ids and self.related(obj, mod, refs)):
+                if packed or topped or (i not in ref_ids and related(self.scene, obj, mod, refs)):
                     keep.append(i)
+        if not keep and not mod.negated and unstated_relation(self.scene, mod, ref.ids, ref.unsure):
+            for i in out.ids:
+                out.unsure.setdefault(i, f"the scene does not say whether {self.thing(i)} is {mod.said}")
+            out.doubts.append(f"the scene does not say which {noun or 'object'} is {mod.said}; all are kept")
+            return
         if mod.negated:
             keep = [i for i in out.ids if i not in set(keep)]
         out.keep(keep, lambda i: f"it is {'' if mod.negated else 'not '}{mod.said}")
@@ -458,30 +455,13 @@ class Evaluator:
     def other_filter(self, mod: RelationMod, out: Outcome) -> None:
         """Each candidate against the other candidates ('the cup on the other one')."""
         kin = self.objects(out.ids)
-        keep = [o.id for o in kin if self.related(o, mod, [r for r in kin if r.id != o.id])]
+        keep = [o.id for o in kin if related(self.scene, o, mod, [r for r in kin if r.id != o.id])]
         if mod.negated:
             keep = [i for i in out.ids if i not in set(keep)]
         out.keep(keep, lambda i: f"it is {'' if mod.negated else 'not '}{mod.said}")
         out.steps.append(f"{'not ' if mod.negated else ''}{mod.said}: {self.listing(keep)}")
         if not keep:
             out.empty_reason = f"none is {mod.said}"
-
-    def related(self, obj: SceneObject, mod: RelationMod, refs: list[SceneObject]) -> bool:
-        tol = DEFAULT_TOLERANCE
-        rel = mod.relation
-        if rel == "in":  # 'in the stand', 'in the tray': resting on a holder that holds nothing inside
-            return any(obj.inside == r.id or (r.id in obj.rests_on and not self.scene.contents(r.id))
-                       for r in refs)
-        if rel == "on":
-            return any(r.id in obj.rests_on for r in refs)
-        if rel == "under":
-            return any(obj.id in r.rests_on for r in refs)
-        if rel == "has":
-            return any(r.inside == obj.id or obj.id in r.rests_on for r in refs)
-        if rel == "above":
-            return any(obj.id in self.scene.blockers(r.id) for r in refs)
-        axis, sign = {"behind": (1, 1), "front-of": (1, -1), "left-of": (0, -1), "right-of": (0, 1)}[rel]
-        return any(sign * (obj.position[axis] - r.position[axis]) > tol for r in refs)
 
     def has_value(self, obj: SceneObject, mod: RelationMod) -> bool:
         """'the one with the marshmallows' also fits `topping: marshmallows` or `contents: ...`."""
@@ -555,7 +535,3 @@ def _a(noun: str) -> str:
 def _the(said: str) -> str:
     """'the leftmost' for an adjective, 'on the left' as said for a phrase."""
     return said if " " in said else f"the {said}"
-
-
-def _flat_distance(a: SceneObject, b: SceneObject) -> float:
-    return float(((a.x - b.x) ** 2 + (a.y - b.y) ** 2) ** 0.5)

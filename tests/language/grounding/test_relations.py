@@ -1,0 +1,64 @@
+"""Relations on a scene as read: one the scene never states for any object leaves none out.
+
+A reading that lists cups and pens but never says what is in what has not said no cup
+holds the pens: "the cup with the pens" keeps the cups, unsure. A scene that does state
+its holdings still decides.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from whichone.language.grounding import Grounder, make_grounder
+from whichone.scene import Scene
+from whichone.scene_io import parse_scene
+
+
+def scene(objects: str) -> Scene:
+    return parse_scene(
+        f"name: read\ndescription: as read\nobjects:\n{objects}requests:\n  - {{text: x, targets: []}}\n",
+        source="<test>",
+    )
+
+
+@pytest.fixture(scope="module")
+def grounder() -> Grounder:
+    return make_grounder("rules", use_wordnet=False)
+
+
+DESK = scene("""\
+  - {id: cup-1, category: cup, position: [0.0, 0.4, 0.05]}
+  - {id: cup-2, category: cup, position: [0.2, 0.4, 0.05]}
+  - {id: pens, category: pens, position: [0.4, 0.4, 0.05]}
+  - {id: knife, category: knife, position: [0.6, 0.4, 0.01]}
+  - {id: apple, category: apple, position: [0.8, 0.4, 0.04]}
+""")
+
+
+def test_a_mark_the_scene_lists_no_object_for_leaves_no_cup_out(grounder: Grounder) -> None:
+    found = grounder.ground("the cup with lipstick on", DESK)
+    assert found.candidates == ("cup-1", "cup-2")
+    assert set(found.unsure) == {"cup-1", "cup-2"}
+
+
+def test_a_holding_the_scene_never_states_leaves_no_cup_out(grounder: Grounder) -> None:
+    found = grounder.ground("the cup with the pens", DESK)
+    assert found.candidates == ("cup-1", "cup-2") and set(found.unsure) == {"cup-1", "cup-2"}
+
+
+def test_a_holding_the_scene_does_state_still_decides(grounder: Grounder) -> None:
+    held = scene("""\
+  - {id: cup-1, category: cup, position: [0.0, 0.4, 0.05]}
+  - {id: cup-2, category: cup, position: [0.2, 0.4, 0.05]}
+  - {id: pens, category: pens, position: [0.2, 0.4, 0.08], in: cup-2}
+""")
+    assert grounder.ground("the cup with the pens", held).candidates == ("cup-2",)
+
+
+def test_with_nothing_in_it_is_no_unlisted_thing(grounder: Grounder) -> None:
+    assert "cup-1" not in grounder.ground("the cup with nothing in it", DESK).unsure
+
+
+def test_on_there_is_where_the_user_looks(grounder: Grounder) -> None:
+    found = grounder.ground("careful, is there anything sharp on there? I need to cut this", DESK)
+    assert "knife" in found.candidates and "apple" not in found.candidates
