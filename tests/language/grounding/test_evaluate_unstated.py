@@ -10,6 +10,7 @@ from __future__ import annotations
 import pytest
 
 from whichone.language.grounding import Grounder, make_grounder
+from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene
 from whichone.scene_io import parse_scene
 
@@ -69,3 +70,14 @@ def test_the_red_one_keeps_things_of_a_kind_whose_colours_were_read_for_some(gro
     # the notepad's colour was read, and no other notepad's, so it is left out
     found = grounder.ground("the red one", MARKERS)
     assert found.candidates == ("m1", "m2")
+
+
+@pytest.mark.skipif(not wordnet_installed(), reason="WordNet not installed: apt-get install -y wordnet-base")
+def test_a_jar_whose_contents_are_not_given_may_hold_the_spice(grounder: Grounder) -> None:
+    jars = scene("""\
+  - {id: j1, category: jar, position: [0.0, 0.4, 0.05]}
+  - {id: j2, category: jar, contents: honey, position: [0.1, 0.4, 0.05]}
+  - {id: spoon, category: spoon, position: [0.3, 0.4, 0.01]}
+""")
+    found = make_grounder("rules").ground("some cinnamon", jars)
+    assert "j1" in found.unsure and "j2" not in found.candidates and "spoon" not in found.candidates

@@ -214,6 +214,8 @@ class Evaluator:
                 self.scene.get(i), noun
             ):  # a plain towel may be the beach towel; an electrical tape is no duct tape
                 verdicts[i] = Verdict.unknown()
+            if verdicts[i].value is False and self.knowledge.may_hold(self.scene.get(i), noun, self.scene):
+                verdicts[i] = Verdict.unknown()  # a jar whose contents are not given may hold the cumin
         wanted = key_forms(noun)
         packed = {
             i

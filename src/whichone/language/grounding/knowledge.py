@@ -286,6 +286,17 @@ class Knowledge:
             return False
         return not any(self.household.knows(n.replace("-", " ")) for n in named.names)
 
+    def may_hold(self, obj: SceneObject, noun: str, scene: Scene | None) -> bool:
+        """Whether `obj` is a closed package whose contents are not given and `noun` is a food
+        or substance it may hold: 'some cinnamon' may be in a jar nobody said the contents of."""
+        if not self._holds_unknown(obj, scene):
+            return False
+        known = self.household.knows(noun) and (
+            self.household.has(noun, "edible") or self.household.has(noun, "drinkable")
+        )
+        sense = None if known else self.domain_sense(noun)
+        return known or (sense is not None and sense.lexname in ("noun.food", "noun.substance", "noun.plant"))
+
     def phrase_in(self, phrase: str, concept: Concept) -> Verdict:
         """Whether a thing called `phrase` belongs to `concept`: word list, then WordNet.
 
