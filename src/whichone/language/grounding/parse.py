@@ -386,9 +386,11 @@ class RequestParser:
         if said in VAGUE_HEADS:
             return Head(said, "vague")
         concept = HEAD_CONCEPTS.get(said) or HEAD_CONCEPTS.get(key)
+        cats = tuple(c for c in self.vocabulary.categories if same_category(said, c))
+        if not concept and not cats and not self.knowledge.household.knows(said):
+            concept = PROPERTY_NOUNS.get(said)  # 'any booze?', 'anything dairy?': what has it
         if concept:
             return Head(said, "concept", concept=concept)
-        cats = tuple(c for c in self.vocabulary.categories if same_category(said, c))
         return Head(said, "category", cats) if cats else Head(said, "noun")
 
     def _value_noun(self, word: str) -> bool:

@@ -124,6 +124,16 @@ properties:
     markers: [glass, porcelain, ceramic, china, crystal]
     anti_markers: [plastic, steel, metal, wood, wooden, rubber, silicone, paper, cardboard]
     source: general
+  dairy:
+    consumable: true
+    noun: dairy
+    one: dairy
+    adjectives: [dairy, milky]
+    negatives: [dairy-free, non-dairy, vegan, lactose-free]
+    nouns: [dairy, lactose]
+    markers: [dairy]
+    anti_markers: [dairy-free, non-dairy, vegan]
+    source: general
   kick:
     consumable: true
     noun: with a kick
@@ -144,9 +154,10 @@ needs:
   - {words: [pulled a muscle, sore muscles, stiff, back hurts, my back, cramp], kinds: [heating pad, painkiller], source: general}
   - {words: [wrap, strap up, support my], kinds: [elastic bandage, bandage, medical tape], source: general}
   - {words: [runny nose, sneeze, sneezing, blow my nose, stuffy, stuffed up, blocked up, bunged up, congested, flu], kinds: [tissue, decongestant, cold medicine], source: general}
-  - {words: [headache, migraine, pain, ache, aches, hurts, sore, fever, cramps], kinds: [painkiller], source: general}
+  - {words: [headache, migraine, pain, ache, aches, hurts, sore, cramps], kinds: [painkiller], source: general}
   - {words: [stomach, heartburn, indigestion, upset, nauseous, nausea], kinds: [antacid, stomach medicine], source: general}
   - {words: [allergic, allergy, allergies, hay fever, hives, stung, sting], kinds: [allergy medicine, epinephrine injector], source: general}
+  - {words: [fever, feverish, temperature, "a temp"], kinds: [thermometer, painkiller], source: general}
   - {words: [splinter], kinds: [tweezers, needle, pin], source: general}
   - {words: [cut my, cut myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
@@ -196,6 +207,7 @@ needs:
   - {words: [cool, chill], want: [cold], source: general}
   - {words: [hang, pin up], kinds: [thumbtack, tape, hook], source: general}
   - {words: [dry, drying, wet, soaking, soaked, damp], kinds: [towel, hair dryer, paper towel, napkin, tissue], source: general}
+  - {words: [thirsty, parched, dry, wilting, droopy, need water, needs water, need watering, needs watering], kinds: [watering can, spray bottle], after: [plant, plants, seedling, seedlings, flowers, herbs, garden, lawn, basil, tomatoes, roses, ferns], source: general}
   - {words: [thirsty, parched, dehydrated, dry], want: [drinkable], source: general}
   - {words: [hungry, starving, peckish, famished, snack], want: [edible], source: general}
   - {words: [tired, sleepy, exhausted, drowsy, "wake up", energy], want: [caffeinated], source: general}
@@ -211,7 +223,7 @@ things:
   # -- drinks ---------------------------------------------------------------------------
   drink: {has: [drinkable], lacks: [edible, sharp, writing, cutting, cleaning], source: general}
   beverage: {is: [drink], source: wordnet}
-  soft drink: {is: [drink], lacks: [alcoholic, hot], source: general}
+  soft drink: {is: [drink], lacks: [alcoholic, hot, dairy], source: general}
   soda: {is: [soft drink], has: [carbonated, sweet], source: general}
   pop: {same: [soda], source: general}
   cola: {is: [soda, mixer], has: [caffeinated], source: general}
@@ -228,7 +240,7 @@ things:
   energy drink: {is: [soft drink], has: [caffeinated, carbonated, sweet], source: general}
   sports drink: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
   iced tea: {is: [tea, soft drink], has: [cold, sweet], lacks: [hot], source: general}
-  water: {is: [drink], lacks: [caffeinated, sweet, carbonated, alcoholic, spicy], source: general}
+  water: {is: [drink], lacks: [caffeinated, sweet, carbonated, alcoholic, spicy, dairy], source: general}
   mineral water: {is: [water], source: general}
   still water: {is: [water], lacks: [carbonated], source: general}
   sparkling water: {is: [water], has: [carbonated], source: general}
@@ -247,11 +259,12 @@ things:
   tomato juice: {is: [juice, mixer], lacks: [sweet], source: general}
   grenadine: {is: [mixer], has: [sweet], lacks: [alcoholic, caffeinated], source: general}
   smoothie: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
-  milk: {is: [drink], lacks: [caffeinated, carbonated, alcoholic, spicy], source: general}
+  milk: {is: [drink], has: [dairy], lacks: [caffeinated, carbonated, alcoholic, spicy], source: general}
   chocolate milk: {is: [milk], has: [sweet], source: general}
-  milkshake: {is: [drink], has: [sweet, cold], lacks: [caffeinated, carbonated], source: general}
-  oat milk: {is: [milk], source: general}
-  soy milk: {is: [milk], source: general}
+  milkshake: {is: [drink], has: [sweet, cold, dairy], lacks: [caffeinated, carbonated], source: general}
+  oat milk: {is: [milk], lacks: [dairy], source: general}
+  soy milk: {is: [milk], lacks: [dairy], source: general}
+  almond milk: {is: [milk], lacks: [dairy], source: general}
   hot drink: {is: [drink], has: [hot], source: general}
   coffee: {is: [hot drink], has: [caffeinated, bitter], lacks: [alcoholic, carbonated], source: general}
   espresso: {is: [coffee], source: general}
@@ -276,7 +289,7 @@ things:
   hot chocolate: {is: [hot drink], has: [sweet], source: general}
   cocoa: {is: [hot chocolate], source: wordnet}
   broth: {is: [hot drink], lacks: [sweet, caffeinated], source: general}
-  alcoholic drink: {is: [drink], has: [alcoholic], lacks: [caffeinated], source: general}
+  alcoholic drink: {is: [drink], has: [alcoholic], lacks: [caffeinated, dairy], source: general}
   beer: {is: [alcoholic drink], has: [carbonated], source: general}
   lager: {is: [beer], source: general}
   light beer: {is: [beer], source: general}
@@ -311,12 +324,12 @@ things:
   kombucha: {is: [soft drink], has: [carbonated, sour], source: general}
   mixer: {is: [soft drink], source: wordnet}
   tonic: {is: [tonic water], source: general}
-  irish cream: {is: [liqueur], source: general}
+  irish cream: {is: [liqueur], has: [dairy], source: general}
   liqueur: {is: [alcoholic drink], has: [sweet], source: general}
   spirit: {is: [alcoholic drink], source: general}
   # -- food -----------------------------------------------------------------------------
   food: {has: [edible], lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
-  fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy, salty], source: general}
+  fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy, salty, dairy], source: general}
   apple: {is: [fruit], has: [fragile], source: general}
   banana: {is: [fruit], source: general}
   orange: {is: [fruit], has: [sour], source: general}
@@ -342,7 +355,7 @@ things:
   clementine: {is: [fruit], source: general}
   mandarin: {is: [fruit], source: general}
   avocado: {is: [fruit], lacks: [sweet], source: general}
-  vegetable: {is: [food], lacks: [sweet, caffeinated, alcoholic], source: general}
+  vegetable: {is: [food], lacks: [sweet, caffeinated, alcoholic, dairy], source: general}
   carrot: {is: [vegetable], source: general}
   tomato: {is: [vegetable], source: general}
   cucumber: {is: [vegetable], source: general}
@@ -430,8 +443,8 @@ things:
   protein bar: {is: [snack], source: general}
   cereal bar: {is: [snack], has: [sweet], source: general}
   energy bar: {is: [snack], has: [sweet], source: general}
-  ice cream: {is: [food], has: [sweet, cold], lacks: [hot], source: general}
-  yogurt: {is: [food], has: [cold], source: general}
+  ice cream: {is: [food], has: [sweet, cold, dairy], lacks: [hot], source: general}
+  yogurt: {is: [food], has: [cold, dairy], source: general}
   yoghurt: {is: [yogurt], source: general}
   honey: {is: [food], has: [sweet], source: general}
   jam: {is: [food], has: [sweet], source: general}
@@ -440,9 +453,16 @@ things:
   toast: {is: [bread], source: general}
   bagel: {is: [bread], source: general}
   sandwich: {is: [food], source: general}
-  cheese: {is: [food], has: [salty], source: general}
+  cheese: {is: [food], has: [salty, dairy], source: general}
+  cream cheese: {is: [cheese], source: general}
+  dairy cream: {is: [food], has: [dairy], source: general}
+  clotted cream: {is: [dairy cream], source: general}
+  whipped cream: {is: [dairy cream], has: [sweet], source: general}
+  double cream: {is: [dairy cream], source: general}
+  single cream: {is: [dairy cream], source: general}
+  sour cream: {is: [dairy cream], source: general}
   egg: {is: [food], source: general}
-  butter: {is: [food], source: general}
+  butter: {is: [food], has: [dairy], source: general}
   soup: {is: [food], has: [hot], source: general}
   pizza: {is: [food], source: general}
   pasta: {is: [food], source: general}
@@ -572,6 +592,8 @@ things:
   pin: {has: [sharp], lacks: [edible, drinkable, writing, cutting], source: general}
   needle: {has: [sharp], lacks: [edible, drinkable, writing, cutting], source: general}
   safety pin: {is: [pin], source: general}
+  syringe: {is: [first aid supply], has: [sharp], lacks: [edible, drinkable, writing, cutting], source: general}
+  lancet: {is: [first aid supply], has: [sharp], lacks: [edible, drinkable, writing, cutting], source: general}
   pencil sharpener: {is: [office supply], lacks: [writing], source: general}
   book: {is: [office supply], has: [reading], lacks: [writing, cutting, sharp], source: general}
   textbook: {is: [book], source: general}
@@ -827,6 +849,12 @@ things:
   device: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
   flashlight: {is: [device], source: general}
   torch: {same: [flashlight], source: general}
+  headlamp: {is: [flashlight], source: general}
+  watering can: {lacks: [edible, drinkable, writing, cutting], source: general}
+  spray: {lacks: [writing, cutting], source: general}
+  spray bottle: {is: [spray, bottle], source: general}
+  head torch: {is: [headlamp], source: general}
+  lantern: {is: [lamp], source: general}
   lamp: {is: [device], source: general}
   battery: {is: [device], source: general}
   batteries: {is: [battery], source: general}

@@ -1,0 +1,79 @@
+"""Household facts any shopper agrees with, each shown by a request that failed without it.
+
+Made-up scenes, household knowledge alone (WordNet switched off): booze is what is
+alcoholic, dairy is milk, cheese and cream (not oat milk), a syringe is sharp, a fever
+wants a thermometer, thirsty plants want a watering can, a headlamp is a light.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from whichone.language.grounding import Grounder, make_grounder
+from whichone.scene import Scene
+from whichone.scene_io import parse_scene
+
+
+def scene(objects: str) -> Scene:
+    return parse_scene(
+        f"name: shelf\ndescription: a shelf\nobjects:\n{objects}requests:\n  - {{text: x, targets: []}}\n",
+        source="<test>",
+    )
+
+
+@pytest.fixture(scope="module")
+def grounder() -> Grounder:
+    return make_grounder("rules", use_wordnet=False)
+
+
+FRIDGE = scene("""\
+  - {id: lager, category: can, contents: beer, position: [0.0, 0.4, 0.06]}
+  - {id: red, category: bottle, contents: wine, position: [0.1, 0.4, 0.1]}
+  - {id: juice, category: carton, contents: orange juice, position: [0.2, 0.4, 0.1]}
+  - {id: milk, category: jug, contents: milk, position: [0.3, 0.4, 0.1]}
+  - {id: oat, category: carton, contents: oat milk, position: [0.4, 0.4, 0.1]}
+  - {id: brie, category: cheese, position: [0.5, 0.4, 0.03]}
+  - {id: cream, category: pot, contents: clotted cream, position: [0.6, 0.4, 0.04]}
+""")
+
+
+def test_booze_is_what_is_alcoholic(grounder: Grounder) -> None:
+    assert set(grounder.ground("got any booze in there?", FRIDGE).candidates) == {"lager", "red"}
+
+
+def test_dairy_is_milk_cheese_and_cream_not_oat_milk(grounder: Grounder) -> None:
+    found = grounder.ground("anything dairy?", FRIDGE)
+    assert set(found.candidates) == {"milk", "brie", "cream"}
+    assert "oat" in found.excluded and "juice" in found.excluded
+
+
+TROLLEY = scene("""\
+  - {id: syringe, category: syringe, position: [0.0, 0.4, 0.01]}
+  - {id: cotton, category: cotton balls, position: [0.1, 0.4, 0.02]}
+  - {id: therm, category: thermometer, position: [0.2, 0.4, 0.01]}
+  - {id: lamp, category: headlamp, position: [0.3, 0.4, 0.03]}
+  - {id: can, category: watering can, position: [0.4, 0.4, 0.1]}
+  - {id: water, category: glass, contents: water, position: [0.5, 0.4, 0.06]}
+  - {id: mist, category: spray bottle, contents: water, position: [0.6, 0.4, 0.1]}
+""")
+
+
+def test_a_syringe_is_sharp(grounder: Grounder) -> None:
+    assert "syringe" in grounder.ground("anything sharp here?", TROLLEY).candidates
+
+
+def test_a_fever_wants_a_thermometer(grounder: Grounder) -> None:
+    assert "therm" in grounder.ground("I think she's running a fever", TROLLEY).candidates
+
+
+def test_thirsty_plants_want_watering_not_a_drink(grounder: Grounder) -> None:
+    found = set(grounder.ground("my tomatoes look thirsty", TROLLEY).candidates)
+    assert "can" in found and "water" not in found
+
+
+def test_a_headlamp_is_a_light_to_see_by(grounder: Grounder) -> None:
+    assert "lamp" in grounder.ground("it's too dark to see", TROLLEY).candidates
+
+
+def test_a_spray_bottle_is_a_spray(grounder: Grounder) -> None:
+    assert grounder.ground("one of the sprays", TROLLEY).candidates == ("mist",)
