@@ -77,3 +77,51 @@ def test_a_headlamp_is_a_light_to_see_by(grounder: Grounder) -> None:
 
 def test_a_spray_bottle_is_a_spray(grounder: Grounder) -> None:
     assert grounder.ground("one of the sprays", TROLLEY).candidates == ("mist",)
+
+
+BATHROOM = scene("""\
+  - {id: wipes, category: makeup remover wipes, position: [0.0, 0.4, 0.02]}
+  - {id: tweezers, category: tweezers, position: [0.1, 0.4, 0.01]}
+  - {id: cream, category: bottle, contents: sunscreen, position: [0.2, 0.4, 0.08]}
+  - {id: comb, category: comb, position: [0.3, 0.4, 0.01]}
+  - {id: remote, category: tv remote, position: [0.4, 0.4, 0.01]}
+  - {id: napkin, category: napkin, position: [0.5, 0.4, 0.01]}
+  - {id: hoover, category: handheld vacuum, position: [0.6, 0.4, 0.08]}
+  - {id: apple, category: apple, position: [0.7, 0.4, 0.04]}
+""")
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("I have to get my mascara off", "wipes"),
+    ("there's a hair growing in my eyebrow", "tweezers"),
+    ("my arms are getting burnt out here", "cream"),
+    ("the telly is too loud", "remote"),
+    ("I've spilled wine on my shirt", "napkin"),
+    ("there's sand all over the floor", "hoover"),
+])
+def test_a_stated_need_finds_what_meets_it(grounder: Grounder, request_: str, wanted: str) -> None:
+    found = grounder.ground(request_, BATHROOM)
+    assert wanted in found.candidates and "apple" not in found.candidates
+
+
+GARAGE = scene("""\
+  - {id: pump, category: floor pump, position: [0.0, 0.4, 0.3]}
+  - {id: levers, category: tyre lever, position: [0.1, 0.4, 0.01]}
+  - {id: patches, category: tin, contents: puncture patches, position: [0.2, 0.4, 0.02]}
+  - {id: tool, category: multi-tool, position: [0.3, 0.4, 0.01]}
+  - {id: oil, category: bottle, contents: chain oil, position: [0.4, 0.4, 0.08]}
+  - {id: rag, category: rag, position: [0.5, 0.4, 0.01]}
+""")
+
+
+def test_a_flat_tyre_wants_the_pump_the_levers_and_the_patches(grounder: Grounder) -> None:
+    found = set(grounder.ground("the front tyre's gone flat", GARAGE).candidates)
+    assert {"pump", "levers", "patches"} <= found and "rag" not in found
+
+
+def test_a_bolt_wants_a_multi_tool(grounder: Grounder) -> None:
+    assert "tool" in grounder.ground("something to loosen this bolt", GARAGE).candidates
+
+
+def test_chain_oil_is_a_lubricant(grounder: Grounder) -> None:
+    assert grounder.ground("a lubricant", GARAGE).candidates == ("oil",)

@@ -143,6 +143,15 @@ properties:
 
 needs:
   # Specific needs first: the first entry whose words appear wins.
+  - {words: ["off", remove, removed], kinds: [makeup remover, cotton pads, cleanser], after: [makeup, make-up, mascara, eyeliner, foundation, lipstick], source: general}
+  - {words: [makeup, make-up, mascara, eyeliner], kinds: [makeup remover, cotton pads, cleanser], after: [remove, removing, wipe, get, take], source: general}
+  - {words: [eyebrow, eyebrows, pluck, ingrown hair, stray hair], kinds: [tweezers], source: general}
+  - {words: [getting burned, getting burnt, burning in the sun, getting sunburnt, getting sunburned, sun cream], kinds: [sunscreen, aloe vera], source: general}
+  - {words: [dripped, spilled, spilt, splashed, stain, stained], kinds: [napkin, paper towel, tissue, cloth, wipes, stain remover], after: [shirt, top, dress, trousers, jeans, tie, sauce, wine, coffee, ketchup, i, "'ve", just], source: general}
+  - {words: [crumbs, crumb, dust, dusty, dirt, sand, pet hair, dog hair, cat hair], kinds: [vacuum, dustpan, brush], after: [there, "there's", is, are, all, got, covered], source: general}
+  - {words: [too loud, too quiet, turn it down, turn it up, the volume, volume, change the channel, channel, mute], kinds: [remote], source: general}
+  - {words: [too loud, too quiet, blaring], kinds: [remote], after: [tv, telly, television, music, radio, it, this, sound, film, show], source: general}
+  - {words: [flat, puncture, punctured, went down, gone down, keeps going down], kinds: [pump, tyre gauge, puncture patches, tyre lever, inner tube], after: [tyre, tire, tyres, tires, wheel, "tyre's", "tire's", bike], source: general}
   - {words: [floss, flossing], kinds: [floss, floss picks], source: general}
   - {words: [dry, cracked, rough], kinds: [lotion, hand cream, moisturizer, lip balm], after: [hands, hand, skin, lips, face, feet], source: general}
   - {words: [protect my eyes, my eyes, eye protection, eyes], kinds: [safety glasses, goggles, eye drops], source: general}
@@ -198,7 +207,7 @@ needs:
   - {words: [scoop, serve], kinds: [spoon, ladle], source: general}
   - {words: [flip], kinds: [spatula, tongs], source: general}
   - {words: [hammer, nail, bang in], kinds: [hammer, mallet], source: general}
-  - {words: [screw, unscrew, tighten, loosen], kinds: [screwdriver, drill, wrench, pliers], source: general}
+  - {words: [screw, unscrew, tighten, loosen, bolt, nut], kinds: [screwdriver, drill, wrench, pliers, multi-tool], source: general}
   - {words: [is straight, is level, straight, crooked, wonky, level], kinds: [level, spirit level, ruler], source: general}
   - {words: [are done, is done, cooked through, is cooked, are cooked], kinds: [meat thermometer, thermometer], source: general}
   - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
@@ -929,6 +938,10 @@ things:
   binder clip: {is: [office supply], source: general}
   clip: {is: [office supply], source: general}
   lubricant: {lacks: [edible, drinkable, writing, cutting], source: general}
+  chain oil: {is: [lubricant], source: general}
+  machine oil: {is: [lubricant], source: general}
+  bike oil: {is: [lubricant], source: general}
+  sewing machine oil: {is: [machine oil], source: general}
   oil can: {is: [lubricant], source: general}
   headphones: {lacks: [edible, drinkable, writing, cutting], source: general}
   earbuds: {is: [headphones], source: general}
@@ -988,6 +1001,21 @@ things:
   glasses: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
   phone: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
   remote: {lacks: [edible, drinkable, writing, cutting], source: general}
+  tv remote: {is: [remote], source: general}
+  vacuum: {is: [cleaning supply], lacks: [edible, drinkable, writing, cutting], source: general}
+  vacuum cleaner: {is: [vacuum], source: general}
+  dustpan: {is: [cleaning supply], source: general}
+  makeup remover: {is: [toiletry], source: general}
+  makeup remover wipes: {is: [makeup remover, wipes], source: general}
+  cleanser: {is: [toiletry], source: general}
+  stain remover: {is: [cleaning supply], source: general}
+  puncture patches: {is: [tool], lacks: [edible, drinkable, writing, cutting], source: general}
+  patch kit: {same: [puncture patches], source: general}
+  puncture repair kit: {same: [puncture patches], source: general}
+  tyre lever: {is: [tool], lacks: [edible, drinkable, writing, cutting], source: general}
+  tire lever: {same: [tyre lever], source: general}
+  inner tube: {lacks: [edible, drinkable, writing, cutting], source: general}
+  multi-tool: {is: [tool], has: [sharp], source: general}
   keys: {lacks: [edible, drinkable, writing, cutting], source: general}
   wallet: {lacks: [edible, drinkable, writing, cutting], source: general}
   light bulb: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
