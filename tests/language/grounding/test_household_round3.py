@@ -125,3 +125,12 @@ def test_a_bolt_wants_a_multi_tool(grounder: Grounder) -> None:
 
 def test_chain_oil_is_a_lubricant(grounder: Grounder) -> None:
     assert grounder.ground("a lubricant", GARAGE).candidates == ("oil",)
+
+
+def test_energy_wants_an_energy_gel_or_bar_not_only_caffeine(grounder: Grounder) -> None:
+    gym = scene("""\
+  - {id: gel, category: packet, contents: energy gel, position: [0.0, 0.4, 0.01]}
+  - {id: towel, category: towel, position: [0.2, 0.4, 0.02]}
+""")
+    found = grounder.ground("I need something for energy", gym)
+    assert "gel" in found.candidates and "towel" not in found.candidates

@@ -219,7 +219,8 @@ needs:
   - {words: [thirsty, parched, dry, wilting, droopy, need water, needs water, need watering, needs watering], kinds: [watering can, spray bottle], after: [plant, plants, seedling, seedlings, flowers, herbs, garden, lawn, basil, tomatoes, roses, ferns], source: general}
   - {words: [thirsty, parched, dehydrated, dry], want: [drinkable], source: general}
   - {words: [hungry, starving, peckish, famished, snack], want: [edible], source: general}
-  - {words: [tired, sleepy, exhausted, drowsy, "wake up", energy], want: [caffeinated], source: general}
+  - {words: [energy, fuel, refuel, carbs], want: [caffeinated], kinds: [energy gel, energy bar, energy drink, sports drink], source: general}
+  - {words: [tired, sleepy, exhausted, drowsy, "wake up"], want: [caffeinated], source: general}
   - {words: [sticky, dirty, filthy, grimy, grubby, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky], want: [cleaning], source: general}
   - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
   - {words: [cut, trim, slice, chop], want: [cutting], source: general}
@@ -452,6 +453,7 @@ things:
   protein bar: {is: [snack], source: general}
   cereal bar: {is: [snack], has: [sweet], source: general}
   energy bar: {is: [snack], has: [sweet], source: general}
+  energy gel: {is: [snack], has: [sweet], source: general}
   ice cream: {is: [food], has: [sweet, cold, dairy], lacks: [hot], source: general}
   yogurt: {is: [food], has: [cold, dairy], source: general}
   yoghurt: {is: [yogurt], source: general}
