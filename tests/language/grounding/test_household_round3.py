@@ -133,4 +133,4 @@ def test_energy_wants_an_energy_gel_or_bar_not_only_caffeine(grounder: Grounder)
   - {id: towel, category: towel, position: [0.2, 0.4, 0.02]}
 """)
     found = grounder.ground("I need something for energy", gym)
-    assert "gel" in found.candidates and "towel" not in found.candidates
+    assert "gel" in found.candidates and "gel" not in found.unsure and "towel" not in found.candidates
