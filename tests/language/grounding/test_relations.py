@@ -10,6 +10,7 @@ from __future__ import annotations
 import pytest
 
 from whichone.language.grounding import Grounder, make_grounder
+from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene
 from whichone.scene_io import parse_scene
 
@@ -62,3 +63,25 @@ def test_with_nothing_in_it_is_no_unlisted_thing(grounder: Grounder) -> None:
 def test_on_there_is_where_the_user_looks(grounder: Grounder) -> None:
     found = grounder.ground("careful, is there anything sharp on there? I need to cut this", DESK)
     assert "knife" in found.candidates and "apple" not in found.candidates
+
+
+TOWERS = scene("""\
+  - {id: a1, category: block, position: [0.0, 0.4, 0.02]}
+  - {id: a2, category: block, position: [0.0, 0.4, 0.06], rests_on: a1}
+  - {id: b1, category: block, position: [0.3, 0.4, 0.02]}
+  - {id: b2, category: block, position: [0.3, 0.4, 0.06], rests_on: b1}
+  - {id: b3, category: block, position: [0.3, 0.4, 0.10], rests_on: b2}
+""")
+
+
+@pytest.mark.skipif(not wordnet_installed(), reason="WordNet not installed: apt-get install -y wordnet-base")
+def test_the_bottom_block_of_a_tower_the_scene_lists_no_object_for() -> None:
+    found = make_grounder("rules").ground("the bottom block of the tall tower", TOWERS)
+    assert found.candidates == ("a1", "b1")  # which tower is the tall one is left to the questions
+
+
+@pytest.mark.skipif(not wordnet_installed(), reason="WordNet not installed: apt-get install -y wordnet-base")
+def test_in_a_pile_the_scene_lists_no_object_for_leaves_none_out() -> None:
+    found = make_grounder("rules").ground("a block in the left pile", TOWERS)
+    assert set(found.candidates) == {"a1", "a2", "b1", "b2", "b3"}
+    assert set(found.unsure) == set(found.candidates)

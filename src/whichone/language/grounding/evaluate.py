@@ -39,7 +39,13 @@ from whichone.language.grounding.query import (
     first_words,
     value_key,
 )
-from whichone.language.grounding.relations import flat_distance, on_the_surface, related, unstated_relation
+from whichone.language.grounding.relations import (
+    flat_distance,
+    in_a_group,
+    on_the_surface,
+    related,
+    unstated_relation,
+)
 from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
 from whichone.scene import Scene, SceneObject
 
@@ -414,6 +420,11 @@ class Evaluator:
             self.other_filter(mod, out)
             return
         if on_the_surface(self.scene, mod):
+            return
+        if in_a_group(self.scene, mod):
+            for i in out.ids:
+                out.unsure.setdefault(i, f"the scene does not say whether {self.thing(i)} is {mod.said}")
+            out.doubts.append(f"the scene lists no {mod.ref.head.said}, so {mod.said!r} leaves none out")
             return
         ref = self.phrase(mod.ref)
         out.unresolved.extend(ref.unresolved)

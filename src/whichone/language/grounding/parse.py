@@ -41,6 +41,7 @@ from whichone.language.grounding.query import (
     ValueMod,
     Vocabulary,
 )
+from whichone.language.grounding.relations import GROUP_KINDS, GROUPS
 from whichone.language.lexicon import (
     COPULAS,
     DETERMINERS,
@@ -291,16 +292,25 @@ class RequestParser:
         n = _longest(words, i, PREPOSITIONS)
         return n > 0 and before not in DETERMINERS and (n > 1 or word not in {"left", "right"})
 
+    def _group_noun(self, word: str) -> bool:
+        """'tower', 'stack', 'pile', 'row': a group of objects the scene lists no object for."""
+        return (GROUPS.get(word) in GROUP_KINDS
+                and not any(same_category(word, c) for c in self.vocabulary.categories))
+
     def _head_and_premods(self, words: list[str]) -> tuple[Head, list[Modifier], list[str]]:
         content = [
             w for w in words if w not in DETERMINERS and w not in NUMBER_WORDS - {"one"} and not w.isdigit()
         ]
         extra: list[Modifier] = []
+        unresolved_group: list[str] = []
         at = len(content) - 1 - content[::-1].index("of") if "of" in content else -1
         if at >= 0 and self._category_suffix(content) <= len(content) - at - 1:
             before, after = content[:at], content[at + 1 :]
             if before and after and before[-1] in MEASURE_WORDS:
                 content = before[:-1] + after
+            elif before and after and self._group_noun(after[-1]):
+                unresolved_group = after  # 'the bottom block of the tall tower': a block; which tower
+                content = before          # the scene does not say, so none is left out
             elif before and after and before[-1] in PACKAGE_HEADS:
                 package = NounPhrase(before[-1], self._noun_head([before[-1]]))
                 extra.append(RelationMod(f"in a {before[-1]}", "in", package))
@@ -328,6 +338,7 @@ class RequestParser:
             n = next((n for n in range(min(3, len(content)), 1, -1) if self._compound(content[-n:])), 1)
             head, pre = self._noun_head(content[-n:]), content[:-n]
         mods, unresolved = self._premods(pre)
+        unresolved = [*unresolved, *unresolved_group]
         return head, [*extra, *mods], unresolved
 
     def _singular_value(self, content: list[str]) -> list[str]:

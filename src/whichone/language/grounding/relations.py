@@ -10,9 +10,12 @@ from whichone.features.levels import DEFAULT_TOLERANCE
 from whichone.language.grounding.concepts import PACKAGE_HEADS
 from whichone.language.grounding.knowledge import key_forms
 from whichone.language.grounding.query import RelationMod
-from whichone.language.reading.wordlists import words
+from whichone.language.reading.wordlists import mapping, words
 from whichone.scene import Scene, SceneObject
 
+GROUPS = mapping("arrangement_nouns")
+GROUP_KINDS = frozenset(("row", "column", "stack", "pile", "pyramid", "layer"))
+"""What an arrangement noun must stand for to name a group of objects ('tower' -> stack)."""
 _NOTHING = frozenset(("nothing", "none", "no one"))
 """'with nothing in it' asks for an empty one, never for something the scene does not list."""
 
@@ -25,6 +28,15 @@ def on_the_surface(scene: Scene, mod: RelationMod) -> bool:
         return True  # 'anything sharp on there?', 'a painkiller in here': where the user looks
     head = mod.ref.head.said.split()[-1] if mod.ref.head.said else ""
     if mod.relation != "on" or mod.negated or head not in words("places"):
+        return False
+    return not any(o.category.split()[-1] == head for o in scene.objects)
+
+
+def in_a_group(scene: Scene, mod: RelationMod) -> bool:
+    """'in the towel pile', 'from the left stack': a group the scene lists no object for, so
+    which group each object is in is not stated."""
+    head = mod.ref.head.said.split()[-1] if mod.ref.head.said else ""
+    if mod.relation not in ("in", "on") or mod.negated or GROUPS.get(head) not in GROUP_KINDS:
         return False
     return not any(o.category.split()[-1] == head for o in scene.objects)
 
