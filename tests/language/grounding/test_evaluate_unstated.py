@@ -81,3 +81,11 @@ def test_a_jar_whose_contents_are_not_given_may_hold_the_spice(grounder: Grounde
 """)
     found = make_grounder("rules").ground("some cinnamon", jars)
     assert "j1" in found.unsure and "j2" not in found.candidates and "spoon" not in found.candidates
+
+
+def test_a_tube_named_for_its_contents_holds_them(grounder: Grounder) -> None:
+    shelf = scene("""\
+  - {id: paste, category: toothpaste tube, position: [0.0, 0.4, 0.02]}
+  - {id: brush, category: toothbrush, position: [0.2, 0.4, 0.01]}
+""")
+    assert make_grounder("rules").ground("the toothpaste", shelf).candidates == ("paste",)

@@ -172,7 +172,7 @@ CONTENT_KEYS = words("contents content contains filled_with filling drink food")
 """Attribute keys whose values name what an object holds or is made of as food."""
 PACKAGE_HEADS = words(
     "can tin bottle cup mug glass box carton jar bag packet pack pot jug flask thermos tub pouch bowl "
-    "sachet teacup tumbler"
+    "sachet teacup tumbler tube punnet"
 )
 """Nouns that, at the end of a category, name the package around its contents ('cola can')."""
 
