@@ -134,3 +134,15 @@ def test_energy_wants_an_energy_gel_or_bar_not_only_caffeine(grounder: Grounder)
 """)
     found = grounder.ground("I need something for energy", gym)
     assert "gel" in found.candidates and "gel" not in found.unsure and "towel" not in found.candidates
+
+
+def test_micellar_water_takes_makeup_off_and_a_dummy_is_a_pacifier(grounder: Grounder) -> None:
+    table = scene("""\
+  - {id: micellar, category: bottle, contents: micellar water, position: [0.0, 0.4, 0.08]}
+  - {id: soother, category: pacifier, position: [0.2, 0.4, 0.01]}
+  - {id: rattle, category: rattle, position: [0.4, 0.4, 0.02]}
+""")
+    assert "micellar" in grounder.ground("something to take my makeup off", table).candidates
+    assert "micellar" not in grounder.ground("something to take my makeup off", table).unsure
+    dummy = grounder.ground("the dummy", table)
+    assert "soother" in dummy.candidates and "soother" not in dummy.unsure

@@ -1009,6 +1009,11 @@ things:
   dustpan: {is: [cleaning supply], source: general}
   makeup remover: {is: [toiletry], source: general}
   makeup remover wipes: {is: [makeup remover, wipes], source: general}
+  micellar water: {is: [makeup remover], lacks: [drinkable], source: general}
+  cleansing wipes: {is: [makeup remover wipes], source: general}
+  pacifier: {is: [baby supply], lacks: [edible, drinkable, writing, cutting], source: general}
+  dummy: {same: [pacifier], source: general}
+  baby supply: {source: general}
   cleanser: {is: [toiletry], source: general}
   stain remover: {is: [cleaning supply], source: general}
   puncture patches: {is: [tool], lacks: [edible, drinkable, writing, cutting], source: general}
