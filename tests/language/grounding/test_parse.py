@@ -153,3 +153,8 @@ def test_object_ids_and_unknown_words(parse_on: Parse) -> None:
     assert np.head.kind == "object" and np.head.ids == ("cup-3",) and np.unresolved == ()
     np = parse_on("the shiny other cup", "four-cups.yaml")
     assert np.head.categories == ("cup",) and set(np.unresolved) == {"shiny", "other"}
+
+
+def test_very_before_a_position_only_stresses_it(parse_on: Parse) -> None:
+    np = parse_on("the book at the very bottom", "book-stack.yaml")
+    assert np.head.said == "book" and [type(m) for m in np.modifiers] == [ExtremeMod] and np.unresolved == ()

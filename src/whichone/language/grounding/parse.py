@@ -129,6 +129,13 @@ POSSESSIVES = frozenset(("my", "your", "our", "his", "her", "their"))
 _MODALS = frozenset(("can", "could", "might", "may", "will", "would", "should", "to", "be", "able"))
 
 
+def _plain_positions(words: list[str]) -> list[str]:
+    """'the very top', 'the very back': 'very' before a position word only stresses it."""
+    return [w for i, w in enumerate(words)
+            if not (w == "very" and i + 1 < len(words) and (words[i + 1] in POSITION_WORDS
+                                                             or words[i + 1] in MIDDLE_WORDS))]
+
+
 def strip_lead_in(words: list[str]) -> list[str]:
     """Drop 'could you please bring me', 'I'd like', 'where is' and trailing 'please'."""
     out = list(words)
@@ -217,7 +224,7 @@ class RequestParser:
 
     def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
         """The noun phrases of one clause, split at 'or' where an alternative starts."""
-        words = strip_lead_in(tokens(text))
+        words = _plain_positions(strip_lead_in(tokens(text)))
         if len(words) > 2 and _acts_on(words):
             words = ["something", "to", *words]  # 'I need to open this box': a thing to open it with
         parts: list[list[str]] = [[]]
