@@ -41,6 +41,7 @@ from whichone.language.grounding.query import (
     ValueMod,
     Vocabulary,
 )
+from whichone.language.grounding.relations import GROUP_KINDS, GROUPS
 from whichone.language.lexicon import (
     COPULAS,
     DETERMINERS,
@@ -126,6 +127,13 @@ PART_NOUNS = frozenset(("tip", "tips", "handle", "handles", "lid", "cap", "top",
 PREDICATE_VERBS = frozenset(("is", "are", "looks", "look", "seems", "seem", "smells", "tastes", "feels"))
 POSSESSIVES = frozenset(("my", "your", "our", "his", "her", "their"))
 _MODALS = frozenset(("can", "could", "might", "may", "will", "would", "should", "to", "be", "able"))
+
+
+def _plain_positions(words: list[str]) -> list[str]:
+    """'the very top', 'the very back': 'very' before a position word only stresses it."""
+    return [w for i, w in enumerate(words)
+            if not (w == "very" and i + 1 < len(words) and (words[i + 1] in POSITION_WORDS
+                                                             or words[i + 1] in MIDDLE_WORDS))]
 
 
 def strip_lead_in(words: list[str]) -> list[str]:
@@ -216,7 +224,7 @@ class RequestParser:
 
     def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
         """The noun phrases of one clause, split at 'or' where an alternative starts."""
-        words = strip_lead_in(tokens(text))
+        words = _plain_positions(strip_lead_in(tokens(text)))
         if len(words) > 2 and _acts_on(words):
             words = ["something", "to", *words]  # 'I need to open this box': a thing to open it with
         parts: list[list[str]] = [[]]
@@ -291,16 +299,25 @@ class RequestParser:
         n = _longest(words, i, PREPOSITIONS)
         return n > 0 and before not in DETERMINERS and (n > 1 or word not in {"left", "right"})
 
+    def _group_noun(self, word: str) -> bool:
+        """'tower', 'stack', 'pile', 'row': a group of objects the scene lists no object for."""
+        return (GROUPS.get(word) in GROUP_KINDS
+                and not any(same_category(word, c) for c in self.vocabulary.categories))
+
     def _head_and_premods(self, words: list[str]) -> tuple[Head, list[Modifier], list[str]]:
         content = [
             w for w in words if w not in DETERMINERS and w not in NUMBER_WORDS - {"one"} and not w.isdigit()
         ]
         extra: list[Modifier] = []
+        unresolved_group: list[str] = []
         at = len(content) - 1 - content[::-1].index("of") if "of" in content else -1
         if at >= 0 and self._category_suffix(content) <= len(content) - at - 1:
             before, after = content[:at], content[at + 1 :]
             if before and after and before[-1] in MEASURE_WORDS:
                 content = before[:-1] + after
+            elif before and after and self._group_noun(after[-1]):
+                unresolved_group = after  # 'the bottom block of the tall tower': a block; which tower
+                content = before          # the scene does not say, so none is left out
             elif before and after and before[-1] in PACKAGE_HEADS:
                 package = NounPhrase(before[-1], self._noun_head([before[-1]]))
                 extra.append(RelationMod(f"in a {before[-1]}", "in", package))
@@ -328,6 +345,7 @@ class RequestParser:
             n = next((n for n in range(min(3, len(content)), 1, -1) if self._compound(content[-n:])), 1)
             head, pre = self._noun_head(content[-n:]), content[:-n]
         mods, unresolved = self._premods(pre)
+        unresolved = [*unresolved, *unresolved_group]
         return head, [*extra, *mods], unresolved
 
     def _singular_value(self, content: list[str]) -> list[str]:
@@ -386,9 +404,11 @@ class RequestParser:
         if said in VAGUE_HEADS:
             return Head(said, "vague")
         concept = HEAD_CONCEPTS.get(said) or HEAD_CONCEPTS.get(key)
+        cats = tuple(c for c in self.vocabulary.categories if same_category(said, c))
+        if not concept and not cats and not self.knowledge.household.knows(said):
+            concept = PROPERTY_NOUNS.get(said)  # 'any booze?', 'anything dairy?': what has it
         if concept:
             return Head(said, "concept", concept=concept)
-        cats = tuple(c for c in self.vocabulary.categories if same_category(said, c))
         return Head(said, "category", cats) if cats else Head(said, "noun")
 
     def _value_noun(self, word: str) -> bool:
@@ -433,7 +453,10 @@ class RequestParser:
                 negated, i = not negated, i + 1
                 continue
             if n:
-                mods.append(ValueMod(" ".join(words[i : i + n]), " ".join(words[i : i + n]), None, negated))
+                said = " ".join(words[i : i + n])
+                known = self._adjective(said, negated) if n == 1 else None  # 'blue' is a colour
+                kind = known.kind if isinstance(known, ValueMod) and known.value == said else None
+                mods.append(ValueMod(said, said, kind, negated))
                 i += n
             else:
                 mod = self._adjective(word.removeprefix("non-"), negated != word.startswith("non-"))
