@@ -33,6 +33,8 @@ def values(objects: list[SceneObject], key: str) -> list[object]:
         ("Three jars sit in a line, red, blue and pink, right to left.", "jar", "x", ["pink", "blue", "red"]),
         ("Three coasters are stacked, from the top down: black, grey, white.", "coaster", "z",
          ["white", "grey", "black"]),
+        ("A heap of four jumpers, from the top: grey, cream, grey, black.", "jumper", "z",
+         ["black", "grey", "cream", "grey"]),
         ("Two trays in a row. Colours left to right: yellow, purple.", "tray", "x", ["yellow", "purple"]),
         ("Three napkins are piled up. Going up, the colours are cream, navy and pale blue.", "napkin", "z",
          ["cream", "navy", "pale blue"]),

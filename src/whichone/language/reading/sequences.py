@@ -34,13 +34,13 @@ _FORWARD = (
     ("from", "left", "to", "right"), ("left", "to", "right"), ("l", "to", "r"), ("from", "the", "left"),
     ("from", "left"), ("from", "the", "bottom", "up"), ("bottom", "up"), ("from", "bottom", "to", "top"),
     ("bottom", "to", "top"), ("going", "up"), ("upwards",), ("front", "to", "back"),
-    ("from", "front", "to", "back"), ("from", "the", "front"),
+    ("from", "front", "to", "back"), ("from", "the", "front"), ("from", "the", "bottom"), ("from", "bottom"),
 )  # fmt: skip
 _BACKWARD = (
     ("from", "right", "to", "left"), ("right", "to", "left"), ("r", "to", "l"), ("from", "the", "right"),
     ("from", "right"), ("from", "the", "top", "down"), ("top", "down"), ("from", "top", "to", "bottom"),
     ("top", "to", "bottom"), ("going", "down"), ("downwards",), ("back", "to", "front"),
-    ("from", "back", "to", "front"), ("from", "the", "back"),
+    ("from", "back", "to", "front"), ("from", "the", "back"), ("from", "the", "top"), ("from", "top"),
 )  # fmt: skip
 _SMALL = frozenset({"smallest", "small", "shortest", "short", "thinnest", "narrowest", "lowest", "least"})
 _AFTER_COMPARATIVE = frozenset({"than", "the", "one", "below", "above", "it", "under", "beneath", "going", "up",
