@@ -26,6 +26,7 @@ _CLAUSE_START = frozenset({",", ";", ":", "and", "but", "while", "whereas"})
 _ARRANGED = frozenset({"row", "layer", "column", "rows", "layers", "columns"})
 _REST_WORDS = frozenset({"one", "ones", "of", "them"})
 _COPULA = frozenset({"is", "are", "was", "were"})
+_NOT = frozenset({"not", "n't"})  # "are not", "aren't"
 
 
 @dataclass
@@ -168,7 +169,7 @@ def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
                 j += 1  # "every other can", "the rest of them"
         bare = j < len(tokens) and tokens[j].text not in _COPULA and w.attribute_of(tokens[j].text) is not None
         if (places or rest) and j < len(tokens) and (tokens[j].text in _COPULA or bare):
-            negated = not bare and j + 1 < len(tokens) and tokens[j + 1].text == "not"
+            negated = not bare and j + 1 < len(tokens) and tokens[j + 1].text in _NOT
             said, end = _adjectives(tokens, j + (not bare) + negated)
             if bare and end < len(tokens) and tokens[end].pos in ("NOUN", "PROPN"):
                 said = {}  # "the third red cup": a noun phrase, not a predicate

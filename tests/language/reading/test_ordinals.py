@@ -1,0 +1,20 @@
+"""Ordinal predicates (`ordinals`): values said of objects by their place, and of the rest."""
+
+from __future__ import annotations
+
+from whichone.language.reading import ReadScene, make_reader
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+def states(reading: ReadScene, category: str) -> list[object]:
+    objects = sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: o.position[0])
+    return [o.attributes.get("state") for o in objects]
+
+
+def test_a_contracted_negation_gives_the_rest_the_opposite() -> None:
+    reading = read("Four lanterns stand in a row. The first and third are lit, the others aren't.")
+    assert states(reading, "lantern") == ["lit", "unlit", "lit", "unlit"]
+    assert not reading.unread
