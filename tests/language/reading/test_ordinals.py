@@ -18,3 +18,10 @@ def test_a_contracted_negation_gives_the_rest_the_opposite() -> None:
     reading = read("Four lanterns stand in a row. The first and third are lit, the others aren't.")
     assert states(reading, "lantern") == ["lit", "unlit", "lit", "unlit"]
     assert not reading.unread
+
+
+def test_the_other_three_take_the_rest_value() -> None:
+    reading = read("Four bowls stand in a row. The first one is green, the other three are yellow.")
+    colours = sorted((o for o in reading.scene.objects if o.category == "bowl"), key=lambda o: o.position[0])
+    assert [o.attributes.get("color") for o in colours] == ["green", "yellow", "yellow", "yellow"]
+    assert not reading.unread

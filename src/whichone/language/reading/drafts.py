@@ -278,6 +278,15 @@ def _settle_count(book: Book, draft: Draft) -> None:
     if any(p.count is None for p in parts):
         book.unread.extend(f"{book.phrase(p.span)} (how many was not said)" for p in parts if p.count is None)
         draft.parts = [p for p in parts if p.count is not None]
+    _fill_between(draft)
+
+
+def _fill_between(draft: Draft) -> None:
+    """'The bottom one is blue and the top one red' (of three): the one not said of lies between them."""
+    parts = draft.parts
+    left = (draft.count or 0) - sum(p.count or 0 for p in parts)
+    if left > 0 and any(p.order in _END for p in parts) and all(p.order is not None for p in parts):
+        draft.parts = [*parts, Part(count=left, span=draft.span, order="middle")]
 
 
 def _paired(category: str) -> bool:
@@ -317,7 +326,7 @@ def _said_in_order(draft: Draft) -> bool:
         and sum(p.count or 0 for p in draft.parts) == draft.count
     ):
         return True  # a row listed member by member: the list is the order, left to right
-    return all(p.order is not None or p.after is not None for p in draft.parts[1:]) and (
+    return all(p.order is not None or p.after is not None or p.rest for p in draft.parts[1:]) and (
         draft.parts[0].order is not None or draft.arrangement in ("stack", "pile")
     )
 

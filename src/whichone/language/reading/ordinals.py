@@ -164,9 +164,9 @@ def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
         if not places and facts.indexed and j < len(tokens) and (tokens[j].text in _REST or every_other):
             rest = True
             j += 2 if tokens[j].text == "every" else 1
-            while j < len(tokens) and (tokens[j].text in _REST_WORDS or tokens[j].pos == "NOUN") \
+            while j < len(tokens) and (tokens[j].text in _REST_WORDS or tokens[j].pos in ("NOUN", "NUM")) \
                     and w.attribute_of(tokens[j].text) is None:  # fmt: skip
-                j += 1  # "every other can", "the rest of them"
+                j += 1  # "every other can", "the rest of them", "the other three"
         bare = j < len(tokens) and tokens[j].text not in _COPULA and w.attribute_of(tokens[j].text) is not None
         if (places or rest) and j < len(tokens) and (tokens[j].text in _COPULA or bare):
             negated = not bare and j + 1 < len(tokens) and tokens[j + 1].text in _NOT

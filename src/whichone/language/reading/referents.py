@@ -14,6 +14,8 @@ from whichone.language.reading.entities import TABLE, Entity, is_plural, names_k
 from whichone.language.reading.predicates import Predicates
 from whichone.language.reading.wordlists import words
 
+_LAYERS = frozenset({"top", "bottom", "middle"})
+
 
 class Referents(Predicates):
     """The reference rules, over the reading's state."""
@@ -81,6 +83,8 @@ class Referents(Predicates):
         if np.position and not np.attrs and any(d.arrangement in ("stack", "pile") for d in family):
             return self.arrangement_ref(np, span)  # "three towers ... the right one"
         focus = self.focus()
+        if (layer := self.layer_of(focus, np, span)) is not None:
+            return layer
         many = [d for d in reversed(self.book.drafts) if d.count and d.count > 1 and not d.dropped]
         group = focus if focus is not None and focus.count and focus.count > 1 else next(iter(many), None)
         if not np.attrs or np.plural or group is None or not group.count:
@@ -91,6 +95,19 @@ class Referents(Predicates):
         if sum(p.count or 0 for p in group.parts) >= group.count or any(k in group.attrs for k in np.attrs):
             return None
         part = Part(count=1, attrs=dict(np.attrs), span=span)
+        return self._ref(Entity([group], self.book.add_part(group, part)))
+
+    def layer_of(self, group: Draft | None, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'the top one' of a stack in focus: its top object, a part of one ('the top one is blue')."""
+        if group is None or group.arrangement not in ("stack", "pile") or not group.count or group.count < 2 \
+                or np.plural or np.position not in _LAYERS:  # fmt: skip
+            return None
+        said = [i for i, p in enumerate(group.parts) if p.order == np.position]
+        if said:
+            return self._ref(Entity([group], said[0]))
+        if sum(p.count or 0 for p in group.parts) >= group.count:
+            return None  # every object is said of already: which of them is the top one is not known
+        part = Part(count=1, attrs=dict(np.attrs), span=span, order=np.position)
         return self._ref(Entity([group], self.book.add_part(group, part)))
 
     def _ref(self, entity: Entity) -> Entity:

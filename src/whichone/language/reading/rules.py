@@ -85,6 +85,7 @@ class _Reading(Referents):
         self.people: dict[str, int] = {}  # people counted ("for four guests"), though no things
         self.sentence_start = 0
         self.per_person: tuple[int, int] | None = None  # (people, first draft) after "each person has"
+        self.others_said: dict[int, NounPhrase] = {}  # "the other two green": what follows 'the other'
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
@@ -169,7 +170,7 @@ class _Reading(Referents):
                 run = []
 
     def clause(self, chunks: list[Chunk]) -> None:
-        chunks = [c for c in chunks if c.kind != "same"]
+        chunks = _one_at_layer([c for c in chunks if c.kind != "same"])
         while chunks and chunks[0].kind in ("table", "dir", "filler"):
             if chunks[0].kind == "dir":
                 self.direction = chunks[0].word
@@ -262,6 +263,12 @@ class _Reading(Referents):
                     "one", "ones"):  # fmt: skip
                 k += 1  # "the other one" is the others
                 continue
+            counted = chunks[k].np
+            if phrases and phrases[-1].kind == "others" and counted is not None and counted.head is None \
+                    and counted.count and not counted.definite:  # fmt: skip
+                self.others_said[phrases[-1].start] = counted  # "the other two green": two, green
+                k += 1
+                continue
             phrases.append(chunks[k])
             k += 1
             last = phrases[-1].np
@@ -311,7 +318,10 @@ class _Reading(Referents):
             group = self.focus()
             if group is None:
                 return None
-            part = self.book.add_part(group, Part(count=None, span=(chunk.start, chunk.end), rest=True))
+            said = self.others_said.pop(chunk.start, None)
+            attrs = dict(said.attrs) if said is not None else {}
+            rest = Part(count=None, span=(chunk.start, chunk.end), rest=True, attrs=attrs)
+            part = self.book.add_part(group, rest)
             entity = Entity([group], part)
             self.refs.append(entity)
             return entity
@@ -425,6 +435,19 @@ class _Reading(Referents):
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
+
+
+def _one_at_layer(chunks: list[Chunk]) -> list[Chunk]:
+    """'the one on (the) top': 'the top one', a layer of the stack in focus."""
+    out: list[Chunk] = []
+    for chunk in chunks:
+        before = out[-1].np if out and out[-1].kind == "np" else None
+        if chunk.kind == "pos" and chunk.word in ("top", "bottom") and before is not None and before.one \
+                and before.definite and before.position is None and not before.attrs:  # fmt: skip
+            before.position = chunk.word
+            continue
+        out.append(chunk)
+    return out
 
 
 def _introduces(chunk: Chunk) -> bool:

@@ -1,0 +1,35 @@
+"""What phrases refer back to (`referents`): the layers of a stack in focus."""
+
+from __future__ import annotations
+
+import pytest
+
+from whichone.language.reading import ReadScene, make_reader
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+def bottom_up(reading: ReadScene, category: str) -> list[object]:
+    objects = sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: o.position[2])
+    return [o.attributes.get("color") for o in objects]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("A stack of three crates: the top one is grey, the other two white.", ["white", "white", "grey"]),
+        ("Three crates are stacked. The bottom one is grey and the top one is orange.",
+         ["grey", None, "orange"]),
+        ("Three crates in a stack. The two at the bottom are grey and the one on top is orange.",
+         ["grey", "grey", "orange"]),
+        ("Three crates sit one above the other. The two at the bottom are grey and the top one is white.",
+         ["grey", "grey", "white"]),
+    ],
+)  # fmt: skip
+def test_the_top_or_bottom_one_of_a_stack_is_that_layer(text: str, expected: list[object]) -> None:
+    reading = read(text)
+    assert bottom_up(reading, "crate") == expected
+    assert "attr:color" not in reading.assumed_features
+    assert not reading.unread
