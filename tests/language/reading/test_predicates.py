@@ -176,3 +176,30 @@ def test_a_lid_on_with_no_target_is_on_its_owner_and_in_it_means_under_the_lid()
     crate, lid = by_category["crate"], by_category["lid"]
     assert lid.rests_on == (crate.id,)
     assert {o.inside for o in reading.scene.objects if o.category == "jar"} == {crate.id}
+
+
+def test_adjectives_after_what_a_thing_holds_describe_what_it_holds() -> None:
+    reading = read("A board with five scones on it, still warm. A crate with two jugs in it, both sealed.")
+    assert states(reading, "scone") == ["warm"] * 5
+    assert states(reading, "jug") == ["sealed", "sealed"]
+    assert states(reading, "board") == [None]
+    assert states(reading, "crate") == [None]
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "state"),
+    [
+        ("The kettle is unplugged.", "kettle", "unplugged"),
+        ("A lamp, plugged in.", "lamp", "plugged in"),
+        ("A jar of olives, already opened.", "jar", "open"),
+        ("A parcel, taped shut.", "parcel", "taped shut"),
+        ("A pot of tea that has gone cold.", "pot", "cold"),
+    ],
+)  # fmt: skip
+def test_common_states_after_the_noun(text: str, category: str, state: str) -> None:
+    assert states(read(text), category) == [state]
+
+
+def test_a_verb_in_the_past_is_an_action_not_a_state() -> None:
+    reading = read("A carton that my brother opened yesterday, half empty.")
+    assert states(reading, "carton") == ["half empty"]

@@ -47,6 +47,8 @@ def state_values() -> dict[str, str]:
 def _match(tokens: list[Token], k: int) -> tuple[int, str] | None:
     """(words used, state) of a state phrase at `k`, or None."""
     for phrase, value in _by_first().get(tokens[k].text, ()):
+        if len(phrase) == 1 and tokens[k].tag == "VBD":
+            continue  # "somebody opened it": an action, not the state "opened"
         if tuple(t.text for t in tokens[k : k + len(phrase)]) == phrase:
             return len(phrase), value
     if tokens[k].text == "not" and k + 1 < len(tokens):
@@ -138,7 +140,7 @@ def _state_token(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | 
     if found is None:
         return None
     n, value = found
-    text = " ".join(t.text for t in tokens[k : k + n]) if value in state_values().values() else value
+    text = " ".join(t.text for t in tokens[k : k + n]) if n > 1 and value in state_values().values() else value
     first, last = tokens[k], tokens[k + n - 1]
     return n, [replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod")], 0
 

@@ -179,10 +179,21 @@ class Predicates:
         subject = self.subject
         if len(subject.drafts) > 1 and not any(c.kind == "each" for c in chunks):
             subject = Entity(subject.drafts[-1:])  # "salt, a candle (not lit), pepper": the candle
+        subject = self._held(subject)
         for chunk in words:
             assert chunk.np is not None  # checked above
             self.describe(subject, chunk.np)
         return True
+
+    def _held(self, subject: Entity) -> Entity:
+        """'a plate with six rolls on it, still warm': what the subject was just said to hold
+        is the nearest phrase, and the adjectives after it describe that."""
+        latest = next((d for d in reversed(self.book.drafts) if not d.dropped), None)
+        if latest is None or subject.single is None or latest is subject.single or subject.part is not None:
+            return subject
+        if latest.span[0] > subject.single.span[0] and any(t is subject.single for _, t in latest.relations):
+            return Entity([latest])
+        return subject
 
     def nominal(self, subject: Entity, chunk: Chunk) -> bool:
         """'The bottom layer is a three by three square of nine plums'; 'X has a different size'."""
