@@ -47,3 +47,29 @@ def test_a_row_the_grid_does_not_have_is_reported() -> None:
     reading = read("Four cups in two rows of two. The middle row is blue.")
     assert all("color" not in o.attributes for o in reading.scene.objects)
     assert any("middle row" in u for u in reading.unread)
+
+
+def test_a_grid_counted_by_its_rows_and_columns_alone() -> None:
+    reading = read("The tarts sit in a grid, two rows of three. The front row is apricot, the back row cherry.")
+    rows = grid(reading, "tart")
+    assert [[o.attributes.get("flavor") for o in row] for row in rows] == [["apricot"] * 3, ["cherry"] * 3]
+    assert not reading.unread
+
+
+def test_a_row_named_with_its_objects_noun() -> None:
+    reading = read("Four bins in two rows of two. The front row bins are green, the back row are grey.")
+    rows = grid(reading, "bin")
+    assert [[o.attributes.get("color") for o in row] for row in rows] == [["green", "green"], ["grey", "grey"]]
+
+
+def test_a_row_value_stops_before_with() -> None:
+    reading = read("Four buns in two rows of two. The front row are toffee with a cherry, the back row mocha.")
+    rows = grid(reading, "bun")
+    assert [[o.attributes.get("flavor") for o in row] for row in rows] == [["toffee"] * 2, ["mocha"] * 2]
+
+
+def test_a_flavour_said_of_a_row_of_containers_is_what_they_hold() -> None:
+    reading = read("Four tins in two rows of two. The front row is ginger, the back row is all cinnamon.")
+    rows = grid(reading, "tin")
+    assert [[o.attributes.get("contents") for o in row] for row in rows] == [["ginger"] * 2, ["cinnamon"] * 2]
+    assert all("flavor" not in o.attributes for o in reading.scene.objects)

@@ -242,7 +242,7 @@ def _settle_count(book: Book, draft: Draft) -> None:
     if draft.count is None:
         if parts and all(p.count for p in parts if not p.rest) and not any(p.rest for p in parts):
             draft.count = known
-        elif draft.mass and draft.rows and draft.columns:
+        elif (draft.mass or draft.arrangement == "grid") and draft.rows and draft.columns and not parts:
             draft.count = draft.rows * draft.columns  # "pots set out in four columns of five"
             if draft.category and not _paired(draft.category):
                 words = draft.category.split()

@@ -18,6 +18,7 @@ from whichone.language.reading import words as w
 from whichone.language.reading.drafts import Book, Draft
 from whichone.language.reading.ordinals import ORDINALS
 from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import is_container
 
 _CLAUSE_START = frozenset({",", ";", ":", "and", "but", "while", "whereas", "then"})
 _NEAR = {"front": 1, "first": 1, "near": 1, "nearest": 1, "left": 1, "leftmost": 1, "bottom": 1}
@@ -65,7 +66,7 @@ def _which(tokens: list[Token], j: int) -> tuple[list[int], int]:
 def _value(tokens: list[Token], j: int) -> tuple[dict[str, str], list[Token], int]:
     """Adjectives, or a noun phrase, up to the clause's end."""
     end = j
-    while end < len(tokens) and tokens[end].text not in (",", ";") and not (
+    while end < len(tokens) and tokens[end].text not in (",", ";") and not _with(tokens, end) and not (
         tokens[end].text == "and" and end + 1 < len(tokens) and tokens[end + 1].text in ("the", *_NEAR, *_FAR)
     ):
         end += 1
@@ -85,6 +86,11 @@ def _value(tokens: list[Token], j: int) -> tuple[dict[str, str], list[Token], in
     return attrs, nouns, end
 
 
+def _with(tokens: list[Token], k: int) -> bool:
+    """'strawberry with pink icing': the value ends before 'with', unless it is 'filled with'."""
+    return tokens[k].text == "with" and (k == 0 or tokens[k - 1].text != "filled")
+
+
 def read_rows(tokens: list[Token], taken: set[int] | frozenset[int] = frozenset()) -> RowFacts:
     """The row and column predicates of one sentence; the token indices read are in `used`."""
     facts = RowFacts()
@@ -102,6 +108,8 @@ def read_rows(tokens: list[Token], taken: set[int] | frozenset[int] = frozenset(
         said_axis = _AXES.get(tokens[j].text) if which and j < len(tokens) else None
         if said_axis is not None:
             j += 1
+            if j + 1 < len(tokens) and tokens[j].pos == "NOUN" and tokens[j + 1].text in _COPULA:
+                j += 1  # "the front row pots are red": the row's objects
         elif not which or axis is None or tokens[k].text != "the":
             if axis is not None and facts.lines and tokens[j].text in _REST if j < len(tokens) else False:
                 attrs, _, end = _value(tokens, j + 1 + (j + 1 < len(tokens) and tokens[j + 1].text in _COPULA))
@@ -132,13 +140,14 @@ def read_rows(tokens: list[Token], taken: set[int] | frozenset[int] = frozenset(
 def give_rows(facts: RowFacts, book: Book) -> None:
     """Each line's values to the objects of the latest grid, by their place (front row first,
     left to right); what fits no grid is reported unread."""
-    grid = next((d for d in reversed(book.drafts) if d.arrangement == "grid" and d.count and d.rows
-                 and not d.dropped and not d.parts), None)  # fmt: skip
-    if grid is None or grid.count is None or grid.rows is None:
+    grid = next((d for d in reversed(book.drafts) if d.arrangement == "grid" and d.rows
+                 and (d.count or d.columns) and not d.dropped and not d.parts), None)  # fmt: skip
+    if grid is None or grid.rows is None:
         book.unread.extend(f"{book.phrase(line.span)} (no grid of these rows was read)" for line in facts.lines)
         return
     rows = grid.rows
-    columns = grid.columns or grid.count // rows
+    count = grid.count or rows * (grid.columns or 0)  # "the cupcakes, three rows of four": twelve
+    columns = grid.columns or count // rows
     for line in facts.lines:
         size = rows if line.axis == "row" else columns
         said = _said(line, grid)
@@ -147,7 +156,7 @@ def give_rows(facts: RowFacts, book: Book) -> None:
             if not 1 <= index <= size or not said:
                 book.unread.append(f"{book.phrase(line.span)} (the grid has {size} {line.axis}s)")
                 continue
-            for member in _members(line.axis, index, rows, columns, grid.count):
+            for member in _members(line.axis, index, rows, columns, count):
                 grid.indexed.setdefault(member, {}).update(said)
     grid.rest_attrs.update(facts.rest)
 
@@ -157,8 +166,10 @@ def _said(line: LineFact, grid: Draft) -> dict[str, str]:
     tomatoes"), unless adjectives describe it ("pink icing": icing pink); the grid's own noun
     ("all empty pots") adds nothing."""
     said = dict(line.attrs)
-    held = [t.text for t in line.contents]
     own = grid.category or ""
+    if "flavor" in said and "contents" not in said and is_container(own.rsplit(" ", 1)[-1]):
+        said["contents"] = said.pop("flavor")  # "the back row (of jars) is cinnamon": what they hold
+    held = [t.text for t in line.contents]
     if held and (held[-1] in (own, w.plural(own)) or w.singular(held[-1]) == own):
         held = held[:-1]
     if not held:
