@@ -110,3 +110,10 @@ def test_a_size_gradient_gives_each_object_its_place_along_the_order(
     sizes = [float(v) for v in values(along(reading, category, axis), "size")]  # type: ignore[arg-type]
     assert sizes == sorted(sizes, reverse=not growing) and len(set(sizes)) == len(sizes)
     assert not [u for u in reading.unread if "small" in u or "big" in u or "larg" in u]
+
+
+def test_a_bare_and_joins_two_values_of_the_same_counted_objects() -> None:
+    reading = read("On the table: 3 flags (2 green and gold, 1 black), a vase.")
+    flags = along(reading, "flag")
+    assert sorted(values(flags, "color")) == ["black", "green and gold", "green and gold"]  # type: ignore[type-var]
+    assert not reading.unread

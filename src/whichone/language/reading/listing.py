@@ -25,6 +25,9 @@ def give_listed(facts: SequenceFacts, candidates: list[Draft], book: Book) -> No
             single.attrs.update(run.joined)  # "the feather is black and white"
             continue
         target = next((d for d in before if _fits(d, run.total)), None)
+        joined = run.pairs_joined() if target is None and not run.pair else None
+        if joined is not None and (target := next((d for d in before if _fits(d, joined.total)), None)):
+            run = joined  # "3 magnets (2 red and blue, 1 silver)": two red-and-blue ones
         if target is None and before and _count(before[0]) is None and not before[0].parts \
                 and not before[0].dropped:  # fmt: skip
             target = before[0]  # "Left tower, from the bottom up: red, white, red": the run counts it

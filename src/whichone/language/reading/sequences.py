@@ -59,6 +59,22 @@ class Sequence:
     tokens: range = range(0)  # the run's token indices in the sentence
     pair: bool = False  # "black and white": one object's two colours, or two objects' colours
     after_colon: bool = False  # "three cups: two blue and one green": the group before the colon
+    uncounted_and: tuple[bool, ...] = ()  # per item: joined to the one before by a bare "and", no count
+
+    def pairs_joined(self) -> Sequence | None:
+        """'2 red and blue, 1 silver': the run with each bare 'and' joining two values of the
+        same objects (two red-and-blue ones, one silver), or None where no 'and' joins."""
+        absorbing = [self.items[i - 1][0] for i, joined in enumerate(self.uncounted_and) if joined and i]
+        if not absorbing or max(absorbing) < 2:
+            return None  # "red and yellow and blue": three values, or one object's three colours
+        items: list[tuple[int, dict[str, str], str | None]] = []
+        for (count, attrs, place), joined in zip(self.items, self.uncounted_and, strict=False):
+            if joined and items:
+                before = items[-1]
+                items[-1] = (before[0], {self.key: f"{before[1][self.key]} and {attrs[self.key]}"}, before[2])
+            else:
+                items.append((count, attrs, place))
+        return Sequence(self.key, items, self.start, self.end, self.tokens, False, self.after_colon)
 
     @property
     def joined(self) -> dict[str, str]:
@@ -165,19 +181,24 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
             continue
         items: list[tuple[int, tuple[str, str], str | None]] = []
         spans: list[tuple[int, int]] = []
+        bare_and: list[bool] = []
         commas = pending = 0
         j = k
+        join_words: list[str] = []
         while True:
             item, end = _item(tokens, j)
             if item is None or (items and item[1][0] != items[0][1][0]):
                 break
             items.append(item)
             spans.append((j, end))
+            bare_and.append(join_words == ["and"] and end == j + 1)
             commas += pending
             j = end
             joined = pending = 0
+            join_words = []
             while j < len(tokens) and tokens[j].text in _JOINS and joined < 2:
                 pending += tokens[j].text in (",", "then")
+                join_words.append(tokens[j].text)
                 j += 1
                 joined += 1
             if not joined and not (j < len(tokens) and _plus_between(tokens, spans[-1][1] - 1, j)):
@@ -196,7 +217,7 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
         _lead_in(tokens, k, facts)
         run = Sequence(items[0][1][0], [(c, {v[0]: v[1]}, p) for c, v, p in items],
                        tokens[k].start, tokens[last - 1].end, range(k, last), pair,
-                       k > 0 and tokens[k - 1].text == ":")  # fmt: skip
+                       k > 0 and tokens[k - 1].text == ":", tuple(bare_and))  # fmt: skip
         facts.runs.append(run)
         k = last
 
