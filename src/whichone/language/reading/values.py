@@ -78,13 +78,20 @@ def drop_lone_ordinals(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, .
     """Objects without ordinal values where they are the only one of their category.
 
     An ordinal value means only its rank among objects of the same kind ("the larger of the
-    two boxes"); said of the only box ("a small box"), it sets it apart from nothing.
+    two boxes"); said of the only box ("a small box"), or alike of every box ("three small
+    boxes"), it sets none apart.
     """
     kinds = Counter(o.category for o in objects)
+    said: dict[tuple[str, str], set[AttributeValue | None]] = {}
+    for obj in objects:
+        for key in ORDINAL_KEYS:
+            said.setdefault((obj.category, key), set()).add(obj.attributes.get(key))
     out = []
     for obj in objects:
-        if kinds[obj.category] == 1 and any(k in ORDINAL_KEYS for k in obj.attributes):
-            obj = replace(obj, attributes={k: v for k, v in obj.attributes.items() if k not in ORDINAL_KEYS})
+        alike = {k for k in obj.attributes if k in ORDINAL_KEYS and (kinds[obj.category] == 1
+                                                                      or len(said[(obj.category, k)]) == 1)}
+        if alike:  # "three small vases": small sets no vase apart from another
+            obj = replace(obj, attributes={k: v for k, v in obj.attributes.items() if k not in alike})
         out.append(obj)
     return tuple(out)
 
