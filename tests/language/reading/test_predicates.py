@@ -203,3 +203,25 @@ def test_common_states_after_the_noun(text: str, category: str, state: str) -> N
 def test_a_verb_in_the_past_is_an_action_not_a_state() -> None:
     reading = read("A carton that my brother opened yesterday, half empty.")
     assert states(reading, "carton") == ["half empty"]
+
+
+def supports(reading: ReadScene) -> dict[str, tuple[tuple[str, ...], str | None]]:
+    return {o.id: (o.rests_on, o.inside) for o in reading.scene.objects}
+
+
+def test_a_list_after_with_shares_the_relation_that_ends_it() -> None:
+    reading = read("A crate with a kettle and two teapots in it. A board with a loaf and a knife on it.")
+    held = supports(reading)
+    assert [held[f"{x}"][1] for x in ("kettle-1", "teapot-1", "teapot-2")] == ["crate-1"] * 3
+    assert [held[f"{x}"][0] for x in ("loaf-1", "knife-1")] == [("board-1",)] * 2
+
+
+def test_a_list_after_with_ends_with_a_bare_inside() -> None:
+    reading = read("A basket with three pears and a melon inside.")
+    assert {o.inside for o in reading.scene.objects if o.category in ("pear", "melon")} == {"basket-1"}
+    assert not reading.unread
+
+
+def test_a_fronted_relation_to_it_takes_the_whole_list() -> None:
+    reading = read("A hamper, and inside it two jars of jam and a tin of biscuits.")
+    assert {o.inside for o in reading.scene.objects if o.category in ("jar", "tin")} == {"hamper-1"}

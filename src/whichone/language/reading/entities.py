@@ -51,6 +51,8 @@ def clauses(chunks: list[Chunk]) -> list[tuple[str, list[Chunk]]]:
             and (
                 (only_phrases(merged[-1][1]) and clause[0].kind == "np" and merged[-1][0] != ":")
                 or (only_phrases(clause) and ends_with_phrase(merged[-1][1]))
+                or (_held_inside(clause) and ends_with_phrase(merged[-1][1])
+                    and any(c.kind == "with" for c in merged[-1][1]))
             )
         )
         if joins:
@@ -58,6 +60,14 @@ def clauses(chunks: list[Chunk]) -> list[tuple[str, list[Chunk]]]:
         else:
             merged.append((boundary, clause))
     return merged
+
+
+def _held_inside(chunks: list[Chunk]) -> bool:
+    """'(with two pens) and a ruler inside': the list goes on, and ends with where they are."""
+    if len(chunks) > 2 and chunks[-1].kind == "pron" and chunks[-1].word in ("it", "them"):
+        chunks = chunks[:-1]  # "... and a ruler in it"
+    last = chunks[-1]
+    return len(chunks) > 1 and only_phrases(chunks[:-1]) and last.kind == "rel" and last.target is None
 
 
 def only_phrases(chunks: list[Chunk]) -> bool:
@@ -68,9 +78,10 @@ def only_phrases(chunks: list[Chunk]) -> bool:
 def ends_with_phrase(chunks: list[Chunk]) -> bool:
     """'Behind them are a green notebook' (+ 'and a black stapler'): the list goes on."""
     last = chunks[-1]
+    fronted = len(chunks) > 2 and chunks[-2].kind == "pron" and chunks[-3].kind == "rel"  # "inside it two cans"
     return (
         last.kind == "np" and last.np is not None and not is_adjectives(last.np) and len(chunks) > 1
-        and chunks[-2].kind in ("np", "filler", "hold")
+        and (chunks[-2].kind in ("np", "filler", "hold", "with") or fronted)
     )  # fmt: skip
 
 

@@ -350,6 +350,23 @@ class Predicates:
         owner.attrs["contents"] = " ".join([*head.split()[:-1], w.singular(head.split()[-1])])
         return True
 
+    def _with_list(self, first: Entity, chunks: list[Chunk], k: int) -> tuple[Entity, int, bool]:
+        """'with two pens and a ruler in it': the phrases listed before the relation, as one entity."""
+        if not any(c.kind == "rel" for c in chunks[k:]):
+            return first, k, False
+        found = [first]
+        saved, self.part_group = self.part_group, None
+        while k < len(chunks) and chunks[k].kind == "np" and (np := chunks[k].np) is not None and np.head:
+            another = self.noun_entity(chunks[k], np)
+            if another is None:
+                break
+            found.append(another)
+            k += 1
+        self.part_group = saved
+        if len(found) == 1:
+            return first, k, False
+        return Entity([d for e in found for d in e.drafts]), k, True
+
     def with_phrase(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
         """'a pot with a lid on it', 'a cup with grapes in it', 'three pots with lids'."""
         if k >= len(chunks) or chunks[k].kind != "np" or chunks[k].np is None:
@@ -379,6 +396,7 @@ class Predicates:
         if objects.drafts == subject.drafts:  # "with a three by three base": said of the subject itself
             return k + 1
         k += 1
+        objects, k, listed = self._with_list(objects, chunks, k)
         if k < len(chunks) and chunks[k].kind == "rel":
             relation = chunks[k]
             target_chunk = relation.target
@@ -386,6 +404,8 @@ class Predicates:
                 k += 1
                 target_chunk = chunks[k]
             target = self.resolve(target_chunk, exclude=objects) if target_chunk else None
+            if listed and owner is not None and target_chunk is not None and target_chunk.kind == "pron":
+                target = Entity([owner])  # "a mug with a pen and two pencils in it": in the mug
             if target is None and target_chunk is None and relation.word in ("in", "on") and owner is not None:
                 self.relate(objects, relation.word, Entity([owner]))  # "a box with bolts inside", "its lid on"
             elif target is None:
