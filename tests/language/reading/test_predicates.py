@@ -225,3 +225,21 @@ def test_a_list_after_with_ends_with_a_bare_inside() -> None:
 def test_a_fronted_relation_to_it_takes_the_whole_list() -> None:
     reading = read("A hamper, and inside it two jars of jam and a tin of biscuits.")
     assert {o.inside for o in reading.scene.objects if o.category in ("jar", "tin")} == {"hamper-1"}
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "material"),
+    [
+        ("Two enamel plates.", "plate", "enamel"),
+        ("A brass lamp.", "lamp", "brass"),
+        ("An oak tray.", "tray", "oak"),
+        ("A linen napkin.", "napkin", "linen"),
+    ],
+)  # fmt: skip
+def test_common_materials(text: str, category: str, material: str) -> None:
+    assert set(states(read(text), category, "material")) == {material}
+
+
+def test_hanging_on_is_resting_on() -> None:
+    reading = read("A towel hanging on a rail.")
+    assert supports(reading)["towel-1"][0] == ("rail-1",)
