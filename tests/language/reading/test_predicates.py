@@ -243,3 +243,4 @@ def test_common_materials(text: str, category: str, material: str) -> None:
 def test_hanging_on_is_resting_on() -> None:
     reading = read("A towel hanging on a rail.")
     assert supports(reading)["towel-1"][0] == ("rail-1",)
+    assert not reading.unread  # 'hanging' is read, not left over
