@@ -25,3 +25,19 @@ def test_the_other_three_take_the_rest_value() -> None:
     colours = sorted((o for o in reading.scene.objects if o.category == "bowl"), key=lambda o: o.position[0])
     assert [o.attributes.get("color") for o in colours] == ["green", "yellow", "yellow", "yellow"]
     assert not reading.unread
+
+
+def test_objects_named_by_their_numbers() -> None:
+    reading = read("Four jars stand in a row, left to right. Jars 1 and 3 are empty, jars 2 and 4 are full.")
+    assert states(reading, "jar") == ["empty", "full", "empty", "full"]
+    assert len(reading.scene.objects) == 4
+
+
+def test_numbers_of_another_kind_are_not_given_to_the_group_in_focus() -> None:
+    reading = read("Four jars stand in a row. Boxes 1 and 3 are empty.")
+    assert states(reading, "jar") == [None] * 4
+
+
+def test_a_state_said_in_two_words() -> None:
+    reading = read("A mug of cocoa, gone stone cold.")
+    assert states(reading, "mug") == ["cold"]

@@ -37,6 +37,7 @@ class OrdinalFacts:
     rest: dict[str, str] = field(default_factory=dict)
     from_right: bool = False
     used: set[int] = field(default_factory=set)  # token indices read here
+    nouns: list[str] = field(default_factory=list)  # "boxes 2 and 4": what the numbers count
 
     @property
     def empty(self) -> bool:
@@ -122,6 +123,12 @@ def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
     facts.used.update(range(start, end))
 
 
+def _numbered(tokens: list[Token], k: int) -> bool:
+    """'boxes 2 and 4', 'box 3': a noun, then the numbers of its objects in the order."""
+    return k + 1 < len(tokens) and tokens[k].pos in ("NOUN", "PROPN") and tokens[k + 1].text.isdigit() \
+        and (k + 2 >= len(tokens) or tokens[k + 2].text in ("and", ",", *_COPULA))  # fmt: skip
+
+
 def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
     """The ordinal predicates of one sentence (`text`: the description, for '#3'); the token
     indices it used are in `used`."""
@@ -135,9 +142,16 @@ def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
         start = k
         j = k
         places: list[int] = []
+        numbered = _numbered(tokens, k)
+        if numbered:
+            facts.nouns.append(tokens[k].text)
+            j += 1
         while j < len(tokens):
             word = tokens[j].text
             if word in ("the", "and", ","):
+                j += 1
+            elif numbered and word.isdigit():
+                places.append(int(word))  # "boxes 2 and 4 are open"
                 j += 1
             elif word in ORDINALS and (j + 1 >= len(tokens) or tokens[j + 1].text not in _ARRANGED):
                 j += 1

@@ -140,7 +140,9 @@ class _Reading(Referents):
         """'The second and fourth are lit': values for objects of the group in focus, by place."""
         group = self.focus()
         places = [p for p in facts.indexed if p > 0]
-        if group is None or group.count is None or group.parts or (places and max(places) > group.count):
+        counted = group is not None and all(same_kind(w.singular(noun), group) for noun in facts.nouns)
+        if group is None or group.count is None or group.parts or (places and max(places) > group.count) \
+                or not counted:  # fmt: skip
             used = sorted(facts.used)
             self.book.unread.append(self.text[sentence[used[0]].start : sentence[used[-1]].end])
             return
