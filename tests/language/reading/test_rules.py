@@ -438,3 +438,11 @@ def test_with_things_inside() -> None:
     reading = read("A box with four bolts inside stands on the table.")
     box = of(reading, "box")[0]
     assert [b.inside for b in of(reading, "bolt")] == [box.id] * 4
+
+
+def test_what_an_uncounted_plural_says_holds_for_the_same_things_counted_later() -> None:
+    reading = read("Plastic cups are all over the table. There are two stacks. The left stack is three cups, "
+                   "the right stack two cups.")
+    cups = [o for o in reading.scene.objects if o.category == "cup"]
+    assert len(cups) == 5
+    assert all(o.attributes.get("material") == "plastic" for o in cups)

@@ -176,11 +176,26 @@ def finish(book: Book) -> list[ObjectGroup]:
         if not draft.dropped and w.singular(draft.category or "") in LAYOUT_NOUNS:
             draft.dropped = True  # "three towers in a row", "beside the grid": the members are the things
             book.unread.append(f"{_phrase(book, draft)} (an arrangement, not a thing on the table)")
+    uncounted = []
     for draft in book.drafts:
         if not draft.dropped:
             _settle_count(book, draft)
+            if draft.dropped and draft.mass and draft.attrs:
+                uncounted.append(draft)
     kept = [d for d in book.drafts if not d.dropped]
+    _said_of_the_kind(uncounted, kept)
     return [_group(book, d, kept) for d in kept]
+
+
+def _said_of_the_kind(uncounted: list[Draft], kept: list[Draft]) -> None:
+    """'Wooden blocks all over the table. The left tower is five blocks': the blocks counted
+    after an uncounted plural are those blocks, and are what it says of them."""
+    for said in uncounted:
+        for later in kept:
+            if later.span[0] > said.span[0] and later.category \
+                    and w.singular(later.category) == w.singular(said.category or ""):  # fmt: skip
+                for key, value in said.attrs.items():
+                    later.attrs.setdefault(key, value)
 
 
 def _split(book: Book, draft: Draft) -> None:
