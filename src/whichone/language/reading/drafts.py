@@ -176,7 +176,7 @@ def finish(book: Book) -> list[ObjectGroup]:
         if not draft.dropped and w.singular(draft.category or "") in LAYOUT_NOUNS:
             draft.dropped = True  # "three towers in a row", "beside the grid": the members are the things
             book.unread.append(f"{_phrase(book, draft)} (an arrangement, not a thing on the table)")
-    uncounted = []
+    uncounted: list[Draft] = []
     for draft in book.drafts:
         if not draft.dropped:
             _settle_count(book, draft)
