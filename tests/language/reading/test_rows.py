@@ -73,3 +73,13 @@ def test_a_flavour_said_of_a_row_of_containers_is_what_they_hold() -> None:
     rows = grid(reading, "tin")
     assert [[o.attributes.get("contents") for o in row] for row in rows] == [["ginger"] * 2, ["cinnamon"] * 2]
     assert all("flavor" not in o.attributes for o in reading.scene.objects)
+
+
+def test_places_counted_along_one_row() -> None:
+    reading = read("Six tins in two rows of three. In the back row the first one is rice and the others are "
+                   "empty. In the front row, the last one is red.")
+    rows = grid(reading, "tin")
+    assert [o.attributes.get("contents") for o in rows[1]] == ["rice", None, None]
+    assert [o.attributes.get("state") for o in rows[1]] == [None, "empty", "empty"]
+    assert [o.attributes.get("color") for o in rows[0]] == [None, None, "red"]
+    assert not reading.unread

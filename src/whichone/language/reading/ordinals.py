@@ -38,6 +38,7 @@ class OrdinalFacts:
     from_right: bool = False
     used: set[int] = field(default_factory=set)  # token indices read here
     nouns: list[str] = field(default_factory=list)  # "boxes 2 and 4": what the numbers count
+    line: str | None = None  # "in the back row, the second is ...": the row the places are in
 
     @property
     def empty(self) -> bool:
@@ -123,6 +124,30 @@ def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
     facts.used.update(range(start, end))
 
 
+_LINE_PLACES = frozenset({"front", "back", "middle", "first", "second", "third", "last", "rear", "near", "far"})
+
+
+def _row_scope(tokens: list[Token], facts: OrdinalFacts) -> int:
+    """'In the back row(,) ...' at the sentence's start: the row its places count in; the index after it."""
+    if len(tokens) > 4 and tokens[0].text in ("in", "on") and tokens[1].text == "the" \
+            and tokens[2].text in _LINE_PLACES and tokens[3].text == "row":  # fmt: skip
+        facts.line = tokens[2].text
+        end = 4 + (tokens[4].text == ",")
+        facts.used.update(range(end))
+        return end
+    return 0
+
+
+def _held(tokens: list[Token], k: int) -> tuple[dict[str, str], int]:
+    """'(are) cumin': one noun ending the clause, what the objects hold, or a flavour."""
+    if k >= len(tokens) or tokens[k].pos not in ("NOUN", "PROPN"):
+        return {}, k
+    if k + 1 < len(tokens) and tokens[k + 1].text not in (",", ";", "and", ".", "but"):
+        return {}, k
+    word = tokens[k].text
+    return ({"flavor": word} if word in w.FLAVORS else {"contents": word}), k + 1
+
+
 def _numbered(tokens: list[Token], k: int) -> bool:
     """'boxes 2 and 4', 'box 3': a noun, then the numbers of its objects in the order."""
     return k + 1 < len(tokens) and tokens[k].pos in ("NOUN", "PROPN") and tokens[k + 1].text.isdigit() \
@@ -134,9 +159,10 @@ def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
     indices it used are in `used`."""
     facts = OrdinalFacts()
     last_said: dict[str, str] = {}
-    k = 0
+    k = _row_scope(tokens, facts)
+    scope_end = k
     while k < len(tokens):
-        if k > 0 and tokens[k - 1].text not in _CLAUSE_START:
+        if k > 0 and tokens[k - 1].text not in _CLAUSE_START and k != scope_end:
             k += 1
             continue
         start = k
@@ -185,6 +211,8 @@ def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
         if (places or rest) and j < len(tokens) and (tokens[j].text in _COPULA or bare):
             negated = not bare and j + 1 < len(tokens) and tokens[j + 1].text in _NOT
             said, end = _adjectives(tokens, j + (not bare) + negated)
+            if not said and facts.line is not None and not bare and not negated:
+                said, end = _held(tokens, j + 1)  # "in the middle row the first two are cumin"
             if bare and end < len(tokens) and tokens[end].pos in ("NOUN", "PROPN"):
                 said = {}  # "the third red cup": a noun phrase, not a predicate
             if negated:

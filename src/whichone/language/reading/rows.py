@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 from whichone.language.reading import words as w
 from whichone.language.reading.drafts import Book, Draft
-from whichone.language.reading.ordinals import ORDINALS
+from whichone.language.reading.ordinals import ORDINALS, OrdinalFacts
 from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import is_container
 
@@ -140,8 +140,7 @@ def read_rows(tokens: list[Token], taken: set[int] | frozenset[int] = frozenset(
 def give_rows(facts: RowFacts, book: Book) -> None:
     """Each line's values to the objects of the latest grid, by their place (front row first,
     left to right); what fits no grid is reported unread."""
-    grid = next((d for d in reversed(book.drafts) if d.arrangement == "grid" and d.rows
-                 and (d.count or d.columns) and not d.dropped and not d.parts), None)  # fmt: skip
+    grid = _latest_grid(book)
     if grid is None or grid.rows is None:
         book.unread.extend(f"{book.phrase(line.span)} (no grid of these rows was read)" for line in facts.lines)
         return
@@ -152,13 +151,58 @@ def give_rows(facts: RowFacts, book: Book) -> None:
         size = rows if line.axis == "row" else columns
         said = _said(line, grid)
         for place in line.which:
-            index = (size + 1) // 2 if place == 0 and size % 2 else (size + 1 + place if place < 0 else place)
+            index = _line_index(place, size)
             if not 1 <= index <= size or not said:
                 book.unread.append(f"{book.phrase(line.span)} (the grid has {size} {line.axis}s)")
                 continue
             for member in _members(line.axis, index, rows, columns, count):
                 grid.indexed.setdefault(member, {}).update(said)
     grid.rest_attrs.update(facts.rest)
+
+
+def give_row_places(facts: OrdinalFacts, book: Book) -> bool:
+    """'In the middle row the first two are cumin, the third is empty': the places count along
+    that row of the latest grid, left to right; False where there is no such grid or row."""
+    grid = _latest_grid(book)
+    if grid is None or grid.rows is None or facts.line is None:
+        return False
+    count = grid.count or grid.rows * (grid.columns or 0)
+    columns = grid.columns or count // grid.rows
+    which, _ = _which([Token(facts.line, 0, 0)], 0)
+    place = which[0] if which else None
+    if place is None:
+        return False
+    index = _line_index(place, grid.rows)
+    members = _members("row", index, grid.rows, columns, count) if 1 <= index <= grid.rows else []
+    if not members or any(abs(p) > len(members) for p in facts.indexed):
+        return False
+    if facts.from_right:
+        members = members[::-1]
+    for place_in_row, said in facts.indexed.items():
+        member = members[place_in_row if place_in_row < 0 else place_in_row - 1]
+        grid.indexed.setdefault(member, {}).update({_held_key(k, grid): v for k, v in said.items()})
+    for member in members:
+        if member not in {members[p if p < 0 else p - 1] for p in facts.indexed}:
+            grid.indexed.setdefault(member, {}).update({_held_key(k, grid): v for k, v in facts.rest.items()})
+    return True
+
+
+def _line_index(place: int, size: int) -> int:
+    """The line (from 1) a place names among `size`: 0 the middle one, negative from the far end."""
+    if place == 0:
+        return (size + 1) // 2 if size % 2 else 0
+    return size + 1 + place if place < 0 else place
+
+
+def _held_key(key: str, grid: Draft) -> str:
+    """A flavour said of a container is what it holds."""
+    own = (grid.category or "").rsplit(" ", 1)[-1]
+    return "contents" if key == "flavor" and is_container(own) else key
+
+
+def _latest_grid(book: Book) -> Draft | None:
+    return next((d for d in reversed(book.drafts) if d.arrangement == "grid" and d.rows
+                 and (d.count or d.columns) and not d.dropped and not d.parts), None)  # fmt: skip
 
 
 def _said(line: LineFact, grid: Draft) -> dict[str, str]:

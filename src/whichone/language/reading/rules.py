@@ -38,7 +38,7 @@ from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.phrasal import merge_states
 from whichone.language.reading.referents import Referents
 from whichone.language.reading.result import ReadScene
-from whichone.language.reading.rows import give_rows, read_rows
+from whichone.language.reading.rows import give_row_places, give_rows, read_rows
 from whichone.language.reading.senses import is_thing, kind_of
 from whichone.language.reading.sequences import read_sequences
 from whichone.language.reading.spelling import correct
@@ -138,6 +138,8 @@ class _Reading(Referents):
 
     def ordinals(self, facts: OrdinalFacts, sentence: list[Token]) -> None:
         """'The second and fourth are lit': values for objects of the group in focus, by place."""
+        if facts.line is not None and give_row_places(facts, self.book):
+            return
         group = self.focus()
         places = [p for p in facts.indexed if p > 0]
         counted = group is not None and all(same_kind(w.singular(noun), group) for noun in facts.nouns)
