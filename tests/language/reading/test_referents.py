@@ -33,3 +33,8 @@ def test_the_top_or_bottom_one_of_a_stack_is_that_layer(text: str, expected: lis
     assert bottom_up(reading, "crate") == expected
     assert "attr:color" not in reading.assumed_features
     assert not reading.unread
+
+
+def test_the_other_two_of_a_group_without_two_others_are_not_its_objects() -> None:
+    reading = read("Three plates in a row, and a jug. The other two are red.")
+    assert all("color" not in o.attributes for o in reading.scene.objects)

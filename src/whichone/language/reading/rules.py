@@ -323,6 +323,8 @@ class _Reading(Referents):
             if group is None:
                 return None
             said = self.others_said.pop(chunk.start, None)
+            if said is not None and said.count != (group.count or 0) - sum(p.count or 0 for p in group.parts):
+                return None  # "the other two" of a group with no two others: not these
             attrs = dict(said.attrs) if said is not None else {}
             rest = Part(count=None, span=(chunk.start, chunk.end), rest=True, attrs=attrs)
             part = self.book.add_part(group, rest)
