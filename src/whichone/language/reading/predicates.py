@@ -169,11 +169,12 @@ class Predicates:
         """'Water jug on the left, full.', 'two tumblers in front, both empty': a clause of only
         adjectives describes the subject of the clause before it."""
         each = any(c.kind == "each" for c in chunks)
+        chunks = [c for c in chunks if c.kind != "other" or self.text[c.start : c.end].lower() != "still"]
         words = [c for c in chunks if c.kind not in ("each", "filler")
                  and not (each and c.kind == "pron" and c.word in ("them", "they"))]  # "all of them orange"
         if self.subject is None or not words or len(words) > 2 or chunks[0].kind not in ("np", "each",
                                                                                          "filler"):
-            return False
+            return False  # ("still warm": 'still' says nothing of the state)
         if not all(c.kind == "np" and c.np is not None and is_adjectives(c.np) and c.np.attrs for c in words):
             return False
         subject = self.subject

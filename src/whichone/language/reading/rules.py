@@ -269,7 +269,7 @@ class _Reading(Referents):
                 continue
             counted = chunks[k].np
             if phrases and phrases[-1].kind == "others" and counted is not None and counted.head is None \
-                    and counted.count and not counted.definite:  # fmt: skip
+                    and not counted.definite and self._others_left(counted.count):  # fmt: skip
                 self.others_said[phrases[-1].start] = counted  # "the other two green": two, green
                 k += 1
                 continue
@@ -304,6 +304,13 @@ class _Reading(Referents):
             self.book.chain(drafts, "row", self.direction)
         return listed, rest
 
+    def _others_left(self, count: int | None) -> bool:
+        """'the other two': whether the group in focus has that many objects not yet said of."""
+        group = self.focus()
+        if group is None or not count:
+            return False
+        return count == (group.count or 0) - sum(p.count or 0 for p in group.parts)
+
     def apposition(self, phrases: list[Chunk]) -> Entity | None:
         """'two more cups, a red one and a blue one': the ones are the cups, listed in order."""
         whole = self.subject_entity(phrases[0], phrases)
@@ -323,8 +330,6 @@ class _Reading(Referents):
             if group is None:
                 return None
             said = self.others_said.pop(chunk.start, None)
-            if said is not None and said.count != (group.count or 0) - sum(p.count or 0 for p in group.parts):
-                return None  # "the other two" of a group with no two others: not these
             attrs = dict(said.attrs) if said is not None else {}
             rest = Part(count=None, span=(chunk.start, chunk.end), rest=True, attrs=attrs)
             part = self.book.add_part(group, rest)
