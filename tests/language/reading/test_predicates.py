@@ -176,3 +176,71 @@ def test_a_lid_on_with_no_target_is_on_its_owner_and_in_it_means_under_the_lid()
     crate, lid = by_category["crate"], by_category["lid"]
     assert lid.rests_on == (crate.id,)
     assert {o.inside for o in reading.scene.objects if o.category == "jar"} == {crate.id}
+
+
+def test_adjectives_after_what_a_thing_holds_describe_what_it_holds() -> None:
+    reading = read("A board with five scones on it, still warm. A crate with two jugs in it, both sealed.")
+    assert states(reading, "scone") == ["warm"] * 5
+    assert states(reading, "jug") == ["sealed", "sealed"]
+    assert states(reading, "board") == [None]
+    assert states(reading, "crate") == [None]
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "state"),
+    [
+        ("The kettle is unplugged.", "kettle", "unplugged"),
+        ("A lamp, plugged in.", "lamp", "plugged in"),
+        ("A jar of olives, already opened.", "jar", "open"),
+        ("A parcel, taped shut.", "parcel", "taped shut"),
+        ("A pot of tea that has gone cold.", "pot", "cold"),
+    ],
+)  # fmt: skip
+def test_common_states_after_the_noun(text: str, category: str, state: str) -> None:
+    assert states(read(text), category) == [state]
+
+
+def test_a_verb_in_the_past_is_an_action_not_a_state() -> None:
+    reading = read("A carton that my brother opened yesterday, half empty.")
+    assert states(reading, "carton") == ["half empty"]
+
+
+def supports(reading: ReadScene) -> dict[str, tuple[tuple[str, ...], str | None]]:
+    return {o.id: (o.rests_on, o.inside) for o in reading.scene.objects}
+
+
+def test_a_list_after_with_shares_the_relation_that_ends_it() -> None:
+    reading = read("A crate with a kettle and two teapots in it. A board with a loaf and a knife on it.")
+    held = supports(reading)
+    assert [held[f"{x}"][1] for x in ("kettle-1", "teapot-1", "teapot-2")] == ["crate-1"] * 3
+    assert [held[f"{x}"][0] for x in ("loaf-1", "knife-1")] == [("board-1",)] * 2
+
+
+def test_a_list_after_with_ends_with_a_bare_inside() -> None:
+    reading = read("A basket with three pears and a melon inside.")
+    assert {o.inside for o in reading.scene.objects if o.category in ("pear", "melon")} == {"basket-1"}
+    assert not reading.unread
+
+
+def test_a_fronted_relation_to_it_takes_the_whole_list() -> None:
+    reading = read("A hamper, and inside it two jars of jam and a tin of biscuits.")
+    assert {o.inside for o in reading.scene.objects if o.category in ("jar", "tin")} == {"hamper-1"}
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "material"),
+    [
+        ("Two enamel plates.", "plate", "enamel"),
+        ("A brass lamp.", "lamp", "brass"),
+        ("An oak tray.", "tray", "oak"),
+        ("A linen napkin.", "napkin", "linen"),
+    ],
+)  # fmt: skip
+def test_common_materials(text: str, category: str, material: str) -> None:
+    assert set(states(read(text), category, "material")) == {material}
+
+
+def test_hanging_on_is_resting_on() -> None:
+    reading = read("A towel hanging on a rail.")
+    assert supports(reading)["towel-1"][0] == ("rail-1",)
+    assert not reading.unread  # 'hanging' is read, not left over

@@ -189,11 +189,26 @@ def finish(book: Book) -> list[ObjectGroup]:
         if not draft.dropped and w.singular(draft.category or "") in LAYOUT_NOUNS:
             draft.dropped = True  # "three towers in a row", "beside the grid": the members are the things
             book.unread.append(f"{_phrase(book, draft)} (an arrangement, not a thing on the table)")
+    uncounted: list[Draft] = []
     for draft in book.drafts:
         if not draft.dropped:
             _settle_count(book, draft)
+            if draft.dropped and draft.mass and draft.attrs:
+                uncounted.append(draft)
     kept = [d for d in book.drafts if not d.dropped]
+    _said_of_the_kind(uncounted, kept)
     return [_group(book, d, kept) for d in kept]
+
+
+def _said_of_the_kind(uncounted: list[Draft], kept: list[Draft]) -> None:
+    """'Wooden blocks all over the table. The left tower is five blocks': the blocks counted
+    after an uncounted plural are those blocks, and are what it says of them."""
+    for said in uncounted:
+        for later in kept:
+            if later.span[0] > said.span[0] and later.category \
+                    and w.singular(later.category) == w.singular(said.category or ""):  # fmt: skip
+                for key, value in said.attrs.items():
+                    later.attrs.setdefault(key, value)
 
 
 def _split(book: Book, draft: Draft) -> None:
@@ -257,7 +272,8 @@ def _settle_count(book: Book, draft: Draft) -> None:
     if draft.count is None:
         if parts and all(p.count for p in parts if not p.rest) and not any(p.rest for p in parts):
             draft.count = known
-        elif draft.rows and draft.columns and (draft.mass or draft.category is not None):
+        elif draft.rows and draft.columns and (draft.mass or draft.arrangement == "grid"
+                                               or draft.category is not None):
             draft.count = draft.rows * draft.columns  # "pots set out in four columns of five"; "the cupcakes
             # are in a grid, three rows of four": the arrangement says how many
             if draft.category and not _paired(draft.category):
@@ -303,6 +319,15 @@ def _settle_count(book: Book, draft: Draft) -> None:
     if any(p.count is None for p in parts):
         book.unread.extend(f"{book.phrase(p.span)} (how many was not said)" for p in parts if p.count is None)
         draft.parts = [p for p in parts if p.count is not None]
+    _fill_between(draft)
+
+
+def _fill_between(draft: Draft) -> None:
+    """'The bottom one is blue and the top one red' (of three): the one not said of lies between them."""
+    parts = draft.parts
+    left = (draft.count or 0) - sum(p.count or 0 for p in parts)
+    if left > 0 and any(p.order in _END for p in parts) and all(p.order is not None for p in parts):
+        draft.parts = [*parts, Part(count=left, span=draft.span, order="middle")]
 
 
 def _pyramid_clash(book: Book, draft: Draft, total: int) -> None:
@@ -372,7 +397,7 @@ def _said_in_order(draft: Draft) -> bool:
         and sum(p.count or 0 for p in draft.parts) == draft.count
     ):
         return True  # a row listed member by member: the list is the order, left to right
-    return all(p.order is not None or p.after is not None for p in draft.parts[1:]) and (
+    return all(p.order is not None or p.after is not None or p.rest for p in draft.parts[1:]) and (
         draft.parts[0].order is not None or draft.arrangement in ("stack", "pile")
     )
 

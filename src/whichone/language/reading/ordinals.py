@@ -26,6 +26,7 @@ _CLAUSE_START = frozenset({",", ";", ":", "and", "but", "while", "whereas"})
 _ARRANGED = frozenset({"row", "layer", "column", "rows", "layers", "columns"})
 _REST_WORDS = frozenset({"one", "ones", "of", "them"})
 _COPULA = frozenset({"is", "are", "was", "were"})
+_NOT = frozenset({"not", "n't"})  # "are not", "aren't"
 
 
 @dataclass
@@ -36,6 +37,8 @@ class OrdinalFacts:
     rest: dict[str, str] = field(default_factory=dict)
     from_right: bool = False
     used: set[int] = field(default_factory=set)  # token indices read here
+    nouns: list[str] = field(default_factory=list)  # "boxes 2 and 4": what the numbers count
+    line: str | None = None  # "in the back row, the second is ...": the row the places are in
 
     @property
     def empty(self) -> bool:
@@ -121,22 +124,60 @@ def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
     facts.used.update(range(start, end))
 
 
+_LINE_PLACES = frozenset({"front", "back", "middle", "first", "second", "third", "last", "rear", "near", "far"})
+
+
+def _row_scope(tokens: list[Token], facts: OrdinalFacts) -> int:
+    """'In the back row(,) ...' at the sentence's start: the row its places count in; the index after it."""
+    if len(tokens) > 4 and tokens[0].text in ("in", "on") and tokens[1].text == "the" \
+            and tokens[2].text in _LINE_PLACES and tokens[3].text == "row":  # fmt: skip
+        facts.line = tokens[2].text
+        end = 4 + (tokens[4].text == ",")
+        facts.used.update(range(end))
+        return end
+    return 0
+
+
+def _held(tokens: list[Token], k: int) -> tuple[dict[str, str], int]:
+    """'(are) cumin': one noun ending the clause, what the objects hold, or a flavour."""
+    if k >= len(tokens) or tokens[k].pos not in ("NOUN", "PROPN"):
+        return {}, k
+    if k + 1 < len(tokens) and tokens[k + 1].text not in (",", ";", "and", ".", "but"):
+        return {}, k
+    word = tokens[k].text
+    return ({"flavor": word} if word in w.FLAVORS else {"contents": word}), k + 1
+
+
+def _numbered(tokens: list[Token], k: int) -> bool:
+    """'boxes 2 and 4', 'box 3': a noun, then the numbers of its objects in the order."""
+    return k + 1 < len(tokens) and tokens[k].pos in ("NOUN", "PROPN") and tokens[k + 1].text.isdigit() \
+        and (k + 2 >= len(tokens) or tokens[k + 2].text in ("and", ",", *_COPULA))  # fmt: skip
+
+
 def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
     """The ordinal predicates of one sentence (`text`: the description, for '#3'); the token
     indices it used are in `used`."""
     facts = OrdinalFacts()
     last_said: dict[str, str] = {}
-    k = 0
+    k = _row_scope(tokens, facts)
+    scope_end = k
     while k < len(tokens):
-        if k > 0 and tokens[k - 1].text not in _CLAUSE_START:
+        if k > 0 and tokens[k - 1].text not in _CLAUSE_START and k != scope_end:
             k += 1
             continue
         start = k
         j = k
         places: list[int] = []
+        numbered = _numbered(tokens, k)
+        if numbered:
+            facts.nouns.append(tokens[k].text)
+            j += 1
         while j < len(tokens):
             word = tokens[j].text
             if word in ("the", "and", ","):
+                j += 1
+            elif numbered and word.isdigit():
+                places.append(int(word))  # "boxes 2 and 4 are open"
                 j += 1
             elif word in ORDINALS and (j + 1 >= len(tokens) or tokens[j + 1].text not in _ARRANGED):
                 j += 1
@@ -163,13 +204,15 @@ def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
         if not places and facts.indexed and j < len(tokens) and (tokens[j].text in _REST or every_other):
             rest = True
             j += 2 if tokens[j].text == "every" else 1
-            while j < len(tokens) and (tokens[j].text in _REST_WORDS or tokens[j].pos == "NOUN") \
+            while j < len(tokens) and (tokens[j].text in _REST_WORDS or tokens[j].pos in ("NOUN", "NUM")) \
                     and w.attribute_of(tokens[j].text) is None:  # fmt: skip
-                j += 1  # "every other can", "the rest of them"
+                j += 1  # "every other can", "the rest of them", "the other three"
         bare = j < len(tokens) and tokens[j].text not in _COPULA and w.attribute_of(tokens[j].text) is not None
         if (places or rest) and j < len(tokens) and (tokens[j].text in _COPULA or bare):
-            negated = not bare and j + 1 < len(tokens) and tokens[j + 1].text == "not"
+            negated = not bare and j + 1 < len(tokens) and tokens[j + 1].text in _NOT
             said, end = _adjectives(tokens, j + (not bare) + negated)
+            if not said and facts.line is not None and not bare and not negated:
+                said, end = _held(tokens, j + 1)  # "in the middle row the first two are cumin"
             if bare and end < len(tokens) and tokens[end].pos in ("NOUN", "PROPN"):
                 said = {}  # "the third red cup": a noun phrase, not a predicate
             if negated:

@@ -169,20 +169,32 @@ class Predicates:
         """'Water jug on the left, full.', 'two tumblers in front, both empty': a clause of only
         adjectives describes the subject of the clause before it."""
         each = any(c.kind == "each" for c in chunks)
+        chunks = [c for c in chunks if c.kind != "other" or self.text[c.start : c.end].lower() != "still"]
         words = [c for c in chunks if c.kind not in ("each", "filler")
                  and not (each and c.kind == "pron" and c.word in ("them", "they"))]  # "all of them orange"
         if self.subject is None or not words or len(words) > 2 or chunks[0].kind not in ("np", "each",
                                                                                          "filler"):
-            return False
+            return False  # ("still warm": 'still' says nothing of the state)
         if not all(c.kind == "np" and c.np is not None and is_adjectives(c.np) and c.np.attrs for c in words):
             return False
         subject = self.subject
         if len(subject.drafts) > 1 and not any(c.kind == "each" for c in chunks):
             subject = Entity(subject.drafts[-1:])  # "salt, a candle (not lit), pepper": the candle
+        subject = self._held(subject)
         for chunk in words:
             assert chunk.np is not None  # checked above
             self.describe(subject, chunk.np)
         return True
+
+    def _held(self, subject: Entity) -> Entity:
+        """'a plate with six rolls on it, still warm': what the subject was just said to hold
+        is the nearest phrase, and the adjectives after it describe that."""
+        latest = next((d for d in reversed(self.book.drafts) if not d.dropped), None)
+        if latest is None or subject.single is None or latest is subject.single or subject.part is not None:
+            return subject
+        if latest.span[0] > subject.single.span[0] and any(t is subject.single for _, t in latest.relations):
+            return Entity([latest])
+        return subject
 
     def nominal(self, subject: Entity, chunk: Chunk) -> bool:
         """'The bottom layer is a three by three square of nine plums'; 'X has a different size'."""
@@ -341,6 +353,23 @@ class Predicates:
         owner.attrs["contents"] = " ".join([*head.split()[:-1], w.singular(head.split()[-1])])
         return True
 
+    def _with_list(self, first: Entity, chunks: list[Chunk], k: int) -> tuple[Entity, int, bool]:
+        """'with two pens and a ruler in it': the phrases listed before the relation, as one entity."""
+        if not any(c.kind == "rel" for c in chunks[k:]):
+            return first, k, False
+        found = [first]
+        saved, self.part_group = self.part_group, None
+        while k < len(chunks) and chunks[k].kind == "np" and (np := chunks[k].np) is not None and np.head:
+            another = self.noun_entity(chunks[k], np)
+            if another is None:
+                break
+            found.append(another)
+            k += 1
+        self.part_group = saved
+        if len(found) == 1:
+            return first, k, False
+        return Entity([d for e in found for d in e.drafts]), k, True
+
     def with_phrase(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
         """'a pot with a lid on it', 'a cup with grapes in it', 'three pots with lids'."""
         if k >= len(chunks) or chunks[k].kind != "np" or chunks[k].np is None:
@@ -370,6 +399,7 @@ class Predicates:
         if objects.drafts == subject.drafts:  # "with a three by three base": said of the subject itself
             return k + 1
         k += 1
+        objects, k, listed = self._with_list(objects, chunks, k)
         if k < len(chunks) and chunks[k].kind == "rel":
             relation = chunks[k]
             target_chunk = relation.target
@@ -377,6 +407,8 @@ class Predicates:
                 k += 1
                 target_chunk = chunks[k]
             target = self.resolve(target_chunk, exclude=objects) if target_chunk else None
+            if listed and owner is not None and target_chunk is not None and target_chunk.kind == "pron":
+                target = Entity([owner])  # "a mug with a pen and two pencils in it": in the mug
             if target is None and target_chunk is None and relation.word in ("in", "on") and owner is not None:
                 self.relate(objects, relation.word, Entity([owner]))  # "a box with bolts inside", "its lid on"
             elif target is None:

@@ -40,7 +40,7 @@ from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.phrasal import merge_states
 from whichone.language.reading.referents import Referents
 from whichone.language.reading.result import ReadScene
-from whichone.language.reading.rows import give_rows, read_rows
+from whichone.language.reading.rows import give_row_places, give_rows, read_rows
 from whichone.language.reading.senses import is_thing, kind_of
 from whichone.language.reading.sequences import read_sequences
 from whichone.language.reading.spelling import correct
@@ -98,6 +98,7 @@ class _Reading(Referents):
         self.sentence_start = 0
         self.sentence: list[Token] = []
         self.per_person: tuple[int, int] | None = None  # (people, first draft) after "each person has"
+        self.others_said: dict[int, NounPhrase] = {}  # "the other two green": what follows 'the other'
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
@@ -151,9 +152,13 @@ class _Reading(Referents):
 
     def ordinals(self, facts: OrdinalFacts, sentence: list[Token]) -> None:
         """'The second and fourth are lit': values for objects of the group in focus, by place."""
+        if facts.line is not None and give_row_places(facts, self.book):
+            return
         group = self.focus()
         places = [p for p in facts.indexed if p > 0]
-        if group is None or group.count is None or group.parts or (places and max(places) > group.count):
+        counted = group is not None and all(same_kind(w.singular(noun), group) for noun in facts.nouns)
+        if group is None or group.count is None or group.parts or (places and max(places) > group.count) \
+                or not counted:  # fmt: skip
             used = sorted(facts.used)
             self.book.unread.append(self.text[sentence[used[0]].start : sentence[used[-1]].end])
             return
@@ -183,7 +188,7 @@ class _Reading(Referents):
                 run = []
 
     def clause(self, chunks: list[Chunk]) -> None:
-        chunks = [c for c in chunks if c.kind != "same"]
+        chunks = _one_at_layer([c for c in chunks if c.kind != "same"])
         while chunks and chunks[0].kind in ("table", "dir", "filler"):
             if chunks[0].kind == "dir":
                 self.direction = chunks[0].word
@@ -278,6 +283,12 @@ class _Reading(Referents):
                     "one", "ones"):  # fmt: skip
                 k += 1  # "the other one" is the others
                 continue
+            counted = chunks[k].np
+            if phrases and phrases[-1].kind == "others" and counted is not None and counted.head is None \
+                    and not counted.definite and self._others_left(counted.count):  # fmt: skip
+                self.others_said[phrases[-1].start] = counted  # "the other two green": two, green
+                k += 1
+                continue
             phrases.append(chunks[k])
             k += 1
             last = phrases[-1].np
@@ -309,6 +320,13 @@ class _Reading(Referents):
             self.book.chain(drafts, "row", self.direction)
         return listed, rest
 
+    def _others_left(self, count: int | None) -> bool:
+        """'the other two': whether the group in focus has that many objects not yet said of."""
+        group = self.focus()
+        if group is None or not count:
+            return False
+        return count == (group.count or 0) - sum(p.count or 0 for p in group.parts)
+
     def apposition(self, phrases: list[Chunk]) -> Entity | None:
         """'two more cups, a red one and a blue one': the ones are the cups, listed in order."""
         whole = self.subject_entity(phrases[0], phrases)
@@ -327,7 +345,10 @@ class _Reading(Referents):
             group = self.focus()
             if group is None:
                 return None
-            part = self.book.add_part(group, Part(count=None, span=(chunk.start, chunk.end), rest=True))
+            said = self.others_said.pop(chunk.start, None)
+            attrs = dict(said.attrs) if said is not None else {}
+            rest = Part(count=None, span=(chunk.start, chunk.end), rest=True, attrs=attrs)
+            part = self.book.add_part(group, rest)
             entity = Entity([group], part)
             self.refs.append(entity)
             return entity
@@ -454,6 +475,26 @@ _PLACED_APART = frozenset({"on", "sitting", "lying", "resting", "standing", "lea
 """'Its lid sitting on top', 'its lid lying off to the side': said where it is, a cover is an object."""
 _SLEEVES = frozenset({"case", "sleeve", "holster", "sheath", "pouch"})
 """What a thing is kept in as its own: 'my phone in its case' is the phone (its case says how it is)."""
+
+
+def _one_at_layer(chunks: list[Chunk]) -> list[Chunk]:
+    """'the one on (the) top': 'the top one', a layer of the stack in focus."""
+    out: list[Chunk] = []
+    for chunk in chunks:
+        before = out[-1].np if out and out[-1].kind == "np" else None
+        if chunk.kind == "pos" and chunk.word in ("top", "bottom") and before is not None and before.one \
+                and before.definite and before.position is None and not before.attrs:  # fmt: skip
+            before.position = chunk.word
+            continue
+        out.append(chunk)
+    return out
+
+
+def _introduces(chunk: Chunk) -> bool:
+    """An indefinite noun phrase with a head ('an open box', 'three clamps'): it brings in objects."""
+    np = chunk.np
+    return chunk.kind == "np" and np is not None and np.head is not None and not np.definite \
+        and not np.one and np.partitive is None and (np.count is not None or np.bare)
 
 
 def _article(word: str) -> str:

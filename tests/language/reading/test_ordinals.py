@@ -1,0 +1,43 @@
+"""Ordinal predicates (`ordinals`): values said of objects by their place, and of the rest."""
+
+from __future__ import annotations
+
+from whichone.language.reading import ReadScene, make_reader
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+def states(reading: ReadScene, category: str) -> list[object]:
+    objects = sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: o.position[0])
+    return [o.attributes.get("state") for o in objects]
+
+
+def test_a_contracted_negation_gives_the_rest_the_opposite() -> None:
+    reading = read("Four lanterns stand in a row. The first and third are lit, the others aren't.")
+    assert states(reading, "lantern") == ["lit", "unlit", "lit", "unlit"]
+    assert not reading.unread
+
+
+def test_the_other_three_take_the_rest_value() -> None:
+    reading = read("Four bowls stand in a row. The first one is green, the other three are yellow.")
+    colours = sorted((o for o in reading.scene.objects if o.category == "bowl"), key=lambda o: o.position[0])
+    assert [o.attributes.get("color") for o in colours] == ["green", "yellow", "yellow", "yellow"]
+    assert not reading.unread
+
+
+def test_objects_named_by_their_numbers() -> None:
+    reading = read("Four jars stand in a row, left to right. Jars 1 and 3 are empty, jars 2 and 4 are full.")
+    assert states(reading, "jar") == ["empty", "full", "empty", "full"]
+    assert len(reading.scene.objects) == 4
+
+
+def test_numbers_of_another_kind_are_not_given_to_the_group_in_focus() -> None:
+    reading = read("Four jars stand in a row. Boxes 1 and 3 are empty.")
+    assert states(reading, "jar") == [None] * 4
+
+
+def test_a_state_said_in_two_words() -> None:
+    reading = read("A mug of cocoa, gone stone cold.")
+    assert states(reading, "mug") == ["cold"]
