@@ -502,3 +502,19 @@ def test_what_an_uncounted_plural_says_holds_for_the_same_things_counted_later()
     cups = [o for o in reading.scene.objects if o.category == "cup"]
     assert len(cups) == 5
     assert all(o.attributes.get("material") == "plastic" for o in cups)
+
+
+def test_a_listed_thing_said_to_lie_on_another_listed_thing_rests_on_it() -> None:
+    """'Dessert: 16 cupcakes sit on a tray': the tray is a blocker's base, never a lone delivery."""
+    reading = read("Dessert: 16 cupcakes sit on a tray.")
+    tray = [o for o in reading.scene.objects if o.category == "tray"]
+    cupcakes = [o for o in reading.scene.objects if o.category == "cupcake"]
+    assert len(tray) == 1 and len(cupcakes) == 16
+    assert all(c.rests_on == (tray[0].id,) for c in cupcakes)
+
+
+def test_what_is_in_one_listed_thing_is_in_that_one() -> None:
+    reading = read("Tools: a hammer, a saw and a box with nails in it.")
+    box = next(o for o in reading.scene.objects if o.category == "box")
+    nails = [o for o in reading.scene.objects if o.category.startswith("nail")]
+    assert nails and all(n.inside == box.id for n in nails)

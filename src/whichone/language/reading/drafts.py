@@ -221,6 +221,7 @@ def _split(book: Book, draft: Draft) -> None:
     by_rows = draft.arrangement == "grid" and all(p.order in ("front", "middle", "back") for p in draft.parts)
     members = []
     scattered = draft.arrangement == "scattered"
+    member_of: dict[int, Draft] = {}
     for part in _ordered(draft):
         member = Draft(f"g{len(book.drafts) + 1}", part.category or draft.category, part.count or 1, part.span,
                        attrs={**draft.attrs, **part.attrs}, kinds=list(part.kinds))  # fmt: skip
@@ -230,14 +231,21 @@ def _split(book: Book, draft: Draft) -> None:
             member.place = part.order
         book.drafts.append(member)
         members.append(member)
+        member_of[id(part)] = member
         for inside in part.contents:
             inside.relations = [("in", member)]
             inside.in_part = None
+    resting = _rest_on_parts(draft, member_of)
     if not scattered:
-        book.chain(members, "column" if by_rows else draft.arrangement or "row", None)
+        lined = [m for m in members if m not in resting]
+        book.chain(lined, "column" if by_rows else draft.arrangement or "row", None)
     members[0].relations.extend(draft.relations)
     for other in book.drafts:
-        other.relations = [(k, members[0] if t is draft else t) for k, t in other.relations]
+        # What lies in or on one listed member ('a box with nails in it') is that member's.
+        held = member_of.get(id(other.in_part)) if other.in_part is not None else None
+        other.relations = [(k, (held or members[0]) if t is draft else t) for k, t in other.relations]
+        if held is not None:
+            other.in_part = None
     if (
         not draft.arrangement_said
         and not by_rows
@@ -250,6 +258,23 @@ def _split(book: Book, draft: Draft) -> None:
         )
         book.features.add("axis:x")
     draft.dropped = True
+
+
+def _rest_on_parts(draft: Draft, member_of: dict[int, Draft]) -> set[Draft]:
+    """Members said to lie on another listed member ('Dessert: 16 cupcakes sit on a tray'):
+    they rest on it, outside the row the others are listed in. A stack's parts lie on one
+    another by its chain already."""
+    if draft.arrangement in ("stack", "pile", "pyramid"):
+        return set()
+    resting: set[Draft] = set()
+    for part in draft.parts:
+        after = part.after
+        base_part = draft.parts[after] if after is not None and 0 <= after < len(draft.parts) else None
+        if base_part is not None and base_part is not part:
+            member, base = member_of[id(part)], member_of[id(base_part)]
+            member.relations.append(("on", base))
+            resting.add(member)
+    return resting
 
 
 def _alternate(book: Book, draft: Draft) -> None:
