@@ -33,6 +33,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
+from whichone.features.question import IsObject
 from whichone.features.values import arrangement_order
 from whichone.language.wordnet import WordNet, open_wordnet
 from whichone.scene import Scene, SceneObject
@@ -55,6 +56,13 @@ class TruthMap:
 
     def truth(self, robot_id: str) -> str | None:
         return self.pairs.get(robot_id)
+
+    def gesture_picks(self, meaning: IsObject, ids: Iterable[str]) -> frozenset[str]:
+        """The true objects among `ids` that a gesture picks: the one the robot object pointed
+        at maps to ('this one'), or every other ('another one'), as a person sees what a finger
+        points at. The simulated user answers by it and the judge replays by it."""
+        pointed = self.truth(meaning.object)
+        return frozenset(i for i in ids if (i == pointed) == meaning.holds)
 
     @staticmethod
     def identity(scene: Scene) -> TruthMap:

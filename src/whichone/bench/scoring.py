@@ -122,11 +122,7 @@ def _picked(meaning: Meaning, in_play: Sequence[SceneObject], context: FeatureCo
     true object its own maps to, as the simulated user saw it (`users.meant_option`): the
     same map the delivery is judged by, not the place the robot's reading gave it."""
     if isinstance(meaning, IsObject) and to_truth is not None:
-        pointed = to_truth.truth(meaning.object)
-        ids = {o.id for o in in_play}
-        if meaning.holds:
-            return frozenset({pointed} & ids) if pointed else frozenset()
-        return frozenset(ids - {pointed}) if pointed else frozenset(ids)
+        return to_truth.gesture_picks(meaning, (o.id for o in in_play))
     return select(meaning, in_play, context, foreign=True)
 
 

@@ -104,13 +104,10 @@ def _gesture(question: Question, in_play: Sequence[SceneObject], context: Featur
 
 def _seen_gesture(question: Question, target: SceneObject, sees: TruthMap) -> int | None:
     """'This one' when the robot points at the target, else the other option."""
-    pointed = next((o.meaning.object for o in question.options
-                    if isinstance(o.meaning, IsObject) and o.meaning.holds), None)
-    if pointed is None:
+    if not any(isinstance(o.meaning, IsObject) and o.meaning.holds for o in question.options):
         return None
-    yes = sees.truth(pointed) == target.id
     wanted = [i for i, o in enumerate(question.options)
-              if isinstance(o.meaning, IsObject) and o.meaning.holds == yes]
+              if isinstance(o.meaning, IsObject) and target.id in sees.gesture_picks(o.meaning, (target.id,))]
     return wanted[0] if len(wanted) == 1 else None
 
 
