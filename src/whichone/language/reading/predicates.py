@@ -262,7 +262,9 @@ class Predicates:
             return
         anchor = anchors[len(anchors) // 2] if kind in _HORIZONTAL else anchors[-1]
         drafts = subject.drafts
-        if kind == "between" and len(anchors) >= 1:
+        if not drafts:
+            return
+        if kind == "between":
             drafts[0].relations.append(("right_of", anchors[0]))
             return
         for index, draft in enumerate(drafts):

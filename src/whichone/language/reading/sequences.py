@@ -141,9 +141,11 @@ def _value(tokens: list[Token], k: int) -> tuple[tuple[str, str] | None, int]:
 
 def _item(tokens: list[Token], k: int) -> tuple[tuple[int, tuple[str, str], str | None] | None, int]:
     """One item of a run at `k`: [count] value [one] [at the bottom] [again]."""
+    if k >= len(tokens):
+        return None, k
     count = 1
     j = k
-    word = tokens[j].text if j < len(tokens) else ""
+    word = tokens[j].text
     if word in _COUNT_WORDS:
         j += 1
     elif word.isdigit() or (tokens[j].pos == "NUM" and (n := parse_number(word)) is not None):
