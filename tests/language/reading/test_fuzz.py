@@ -75,8 +75,8 @@ def test_other_languages_are_refused(text: str) -> None:
     assert read_or_refuse(text) is None
 
 
-@pytest.mark.parametrize(("text", "category"), [("A Coke stands on the table.", "coke"),
-                                                ("A copy of Middlemarch lies on the table.", "copy")])
+@pytest.mark.parametrize(("text", "category"), [("A Coke stands on the table.", "can"),
+                                                ("A copy of Middlemarch lies on the table.", "book")])
 def test_a_brand_or_a_title_in_an_objects_slot_is_a_thing(text: str, category: str) -> None:
     reading = make_reader("rules").read(text)
     assert [o.category for o in reading.scene.objects] == [category]

@@ -31,8 +31,42 @@ def test_a_made_up_compound_for_a_food_is_named_by_its_head_with_its_kind() -> N
 
 
 def test_a_container_sized_by_a_measure_is_the_container() -> None:
-    reading = read("A litre jug stands next to a biscuit tin.")
-    assert categories(reading) == Counter({"jug": 1, "biscuit tin": 1})
+    reading = read("A litre jug stands next to a sewing machine.")
+    assert categories(reading) == Counter({"jug": 1, "sewing machine": 1})
+
+
+def test_a_made_up_compound_for_a_container_is_the_container_of_that_kind() -> None:
+    reading = read("A biscuit tin, two spice jars, a shampoo bottle and a glue gun.")
+    assert categories(reading) == Counter({"tin": 1, "jar": 2, "bottle": 1, "glue gun": 1})
+    tin = next(o for o in reading.scene.objects if o.category == "tin")
+    assert tin.attributes.get("kind") == "biscuit"
+
+
+def test_a_compound_english_has_as_one_word_keeps_its_head_and_its_modifier() -> None:
+    reading = read("A watering can, a wine glass, a test tube and a toy car.")
+    assert categories(reading) == Counter({"watering can": 1, "wine glass": 1, "test tube": 1, "toy car": 1})
+
+
+def test_a_brand_before_a_compound_is_the_brand_of_the_thing_it_names() -> None:
+    reading = read("A Brita water bottle, the Xbox controller and an Oral-B electric toothbrush.")
+    assert categories(reading) == Counter({"water bottle": 1, "controller": 1, "toothbrush": 1})
+    assert {o.attributes.get("brand") for o in reading.scene.objects} == {"brita", "xbox", "oral-b"}
+
+
+def test_a_brand_said_for_the_thing_is_what_it_comes_in() -> None:
+    reading = read("A Red Bull, a Listerine, two bars of Dove and my Moleskine.")
+    assert categories(reading) == Counter({"can": 1, "bottle": 1, "soap": 2, "notebook": 1})
+    brands = {o.attributes.get("brand") for o in reading.scene.objects}
+    assert brands == {"red bull", "listerine", "dove", "moleskine"}
+
+
+def test_a_copy_of_a_title_is_a_book_and_a_binding_names_a_book() -> None:
+    reading = read("A copy of Thinking, Fast and Slow, two paperbacks and a hardback.")
+    assert categories(reading) == Counter({"book": 4})
+    titles = {o.attributes.get("title") for o in reading.scene.objects}
+    assert "thinking, fast and slow" in titles
+    formats = Counter(o.attributes.get("format") for o in reading.scene.objects)
+    assert formats == Counter({"paperback": 2, "hardback": 1, None: 1})
 
 
 def test_a_compound_english_has_as_one_word_keeps_its_name() -> None:
@@ -79,7 +113,7 @@ def test_a_short_unknown_word_is_only_corrected_by_a_swap_or_a_letter_added() ->
 def test_a_definite_phrase_after_there_is_brings_in_a_thing_not_said_before() -> None:
     reading = read("On the left there's the toaster. In the middle is the fruit bowl, and behind it "
                    "the kettle.")
-    assert categories(reading) == Counter({"toaster": 1, "fruit bowl": 1, "kettle": 1})
+    assert categories(reading) == Counter({"toaster": 1, "bowl": 1, "kettle": 1})
 
 
 def test_a_definite_phrase_in_a_clause_about_something_else_brings_in_nothing() -> None:
@@ -105,8 +139,8 @@ def test_a_definite_plural_in_piles_of_so_many_is_counted_by_its_arrangement() -
 
 
 def test_a_brand_said_for_the_thing_is_that_thing_of_the_brand() -> None:
-    reading = read("A Thermos, two Twixes and my MacBook.")
-    assert categories(reading) == Counter({"flask": 1, "chocolate bar": 2, "laptop": 1})
+    reading = read("A Sharpie, two Twixes and my MacBook.")
+    assert categories(reading) == Counter({"marker": 1, "chocolate bar": 2, "laptop": 1})
     laptop = next(o for o in reading.scene.objects if o.category == "laptop")
     assert laptop.attributes.get("brand") == "macbook"
 
@@ -161,4 +195,4 @@ def test_the_subject_of_a_verb_with_a_past_auxiliary_tells_a_story() -> None:
 
 def test_a_cover_said_where_it_is_is_an_object() -> None:
     reading = read("A biscuit jar with its lid resting on top, and a teapot.")
-    assert categories(reading) == Counter({"biscuit jar": 1, "lid": 1, "teapot": 1})
+    assert categories(reading) == Counter({"jar": 1, "lid": 1, "teapot": 1})

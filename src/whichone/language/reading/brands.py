@@ -30,3 +30,19 @@ def thing_of_brand(said: str) -> tuple[str, str] | None:
         if form in _brands():
             return _brands()[form], form
     return None
+
+
+@cache
+def _forms() -> dict[str, tuple[str, str]]:
+    out: dict[str, tuple[str, str]] = {}
+    for line in lines("formats"):
+        word, _, rest = line.partition("=")
+        thing, _, key = rest.partition(",")
+        out[word.strip()] = (" ".join(thing.split()), key.strip())
+    return out
+
+
+def thing_of_form(head: str) -> tuple[str, str] | None:
+    """(category, attribute) for a head that names a thing by its form ('a paperback' is a
+    book of format paperback), or None."""
+    return _forms().get(" ".join(head.lower().split()))

@@ -12,7 +12,7 @@ character span in the description, for messages.
 from __future__ import annotations
 
 from whichone.language.reading import words as w
-from whichone.language.reading.brands import thing_of_brand
+from whichone.language.reading.brands import thing_of_brand, thing_of_form
 from whichone.language.reading.chunk_types import (
     _NOT_ATTRIBUTES,
     _NOT_NOUNS,
@@ -340,6 +340,12 @@ class Chunker(HeadTail):
                 np.one, np.plural = True, True
                 self.i += 1
                 break
+            elif not heads and self.t[self.i].capital and self.token(1) is not None \
+                    and thing_of_brand(f"{word} {self.word(1)}") is not None:  # fmt: skip
+                heads.extend([word, self.word(1)])  # "a Red Bull": the brand, not a red bull
+                last_token = self.token(1)
+                self.i += 2
+                break
             elif (attribute := _adjective(word)) is not None and not (
                 w.is_material_noun(word) and not self.nounish(1)
             ):
@@ -390,6 +396,9 @@ class Chunker(HeadTail):
             np.count is None and not np.definite and np.plural and not np.arrangement
         )
         heads[-1] = last if keep_plural else _singular(last_token, last)
+        if (before := np.attrs.get("brand")) is not None and len(heads) > 1 \
+                and thing_of_brand(f"{before} {heads[0]}") is not None:  # fmt: skip
+            np.attrs["brand"] = f"{before} {heads.pop(0)}"  # "an Oral-B electric toothbrush"
         said = self.t[self.i - len(heads) : self.i]
         naming = name_compound(heads, said if [t.text for t in said[:-1]] == heads[:-1] else None)
         np.kinds.extend(naming.kinds)
@@ -401,6 +410,9 @@ class Chunker(HeadTail):
         if (branded := whole or thing_of_brand(np.head)) is not None:  # "a Sharpie" is a marker, brand Sharpie
             np.head = branded[0]
             np.attrs["brand"] = branded[1] if whole or not before else before
+        if (form := thing_of_form(np.head)) is not None:  # "two paperbacks": books, format paperback
+            np.attrs.setdefault(form[1], np.head)
+            np.head = form[0]
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

@@ -4,9 +4,12 @@ A person names a thing by the compound when the compound is a word of its own (W
 has it as a lemma, spaced or closed: "tape measure", "paper clip", "jam jar" as
 "jamjar"). A compound English makes up on the spot for a food ("sourdough loaf",
 "shortbread biscuits") names the food by its head, the modifier saying which kind; so
-does a container sized by a measure ("a pint glass"). Any other made-up compound keeps
-its words ("glue gun", "label printer", "egg carton", "juice box"): its head alone would
-name something else, or people name it by the whole.
+does one for a container, which says what it holds, is for or is made of ("a spice
+jar", "a shampoo bottle", "a biscuit tin", "a wire basket", "a pint glass"). Boxes and
+packs are the exception: English names them by what they are for ("a juice box", "an
+egg carton", "a seed packet"). Any other made-up compound keeps its words ("glue gun",
+"label printer"): its head alone would name something else, or people name it by the
+whole. A toy is never named by its head ("a toy car" is no car).
 """
 
 from __future__ import annotations
@@ -15,9 +18,17 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from whichone.language.reading import words as w
+from whichone.language.reading.brands import thing_of_brand
 from whichone.language.reading.chunk_types import CONTAINERS
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import TOY_WORDS, is_container, known_noun, noun_lemma, wordnet
+from whichone.language.reading.senses import (
+    TOY_WORDS,
+    is_container,
+    known_noun,
+    known_word,
+    noun_lemma,
+    wordnet,
+)
 
 
 @dataclass
@@ -44,17 +55,47 @@ def _first_lexnames(noun: str) -> tuple[str, ...]:
 
 def named_by_head(modifier: str, head: str) -> bool:
     """Whether a made-up compound is named by its head alone: a food ('a sourdough loaf' is a
-    loaf: its first senses are food, none a made thing), or a container sized by a measure
-    ('a pint glass' is a glass holding a pint)."""
+    loaf: its first senses are food, none a made thing), or a container ('a spice jar' is a
+    jar holding spice, 'a pint glass' a glass holding a pint)."""
     heads = _first_lexnames(head)
     if heads and heads[0] == "noun.food" and "noun.artifact" not in heads:
         return True
-    measure = _first_lexnames(modifier)[:1] == ("noun.quantity",)
-    return measure and (head in CONTAINERS or is_container(head))
+    return modifier not in TOY_WORDS and (head in CONTAINERS or is_container(head)) and not _a_box(head)
+
+
+_BOX_SENSES = frozenset({"box.n.01", "package.n.02"})
+
+
+@lru_cache(maxsize=4096)
+def _a_box(noun: str) -> bool:
+    """Whether the noun names a box or a pack: English names those by what they are for ('a juice
+    box', 'an egg carton', 'a seed packet', 'a jewellery box'), the compound being the name."""
+    net = wordnet()
+    return net is not None and any(net.closure(s.name) & _BOX_SENSES for s in net.senses(noun)[:3])
+
+
+def _leading_brand(words: list[str], tokens: list[Token] | None) -> int:
+    """How many first words of a compound are a brand: a listed brand ('Oral B electric
+    toothbrush'), or a capitalised word English does not know ('a Brita water bottle',
+    'the Xbox controller'), with a noun after it. A listed brand of several words ('MacBook
+    Air') is one name, mapped by the brands list."""
+    if thing_of_brand(" ".join(words)) is not None:
+        return 0
+    for k in (2, 1):
+        if len(words) > k and thing_of_brand(" ".join(words[:k])) is not None:
+            return k
+    token = tokens[0] if tokens else None
+    if token is not None and token.capital and token.pos == "PROPN" and not known_word(words[0]):
+        return 1
+    return 0
 
 
 def name_compound(words: list[str], tokens: list[Token] | None = None) -> Naming:
     """The name of a thing said with the nouns `words` (last: the head, already singular)."""
+    if len(words) > 1 and words[0] not in TOY_WORDS and (branded := _leading_brand(words, tokens)):
+        naming = name_compound(words[branded:], tokens[branded:] if tokens is not None else None)
+        naming.brand = " ".join(words[:branded])  # "my Brita water bottle": a water bottle, brand Brita
+        return naming
     if len(words) < 2 or lexical(words) or words[0] in TOY_WORDS:  # a toy car is no car
         return Naming(list(words))
     suffix = next((k for k in range(1, len(words) - 1) if lexical(words[k:])), len(words) - 1)

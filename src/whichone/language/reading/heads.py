@@ -4,10 +4,13 @@ different sizes', 'of it', 'each', 'either side of'. The chunker's second half (
 from __future__ import annotations
 
 from whichone.language.reading import words as w
+from whichone.language.reading.brands import thing_of_brand
 from whichone.language.reading.chunk_types import ARRANGEMENT_NOUNS, Chunk, NounPhrase, _nounish, _singular
 from whichone.language.reading.cursor import Cursor
 from whichone.language.reading.parse import Token
 from whichone.language.reading.wordlists import words as words_of
+
+_TITLE_GLUE = frozenset({",", "and", "of", "the", "a", "an", "in", "to", "&", ":", "'s"})
 
 
 class HeadTail(Cursor):
@@ -40,12 +43,26 @@ class HeadTail(Cursor):
             n -= 1
         return n
 
+    def title_length(self, k: int) -> int:
+        """How many words from `k` ahead are a title: capitalised words, with the small words
+        and commas between them ('The Hobbit', 'Thinking, Fast and Slow'); 0 if none."""
+        n = last = 0
+        while (token := self.token(k + n)) is not None and (token.capital or token.text in _TITLE_GLUE):
+            n += 1
+            if token.capital:
+                last = n
+        return last
+
     def of_contents(self, np: NounPhrase, words: list[Token]) -> None:
         """'a jar of honey': one object, the jar, holding honey; 'a can of Coke': a can, brand
         coke; 'a roll of tape': the tape itself."""
         brand = [t.text for t in words if t.capital and t.pos == "PROPN"]
         rest = [t for t in words if not (t.capital and t.pos == "PROPN")]
         held = " ".join([*(t.text for t in rest[:-1]), _singular(rest[-1], rest[-1].text)]) if rest else ""
+        branded = thing_of_brand(" ".join(t.text for t in words))
+        if np.head in words_of("portions") and branded is not None:
+            np.head, np.attrs["brand"] = branded  # "two bars of Dove": two soaps, brand Dove
+            return
         if np.head in words_of("portions") and held:
             np.head = held
             if brand:
@@ -83,6 +100,10 @@ class HeadTail(Cursor):
             np.partitive = Chunk("pron", self.t[self.i + 1].start, self.t[self.i + 1].end, word=self.word(1))
             np.head = None
             self.i += 2
+        elif self.word() == "of" and np.head in words_of("copies") and (n := self.title_length(1)):
+            np.attrs["title"] = " ".join(t.text for t in self.t[self.i + 1 : self.i + 1 + n]).replace(" ,", ",")
+            np.head = "book"  # "a copy of The Hobbit": a book, titled
+            self.i += 1 + n
         elif self.word() == "of" and (n := self.contents_length(1)):
             self.of_contents(np, self.t[self.i + 1 : self.i + 1 + n])
             self.i += 1 + n

@@ -45,9 +45,11 @@ class Referents(Predicates):
             a, b = first.np, second.np
             if a is None or b is None or not (a.bare and b.bare) or a.count is not None or b.count is not None \
                     or a.plural or not b.plural or a.head is None or b.head is None or " " in a.head \
-                    or len(b.head.split()) != 2 or self.text[first.end : second.start].strip() != "and":
+                    or len(b.head.split()) + bool(b.kinds) != 2 \
+                    or self.text[first.end : second.start].strip() != "and":
                 continue  # fmt: skip
-            kind, head = b.head.split()
+            # "vinegar bottles": said as two nouns, or already named by its head with its kind
+            kind, head = b.head.split() if " " in b.head else (b.kinds.pop(), b.head)
             a.head, a.kinds, a.bare = w.singular(head), [*a.kinds, a.head], False
             b.head, b.kinds, b.plural, b.count = w.singular(head), [*b.kinds, kind], False, 1
             a.count = 1

@@ -120,6 +120,14 @@ def known_noun(word: str) -> bool:
 
 
 @lru_cache(maxsize=8192)
+def known_word(word: str) -> bool:
+    """Whether `word` is an English word of any part of speech (True without WordNet, which
+    cannot tell: a brand is then never guessed)."""
+    net = wordnet()
+    return net is None or net.known_word(word)
+
+
+@lru_cache(maxsize=8192)
 def noun_only(word: str) -> bool:
     """Whether WordNet knows `word` as a thing and never as an adjective ('glue', 'tape'), so that
     before another noun it is a modifier noun ('a glue gun'), whatever the tagger said."""
