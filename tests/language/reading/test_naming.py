@@ -196,3 +196,13 @@ def test_the_subject_of_a_verb_with_a_past_auxiliary_tells_a_story() -> None:
 def test_a_cover_said_where_it_is_is_an_object() -> None:
     reading = read("A biscuit jar with its lid resting on top, and a teapot.")
     assert categories(reading) == Counter({"jar": 1, "lid": 1, "teapot": 1})
+
+
+def test_a_number_with_a_unit_is_how_much_not_how_many() -> None:
+    reading = read("A 250 g block of butter, three 100 ml beakers and a 2 litre jug.")
+    assert categories(reading) == Counter({"butter": 1, "beaker": 3, "jug": 1})
+
+
+def test_a_cover_said_with_how_it_is_is_a_state_of_its_thing() -> None:
+    reading = read("My laptop with the lid up, and a pot. The lid sits beside the pot.")
+    assert categories(reading) == Counter({"laptop": 1, "pot": 1, "lid": 1})

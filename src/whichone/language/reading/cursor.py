@@ -17,7 +17,7 @@ from whichone.language.reading.chunk_types import (
 )
 from whichone.language.reading.parse import Token
 from whichone.language.reading.phrasal import made_of
-from whichone.language.reading.senses import is_thing, known_noun, noun_only
+from whichone.language.reading.senses import is_thing, is_unit, known_noun, noun_only
 from whichone.language.reading.wordlists import words
 
 
@@ -136,6 +136,14 @@ class Cursor:
         if end < len(self.t) and self.t[end].text in ("dozen", "dozens"):
             return int(value) * 12, end - j + 1
         return int(value), end - j
+
+    def measure(self, k: int) -> int:
+        """Tokens used by an amount starting `k` tokens ahead ('250 g', '100 ml', 'two litre'),
+        or 0: a number followed by a unit of measure says how much, never how many."""
+        n = self.number(k)
+        if n is None or not is_unit(self.word(k + n[1])):
+            return 0
+        return n[1] + 1
 
     # -- the chunker ------------------------------------------------------------------------
 

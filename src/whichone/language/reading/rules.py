@@ -375,6 +375,9 @@ class _Reading(Referents):
         if np.possessive and np.count is None and cover and not self.find(np.head or "") \
                 and not set(after) & _PLACED_APART:
             return None  # "a box with its lid open": its lid is part of it ("its lid on" is a lid)
+        if np.definite and np.count is None and (np.head or "") in COVERS and set(after) & _COVER_STATES \
+                and not self.find(np.head or ""):
+            return None  # "my laptop with the lid up": how it is, not a thing of its own
         if np.one and np.definite:
             return self.the_one(np, span)  # "the blue one is open"; "the right one": None
         if np.head is None or np.one:
@@ -473,6 +476,8 @@ class _Reading(Referents):
 _PLACED_APART = frozenset({"on", "sitting", "lying", "resting", "standing", "leaning", "propped", "placed",
                            "beside", "next", "off", "upside"})  # fmt: skip
 """'Its lid sitting on top', 'its lid lying off to the side': said where it is, a cover is an object."""
+_COVER_STATES = frozenset({"up", "down", "open", "closed", "shut", "ajar", "missing", "loose", "half"})
+"""'The lid up', 'the cap missing': a cover said with how it is, a state of its thing."""
 _SLEEVES = frozenset({"case", "sleeve", "holster", "sheath", "pouch"})
 """What a thing is kept in as its own: 'my phone in its case' is the phone (its case says how it is)."""
 

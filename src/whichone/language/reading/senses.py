@@ -119,6 +119,21 @@ def known_noun(word: str) -> bool:
     return net is not None and bool(net.senses(word))
 
 
+_NOT_UNITS = frozenset({"lot", "bit", "lots", "bits"})
+
+
+@lru_cache(maxsize=1024)
+def is_unit(word: str) -> bool:
+    """Whether a word is a unit of measure ('g', 'ml', 'litre', 'inches'): a listed measure whose
+    first WordNet sense is a quantity ('a lot', 'a bit' are vague amounts, not units)."""
+    word = " ".join(word.lower().split())
+    if word in _NOT_UNITS or (word not in words("measures") and singular(word) not in words("measures")):
+        return False
+    net = wordnet()
+    senses = net.senses(word) if net is not None else ()
+    return not senses or senses[0].lexname == "noun.quantity" or word in ("foot", "feet")
+
+
 @lru_cache(maxsize=8192)
 def known_word(word: str) -> bool:
     """Whether `word` is an English word of any part of speech (True without WordNet, which
