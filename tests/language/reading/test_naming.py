@@ -206,3 +206,13 @@ def test_a_number_with_a_unit_is_how_much_not_how_many() -> None:
 def test_a_cover_said_with_how_it_is_is_a_state_of_its_thing() -> None:
     reading = read("My laptop with the lid up, and a pot. The lid sits beside the pot.")
     assert categories(reading) == Counter({"laptop": 1, "pot": 1, "lid": 1})
+
+
+def test_what_a_picture_shows_and_a_pet_are_not_on_the_table() -> None:
+    reading = read("A framed photo of his dog, a mug, and a drawing of our cat. Our dog chewed the mug.")
+    assert categories(reading) == Counter({"photo": 1, "mug": 1, "drawing": 1})
+
+
+def test_a_big_appliance_is_where_things_are_not_a_thing() -> None:
+    reading = read("By the dishwasher there is a stack of four plates, and a cup next to the fridge.")
+    assert categories(reading) == Counter({"plate": 4, "cup": 1})

@@ -51,6 +51,7 @@ class NounPhrase:
     count: int | None = None
     definite: bool = False
     possessive: bool = False  # "its lid", "their handles": said of the thing just named
+    owned: bool = False  # "my cup", "our cat": someone's
     vague: bool = False
     head: str | None = None
     plural: bool = False

@@ -179,6 +179,7 @@ class Chunker(HeadTail):
         if word in ("the", "its", "their", "my", "his", "her", "our", "your"):
             np.definite, k = True, 1
             np.possessive = word in ("its", "their")
+            np.owned = word in ("my", "his", "her", "our", "your", "their")
             if self.word(1) in ("other", "others", "rest", "remaining"):
                 return False
             if (n := self.number(1)) is not None and not self.dimensions(1):

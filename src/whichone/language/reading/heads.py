@@ -8,6 +8,7 @@ from whichone.language.reading.brands import thing_of_brand
 from whichone.language.reading.chunk_types import ARRANGEMENT_NOUNS, Chunk, NounPhrase, _nounish, _singular
 from whichone.language.reading.cursor import Cursor
 from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import depicts
 from whichone.language.reading.wordlists import words as words_of
 
 _TITLE_GLUE = frozenset({",", "and", "of", "the", "a", "an", "in", "to", "&", ":", "'s"})
@@ -42,6 +43,17 @@ class HeadTail(Cursor):
         while n and (last := self.token(k + n - 1)) is not None and last.pos not in ("NOUN", "PROPN"):
             n -= 1
         return n
+
+    def shown(self, np: NounPhrase) -> bool:
+        """Reads the noun phrase after 'of' as what a picture shows, kept unread; False if none."""
+        start = self.i
+        self.i += 1
+        if not self.noun_phrase():
+            self.i = start
+            return False
+        inner = self.out.pop()
+        np.unknown.append(f"of {inner.np.head if inner.np is not None and inner.np.head else 'it'}")
+        return True
 
     def title_length(self, k: int) -> int:
         """How many words from `k` ahead are a title: capitalised words, with the small words
@@ -104,6 +116,8 @@ class HeadTail(Cursor):
             np.attrs["title"] = " ".join(t.text for t in self.t[self.i + 1 : self.i + 1 + n]).replace(" ,", ",")
             np.head = "book"  # "a copy of The Hobbit": a book, titled
             self.i += 1 + n
+        elif self.word() == "of" and np.head is not None and depicts(np.head) and self.shown(np):
+            pass  # "a framed photo of his dog": what it shows is on it, not on the table
         elif self.word() == "of" and (n := self.contents_length(1)):
             self.of_contents(np, self.t[self.i + 1 : self.i + 1 + n])
             self.i += 1 + n

@@ -44,6 +44,7 @@ from whichone.language.reading.rows import give_row_places, give_rows, read_rows
 from whichone.language.reading.senses import is_thing, kind_of
 from whichone.language.reading.sequences import read_sequences
 from whichone.language.reading.spelling import correct
+from whichone.language.reading.wordlists import words
 
 
 class RulesReader:
@@ -439,6 +440,9 @@ class _Reading(Referents):
         if np.head is not None and not np.one and tells_a_story(self.sentence, span):
             self.book.unread.append(f"{self.book.phrase(span)} (what happened, not a thing on the table)")
             return None
+        if np.head is not None and np.owned and np.count is None and np.head in words("pets"):
+            self.book.unread.append(f"{self.book.phrase(span)} (a pet, not a thing on the table)")
+            return None  # "Biscuit is our dog", "a drawing of our cat"
         if np.head is not None and not np.one and not is_thing(np.head):
             why = kind_of(np.head)
             if why == "person" and (np.count or 0) > 1:

@@ -26,8 +26,10 @@ WEAK = frozenset({"noun.quantity", "noun.group", "noun.body", "noun.person", "no
 KINDS = ("measure", "place", "part", "person")
 PLACE_SENSES = frozenset({"building.n.01", "room.n.01", "facility.n.01", "establishment.n.04", "location.n.01",
                           "geographical_area.n.01", "celestial_body.n.01", "furniture.n.01",
-                          "body_of_water.n.01"})  # fmt: skip
-"""WordNet senses whose nouns are no tabletop thing: buildings and rooms, places, the sun, furniture."""
+                          "body_of_water.n.01", "white_goods.n.01"})  # fmt: skip
+"""WordNet senses whose nouns are no tabletop thing: buildings and rooms, places, the sun, furniture,
+large appliances ("still in the dishwasher", "by the fridge")."""
+_DEPICTIONS = frozenset({"representation.n.02", "artwork.n.01", "graphic_art.n.01", "art.n.01"})
 TOY_WORDS = frozenset({"toy", "model", "miniature", "lego", "play"})
 """A toy or a model of a place is a thing: 'a toy garage', 'a Lego fire station'."""
 
@@ -132,6 +134,15 @@ def is_unit(word: str) -> bool:
     net = wordnet()
     senses = net.senses(word) if net is not None else ()
     return not senses or senses[0].lexname == "noun.quantity" or word in ("foot", "feet")
+
+
+@lru_cache(maxsize=4096)
+def depicts(noun: str) -> bool:
+    """Whether a noun names a picture or a likeness ('a photo', 'a drawing', 'a figurine'): what it
+    is 'of' is shown on it ('a photo of his dog' has no dog on the table)."""
+    net = wordnet()
+    senses = net.senses(noun)[:2] if net is not None else ()
+    return any(net.closure(s.name) & _DEPICTIONS for s in senses) if net is not None else False
 
 
 @lru_cache(maxsize=8192)
