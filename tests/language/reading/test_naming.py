@@ -216,3 +216,15 @@ def test_what_a_picture_shows_and_a_pet_are_not_on_the_table() -> None:
 def test_a_big_appliance_is_where_things_are_not_a_thing() -> None:
     reading = read("By the dishwasher there is a stack of four plates, and a cup next to the fridge.")
     assert categories(reading) == Counter({"plate": 4, "cup": 1})
+
+
+def test_a_bare_noun_said_again_with_another_value_is_another_thing() -> None:
+    reading = read("Cutting board, big knife, small knife. Red cup, blue cup, green cup.")
+    assert categories(reading) == Counter({"cutting board": 1, "knife": 2, "cup": 3})
+    colors = sorted(str(o.attributes.get("color")) for o in reading.scene.objects if o.category == "cup")
+    assert colors == ["blue", "green", "red"]
+
+
+def test_a_possessive_or_reciprocal_pronoun_is_no_thing() -> None:
+    reading = read("My brothers bowl is blue and mine is purple. Two books on top of eachother.")
+    assert categories(reading) == Counter({"bowl": 1, "book": 2})

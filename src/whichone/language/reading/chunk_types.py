@@ -122,6 +122,7 @@ _NOT_NOUNS = (
                  "both",
                  "other", "others", "rest", "remaining", "alternating", "starting", "one", "ones", "is", "not",
                  "no", "than", "its", "their", "them", "it", "they", "side", "own", "some", "single"})
+    | frozenset({"mine", "yours", "hers", "ours", "theirs", "eachother", "oneanother"})  # pronouns, not things
 )  # fmt: skip
 
 

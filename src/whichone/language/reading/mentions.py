@@ -58,6 +58,10 @@ def _placed(chunks: list[Chunk], k: int, said: Said) -> bool:
 
 
 def said_before(np: NounPhrase, said: Said) -> bool:
-    """A bare noun naming things already counted is those things: one of one, or several of many."""
+    """A bare noun naming things already counted is those things: one of one, or several of many.
+    Said with another value of what they were said to be, it is another thing ('red cup, blue
+    cup', 'big knife, small knife')."""
     found = said.find(np.head or "")
-    return found is not None and (not np.plural or (found.count or 0) > 1)
+    if found is None or any(found.attrs.get(key, value) != value for key, value in np.attrs.items()):
+        return False
+    return not np.plural or (found.count or 0) > 1
