@@ -228,3 +228,14 @@ def test_a_bare_noun_said_again_with_another_value_is_another_thing() -> None:
 def test_a_possessive_or_reciprocal_pronoun_is_no_thing() -> None:
     reading = read("My brothers bowl is blue and mine is purple. Two books on top of eachother.")
     assert categories(reading) == Counter({"bowl": 1, "book": 2})
+
+
+def test_a_thing_named_for_what_it_is_used_for_keeps_its_name() -> None:
+    reading = read("My reading glasses, a measuring jug, a sewing box and a steaming mug.")
+    assert categories(reading) == Counter({"reading glasses": 1, "measuring jug": 1, "sewing box": 1, "mug": 1})
+
+
+def test_a_word_of_a_compound_english_has_is_no_typo() -> None:
+    reading = read("Three petri dishes and a spon.")
+    assert categories(reading) == Counter({"petri dish": 3, "spoon": 1})
+    assert reading.corrections == ("'spon' read as 'spoon'",)

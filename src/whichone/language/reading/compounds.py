@@ -7,7 +7,8 @@ has it as a lemma, spaced or closed: "tape measure", "paper clip", "jam jar" as
 does one for a container, which says what it holds, is for or is made of ("a spice
 jar", "a shampoo bottle", "a biscuit tin", "a wire basket", "a pint glass"). Boxes and
 packs are the exception: English names them by what they are for ("a juice box", "an
-egg carton", "a seed packet"). Any other made-up compound keeps its words ("glue gun",
+egg carton", "a seed packet"), and so is a container named for what is done with it ("a
+measuring jug", "a wash bottle"). Any other made-up compound keeps its words ("glue gun",
 "label printer"): its head alone would name something else, or people name it by the
 whole. A toy is never named by its head ("a toy car" is no car).
 """
@@ -27,6 +28,7 @@ from whichone.language.reading.senses import (
     known_noun,
     known_word,
     noun_lemma,
+    purpose_compound,
     wordnet,
 )
 
@@ -60,7 +62,10 @@ def named_by_head(modifier: str, head: str) -> bool:
     heads = _first_lexnames(head)
     if heads and heads[0] == "noun.food" and "noun.artifact" not in heads:
         return True
-    return modifier not in TOY_WORDS and (head in CONTAINERS or is_container(head)) and not _a_box(head)
+    act = _first_lexnames(modifier)[:1] == ("noun.act",)
+    if modifier in TOY_WORDS or act or purpose_compound(modifier, head):
+        return False  # "a measuring jug", "a wash bottle": named for what is done with it
+    return (head in CONTAINERS or is_container(head)) and not _a_box(head)
 
 
 _BOX_SENSES = frozenset({"box.n.01", "package.n.02"})

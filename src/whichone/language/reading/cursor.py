@@ -17,7 +17,7 @@ from whichone.language.reading.chunk_types import (
 )
 from whichone.language.reading.parse import Token
 from whichone.language.reading.phrasal import made_of
-from whichone.language.reading.senses import is_thing, is_unit, known_noun, noun_only
+from whichone.language.reading.senses import is_thing, is_unit, known_noun, noun_only, purpose_compound
 from whichone.language.reading.wordlists import words
 
 
@@ -86,6 +86,8 @@ class Cursor:
         if not _nounish(token.text) or not _nounish(following.text):
             return False
         spaced = known_noun(following.text) and known_noun(f"{token.text} {following.text}")
+        if not closed and not spaced and token.tag == "VBG" and purpose_compound(token.text, following.text):
+            return True  # "my reading glasses", "a spinning top": named for what it is used for
         if closed:
             return not spaced and known_noun(following.text) and known_noun(token.text + following.text)
         return spaced

@@ -145,6 +145,22 @@ def depicts(noun: str) -> bool:
     return any(net.closure(s.name) & _DEPICTIONS for s in senses) if net is not None else False
 
 
+@lru_cache(maxsize=4096)
+def purpose_compound(gerund: str, noun: str) -> bool:
+    """Whether '<gerund> <noun>' names a made thing by what it is for ('reading glasses', 'a
+    spinning top', 'a sewing box'): the gerund names an activity (WordNet's first sense an act,
+    a skill or a communication) and is no adjective, and the noun is a made thing; 'boiling
+    water', 'a steaming mug', 'a ticking clock' and 'a sleeping cat' say what they are doing."""
+    net = wordnet()
+    if net is None or not gerund.endswith("ing") or net.known_as(gerund, "a"):
+        return False
+    first, after = net.senses(gerund)[:1], net.senses(noun)[:1]
+    return bool(first and after) and first[0].lexname in _ACTIVITIES and after[0].lexname == "noun.artifact"
+
+
+_ACTIVITIES = frozenset({"noun.act", "noun.cognition", "noun.communication"})
+
+
 @lru_cache(maxsize=8192)
 def known_word(word: str) -> bool:
     """Whether `word` is an English word of any part of speech (True without WordNet, which

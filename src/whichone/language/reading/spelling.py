@@ -107,6 +107,15 @@ def is_closed_compound(word: str) -> bool:
     )
 
 
+def in_a_compound(sentence: list[Token], index: int) -> bool:
+    """Whether the word is part of a compound WordNet knows with its neighbour ('petri dish',
+    'tic tac'): a word of English only in that compound is no typo."""
+    before = sentence[index - 1].text if index > 0 else ""
+    after = sentence[index + 1].text if index + 1 < len(sentence) else ""
+    word = sentence[index].text
+    return (bool(after) and known_noun(f"{word} {after}")) or (bool(before) and known_noun(f"{before} {word}"))
+
+
 def correct(text: str, sentences: Iterable[list[Token]]) -> tuple[str, tuple[str, ...]]:
     """`text` with its typos corrected, and one line per correction ("'spon' read as 'spoon'")."""
     changes: list[tuple[int, int, str]] = []
@@ -118,7 +127,7 @@ def correct(text: str, sentences: Iterable[list[Token]]) -> tuple[str, tuple[str
             word = token.text
             if len(word) < 3 or not word.isalpha() or (token.capital and (index > 0 or token.dep == "poss")) \
                     or (is_english_word(word) and undoubled(word) is None) \
-                    or is_closed_compound(word):  # fmt: skip
+                    or is_closed_compound(word) or in_a_compound(sentence, index):  # fmt: skip
                 continue
             better = undoubled(word) or suggestion(word)
             if better is None:
