@@ -239,3 +239,8 @@ def test_a_word_of_a_compound_english_has_is_no_typo() -> None:
     reading = read("Three petri dishes and a spon.")
     assert categories(reading) == Counter({"petri dish": 3, "spoon": 1})
     assert reading.corrections == ("'spon' read as 'spoon'",)
+
+
+def test_things_said_to_be_numbered_or_labelled_are_still_on_the_table() -> None:
+    reading = read("Five bottles, single line; numbered 1-5 from the left. A funnel.")
+    assert categories(reading) == Counter({"bottle": 5, "funnel": 1})
