@@ -31,8 +31,42 @@ def test_a_made_up_compound_for_a_food_is_named_by_its_head_with_its_kind() -> N
 
 
 def test_a_container_sized_by_a_measure_is_the_container() -> None:
-    reading = read("A litre jug stands next to a biscuit tin.")
-    assert categories(reading) == Counter({"jug": 1, "biscuit tin": 1})
+    reading = read("A litre jug stands next to a sewing machine.")
+    assert categories(reading) == Counter({"jug": 1, "sewing machine": 1})
+
+
+def test_a_made_up_compound_for_a_container_is_the_container_of_that_kind() -> None:
+    reading = read("A biscuit tin, two spice jars, a shampoo bottle and a glue gun.")
+    assert categories(reading) == Counter({"tin": 1, "jar": 2, "bottle": 1, "glue gun": 1})
+    tin = next(o for o in reading.scene.objects if o.category == "tin")
+    assert tin.attributes.get("kind") == "biscuit"
+
+
+def test_a_compound_english_has_as_one_word_keeps_its_head_and_its_modifier() -> None:
+    reading = read("A watering can, a wine glass, a test tube and a toy car.")
+    assert categories(reading) == Counter({"watering can": 1, "wine glass": 1, "test tube": 1, "toy car": 1})
+
+
+def test_a_brand_before_a_compound_is_the_brand_of_the_thing_it_names() -> None:
+    reading = read("A Brita water bottle, the Xbox controller and an Oral-B electric toothbrush.")
+    assert categories(reading) == Counter({"water bottle": 1, "controller": 1, "toothbrush": 1})
+    assert {o.attributes.get("brand") for o in reading.scene.objects} == {"brita", "xbox", "oral-b"}
+
+
+def test_a_brand_said_for_the_thing_is_what_it_comes_in() -> None:
+    reading = read("A Red Bull, a Listerine, two bars of Dove and my Moleskine.")
+    assert categories(reading) == Counter({"can": 1, "bottle": 1, "soap": 2, "notebook": 1})
+    brands = {o.attributes.get("brand") for o in reading.scene.objects}
+    assert brands == {"red bull", "listerine", "dove", "moleskine"}
+
+
+def test_a_copy_of_a_title_is_a_book_and_a_binding_names_a_book() -> None:
+    reading = read("A copy of Thinking, Fast and Slow, two paperbacks and a hardback.")
+    assert categories(reading) == Counter({"book": 4})
+    titles = {o.attributes.get("title") for o in reading.scene.objects}
+    assert "thinking, fast and slow" in titles
+    formats = Counter(o.attributes.get("format") for o in reading.scene.objects)
+    assert formats == Counter({"paperback": 2, "hardback": 1, None: 1})
 
 
 def test_a_compound_english_has_as_one_word_keeps_its_name() -> None:
@@ -79,7 +113,7 @@ def test_a_short_unknown_word_is_only_corrected_by_a_swap_or_a_letter_added() ->
 def test_a_definite_phrase_after_there_is_brings_in_a_thing_not_said_before() -> None:
     reading = read("On the left there's the toaster. In the middle is the fruit bowl, and behind it "
                    "the kettle.")
-    assert categories(reading) == Counter({"toaster": 1, "fruit bowl": 1, "kettle": 1})
+    assert categories(reading) == Counter({"toaster": 1, "bowl": 1, "kettle": 1})
 
 
 def test_a_definite_phrase_in_a_clause_about_something_else_brings_in_nothing() -> None:
@@ -105,8 +139,8 @@ def test_a_definite_plural_in_piles_of_so_many_is_counted_by_its_arrangement() -
 
 
 def test_a_brand_said_for_the_thing_is_that_thing_of_the_brand() -> None:
-    reading = read("A Thermos, two Twixes and my MacBook.")
-    assert categories(reading) == Counter({"flask": 1, "chocolate bar": 2, "laptop": 1})
+    reading = read("A Sharpie, two Twixes and my MacBook.")
+    assert categories(reading) == Counter({"marker": 1, "chocolate bar": 2, "laptop": 1})
     laptop = next(o for o in reading.scene.objects if o.category == "laptop")
     assert laptop.attributes.get("brand") == "macbook"
 
@@ -161,4 +195,52 @@ def test_the_subject_of_a_verb_with_a_past_auxiliary_tells_a_story() -> None:
 
 def test_a_cover_said_where_it_is_is_an_object() -> None:
     reading = read("A biscuit jar with its lid resting on top, and a teapot.")
-    assert categories(reading) == Counter({"biscuit jar": 1, "lid": 1, "teapot": 1})
+    assert categories(reading) == Counter({"jar": 1, "lid": 1, "teapot": 1})
+
+
+def test_a_number_with_a_unit_is_how_much_not_how_many() -> None:
+    reading = read("A 250 g block of butter, three 100 ml beakers and a 2 litre jug.")
+    assert categories(reading) == Counter({"butter": 1, "beaker": 3, "jug": 1})
+
+
+def test_a_cover_said_with_how_it_is_is_a_state_of_its_thing() -> None:
+    reading = read("My laptop with the lid up, and a pot. The lid sits beside the pot.")
+    assert categories(reading) == Counter({"laptop": 1, "pot": 1, "lid": 1})
+
+
+def test_what_a_picture_shows_and_a_pet_are_not_on_the_table() -> None:
+    reading = read("A framed photo of his dog, a mug, and a drawing of our cat. Our dog chewed the mug.")
+    assert categories(reading) == Counter({"photo": 1, "mug": 1, "drawing": 1})
+
+
+def test_a_big_appliance_is_where_things_are_not_a_thing() -> None:
+    reading = read("By the dishwasher there is a stack of four plates, and a cup next to the fridge.")
+    assert categories(reading) == Counter({"plate": 4, "cup": 1})
+
+
+def test_a_bare_noun_said_again_with_another_value_is_another_thing() -> None:
+    reading = read("Cutting board, big knife, small knife. Red cup, blue cup, green cup.")
+    assert categories(reading) == Counter({"cutting board": 1, "knife": 2, "cup": 3})
+    colors = sorted(str(o.attributes.get("color")) for o in reading.scene.objects if o.category == "cup")
+    assert colors == ["blue", "green", "red"]
+
+
+def test_a_possessive_or_reciprocal_pronoun_is_no_thing() -> None:
+    reading = read("My brothers bowl is blue and mine is purple. Two books on top of eachother.")
+    assert categories(reading) == Counter({"bowl": 1, "book": 2})
+
+
+def test_a_thing_named_for_what_it_is_used_for_keeps_its_name() -> None:
+    reading = read("My reading glasses, a measuring jug, a sewing box and a steaming mug.")
+    assert categories(reading) == Counter({"reading glasses": 1, "measuring jug": 1, "sewing box": 1, "mug": 1})
+
+
+def test_a_word_of_a_compound_english_has_is_no_typo() -> None:
+    reading = read("Three petri dishes and a spon.")
+    assert categories(reading) == Counter({"petri dish": 3, "spoon": 1})
+    assert reading.corrections == ("'spon' read as 'spoon'",)
+
+
+def test_things_said_to_be_numbered_or_labelled_are_still_on_the_table() -> None:
+    reading = read("Five bottles, single line; numbered 1-5 from the left. A funnel.")
+    assert categories(reading) == Counter({"bottle": 5, "funnel": 1})

@@ -51,6 +51,7 @@ class NounPhrase:
     count: int | None = None
     definite: bool = False
     possessive: bool = False  # "its lid", "their handles": said of the thing just named
+    owned: bool = False  # "my cup", "our cat": someone's
     vague: bool = False
     head: str | None = None
     plural: bool = False
@@ -121,6 +122,7 @@ _NOT_NOUNS = (
                  "both",
                  "other", "others", "rest", "remaining", "alternating", "starting", "one", "ones", "is", "not",
                  "no", "than", "its", "their", "them", "it", "they", "side", "own", "some", "single"})
+    | frozenset({"mine", "yours", "hers", "ours", "theirs", "eachother", "oneanother"})  # pronouns, not things
 )  # fmt: skip
 
 

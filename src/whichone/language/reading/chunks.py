@@ -12,7 +12,7 @@ character span in the description, for messages.
 from __future__ import annotations
 
 from whichone.language.reading import words as w
-from whichone.language.reading.brands import thing_of_brand
+from whichone.language.reading.brands import thing_of_brand, thing_of_form
 from whichone.language.reading.chunk_types import (
     _NOT_ATTRIBUTES,
     _NOT_NOUNS,
@@ -179,6 +179,7 @@ class Chunker(HeadTail):
         if word in ("the", "its", "their", "my", "his", "her", "our", "your"):
             np.definite, k = True, 1
             np.possessive = word in ("its", "their")
+            np.owned = word in ("my", "his", "her", "our", "your", "their")
             if self.word(1) in ("other", "others", "rest", "remaining"):
                 return False
             if (n := self.number(1)) is not None and not self.dimensions(1):
@@ -190,6 +191,9 @@ class Chunker(HeadTail):
             np.definite, k = True, 0
         elif word in ("a", "an", "another", "single") and self.number() is None:
             np.count, k = 1, 1 + (word != "single" and self.word(1) in ("single", "lone", "solitary"))
+        elif (m := self.measure(0)) and self.nounish(m):
+            np.count, k = 1, m  # "250 g block of butter": one block, its weight said
+            np.unknown.append(" ".join(t.text for t in self.t[self.i : self.i + m]))
         elif (n := self.number()) is not None and not self.dimensions(0):
             np.count, k = n
             if self.word(k) in ("single", "more", "other", "additional", "further", "extra"):
@@ -202,6 +206,9 @@ class Chunker(HeadTail):
             k = 0
         elif not (self.word().replace(" ", "").isalpha() and (self._bare_noun_ok() or _adjective(word))):
             return False
+        if np.count is not None and (m := self.measure(k)) and self.nounish(k + m):
+            np.unknown.append(" ".join(t.text for t in self.t[self.i + k : self.i + k + m]))
+            k += m  # "a 250 g block", "three 100 ml beakers": how much each holds, not how many
         np.bare = k == 0 and np.count is None and not (np.definite or np.vague or np.each)
         self.i = start + k
         dims = self.dimensions(0)
@@ -340,6 +347,12 @@ class Chunker(HeadTail):
                 np.one, np.plural = True, True
                 self.i += 1
                 break
+            elif not heads and self.t[self.i].capital and self.token(1) is not None \
+                    and thing_of_brand(f"{word} {self.word(1)}") is not None:  # fmt: skip
+                heads.extend([word, self.word(1)])  # "a Red Bull": the brand, not a red bull
+                last_token = self.token(1)
+                self.i += 2
+                break
             elif (attribute := _adjective(word)) is not None and not (
                 w.is_material_noun(word) and not self.nounish(1)
             ):
@@ -390,6 +403,9 @@ class Chunker(HeadTail):
             np.count is None and not np.definite and np.plural and not np.arrangement
         )
         heads[-1] = last if keep_plural else _singular(last_token, last)
+        if (before := np.attrs.get("brand")) is not None and len(heads) > 1 \
+                and thing_of_brand(f"{before} {heads[0]}") is not None:  # fmt: skip
+            np.attrs["brand"] = f"{before} {heads.pop(0)}"  # "an Oral-B electric toothbrush"
         said = self.t[self.i - len(heads) : self.i]
         naming = name_compound(heads, said if [t.text for t in said[:-1]] == heads[:-1] else None)
         np.kinds.extend(naming.kinds)
@@ -401,6 +417,9 @@ class Chunker(HeadTail):
         if (branded := whole or thing_of_brand(np.head)) is not None:  # "a Sharpie" is a marker, brand Sharpie
             np.head = branded[0]
             np.attrs["brand"] = branded[1] if whole or not before else before
+        if (form := thing_of_form(np.head)) is not None:  # "two paperbacks": books, format paperback
+            np.attrs.setdefault(form[1], np.head)
+            np.head = form[0]
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

@@ -17,7 +17,7 @@ from whichone.language.reading.chunk_types import (
 )
 from whichone.language.reading.parse import Token
 from whichone.language.reading.phrasal import made_of
-from whichone.language.reading.senses import is_thing, known_noun, noun_only
+from whichone.language.reading.senses import is_thing, is_unit, known_noun, noun_only, purpose_compound
 from whichone.language.reading.wordlists import words
 
 
@@ -86,6 +86,8 @@ class Cursor:
         if not _nounish(token.text) or not _nounish(following.text):
             return False
         spaced = known_noun(following.text) and known_noun(f"{token.text} {following.text}")
+        if not closed and not spaced and token.tag == "VBG" and purpose_compound(token.text, following.text):
+            return True  # "my reading glasses", "a spinning top": named for what it is used for
         if closed:
             return not spaced and known_noun(following.text) and known_noun(token.text + following.text)
         return spaced
@@ -136,6 +138,14 @@ class Cursor:
         if end < len(self.t) and self.t[end].text in ("dozen", "dozens"):
             return int(value) * 12, end - j + 1
         return int(value), end - j
+
+    def measure(self, k: int) -> int:
+        """Tokens used by an amount starting `k` tokens ahead ('250 g', '100 ml', 'two litre'),
+        or 0: a number followed by a unit of measure says how much, never how many."""
+        n = self.number(k)
+        if n is None or not is_unit(self.word(k + n[1])):
+            return 0
+        return n[1] + 1
 
     # -- the chunker ------------------------------------------------------------------------
 

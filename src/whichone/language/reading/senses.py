@@ -26,8 +26,10 @@ WEAK = frozenset({"noun.quantity", "noun.group", "noun.body", "noun.person", "no
 KINDS = ("measure", "place", "part", "person")
 PLACE_SENSES = frozenset({"building.n.01", "room.n.01", "facility.n.01", "establishment.n.04", "location.n.01",
                           "geographical_area.n.01", "celestial_body.n.01", "furniture.n.01",
-                          "body_of_water.n.01"})  # fmt: skip
-"""WordNet senses whose nouns are no tabletop thing: buildings and rooms, places, the sun, furniture."""
+                          "body_of_water.n.01", "white_goods.n.01"})  # fmt: skip
+"""WordNet senses whose nouns are no tabletop thing: buildings and rooms, places, the sun, furniture,
+large appliances ("still in the dishwasher", "by the fridge")."""
+_DEPICTIONS = frozenset({"representation.n.02", "artwork.n.01", "graphic_art.n.01", "art.n.01"})
 TOY_WORDS = frozenset({"toy", "model", "miniature", "lego", "play"})
 """A toy or a model of a place is a thing: 'a toy garage', 'a Lego fire station'."""
 
@@ -117,6 +119,54 @@ def known_noun(word: str) -> bool:
     """Whether WordNet knows `word` (any form) as a noun; False without WordNet."""
     net = wordnet()
     return net is not None and bool(net.senses(word))
+
+
+_NOT_UNITS = frozenset({"lot", "bit", "lots", "bits"})
+
+
+@lru_cache(maxsize=1024)
+def is_unit(word: str) -> bool:
+    """Whether a word is a unit of measure ('g', 'ml', 'litre', 'inches'): a listed measure whose
+    first WordNet sense is a quantity ('a lot', 'a bit' are vague amounts, not units)."""
+    word = " ".join(word.lower().split())
+    if word in _NOT_UNITS or (word not in words("measures") and singular(word) not in words("measures")):
+        return False
+    net = wordnet()
+    senses = net.senses(word) if net is not None else ()
+    return not senses or senses[0].lexname == "noun.quantity" or word in ("foot", "feet")
+
+
+@lru_cache(maxsize=4096)
+def depicts(noun: str) -> bool:
+    """Whether a noun names a picture or a likeness ('a photo', 'a drawing', 'a figurine'): what it
+    is 'of' is shown on it ('a photo of his dog' has no dog on the table)."""
+    net = wordnet()
+    senses = net.senses(noun)[:2] if net is not None else ()
+    return any(net.closure(s.name) & _DEPICTIONS for s in senses) if net is not None else False
+
+
+@lru_cache(maxsize=4096)
+def purpose_compound(gerund: str, noun: str) -> bool:
+    """Whether '<gerund> <noun>' names a made thing by what it is for ('reading glasses', 'a
+    spinning top', 'a sewing box'): the gerund names an activity (WordNet's first sense an act,
+    a skill or a communication) and is no adjective, and the noun is a made thing; 'boiling
+    water', 'a steaming mug', 'a ticking clock' and 'a sleeping cat' say what they are doing."""
+    net = wordnet()
+    if net is None or not gerund.endswith("ing") or net.known_as(gerund, "a"):
+        return False
+    first, after = net.senses(gerund)[:1], net.senses(noun)[:1]
+    return bool(first and after) and first[0].lexname in _ACTIVITIES and after[0].lexname == "noun.artifact"
+
+
+_ACTIVITIES = frozenset({"noun.act", "noun.cognition", "noun.communication"})
+
+
+@lru_cache(maxsize=8192)
+def known_word(word: str) -> bool:
+    """Whether `word` is an English word of any part of speech (True without WordNet, which
+    cannot tell: a brand is then never guessed)."""
+    net = wordnet()
+    return net is None or net.known_word(word)
 
 
 @lru_cache(maxsize=8192)
