@@ -106,7 +106,7 @@ def test_what_a_row_holds_after_a_colon_is_its_contents() -> None:
     reading = read("Four jars stand in two rows of two. Front row: rice. Back row: lentils.")
     assert categories(reading) == Counter({"jar": 4})
     assert sorted(str(o.attributes.get("contents")) for o in reading.scene.objects) == [
-        "lentil", "lentil", "rice", "rice"]  # fmt: skip
+        "lentils", "lentils", "rice", "rice"]  # fmt: skip
 
 
 def test_a_grid_written_with_x_keeps_the_spans_of_what_follows() -> None:
@@ -255,7 +255,7 @@ def test_a_thing_with_a_thing_whose_place_is_unclear_is_still_read() -> None:
 def test_a_container_with_something_uncounted_holds_it() -> None:
     reading = read("A mug with coffee and a tin with nails stand by a glass with marbles in it.")
     by = {o.category: o for o in reading.scene.objects}
-    assert by["mug"].attributes["contents"] == "coffee" and by["tin"].attributes["contents"] == "nail"
+    assert by["mug"].attributes["contents"] == "coffee" and by["tin"].attributes["contents"] == "nails"
     assert by["marbles"].inside == by["glass"].id
 
 

@@ -57,6 +57,25 @@ def test_states_said_in_several_words_are_one_state(text: str, category: str, st
     assert set(states(reading, category)) == {state}
 
 
+@pytest.mark.parametrize(
+    ("text", "category", "state"),
+    [
+        ("Three onions are not used.", "onion", "not used"),
+        ("A pen that is not working lies on the left.", "pen", "not working"),
+        ("Two plates: one is clean and the other is not clean.", "plate", None),
+        ("A candle that is not lit.", "candle", "unlit"),
+    ],
+)
+def test_a_negated_state_is_never_the_state_itself(text: str, category: str, state: str | None) -> None:
+    reading = read(text)
+    said = states(reading, category)
+    if state is None:  # "not clean" has an opposite: dirty
+        assert sorted(map(str, said)) == ["clean", "dirty"]
+    else:
+        assert set(said) == {state}
+    assert "not" not in reading.unread
+
+
 def test_a_lid_on_a_pot_stays_an_object() -> None:
     reading = read("A pot with a lid on it.")
     assert sorted(o.category for o in reading.scene.objects) == ["lid", "pot"]
@@ -137,13 +156,13 @@ def test_a_compound_that_is_made_of_its_material_is_the_thing_with_that_material
     reading = read("A wicker basket, a paper bag and a box of paper clips.")
     kinds = {(o.category, o.attributes.get("material")) for o in reading.scene.objects}
     assert ("basket", "wicker") in kinds and ("bag", "paper") in kinds
-    assert any(o.attributes.get("contents") == "paper clip" for o in reading.scene.objects)
+    assert any(o.attributes.get("contents") == "paper clips" for o in reading.scene.objects)
 
 
 def test_a_container_with_something_uncounted_holds_it() -> None:
     reading = read("A mug with cocoa stands on the left. A tin with nails, and a bowl with two pears in it.")
     kinds = {o.category: o.attributes.get("contents") for o in reading.scene.objects}
-    assert kinds["mug"] == "cocoa" and kinds["tin"] == "nail"
+    assert kinds["mug"] == "cocoa" and kinds["tin"] == "nails"
     assert sorted(o.category for o in reading.scene.objects) == ["bowl", "mug", "pear", "pear", "tin"]
 
 
@@ -156,7 +175,7 @@ def test_described_or_placed_things_with_a_container_are_objects() -> None:
 
 def test_a_participle_is_part_of_what_a_container_holds() -> None:
     reading = read("Two jars of pickled onions stand side by side.")
-    assert {o.attributes.get("contents") for o in reading.scene.objects} == {"pickled onion"}
+    assert {o.attributes.get("contents") for o in reading.scene.objects} == {"pickled onions"}
 
 
 def test_lying_flat_is_how_a_thing_lies_not_its_shape() -> None:

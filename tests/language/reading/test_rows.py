@@ -39,7 +39,7 @@ def test_counted_rows_a_column_and_the_others() -> None:
 def test_a_noun_phrase_is_what_the_row_holds_and_an_adjective_on_it_names_the_key() -> None:
     reading = read("Six jars in two rows of three. Front row: pickled onions. Back row: red lids.")
     front, back = grid(reading, "jar")
-    assert {o.attributes.get("contents") for o in front} == {"pickled onion"}
+    assert {o.attributes.get("contents") for o in front} == {"pickled onions"}
     assert {o.attributes.get("lid") for o in back} == {"red"}
 
 

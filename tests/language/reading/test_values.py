@@ -12,3 +12,19 @@ def test_a_size_said_alike_of_every_object_of_a_kind_is_no_rank() -> None:
     assert len(bowls) == 3 and all("size" not in o.attributes for o in bowls)
     sizes = [o.attributes.get("size") for o in jugs]
     assert None not in sizes and len(set(sizes)) == 2
+
+
+def test_contents_are_said_in_the_number_the_text_gives_them() -> None:
+    reading = make_reader("rules").read(
+        "A jar of buttons, a tin of tomatoes, a cup of tea and a plastic box of cherry tomatoes."
+    )
+    held = {o.category: o.attributes.get("contents") for o in reading.scene.objects if o.category != "box"}
+    assert held == {"jar": "buttons", "tin": "tomatoes", "cup": "tea"}
+    box = next(o for o in reading.scene.objects if o.category == "box")
+    assert box.attributes.get("contents") == "cherry tomatoes"
+
+
+def test_contents_said_in_the_singular_somewhere_stay_singular() -> None:
+    reading = make_reader("rules").read("A bowl of cherries. The cherry on top is red.")
+    bowl = next(o for o in reading.scene.objects if o.category == "bowl")
+    assert bowl.attributes.get("contents") in ("cherry", None)

@@ -29,7 +29,7 @@ def test_a_container_of_something_uncounted_is_one_object_with_its_contents() ->
     reading = read("A jar of honey, a bottle of olive oil and two tins of tomatoes.")
     assert categories(reading) == {"jar": 1, "bottle": 1, "tin": 2}
     contents = {o.category: o.attributes.get("contents") for o in reading.scene.objects}
-    assert contents == {"jar": "honey", "bottle": "olive oil", "tin": "tomato"}
+    assert contents == {"jar": "honey", "bottle": "olive oil", "tin": "tomatoes"}
     assert all("color" not in o.attributes for o in reading.scene.objects)
 
 

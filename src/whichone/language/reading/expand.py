@@ -25,7 +25,13 @@ from whichone.language.reading.groups import (
 )
 from whichone.language.reading.layout import _layout, _Member
 from whichone.language.reading.result import ReadScene
-from whichone.language.reading.values import _Notes, _values, brands_as_written, drop_lone_ordinals
+from whichone.language.reading.values import (
+    _Notes,
+    _values,
+    brands_as_written,
+    contents_as_written,
+    drop_lone_ordinals,
+)
 from whichone.language.reading.words import plural
 from whichone.scene import AttributeValue, Scene, SceneObject
 
@@ -97,7 +103,7 @@ def expand(
         )
         for p in placed
     )
-    objects = brands_as_written(drop_lone_ordinals(objects), description)
+    objects = contents_as_written(brands_as_written(drop_lone_ordinals(objects), description), description)
     scene = Scene(name=name, description=description, objects=objects)
     return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features),
                      conflicts=tuple(clashes))

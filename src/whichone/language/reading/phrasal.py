@@ -44,6 +44,14 @@ def state_values() -> dict[str, str]:
     return {" ".join(phrase): value for phrase, value in state_phrases().items()}
 
 
+def state_of(text: str) -> str | None:
+    """The state a phrase says ('switched on' -> 'on', 'not used' -> 'not used'), or None."""
+    said = state_values().get(text)
+    if said is None and text.startswith("not ") and text[4:].isalpha():
+        said = text  # a negated state, merged by `_negated`
+    return said
+
+
 def _match(tokens: list[Token], k: int) -> tuple[int, str] | None:
     """(words used, state) of a state phrase at `k`, or None."""
     for phrase, value in _by_first().get(tokens[k].text, ()):
@@ -51,14 +59,37 @@ def _match(tokens: list[Token], k: int) -> tuple[int, str] | None:
             continue  # "somebody opened it": an action, not the state "opened"
         if tuple(t.text for t in tokens[k : k + len(phrase)]) == phrase:
             return len(phrase), value
-    if tokens[k].text == "not" and k + 1 < len(tokens):
-        following = tokens[k + 1].text
-        opposite = pairs("antonyms").get(following)
-        attribute = w.attribute_of(following)
-        if opposite is not None and attribute is not None and attribute[0] == "state" \
-                and (k == 0 or tokens[k - 1].text not in ("is", "are", "was", "were")):  # fmt: skip
-            return 2, opposite  # "candle (not lit)"; "... are not" is the ordinal rule's
+    if tokens[k].text == "not":
+        return _negated(tokens, k)
     return None
+
+
+def _negated(tokens: list[Token], k: int) -> tuple[int, str] | None:
+    """'not lit' -> unlit (the opposite, where a state has one); 'not used', 'not yet
+    finished' -> 'not used', 'not finished': a negated state is never the state itself."""
+    j = k + 1 + (k + 1 < len(tokens) and tokens[k + 1].text in ("yet", "still"))
+    if j >= len(tokens):
+        return None
+    following = tokens[j]
+    attribute = w.attribute_of(following.text)
+    if attribute is None and _predicate_participle(tokens, k, j):
+        attribute = ("state", following.text)  # "it is not finished", "a pen that is not working"
+    if attribute is None or attribute[0] != "state":
+        return None
+    opposite = pairs("antonyms").get(following.text)
+    if opposite is not None:
+        return j + 1 - k, opposite  # "candle (not lit)", "the rest are not lit"
+    return j + 1 - k, f"not {attribute[1]}"
+
+
+def _predicate_participle(tokens: list[Token], k: int, j: int) -> bool:
+    """Whether 'not' at `k` negates the participle or adjective at `j` that a copula gives its
+    subject ('is not finished', 'are not working'): the negation arc points at it, and it is
+    no colour, size or other attribute of another kind."""
+    word = tokens[j]
+    copula = (k > 0 and tokens[k - 1].lemma == "be") or (k > 1 and tokens[k - 2].lemma == "be")
+    return copula and word.tag in ("VBN", "VBG", "JJ") and word.text.isalpha() \
+        and tokens[k].head == j and tokens[k].dep == "neg"  # fmt: skip
 
 
 def _material_after(tokens: list[Token], k: int) -> tuple[int, str] | None:
@@ -141,6 +172,7 @@ def _state_token(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | 
         return None
     n, value = found
     text = " ".join(t.text for t in tokens[k : k + n]) if n > 1 and value in state_values().values() else value
+    text = value if tokens[k].text == "not" else text
     first, last = tokens[k], tokens[k + n - 1]
     return n, [replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod")], 0
 

@@ -8,7 +8,7 @@ from collections import Counter
 from dataclasses import dataclass, field, replace
 
 from whichone.language.reading.groups import GroupAttribute, ObjectGroup
-from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural
+from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural, singular
 from whichone.scene import AttributeValue, SceneObject
 
 ORDER_WORDS = {
@@ -127,3 +127,41 @@ def brands_as_written(objects: tuple[SceneObject, ...], text: str) -> tuple[Scen
             obj = replace(obj, attributes=said)
         out.append(obj)
     return tuple(out)
+
+
+_WORD = re.compile(r"[a-z]+(?:['\u2019][a-z]+)?")
+
+
+def contents_as_written(objects: tuple[SceneObject, ...], text: str) -> tuple[SceneObject, ...]:
+    """`objects` with each `contents` in the number the description gives it: 'a jar of
+    buttons' holds buttons, 'a cup of tea' tea. The reader names things in the singular;
+    what a container holds is said as written, as people say it ('the tin of tomatoes')."""
+    written = _WORD.findall(text.lower())
+    cache: dict[str, str] = {}
+    out = []
+    for obj in objects:
+        held = obj.attributes.get("contents")
+        if isinstance(held, str) and held:
+            if held not in cache:
+                cache[held] = _as_written(held, written)
+            if cache[held] != held:
+                obj = replace(obj, attributes={**obj.attributes, "contents": cache[held]})
+        out.append(obj)
+    return tuple(out)
+
+
+def _as_written(held: str, written: list[str]) -> str:
+    """`held` ('cherry tomato') as the words of the text give it ('cherry tomatoes'), when the
+    text says it only in the plural; `held` itself otherwise."""
+    words = held.split()
+    n = len(words)
+    plurals: list[str] = []
+    for k in range(len(written) - n + 1):
+        if written[k : k + n - 1] != words[:-1]:
+            continue
+        last = written[k + n - 1]
+        if last == words[-1]:
+            return held  # said in the singular somewhere: as read
+        if last != words[-1] and singular(last) == words[-1]:
+            plurals.append(last)
+    return " ".join([*words[:-1], plurals[0]]) if plurals else held

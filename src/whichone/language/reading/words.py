@@ -81,9 +81,9 @@ def attribute_of(word: str) -> tuple[str, str] | None:
 
 def _state_phrase(text: str) -> str | None:
     """'switched on' -> 'on': a state said in several words (`whichone.language.reading.phrasal`)."""
-    from whichone.language.reading.phrasal import state_values
+    from whichone.language.reading.phrasal import state_of
 
-    return state_values().get(text)
+    return state_of(text)
 
 
 def is_material_noun(word: str) -> bool:
