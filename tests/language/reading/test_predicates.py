@@ -263,3 +263,11 @@ def test_hanging_on_is_resting_on() -> None:
     reading = read("A towel hanging on a rail.")
     assert supports(reading)["towel-1"][0] == ("rail-1",)
     assert not reading.unread  # 'hanging' is read, not left over
+
+
+def test_an_adjective_set_off_by_a_comma_after_a_list_is_said_of_its_last_item() -> None:
+    reading = read("laptop, stapler, a mug, empty, phone charger, ruler")
+    assert states(reading, "mug") == ["empty"]
+    assert states(reading, "laptop") == [None] and states(reading, "stapler") == [None]
+    reading = read("A cup and a bowl, both empty.")
+    assert states(reading, "cup") == ["empty"] and states(reading, "bowl") == ["empty"]

@@ -28,3 +28,11 @@ def test_contents_said_in_the_singular_somewhere_stay_singular() -> None:
     reading = make_reader("rules").read("A bowl of cherries. The cherry on top is red.")
     bowl = next(o for o in reading.scene.objects if o.category == "bowl")
     assert bowl.attributes.get("contents") in ("cherry", None)
+
+
+def test_a_code_in_a_brands_place_is_the_kind_or_grade_it_gives() -> None:
+    reading = make_reader("rules").read("Four AA batteries, two HB pencils and a box of Duracell AA batteries.")
+    said = {(o.category, tuple(sorted(o.attributes.items()))) for o in reading.scene.objects}
+    assert ("battery", (("kind", "aa"),)) in said
+    assert ("pencil", (("grade", "hb"),)) in said
+    assert ("box", (("brand", "duracell"), ("contents", "aa batteries"))) in said

@@ -87,7 +87,7 @@ class Predicates:
                 if subject.single is not None:
                     subject.single.different.append(chunk.key)
             elif kind == "np" and chunk.np is not None and is_adjectives(chunk.np):
-                self.describe(subject, chunk.np)
+                self.describe(self.said_of(subject, chunk) if k == 0 else subject, chunk.np)
             elif kind == "np" and chunk.np is not None and self.nominal(subject, chunk):
                 pass
             elif kind == "hold":
@@ -141,6 +141,18 @@ class Predicates:
                 group.direction = "x-"
             return k + 1
         return k
+
+    def said_of(self, subject: Entity, chunk: Chunk) -> Entity:
+        """'laptop, stapler, a mug, empty': an adjective set off by a comma right after a list,
+        with no verb between, is said of the list's last item; 'the cup and the bowl are empty'
+        (a verb between) and 'both empty' describe them all."""
+        if len(subject.drafts) < 2 or subject.part is not None:
+            return subject
+        last = subject.drafts[-1]
+        between = self.text[last.span[1] : chunk.start]
+        if between.strip() in (",", "(", ", (") and last.span[1] <= chunk.start:
+            return Entity([last])
+        return subject
 
     def describe(self, subject: Entity, np: NounPhrase) -> None:
         """Predicate adjectives: 'two of them are blue', 'the plums are purple'."""

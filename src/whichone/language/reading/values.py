@@ -8,6 +8,7 @@ from collections import Counter
 from dataclasses import dataclass, field, replace
 
 from whichone.language.reading.groups import GroupAttribute, ObjectGroup
+from whichone.language.reading.wordlists import mapping
 from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural, singular
 from whichone.scene import AttributeValue, SceneObject
 
@@ -115,10 +116,21 @@ def as_written(value: str, text: str) -> str:
 
 
 def brands_as_written(objects: tuple[SceneObject, ...], text: str) -> tuple[SceneObject, ...]:
-    """`objects` with each brand spelt as in `text`: hyphens, '&' and a possessive 's are the name's."""
+    """`objects` with each brand spelt as in `text`: hyphens, '&' and a possessive 's are the name's;
+    a code in a brand's place ('AA batteries', 'HB pencils') is the kind or grade it gives."""
     out = []
+    codes = mapping("codes")
     for obj in objects:
         brand = obj.attributes.get("brand")
+        if isinstance(brand, str) and brand in codes and codes[brand] not in obj.attributes:
+            said = {k: v for k, v in obj.attributes.items() if k != "brand"}
+            obj = replace(obj, attributes={**said, codes[brand]: brand})
+            brand = None
+        elif isinstance(brand, str) and (maker := brand.rsplit(" ", 1))[-1] in codes and len(maker) == 2 \
+                and isinstance(held := obj.attributes.get("contents"), str):  # fmt: skip
+            held = f"{maker[1]} {held}"
+            obj = replace(obj, attributes={**obj.attributes, "brand": maker[0], "contents": held})
+            brand = maker[0]  # "a box of Duracell AA batteries": Duracell's, holding AA batteries
         if isinstance(brand, str) and (written := as_written(brand, text)) != brand:
             said = {**obj.attributes, "brand": written}
             maker, _, product = written.partition("'s ")
