@@ -126,11 +126,11 @@ def brands_as_written(objects: tuple[SceneObject, ...], text: str) -> tuple[Scen
             said = {k: v for k, v in obj.attributes.items() if k != "brand"}
             obj = replace(obj, attributes={**said, codes[brand]: brand})
             brand = None
-        elif isinstance(brand, str) and (maker := brand.rsplit(" ", 1))[-1] in codes and len(maker) == 2 \
+        elif isinstance(brand, str) and (named := brand.rsplit(" ", 1))[-1] in codes and len(named) == 2 \
                 and isinstance(held := obj.attributes.get("contents"), str):  # fmt: skip
-            held = f"{maker[1]} {held}"
-            obj = replace(obj, attributes={**obj.attributes, "brand": maker[0], "contents": held})
-            brand = maker[0]  # "a box of Duracell AA batteries": Duracell's, holding AA batteries
+            held = f"{named[1]} {held}"
+            obj = replace(obj, attributes={**obj.attributes, "brand": named[0], "contents": held})
+            brand = named[0]  # "a box of Duracell AA batteries": Duracell's, holding AA batteries
         if isinstance(brand, str) and (written := as_written(brand, text)) != brand:
             said = {**obj.attributes, "brand": written}
             maker, _, product = written.partition("'s ")
