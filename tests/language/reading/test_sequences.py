@@ -117,3 +117,14 @@ def test_a_bare_and_joins_two_values_of_the_same_counted_objects() -> None:
     flags = along(reading, "flag")
     assert sorted(values(flags, "color")) == ["black", "green and gold", "green and gold"]  # type: ignore[type-var]
     assert not reading.unread
+
+
+def test_one_value_one_value_without_a_comma_is_two_items() -> None:
+    reading = read("2 towels, one white one grey. A comb.")
+    assert sorted(map(str, values(along(reading, "towel"), "color"))) == ["grey", "white"]
+
+
+def test_a_value_said_again_with_a_place_is_where_that_one_is() -> None:
+    reading = read("Two notebooks (one red, 1 grey, red on the left), a pair of scissors.")
+    assert values(along(reading, "notebook"), "color") == ["red", "grey"]
+    assert not any("these values" in u for u in reading.unread)

@@ -153,7 +153,7 @@ def _item(tokens: list[Token], k: int) -> tuple[tuple[int, tuple[str, str], str 
     if value is None:
         return None, k
     place = None
-    if j < len(tokens) and tokens[j].text in ("one", "ones"):
+    if j < len(tokens) and tokens[j].text in ("one", "ones") and not _next_item(tokens, j, value[0]):
         return None, k  # "a red one on the left": a noun phrase of its own
     while j < len(tokens) and tokens[j].text in _SKIP_AFTER_VALUE:
         j += 1
@@ -201,6 +201,9 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
                 join_words.append(tokens[j].text)
                 j += 1
                 joined += 1
+            if not joined and _next_item(tokens, j, items[0][1][0]):
+                pending += 1  # "one white one grey": 'one' starts the next item
+                continue
             if not joined and not (j < len(tokens) and _plus_between(tokens, spans[-1][1] - 1, j)):
                 break
         if len(items) < 2:
@@ -213,6 +216,7 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
         if pair and (items[0][0] != 1 or items[1][0] != 1 or items[0][2] or tokens[k].text in _COUNT_WORDS):
             k = last
             continue
+        _place_said_again(items)
         facts.used.update(range(k, last))
         _lead_in(tokens, k, facts)
         run = Sequence(items[0][1][0], [(c, {v[0]: v[1]}, p) for c, v, p in items],
@@ -220,6 +224,28 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
                        k > 0 and tokens[k - 1].text == ":", tuple(bare_and))  # fmt: skip
         facts.runs.append(run)
         k = last
+
+
+def _next_item(tokens: list[Token], j: int, key: str) -> bool:
+    """Whether 'one' at `j` counts the next value of the run ('one white one grey'), rather
+    than standing for the noun ('a white one')."""
+    if j + 1 >= len(tokens) or tokens[j].text != "one":
+        return False
+    value, _ = _value(tokens, j + 1)
+    return value is not None and value[0] == key
+
+
+def _place_said_again(items: list[tuple[int, tuple[str, str], str | None]]) -> None:
+    """'one red, one grey, red on the left': a last value said again with a place is where the
+    one of that value is, not one more object."""
+    if len(items) < 3:
+        return
+    count, value, place = items[-1]
+    same = [i for i, item in enumerate(items[:-1]) if item[1] == value]
+    if place is None or count != 1 or len(same) != 1 or items[same[0]][0] != 1 or items[same[0]][2]:
+        return
+    items[same[0]] = (1, value, place)
+    items.pop()
 
 
 def _plus_between(tokens: list[Token], a: int, b: int) -> bool:
