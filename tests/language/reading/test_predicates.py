@@ -271,3 +271,18 @@ def test_an_adjective_set_off_by_a_comma_after_a_list_is_said_of_its_last_item()
     assert states(reading, "laptop") == [None] and states(reading, "stapler") == [None]
     reading = read("A cup and a bowl, both empty.")
     assert states(reading, "cup") == ["empty"] and states(reading, "bowl") == ["empty"]
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "colour"),
+    [
+        ("A mouse, black colour.", "mouse", "black"),
+        ("The machine is on the left, it is white colour.", "machine", "white"),
+        ("Three cream-coloured saucers.", "saucer", "cream"),
+        ("A cup, green in colour.", "cup", "green"),
+    ],
+)
+def test_a_colour_said_with_the_word_colour_is_the_colour(text: str, category: str, colour: str) -> None:
+    reading = read(text)
+    assert set(states(reading, category, "color")) == {colour}
+    assert not any("colour" in u for u in reading.unread)

@@ -133,7 +133,7 @@ def made_of(material: str, head: str) -> bool:
 def merge_states(tokens: list[Token]) -> list[Token]:
     """`tokens` with each state phrase as one adjective token, and a material said after its
     noun ('cups from paper') as an adjective before it."""
-    return _rewrite(_rewrite(tokens, _material_first), _state_token)
+    return _rewrite(_rewrite(_rewrite(tokens, _colour_word), _material_first), _state_token)
 
 
 # A rewrite at `k`: (tokens it replaces, the tokens put in their place, which of those the
@@ -175,6 +175,24 @@ def _state_token(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | 
     text = value if tokens[k].text == "not" else text
     first, last = tokens[k], tokens[k + n - 1]
     return n, [replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod")], 0
+
+
+_COLOUR_WORDS = frozenset({"colour", "color", "coloured", "colored", "colours", "colors"})
+
+
+def _colour_word(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | None:
+    """'black colour', 'white in colour', 'cream-coloured' at `k`: the colour alone, as an adjective."""
+    colour = w.attribute_of(tokens[k].text)
+    if colour is None or colour[0] != "color":
+        return None
+    j = k + 1 + (k + 1 < len(tokens) and tokens[k + 1].text == "in")
+    if j >= len(tokens) or tokens[j].text not in _COLOUR_WORDS or (j > k + 1 and tokens[j].text != "colour"
+                                                                    and tokens[j].text != "color"):
+        return None
+    if j + 1 < len(tokens) and tokens[j + 1].pos in ("NOUN", "PROPN") and tokens[j].text in ("colour", "color"):
+        return None  # "a black colour pencil": a compound the noun phrase reads
+    first, last = tokens[k], tokens[j]
+    return j + 1 - k, [replace(first, end=last.end, pos="ADJ", tag="JJ", lemma=first.text)], 0
 
 
 def _material_first(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | None:
