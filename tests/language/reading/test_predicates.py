@@ -286,3 +286,9 @@ def test_a_colour_said_with_the_word_colour_is_the_colour(text: str, category: s
     reading = read(text)
     assert set(states(reading, category, "color")) == {colour}
     assert not any("colour" in u for u in reading.unread)
+
+
+def test_the_size_of_an_arrangement_is_not_the_size_of_its_members() -> None:
+    reading = read("A little pyramid of six blocks, and a tall stack of three plates.")
+    assert states(reading, "block", "size") == [None] * 6
+    assert states(reading, "plate", "size") == [None] * 3

@@ -69,7 +69,8 @@ class HeadTail(Cursor):
                 members.units = np.count if np.plural else None
                 members.definite = np.definite
                 members.position = np.position
-                members.attrs = {**np.attrs, **members.attrs}
+                kept = {k: v for k, v in np.attrs.items() if k != "size"}  # "a little pyramid of blocks"
+                members.attrs = {**kept, **members.attrs}
                 if members.head and members.plural and members.head not in w.PAIRED_NOUNS:
                     members.head = w.singular(members.head)
                 self.out[-1] = Chunk("np", self.out[-1].start, inner.end, np=members)
