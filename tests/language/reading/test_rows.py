@@ -83,3 +83,10 @@ def test_places_counted_along_one_row() -> None:
     assert [o.attributes.get("state") for o in rows[1]] == [None, "empty", "empty"]
     assert [o.attributes.get("color") for o in rows[0]] == [None, None, "red"]
     assert not reading.unread
+
+
+def test_a_flavour_before_a_food_names_what_the_row_holds() -> None:
+    reading = read("Six tins in two rows of three. Front row: chopped tomatoes. Back row: coconut milk.")
+    held = {o.attributes.get("contents") for o in reading.scene.objects}
+    assert held == {"chopped tomatoes", "coconut milk"}
+    assert not any("flavor" in o.attributes for o in reading.scene.objects)

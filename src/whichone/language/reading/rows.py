@@ -77,6 +77,10 @@ def _value(tokens: list[Token], j: int) -> tuple[dict[str, str], list[Token], in
             attrs["state"] = "full"
             words = words[2:]
     known = [w.attribute_of(t.text) or (("flavor", t.text) if t.text in w.FLAVORS else None) for t in words]
+    for i in range(len(words) - 1):  # "coconut milk", "strawberry jam": a flavour before a food names it
+        if (said := known[i]) is not None and said[0] == "flavor" and known[i + 1] is None \
+                and words[i + 1].pos == "NOUN":  # fmt: skip
+            known[i] = None
     nouns = [t for t, k in zip(words, known, strict=True) if k is None]
     for attribute in known:
         if attribute is not None:
