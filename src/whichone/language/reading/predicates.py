@@ -304,16 +304,15 @@ class Predicates:
         """'has a crack', 'with a chip', 'with a chipped edge': a flaw, as a noun or on a part of
         the thing, is the state of the thing itself (cracked, chipped)."""
         head = np.head or ""
-        state = mapping("defects").get(head) if (np.count or 1) == 1 and not np.plural else None
+        state = mapping("defects").get(w.singular(head)) if (np.count or 1) == 1 else None
         part = head in PARTS_OF_THINGS or head in words("parts") or head in ("edge", "lid", "corner")
         if state is None and part and np.attrs.get("state") in mapping("defects").values():
             state = np.attrs["state"]  # "a chipped edge": the plate is chipped
-        said_of = np.partitive is not None or np.contents is not None
-        if state is None or not subject.drafts or np.definite or said_of:
-            return False  # "a smudge of lipstick": a mark, said by what it is
+        if state is None or not subject.drafts or np.definite:
+            return False
         # "a jug, a cup with a chip": the flaw is the nearest thing's
         owner = subject.drafts[0] if subject.part is not None else subject.drafts[-1]
-        self.book.attrs_of(owner, subject.part).setdefault("state", state)
+        self.book.attrs_of(owner, subject.part)["state"] = state
         return True
 
     def _after_flaw(self, chunks: list[Chunk], k: int) -> int:
