@@ -292,17 +292,3 @@ def test_the_size_of_an_arrangement_is_not_the_size_of_its_members() -> None:
     reading = read("A little pyramid of six blocks, and a tall stack of three plates.")
     assert states(reading, "block", "size") == [None] * 6
     assert states(reading, "plate", "size") == [None] * 3
-
-
-@pytest.mark.parametrize(
-    ("text", "category", "state"),
-    [
-        ("A mug with a crack in it and a bowl.", "mug", "cracked"),
-        ("A plate with a chipped edge and a bowl.", "plate", "chipped"),
-        ("A jug, a cup with a chip.", "cup", "chipped"),
-    ],
-)
-def test_a_flaw_said_as_a_noun_is_the_state_of_the_thing(text: str, category: str, state: str) -> None:
-    reading = read(text)
-    assert states(reading, category) == [state]
-    assert sorted(o.category for o in reading.scene.objects if o.category not in ("bowl", "jug")) == [category]

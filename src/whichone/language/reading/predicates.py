@@ -14,7 +14,6 @@ from whichone.language.reading.entities import (
     same_kind,
 )
 from whichone.language.reading.senses import is_thing
-from whichone.language.reading.wordlists import mapping, words
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 
@@ -300,27 +299,6 @@ class Predicates:
             return  # "a green tower in the middle": its place among its family is known
         self.unread([chunk])
 
-    def flaw(self, subject: Entity, np: NounPhrase) -> bool:
-        """'has a crack', 'with a chip', 'with a chipped edge': a flaw, as a noun or on a part of
-        the thing, is the state of the thing itself (cracked, chipped)."""
-        head = np.head or ""
-        state = mapping("defects").get(w.singular(head)) if (np.count or 1) == 1 else None
-        part = head in PARTS_OF_THINGS or head in words("parts") or head in ("edge", "lid", "corner")
-        if state is None and part and np.attrs.get("state") in mapping("defects").values():
-            state = np.attrs["state"]  # "a chipped edge": the plate is chipped
-        if state is None or not subject.drafts or np.definite:
-            return False
-        # "a jug, a cup with a chip": the flaw is the nearest thing's
-        owner = subject.drafts[0] if subject.part is not None else subject.drafts[-1]
-        self.book.attrs_of(owner, subject.part)["state"] = state
-        return True
-
-    def _after_flaw(self, chunks: list[Chunk], k: int) -> int:
-        """Past 'in it' / 'on it' after a flaw: where the flaw is, said of the same thing."""
-        if k < len(chunks) and chunks[k].kind == "rel" and chunks[k].word in ("in", "on"):
-            k += 1 + (chunks[k].target is None and k + 1 < len(chunks) and chunks[k + 1].kind == "pron")
-        return k
-
     def hold(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
         """'A bowl holds three apples', 'the left stack has a red book at the bottom'."""
         group = subject.single
@@ -332,8 +310,6 @@ class Predicates:
         if np.different and np.head is None:
             group.different.extend(np.different)
             return k + 1
-        if self.flaw(subject, np):  # "the last one has a crack in it"
-            return self._after_flaw(chunks, k + 1)
         if group.arrangement in ("stack", "pyramid", "pile") and (
             group.category is None or same_kind(np.head or "", group)
         ):
@@ -414,8 +390,6 @@ class Predicates:
         np = chunks[k].np
         assert np is not None  # checked above
         owner = subject.single
-        if self.flaw(subject, np):  # "a mug with a crack in it", "a plate with a chipped edge"
-            return self._after_flaw(chunks, k + 1)
         count_each = owner is not None and np.count is None and np.plural and (np.head or "") in {
             w.plural(c) for c in COVERS}  # fmt: skip
         if count_each and owner is not None and np.head is not None:
