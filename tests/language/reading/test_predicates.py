@@ -62,17 +62,12 @@ def test_states_said_in_several_words_are_one_state(text: str, category: str, st
     [
         ("Three onions are not used.", "onion", "not used"),
         ("A pen that is not working lies on the left.", "pen", "not working"),
-        ("Two plates: one is clean and the other is not clean.", "plate", None),
-        ("A candle that is not lit.", "candle", "unlit"),
+        ("A lantern (not yet lit) stands at the back.", "lantern", "unlit"),
     ],
 )
-def test_a_negated_state_is_never_the_state_itself(text: str, category: str, state: str | None) -> None:
+def test_a_negated_state_is_never_the_state_itself(text: str, category: str, state: str) -> None:
     reading = read(text)
-    said = states(reading, category)
-    if state is None:  # "not clean" has an opposite: dirty
-        assert sorted(map(str, said)) == ["clean", "dirty"]
-    else:
-        assert set(said) == {state}
+    assert set(states(reading, category)) == {state}
     assert "not" not in reading.unread
 
 

@@ -65,8 +65,9 @@ def _match(tokens: list[Token], k: int) -> tuple[int, str] | None:
 
 
 def _negated(tokens: list[Token], k: int) -> tuple[int, str] | None:
-    """'not lit' -> unlit (the opposite, where a state has one); 'not used', 'not yet
-    finished' -> 'not used', 'not finished': a negated state is never the state itself."""
+    """'(not lit)' -> unlit: the opposite, where a state has one and no copula makes it a
+    predicate; 'not used', 'is not yet finished' -> 'not used', 'not finished': a state with no
+    opposite, negated, is never the state itself."""
     j = k + 1 + (k + 1 < len(tokens) and tokens[k + 1].text in ("yet", "still"))
     if j >= len(tokens):
         return None
@@ -77,8 +78,10 @@ def _negated(tokens: list[Token], k: int) -> tuple[int, str] | None:
     if attribute is None or attribute[0] != "state":
         return None
     opposite = pairs("antonyms").get(following.text)
+    if opposite is not None and (k == 0 or tokens[k - 1].text not in ("is", "are", "was", "were")):
+        return j + 1 - k, opposite  # "candle (not lit)"
     if opposite is not None:
-        return j + 1 - k, opposite  # "candle (not lit)", "the rest are not lit"
+        return None  # "is not full" is not "empty"; "the rest are not lit" is the ordinal rule's
     return j + 1 - k, f"not {attribute[1]}"
 
 
