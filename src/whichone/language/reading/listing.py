@@ -19,6 +19,9 @@ def give_listed(facts: SequenceFacts, candidates: list[Draft], book: Book) -> No
     """Each run and the gradient of `facts` to its group; what fits none is reported unread."""
     for run in facts.runs:
         before = [d for d in candidates if d.span[0] < run.start]
+        if run.one_of:
+            _one_of(run, before, book)
+            continue
         if run.pair and (single := next((d for d in before if not d.dropped), None)) is not None \
                 and _count(single) == 1:  # fmt: skip
             single.attrs.update(run.joined)  # "the feather is black and white"
@@ -50,6 +53,17 @@ def give_listed(facts: SequenceFacts, candidates: list[Draft], book: Book) -> No
             book.unread.append(f"{book.phrase(facts.gradient_span)} (which objects was not said)")
         else:
             _grade(target, facts.gradient, facts.backward)
+
+
+def _one_of(run: Sequence, before: list[Draft], book: Book) -> None:
+    """'two white mugs (one upside down)': one of the group just named has the value."""
+    group = next(iter(before), None)
+    if group is None or group.dropped or (_count(group) or 0) < 2 or group.parts:
+        phrase = book.phrase((run.start, run.end))
+        book.unread.append(f"{phrase} (which objects have these values was not said)")
+        return
+    _, attrs, place = run.items[0]
+    book.add_part(group, Part(count=1, attrs=dict(attrs), span=(run.start, run.end), order=place))
 
 
 def _count(draft: Draft) -> int | None:

@@ -60,6 +60,7 @@ class Sequence:
     pair: bool = False  # "black and white": one object's two colours, or two objects' colours
     after_colon: bool = False  # "three cups: two blue and one green": the group before the colon
     uncounted_and: tuple[bool, ...] = ()  # per item: joined to the one before by a bare "and", no count
+    one_of: bool = False  # "two white mugs (one upside down)": one of the group just named
 
     def pairs_joined(self) -> Sequence | None:
         """'2 red and blue, 1 silver': the run with each bare 'and' joining two values of the
@@ -206,6 +207,14 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
                 continue
             if not joined and not (j < len(tokens) and _plus_between(tokens, spans[-1][1] - 1, j)):
                 break
+        if len(items) == 1 and _one_of(tokens, k, spans[0][1]):
+            facts.used.update(range(k, spans[0][1]))
+            run = Sequence(items[0][1][0], [(1, {items[0][1][0]: items[0][1][1]}, items[0][2])],
+                           tokens[k].start, tokens[spans[0][1] - 1].end, range(k, spans[0][1]),
+                           one_of=True)  # fmt: skip
+            facts.runs.append(run)
+            k = spans[0][1]
+            continue
         if len(items) < 2:
             k += 1
             continue
@@ -224,6 +233,13 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
                        k > 0 and tokens[k - 1].text == ":", tuple(bare_and))  # fmt: skip
         facts.runs.append(run)
         k = last
+
+
+def _one_of(tokens: list[Token], k: int, end: int) -> bool:
+    """'two white mugs (one upside down),': 'one' and a value right after a plural noun, ending
+    the phrase, say one of those things has the value."""
+    return k > 0 and tokens[k].text == "one" and tokens[k - 1].tag in ("NNS", "NNPS") \
+        and (end >= len(tokens) or tokens[end].text in (",", ";", ":"))  # fmt: skip
 
 
 def _next_item(tokens: list[Token], j: int, key: str) -> bool:
