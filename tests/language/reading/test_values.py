@@ -36,3 +36,11 @@ def test_a_code_in_a_brands_place_is_the_kind_or_grade_it_gives() -> None:
     assert ("battery", (("kind", "aa"),)) in said
     assert ("pencil", (("grade", "hb"),)) in said
     assert ("box", (("brand", "duracell"), ("contents", "aa batteries"))) in said
+
+
+def test_a_value_given_to_some_of_a_group_without_saying_which_is_assumed() -> None:
+    reading = make_reader("rules").read("4 pint glasses, 2 of lager, 1 empty.")
+    glasses = [o for o in reading.scene.objects if o.category == "glass"]
+    assert sorted(str(o.attributes.get("contents")) for o in glasses) == ["None", "None", "lager", "lager"]
+    assert {"attr:contents", "attr:state"} <= reading.assumed_features
+    assert any("which contents was not said" in a for a in reading.assumptions)

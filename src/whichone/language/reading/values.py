@@ -57,7 +57,8 @@ def _values(group: ObjectGroup, attribute: GroupAttribute, notes: _Notes) -> lis
     sequence = (sequence + [""] * n)[:n]
     values = [_value(key, t) for t in sequence]
     distinct = {v for v in values if v is not None}
-    if not attribute.in_order and len(distinct) > 1:
+    some = bool(distinct) and None in values  # "one of them is empty": which one was not said either
+    if not attribute.in_order and (len(distinct) > 1 or some):
         kind = "ordinal" if all(not isinstance(v, str) for v in distinct) else "attr"
         shown = ", ".join(t or "?" for t in sequence)
         notes.assume(f"which of the {n} {many} has which {key} was not said: assumed {shown} {order}".rstrip(),
