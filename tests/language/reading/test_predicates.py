@@ -57,6 +57,20 @@ def test_states_said_in_several_words_are_one_state(text: str, category: str, st
     assert set(states(reading, category)) == {state}
 
 
+@pytest.mark.parametrize(
+    ("text", "category", "state"),
+    [
+        ("Three onions are not used.", "onion", "not used"),
+        ("A pen that is not working lies on the left.", "pen", "not working"),
+        ("A lantern (not yet lit) stands at the back.", "lantern", "unlit"),
+    ],
+)
+def test_a_negated_state_is_never_the_state_itself(text: str, category: str, state: str) -> None:
+    reading = read(text)
+    assert set(states(reading, category)) == {state}
+    assert "not" not in reading.unread
+
+
 def test_a_lid_on_a_pot_stays_an_object() -> None:
     reading = read("A pot with a lid on it.")
     assert sorted(o.category for o in reading.scene.objects) == ["lid", "pot"]
@@ -137,13 +151,13 @@ def test_a_compound_that_is_made_of_its_material_is_the_thing_with_that_material
     reading = read("A wicker basket, a paper bag and a box of paper clips.")
     kinds = {(o.category, o.attributes.get("material")) for o in reading.scene.objects}
     assert ("basket", "wicker") in kinds and ("bag", "paper") in kinds
-    assert any(o.attributes.get("contents") == "paper clip" for o in reading.scene.objects)
+    assert any(o.attributes.get("contents") == "paper clips" for o in reading.scene.objects)
 
 
 def test_a_container_with_something_uncounted_holds_it() -> None:
     reading = read("A mug with cocoa stands on the left. A tin with nails, and a bowl with two pears in it.")
     kinds = {o.category: o.attributes.get("contents") for o in reading.scene.objects}
-    assert kinds["mug"] == "cocoa" and kinds["tin"] == "nail"
+    assert kinds["mug"] == "cocoa" and kinds["tin"] == "nails"
     assert sorted(o.category for o in reading.scene.objects) == ["bowl", "mug", "pear", "pear", "tin"]
 
 
@@ -156,7 +170,7 @@ def test_described_or_placed_things_with_a_container_are_objects() -> None:
 
 def test_a_participle_is_part_of_what_a_container_holds() -> None:
     reading = read("Two jars of pickled onions stand side by side.")
-    assert {o.attributes.get("contents") for o in reading.scene.objects} == {"pickled onion"}
+    assert {o.attributes.get("contents") for o in reading.scene.objects} == {"pickled onions"}
 
 
 def test_lying_flat_is_how_a_thing_lies_not_its_shape() -> None:
@@ -244,3 +258,32 @@ def test_hanging_on_is_resting_on() -> None:
     reading = read("A towel hanging on a rail.")
     assert supports(reading)["towel-1"][0] == ("rail-1",)
     assert not reading.unread  # 'hanging' is read, not left over
+
+
+def test_an_adjective_set_off_by_a_comma_after_a_list_is_said_of_its_last_item() -> None:
+    reading = read("laptop, stapler, a mug, empty, phone charger, ruler")
+    assert states(reading, "mug") == ["empty"]
+    assert states(reading, "laptop") == [None] and states(reading, "stapler") == [None]
+    reading = read("A cup and a bowl, both empty.")
+    assert states(reading, "cup") == ["empty"] and states(reading, "bowl") == ["empty"]
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "colour"),
+    [
+        ("A mouse, black colour.", "mouse", "black"),
+        ("The machine is on the left, it is white colour.", "machine", "white"),
+        ("Three cream-coloured saucers.", "saucer", "cream"),
+        ("A cup, green in colour.", "cup", "green"),
+    ],
+)
+def test_a_colour_said_with_the_word_colour_is_the_colour(text: str, category: str, colour: str) -> None:
+    reading = read(text)
+    assert set(states(reading, category, "color")) == {colour}
+    assert not any("colour" in u for u in reading.unread)
+
+
+def test_the_size_of_an_arrangement_is_not_the_size_of_its_members() -> None:
+    reading = read("A little pyramid of six blocks, and a tall stack of three plates.")
+    assert states(reading, "block", "size") == [None] * 6
+    assert states(reading, "plate", "size") == [None] * 3

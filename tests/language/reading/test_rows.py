@@ -39,7 +39,7 @@ def test_counted_rows_a_column_and_the_others() -> None:
 def test_a_noun_phrase_is_what_the_row_holds_and_an_adjective_on_it_names_the_key() -> None:
     reading = read("Six jars in two rows of three. Front row: pickled onions. Back row: red lids.")
     front, back = grid(reading, "jar")
-    assert {o.attributes.get("contents") for o in front} == {"pickled onion"}
+    assert {o.attributes.get("contents") for o in front} == {"pickled onions"}
     assert {o.attributes.get("lid") for o in back} == {"red"}
 
 
@@ -83,3 +83,10 @@ def test_places_counted_along_one_row() -> None:
     assert [o.attributes.get("state") for o in rows[1]] == [None, "empty", "empty"]
     assert [o.attributes.get("color") for o in rows[0]] == [None, None, "red"]
     assert not reading.unread
+
+
+def test_a_flavour_before_a_food_names_what_the_row_holds() -> None:
+    reading = read("Six tins in two rows of three. Front row: chopped tomatoes. Back row: coconut milk.")
+    held = {o.attributes.get("contents") for o in reading.scene.objects}
+    assert held == {"chopped tomatoes", "coconut milk"}
+    assert not any("flavor" in o.attributes for o in reading.scene.objects)

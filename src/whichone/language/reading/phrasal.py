@@ -44,6 +44,14 @@ def state_values() -> dict[str, str]:
     return {" ".join(phrase): value for phrase, value in state_phrases().items()}
 
 
+def state_of(text: str) -> str | None:
+    """The state a phrase says ('switched on' -> 'on', 'not used' -> 'not used'), or None."""
+    said = state_values().get(text)
+    if said is None and text.startswith("not ") and text[4:].isalpha():
+        said = text  # a negated state, merged by `_negated`
+    return said
+
+
 def _match(tokens: list[Token], k: int) -> tuple[int, str] | None:
     """(words used, state) of a state phrase at `k`, or None."""
     for phrase, value in _by_first().get(tokens[k].text, ()):
@@ -51,14 +59,40 @@ def _match(tokens: list[Token], k: int) -> tuple[int, str] | None:
             continue  # "somebody opened it": an action, not the state "opened"
         if tuple(t.text for t in tokens[k : k + len(phrase)]) == phrase:
             return len(phrase), value
-    if tokens[k].text == "not" and k + 1 < len(tokens):
-        following = tokens[k + 1].text
-        opposite = pairs("antonyms").get(following)
-        attribute = w.attribute_of(following)
-        if opposite is not None and attribute is not None and attribute[0] == "state" \
-                and (k == 0 or tokens[k - 1].text not in ("is", "are", "was", "were")):  # fmt: skip
-            return 2, opposite  # "candle (not lit)"; "... are not" is the ordinal rule's
+    if tokens[k].text == "not":
+        return _negated(tokens, k)
     return None
+
+
+def _negated(tokens: list[Token], k: int) -> tuple[int, str] | None:
+    """'(not lit)' -> unlit: the opposite, where a state has one and no copula makes it a
+    predicate; 'not used', 'is not yet finished' -> 'not used', 'not finished': a state with no
+    opposite, negated, is never the state itself."""
+    j = k + 1 + (k + 1 < len(tokens) and tokens[k + 1].text in ("yet", "still"))
+    if j >= len(tokens):
+        return None
+    following = tokens[j]
+    attribute = w.attribute_of(following.text)
+    if attribute is None and _predicate_participle(tokens, k, j):
+        attribute = ("state", following.text)  # "it is not finished", "a pen that is not working"
+    if attribute is None or attribute[0] != "state":
+        return None
+    opposite = pairs("antonyms").get(following.text)
+    if opposite is not None and (k == 0 or tokens[k - 1].text not in ("is", "are", "was", "were")):
+        return j + 1 - k, opposite  # "candle (not lit)"
+    if opposite is not None:
+        return None  # "is not full" is not "empty"; "the rest are not lit" is the ordinal rule's
+    return j + 1 - k, f"not {attribute[1]}"
+
+
+def _predicate_participle(tokens: list[Token], k: int, j: int) -> bool:
+    """Whether 'not' at `k` negates the participle or adjective at `j` that a copula gives its
+    subject ('is not finished', 'are not working'): the negation arc points at it, and it is
+    no colour, size or other attribute of another kind."""
+    word = tokens[j]
+    copula = (k > 0 and tokens[k - 1].lemma == "be") or (k > 1 and tokens[k - 2].lemma == "be")
+    return copula and word.tag in ("VBN", "VBG", "JJ") and word.text.isalpha() \
+        and tokens[k].head == j and tokens[k].dep == "neg"  # fmt: skip
 
 
 def _material_after(tokens: list[Token], k: int) -> tuple[int, str] | None:
@@ -102,7 +136,7 @@ def made_of(material: str, head: str) -> bool:
 def merge_states(tokens: list[Token]) -> list[Token]:
     """`tokens` with each state phrase as one adjective token, and a material said after its
     noun ('cups from paper') as an adjective before it."""
-    return _rewrite(_rewrite(tokens, _material_first), _state_token)
+    return _rewrite(_rewrite(_rewrite(tokens, _colour_word), _material_first), _state_token)
 
 
 # A rewrite at `k`: (tokens it replaces, the tokens put in their place, which of those the
@@ -141,8 +175,27 @@ def _state_token(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | 
         return None
     n, value = found
     text = " ".join(t.text for t in tokens[k : k + n]) if n > 1 and value in state_values().values() else value
+    text = value if tokens[k].text == "not" else text
     first, last = tokens[k], tokens[k + n - 1]
     return n, [replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod")], 0
+
+
+_COLOUR_WORDS = frozenset({"colour", "color", "coloured", "colored", "colours", "colors"})
+
+
+def _colour_word(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | None:
+    """'black colour', 'white in colour', 'cream-coloured' at `k`: the colour alone, as an adjective."""
+    colour = w.attribute_of(tokens[k].text)
+    if colour is None or colour[0] != "color":
+        return None
+    j = k + 1 + (k + 1 < len(tokens) and tokens[k + 1].text == "in")
+    if j >= len(tokens) or tokens[j].text not in _COLOUR_WORDS or (j > k + 1 and tokens[j].text != "colour"
+                                                                    and tokens[j].text != "color"):
+        return None
+    if j + 1 < len(tokens) and tokens[j + 1].pos in ("NOUN", "PROPN") and tokens[j].text in ("colour", "color"):
+        return None  # "a black colour pencil": a compound the noun phrase reads
+    first, last = tokens[k], tokens[j]
+    return j + 1 - k, [replace(first, end=last.end, pos="ADJ", tag="JJ", lemma=first.text)], 0
 
 
 def _material_first(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | None:

@@ -8,7 +8,8 @@ from collections import Counter
 from dataclasses import dataclass, field, replace
 
 from whichone.language.reading.groups import GroupAttribute, ObjectGroup
-from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural
+from whichone.language.reading.wordlists import mapping
+from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural, singular
 from whichone.scene import AttributeValue, SceneObject
 
 ORDER_WORDS = {
@@ -56,7 +57,8 @@ def _values(group: ObjectGroup, attribute: GroupAttribute, notes: _Notes) -> lis
     sequence = (sequence + [""] * n)[:n]
     values = [_value(key, t) for t in sequence]
     distinct = {v for v in values if v is not None}
-    if not attribute.in_order and len(distinct) > 1:
+    some = bool(distinct) and None in values  # "one of them is empty": which one was not said either
+    if not attribute.in_order and (len(distinct) > 1 or some):
         kind = "ordinal" if all(not isinstance(v, str) for v in distinct) else "attr"
         shown = ", ".join(t or "?" for t in sequence)
         notes.assume(f"which of the {n} {many} has which {key} was not said: assumed {shown} {order}".rstrip(),
@@ -115,10 +117,21 @@ def as_written(value: str, text: str) -> str:
 
 
 def brands_as_written(objects: tuple[SceneObject, ...], text: str) -> tuple[SceneObject, ...]:
-    """`objects` with each brand spelt as in `text`: hyphens, '&' and a possessive 's are the name's."""
+    """`objects` with each brand spelt as in `text`: hyphens, '&' and a possessive 's are the name's;
+    a code in a brand's place ('AA batteries', 'HB pencils') is the kind or grade it gives."""
     out = []
+    codes = mapping("codes")
     for obj in objects:
         brand = obj.attributes.get("brand")
+        if isinstance(brand, str) and brand in codes and codes[brand] not in obj.attributes:
+            said = {k: v for k, v in obj.attributes.items() if k != "brand"}
+            obj = replace(obj, attributes={**said, codes[brand]: brand})
+            brand = None
+        elif isinstance(brand, str) and (named := brand.rsplit(" ", 1))[-1] in codes and len(named) == 2 \
+                and isinstance(held := obj.attributes.get("contents"), str):  # fmt: skip
+            held = f"{named[1]} {held}"
+            obj = replace(obj, attributes={**obj.attributes, "brand": named[0], "contents": held})
+            brand = named[0]  # "a box of Duracell AA batteries": Duracell's, holding AA batteries
         if isinstance(brand, str) and (written := as_written(brand, text)) != brand:
             said = {**obj.attributes, "brand": written}
             maker, _, product = written.partition("'s ")
@@ -127,3 +140,41 @@ def brands_as_written(objects: tuple[SceneObject, ...], text: str) -> tuple[Scen
             obj = replace(obj, attributes=said)
         out.append(obj)
     return tuple(out)
+
+
+_WORD = re.compile(r"[a-z]+(?:['\u2019][a-z]+)?")
+
+
+def contents_as_written(objects: tuple[SceneObject, ...], text: str) -> tuple[SceneObject, ...]:
+    """`objects` with each `contents` in the number the description gives it: 'a jar of
+    buttons' holds buttons, 'a cup of tea' tea. The reader names things in the singular;
+    what a container holds is said as written, as people say it ('the tin of tomatoes')."""
+    written = _WORD.findall(text.lower())
+    cache: dict[str, str] = {}
+    out = []
+    for obj in objects:
+        held = obj.attributes.get("contents")
+        if isinstance(held, str) and held:
+            if held not in cache:
+                cache[held] = _as_written(held, written)
+            if cache[held] != held:
+                obj = replace(obj, attributes={**obj.attributes, "contents": cache[held]})
+        out.append(obj)
+    return tuple(out)
+
+
+def _as_written(held: str, written: list[str]) -> str:
+    """`held` ('cherry tomato') as the words of the text give it ('cherry tomatoes'), when the
+    text says it only in the plural; `held` itself otherwise."""
+    words = held.split()
+    n = len(words)
+    plurals: list[str] = []
+    for k in range(len(written) - n + 1):
+        if written[k : k + n - 1] != words[:-1]:
+            continue
+        last = written[k + n - 1]
+        if last == words[-1]:
+            return held  # said in the singular somewhere: as read
+        if last != words[-1] and singular(last) == words[-1]:
+            plurals.append(last)
+    return " ".join([*words[:-1], plurals[0]]) if plurals else held
