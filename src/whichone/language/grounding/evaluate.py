@@ -18,10 +18,11 @@ from whichone.language.grounding.concepts import (
     ADJECTIVE_CONCEPTS,
     CONCEPTS,
     CONTENT_KEYS,
+    HEAD_CONCEPTS,
     PACKAGE_HEADS,
     Concept,
 )
-from whichone.language.grounding.knowledge import Knowledge, Verdict, key_forms
+from whichone.language.grounding.knowledge import Knowledge, Verdict, key_forms, same_category
 from whichone.language.grounding.query import (
     NAME_KEYS,
     RELATIVE_KINDS,
@@ -184,7 +185,7 @@ class Evaluator:
             return out
         if head.kind == "category":
             kinds = {o.id for o in self.scene.objects
-                     if self.knowledge.household_kind(o, head.said, self.scene)}
+                     if o.category not in head.categories and self.kind_by_knowledge(o, head.said)}
             ids = [o.id for o in self.scene.objects if o.category in head.categories or o.id in kinds]
             cats = join_words([c if len(ids) == 1 else plural(c) for c in head.categories] or [head.said])
             listed = f": {join_words(ids)}" if len(ids) <= 6 else ""
@@ -203,6 +204,18 @@ class Evaluator:
                 out.empty_reason = f"nothing here is {concept.called(1)}"
             return out
         return self.noun_head(head.said, everything)
+
+    def kind_by_knowledge(self, obj: SceneObject, noun: str) -> bool:
+        """Whether knowledge makes `obj` one of what `noun` names though its category is
+        another: a tennis ball is a toy where the scene also holds a 'squeaky toy', a teacup
+        is a cup. The household file, the concept the noun names, then WordNet."""
+        if self.knowledge.household_kind(obj, noun, self.scene):
+            return True
+        concept = HEAD_CONCEPTS.get(noun)
+        if concept is not None:
+            return self.knowledge.in_concept(obj, CONCEPTS[concept], self.scene).value is True
+        verdict = self.knowledge.kind_of(obj, noun, self.scene)
+        return verdict.value is True and verdict.source == "wordnet"
 
     def noun_head(self, noun: str, everything: list[str]) -> Outcome:
         """A noun that is no category here: a kind of thing by WordNet, or a word we do not know."""
@@ -313,6 +326,9 @@ class Evaluator:
                           if k.lower() in CONTENT_KEYS
                           or (k.lower() == "brand" and wanted in first_words(frozenset((value_key(v),)))))]
         # 'lemon' fits 'contents: lemon slices'; 'the jack' fits 'brand: jack daniel's'
+        if not matches and mod.kind == "material":  # terracotta is clay, oak is wood
+            matches = [o.id for o in objs if any(self.knowledge.household.made_of(value_key(v), wanted)
+                                                 for v in o.categorical().values())]
         if not mod.negated and matches and mod.said in ADJECTIVE_CONCEPTS:
             matches = self._unmarked(mod, objs, matches, out)
         # 'water' also fits 'contents: sparkling water', 'red' fits 'dark red'.
@@ -359,7 +375,13 @@ class Evaluator:
         concept, positive = (mod.said, True) if mod.said in CONCEPTS else ADJECTIVE_CONCEPTS[mod.said]
         kept = list(matches)
         for obj in objs:
-            if obj.id in matches or not keys or any(k in obj.attributes for k in keys):
+            if obj.id in matches or not keys:
+                continue
+            values = self.knowledge.words_of(obj, self.scene).values
+            if positive and values & CONCEPTS[concept].markers and not values & CONCEPTS[concept].anti_markers:
+                kept.append(obj.id)  # 'state: chilled' is cold too
+                continue
+            if any(k in obj.attributes for k in keys):
                 continue
             verdict = self.knowledge.in_concept(obj, CONCEPTS[concept], self.scene)
             if verdict.value is positive:
@@ -438,6 +460,12 @@ class Evaluator:
             keep = [i for i in out.ids if i in ref_ids]
         elif mod.relation == "near":
             others = [i for i in out.ids if i not in ref_ids]
+            beside = [i for i in others if not self._stacked_on(i, ref_ids)]
+            if beside:  # what rests on or in the laptop is on it, not next to it
+                for i in others:
+                    if i not in beside:
+                        out.excluded.setdefault(i, f"{self.thing(i)} is on or in it, not {mod.said}")
+                others = beside
             dist = {i: min((flat_distance(self.scene.get(i), r) for r in refs), default=None) for i in others}
             known = [d for d in dist.values() if d is not None]
             # Recall first: the nearest, and any about as near (within half as far again).
@@ -465,6 +493,11 @@ class Evaluator:
             there = f"there is no {ref_said}" if not ref.ids else f"no {noun} is {mod.said}"
             out.empty_reason = there if not mod.negated else f"every {noun} is {mod.said}"
 
+    def _stacked_on(self, object_id: str, ref_ids: set[str]) -> bool:
+        """Whether the object rests on or is inside one of `ref_ids` (directly)."""
+        obj = self.scene.get(object_id)
+        return obj.inside in ref_ids or any(r in ref_ids for r in obj.rests_on)
+
     def other_filter(self, mod: RelationMod, out: Outcome) -> None:
         """Each candidate against the other candidates ('the cup on the other one')."""
         kin = self.objects(out.ids)
@@ -489,6 +522,8 @@ class Evaluator:
         if mod.ref.head.kind == "vague" or not mod.ref.head.said:
             return False
         wanted = key_forms(mod.ref.head.said)
+        if same_category(mod.ref.head.said, obj.category):
+            return True  # 'a glass of red' is the wine glass that holds it
         named = self.knowledge.words_of(obj, self.scene)
         return any(key_forms(p) & wanted for p in named.packages)
 

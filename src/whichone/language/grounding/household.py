@@ -43,6 +43,8 @@ class PropertyEntry(_Strict):
     """Verbs of a purpose it serves ('something to wipe with' -> cleaning)."""
     consumable: bool = False
     """Judged through what a container holds; only food and drink can have it."""
+    closed: bool = False
+    """The file lists what has it: a thing it knows that is not said to have it lacks it."""
     wordnet_anchors: tuple[str, ...] = ()
     """Synsets above which WordNet puts things that have it (none: WordNet cannot say yes)."""
     source: SourceKind
@@ -77,12 +79,20 @@ class NeedEntry(_Strict):
         return self
 
 
+class MaterialEntry(_Strict):
+    """A material and the materials it is a kind of (terracotta is clay)."""
+
+    is_: tuple[str, ...] = Field(default=(), alias="is")
+    source: SourceKind
+
+
 class HouseholdFile(_Strict):
     version: Literal[1]
     properties: dict[str, PropertyEntry]
     needs: tuple[NeedEntry, ...] = ()
     things: dict[str, ThingEntry]
     brands: dict[str, ThingEntry] = {}
+    materials: dict[str, MaterialEntry] = {}
 
     @model_validator(mode="after")
     def _links(self) -> HouseholdFile:
@@ -107,6 +117,10 @@ class HouseholdFile(_Strict):
             for kind in need.kinds:
                 if kind not in self.things:
                     raise ValueError(f"needs[{n}].kinds: {kind!r} is not in things")
+        for name, material in self.materials.items():
+            for parent in material.is_:
+                if parent not in self.materials:
+                    raise ValueError(f"materials.{name}.is: {parent!r} is not in materials")
         overlap = sorted(set(self.things) & set(self.brands))
         if overlap:
             raise ValueError(f"brands: {', '.join(overlap)} also in things")
@@ -145,6 +159,19 @@ class Household:
                     seen.append(parent)
             i += 1
         return tuple(seen)
+
+    def made_of(self, material: str, wanted: str) -> bool:
+        """Whether `material` is a kind of the `wanted` one (terracotta is clay, oak is wood),
+        through the `materials` links."""
+        seen, todo = {material}, [material]
+        while todo:
+            for parent in self.data.materials.get(todo.pop(), MaterialEntry(source="general")).is_:
+                if parent == wanted:
+                    return True
+                if parent not in seen:
+                    seen.add(parent)
+                    todo.append(parent)
+        return False
 
     def has(self, name: str, prop: str) -> bool | None:
         """Whether `name` has `prop`, by the nearest entry that says (None: none says)."""

@@ -197,6 +197,10 @@ class Knowledge:
             self._kind_name(v.lower(), category) for k, v in obj.categorical().items()
             if k.lower() == "brand" or (k.lower() in NAME_KEYS and self.household.knows(v.lower()))
         )  # 'kind: phillips' names nothing known; 'kind: hand towel' does
+        names += tuple(  # 'scent: citronella' on a candle: a citronella candle
+            joined for v in obj.categorical().values()
+            if (joined := f"{v.lower()} {category}") not in names and self.household.knows(joined)
+        )
         return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers, names, value_words, compounds)
 
     def _kind_name(self, value: str, category: str) -> str:
@@ -226,19 +230,22 @@ class Knowledge:
         phrases = [*named.own, *named.names, *(named.contents if contents else ()),
                    *(named.compounds if contents else ())]
         found: list[str] = []
-        for phrase in phrases:
-            brand = phrase in named.names
+        for said in phrases:
+            brand = said in named.names
+            phrase = said if brand else _before_with(said)  # 'tea with honey' is tea
             keys = [phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))]
             heads = [] if brand else [k for k in _head_keys(phrase) if self.household.knows(k)]
             mods = [k for k in _modifier_keys(phrase) if self.household.knows(k)]
             more = [*heads[:1], *mods] if heads else []
+            if not brand and _head_keys(phrase) and set(_head_keys(phrase)) & (PACKAGE_HEADS | PORTIONS):
+                more = [*mods, *more]  # 'sugar packets', 'sweetener sachets': what is packed decides
             for key in keys + more:  # 'melatonin gummies': gummies, and melatonin, both known
                 if self.household.knows(key):
                     if key not in found:
                         found.append(key)
                     if key in keys:
                         break
-        return found
+        return _most_specific(self.household, found)
 
     def household_kind(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> bool:
         """Whether the household file makes `obj` a kind of `noun` (a pepsi is a cola)."""
@@ -269,6 +276,9 @@ class Knowledge:
             return Verdict(False, "household")
         if False in said and not self._holds_unknown(obj, scene, concept):
             return Verdict(False, "household")
+        entry = self.household.data.properties.get(concept.name)
+        if entry is not None and entry.closed and names and not self._holds_unknown(obj, scene):
+            return Verdict(False, "household")  # a lamp is known, and not among what moisturises
         return None
 
     def _holds_unknown(self, obj: SceneObject, scene: Scene | None, concept: Concept | None = None) -> bool:
@@ -412,11 +422,13 @@ class Knowledge:
         def judge(phrase: str, depth: int = 0, backoff: bool = True) -> Verdict:
             if len(phrase.split()) > 1 and key_forms(phrase.split()[-1]) & wanted_keys:
                 return Verdict(True, "words")  # 'acrylic paint' is a paint
-            sense = domain_sense(loaded, phrase) or (head_sense(loaded, phrase) if backoff else None)
-            if sense is None:  # a brand WordNet lacks: judge what the household file says it is
+            senses, backed = domain_senses(loaded, phrase), False
+            if not senses and backoff:
+                senses, backed = head_senses(loaded, phrase), True
+            if not senses:  # a brand WordNet lacks: judge what the household file says it is
                 parents = self.household.kinds(phrase.replace("-", " "))[1:2] if depth < 3 else ()
                 return judge(parents[0], depth + 1) if parents else Verdict.unknown()
-            return Verdict(bool(loaded.closure(sense.name) & wanted), "wordnet")
+            return wordnet_verdict(loaded, senses, wanted, wanted_keys, backed)
 
         own = [judge(p) for p in named.own]
         inner = [judge(p, backoff=p in named.contents) for p in self.inner(obj, scene)]
@@ -431,6 +443,25 @@ class Knowledge:
             return inner[0] if all(v.value is False for v in inner) else Verdict.unknown()
         decided = [v for v in own if v.value is not None]
         return decided[0] if decided else Verdict.unknown()
+
+
+PORTIONS = frozenset(("packet", "packets", "sachet", "sachets", "cube", "cubes", "pod", "pods", "stick",
+                      "sticks", "capsule", "capsules", "tablet", "tablets", "pill", "pills", "bar", "bars",
+                      "slice", "slices"))
+"""Heads that say how a thing comes, not what it is ('sugar cubes', 'coffee pods')."""
+
+
+def _before_with(phrase: str) -> str:
+    """'tea with honey', 'water with lemon': what it is comes before 'with'."""
+    before, sep, _ = phrase.partition(" with ")
+    return before if sep and before.strip() else phrase
+
+
+def _most_specific(household_: Household, names: list[str]) -> list[str]:
+    """The names without those another one is a kind of: a can of cola branded Diet Coke
+    is a diet cola, so 'cola' (which is sweet) no longer speaks for it."""
+    kinds = {n: set(household_.kinds(n)[1:]) for n in names}
+    return [n for n in names if not any(n in kinds[m] for m in names if m != n)]
 
 
 def _named(phrase: str) -> SceneObject:
@@ -449,6 +480,64 @@ def _modifier_keys(phrase: str) -> list[str]:
     """A compound's first words, which often name what it holds ('melatonin gummies')."""
     parts = phrase.lower().replace("-", " ").split()
     return [" ".join(parts[:-1])] if len(parts) > 1 else []
+
+
+def wordnet_verdict(
+    wordnet: WordNet, senses: tuple[Sense, ...], wanted: set[str], wanted_keys: frozenset[str], backed: bool
+) -> Verdict:
+    """Yes when the first sense is a kind of what is wanted; no only when WordNet leaves no
+    doubt. A word's other senses ('lime' the fruit after 'lime' the mineral) and a gloss
+    whose genus names what is wanted ('lantern: light in a ... case') are
+    doubts: the object stays, unsure, rather than being left out on a wrong sense. A
+    compound judged by its head is no kind of it when no sense of its head is."""
+    if wordnet.closure(senses[0].name) & wanted:
+        return Verdict(True, "wordnet")
+    if any(wordnet.closure(s.name) & wanted for s in senses[1:]):
+        return Verdict.unknown()
+    if backed:  # no sense of the head is one, and a modifier only narrows it
+        return Verdict(False, "wordnet")
+    if gloss_genus(wordnet.definition(senses[0].name)) & wanted_keys:
+        return Verdict.unknown()
+    return Verdict(False, "wordnet")
+
+
+GLOSS_STOPS = frozenset(("in", "of", "for", "with", "that", "which", "used", "having", "made", "from", "to",
+                         "on", "by", "as", "consisting", "containing", "usually", "especially", ";", ","))
+"""Words after which a WordNet gloss stops naming what kind of thing it is."""
+
+
+def gloss_genus(gloss: str) -> frozenset[str]:
+    """The genus of a gloss: its first words up to a preposition or clause ('light' of
+    'light in a transparent protective case'), each in its noun forms."""
+    head: list[str] = []
+    for word in gloss.lower().replace(";", " ; ").replace(",", " , ").split():
+        if word in GLOSS_STOPS:
+            break
+        head.append(word)
+    return frozenset(form for word in head for form in word_forms(word))
+
+
+def domain_senses(wordnet: WordNet, phrase: str) -> tuple[Sense, ...]:
+    """Every artifact/food/object/substance sense of `phrase`, the one `domain_sense` picks
+    first; its plant and animal senses only when it has no other."""
+    first = domain_sense(wordnet, phrase)
+    if first is None:
+        return ()
+    senses = wordnet.senses(phrase) or wordnet.senses(phrase.replace("-", " "))
+    group = DOMAIN_LEXNAMES if first.lexname in DOMAIN_LEXNAMES else LIVING_LEXNAMES
+    return (first, *(s for s in senses if s.lexname in group and s != first))
+
+
+def head_senses(wordnet: WordNet, phrase: str) -> tuple[Sense, ...]:
+    """For a compound WordNet lacks, its head's artifact and food senses, the one its
+    modifier is a kind of first: a 'bread roll' is the roll that is bread, not a film roll."""
+    parts = phrase.lower().replace("-", " ").split()
+    if len(parts) < 2 or wordnet.knows(phrase):
+        return ()
+    senses = tuple(s for s in wordnet.senses(parts[-1]) if s.lexname in DOMAIN_LEXNAMES)
+    modifier = {s.name for s in wordnet.senses(" ".join(parts[:-1]))}
+    kin = tuple(s for s in senses if wordnet.closure(s.name) & modifier)
+    return (*kin, *(s for s in senses if s not in kin))
 
 
 def head_sense(wordnet: WordNet, phrase: str) -> Sense | None:

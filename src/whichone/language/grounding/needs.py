@@ -152,7 +152,7 @@ def apply_needs(
     """
     said = tokens(text)
     known = any(informative(p, knowledge) for p in phrases)
-    stated = statement(said, text)
+    stated = statement(said, text) or _unread_need(said, text, phrases, knowledge)
     if not stated and known:
         return phrases
     needed = need_phrases(said, head, text, knowledge)
@@ -167,6 +167,14 @@ def apply_needs(
     if stated and not known:
         return (NounPhrase(text, Head(text.strip(), "unknown")),)
     return phrases
+
+
+def _unread_need(said: list[str], text: str, phrases: tuple[NounPhrase, ...], knowledge: Knowledge) -> bool:
+    """'these potatoes are a bit bland': the thing named is what the need is about, and the
+    need word is one the parse could not read as a modifier, so the need is the request."""
+    unread = {u for p in phrases for u in p.unresolved}
+    found = find_need(said, text, knowledge) if unread else None
+    return found is not None and set(found[1].split()) <= unread
 
 
 def _only_concepts(phrase: NounPhrase, concepts: set[str]) -> bool:

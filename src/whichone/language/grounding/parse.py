@@ -106,7 +106,8 @@ MORE_TRAILERS = (
     "would be nice", "would be great", "would be good", "would be lovely", "would be perfect", "would help",
     "in here somewhere", "in here", "around here", "over there", "somewhere", "anywhere", "if you have one",
     "if there is one", "if you can find one", "if you have any", "if there are any", "for a sec",
-    "for a second", "real quick", "when you get a chance", "when you can",
+    "for a second", "real quick", "when you get a chance", "when you can", "over to me", "over to us",
+    "to me", "to us", "my way", "this way", "across", "over",
 )
 """Words after the request that say nothing about which thing ('a cold beer would be nice')."""
 AMOUNT_WORDS = frozenset(("little", "bit", "of", "touch", "dash", "hint", "splash", "lot", "lots", "real"))
@@ -127,6 +128,16 @@ PART_NOUNS = frozenset(("tip", "tips", "handle", "handles", "lid", "cap", "top",
 PREDICATE_VERBS = frozenset(("is", "are", "looks", "look", "seems", "seem", "smells", "tastes", "feels"))
 POSSESSIVES = frozenset(("my", "your", "our", "his", "her", "their"))
 _MODALS = frozenset(("can", "could", "might", "may", "will", "would", "should", "to", "be", "able"))
+
+
+MOVE_VERBS = frozenset(("slide", "toss", "chuck", "throw", "push", "scoot", "send", "lend", "borrow", "nab",
+                        "gimme", "shove"))
+"""Verbs that, like 'bring', only say the thing should come to the speaker ('slide the
+Logitech over to me'), when the thing follows them."""
+
+
+MODAL_STEMS = frozenset(("wo", "ca", "sha"))
+"""What the tokenizer leaves of "won't", "can't", "shan't" before "n't"."""
 
 
 def _plain_positions(words: list[str]) -> list[str]:
@@ -152,7 +163,9 @@ def strip_lead_in(words: list[str]) -> list[str]:
             out, changed = out[1:], True
             while out and out[0] in (LEAD_FILLERS | {"'d", "'m", "am", "to", "have", "want", "need"}) - {"one"}:
                 out = out[1:]
-        elif out[0] in LEAD_VERBS:
+        elif out[0] in LEAD_VERBS or (
+            out[0] in MOVE_VERBS and len(out) > 1 and out[1] in DETERMINERS | {"me", "us"}
+        ):
             out, changed = out[1:], True
             while out and out[0] in {"me", "us", "over", "up", "out", "along", "here", "please"}:
                 out = out[1:]
@@ -174,6 +187,7 @@ def strip_lead_in(words: list[str]) -> list[str]:
             out, changed = out[2:], True
         elif len(out) > 2 and out[0] in {"is", "are"} and out[-1] in PLACE_TRAILERS:
             out, changed = out[1:-1], True  # "is my sleep mask there?"
+    out = _drop_remaining(out)
     changed = True
     while out and changed:
         changed = False
@@ -182,6 +196,20 @@ def strip_lead_in(words: list[str]) -> list[str]:
             if len(out) > size and out[-size:] == tail.split():
                 out, changed = out[:-size], True
     return out
+
+
+REMAINING_CUES = frozenset(("any", "some", "still", "anything", "much", "many"))
+SIDE_LEADS = frozenset(("the", "on", "to", "at", "far", "top", "bottom", "front", "back", "upper", "lower",
+                        "from", "your", "my", "its", "their", "his", "her"))
+
+
+def _drop_remaining(words: list[str]) -> list[str]:
+    """'any Oreos left?', 'is there some milk still left': a last 'left' after the noun
+    means remaining, not the left side ('the one on the left', 'top left')."""
+    if len(words) > 2 and words[-1] == "left" and words[-2] not in SIDE_LEADS \
+            and any(w in REMAINING_CUES for w in words[:-1]):
+        return words[:-1] if words[-2] != "still" else words[:-2]
+    return words
 
 
 def _longest(words: list[str], i: int, table: Collection[str]) -> int:
@@ -452,6 +480,9 @@ class RequestParser:
             if word in NEGATIONS or word == "non":
                 negated, i = not negated, i + 1
                 continue
+            if word in {"neither", "nor"} and i + 1 < len(words):  # 'neither black nor white'
+                negated, i = True, i + 1
+                continue
             if n:
                 said = " ".join(words[i : i + n])
                 known = self._adjective(said, negated) if n == 1 else None  # 'blue' is a colour
@@ -591,7 +622,7 @@ class RequestParser:
         """What follows 'that'/'which': '(does not) come in a can', 'is blue', 'has caffeine'."""
         having = False
         i = 0
-        while i < len(words) and (words[i] in COPULAS or words[i] in NEGATIONS):
+        while i < len(words) and (words[i] in COPULAS or words[i] in NEGATIONS or words[i] in MODAL_STEMS):
             if words[i] in NEGATIONS:
                 negated = not negated
             having = having or words[i] in {"has", "have", "had", "contains", "contain", "holds", "hold"}
@@ -601,6 +632,9 @@ class RequestParser:
             return [], None, []
         if rest[0] in CHANGE_VERBS:
             return [], None, []  # 'is getting cold': a change, not which one
+        effect = self._effect(rest, negated)
+        if effect is not None:
+            return [effect], None, []
         if rest[0] in PRONOUNS or rest[0] in PURPOSE_VERBS:
             mod = self._purpose(rest)
             return ([] if mod is None else [replace(mod, negated=negated)]), None, ([] if mod else rest)
@@ -619,6 +653,18 @@ class RequestParser:
         mods: list[Modifier] = [_negate(m) if negated else m for m in adjectives]
         post, side, more = self._postmods(rest[cut:], negated=negated)
         return [*mods, *post], side, unresolved + more
+
+    def _effect(self, words: list[str], negated: bool) -> ConceptMod | None:
+        """'(won't) keep me up', 'will wake me up': what the thing does to the speaker is a
+        need the household file meets by a property (caffeinated), said of the thing."""
+        if not ({"me", "us"} & set(words)):
+            return None
+        said = " ".join(words)
+        for need in NEEDS:
+            if len(need.want) == 1 and not need.after and any(f" {p} " in f" {said} " for p in need.words
+                                                              if {"me", "us"} & set(p.split())):
+                return ConceptMod(said, need.want[0], negated)
+        return None
 
     def _purpose(self, words: list[str]) -> ConceptMod | None:
         """'to eat', 'I can write with', 'for cutting': the first purpose verb names the concept.

@@ -53,6 +53,9 @@ def unstated_relation(
     sure = [i for i in ref_ids if i not in ref_unsure]
     if not sure and mod.relation == "has" and mod.ref.head.kind not in ("vague", "object"):
         return True
+    if not sure and not ref_ids and mod.relation in ("on", "in") and not mod.negated \
+            and mod.ref.head.kind in ("noun", "unknown"):
+        return True  # 'on the tray' where the scene lists no tray: the tray they all stand on
     if not sure:
         return bool(ref_ids)  # 'in the blue bowl' with no blue bowl leaves nothing
     if mod.relation in ("has", "in"):

@@ -134,6 +134,18 @@ properties:
     markers: [dairy]
     anti_markers: [dairy-free, non-dairy, vegan]
     source: general
+  soft:
+    noun: soft
+    adjectives: [soft, fluffy, cuddly, plush, squishy, squashy, fuzzy]
+    negatives: [hard]
+    markers: [soft, plush, fluffy, cuddly, fleece, velvet]
+    anti_markers: [hard]
+    source: general
+  moisturising:
+    noun: moisturising
+    adjectives: [moisturising, moisturizing, hydrating, nourishing, soothing]
+    closed: true
+    source: general
   kick:
     consumable: true
     noun: with a kick
@@ -153,7 +165,16 @@ needs:
   - {words: [too loud, too quiet, blaring], kinds: [remote], after: [tv, telly, television, music, radio, it, this, sound, film, show], source: general}
   - {words: [flat, puncture, punctured, went down, gone down, keeps going down], kinds: [pump, tyre gauge, puncture patches, tyre lever, inner tube], after: [tyre, tire, tyres, tires, wheel, "tyre's", "tire's", bike], source: general}
   - {words: [floss, flossing], kinds: [floss, floss picks], source: general}
-  - {words: [dry, cracked, rough], kinds: [lotion, hand cream, moisturizer, lip balm], after: [hands, hand, skin, lips, face, feet], source: general}
+  - {words: [dry, cracked, cracking, rough, chapped, flaky, peeling], kinds: [lotion, hand cream, moisturizer, lip balm], after: [hands, hand, skin, lips, face, feet, knuckles, elbows, fingers, heels], source: general}
+  - {words: [bland, tasteless, needs salt, needs seasoning, needs more flavour, needs more flavor, no flavour, no flavor, no taste, underseasoned], kinds: [seasoning, condiment, sauce, gravy, butter], after: [is, are, "'s", taste, tastes, bit, so, too, really, very, a, this, these, it], source: general}
+  - {words: [out of the oven, from the oven, too hot to touch, too hot to hold, hot tray, hot pan, hot dish], kinds: [oven mitt, pot holder, tea towel], source: general}
+  - {words: [sharpen, sharpening], kinds: [pencil sharpener, sharpener, knife sharpener, craft knife, utility knife, knife], source: general}
+  - {words: [breath, bad breath, breath smells, garlic breath], kinds: [mints, chewing gum, gum, mouthwash, toothpaste, toothbrush], source: general}
+  - {words: [highlight, stand out, jump out, mark the important, mark the key, mark up], kinds: [highlighter, marker, pen, pencil], source: general}
+  - {words: [tie, tie up, tie back, tie them, tie it, bundle], kinds: [string, twine, hair tie, rubber band, ribbon, yarn, zip ties, tape], source: general}
+  - {words: [grease, oil the, spray the pan, stop it sticking], kinds: [cooking oil, cooking spray, butter, baking paper], source: general}
+  - {words: [sweeten], want: [sweet], kinds: [sweetener], source: general}
+  - {words: [scrub], want: [cleaning], source: general}
   - {words: [protect my eyes, my eyes, eye protection, eyes], kinds: [safety glasses, goggles, eye drops], source: general}
   - {words: [protect my hands, my hands safe], kinds: [gloves, work gloves], source: general}
   - {words: [teeth, tooth, breath, dentist], kinds: [toothbrush, toothpaste, floss, mouthwash], source: general}
@@ -170,7 +191,8 @@ needs:
   - {words: [splinter], kinds: [tweezers, needle, pin], source: general}
   - {words: [cut my, cut myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
-  - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
+  - {words: [can't sleep, cannot sleep, fall asleep, get to sleep, trouble sleeping, keep waking up, snoring, too bright], kinds: [sleep aid, herbal tea], source: general}
+  - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, keep me up, keep us up, keep us awake, perk me up, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
   - {words: [skin, lips, chapped, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
   - {words: [itch, itches, itchy, itching, bites, bitten, rash], kinds: [anti-itch cream, first aid cream, aloe vera, lotion, antihistamine], source: general}
@@ -457,9 +479,14 @@ things:
   ice cream: {is: [food], has: [sweet, cold, dairy], lacks: [hot], source: general}
   yogurt: {is: [food], has: [cold, dairy], source: general}
   yoghurt: {is: [yogurt], source: general}
-  honey: {is: [food], has: [sweet], source: general}
+  honey: {is: [sweetener], source: general}
   jam: {is: [food], has: [sweet], source: general}
-  sugar: {is: [food], has: [sweet], source: general}
+  sugar: {is: [sweetener], source: general}
+  sugar packets: {is: [sugar], source: general}
+  stevia: {is: [sweetener], source: general}
+  agave syrup: {is: [syrup], source: general}
+  artificial sweetener: {is: [sweetener], source: general}
+  gravy: {is: [sauce], has: [salty, hot], lacks: [sweet], source: general}
   bread: {is: [food], lacks: [sweet], source: general}
   toast: {is: [bread], source: general}
   bagel: {is: [bread], source: general}
@@ -492,7 +519,7 @@ things:
   chili sauce: {is: [hot sauce], source: general}
   sriracha: {is: [hot sauce], source: general}
   wasabi: {is: [condiment], has: [spicy], source: general}
-  mustard: {is: [condiment], has: [spicy], source: general}
+  mustard: {is: [sauce, condiment], has: [spicy], source: general}
   ketchup: {is: [sauce, condiment], has: [sweet], lacks: [spicy], source: general}
   barbecue sauce: {is: [sauce, condiment], has: [sweet], source: general}
   bbq sauce: {same: [barbecue sauce], source: general}
@@ -557,7 +584,7 @@ things:
   sugar cubes: {is: [sugar], source: general}
   brown sugar: {is: [sugar], source: general}
   sweetener: {is: [food], has: [sweet], source: general}
-  syrup: {is: [food], has: [sweet], source: general}
+  syrup: {is: [sweetener], source: general}
   maple syrup: {is: [syrup], source: general}
   black pepper: {is: [pepper], source: general}
   mints: {is: [sweets], source: general}
@@ -661,16 +688,18 @@ things:
   wet wipes: {is: [wet wipe], source: general}
   wipes: {is: [wet wipe], source: general}
   baby wipes: {is: [wet wipe], source: general}
-  towel: {is: [cleaning supply], source: general}
+  towel: {is: [cleaning supply], has: [soft], source: general}
   hand towel: {is: [towel], source: general}
   tea towel: {is: [towel], source: general}
   dish towel: {is: [towel], source: general}
   washcloth: {is: [cleaning supply], source: general}
-  cloth: {is: [cleaning supply], source: general}
+  cloth: {is: [cleaning supply], has: [soft], source: general}
+  muslin cloth: {is: [cloth], source: general}
+  muslin: {is: [cloth], source: general}
   rag: {is: [cleaning supply], source: general}
   dishcloth: {is: [cleaning supply], source: general}
   microfiber cloth: {is: [cloth], source: general}
-  sponge: {is: [cleaning supply], source: general}
+  sponge: {is: [cleaning supply], has: [soft], source: general}
   scouring pad: {is: [scrubber], source: general}
   steel wool: {is: [scrubber], source: general}
   scrubbing brush: {is: [scrub brush], source: general}
@@ -697,10 +726,10 @@ things:
   comb: {is: [toiletry], lacks: [cleaning], source: general}
   hairbrush: {is: [toiletry], lacks: [cleaning], source: general}
   deodorant: {is: [toiletry], source: general}
-  lotion: {is: [toiletry], source: general}
-  hand cream: {is: [toiletry], source: general}
+  lotion: {is: [toiletry], has: [moisturising, soft], source: general}
+  hand cream: {is: [toiletry], has: [moisturising], source: general}
   sunscreen: {is: [toiletry], source: general}
-  lip balm: {is: [toiletry], source: general}
+  lip balm: {is: [toiletry], has: [moisturising], source: general}
   mouthwash: {is: [toiletry], lacks: [drinkable], source: general}
   floss: {is: [toiletry], source: general}
   dental floss: {same: [floss], source: general}
@@ -708,8 +737,8 @@ things:
   cotton swabs: {is: [cotton swab], source: general}
   cotton buds: {is: [cotton swab], source: general}
   cotton pads: {is: [toiletry], source: general}
-  cotton balls: {is: [toiletry], source: general}
-  cotton wool: {is: [toiletry], source: general}
+  cotton balls: {is: [toiletry], has: [soft], source: general}
+  cotton wool: {is: [toiletry], has: [soft], source: general}
   shaving foam: {is: [toiletry], source: general}
   shaving cream: {is: [shaving foam], source: general}
   shaving gel: {is: [shaving foam], source: general}
@@ -732,7 +761,7 @@ things:
   mirror: {lacks: [edible, drinkable, writing, cutting, cleaning], has: [fragile], source: general}
   jewellery box: {is: [container], source: general}
   jewelry box: {is: [jewellery box], source: general}
-  sleep mask: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  sleep mask: {is: [sleep aid], source: general}
   eye mask: {same: [sleep mask], source: general}
   floss picks: {is: [floss], source: general}
   # -- tableware and kitchen -------------------------------------------------------------
@@ -794,7 +823,6 @@ things:
   tray: {is: [tableware], source: general}
   coaster: {is: [tableware], source: general}
   placemat: {is: [tableware], source: general}
-  candle: {lacks: [edible, drinkable, writing, cutting], source: general}
   lighter: {lacks: [edible, drinkable, writing, cutting], source: general}
   matches: {lacks: [edible, drinkable, writing, cutting], source: general}
   kitchen utensil: {is: [kitchen tool], source: wordnet}
@@ -834,8 +862,10 @@ things:
   cold medicine: {is: [medicine], source: general}
   cough syrup: {is: [cold medicine], source: general}
   cough drops: {is: [cold medicine], source: general}
-  sleep aid: {is: [medicine], source: general}
-  melatonin: {is: [sleep aid], source: general}
+  sleep aid: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  melatonin: {is: [sleep aid, medicine], source: general}
+  sleeping pills: {is: [sleep aid, medicine], source: general}
+  white noise machine: {is: [sleep aid, device], source: general}
   vitamins: {is: [medicine], source: general}
   first aid supply: {lacks: [edible, drinkable, writing], source: general}
   bandage: {is: [first aid supply], source: general}
@@ -845,28 +875,117 @@ things:
   gauze: {is: [bandage], source: general}
   antiseptic: {is: [first aid supply], has: [cleaning], source: general}
   antiseptic wipes: {is: [antiseptic, wet wipe], source: general}
+  alcohol wipes: {is: [antiseptic wipes], source: general}
+  alcohol swabs: {is: [antiseptic wipes], source: general}
+  iodine: {is: [antiseptic], source: general}
+  antiseptic cream: {is: [antiseptic, first aid cream], source: general}
+  disinfectant: {is: [antiseptic, cleaning supply], source: general}
   hydrogen peroxide: {is: [antiseptic], source: general}
   rubbing alcohol: {is: [antiseptic], lacks: [drinkable], source: general}
   first aid cream: {is: [first aid supply], source: general}
-  antibiotic ointment: {is: [first aid cream], source: general}
+  antibiotic ointment: {is: [first aid cream, antiseptic], source: general}
   ointment: {is: [first aid cream], source: general}
-  aloe vera: {is: [first aid cream], source: general}
+  aloe vera: {is: [first aid cream], has: [moisturising], source: general}
   thermometer: {is: [first aid supply], source: general}
-  moisturizer: {is: [toiletry], source: general}
+  moisturizer: {is: [toiletry], has: [moisturising], source: general}
+  moisturiser: {same: [moisturizer], source: general}
+  body lotion: {is: [lotion], source: general}
+  face cream: {is: [moisturizer], source: general}
+  petroleum jelly: {is: [toiletry], has: [moisturising], source: general}
+  body butter: {is: [moisturizer], source: general}
   cream: {is: [toiletry], source: general}
   conditioner: {is: [toiletry], source: general}
   hair tie: {is: [toiletry], source: general}
+  scrunchie: {is: [hair tie], source: general}
+  hair band: {same: [hair tie], source: general}
+  hair elastic: {is: [hair tie], source: general}
+  # -- toys ---------------------------------------------------------------------------
+  toy: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  soft toy: {is: [toy], has: [soft], source: general}
+  stuffed animal: {is: [soft toy], source: general}
+  stuffed toy: {is: [soft toy], source: general}
+  plush toy: {is: [soft toy], source: general}
+  plushie: {is: [soft toy], source: general}
+  cuddly toy: {is: [soft toy], source: general}
+  teddy bear: {is: [soft toy], source: general}
+  teddy: {is: [teddy bear], source: general}
+  baby toy: {is: [toy], source: general}
+  rattle: {is: [baby toy], source: general}
+  teether: {is: [baby toy], source: general}
+  teething ring: {is: [teether], source: general}
+  pet toy: {is: [toy], source: general}
+  dog toy: {is: [pet toy], source: general}
+  cat toy: {is: [pet toy], source: general}
+  chew toy: {is: [dog toy], source: general}
+  squeaky toy: {is: [dog toy], source: general}
+  rope toy: {is: [dog toy], source: general}
+  catnip mouse: {is: [cat toy], source: general}
+  catnip toy: {is: [cat toy], source: general}
+  feather wand: {is: [cat toy], source: general}
+  ball: {is: [toy], source: general}
+  tennis ball: {is: [ball], source: general}
+  bouncy ball: {is: [ball], source: general}
+  frisbee: {is: [toy], source: general}
+  doll: {is: [toy], source: general}
+  action figure: {is: [toy], source: general}
+  toy car: {is: [toy], source: general}
+  building blocks: {is: [toy], source: general}
+  lego: {is: [toy], source: general}
+  jigsaw puzzle: {is: [toy], source: general}
+  puzzle: {is: [toy], source: general}
+  yo-yo: {is: [toy], source: general}
+  playing cards: {is: [toy], source: general}
+  dice: {is: [toy], source: general}
+  # -- cooking and camping ------------------------------------------------------------
+  oven mitt: {is: [kitchen tool], has: [soft], source: general}
+  oven glove: {same: [oven mitt], source: general}
+  oven gloves: {is: [oven mitt], source: general}
+  pot holder: {is: [kitchen tool], source: general}
+  trivet: {is: [kitchen tool], source: general}
+  skewer: {is: [kitchen tool], has: [sharp], source: general}
+  cooking spray: {is: [cooking oil], source: general}
+  baking paper: {is: [kitchen tool], lacks: [sharp], source: general}
+  parchment paper: {same: [baking paper], source: general}
+  aluminium foil: {is: [kitchen tool], source: general}
+  cling film: {is: [kitchen tool], source: general}
+  stove: {is: [appliance], has: [hot], source: general}
+  camping stove: {is: [stove], source: general}
+  portable stove: {is: [stove], source: general}
+  appliance: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
+  toaster: {is: [appliance], source: general}
+  microwave: {is: [appliance], source: general}
+  blender: {is: [appliance], source: general}
+  grill: {is: [appliance], source: general}
+  fuel: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
+  gas canister: {is: [fuel], source: general}
+  lighter fluid: {is: [fuel], source: general}
+  charcoal: {is: [fuel], source: general}
+  firewood: {is: [fuel], source: general}
+  string: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  twine: {is: [string], source: general}
+  rope: {is: [string], source: general}
+  ribbon: {is: [string], source: general}
+  rubber band: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  rubber bands: {is: [rubber band], source: general}
+  elastic band: {same: [rubber band], source: general}
+  zip ties: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  cable ties: {same: [zip ties], source: general}
+  citronella candle: {is: [insect repellent, candle], source: general}
+  mosquito coil: {is: [insect repellent], source: general}
   # -- electronics and lights --------------------------------------------------------
   device: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
-  flashlight: {is: [device], source: general}
+  flashlight: {is: [device, light], source: general}
   torch: {same: [flashlight], source: general}
   headlamp: {is: [flashlight], source: general}
   watering can: {lacks: [edible, drinkable, writing, cutting], source: general}
   spray: {lacks: [writing, cutting], source: general}
   spray bottle: {is: [spray, bottle], source: general}
   head torch: {is: [headlamp], source: general}
+  lamp: {is: [device, light], source: general}
+  light: {source: general}
   lantern: {is: [lamp], source: general}
-  lamp: {is: [device], source: general}
+  candle: {is: [light], lacks: [edible, drinkable, writing, cutting], source: general}
+  torchlight: {same: [flashlight], source: general}
   battery: {is: [device], source: general}
   batteries: {is: [battery], source: general}
   charger: {is: [device], source: general}
@@ -902,9 +1021,16 @@ things:
   thread: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   fabric: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   pincushion: {lacks: [edible, drinkable, writing, cutting], source: general}
-  blanket: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  blanket: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  pillow: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  cushion: {same: [pillow], source: general}
+  scarf: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  socks: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  slippers: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  bib: {is: [baby supply], has: [soft], source: general}
+  burp cloth: {is: [cloth, baby supply], source: general}
   throw: {same: [blanket], source: general}
-  sweater: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  sweater: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   jumper: {same: [sweater], source: general}
   hoodie: {is: [sweater], source: general}
   gloves: {is: [protective gear], source: general}
@@ -913,7 +1039,7 @@ things:
   safety glasses: {is: [protective gear], source: general}
   goggles: {same: [safety glasses], source: general}
   safety goggles: {is: [safety glasses], source: general}
-  ear plugs: {is: [protective gear], source: general}
+  ear plugs: {is: [protective gear, sleep aid], source: general}
   earplugs: {is: [ear plugs], source: general}
   dust mask: {is: [protective gear], source: general}
   face mask: {is: [protective gear], source: general}
@@ -1209,3 +1335,73 @@ brands:
   texas instruments: {is: [calculator], source: general}
   casio: {is: [calculator], source: general}
   swingline: {is: [stapler], source: general}
+
+# materials: name -> the materials it is a kind of ("anything made of clay" fits terracotta).
+materials:
+  clay: {source: general}
+  ceramic: {is: [clay], source: general}
+  terracotta: {is: [clay], source: general}
+  earthenware: {is: [ceramic], source: general}
+  stoneware: {is: [ceramic], source: general}
+  porcelain: {is: [ceramic], source: general}
+  china: {is: [porcelain], source: general}
+  wood: {source: general}
+  oak: {is: [wood], source: general}
+  pine: {is: [wood], source: general}
+  beech: {is: [wood], source: general}
+  birch: {is: [wood], source: general}
+  teak: {is: [wood], source: general}
+  cedar: {is: [wood], source: general}
+  mahogany: {is: [wood], source: general}
+  bamboo: {is: [wood], source: general}
+  olive wood: {is: [wood], source: general}
+  acacia: {is: [wood], source: general}
+  plywood: {is: [wood], source: general}
+  metal: {source: general}
+  steel: {is: [metal], source: general}
+  stainless steel: {is: [steel], source: general}
+  iron: {is: [metal], source: general}
+  cast iron: {is: [iron], source: general}
+  aluminium: {is: [metal], source: general}
+  aluminum: {is: [aluminium], source: general}
+  copper: {is: [metal], source: general}
+  brass: {is: [metal], source: general}
+  bronze: {is: [metal], source: general}
+  tin: {is: [metal], source: general}
+  chrome: {is: [metal], source: general}
+  silver: {is: [metal], source: general}
+  gold: {is: [metal], source: general}
+  pewter: {is: [metal], source: general}
+  enamel: {is: [metal], source: general}
+  plastic: {source: general}
+  acrylic: {is: [plastic], source: general}
+  melamine: {is: [plastic], source: general}
+  polypropylene: {is: [plastic], source: general}
+  silicone: {is: [rubber], source: general}
+  rubber: {source: general}
+  glass: {source: general}
+  crystal: {is: [glass], source: general}
+  pyrex: {is: [glass], source: general}
+  fabric: {source: general}
+  cloth: {is: [fabric], source: general}
+  cotton: {is: [fabric], source: general}
+  linen: {is: [fabric], source: general}
+  wool: {is: [fabric], source: general}
+  silk: {is: [fabric], source: general}
+  polyester: {is: [fabric], source: general}
+  nylon: {is: [fabric], source: general}
+  denim: {is: [cotton], source: general}
+  muslin: {is: [cotton], source: general}
+  felt: {is: [fabric], source: general}
+  fleece: {is: [fabric], source: general}
+  velvet: {is: [fabric], source: general}
+  canvas: {is: [fabric], source: general}
+  leather: {source: general}
+  suede: {is: [leather], source: general}
+  paper: {source: general}
+  cardboard: {is: [paper], source: general}
+  card: {is: [paper], source: general}
+  stone: {source: general}
+  marble: {is: [stone], source: general}
+  granite: {is: [stone], source: general}
+  slate: {is: [stone], source: general}

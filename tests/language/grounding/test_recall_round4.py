@@ -1,0 +1,242 @@
+"""Recall first, round 4 of the tuning: classes of error that left the target out.
+
+Each test states the grounding expected of a request any household would make: which
+objects fit, which stay unsure, and that what is left out is left out for a reason from
+knowledge. The scenes are written here, not taken from a benchmark.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from whichone.errors import InputError
+from whichone.language.grounding import Grounder, Grounding, make_grounder
+from whichone.language.grounding.household import parse_household
+from whichone.language.wordnet import wordnet_installed
+from whichone.scene import Scene
+from whichone.scene_io import parse_scene
+
+
+def scene(text: str) -> Scene:
+    return parse_scene(text + "requests:\n  - {text: placeholder, targets: []}\n", source="<test>")
+
+
+@pytest.fixture(scope="module")
+def grounder() -> Grounder:
+    return make_grounder("rules", use_wordnet=False)
+
+
+@pytest.fixture(scope="module")
+def wordnet_grounder() -> Grounder:
+    if not wordnet_installed():
+        pytest.skip("WordNet is not installed")
+    return make_grounder("rules")
+
+
+def status(grounding: Grounding) -> dict[str, str]:
+    return {v.id: v.status for v in grounding.verdicts}
+
+
+def kept(grounding: Grounding) -> set[str]:
+    return set(grounding.candidates)
+
+
+DESK = scene("""
+name: desk
+description: a desk
+objects:
+  - {id: laptop-1, category: laptop, position: [0.0, 0.45, 0.01]}
+  - {id: note-1, category: sticky note, rests_on: laptop-1, position: [0.05, 0.47, 0.03], color: blue}
+  - {id: mug-1, category: mug, contents: coffee, position: [0.27, 0.42, 0.05]}
+  - {id: pen-1, category: pen, position: [-0.45, 0.1, 0.01], color: black}
+  - {id: pen-2, category: pen, position: [-0.40, 0.1, 0.01], color: white}
+  - {id: pen-3, category: pen, position: [-0.35, 0.1, 0.01], color: red}
+  - {id: mouse-1, category: mouse, brand: logitech, position: [0.3, 0.2, 0.02]}
+""")
+
+
+def test_next_to_is_beside_not_on_top(grounder: Grounder) -> None:
+    """What rests on the laptop is on it: 'next to the laptop' is the mug beside it."""
+    found = grounder.ground("the one next to the laptop", DESK)
+    assert "mug-1" in kept(found)
+    assert status(found)["note-1"] == "excluded"
+
+
+def test_neither_nor_negates_both(grounder: Grounder) -> None:
+    found = grounder.ground("a pen that's neither black nor white", DESK)
+    assert kept(found) == {"pen-3"}
+
+
+def test_a_verb_that_moves_the_thing_to_the_speaker_is_a_lead_in(grounder: Grounder) -> None:
+    found = grounder.ground("can you slide the logitech over to me?", DESK)
+    assert kept(found) == {"mouse-1"}
+
+
+DRINKS = scene("""
+name: drinks
+description: drinks
+objects:
+  - {id: coke-1, category: can, brand: coca-cola, contents: cola, position: [-0.4, 0.3, 0.06]}
+  - {id: diet-1, category: can, brand: diet coke, contents: cola, position: [-0.3, 0.3, 0.06]}
+  - {id: fizzy-1, category: bottle, brand: san pellegrino, contents: sparkling water,
+     position: [-0.2, 0.3, 0.1]}
+  - {id: oj-1, category: carton, contents: orange juice, position: [-0.1, 0.3, 0.1]}
+  - {id: tea-1, category: mug, contents: tea with honey, state: cold, position: [0.0, 0.3, 0.05]}
+  - {id: water-1, category: bottle, contents: water, state: chilled, position: [0.1, 0.3, 0.1]}
+  - {id: wine-1, category: bottle, contents: red wine, position: [0.2, 0.3, 0.15]}
+  - {id: glass-1, category: wine glass, contents: red wine, position: [0.3, 0.3, 0.08]}
+  - {id: glass-2, category: glass, contents: water, position: [0.4, 0.3, 0.06]}
+  - {id: pack-1, category: pack, brand: oreo, contents: cookies, position: [0.5, 0.3, 0.03]}
+""")
+
+
+def test_the_brand_speaks_before_the_contents(grounder: Grounder) -> None:
+    """A can of cola branded Diet Coke is a diet cola: no sugar, although cola is sweet."""
+    found = grounder.ground("a fizzy drink with no sugar in it", DRINKS)
+    assert kept(found) == {"diet-1", "fizzy-1"}
+    assert status(found)["coke-1"] == "excluded"
+
+
+def test_what_a_drink_is_comes_before_with(grounder: Grounder) -> None:
+    """'tea with honey' is tea, a drink; not honey."""
+    found = grounder.ground("a drink, but not the water", DRINKS)
+    assert "tea-1" in kept(found)
+
+
+def test_chilled_is_cold_and_a_negated_effect_is_a_property(grounder: Grounder) -> None:
+    """'won't keep me up' is not caffeinated; 'state: chilled' is cold."""
+    found = grounder.ground("something cold to drink that won't keep me up tonight", DRINKS)
+    assert kept(found) == {"water-1"}
+    assert status(found)["tea-1"] == "excluded"
+
+
+def test_a_glass_of_red_is_the_wine_glass(grounder: Grounder) -> None:
+    found = grounder.ground("can you hand me that glass of red", DRINKS)
+    assert kept(found) == {"glass-1"}
+
+
+def test_left_after_the_noun_means_remaining(grounder: Grounder) -> None:
+    found = grounder.ground("are there any oreos left?", DRINKS)
+    assert kept(found) == {"pack-1"}
+
+
+SHED = scene("""
+name: shed
+description: a potting bench on a tray
+objects:
+  - {id: pot-1, category: flower pot, material: terracotta, state: empty, position: [-0.1, 0.3, 0.05]}
+  - {id: pot-2, category: flower pot, material: plastic, position: [0.0, 0.3, 0.05]}
+  - {id: can-1, category: watering can, contents: water, position: [0.2, 0.3, 0.1]}
+  - {id: bottle-1, category: pill bottle, contents: ibuprofen, position: [0.3, 0.3, 0.05]}
+  - {id: box-1, category: box, contents: decongestant, position: [0.35, 0.3, 0.03]}
+  - {id: twine-1, category: twine, position: [0.4, 0.1, 0.03]}
+""")
+
+
+def test_a_material_is_known_by_its_kinds(grounder: Grounder) -> None:
+    """Terracotta is clay: 'made of clay' finds it, and the plastic pot is left out."""
+    found = grounder.ground("anything made of clay?", SHED)
+    assert kept(found) == {"pot-1"}
+
+
+def test_on_a_surface_the_scene_does_not_list_leaves_none_out(grounder: Grounder) -> None:
+    """'on the tray' where no tray is listed: the tray they all stand on."""
+    found = grounder.ground("is there any medicine on the tray?", SHED)
+    assert {"bottle-1", "box-1"} <= kept(found)
+    assert status(found)["twine-1"] == "excluded"
+
+
+NURSERY = scene("""
+name: nursery
+description: a changing table
+objects:
+  - {id: rattle-1, category: rattle, texture: soft, position: [0.3, 0.2, 0.03]}
+  - {id: toy-1, category: stuffed animal, kind: bunny, position: [0.4, 0.3, 0.06]}
+  - {id: cloth-1, category: muslin cloth, position: [-0.3, 0.15, 0.01]}
+  - {id: thermometer-1, category: thermometer, position: [0.45, 0.1, 0.01]}
+  - {id: ball-1, category: tennis ball, position: [0.1, 0.1, 0.03]}
+  - {id: squeaky-1, category: squeaky toy, position: [0.2, 0.1, 0.03]}
+""")
+
+
+def test_soft_things_known_as_soft_stay_where_the_scene_marks_one(grounder: Grounder) -> None:
+    found = grounder.ground("hand me something soft", NURSERY)
+    assert {"rattle-1", "toy-1", "cloth-1"} <= kept(found)
+    assert status(found)["thermometer-1"] == "excluded"
+
+
+def test_a_category_word_also_names_what_knowledge_files_under_it(grounder: Grounder) -> None:
+    """'a toy' where the scene has a 'squeaky toy': the tennis ball is a toy too."""
+    found = grounder.ground("a toy he can fetch", NURSERY)
+    assert {"ball-1", "squeaky-1"} <= kept(found)
+
+
+KITCHEN = scene("""
+name: kitchen
+description: a dinner table
+objects:
+  - {id: shaker-1, category: salt shaker, position: [0.1, 0.3, 0.05]}
+  - {id: grinder-1, category: pepper grinder, position: [0.2, 0.3, 0.08]}
+  - {id: bowl-1, category: bowl, contents: potatoes, position: [0.0, 0.3, 0.05]}
+  - {id: sugar-1, category: bowl, contents: sugar packets, position: [0.3, 0.3, 0.04]}
+  - {id: candle-1, category: candle, scent: citronella, position: [0.4, 0.3, 0.05]}
+  - {id: plugs-1, category: earplugs, position: [0.5, 0.3, 0.01]}
+  - {id: tube-1, category: tube, contents: hand cream, position: [0.6, 0.3, 0.02]}
+  - {id: lamp-1, category: lamp, position: [0.7, 0.3, 0.2]}
+  - {id: mitt-1, category: oven mitt, position: [0.8, 0.3, 0.02]}
+""")
+
+
+@pytest.mark.parametrize(
+    ("request_text", "expected"),
+    [
+        ("these potatoes are a bit bland", {"shaker-1", "grinder-1"}),
+        ("could you pass me a sweetener", {"sugar-1"}),
+        ("the mosquitoes are eating me alive", {"candle-1"}),
+        ("I just can't fall asleep tonight", {"plugs-1"}),
+        ("anything moisturising? my knuckles are cracking", {"tube-1"}),
+        ("the tray's hot and I need to grab it out of the oven", {"mitt-1"}),
+    ],
+)
+def test_needs_met_by_household_classes(grounder: Grounder, request_text: str, expected: set[str]) -> None:
+    found = grounder.ground(request_text, KITCHEN)
+    assert expected <= kept(found)
+    assert "lamp-1" not in kept(found)
+
+
+FRUIT = scene("""
+name: fruit
+description: a bar cart and a bread basket
+objects:
+  - {id: lemon-1, category: lemon, position: [0.2, 0.15, 0.03]}
+  - {id: lime-1, category: lime, position: [0.3, 0.15, 0.03]}
+  - {id: roll-1, category: bread roll, position: [0.0, 0.4, 0.03]}
+  - {id: lantern-1, category: lantern, position: [0.4, 0.4, 0.1]}
+  - {id: fork-1, category: fork, position: [0.5, 0.1, 0.01]}
+""")
+
+
+def test_wordnet_other_senses_keep_an_object(wordnet_grounder: Grounder) -> None:
+    """'lime' is first a mineral in WordNet, then the fruit: it stays a citrus fruit candidate."""
+    found = wordnet_grounder.ground("a citrus fruit", FRUIT)
+    assert {"lemon-1", "lime-1"} <= kept(found)
+    assert status(found)["fork-1"] == "excluded"
+
+
+def test_wordnet_compound_head_takes_the_sense_its_modifier_names(wordnet_grounder: Grounder) -> None:
+    """A 'bread roll' is the roll that is bread, not a roll of film."""
+    found = wordnet_grounder.ground("I'd love some bread", FRUIT)
+    assert kept(found) == {"roll-1"}
+
+
+def test_wordnet_gloss_genus_is_a_doubt_not_an_exclusion(wordnet_grounder: Grounder) -> None:
+    """WordNet glosses a lantern as 'light in a transparent protective case'."""
+    found = wordnet_grounder.ground("I need a light", FRUIT)
+    assert "lantern-1" in kept(found)
+
+
+def test_materials_must_link_to_materials() -> None:
+    text = ("version: 1\nproperties: {}\nthings: {}\n"
+            "materials:\n  terracotta: {is: [clay], source: general}\n")
+    with pytest.raises(InputError, match=r"materials\.terracotta\.is"):
+        parse_household(text, "test.yaml")
