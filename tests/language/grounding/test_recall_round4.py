@@ -240,3 +240,56 @@ def test_materials_must_link_to_materials() -> None:
             "materials:\n  terracotta: {is: [clay], source: general}\n")
     with pytest.raises(InputError, match=r"materials\.terracotta\.is"):
         parse_household(text, "test.yaml")
+
+
+COUNTER = scene("""
+name: counter
+description: a kitchen counter
+objects:
+  - {id: can-1, category: can, brand: coca-cola, contents: cola, position: [-0.45, 0.3, 0.06]}
+  - {id: can-2, category: can, brand: diet coke, contents: cola, position: [-0.35, 0.3, 0.06]}
+  - {id: carton-1, category: carton, contents: orange juice, position: [-0.05, 0.45, 0.12]}
+  - {id: mug-1, category: mug, contents: coffee, position: [0.1, 0.2, 0.05]}
+  - {id: mug-2, category: mug, position: [0.15, 0.2, 0.05]}
+  - {id: knife-1, category: knife, kind: bread knife, position: [0.05, 0.1, 0.01]}
+  - {id: spoon-1, category: spoon, material: wood, position: [0.2, 0.08, 0.01]}
+  - {id: beaker-1, category: beaker, position: [0.3, 0.08, 0.05]}
+""")
+
+
+@pytest.mark.parametrize(
+    ("request_text", "expected"),
+    [
+        ("the mug I poured the coffee into", {"mug-1"}),
+        ("the thing I just poured the orange juice out of", {"carton-1"}),
+        ("that knife you used for the bread", {"knife-1"}),
+        ("the one I cut the bread with", {"knife-1"}),
+        ("a drink I can have without caffeine", {"carton-1"}),
+    ],
+)
+def test_a_relative_clause_without_that(grounder: Grounder, request_text: str, expected: set[str]) -> None:
+    """'the N I did something to': what went into or out of it is what it holds; a use is
+    a purpose; a modal clause ('I can have') says what it must be like."""
+    assert kept(grounder.ground(request_text, COUNTER)) == expected
+
+
+def test_a_relative_clause_has_a_gap(grounder: Grounder) -> None:
+    """'that mug is mine, I'll wash it' is two clauses: washing it says nothing of which."""
+    found = grounder.ground("that mug, I'll wash it", COUNTER)
+    assert {"mug-1", "mug-2"} <= kept(found)
+
+
+@pytest.mark.parametrize(
+    ("request_text", "expected"),
+    [
+        ("pass me the one I was drinking, the coffee", {"mug-1"}),
+        ("that cola, the diet one", {"can-2"}),
+    ],
+)
+def test_an_apposition_names_the_same_thing(grounder: Grounder, request_text: str, expected: set[str]) -> None:
+    assert kept(grounder.ground(request_text, COUNTER)) == expected
+
+
+def test_a_kind_of_a_concept_is_in_it(grounder: Grounder) -> None:
+    """The household file files a beaker under containers: 'a container' finds it."""
+    assert "beaker-1" in kept(grounder.ground("an empty container", COUNTER))

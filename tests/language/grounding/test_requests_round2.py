@@ -245,7 +245,7 @@ KITCHEN = scene("""
 
 def test_a_piece_after_a_comma_that_narrows_stays_with_the_thing_it_narrows() -> None:
     assert clauses.split("some fruit, but no apples") == ["some fruit but no apples"]
-    assert clauses.split("a pear, the green one") == ["a pear the green one"]
+    assert clauses.split("a pear, the green one") == ["a green pear"]  # the describing words go before its noun
     for request in ("some fruit, but no apples", "fruit, anything but the apple"):
         found = ground(request, KITCHEN, wordnet=False)
         assert fitting(found) == ["pear-1"] and "apple-1" in found.excluded, request

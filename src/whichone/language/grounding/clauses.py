@@ -65,7 +65,7 @@ def split(text: str) -> list[str]:
                 said = part.split()
                 if tokens(said[0])[:1] and tokens(said[0])[0] in VAGUE_STARTS and len(said) > 1:
                     part = " ".join(said[1:])  # 'a snack, anything but chocolate': the snack, but not
-                out[-1] = f"{out[-1]} {part}"
+                out[-1] = _refined(out[-1], part)
             else:
                 out.append(part)
     return out
@@ -75,6 +75,19 @@ NARROWING_STARTS = words("but not except excluding without apart other no prefer
 """Words that open a piece which narrows the thing just named, not a clause of its own."""
 VAGUE_STARTS = words("anything something any one")
 REFINING_HEADS = words("one ones kind sort type")
+
+
+def _refined(before: str, part: str) -> str:
+    """'that soda' + 'the diet one' -> 'that diet soda': words that only describe the one
+    just named go before its noun; any other narrowing piece follows it."""
+    said = part.split()
+    lower = [w.lower() for w in said]
+    if len(said) > 2 and lower[0] in {"the", "a", "an"} and lower[-1] in {"one", "ones"} \
+            and not set(lower[1:-1]) & NARROWING_STARTS and len(before.split()) > 0:
+        head, _, noun = before.rpartition(" ")
+        if noun.lower() not in {"one", "ones"}:
+            return f"{head} {' '.join(said[1:-1])} {noun}".strip()
+    return f"{before} {part}"
 
 
 def narrows(said: list[str]) -> bool:

@@ -512,10 +512,14 @@ class Evaluator:
     def has_value(self, obj: SceneObject, mod: RelationMod) -> bool:
         """'the one with the marshmallows' also fits `topping: marshmallows` or `contents: ...`."""
         said = mod.ref.head.said
-        if mod.ref.head.kind in ("vague", "unknown") or not said:
+        if mod.ref.head.kind == "vague":  # 'the orange juice' read as a value of the scene's
+            values = [m.value for m in mod.ref.modifiers if isinstance(m, ValueMod) and not m.negated]
+            wanted = frozenset(k for v in values for k in key_forms(value_key(v)))
+        elif mod.ref.head.kind == "unknown" or not said:
             return False
-        wanted = key_forms(said)
-        return any(key_forms(value_key(v)) & wanted for v in obj.categorical().values())
+        else:
+            wanted = key_forms(said)
+        return bool(wanted) and any(key_forms(value_key(v)) & wanted for v in obj.categorical().values())
 
     def packaged_in(self, obj: SceneObject, mod: RelationMod) -> bool:
         """'in a can' also fits a 'cola can', a 'can of cola' or `container: can`."""

@@ -260,8 +260,8 @@ class Knowledge:
         """What the household file says of `obj` and `concept`: yes when any name has it."""
         names = self.household_names(obj, scene)
         said = [self.household.has(n, concept.name) for n in names]
-        if True in said:
-            return Verdict(True, "household")
+        if True in said or any(concept.name in self.household.kinds(n)[1:] for n in names):
+            return Verdict(True, "household")  # has it, or is a kind of it (a beaker is a container)
         inner = self.inner(obj, scene)
         if inner:  # a bottle of something: what it holds decides, and all of it must be known
             known = [self._names_of(p, obj, scene) for p in inner]

@@ -78,6 +78,7 @@ PREPOSITIONS: dict[str, str] = {
     "against": "near", "beside of": "near", "next door to": "near",
 }  # fmt: skip
 """The shared relation words, and a few more a request uses ('lying across the paint can')."""
+_PREPOSITION_WORDS = frozenset(w for p in PREPOSITIONS for w in p.split()) | {"to", "for", "of"}
 
 MEASURE_WORDS = frozenset(
     ("pair", "piece", "slice", "bunch", "bit", "handful", "kind", "sort", "type", "couple", "roll", "sheet",
@@ -234,7 +235,7 @@ class RequestParser:
         found = clauses.roles(text, _says_how_things_are)
         asks = [c.text for c in found if c.role == "asks"]
         if len(found) > 1 and asks:
-            read = [(c, self._phrases(c)) for c in asks]
+            read = _appositions([(c, self._phrases(c)) for c in asks])
             if any(_names_something(p, self.knowledge) for _, phrases in read for p in phrases):
                 merged = tuple(p for c, phrases in read for p in apply_needs(c, phrases, self.knowledge,
                                                                                self._noun_head))
@@ -292,6 +293,11 @@ class RequestParser:
             ref = self.noun_phrase(ref_words)
             mod = RelationMod(" ".join(words[len(head_words):]), relation, ref)
             return NounPhrase(said, inner.head, (*inner.modifiers, mod), inner.unresolved)
+        at = _subject_relative(words)
+        if at is not None:  # 'the mug I poured the coffee into', 'that knife you used for the bread'
+            inner = self.noun_phrase(words[:at])
+            done = self._done_with(words[at + 1 :])
+            return NounPhrase(said, inner.head, (*inner.modifiers, *done), inner.unresolved)
         while (
             len(words) > 2
             and words[0] in {"one", "any", "either", "some", "each", "all", "both"}
@@ -654,6 +660,32 @@ class RequestParser:
         post, side, more = self._postmods(rest[cut:], negated=negated)
         return [*mods, *post], side, unresolved + more
 
+    def _done_with(self, words: list[str]) -> tuple[Modifier, ...]:
+        """What a relative clause says was done with the thing: a thing put into, poured
+        out of or set on it is what it holds ('I poured the coffee into'); a use names a
+        purpose ('I cut the bread with'); anything else ('you used for the bread', 'I was
+        reading') is history the scene cannot show, which leaves no one out."""
+        rest, skipped, modal = list(words), "", False
+        while rest and rest[0] in CLAUSE_AUX:
+            skipped, rest = rest[0], rest[1:]
+            modal = modal or skipped in MODAL_AUX
+        if skipped and (not rest or rest[0] in _PREPOSITION_WORDS):
+            rest = [skipped, *rest]  # 'I can have without caffeine': 'have' is the verb
+        if not rest:
+            return ()
+        verb, body = rest[0], rest[1:]
+        for end in () if modal else HOLDING_ENDS:  # 'I can pour it into' is a use, not a history
+            size = len(end.split())
+            if len(body) > size and body[-size:] == end.split():
+                held = [w for w in body[:-size] if w not in AMOUNT_WORDS - {"of"}]
+                if held and (held[0] in DETERMINERS | POSSESSIVES or len(held) <= 2):
+                    return (RelationMod(" ".join(rest), "has", self.noun_phrase(held)),)
+        if verb in PURPOSE_VERBS:
+            purpose = self._purpose(rest)
+            return () if purpose is None else (purpose,)
+        mods, _, _ = self._postmods(body, negated=False) if body else ([], None, [])
+        return tuple(mods)
+
     def _effect(self, words: list[str], negated: bool) -> ConceptMod | None:
         """'(won't) keep me up', 'will wake me up': what the thing does to the speaker is a
         need the household file meets by a property (caffeinated), said of the thing."""
@@ -699,6 +731,61 @@ class RequestParser:
             return RelationMod(said, relation, NounPhrase("", Head("", "vague")), negated, other=True)
         ref = self.noun_phrase(words)
         return RelationMod(said, relation, ref, negated)
+
+
+SUBJECTS = frozenset(("i", "you", "we", "he", "she", "they"))
+CLAUSE_AUX = frozenset(("was", "were", "am", "'m", "'ve", "have", "had", "'d", "just", "already", "did", "still",
+                        "always", "usually", "will", "'ll", "can", "could", "is", "'s", "are", "'re", "only",
+                        "recently", "earlier"))
+"""Words between a relative clause's subject and its verb ('I was just', 'you'd already')."""
+OBJECT_PRONOUNS = frozenset(("it", "them", "him", "her", "this", "these", "those"))
+NOT_IN_A_HEAD = COPULAS | frozenset(("what", "where", "which", "how", "who", "why", "needs", "need", "want",
+                                     "wants", "mine", "yours", "ours", "theirs", "and", "or", "but"))
+"""Words no noun phrase before a relative clause holds: a question word, a verb, a clause."""
+MODAL_AUX = frozenset(("can", "could", "will", "'ll", "would", "'d", "should", "might", "may"))
+HOLDING_ENDS = ("out of", "into", "in", "inside", "from", "onto", "on", "on top of", "off")
+"""Prepositions ending a clause about what went into, onto or out of the thing."""
+
+
+def _subject_relative(words: list[str]) -> int | None:
+    """Where a relative clause without 'that' starts ('the mug | I poured the coffee into',
+    'that knife | you used'): a subject pronoun after a noun phrase that starts with a
+    determiner and ends in a noun, followed by more words."""
+    if len(words) < 3 or words[0] not in DETERMINERS | POSSESSIVES:
+        return None
+    for j in range(1, len(words) - 1):
+        if words[j] in SUBJECTS and words[j - 1] not in DETERMINERS | POSSESSIVES | _PREPOSITION_WORDS:
+            # A relative clause has a gap: 'the mug I washed', never 'the mug I washed it'.
+            return None if set(words[j + 1 :]) & OBJECT_PRONOUNS else j
+        if words[j] in RELATIVE_PRONOUNS or words[j] in _PREPOSITION_WORDS or words[j] in NOT_IN_A_HEAD:
+            return None
+    return None
+
+
+NAMING_HEADS = frozenset(("category", "noun", "concept", "object"))
+
+
+def _appositions(read: list[tuple[str, tuple[NounPhrase, ...]]]) -> list[tuple[str, tuple[NounPhrase, ...]]]:
+    """'the one I was drinking, the coffee': a clause that only names what the one before
+    describes is the same thing; its head and the other's modifiers make one phrase."""
+    out: list[tuple[str, tuple[NounPhrase, ...]]] = []
+    for clause, phrases in read:
+        if out and len(phrases) == 1 and len(out[-1][1]) == 1:
+            first, second = out[-1][1][0], phrases[0]
+            pair = _joined(first, second) or _joined(second, first)
+            if pair is not None and tokens(clause)[:1] and tokens(clause)[0] in DETERMINERS:
+                out[-1] = (f"{out[-1][0]}, {clause}", (pair,))
+                continue
+        out.append((clause, phrases))
+    return out
+
+
+def _joined(vague: NounPhrase, named: NounPhrase) -> NounPhrase | None:
+    """`named`'s head with `vague`'s modifiers, when `vague` names nothing but says something."""
+    if vague.head.kind != "vague" or not vague.modifiers or named.head.kind not in NAMING_HEADS:
+        return None
+    return NounPhrase(f"{vague.said}, {named.said}", named.head, (*named.modifiers, *vague.modifiers),
+                      (*named.unresolved, *vague.unresolved))
 
 
 def _drop_before_prepositions(words: list[str]) -> list[str]:

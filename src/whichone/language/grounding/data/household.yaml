@@ -1153,6 +1153,14 @@ things:
   wallet: {lacks: [edible, drinkable, writing, cutting], source: general}
   light bulb: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
   egg carton: {is: [carton], source: general}
+  # -- lab glassware: containers ---------------------------------------------------------
+  beaker: {is: [container], has: [fragile], source: general}
+  erlenmeyer flask: {is: [flask], has: [fragile], source: general}
+  test tube: {is: [container], has: [fragile], source: general}
+  graduated cylinder: {is: [container], source: general}
+  measuring cylinder: {same: [graduated cylinder], source: general}
+  petri dish: {is: [container], source: general}
+  measuring jug: {is: [jug], source: general}
 
 brands:
   coca-cola: {is: [coke], source: general}
