@@ -734,9 +734,9 @@ class RequestParser:
 
 
 SUBJECTS = frozenset(("i", "you", "we", "he", "she", "they"))
-CLAUSE_AUX = frozenset(("was", "were", "am", "'m", "'ve", "have", "had", "'d", "just", "already", "did", "still",
-                        "always", "usually", "will", "'ll", "can", "could", "is", "'s", "are", "'re", "only",
-                        "recently", "earlier"))
+CLAUSE_AUX = frozenset(("was", "were", "am", "'m", "'ve", "have", "had", "'d", "just", "already", "did",
+                        "still", "always", "usually", "will", "'ll", "can", "could", "is", "'s", "are", "'re",
+                        "only", "recently", "earlier"))
 """Words between a relative clause's subject and its verb ('I was just', 'you'd already')."""
 OBJECT_PRONOUNS = frozenset(("it", "them", "him", "her", "this", "these", "those"))
 NOT_IN_A_HEAD = COPULAS | frozenset(("what", "where", "which", "how", "who", "why", "needs", "need", "want",
