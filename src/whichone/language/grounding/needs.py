@@ -152,8 +152,8 @@ def apply_needs(
     """
     said = tokens(text)
     known = any(informative(p, knowledge) for p in phrases)
-    stated = statement(said, text) or _unread_need(said, text, phrases, knowledge)
-    if not stated and known:
+    stated = statement(said, text)
+    if not stated and known and not _unread_need(said, text, phrases, knowledge):
         return phrases
     needed = need_phrases(said, head, text, knowledge)
     described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]

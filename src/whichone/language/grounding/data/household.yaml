@@ -191,7 +191,6 @@ needs:
   - {words: [splinter], kinds: [tweezers, needle, pin], source: general}
   - {words: [cut my, cut myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
-  - {words: [can't sleep, cannot sleep, fall asleep, get to sleep, trouble sleeping, keep waking up, snoring, too bright], kinds: [sleep aid, herbal tea], source: general}
   - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, keep me up, keep us up, keep us awake, perk me up, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
   - {words: [skin, lips, chapped, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
