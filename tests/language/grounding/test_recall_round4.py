@@ -293,3 +293,51 @@ def test_an_apposition_names_the_same_thing(grounder: Grounder, request_text: st
 def test_a_kind_of_a_concept_is_in_it(grounder: Grounder) -> None:
     """The household file files a beaker under containers: 'a container' finds it."""
     assert "beaker-1" in kept(grounder.ground("an empty container", COUNTER))
+
+
+BREAK_ROOM = scene("""
+name: break-room
+description: an office kitchenette
+objects:
+  - {id: mug-1, category: mug, contents: coffee, state: hot, position: [-0.3, 0.15, 0.05]}
+  - {id: mug-2, category: mug, state: dirty, position: [-0.15, 0.2, 0.05]}
+  - {id: mug-3, category: mug, state: empty, position: [-0.05, 0.2, 0.05]}
+  - {id: box-1, category: box, contents: tea bags, position: [-0.25, 0.5, 0.05]}
+  - {id: box-2, category: box, contents: donuts, position: [0.4, 0.25, 0.05]}
+  - {id: kettle-1, category: kettle, contents: water, position: [0.35, 0.55, 0.12]}
+""")
+
+
+def test_states_are_not_exclusive(grounder: Grounder) -> None:
+    """No mug is said to be full: the dirty one may be, the one holding coffee is; the empty
+    one is not."""
+    found = grounder.ground("the mug that's still full", BREAK_ROOM)
+    assert {"mug-1", "mug-2"} <= kept(found)
+    assert status(found)["mug-3"] == "excluded"
+    assert status(found)["mug-2"] == "unsure"
+
+
+def test_empty_is_ruled_out_by_what_it_holds(grounder: Grounder) -> None:
+    found = grounder.ground("an empty mug", BREAK_ROOM)
+    assert kept(found) == {"mug-3"}
+
+
+def test_a_pronoun_reference_leaves_none_out(grounder: Grounder) -> None:
+    """'next to it': what 'it' is was said before; the scene cannot show it."""
+    found = grounder.ground("the mug next to it", BREAK_ROOM)
+    assert kept(found) == {"mug-1", "mug-2", "mug-3"}
+
+
+def test_whatever_is_something_that(grounder: Grounder) -> None:
+    assert kept(grounder.ground("hand me whatever's got water in it", BREAK_ROOM)) == {"kettle-1"}
+
+
+def test_a_content_is_named_by_its_first_word(grounder: Grounder) -> None:
+    assert kept(grounder.ground("the box with the tea", BREAK_ROOM)) == {"box-1"}
+
+
+def test_a_more_general_kind_may_be_the_one_asked_for(grounder: Grounder) -> None:
+    """A kettle of water may hold the still water asked for: unsure, not left out."""
+    found = grounder.ground("a still water", BREAK_ROOM)
+    assert status(found)["kettle-1"] == "unsure"
+    assert status(found)["box-2"] == "excluded"

@@ -352,6 +352,9 @@ class Evaluator:
             out.unresolved.append(mod.said)
             out.doubts.append(f"the scene says nothing about the {mod.kind} of the {plural(noun)}")
             return
+        if mod.kind == "state" and mod.value in STATE_OPPOSITES:
+            self._state_unsure(mod, objs, out, noun)
+            return
         said_of = {o.category for o in objs if any(k in o.attributes for k in keys)}
         unstated = [o.id for o in objs if keys and not any(k in o.attributes for k in keys)
                     and (noun or o.category in said_of)]
@@ -364,6 +367,30 @@ class Evaluator:
             return
         out.keep([], lambda i: f"it is not {mod.said}")
         out.empty_reason = f"no {noun} here is {mod.said}"
+
+    def _state_unsure(self, mod: ValueMod, objs: list[SceneObject], out: Outcome, noun: str) -> None:
+        """No object is said to be `full`: states are not exclusive (a dirty mug may be full),
+        so only the opposite state (empty), or for full and empty what it is said to hold,
+        rules one out; the others stay, unsure."""
+        opposite = STATE_OPPOSITES[mod.value]
+        kept: list[str] = []
+        for obj in objs:
+            values = {value_key(v) for v in obj.categorical().values()}
+            holds = any(k.lower() in CONTENT_KEYS for k in obj.categorical()) \
+                or bool(self.scene.contents(obj.id))
+            if opposite in values or (mod.value == "empty" and holds):
+                continue
+            kept.append(obj.id)
+            if not (mod.value == "full" and holds):
+                why = f"the scene does not say whether {self.thing(obj.id)} is {mod.said}"
+                out.unsure.setdefault(obj.id, why)
+        out.keep(kept, lambda i: f"it is {STATE_OPPOSITES[mod.value]}" if mod.value != "empty"
+                 else "it holds something")
+        if kept:
+            out.steps.append(f"may be {mod.said}: {self.listing(kept)}")
+            out.doubts.append(f"no {noun or 'object'} here is said to be {mod.said}")
+        else:
+            out.empty_reason = f"no {noun or 'object'} here is {mod.said}"
 
     def _unmarked(self, mod: ValueMod, objs: list[SceneObject], matches: list[str], out: Outcome) -> list[str]:
         """'a cold drink' where the scene marks some things `temperature: cold`: an object
@@ -443,6 +470,12 @@ class Evaluator:
             return
         if on_the_surface(self.scene, mod):
             return
+        if mod.ref.head.kind == "vague" and not mod.ref.modifiers and set(mod.ref.said.split()) & POINTERS:
+            # 'the mug next to it': what 'it' is was said before, where the scene cannot show it
+            for i in out.ids:
+                out.unsure.setdefault(i, f"the scene does not say what {mod.ref.said!r} is")
+            out.doubts.append(f"could not tell what {mod.ref.said!r} is, so {mod.said!r} leaves none out")
+            return
         if in_a_group(self.scene, mod):
             for i in out.ids:
                 out.unsure.setdefault(i, f"the scene does not say whether {self.thing(i)} is {mod.said}")
@@ -519,7 +552,8 @@ class Evaluator:
             return False
         else:
             wanted = key_forms(said)
-        return bool(wanted) and any(key_forms(value_key(v)) & wanted for v in obj.categorical().values())
+        return bool(wanted) and any(key_forms(value_key(v)) & wanted or _names_part(value_key(v), wanted)
+                                    for v in obj.categorical().values())
 
     def packaged_in(self, obj: SceneObject, mod: RelationMod) -> bool:
         """'in a can' also fits a 'cola can', a 'can of cola' or `container: can`."""
@@ -577,6 +611,22 @@ class Evaluator:
         pick = mod.rank - 1 if direction == "min" else count - mod.rank
         out.keep([i for i in out.ids if levels[i] == pick], lambda i: f"it is not the {mod.said}")
         out.steps.append(f"the {mod.said} from the {_SIDE_WORDS[(axis, direction)]}: {self.listing(out.ids)}")
+
+
+POINTERS = frozenset(("it", "them", "this", "that", "these", "those", "one"))
+"""Words that point back at something said before, not at a kind."""
+STATE_OPPOSITES = {"full": "empty", "empty": "full", "open": "closed", "closed": "open", "opened": "unopened",
+                   "unopened": "opened", "hot": "cold", "cold": "hot", "warm": "cold", "clean": "dirty",
+                   "dirty": "clean", "new": "old", "old": "new", "wet": "dry", "dry": "wet", "ripe": "unripe",
+                   "unripe": "ripe", "fresh": "stale", "stale": "fresh", "broken": "working", "lit": "unlit",
+                   "unlit": "lit", "sealed": "open"}  # fmt: skip
+"""States that rule each other out: a mug said to be dirty may still be full, not clean."""
+
+
+def _names_part(value: str, wanted: frozenset[str]) -> bool:
+    """'tea' names 'tea bags' and 'mint tea': the value's first or last word."""
+    words = value.split()
+    return len(words) > 1 and bool((key_forms(words[0]) | key_forms(words[-1])) & wanted)
 
 
 def _a(noun: str) -> str:

@@ -8,6 +8,7 @@ it came from, so the grounder can tell the user when it only had the word list.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -379,12 +380,30 @@ class Knowledge:
         """Whether `obj` is a kind of `noun` by WordNet ('a container' -> cup, bowl, pot)."""
         if self.household_kind(obj, noun, scene):
             return Verdict(True, "household")
+        if self._more_general(obj, noun, scene):
+            return Verdict.unknown()  # a bottle of water may be the still water asked for
         by_wordnet = self._wordnet_kind(obj, noun, scene)
         if by_wordnet.value is None and self._known_to_household(obj, scene) and (
             key_forms(noun) & {phrase_key(n) for n in self.household.entries}
         ):
             return Verdict(False, "household")  # both known to the household file, and not linked
         return by_wordnet
+
+    def _more_general(self, obj: SceneObject, noun: str, scene: Scene | None) -> bool:
+        """Whether what `obj` is known as is a kind above `noun` (water above still water,
+        soda above cola): the scene does not say which kind of it the object is."""
+        asked = next((k for k in sorted(key_forms(noun)) if self.household.knows(k)), None)
+        if asked is None:
+            return False
+        above = set(self.household.kinds(asked)[1:]) - set(self.household.data.things[asked].same
+                                                           if asked in self.household.data.things else ())
+        named = self.words_of(obj, scene)
+        if named.contents:  # a kettle of water is what it holds
+            names = _most_specific(self.household, [n for p in (*named.contents, *named.names)
+                                                    for n in self._names_of(p, obj, scene)])
+        else:
+            names = self.household_names(obj, scene)
+        return bool(names) and all(n in above for n in names) and not _too_general(names)
 
     def inner(self, obj: SceneObject, scene: Scene | None) -> list[str]:
         """What decides what a package is: its contents, and its brand (a can of Pepsi); an
@@ -449,6 +468,17 @@ PORTIONS = frozenset(("packet", "packets", "sachet", "sachets", "cube", "cubes",
                       "sticks", "capsule", "capsules", "tablet", "tablets", "pill", "pills", "bar", "bars",
                       "slice", "slices"))
 """Heads that say how a thing comes, not what it is ('sugar cubes', 'coffee pods')."""
+
+
+ROOT_KINDS = frozenset(("food", "drink", "container", "tool", "device", "toiletry", "office supply",
+                        "tableware", "utensil", "cleaning supply", "medicine", "first aid supply", "toy", "kitchen tool",
+                        "craft supply", "appliance", "snack", "soft drink", "hot drink", "alcoholic drink"))
+"""Kinds so broad that being one says nothing of being a narrower one: a can (a container)
+is not thereby maybe a cola."""
+
+
+def _too_general(names: Iterable[str]) -> bool:
+    return any(n in ROOT_KINDS for n in names)
 
 
 def _before_with(phrase: str) -> str:

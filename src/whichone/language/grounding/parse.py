@@ -137,6 +137,9 @@ MOVE_VERBS = frozenset(("slide", "toss", "chuck", "throw", "push", "scoot", "sen
 Logitech over to me'), when the thing follows them."""
 
 
+ADVERBS_BEFORE_STATES = frozenset(("still", "already", "totally", "completely", "fully", "nearly", "almost",
+                                   "quite", "pretty", "slightly", "properly", "all"))
+"""Adverbs that only grade the word after them ('still hot', 'nearly empty')."""
 MODAL_STEMS = frozenset(("wo", "ca", "sha"))
 """What the tokenizer leaves of "won't", "can't", "shan't" before "n't"."""
 
@@ -285,7 +288,7 @@ class RequestParser:
 
     def noun_phrase(self, words: list[str]) -> NounPhrase:
         said = " ".join(words)
-        words = _drop_before_prepositions(words)
+        words = _drop_before_prepositions(_free_relative(words))
         relative = _reduced_relative(words)
         if relative is not None:  # 'the thing the teapot's sitting on'
             head_words, relation, ref_words = relative
@@ -488,6 +491,11 @@ class RequestParser:
                 continue
             if word in {"neither", "nor"} and i + 1 < len(words):  # 'neither black nor white'
                 negated, i = True, i + 1
+                continue
+            if word in ADVERBS_BEFORE_STATES and i + 1 < len(words) and (
+                words[i + 1] in STATE_ADJECTIVES or words[i + 1] in ADJECTIVE_CONCEPTS
+            ):  # 'still full', 'still hot': not 'still' water
+                i += 1
                 continue
             if n:
                 said = " ".join(words[i : i + n])
@@ -745,6 +753,18 @@ NOT_IN_A_HEAD = COPULAS | frozenset(("what", "where", "which", "how", "who", "wh
 MODAL_AUX = frozenset(("can", "could", "will", "'ll", "would", "'d", "should", "might", "may"))
 HOLDING_ENDS = ("out of", "into", "in", "inside", "from", "onto", "on", "on top of", "off")
 """Prepositions ending a clause about what went into, onto or out of the thing."""
+
+
+def _free_relative(words: list[str]) -> list[str]:
+    """'whatever's got water in it', 'whichever is open': the thing that is so."""
+    if not words or words[0] not in {"whatever", "whichever"}:
+        return words
+    rest = words[1:]
+    if rest[:2] in (["'s", "got"], ["has", "got"], ["is", "got"]):
+        rest = ["has", *rest[2:]]
+    if rest[:1] in (["'s"], ["is"], ["are"], ["has"], ["have"], ["holds"], ["contains"]):
+        return ["something", "that", *rest]
+    return ["something", *rest]
 
 
 def _subject_relative(words: list[str]) -> int | None:
