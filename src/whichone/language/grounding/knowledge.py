@@ -472,7 +472,8 @@ PORTIONS = frozenset(("packet", "packets", "sachet", "sachets", "cube", "cubes",
 
 ROOT_KINDS = frozenset(("food", "drink", "container", "tool", "device", "toiletry", "office supply",
                         "tableware", "utensil", "cleaning supply", "medicine", "first aid supply", "toy",
-                        "kitchen tool", "craft supply", "appliance", "snack", "soft drink", "hot drink", "alcoholic drink"))
+                        "kitchen tool", "craft supply", "appliance", "snack", "soft drink", "hot drink",
+                        "alcoholic drink"))
 """Kinds so broad that being one says nothing of being a narrower one: a can (a container)
 is not thereby maybe a cola."""
 
