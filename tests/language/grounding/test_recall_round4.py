@@ -341,3 +341,43 @@ def test_a_more_general_kind_may_be_the_one_asked_for(grounder: Grounder) -> Non
     found = grounder.ground("a still water", BREAK_ROOM)
     assert status(found)["kettle-1"] == "unsure"
     assert status(found)["box-2"] == "excluded"
+
+
+CAMP = scene("""
+name: camp
+description: a camp table
+objects:
+  - {id: stove-1, category: camping stove, position: [-0.3, 0.4, 0.08]}
+  - {id: pot-1, category: pot, contents: water, state: boiling, position: [-0.3, 0.4, 0.22]}
+  - {id: mug-1, category: mug, material: tin, position: [0.45, 0.12, 0.05]}
+  - {id: glue-1, category: glue stick, brand: pritt, position: [0.1, 0.1, 0.02]}
+  - {id: case-1, category: case, position: [0.2, 0.1, 0.02]}
+  - {id: buds-1, category: earbuds, in: case-1, position: [0.2, 0.1, 0.02]}
+  - {id: bag-1, category: bag, brand: milk-bone, contents: dog treats, position: [0.3, 0.1, 0.05]}
+  - {id: can-1, category: can, contents: cat food, position: [0.4, 0.1, 0.05]}
+  - {id: pencil-1, category: pencil, position: [0.5, 0.1, 0.01]}
+  - {id: sharpener-1, category: pencil sharpener, position: [0.55, 0.1, 0.01]}
+""")
+
+
+@pytest.mark.parametrize(
+    ("request_text", "expected"),
+    [
+        ("watch out, is anything hot on there?", {"stove-1", "pot-1"}),
+        ("anything sticky? my worksheet keeps coming apart", {"glue-1"}),
+        ("my earbuds are in that little case, grab them for me", {"buds-1"}),
+        ("can he have a milk-bone? pass them here", {"bag-1"}),
+    ],
+)
+def test_talk_around_the_request(grounder: Grounder, request_text: str, expected: set[str]) -> None:
+    """A dangling 'on there', a property that is also a need word, a reference clause after
+    the statement that names the thing, a modal 'can' with another subject."""
+    found = grounder.ground(request_text, CAMP)
+    assert expected <= kept(found)
+    assert "mug-1" not in kept(found)
+
+
+def test_what_i_will_do_to_it_is_no_need(grounder: Grounder) -> None:
+    """'give it here and I'll sharpen it' asks for the thing to sharpen, not a sharpener."""
+    found = grounder.ground("it broke again! give it here and I'll sharpen it", CAMP)
+    assert "pencil-1" in kept(found)

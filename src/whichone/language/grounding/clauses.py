@@ -135,7 +135,7 @@ def is_purpose(said: list[str]) -> bool:
 def is_reference(said: list[str]) -> bool:
     """'pass it over', 'hand them here': a verb and a pronoun for what was named before."""
     rest = [w for w in said if w not in PARTICLES and w not in LEAD_VERBS and w not in FILLERS
-            and w not in {"can", "could", "would", "will", "you"}]
+            and w not in {"can", "could", "would", "will", "you", "for"}]
     return bool(rest) and all(w in POINTERS for w in rest)
 
 

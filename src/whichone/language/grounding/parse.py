@@ -191,6 +191,12 @@ def strip_lead_in(words: list[str]) -> list[str]:
             out, changed = out[2:], True
         elif len(out) > 2 and out[0] in {"is", "are"} and out[-1] in PLACE_TRAILERS:
             out, changed = out[1:-1], True  # "is my sleep mask there?"
+            while len(out) > 1 and out[-1] in {"on", "in", "over", "up", "down", "around", "out", "under"}:
+                out = out[:-1]  # "is anything hot on there?": where the user looks
+        elif len(out) > 2 and out[0] in {"can", "could", "may"} and out[1] in {"he", "she", "they", "it"}:
+            out, changed = out[2:], True  # "can he have a milk-bone?"
+            while out and out[0] in {"have", "get", "use", "eat", "drink", "take"}:
+                out = out[1:]
     out = _drop_remaining(out)
     changed = True
     while out and changed:

@@ -65,16 +65,16 @@ properties:
     source: general
   hot:
     noun: hot
-    adjectives: [hot, warm, heated, steaming]
+    adjectives: [hot, warm, heated, steaming, boiling]
     negatives: [cold, iced, chilled, cool]
-    markers: [hot, warm, steaming, heated]
+    markers: [hot, warm, steaming, heated, boiling, simmering, sizzling, lit, burning, toasty, piping]
     anti_markers: [cold, iced, chilled, frozen, cool]
     source: general
   cold:
     noun: cold
     adjectives: [cold, chilled, iced, cool, frozen]
     negatives: [warm]
-    markers: [cold, chilled, iced, frozen, cool]
+    markers: [cold, chilled, iced, frozen, cool, icy, refrigerated, ice-cold]
     anti_markers: [hot, warm, steaming]
     source: general
   alcoholic:
@@ -141,6 +141,12 @@ properties:
     markers: [soft, plush, fluffy, cuddly, fleece, velvet]
     anti_markers: [hard]
     source: general
+  sticky:
+    noun: sticky
+    adjectives: [sticky, adhesive, tacky, self-adhesive]
+    markers: [adhesive, sticky, self-adhesive]
+    closed: true
+    source: general
   moisturising:
     noun: moisturising
     adjectives: [moisturising, moisturizing, hydrating, nourishing, soothing]
@@ -168,7 +174,7 @@ needs:
   - {words: [dry, cracked, cracking, rough, chapped, flaky, peeling], kinds: [lotion, hand cream, moisturizer, lip balm], after: [hands, hand, skin, lips, face, feet, knuckles, elbows, fingers, heels], source: general}
   - {words: [bland, tasteless, needs salt, needs seasoning, needs more flavour, needs more flavor, no flavour, no flavor, no taste, underseasoned], kinds: [seasoning, condiment, sauce, gravy, butter], after: [is, are, "'s", taste, tastes, bit, so, too, really, very, a, this, these, it], source: general}
   - {words: [out of the oven, from the oven, too hot to touch, too hot to hold, hot tray, hot pan, hot dish], kinds: [oven mitt, pot holder, tea towel], source: general}
-  - {words: [sharpen, sharpening], kinds: [pencil sharpener, sharpener, knife sharpener, craft knife, utility knife, knife], source: general}
+  - {words: [sharpen, sharpening], after: [need, needs, to, want, have, gotta, got], kinds: [pencil sharpener, sharpener, knife sharpener, craft knife, utility knife, knife], source: general}
   - {words: [breath, bad breath, breath smells, garlic breath], kinds: [mints, chewing gum, gum, mouthwash, toothpaste, toothbrush], source: general}
   - {words: [highlight, stand out, jump out, mark the important, mark the key, mark up], kinds: [highlighter, marker, pen, pencil], source: general}
   - {words: [tie, tie up, tie back, tie them, tie it, bundle], kinds: [string, twine, hair tie, rubber band, ribbon, yarn, zip ties, tape], source: general}
@@ -232,7 +238,8 @@ needs:
   - {words: [is straight, is level, straight, crooked, wonky, level], kinds: [level, spirit level, ruler], source: general}
   - {words: [are done, is done, cooked through, is cooked, are cooked], kinds: [meat thermometer, thermometer], source: general}
   - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
-  - {words: [pull apart, separate, apart], kinds: [brick separator, pliers, tweezers], source: general}
+  - {words: [coming apart, falling apart, come apart, came apart, fell apart, torn, ripped, come unstuck], kinds: [glue, glue stick, tape, stapler], source: general}
+  - {words: [pull apart, separate, prise apart, pry apart], kinds: [brick separator, pliers, tweezers], source: general}
   - {words: [take off, remove, nail polish], kinds: [nail polish remover, cotton pads, cotton swab], source: general}
   - {words: [cool, chill], want: [cold], source: general}
   - {words: [hang, pin up], kinds: [thumbtack, tape, hook], source: general}
@@ -478,7 +485,7 @@ things:
   ice cream: {is: [food], has: [sweet, cold, dairy], lacks: [hot], source: general}
   yogurt: {is: [food], has: [cold, dairy], source: general}
   yoghurt: {is: [yogurt], source: general}
-  honey: {is: [sweetener], source: general}
+  honey: {is: [sweetener], has: [sticky], source: general}
   jam: {is: [food], has: [sweet], source: general}
   sugar: {is: [sweetener], source: general}
   sugar packets: {is: [sugar], source: general}
@@ -583,7 +590,7 @@ things:
   sugar cubes: {is: [sugar], source: general}
   brown sugar: {is: [sugar], source: general}
   sweetener: {is: [food], has: [sweet], source: general}
-  syrup: {is: [sweetener], source: general}
+  syrup: {is: [sweetener], has: [sticky], source: general}
   maple syrup: {is: [syrup], source: general}
   black pepper: {is: [pepper], source: general}
   mints: {is: [sweets], source: general}
@@ -609,16 +616,21 @@ things:
   notebook: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   notepad: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   paper: {is: [office supply], lacks: [writing, sharp], source: general}
-  sticky notes: {is: [office supply], lacks: [writing], source: general}
-  post-it: {is: [office supply], lacks: [writing], source: general}
+  sticky notes: {is: [office supply], has: [sticky], lacks: [writing], source: general}
+  post-it: {is: [office supply], has: [sticky], lacks: [writing], source: general}
   envelope: {is: [office supply], source: general}
   stapler: {is: [office supply], lacks: [writing, cutting], source: general}
   staples: {is: [office supply], has: [sharp], source: general}
   paper clip: {is: [office supply], lacks: [writing, cutting], source: general}
-  tape: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
-  glue: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
+  tape: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
+  glue: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   glue stick: {is: [glue], source: general}
   glue gun: {is: [office supply], source: general}
+  duct tape: {is: [tape], source: general}
+  masking tape: {is: [tape], source: general}
+  washi tape: {is: [tape], source: general}
+  double-sided tape: {is: [tape], source: general}
+  velcro: {has: [sticky], lacks: [edible, drinkable, writing, cutting], source: general}
   eraser: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   ruler: {is: [office supply], lacks: [writing, sharp], source: general}
   calculator: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
@@ -856,7 +868,7 @@ things:
   heating pad: {is: [first aid supply], has: [hot], source: general}
   heat pack: {is: [heating pad], source: general}
   elastic bandage: {is: [bandage], source: general}
-  medical tape: {is: [first aid supply], source: general}
+  medical tape: {is: [first aid supply], has: [sticky], source: general}
   sewing kit: {lacks: [edible, drinkable, writing], source: general}
   cold medicine: {is: [medicine], source: general}
   cough syrup: {is: [cold medicine], source: general}
@@ -1091,7 +1103,7 @@ things:
   googly eyes: {is: [craft supply], source: general}
   beads: {is: [craft supply], source: general}
   yarn: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
-  stickers: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
+  stickers: {is: [craft supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   modelling clay: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
   play-doh: {is: [modelling clay], source: general}
   playdough: {is: [modelling clay], source: general}
