@@ -381,3 +381,41 @@ def test_what_i_will_do_to_it_is_no_need(grounder: Grounder) -> None:
     """'give it here and I'll sharpen it' asks for the thing to sharpen, not a sharpener."""
     found = grounder.ground("it broke again! give it here and I'll sharpen it", CAMP)
     assert "pencil-1" in kept(found)
+
+
+BAR = scene("""
+name: bar
+description: a bar cart and a bedside tray
+objects:
+  - {id: gin-1, category: bottle, contents: gin, position: [-0.3, 0.35, 0.15]}
+  - {id: tonic-1, category: can, contents: tonic water, position: [-0.1, 0.3, 0.06]}
+  - {id: opener-1, category: bottle opener, position: [0.15, 0.08, 0.01]}
+  - {id: knife-1, category: knife, position: [0.2, 0.08, 0.01]}
+  - {id: ruler-1, category: ruler, position: [0.25, 0.08, 0.01]}
+  - {id: perfume-1, category: bottle, contents: perfume, position: [0.3, 0.2, 0.1]}
+  - {id: glass-1, category: glass, contents: water, position: [0.35, 0.2, 0.06]}
+  - {id: cup-1, category: cup, contents: tea, state: cold, position: [0.4, 0.2, 0.06]}
+  - {id: tape-1, category: medical tape, position: [0.45, 0.2, 0.02]}
+""")
+
+
+@pytest.mark.parametrize(
+    ("request_text", "expected"),
+    [
+        ("which of these is a spirit? bring me one", {"gin-1"}),
+        ("need something to pop the cap off this beer", {"opener-1"}),
+        ("find me something to halve these strawberries with", {"knife-1"}),
+        ("I need something to rule a straight line with", {"ruler-1"}),
+        ("something that smells lovely", {"perfume-1"}),
+        ("something to drink, just not that cold tea", {"glass-1", "tonic-1"}),
+        ("something sticky to hold the gauze down", {"tape-1"}),
+    ],
+)
+def test_question_forms_uses_and_hedged_exclusions(
+    grounder: Grounder, request_text: str, expected: set[str]
+) -> None:
+    """'which of these is', uses the household file names, 'just not that ...' narrows the
+    thing named, 'smells lovely' is fragrant, 'hold it down' fastens rather than contains."""
+    found = grounder.ground(request_text, BAR)
+    assert expected <= kept(found)
+    assert len(kept(found)) <= len(expected) + 1

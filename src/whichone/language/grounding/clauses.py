@@ -63,6 +63,9 @@ def split(text: str) -> list[str]:
                 continue
             if out and narrows(tokens(part)):
                 said = part.split()
+                while len(said) > 1 and tokens(said[0])[:1] and tokens(said[0])[0] in HEDGES:
+                    said = said[1:]  # 'just not the coffee': not the coffee
+                part = " ".join(said)
                 if tokens(said[0])[:1] and tokens(said[0])[0] in VAGUE_STARTS and len(said) > 1:
                     part = " ".join(said[1:])  # 'a snack, anything but chocolate': the snack, but not
                 out[-1] = _refined(out[-1], part)
@@ -74,6 +77,8 @@ def split(text: str) -> list[str]:
 NARROWING_STARTS = words("but not except excluding without apart other no preferably ideally only")
 """Words that open a piece which narrows the thing just named, not a clause of its own."""
 VAGUE_STARTS = words("anything something any one")
+HEDGES = words("just only maybe perhaps though so well um uh")
+"""Words before a narrowing piece that do not change it ('just not the coffee')."""
 REFINING_HEADS = words("one ones kind sort type")
 
 
@@ -91,9 +96,12 @@ def _refined(before: str, part: str) -> str:
 
 
 def narrows(said: list[str]) -> bool:
-    """'but no apples', 'not the red one', 'anything but white', 'the blue one', 'any kind'."""
+    """'but no apples', 'not the red one', 'anything but white', 'the blue one', 'any kind',
+    'just not the coffee'."""
     if said[0] in NARROWING_STARTS:
         return True
+    if said[0] in HEDGES and len(said) > 1:
+        return narrows(said[1:])
     if said[0] in VAGUE_STARTS and said[1:2] and said[1] in {"but", "except", "other", "apart", "without"}:
         return True
     return said[-1] in REFINING_HEADS and len(said) <= 4 and said[0] in {"the", "a", "an", "that", "this"}

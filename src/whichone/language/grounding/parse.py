@@ -140,6 +140,9 @@ Logitech over to me'), when the thing follows them."""
 ADVERBS_BEFORE_STATES = frozenset(("still", "already", "totally", "completely", "fully", "nearly", "almost",
                                    "quite", "pretty", "slightly", "properly", "all"))
 """Adverbs that only grade the word after them ('still hot', 'nearly empty')."""
+FASTENING = frozenset(("down", "together", "place", "shut", "closed", "open", "back", "up", "still"))
+"""'hold it down', 'keep them together': a particle that makes holding fastening."""
+PLEASANT = frozenset(("nice", "good", "lovely", "great", "amazing", "fresh", "sweet", "wonderful", "nicer"))
 MODAL_STEMS = frozenset(("wo", "ca", "sha"))
 """What the tokenizer leaves of "won't", "can't", "shan't" before "n't"."""
 
@@ -193,6 +196,10 @@ def strip_lead_in(words: list[str]) -> list[str]:
             out, changed = out[1:-1], True  # "is my sleep mask there?"
             while len(out) > 1 and out[-1] in {"on", "in", "over", "up", "down", "around", "out", "under"}:
                 out = out[:-1]  # "is anything hot on there?": where the user looks
+        elif out[0] == "which" and len(out) > 3 and (which := _which_lead(out)):
+            out, changed = out[which:], True  # "which of these is a spirit?", "which one's flammable?"
+        elif len(out) > 2 and out[:2] in (["is", "anything"], ["is", "something"], ["are", "any"]):
+            out, changed = out[1:], True  # "is anything on here still hot?"
         elif len(out) > 2 and out[0] in {"can", "could", "may"} and out[1] in {"he", "she", "they", "it"}:
             out, changed = out[2:], True  # "can he have a milk-bone?"
             while out and out[0] in {"have", "get", "use", "eat", "drink", "take"}:
@@ -211,6 +218,17 @@ def strip_lead_in(words: list[str]) -> list[str]:
 REMAINING_CUES = frozenset(("any", "some", "still", "anything", "much", "many"))
 SIDE_LEADS = frozenset(("the", "on", "to", "at", "far", "top", "bottom", "front", "back", "upper", "lower",
                         "from", "your", "my", "its", "their", "his", "her"))
+
+
+def _which_lead(words: list[str]) -> int:
+    """How many words 'which of these is', 'which one's', 'which ones are' take (0: none);
+    what follows says what the thing is ('a spirit', 'flammable')."""
+    for lead in (("which", "of", "these"), ("which", "of", "those"), ("which", "of", "them"),
+                 ("which", "one"), ("which", "ones")):
+        n = len(lead)
+        if tuple(words[:n]) == lead and len(words) > n + 1 and words[n] in {"is", "are", "'s", "'re"}:
+            return n + 1
+    return 0
 
 
 def _drop_remaining(words: list[str]) -> list[str]:
@@ -586,7 +604,7 @@ class RequestParser:
                     (
                         j
                         for j in range(i + 1, len(words))
-                        if words[j] in RELATIVE_PRONOUNS or _longest(words, j, _EXCLUDING)
+                        if words[j] in RELATIVE_PRONOUNS | NEGATIONS or _longest(words, j, _EXCLUDING)
                     ),
                     len(words),
                 )
@@ -607,6 +625,8 @@ class RequestParser:
                 n_prep, n_pos = _longest(words, i, PREPOSITIONS), _longest(words, i, POSITION_PHRASES)
                 if n_prep and (n_prep > n_pos or (n_prep == n_pos and i + n_prep < len(words))):
                     end = _purpose_at(words, i + n_prep + 1)  # 'without caffeine | to drink'
+                    if words[i + n_prep : i + n_prep + 1] in (["here"], ["there"]):
+                        end = i + n_prep + 1  # 'on here | still hot': where the user looks, then more
                     mods.append(self._relation(words[i : i + n_prep], words[i + n_prep : end], negated))
                     negated, i = False, end
                 elif n_pos:
@@ -614,6 +634,12 @@ class RequestParser:
                     target = POSITION_PHRASES[said]
                     mods.append(MiddleMod(said) if target is None else ExtremeMod(said, *target))
                     i += n_pos
+                elif word in ADVERBS_BEFORE_STATES and i + 1 < len(words):
+                    i += 1  # 'on here still hot'
+                elif (late := self._adjective(word, negated)) is not None \
+                        and not isinstance(late, RELATIVE_KINDS):
+                    mods.append(late)  # an adjective after a place: 'anything on here hot'
+                    negated, i = False, i + 1
                 else:
                     unresolved.append(word)
                     i += 1
@@ -640,6 +666,8 @@ class RequestParser:
         self, words: list[str], negated: bool
     ) -> tuple[list[Modifier], tuple[Axis, Direction] | None, list[str]]:
         """What follows 'that'/'which': '(does not) come in a can', 'is blue', 'has caffeine'."""
+        if len(words) > 1 and words[0] in {"smells", "smell", "smelling"} and words[1] in PLEASANT:
+            return [ConceptMod(" ".join(words[:2]), "fragrant", negated)], None, []  # 'smells lovely'
         having = False
         i = 0
         while i < len(words) and (words[i] in COPULAS or words[i] in NEGATIONS or words[i] in MODAL_STEMS):
@@ -720,6 +748,8 @@ class RequestParser:
                 concept = PURPOSE_VERBS[word]
                 if concept in CONSUMED and words[-1] in INSTRUMENT_ENDS and len(words) > 2:
                     return None
+                if concept == "container" and set(words[at + 1 :]) & FASTENING:
+                    return None  # 'to hold the gauze down' fastens it; it does not hold it inside
                 return ConceptMod(" ".join(words), concept)
         return None
 

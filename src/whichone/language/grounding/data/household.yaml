@@ -96,7 +96,7 @@ properties:
     source: wordnet
   reading: {noun: things to read, one: a thing to read, source: general}
   writing: {noun: things to write with, one: a thing to write with, source: general}
-  cutting: {noun: things to cut with, one: a thing to cut with, source: general}
+  cutting: {noun: things to cut with, one: a thing to cut with, verbs: [halve, dice, carve, mince, snip, shred, quarter, fillet], source: general}
   cleaning:
     noun: things to clean with
     one: a thing to clean with
@@ -140,6 +140,12 @@ properties:
     negatives: [hard]
     markers: [soft, plush, fluffy, cuddly, fleece, velvet]
     anti_markers: [hard]
+    source: general
+  fragrant:
+    noun: fragrant
+    adjectives: [fragrant, scented, perfumed, aromatic, smelly]
+    markers: [scented, fragrant, perfumed]
+    closed: true
     source: general
   sticky:
     noun: sticky
@@ -197,7 +203,7 @@ needs:
   - {words: [splinter], kinds: [tweezers, needle, pin], source: general}
   - {words: [cut my, cut myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
-  - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, keep me up, keep us up, keep us awake, perk me up, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
+  - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, keep me up, keep us up, keep us awake, perk me up, get me going, barely awake, half asleep, wake up, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
   - {words: [skin, lips, chapped, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
   - {words: [itch, itches, itchy, itching, bites, bitten, rash], kinds: [anti-itch cream, first aid cream, aloe vera, lotion, antihistamine], source: general}
@@ -235,6 +241,7 @@ needs:
   - {words: [flip], kinds: [spatula, tongs], source: general}
   - {words: [hammer, nail, bang in], kinds: [hammer, mallet], source: general}
   - {words: [screw, unscrew, tighten, loosen, bolt, nut], kinds: [screwdriver, drill, wrench, pliers, multi-tool], source: general}
+  - {words: [straight line, rule a line, underline, draw a line, rule a straight], kinds: [ruler], source: general}
   - {words: [is straight, is level, straight, crooked, wonky, level], kinds: [level, spirit level, ruler], source: general}
   - {words: [are done, is done, cooked through, is cooked, are cooked], kinds: [meat thermometer, thermometer], source: general}
   - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
@@ -252,6 +259,7 @@ needs:
   - {words: [sticky, dirty, filthy, grimy, grubby, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky], want: [cleaning], source: general}
   - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
   - {words: [cut, trim, slice, chop], want: [cutting], source: general}
+  - {words: [pop the cap, cap off, pop open, uncork, lid off, get the cap, get the lid, prise off, pry off], kinds: [bottle opener, can opener, corkscrew, knife, screwdriver], source: general}
   - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener, box cutter, utility knife], source: general}
   - {words: [hot, overheated, "cool down", "cool off"], want: [cold], source: general}
   - {words: ["sweet tooth", sugar], want: [sweet], source: general}
@@ -626,6 +634,11 @@ things:
   glue: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   glue stick: {is: [glue], source: general}
   glue gun: {is: [office supply], source: general}
+  air freshener: {has: [fragrant], lacks: [edible, drinkable, writing, cutting], source: general}
+  scented candle: {is: [candle], has: [fragrant], source: general}
+  incense: {has: [fragrant], lacks: [edible, drinkable, writing, cutting], source: general}
+  flowers: {has: [fragrant], lacks: [edible, drinkable, writing, cutting], source: general}
+  essential oil: {has: [fragrant], lacks: [edible, drinkable], source: general}
   duct tape: {is: [tape], source: general}
   masking tape: {is: [tape], source: general}
   washi tape: {is: [tape], source: general}
@@ -718,7 +731,7 @@ things:
   brush: {is: [cleaning supply], source: general}
   scrub brush: {is: [brush], source: general}
   dish brush: {is: [brush], source: general}
-  soap: {is: [cleaning supply], source: general}
+  soap: {is: [cleaning supply], has: [fragrant], source: general}
   hand soap: {is: [soap], source: general}
   dish soap: {is: [soap], source: general}
   washing-up liquid: {is: [soap], source: general}
@@ -736,7 +749,7 @@ things:
   toothpaste: {is: [toiletry], lacks: [sharp, cleaning], source: general}
   comb: {is: [toiletry], lacks: [cleaning], source: general}
   hairbrush: {is: [toiletry], lacks: [cleaning], source: general}
-  deodorant: {is: [toiletry], source: general}
+  deodorant: {is: [toiletry], has: [fragrant], source: general}
   lotion: {is: [toiletry], has: [moisturising, soft], source: general}
   hand cream: {is: [toiletry], has: [moisturising], source: general}
   sunscreen: {is: [toiletry], source: general}
@@ -756,10 +769,10 @@ things:
   aftershave: {is: [perfume], source: general}
   tweezers: {is: [toiletry], has: [sharp], source: general}
   nail file: {is: [toiletry], source: general}
-  perfume: {is: [toiletry], has: [fragile], lacks: [drinkable], source: general}
+  perfume: {is: [toiletry], has: [fragile, fragrant], lacks: [drinkable], source: general}
   cologne: {is: [perfume], source: general}
   eau de toilette: {is: [perfume], source: general}
-  body spray: {is: [toiletry], source: general}
+  body spray: {is: [toiletry], has: [fragrant], source: general}
   hairspray: {is: [toiletry], source: general}
   hair spray: {is: [hairspray], source: general}
   hair gel: {is: [toiletry], source: general}
