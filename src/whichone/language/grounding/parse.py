@@ -313,6 +313,8 @@ class RequestParser:
     def noun_phrase(self, words: list[str]) -> NounPhrase:
         said = " ".join(words)
         words = _drop_before_prepositions(_free_relative(words))
+        if words[:2] == ["full", "of"] and len(words) > 2:
+            words = ["something", "with", *words[2:]]  # '(which is) full of sugar'
         relative = _reduced_relative(words)
         if relative is not None:  # 'the thing the teapot's sitting on'
             head_words, relation, ref_words = relative
@@ -636,7 +638,8 @@ class RequestParser:
                     i += n_pos
                 elif word in ADVERBS_BEFORE_STATES and i + 1 < len(words):
                     i += 1  # 'on here still hot'
-                elif (late := self._adjective(word, negated)) is not None \
+                elif i > 0 and words[i - 1] in {"here", "there"} | ADVERBS_BEFORE_STATES \
+                        and (late := self._adjective(word, negated)) is not None \
                         and not isinstance(late, RELATIVE_KINDS):
                     mods.append(late)  # an adjective after a place: 'anything on here hot'
                     negated, i = False, i + 1

@@ -145,13 +145,11 @@ properties:
     noun: fragrant
     adjectives: [fragrant, scented, perfumed, aromatic, smelly]
     markers: [scented, fragrant, perfumed]
-    closed: true
     source: general
   sticky:
     noun: sticky
     adjectives: [sticky, adhesive, tacky, self-adhesive]
     markers: [adhesive, sticky, self-adhesive]
-    closed: true
     source: general
   moisturising:
     noun: moisturising
@@ -752,7 +750,7 @@ things:
   deodorant: {is: [toiletry], has: [fragrant], source: general}
   lotion: {is: [toiletry], has: [moisturising, soft], source: general}
   hand cream: {is: [toiletry], has: [moisturising], source: general}
-  sunscreen: {is: [toiletry], source: general}
+  sunscreen: {is: [toiletry], has: [moisturising], source: general}
   lip balm: {is: [toiletry], has: [moisturising], source: general}
   mouthwash: {is: [toiletry], lacks: [drinkable], source: general}
   floss: {is: [toiletry], source: general}
@@ -895,7 +893,7 @@ things:
   bandage: {is: [first aid supply], source: general}
   bandages: {is: [bandage], source: general}
   plaster: {same: [bandage], source: general}
-  plasters: {is: [bandage], source: general}
+  plasters: {is: [bandage], has: [sticky], source: general}
   gauze: {is: [bandage], source: general}
   antiseptic: {is: [first aid supply], has: [cleaning], source: general}
   antiseptic wipes: {is: [antiseptic, wet wipe], source: general}
@@ -917,7 +915,7 @@ things:
   face cream: {is: [moisturizer], source: general}
   petroleum jelly: {is: [toiletry], has: [moisturising], source: general}
   body butter: {is: [moisturizer], source: general}
-  cream: {is: [toiletry], source: general}
+  cream: {is: [toiletry], has: [moisturising], source: general}
   conditioner: {is: [toiletry], source: general}
   hair tie: {is: [toiletry], source: general}
   scrunchie: {is: [hair tie], source: general}
@@ -1040,7 +1038,7 @@ things:
   antifreeze: {lacks: [edible, drinkable, cleaning], source: general}
   washer fluid: {has: [cleaning], lacks: [edible, drinkable], source: general}
   car wash soap: {is: [soap], source: general}
-  seam ripper: {is: [tool], has: [sharp], source: general}
+  seam ripper: {is: [tool], has: [sharp, cutting], source: general}
   thimble: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   thread: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   fabric: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
