@@ -374,7 +374,8 @@ def test_talk_around_the_request(grounder: Grounder, request_text: str, expected
     the statement that names the thing, a modal 'can' with another subject."""
     found = grounder.ground(request_text, CAMP)
     assert expected <= kept(found)
-    assert "mug-1" not in kept(found)
+    assert all(status(found)[i] == "fits" for i in expected)
+    assert status(found)["mug-1"] != "fits"  # at most unsure: nothing says a tin mug is any of these
 
 
 def test_what_i_will_do_to_it_is_no_need(grounder: Grounder) -> None:
@@ -418,4 +419,5 @@ def test_question_forms_uses_and_hedged_exclusions(
     thing named, 'smells lovely' is fragrant, 'hold it down' fastens rather than contains."""
     found = grounder.ground(request_text, BAR)
     assert expected <= kept(found)
-    assert len(kept(found)) <= len(expected) + 1
+    fits = {i for i, s in status(found).items() if s == "fits"}
+    assert expected <= fits and len(fits) <= len(expected) + 1  # the rest at most unsure

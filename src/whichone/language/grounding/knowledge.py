@@ -393,8 +393,8 @@ class Knowledge:
         """Whether what `obj` is known as is a kind above `noun` (water above still water,
         soda above cola): the scene does not say which kind of it the object is."""
         asked = next((k for k in sorted(key_forms(noun)) if self.household.knows(k)), None)
-        if asked is None:
-            return False
+        if asked is None or any(k.lower() in NAME_KEYS - {"brand"} for k in obj.categorical()):
+            return False  # 'kind: electrical' says which tape it is: no duct tape
         above = set(self.household.kinds(asked)[1:]) - set(self.household.data.things[asked].same
                                                            if asked in self.household.data.things else ())
         named = self.words_of(obj, scene)
