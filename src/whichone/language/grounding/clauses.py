@@ -63,9 +63,12 @@ def split(text: str) -> list[str]:
                 continue
             if out and narrows(tokens(part)):
                 said = part.split()
+                while len(said) > 1 and tokens(said[0])[:1] and tokens(said[0])[0] in HEDGES:
+                    said = said[1:]  # 'just not the coffee': not the coffee
+                part = " ".join(said)
                 if tokens(said[0])[:1] and tokens(said[0])[0] in VAGUE_STARTS and len(said) > 1:
                     part = " ".join(said[1:])  # 'a snack, anything but chocolate': the snack, but not
-                out[-1] = f"{out[-1]} {part}"
+                out[-1] = _refined(out[-1], part)
             else:
                 out.append(part)
     return out
@@ -74,13 +77,31 @@ def split(text: str) -> list[str]:
 NARROWING_STARTS = words("but not except excluding without apart other no preferably ideally only")
 """Words that open a piece which narrows the thing just named, not a clause of its own."""
 VAGUE_STARTS = words("anything something any one")
+HEDGES = words("just only maybe perhaps though so well um uh")
+"""Words before a narrowing piece that do not change it ('just not the coffee')."""
 REFINING_HEADS = words("one ones kind sort type")
 
 
+def _refined(before: str, part: str) -> str:
+    """'that soda' + 'the diet one' -> 'that diet soda': words that only describe the one
+    just named go before its noun; any other narrowing piece follows it."""
+    said = part.split()
+    lower = [w.lower() for w in said]
+    if len(said) > 2 and lower[0] in {"the", "a", "an"} and lower[-1] in {"one", "ones"} \
+            and not set(lower[1:-1]) & NARROWING_STARTS and len(before.split()) > 0:
+        head, _, noun = before.rpartition(" ")
+        if noun.lower() not in {"one", "ones"}:
+            return f"{head} {' '.join(said[1:-1])} {noun}".strip()
+    return f"{before} {part}"
+
+
 def narrows(said: list[str]) -> bool:
-    """'but no apples', 'not the red one', 'anything but white', 'the blue one', 'any kind'."""
+    """'but no apples', 'not the red one', 'anything but white', 'the blue one', 'any kind',
+    'just not the coffee'."""
     if said[0] in NARROWING_STARTS:
         return True
+    if said[0] in HEDGES and len(said) > 1:
+        return narrows(said[1:])
     if said[0] in VAGUE_STARTS and said[1:2] and said[1] in {"but", "except", "other", "apart", "without"}:
         return True
     return said[-1] in REFINING_HEADS and len(said) <= 4 and said[0] in {"the", "a", "an", "that", "this"}
@@ -122,7 +143,7 @@ def is_purpose(said: list[str]) -> bool:
 def is_reference(said: list[str]) -> bool:
     """'pass it over', 'hand them here': a verb and a pronoun for what was named before."""
     rest = [w for w in said if w not in PARTICLES and w not in LEAD_VERBS and w not in FILLERS
-            and w not in {"can", "could", "would", "will", "you"}]
+            and w not in {"can", "could", "would", "will", "you", "for"}]
     return bool(rest) and all(w in POINTERS for w in rest)
 
 

@@ -18,10 +18,11 @@ from whichone.language.grounding.concepts import (
     ADJECTIVE_CONCEPTS,
     CONCEPTS,
     CONTENT_KEYS,
+    HEAD_CONCEPTS,
     PACKAGE_HEADS,
     Concept,
 )
-from whichone.language.grounding.knowledge import Knowledge, Verdict, key_forms
+from whichone.language.grounding.knowledge import Knowledge, Verdict, key_forms, same_category
 from whichone.language.grounding.query import (
     NAME_KEYS,
     RELATIVE_KINDS,
@@ -184,7 +185,7 @@ class Evaluator:
             return out
         if head.kind == "category":
             kinds = {o.id for o in self.scene.objects
-                     if self.knowledge.household_kind(o, head.said, self.scene)}
+                     if o.category not in head.categories and self.kind_by_knowledge(o, head.said)}
             ids = [o.id for o in self.scene.objects if o.category in head.categories or o.id in kinds]
             cats = join_words([c if len(ids) == 1 else plural(c) for c in head.categories] or [head.said])
             listed = f": {join_words(ids)}" if len(ids) <= 6 else ""
@@ -203,6 +204,18 @@ class Evaluator:
                 out.empty_reason = f"nothing here is {concept.called(1)}"
             return out
         return self.noun_head(head.said, everything)
+
+    def kind_by_knowledge(self, obj: SceneObject, noun: str) -> bool:
+        """Whether knowledge makes `obj` one of what `noun` names though its category is
+        another: a tennis ball is a toy where the scene also holds a 'squeaky toy', a teacup
+        is a cup. The household file, the concept the noun names, then WordNet."""
+        if self.knowledge.household_kind(obj, noun, self.scene):
+            return True
+        concept = HEAD_CONCEPTS.get(noun)
+        if concept is not None:
+            return self.knowledge.in_concept(obj, CONCEPTS[concept], self.scene).value is True
+        verdict = self.knowledge.kind_of(obj, noun, self.scene)
+        return verdict.value is True and verdict.source == "wordnet"
 
     def noun_head(self, noun: str, everything: list[str]) -> Outcome:
         """A noun that is no category here: a kind of thing by WordNet, or a word we do not know."""
@@ -313,6 +326,9 @@ class Evaluator:
                           if k.lower() in CONTENT_KEYS
                           or (k.lower() == "brand" and wanted in first_words(frozenset((value_key(v),)))))]
         # 'lemon' fits 'contents: lemon slices'; 'the jack' fits 'brand: jack daniel's'
+        if not matches and mod.kind == "material":  # terracotta is clay, oak is wood
+            matches = [o.id for o in objs if any(self.knowledge.household.made_of(value_key(v), wanted)
+                                                 for v in o.categorical().values())]
         if not mod.negated and matches and mod.said in ADJECTIVE_CONCEPTS:
             matches = self._unmarked(mod, objs, matches, out)
         # 'water' also fits 'contents: sparkling water', 'red' fits 'dark red'.
@@ -336,6 +352,9 @@ class Evaluator:
             out.unresolved.append(mod.said)
             out.doubts.append(f"the scene says nothing about the {mod.kind} of the {plural(noun)}")
             return
+        if mod.kind == "state" and mod.value in STATE_OPPOSITES:
+            self._state_unsure(mod, objs, out, noun)
+            return
         said_of = {o.category for o in objs if any(k in o.attributes for k in keys)}
         unstated = [o.id for o in objs if keys and not any(k in o.attributes for k in keys)
                     and (noun or o.category in said_of)]
@@ -349,6 +368,30 @@ class Evaluator:
         out.keep([], lambda i: f"it is not {mod.said}")
         out.empty_reason = f"no {noun} here is {mod.said}"
 
+    def _state_unsure(self, mod: ValueMod, objs: list[SceneObject], out: Outcome, noun: str) -> None:
+        """No object is said to be `full`: states are not exclusive (a dirty mug may be full),
+        so only the opposite state (empty), or for full and empty what it is said to hold,
+        rules one out; the others stay, unsure."""
+        opposite = STATE_OPPOSITES[mod.value]
+        kept: list[str] = []
+        for obj in objs:
+            values = {value_key(v) for v in obj.categorical().values()}
+            holds = any(k.lower() in CONTENT_KEYS for k in obj.categorical()) \
+                or bool(self.scene.contents(obj.id))
+            if opposite in values or (mod.value == "empty" and holds):
+                continue
+            kept.append(obj.id)
+            if not (mod.value == "full" and holds):
+                why = f"the scene does not say whether {self.thing(obj.id)} is {mod.said}"
+                out.unsure.setdefault(obj.id, why)
+        out.keep(kept, lambda i: f"it is {STATE_OPPOSITES[mod.value]}" if mod.value != "empty"
+                 else "it holds something")
+        if kept:
+            out.steps.append(f"may be {mod.said}: {self.listing(kept)}")
+            out.doubts.append(f"no {noun or 'object'} here is said to be {mod.said}")
+        else:
+            out.empty_reason = f"no {noun or 'object'} here is {mod.said}"
+
     def _unmarked(self, mod: ValueMod, objs: list[SceneObject], matches: list[str], out: Outcome) -> list[str]:
         """'a cold drink' where the scene marks some things `temperature: cold`: an object
         without that attribute is not thereby not cold; what knowledge says of it decides
@@ -359,7 +402,13 @@ class Evaluator:
         concept, positive = (mod.said, True) if mod.said in CONCEPTS else ADJECTIVE_CONCEPTS[mod.said]
         kept = list(matches)
         for obj in objs:
-            if obj.id in matches or not keys or any(k in obj.attributes for k in keys):
+            if obj.id in matches or not keys:
+                continue
+            values = self.knowledge.words_of(obj, self.scene).values
+            if positive and values & CONCEPTS[concept].markers and not values & CONCEPTS[concept].anti_markers:
+                kept.append(obj.id)  # 'state: chilled' is cold too
+                continue
+            if any(k in obj.attributes for k in keys):
                 continue
             verdict = self.knowledge.in_concept(obj, CONCEPTS[concept], self.scene)
             if verdict.value is positive:
@@ -421,6 +470,12 @@ class Evaluator:
             return
         if on_the_surface(self.scene, mod):
             return
+        if mod.ref.head.kind == "vague" and not mod.ref.modifiers and set(mod.ref.said.split()) & POINTERS:
+            # 'the mug next to it': what 'it' is was said before, where the scene cannot show it
+            for i in out.ids:
+                out.unsure.setdefault(i, f"the scene does not say what {mod.ref.said!r} is")
+            out.doubts.append(f"could not tell what {mod.ref.said!r} is, so {mod.said!r} leaves none out")
+            return
         if in_a_group(self.scene, mod):
             for i in out.ids:
                 out.unsure.setdefault(i, f"the scene does not say whether {self.thing(i)} is {mod.said}")
@@ -438,6 +493,12 @@ class Evaluator:
             keep = [i for i in out.ids if i in ref_ids]
         elif mod.relation == "near":
             others = [i for i in out.ids if i not in ref_ids]
+            beside = [i for i in others if not self._stacked_on(i, ref_ids)]
+            if beside:  # what rests on or in the laptop is on it, not next to it
+                for i in others:
+                    if i not in beside:
+                        out.excluded.setdefault(i, f"{self.thing(i)} is on or in it, not {mod.said}")
+                others = beside
             dist = {i: min((flat_distance(self.scene.get(i), r) for r in refs), default=None) for i in others}
             known = [d for d in dist.values() if d is not None]
             # Recall first: the nearest, and any about as near (within half as far again).
@@ -465,6 +526,11 @@ class Evaluator:
             there = f"there is no {ref_said}" if not ref.ids else f"no {noun} is {mod.said}"
             out.empty_reason = there if not mod.negated else f"every {noun} is {mod.said}"
 
+    def _stacked_on(self, object_id: str, ref_ids: set[str]) -> bool:
+        """Whether the object rests on or is inside one of `ref_ids` (directly)."""
+        obj = self.scene.get(object_id)
+        return obj.inside in ref_ids or any(r in ref_ids for r in obj.rests_on)
+
     def other_filter(self, mod: RelationMod, out: Outcome) -> None:
         """Each candidate against the other candidates ('the cup on the other one')."""
         kin = self.objects(out.ids)
@@ -479,16 +545,23 @@ class Evaluator:
     def has_value(self, obj: SceneObject, mod: RelationMod) -> bool:
         """'the one with the marshmallows' also fits `topping: marshmallows` or `contents: ...`."""
         said = mod.ref.head.said
-        if mod.ref.head.kind in ("vague", "unknown") or not said:
+        if mod.ref.head.kind == "vague":  # 'the orange juice' read as a value of the scene's
+            values = [m.value for m in mod.ref.modifiers if isinstance(m, ValueMod) and not m.negated]
+            wanted = frozenset(k for v in values for k in key_forms(value_key(v)))
+        elif mod.ref.head.kind == "unknown" or not said:
             return False
-        wanted = key_forms(said)
-        return any(key_forms(value_key(v)) & wanted for v in obj.categorical().values())
+        else:
+            wanted = key_forms(said)
+        return bool(wanted) and any(key_forms(value_key(v)) & wanted or _names_part(value_key(v), wanted)
+                                    for v in obj.categorical().values())
 
     def packaged_in(self, obj: SceneObject, mod: RelationMod) -> bool:
         """'in a can' also fits a 'cola can', a 'can of cola' or `container: can`."""
         if mod.ref.head.kind == "vague" or not mod.ref.head.said:
             return False
         wanted = key_forms(mod.ref.head.said)
+        if same_category(mod.ref.head.said, obj.category):
+            return True  # 'a glass of red' is the wine glass that holds it
         named = self.knowledge.words_of(obj, self.scene)
         return any(key_forms(p) & wanted for p in named.packages)
 
@@ -538,6 +611,22 @@ class Evaluator:
         pick = mod.rank - 1 if direction == "min" else count - mod.rank
         out.keep([i for i in out.ids if levels[i] == pick], lambda i: f"it is not the {mod.said}")
         out.steps.append(f"the {mod.said} from the {_SIDE_WORDS[(axis, direction)]}: {self.listing(out.ids)}")
+
+
+POINTERS = frozenset(("it", "them", "this", "that", "these", "those", "one"))
+"""Words that point back at something said before, not at a kind."""
+STATE_OPPOSITES = {"full": "empty", "empty": "full", "open": "closed", "closed": "open", "opened": "unopened",
+                   "unopened": "opened", "hot": "cold", "cold": "hot", "warm": "cold", "clean": "dirty",
+                   "dirty": "clean", "new": "old", "old": "new", "wet": "dry", "dry": "wet", "ripe": "unripe",
+                   "unripe": "ripe", "fresh": "stale", "stale": "fresh", "broken": "working", "lit": "unlit",
+                   "unlit": "lit", "sealed": "open"}  # fmt: skip
+"""States that rule each other out: a mug said to be dirty may still be full, not clean."""
+
+
+def _names_part(value: str, wanted: frozenset[str]) -> bool:
+    """'tea' names 'tea bags' and 'mint tea': the value's first or last word."""
+    words = value.split()
+    return len(words) > 1 and bool((key_forms(words[0]) | key_forms(words[-1])) & wanted)
 
 
 def _a(noun: str) -> str:

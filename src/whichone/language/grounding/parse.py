@@ -78,6 +78,7 @@ PREPOSITIONS: dict[str, str] = {
     "against": "near", "beside of": "near", "next door to": "near",
 }  # fmt: skip
 """The shared relation words, and a few more a request uses ('lying across the paint can')."""
+_PREPOSITION_WORDS = frozenset(w for p in PREPOSITIONS for w in p.split()) | {"to", "for", "of"}
 
 MEASURE_WORDS = frozenset(
     ("pair", "piece", "slice", "bunch", "bit", "handful", "kind", "sort", "type", "couple", "roll", "sheet",
@@ -106,7 +107,8 @@ MORE_TRAILERS = (
     "would be nice", "would be great", "would be good", "would be lovely", "would be perfect", "would help",
     "in here somewhere", "in here", "around here", "over there", "somewhere", "anywhere", "if you have one",
     "if there is one", "if you can find one", "if you have any", "if there are any", "for a sec",
-    "for a second", "real quick", "when you get a chance", "when you can",
+    "for a second", "real quick", "when you get a chance", "when you can", "over to me", "over to us",
+    "to me", "to us", "my way", "this way", "across", "over",
 )
 """Words after the request that say nothing about which thing ('a cold beer would be nice')."""
 AMOUNT_WORDS = frozenset(("little", "bit", "of", "touch", "dash", "hint", "splash", "lot", "lots", "real"))
@@ -127,6 +129,22 @@ PART_NOUNS = frozenset(("tip", "tips", "handle", "handles", "lid", "cap", "top",
 PREDICATE_VERBS = frozenset(("is", "are", "looks", "look", "seems", "seem", "smells", "tastes", "feels"))
 POSSESSIVES = frozenset(("my", "your", "our", "his", "her", "their"))
 _MODALS = frozenset(("can", "could", "might", "may", "will", "would", "should", "to", "be", "able"))
+
+
+MOVE_VERBS = frozenset(("slide", "toss", "chuck", "throw", "push", "scoot", "send", "lend", "borrow", "nab",
+                        "gimme", "shove"))
+"""Verbs that, like 'bring', only say the thing should come to the speaker ('slide the
+Logitech over to me'), when the thing follows them."""
+
+
+ADVERBS_BEFORE_STATES = frozenset(("still", "already", "totally", "completely", "fully", "nearly", "almost",
+                                   "quite", "pretty", "slightly", "properly", "all"))
+"""Adverbs that only grade the word after them ('still hot', 'nearly empty')."""
+FASTENING = frozenset(("down", "together", "place", "shut", "closed", "open", "back", "up", "still"))
+"""'hold it down', 'keep them together': a particle that makes holding fastening."""
+PLEASANT = frozenset(("nice", "good", "lovely", "great", "amazing", "fresh", "sweet", "wonderful", "nicer"))
+MODAL_STEMS = frozenset(("wo", "ca", "sha"))
+"""What the tokenizer leaves of "won't", "can't", "shan't" before "n't"."""
 
 
 def _plain_positions(words: list[str]) -> list[str]:
@@ -152,7 +170,9 @@ def strip_lead_in(words: list[str]) -> list[str]:
             out, changed = out[1:], True
             while out and out[0] in (LEAD_FILLERS | {"'d", "'m", "am", "to", "have", "want", "need"}) - {"one"}:
                 out = out[1:]
-        elif out[0] in LEAD_VERBS:
+        elif out[0] in LEAD_VERBS or (
+            out[0] in MOVE_VERBS and len(out) > 1 and out[1] in DETERMINERS | {"me", "us"}
+        ):
             out, changed = out[1:], True
             while out and out[0] in {"me", "us", "over", "up", "out", "along", "here", "please"}:
                 out = out[1:]
@@ -174,6 +194,17 @@ def strip_lead_in(words: list[str]) -> list[str]:
             out, changed = out[2:], True
         elif len(out) > 2 and out[0] in {"is", "are"} and out[-1] in PLACE_TRAILERS:
             out, changed = out[1:-1], True  # "is my sleep mask there?"
+            while len(out) > 1 and out[-1] in {"on", "in", "over", "up", "down", "around", "out", "under"}:
+                out = out[:-1]  # "is anything hot on there?": where the user looks
+        elif out[0] == "which" and len(out) > 3 and (which := _which_lead(out)):
+            out, changed = out[which:], True  # "which of these is a spirit?", "which one's flammable?"
+        elif len(out) > 2 and out[:2] in (["is", "anything"], ["is", "something"], ["are", "any"]):
+            out, changed = out[1:], True  # "is anything on here still hot?"
+        elif len(out) > 2 and out[0] in {"can", "could", "may"} and out[1] in {"he", "she", "they", "it"}:
+            out, changed = out[2:], True  # "can he have a milk-bone?"
+            while out and out[0] in {"have", "get", "use", "eat", "drink", "take"}:
+                out = out[1:]
+    out = _drop_remaining(out)
     changed = True
     while out and changed:
         changed = False
@@ -182,6 +213,31 @@ def strip_lead_in(words: list[str]) -> list[str]:
             if len(out) > size and out[-size:] == tail.split():
                 out, changed = out[:-size], True
     return out
+
+
+REMAINING_CUES = frozenset(("any", "some", "still", "anything", "much", "many"))
+SIDE_LEADS = frozenset(("the", "on", "to", "at", "far", "top", "bottom", "front", "back", "upper", "lower",
+                        "from", "your", "my", "its", "their", "his", "her"))
+
+
+def _which_lead(words: list[str]) -> int:
+    """How many words 'which of these is', 'which one's', 'which ones are' take (0: none);
+    what follows says what the thing is ('a spirit', 'flammable')."""
+    for lead in (("which", "of", "these"), ("which", "of", "those"), ("which", "of", "them"),
+                 ("which", "one"), ("which", "ones")):
+        n = len(lead)
+        if tuple(words[:n]) == lead and len(words) > n + 1 and words[n] in {"is", "are", "'s", "'re"}:
+            return n + 1
+    return 0
+
+
+def _drop_remaining(words: list[str]) -> list[str]:
+    """'any Oreos left?', 'is there some milk still left': a last 'left' after the noun
+    means remaining, not the left side ('the one on the left', 'top left')."""
+    if len(words) > 2 and words[-1] == "left" and words[-2] not in SIDE_LEADS \
+            and any(w in REMAINING_CUES for w in words[:-1]):
+        return words[:-1] if words[-2] != "still" else words[:-2]
+    return words
 
 
 def _longest(words: list[str], i: int, table: Collection[str]) -> int:
@@ -206,7 +262,7 @@ class RequestParser:
         found = clauses.roles(text, _says_how_things_are)
         asks = [c.text for c in found if c.role == "asks"]
         if len(found) > 1 and asks:
-            read = [(c, self._phrases(c)) for c in asks]
+            read = _appositions([(c, self._phrases(c)) for c in asks])
             if any(_names_something(p, self.knowledge) for _, phrases in read for p in phrases):
                 merged = tuple(p for c, phrases in read for p in apply_needs(c, phrases, self.knowledge,
                                                                                self._noun_head))
@@ -256,7 +312,9 @@ class RequestParser:
 
     def noun_phrase(self, words: list[str]) -> NounPhrase:
         said = " ".join(words)
-        words = _drop_before_prepositions(words)
+        words = _drop_before_prepositions(_free_relative(words))
+        if words[:2] == ["full", "of"] and len(words) > 2:
+            words = ["something", "with", *words[2:]]  # '(which is) full of sugar'
         relative = _reduced_relative(words)
         if relative is not None:  # 'the thing the teapot's sitting on'
             head_words, relation, ref_words = relative
@@ -264,6 +322,11 @@ class RequestParser:
             ref = self.noun_phrase(ref_words)
             mod = RelationMod(" ".join(words[len(head_words):]), relation, ref)
             return NounPhrase(said, inner.head, (*inner.modifiers, mod), inner.unresolved)
+        at = _subject_relative(words)
+        if at is not None:  # 'the mug I poured the coffee into', 'that knife you used for the bread'
+            inner = self.noun_phrase(words[:at])
+            done = self._done_with(words[at + 1 :])
+            return NounPhrase(said, inner.head, (*inner.modifiers, *done), inner.unresolved)
         while (
             len(words) > 2
             and words[0] in {"one", "any", "either", "some", "each", "all", "both"}
@@ -452,6 +515,14 @@ class RequestParser:
             if word in NEGATIONS or word == "non":
                 negated, i = not negated, i + 1
                 continue
+            if word in {"neither", "nor"} and i + 1 < len(words):  # 'neither black nor white'
+                negated, i = True, i + 1
+                continue
+            if word in ADVERBS_BEFORE_STATES and i + 1 < len(words) and (
+                words[i + 1] in STATE_ADJECTIVES or words[i + 1] in ADJECTIVE_CONCEPTS
+            ):  # 'still full', 'still hot': not 'still' water
+                i += 1
+                continue
             if n:
                 said = " ".join(words[i : i + n])
                 known = self._adjective(said, negated) if n == 1 else None  # 'blue' is a colour
@@ -535,7 +606,7 @@ class RequestParser:
                     (
                         j
                         for j in range(i + 1, len(words))
-                        if words[j] in RELATIVE_PRONOUNS or _longest(words, j, _EXCLUDING)
+                        if words[j] in RELATIVE_PRONOUNS | NEGATIONS or _longest(words, j, _EXCLUDING)
                     ),
                     len(words),
                 )
@@ -556,6 +627,8 @@ class RequestParser:
                 n_prep, n_pos = _longest(words, i, PREPOSITIONS), _longest(words, i, POSITION_PHRASES)
                 if n_prep and (n_prep > n_pos or (n_prep == n_pos and i + n_prep < len(words))):
                     end = _purpose_at(words, i + n_prep + 1)  # 'without caffeine | to drink'
+                    if words[i + n_prep : i + n_prep + 1] in (["here"], ["there"]):
+                        end = i + n_prep + 1  # 'on here | still hot': where the user looks, then more
                     mods.append(self._relation(words[i : i + n_prep], words[i + n_prep : end], negated))
                     negated, i = False, end
                 elif n_pos:
@@ -563,6 +636,13 @@ class RequestParser:
                     target = POSITION_PHRASES[said]
                     mods.append(MiddleMod(said) if target is None else ExtremeMod(said, *target))
                     i += n_pos
+                elif word in ADVERBS_BEFORE_STATES and i + 1 < len(words):
+                    i += 1  # 'on here still hot'
+                elif i > 0 and words[i - 1] in {"here", "there"} | ADVERBS_BEFORE_STATES \
+                        and (late := self._adjective(word, negated)) is not None \
+                        and not isinstance(late, RELATIVE_KINDS):
+                    mods.append(late)  # an adjective after a place: 'anything on here hot'
+                    negated, i = False, i + 1
                 else:
                     unresolved.append(word)
                     i += 1
@@ -589,9 +669,11 @@ class RequestParser:
         self, words: list[str], negated: bool
     ) -> tuple[list[Modifier], tuple[Axis, Direction] | None, list[str]]:
         """What follows 'that'/'which': '(does not) come in a can', 'is blue', 'has caffeine'."""
+        if len(words) > 1 and words[0] in {"smells", "smell", "smelling"} and words[1] in PLEASANT:
+            return [ConceptMod(" ".join(words[:2]), "fragrant", negated)], None, []  # 'smells lovely'
         having = False
         i = 0
-        while i < len(words) and (words[i] in COPULAS or words[i] in NEGATIONS):
+        while i < len(words) and (words[i] in COPULAS or words[i] in NEGATIONS or words[i] in MODAL_STEMS):
             if words[i] in NEGATIONS:
                 negated = not negated
             having = having or words[i] in {"has", "have", "had", "contains", "contain", "holds", "hold"}
@@ -601,6 +683,9 @@ class RequestParser:
             return [], None, []
         if rest[0] in CHANGE_VERBS:
             return [], None, []  # 'is getting cold': a change, not which one
+        effect = self._effect(rest, negated)
+        if effect is not None:
+            return [effect], None, []
         if rest[0] in PRONOUNS or rest[0] in PURPOSE_VERBS:
             mod = self._purpose(rest)
             return ([] if mod is None else [replace(mod, negated=negated)]), None, ([] if mod else rest)
@@ -620,6 +705,44 @@ class RequestParser:
         post, side, more = self._postmods(rest[cut:], negated=negated)
         return [*mods, *post], side, unresolved + more
 
+    def _done_with(self, words: list[str]) -> tuple[Modifier, ...]:
+        """What a relative clause says was done with the thing: a thing put into, poured
+        out of or set on it is what it holds ('I poured the coffee into'); a use names a
+        purpose ('I cut the bread with'); anything else ('you used for the bread', 'I was
+        reading') is history the scene cannot show, which leaves no one out."""
+        rest, skipped, modal = list(words), "", False
+        while rest and rest[0] in CLAUSE_AUX:
+            skipped, rest = rest[0], rest[1:]
+            modal = modal or skipped in MODAL_AUX
+        if skipped and (not rest or rest[0] in _PREPOSITION_WORDS):
+            rest = [skipped, *rest]  # 'I can have without caffeine': 'have' is the verb
+        if not rest:
+            return ()
+        verb, body = rest[0], rest[1:]
+        for end in () if modal else HOLDING_ENDS:  # 'I can pour it into' is a use, not a history
+            size = len(end.split())
+            if len(body) > size and body[-size:] == end.split():
+                held = [w for w in body[:-size] if w not in AMOUNT_WORDS - {"of"}]
+                if held and (held[0] in DETERMINERS | POSSESSIVES or len(held) <= 2):
+                    return (RelationMod(" ".join(rest), "has", self.noun_phrase(held)),)
+        if verb in PURPOSE_VERBS:
+            purpose = self._purpose(rest)
+            return () if purpose is None else (purpose,)
+        mods, _, _ = self._postmods(body, negated=False) if body else ([], None, [])
+        return tuple(mods)
+
+    def _effect(self, words: list[str], negated: bool) -> ConceptMod | None:
+        """'(won't) keep me up', 'will wake me up': what the thing does to the speaker is a
+        need the household file meets by a property (caffeinated), said of the thing."""
+        if not ({"me", "us"} & set(words)):
+            return None
+        said = " ".join(words)
+        for need in NEEDS:
+            if len(need.want) == 1 and not need.after and any(f" {p} " in f" {said} " for p in need.words
+                                                              if {"me", "us"} & set(p.split())):
+                return ConceptMod(said, need.want[0], negated)
+        return None
+
     def _purpose(self, words: list[str]) -> ConceptMod | None:
         """'to eat', 'I can write with', 'for cutting': the first purpose verb names the concept.
         'to eat my cereal with' asks for what one eats with, not for food: a need says what."""
@@ -628,6 +751,8 @@ class RequestParser:
                 concept = PURPOSE_VERBS[word]
                 if concept in CONSUMED and words[-1] in INSTRUMENT_ENDS and len(words) > 2:
                     return None
+                if concept == "container" and set(words[at + 1 :]) & FASTENING:
+                    return None  # 'to hold the gauze down' fastens it; it does not hold it inside
                 return ConceptMod(" ".join(words), concept)
         return None
 
@@ -653,6 +778,73 @@ class RequestParser:
             return RelationMod(said, relation, NounPhrase("", Head("", "vague")), negated, other=True)
         ref = self.noun_phrase(words)
         return RelationMod(said, relation, ref, negated)
+
+
+SUBJECTS = frozenset(("i", "you", "we", "he", "she", "they"))
+CLAUSE_AUX = frozenset(("was", "were", "am", "'m", "'ve", "have", "had", "'d", "just", "already", "did",
+                        "still", "always", "usually", "will", "'ll", "can", "could", "is", "'s", "are", "'re",
+                        "only", "recently", "earlier"))
+"""Words between a relative clause's subject and its verb ('I was just', 'you'd already')."""
+OBJECT_PRONOUNS = frozenset(("it", "them", "him", "her", "this", "these", "those"))
+NOT_IN_A_HEAD = COPULAS | frozenset(("what", "where", "which", "how", "who", "why", "needs", "need", "want",
+                                     "wants", "mine", "yours", "ours", "theirs", "and", "or", "but"))
+"""Words no noun phrase before a relative clause holds: a question word, a verb, a clause."""
+MODAL_AUX = frozenset(("can", "could", "will", "'ll", "would", "'d", "should", "might", "may"))
+HOLDING_ENDS = ("out of", "into", "in", "inside", "from", "onto", "on", "on top of", "off")
+"""Prepositions ending a clause about what went into, onto or out of the thing."""
+
+
+def _free_relative(words: list[str]) -> list[str]:
+    """'whatever's got water in it', 'whichever is open': the thing that is so."""
+    if not words or words[0] not in {"whatever", "whichever"}:
+        return words
+    rest = words[1:]
+    if rest[:2] in (["'s", "got"], ["has", "got"], ["is", "got"]):
+        rest = ["has", *rest[2:]]
+    if rest[:1] in (["'s"], ["is"], ["are"], ["has"], ["have"], ["holds"], ["contains"]):
+        return ["something", "that", *rest]
+    return ["something", *rest]
+
+
+def _subject_relative(words: list[str]) -> int | None:
+    """Where a relative clause without 'that' starts ('the mug | I poured the coffee into',
+    'that knife | you used'): a subject pronoun after a noun phrase that starts with a
+    determiner and ends in a noun, followed by more words."""
+    if len(words) < 3 or words[0] not in DETERMINERS | POSSESSIVES:
+        return None
+    for j in range(1, len(words) - 1):
+        if words[j] in SUBJECTS and words[j - 1] not in DETERMINERS | POSSESSIVES | _PREPOSITION_WORDS:
+            # A relative clause has a gap: 'the mug I washed', never 'the mug I washed it'.
+            return None if set(words[j + 1 :]) & OBJECT_PRONOUNS else j
+        if words[j] in RELATIVE_PRONOUNS or words[j] in _PREPOSITION_WORDS or words[j] in NOT_IN_A_HEAD:
+            return None
+    return None
+
+
+NAMING_HEADS = frozenset(("category", "noun", "concept", "object"))
+
+
+def _appositions(read: list[tuple[str, tuple[NounPhrase, ...]]]) -> list[tuple[str, tuple[NounPhrase, ...]]]:
+    """'the one I was drinking, the coffee': a clause that only names what the one before
+    describes is the same thing; its head and the other's modifiers make one phrase."""
+    out: list[tuple[str, tuple[NounPhrase, ...]]] = []
+    for clause, phrases in read:
+        if out and len(phrases) == 1 and len(out[-1][1]) == 1:
+            first, second = out[-1][1][0], phrases[0]
+            pair = _joined(first, second) or _joined(second, first)
+            if pair is not None and tokens(clause)[:1] and tokens(clause)[0] in DETERMINERS:
+                out[-1] = (f"{out[-1][0]}, {clause}", (pair,))
+                continue
+        out.append((clause, phrases))
+    return out
+
+
+def _joined(vague: NounPhrase, named: NounPhrase) -> NounPhrase | None:
+    """`named`'s head with `vague`'s modifiers, when `vague` names nothing but says something."""
+    if vague.head.kind != "vague" or not vague.modifiers or named.head.kind not in NAMING_HEADS:
+        return None
+    return NounPhrase(f"{vague.said}, {named.said}", named.head, (*named.modifiers, *vague.modifiers),
+                      (*named.unresolved, *vague.unresolved))
 
 
 def _drop_before_prepositions(words: list[str]) -> list[str]:
