@@ -260,8 +260,11 @@ class Engine:
         elif kind == "none_of_these" or recovery.means_other(state, reading, text):
             turn.kind = "none_of_these"
             state.confirm = None
-            brought = len(recovery.bring_back(state, loaded.scene))
-            if brought:
+            if recovery.doubts_layout(state, asked):
+                self._exclude(state, loaded, *recovery.stop_asking_layout(state, loaded.scene))
+                turn.note = "doubted the layout read from the description"
+                reply = _DOUBTED_LAYOUT
+            elif brought := len(recovery.bring_back(state, loaded.scene)):
                 turn.kind = "brought_back"
                 turn.note = f"brought back {', '.join(state.remaining)}"
                 reply = _BROUGHT_BACK.format(n=brought, them="it" if brought == 1 else f"these {brought}")
@@ -435,6 +438,7 @@ class Engine:
         return [loaded.scene.get(i) for i in sorted(ids)]
 
 
+_DOUBTED_LAYOUT = "Then I may have misread where things are; let me ask another way."
 _BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
 
 

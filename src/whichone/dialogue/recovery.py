@@ -67,6 +67,40 @@ def means_other(state: SessionState, reading: Interpretation, text: str) -> bool
     return other or (reading.affirm is False and bool(reading.unread) and bool(state.held_back))
 
 
+LAYOUT_KINDS = frozenset({"layer", "axis", "support", "under", "next_to", "region"})
+"""Features about where things are: in text mode the reader laid them out from words."""
+
+
+def layout_features(scene: Scene) -> list[str]:
+    """Every feature about where the objects of `scene` are (rows, layers, what rests on what)."""
+    per_object = [f"{kind}:{o.id}" for o in scene.objects for kind in ("under", "next_to")]
+    return ["layer", "axis:x", "axis:y", "support", "region", *per_object]
+
+
+def doubts_layout(state: SessionState, asked: Question | None) -> bool:
+    """Whether 'none of those' says the layout read from the description is wrong rather
+    than the candidates: in text mode, once, to a question about where things are whose
+    options hold every candidate left. A person who sees their thing among the
+    candidates but in none of the places the robot named is answering about a layout the
+    robot misread (two piles read as one, rows counted from the other side); asking by
+    what the things are like, or pointing, still finds it, and only a second 'none of
+    those' brings back what grounding left out."""
+    if state.mode != "text" or state.layout_doubted or asked is None:
+        return False
+    if asked.feature.partition(":")[0] not in LAYOUT_KINDS:
+        return False
+    held = set().union(*(o.members for o in asked.options))
+    return set(state.remaining) <= held
+
+
+def stop_asking_layout(state: SessionState, scene: Scene) -> list[str]:
+    """The robot no longer asks about the layout it read, for the rest of the session."""
+    state.layout_doubted = True
+    features = layout_features(scene)
+    state.avoided = sorted({*state.avoided, *features})
+    return features
+
+
 def bring_back(state: SessionState, scene: Scene) -> list[str]:
     """The target is none of the candidates left: bring back what grounding left out, else
     (once) what earlier answers ruled out, as the candidates. The ids that came back."""

@@ -77,6 +77,9 @@ class SessionState(BaseModel):
                                  description="objects grounding left out: brought back on 'none of those'")
     recovered: bool = Field(default=False,
                             description="'none of those' already brought back what earlier answers ruled out")
+    layout_doubted: bool = Field(default=False,
+                                 description="text mode: 'none of those' about where things are made the robot "
+                                             "stop asking about the layout it read")
     grounding: str = ""
     unread: list[str] = Field(default_factory=list, description="what the scene reader could not place")
     max_options: int = 3

@@ -1,0 +1,85 @@
+"""Text mode: 'none of those' to a question about where things are doubts the layout read.
+
+The reader lays objects out from words, and it can be wrong (two piles read as one, rows
+counted from the other side). A person who sees their thing among the candidates but in
+none of the places the robot named says "none of those": the robot stops asking about
+the layout it read and asks another way; only a second "none of those" brings back what
+grounding left out. In objects mode the layout is seen, so the first one brings them back.
+"""
+
+from __future__ import annotations
+
+from whichone.dialogue import Engine
+from whichone.dialogue.recovery import LAYOUT_KINDS, layout_features
+from whichone.dialogue.state import Mode, SessionState
+from whichone.scene import Scene
+from whichone.scene_io import parse_scene
+
+SCENE: Scene = parse_scene("""
+name: row-of-cups
+description: four cups in a row and a plate
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: cup-1, category: cup, position: [-0.3, 0.4, 0.05]}
+  - {id: cup-2, category: cup, position: [-0.1, 0.4, 0.05]}
+  - {id: cup-3, category: cup, position: [0.1, 0.4, 0.05]}
+  - {id: cup-4, category: cup, position: [0.3, 0.4, 0.05]}
+  - {id: plate-1, category: plate, position: [0.0, 0.2, 0.01]}
+""", source="<test>")
+CUPS = ["cup-1", "cup-2", "cup-3", "cup-4"]
+
+
+def start(mode: Mode) -> tuple[Engine, SessionState]:
+    engine = Engine()
+    state = engine.start(SCENE, "a cup", CUPS, mode=mode, held_back=["plate-1"])
+    asked = engine.question(state)
+    assert asked is not None and asked.feature.partition(":")[0] in LAYOUT_KINDS  # where they are
+    return engine, state
+
+
+def test_text_mode_none_of_those_about_the_layout_asks_another_way() -> None:
+    engine, state = start("text")
+    state = engine.answer(state, "none of those")
+    assert state.status == "asking" and state.layout_doubted
+    assert state.remaining == CUPS and state.held_back == ["plate-1"]
+    assert "misread" in state.message
+    asked = engine.question(state)
+    assert asked is not None and asked.feature.partition(":")[0] not in LAYOUT_KINDS
+    assert set(layout_features(SCENE)) <= set(state.avoided)
+
+
+def test_text_mode_a_second_none_of_those_brings_back_what_grounding_left_out() -> None:
+    engine, state = start("text")
+    state = engine.answer(state, "none of those")
+    state = engine.answer(state, "none of those")
+    assert state.turns[-1].kind == "brought_back"
+    assert state.status == "done" and state.delivered == "plate-1"
+
+
+def test_the_doubted_layout_stays_unasked_after_a_restart() -> None:
+    engine, state = start("text")
+    state = engine.answer(state, "none of those")
+    state = engine.answer(state, "start over")
+    asked = engine.question(state)
+    assert asked is not None and asked.feature.partition(":")[0] not in LAYOUT_KINDS
+
+
+def test_objects_mode_brings_back_at_once() -> None:
+    engine, state = start("objects")
+    state = engine.answer(state, "none of those")
+    assert not state.layout_doubted and state.turns[-1].kind == "brought_back"
+    assert state.delivered == "plate-1"
+
+
+def test_pointing_still_finds_each_cup_after_the_doubt() -> None:
+    for target in CUPS:
+        engine, state = start("text")
+        state = engine.answer(state, "none of those")
+        for _ in range(len(CUPS)):
+            if state.status != "asking":
+                break
+            asked = engine.question(state)
+            assert asked is not None and asked.feature.startswith("point:")
+            state = engine.answer(state, "yes" if asked.feature == f"point:{target}" else "no, another one")
+        assert state.status == "done" and state.delivered == target
