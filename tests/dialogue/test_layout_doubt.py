@@ -83,3 +83,35 @@ def test_pointing_still_finds_each_cup_after_the_doubt() -> None:
             assert asked is not None and asked.feature.startswith("point:")
             state = engine.answer(state, "yes" if asked.feature == f"point:{target}" else "no, another one")
         assert state.status == "done" and state.delivered == target
+
+
+MIXED: Scene = parse_scene("""
+name: cups-plates-bowls
+description: two cups, two plates and two bowls in a heap
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: cup-1, category: cup, position: [0.0, 0.4, 0.05]}
+  - {id: cup-2, category: cup, position: [0.0, 0.4, 0.05]}
+  - {id: plate-1, category: plate, position: [0.0, 0.4, 0.05]}
+  - {id: plate-2, category: plate, position: [0.0, 0.4, 0.05]}
+  - {id: bowl-1, category: bowl, position: [0.0, 0.4, 0.05]}
+  - {id: bowl-2, category: bowl, position: [0.0, 0.4, 0.05]}
+""", source="<test>")
+
+
+def test_options_refused_with_none_of_those_are_not_named_again_over_fewer_candidates() -> None:
+    engine = Engine()
+    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects])
+    asked = engine.question(state)
+    assert asked is not None and asked.feature == "category"
+    refused = [o.label for o in asked.options]
+    state = engine.answer(state, "none of those")
+    for _ in range(8):
+        if state.status != "asking":
+            break
+        asked = engine.question(state)
+        assert asked is not None
+        assert not (asked.feature == "category" and [o.label for o in asked.options] == refused)
+        state = engine.answer(state, "no, another one" if asked.feature.startswith("point:") else "none of those")
+    assert state.status != "asking"  # it ends (delivers or says it cannot find it), never loops

@@ -174,11 +174,11 @@ class Engine:
         again cannot change; then one about another feature. None when none is left."""
         spent = recovery.spent(state.turns)
         confirm = recovery.confirmation(state, loaded.scene, loaded.context)
-        if confirm is not None and recovery.signature_of(confirm) not in spent:
+        if confirm is not None and not recovery.is_spent(confirm, spent):
             return confirm
         question = self._planned(state, loaded, state.basis, state.excluded)
         excluded = list(state.excluded)
-        while question is not None and recovery.signature_of(question) in spent:
+        while question is not None and recovery.is_spent(question, spent):
             if question.feature in excluded:  # the planner has nothing else (pointing stays)
                 return None
             excluded.append(question.feature)

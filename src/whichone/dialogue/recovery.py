@@ -41,8 +41,18 @@ def _signature(feature: str, options: Iterable[tuple[str, Iterable[str]]]) -> Si
     return feature, tuple((label, tuple(sorted(members))) for label, members in options)
 
 
+def is_spent(question: Question, spent: frozenset[Signature]) -> bool:
+    """Whether `question` was answered in a way that asking it again cannot change: the same
+    question over the same candidates, or, after 'none of those', the same options named
+    again over fewer of them (none of those kinds or places holds the thing, whichever
+    candidates are left: asking it again would go round in circles)."""
+    loose = _signature(question.feature, ((o.label, ()) for o in question.options))
+    return signature_of(question) in spent or loose in spent
+
+
 def spent(turns: Sequence[TurnRecord]) -> frozenset[Signature]:
-    """The questions already answered in a way that asking them again cannot change."""
+    """The questions already answered in a way that asking them again cannot change; after
+    'none of those', also the same options by their labels alone (see `is_spent`)."""
     seen: Counter[Signature] = Counter()
     out: set[Signature] = set()
     for turn in turns:
@@ -51,6 +61,7 @@ def spent(turns: Sequence[TurnRecord]) -> frozenset[Signature]:
         sig = _signature(turn.feature, ((o.label, o.members) for o in turn.options))
         if turn.kind in SPENT_AT_ONCE:
             out.add(sig)
+            out.add(_signature(turn.feature, ((o.label, ()) for o in turn.options)))
         elif turn.kind in SPENT_ON_REPEAT:
             seen[sig] += 1
             if seen[sig] >= 2:
