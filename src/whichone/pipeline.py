@@ -15,7 +15,7 @@ from whichone.errors import SceneError
 from whichone.features.space import placement_features
 from whichone.planners import Plan, Planner, Problem, make
 from whichone.planners.base import DEFAULT_MAX_CANDIDATES
-from whichone.scene import Request, Scene
+from whichone.scene import Request, Scene, SceneObject
 
 if TYPE_CHECKING:
     from whichone.language.grounding import Grounding
@@ -55,20 +55,35 @@ def read_scene(description: str, settings: PlanSettings, backend: Backend | None
 
 
 def grounding_scene(read: ReadScene) -> Scene:
-    """The read scene without the attribute values the reader assumed.
+    """The read scene as grounding should see it: without the attribute values the reader
+    assumed, and with a compound category's modifier as the object's kind.
 
     "Two blue and two green cups" says nothing of which is which: grounding "the blue
     cup" on an assumed placement would be a confident guess. Without those values the
     request keeps every cup, says it could not tell, and the questions find the one.
+
+    A reader names "a flathead screwdriver" by its compound; a person asks for "the
+    flathead" or "the wine one", as they would of a screwdriver whose kind is flathead.
     """
     names = {f.partition(":")[2] for f in read.assumed_features if f.startswith(("attr:", "ordinal:"))}
-    if not names:
+    objects = tuple(_as_grounded(o, names) for o in read.scene.objects)
+    if objects == read.scene.objects:
         return read.scene
-    objects = tuple(
-        replace(o, attributes={k: v for k, v in o.attributes.items() if k not in names})
-        for o in read.scene.objects
-    )
     return replace(read.scene, objects=objects)
+
+
+KIND = "kind"
+"""The attribute a compound category's modifier becomes ("flathead" of "flathead screwdriver")."""
+
+
+def _as_grounded(obj: SceneObject, assumed: set[str]) -> SceneObject:
+    attributes = {k: v for k, v in obj.attributes.items() if k not in assumed}
+    modifier, _, head = obj.category.rpartition(" ")
+    if modifier and head and KIND not in attributes:
+        attributes[KIND] = modifier
+    if attributes == dict(obj.attributes):
+        return obj
+    return replace(obj, attributes=attributes)
 
 
 def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backend | None = None,

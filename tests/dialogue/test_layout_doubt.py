@@ -10,8 +10,9 @@ grounding left out. In objects mode the layout is seen, so the first one brings 
 from __future__ import annotations
 
 from whichone.dialogue import Engine
-from whichone.dialogue.recovery import LAYOUT_KINDS, layout_features
+from whichone.dialogue.recovery import LAYOUT_KINDS, doubts_layout, layout_features
 from whichone.dialogue.state import Mode, SessionState
+from whichone.features.space import placement_features
 from whichone.scene import Scene
 from whichone.scene_io import parse_scene
 
@@ -32,7 +33,8 @@ CUPS = ["cup-1", "cup-2", "cup-3", "cup-4"]
 
 def start(mode: Mode) -> tuple[Engine, SessionState]:
     engine = Engine()
-    state = engine.start(SCENE, "a cup", CUPS, mode=mode, held_back=["plate-1"])
+    state = engine.start(SCENE, "a cup", CUPS, mode=mode, held_back=["plate-1"],
+                         excluded=sorted(placement_features(SCENE)))  # as text mode does
     asked = engine.question(state)
     assert asked is not None and asked.feature.partition(":")[0] in LAYOUT_KINDS  # where they are
     return engine, state
@@ -46,7 +48,14 @@ def test_text_mode_none_of_those_about_the_layout_asks_another_way() -> None:
     assert "misread" in state.message
     asked = engine.question(state)
     assert asked is not None and asked.feature.partition(":")[0] not in LAYOUT_KINDS
-    assert set(layout_features(SCENE)) <= set(state.avoided)
+    assert set(layout_features(SCENE, "axis")) <= set(state.avoided)
+
+
+def test_the_doubt_covers_the_part_of_the_layout_refused() -> None:
+    assert set(layout_features(SCENE, "axis")) == {"axis:x", "axis:y"}
+    stacking = set(layout_features(SCENE, "under"))
+    assert {"layer", "support", "under:cup-1", "under:plate-1"} <= stacking
+    assert not any(f.startswith(("axis", "next_to", "region")) for f in stacking)
 
 
 def test_text_mode_a_second_none_of_those_brings_back_what_grounding_left_out() -> None:
@@ -113,5 +122,15 @@ def test_options_refused_with_none_of_those_are_not_named_again_over_fewer_candi
         asked = engine.question(state)
         assert asked is not None
         assert not (asked.feature == "category" and [o.label for o in asked.options] == refused)
-        state = engine.answer(state, "no, another one" if asked.feature.startswith("point:") else "none of those")
+        pointing = asked.feature.startswith("point:")
+        state = engine.answer(state, "no, another one" if pointing else "none of those")
     assert state.status != "asking"  # it ends (delivers or says it cannot find it), never loops
+
+
+def test_after_an_earlier_none_of_those_the_candidates_are_doubted_not_the_layout() -> None:
+    engine, state = start("text")
+    asked = engine.question(state)
+    assert doubts_layout(state, asked)
+    refused = engine.answer(state, "none of those").turns[-1]
+    state.turns = [refused.model_copy(update={"kind": "brought_back"})]
+    assert not doubts_layout(state, asked)

@@ -260,8 +260,8 @@ class Engine:
         elif kind == "none_of_these" or recovery.means_other(state, reading, text):
             turn.kind = "none_of_these"
             state.confirm = None
-            if recovery.doubts_layout(state, asked):
-                self._exclude(state, loaded, *recovery.stop_asking_layout(state, loaded.scene))
+            if asked is not None and recovery.doubts_layout(state, asked):
+                self._exclude(state, loaded, *recovery.stop_asking_layout(state, loaded.scene, asked))
                 turn.note = "doubted the layout read from the description"
                 reply = _DOUBTED_LAYOUT
             elif brought := len(recovery.bring_back(state, loaded.scene)):

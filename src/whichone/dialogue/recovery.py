@@ -78,36 +78,46 @@ def means_other(state: SessionState, reading: Interpretation, text: str) -> bool
     return other or (reading.affirm is False and bool(reading.unread) and bool(state.held_back))
 
 
-LAYOUT_KINDS = frozenset({"layer", "axis", "support", "under", "next_to", "region"})
-"""Features about where things are: in text mode the reader laid them out from words."""
+LAYOUT_GROUPS = (
+    frozenset({"layer", "support", "under"}), frozenset({"axis"}), frozenset({"next_to", "region"}),
+)
+"""Features about where things are, by what the reader read to place them: stacking (what
+rests on what), rows and columns, nearness. In text mode the reader laid them out from words."""
+LAYOUT_KINDS = frozenset().union(*LAYOUT_GROUPS)
 
 
-def layout_features(scene: Scene) -> list[str]:
-    """Every feature about where the objects of `scene` are (rows, layers, what rests on what)."""
-    per_object = [f"{kind}:{o.id}" for o in scene.objects for kind in ("under", "next_to")]
-    return ["layer", "axis:x", "axis:y", "support", "region", *per_object]
+def layout_features(scene: Scene, kind: str) -> list[str]:
+    """The features about where the objects of `scene` are that stand or fall with `kind`
+    ("layer": every question about what rests on what)."""
+    group = next((g for g in LAYOUT_GROUPS if kind in g), frozenset({kind}))
+    fixed = [f for f in ("layer", "support", "axis:x", "axis:y", "region") if f.partition(":")[0] in group]
+    return [*fixed, *(f"{k}:{o.id}" for o in scene.objects for k in ("under", "next_to") if k in group)]
 
 
 def doubts_layout(state: SessionState, asked: Question | None) -> bool:
     """Whether 'none of those' says the layout read from the description is wrong rather
     than the candidates: in text mode, once, to a question about where things are whose
-    options hold every candidate left. A person who sees their thing among the
-    candidates but in none of the places the robot named is answering about a layout the
-    robot misread (two piles read as one, rows counted from the other side); asking by
-    what the things are like, or pointing, still finds it, and only a second 'none of
-    those' brings back what grounding left out."""
+    options hold every candidate left, before any other 'none of those'. A person who
+    sees their thing among the candidates but in none of the places the robot named is
+    answering about a layout the robot misread (two piles read as one, rows counted from
+    the other side); asking by another part of the layout, by what the things are like,
+    or pointing, still finds it, and only a second 'none of those' brings back what
+    grounding left out."""
     if state.mode != "text" or state.layout_doubted or asked is None:
         return False
+    if any(t.kind in SPENT_AT_ONCE for t in state.turns):  # it was refused before: the candidates are
+        return False  # in doubt, not only the layout
     if asked.feature.partition(":")[0] not in LAYOUT_KINDS:
         return False
     held = set().union(*(o.members for o in asked.options))
     return set(state.remaining) <= held
 
 
-def stop_asking_layout(state: SessionState, scene: Scene) -> list[str]:
-    """The robot no longer asks about the layout it read, for the rest of the session."""
+def stop_asking_layout(state: SessionState, scene: Scene, asked: Question) -> list[str]:
+    """The robot no longer asks about that part of the layout it read (stacking, rows or
+    nearness), for the rest of the session."""
     state.layout_doubted = True
-    features = layout_features(scene)
+    features = layout_features(scene, asked.feature.partition(":")[0])
     state.avoided = sorted({*state.avoided, *features})
     return features
 

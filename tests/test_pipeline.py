@@ -1,0 +1,50 @@
+"""The reading as grounding sees it (`whichone.pipeline.grounding_scene`).
+
+A compound category answers to its modifier as a kind ("the flathead" of a flathead
+screwdriver), as a screwdriver whose kind is flathead does in objects mode; values the
+reader only assumed are left out.
+"""
+
+from __future__ import annotations
+
+from whichone.language.reading.result import ReadScene
+from whichone.pipeline import PlanSettings, grounding_scene, plan_for
+from whichone.scene import Scene
+from whichone.scene_io import parse_scene
+
+SCENE: Scene = parse_scene("""
+name: tools
+description: a flathead screwdriver, a Phillips screwdriver, a hammer and two cups
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: flathead-screwdriver-1, category: flathead screwdriver, position: [-0.3, 0.4, 0.02]}
+  - {id: phillips-screwdriver-1, category: phillips screwdriver, position: [-0.1, 0.4, 0.02]}
+  - {id: hammer-1, category: hammer, position: [0.1, 0.4, 0.02]}
+  - {id: cup-1, category: cup, color: blue, position: [0.2, 0.4, 0.05]}
+  - {id: cup-2, category: cup, color: green, kind: tea, position: [0.3, 0.4, 0.05]}
+""", source="<test>")
+
+
+def test_a_compound_category_carries_its_modifier_as_the_kind() -> None:
+    seen = grounding_scene(ReadScene(SCENE))
+    assert seen.get("flathead-screwdriver-1").attributes["kind"] == "flathead"
+    assert seen.get("phillips-screwdriver-1").attributes["kind"] == "phillips"
+    assert "kind" not in seen.get("hammer-1").attributes
+    assert seen.get("cup-2").attributes["kind"] == "tea"  # a kind read is kept
+    assert seen.get("flathead-screwdriver-1").category == "flathead screwdriver"
+
+
+def test_assumed_values_are_left_out() -> None:
+    seen = grounding_scene(ReadScene(SCENE, assumed_features=frozenset({"attr:color"})))
+    assert "color" not in seen.get("cup-1").attributes
+    assert "kind" in seen.get("flathead-screwdriver-1").attributes
+
+
+def test_the_modifier_alone_grounds_the_compound() -> None:
+    read = ReadScene(SCENE)
+    for request, wanted in (("the flathead", ("flathead-screwdriver-1",)),
+                            ("a phillips one", ("phillips-screwdriver-1",)),
+                            ("a screwdriver", ("flathead-screwdriver-1", "phillips-screwdriver-1"))):
+        grounded = plan_for(SCENE, request, PlanSettings(), read=read)
+        assert grounded.grounding.candidates == wanted, request
