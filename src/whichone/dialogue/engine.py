@@ -262,7 +262,7 @@ class Engine:
             state.confirm = None
             if asked is not None and recovery.doubts_layout(state, asked):
                 self._exclude(state, loaded, *recovery.stop_asking_layout(state, loaded.scene, asked))
-                turn.note = "doubted the layout read from the description"
+                turn.note = recovery.DOUBTED
                 reply = _DOUBTED_LAYOUT
             elif brought := len(recovery.bring_back(state, loaded.scene)):
                 turn.kind = "brought_back"
@@ -322,7 +322,8 @@ class Engine:
             return phrasing.no_information(list(resolution.skipped))
         turn.constraints = [_record(step.constraint, step.left, step.snapped) for step in resolution.steps]
         left = resolution.left(before)
-        state.failures = 0
+        if not _passes_over_one(asked, left, before):  # "not that one" shows no way forward
+            state.failures = 0
         turn.kind = "option"
         if asked is not None:
             holding = [o for o in asked.options if left <= o.members]
@@ -440,6 +441,15 @@ class Engine:
 
 _DOUBTED_LAYOUT = "Then I may have misread where things are; let me ask another way."
 _BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
+
+
+def _passes_over_one(asked: Question | None, left: frozenset[str], before: frozenset[str]) -> bool:
+    """Whether the answer only said no to the one object pointed at. Such answers do not
+    end a run of dead ends: after 'none of those' a robot that points at each object in
+    turn is going round the table, and should offer to start over instead."""
+    if asked is None or not asked.feature.startswith("point:"):
+        return False
+    return before - left == {asked.feature.partition(":")[2]}
 
 
 def _record(constraint: Constraint, left: frozenset[str], snapped: bool) -> ConstraintRecord:

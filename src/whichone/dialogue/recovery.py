@@ -113,6 +113,9 @@ def doubts_layout(state: SessionState, asked: Question | None) -> bool:
     return set(state.remaining) <= held
 
 
+DOUBTED = "doubted the layout read from the description"
+
+
 def stop_asking_layout(state: SessionState, scene: Scene, asked: Question) -> list[str]:
     """The robot no longer asks about that part of the layout it read (stacking, rows or
     nearness), for the rest of the session."""

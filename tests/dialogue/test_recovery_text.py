@@ -1,10 +1,12 @@
-"""Text mode: 'none of those' to a question about where things are doubts the layout read.
+"""Recovery when the robot's own reading may be wrong, and without going in circles.
 
-The reader lays objects out from words, and it can be wrong (two piles read as one, rows
-counted from the other side). A person who sees their thing among the candidates but in
-none of the places the robot named says "none of those": the robot stops asking about
-the layout it read and asks another way; only a second "none of those" brings back what
-grounding left out. In objects mode the layout is seen, so the first one brings them back.
+Text mode: the reader lays objects out from words, and it can be wrong (two piles read as
+one, rows counted from the other side). A person who sees their thing among the
+candidates but in none of the places the robot named says "none of those": the robot
+stops asking about that part of the layout and asks another way; only a second "none of
+those" brings back what grounding left out. In objects mode the layout is seen, so the
+first one brings them back. In any mode, options refused are not named again over fewer
+candidates, and saying no to each object pointed at does not hide a run of dead ends.
 """
 
 from __future__ import annotations
@@ -134,3 +136,16 @@ def test_after_an_earlier_none_of_those_the_candidates_are_doubted_not_the_layou
     refused = engine.answer(state, "none of those").turns[-1]
     state.turns = [refused.model_copy(update={"kind": "brought_back"})]
     assert not doubts_layout(state, asked)
+
+
+def test_saying_no_to_each_object_pointed_at_does_not_end_a_run_of_dead_ends() -> None:
+    engine = Engine()
+    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects])
+    state = engine.answer(state, "none of those")  # nothing to bring back: a dead end
+    assert state.failures == 1
+    asked = engine.question(state)
+    assert asked is not None and asked.feature.startswith("point:")
+    state = engine.answer(state, "no, another one")
+    assert state.failures == 1 and len(state.remaining) == len(MIXED.objects) - 1
+    state = engine.answer(state, "none of those")
+    assert state.status == "confirm_restart"  # going round the table: it offers to start over
