@@ -103,3 +103,36 @@ def test_the_judge_replays_a_pointing_answer_on_the_object_the_user_saw() -> Non
         outcome = play(Episode(TRUTH, 0, target), PointsInTurn(), FreeUser(seed=1, sees=SEES), "text",
                        None, SEES)
         assert outcome.success, (target, outcome.failure, outcome.dialogue)
+
+
+POTS = parse_scene("""
+name: pots
+description: a red pot of soup and a black pot of rice
+requests:
+  - {text: something to eat, targets: [soup-1, rice-1]}
+objects:
+  - {id: pot-1, category: pot, color: red, position: [-0.2, 0.4, 0.06]}
+  - {id: soup-1, category: soup, in: pot-1, position: [-0.2, 0.4, 0.04]}
+  - {id: pot-2, category: pot, color: black, position: [0.2, 0.4, 0.06]}
+  - {id: rice-1, category: rice, in: pot-2, position: [0.2, 0.4, 0.04]}
+""", source="<test>")
+# The robot read "a red pot of soup" as one pot with soup in it: its pots are the candidates.
+POT_SEES = TruthMap({"pot-a": "pot-1", "pot-b": "pot-2"})
+
+
+def pointing_at_pot(at: str) -> Question:
+    position = (-0.2 if at == "pot-a" else 0.2, 0.4, 0.06)
+    other = "pot-b" if at == "pot-a" else "pot-a"
+    return Question(
+        feature=f"point:{at}", text=f"Is it this one? (pointing at {at})",
+        options=(Option("this one", frozenset({at}), IsObject(at, position, True, (0, 0, 0))),
+                 Option("another one", frozenset({other}), IsObject(at, position, False, (0, 0, 0)))))
+
+
+def test_the_user_says_yes_to_the_container_holding_their_thing() -> None:
+    in_play, context = [POTS.get("pot-1"), POTS.get("pot-2")], FeatureContext(POTS)
+    for user in (FreeUser(seed=3, sees=POT_SEES), OptionsUser(sees=POT_SEES)):
+        said = user.answer(pointing_at_pot("pot-a"), in_play, POTS.get("soup-1"), context, foreign=True)
+        assert isinstance(said, UserAnswer) and said.meant == 0  # the pot the soup is in
+        said = user.answer(pointing_at_pot("pot-a"), in_play, POTS.get("rice-1"), context, foreign=True)
+        assert isinstance(said, UserAnswer) and said.meant == 1  # the rice is in the other pot

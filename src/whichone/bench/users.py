@@ -32,7 +32,7 @@ from whichone.features.naming import referring_expression
 from whichone.features.question import IsObject, Question, select
 from whichone.features.values import FeatureContext
 from whichone.phrasing.labels import ordinal, ordinal_digits
-from whichone.scene import TABLE, SceneObject
+from whichone.scene import TABLE, Scene, SceneObject
 
 if TYPE_CHECKING:
     from whichone.bench.mapping import TruthMap
@@ -73,7 +73,7 @@ def meant_option(question: Question, in_play: Sequence[SceneObject], target: Sce
     if about is None:
         return _by_meaning(question, in_play, target, context, foreign)
     if about.kind == "pointing" and foreign and sees is not None:
-        return _seen_gesture(question, target, sees)
+        return _seen_gesture(question, target, sees, context.scene)
     reader = LabelReader(context.scene, context)
     words = QuestionWords.of(question)
     pointed = _gesture(question, in_play, context) if foreign else None
@@ -102,10 +102,16 @@ def _gesture(question: Question, in_play: Sequence[SceneObject], context: Featur
     return None
 
 
-def _seen_gesture(question: Question, target: SceneObject, sees: TruthMap) -> int | None:
-    """'This one' when the robot points at the target, else the other option."""
+def _seen_gesture(question: Question, target: SceneObject, sees: TruthMap, scene: Scene) -> int | None:
+    """'This one' when the robot points at the target, or at the container holding it (the
+    pot the soup is in: handing it over hands over the soup), else the other option."""
     if not any(isinstance(o.meaning, IsObject) and o.meaning.holds for o in question.options):
         return None
+    around = set(scene.holders(target.id)[1:])
+    holding = [i for i, o in enumerate(question.options) if isinstance(o.meaning, IsObject)
+               and o.meaning.holds and sees.truth(o.meaning.object) in around]
+    if len(holding) == 1:
+        return holding[0]
     wanted = [i for i, o in enumerate(question.options)
               if isinstance(o.meaning, IsObject) and target.id in sees.gesture_picks(o.meaning, (target.id,))]
     return wanted[0] if len(wanted) == 1 else None
