@@ -174,11 +174,11 @@ class Engine:
         again cannot change; then one about another feature. None when none is left."""
         spent = recovery.spent(state.turns)
         confirm = recovery.confirmation(state, loaded.scene, loaded.context)
-        if confirm is not None and recovery.signature_of(confirm) not in spent:
+        if confirm is not None and not recovery.is_spent(confirm, spent):
             return confirm
         question = self._planned(state, loaded, state.basis, state.excluded)
         excluded = list(state.excluded)
-        while question is not None and recovery.signature_of(question) in spent:
+        while question is not None and recovery.is_spent(question, spent):
             if question.feature in excluded:  # the planner has nothing else (pointing stays)
                 return None
             excluded.append(question.feature)
@@ -260,8 +260,11 @@ class Engine:
         elif kind == "none_of_these" or recovery.means_other(state, reading, text):
             turn.kind = "none_of_these"
             state.confirm = None
-            brought = len(recovery.bring_back(state, loaded.scene))
-            if brought:
+            if asked is not None and recovery.doubts_layout(state, asked):
+                self._exclude(state, loaded, *recovery.stop_asking_layout(state, loaded.scene, asked))
+                turn.note = recovery.DOUBTED
+                reply = _DOUBTED_LAYOUT
+            elif brought := len(recovery.bring_back(state, loaded.scene)):
                 turn.kind = "brought_back"
                 turn.note = f"brought back {', '.join(state.remaining)}"
                 reply = _BROUGHT_BACK.format(n=brought, them="it" if brought == 1 else f"these {brought}")
@@ -319,7 +322,8 @@ class Engine:
             return phrasing.no_information(list(resolution.skipped))
         turn.constraints = [_record(step.constraint, step.left, step.snapped) for step in resolution.steps]
         left = resolution.left(before)
-        state.failures = 0
+        if not _passes_over_one(asked, left, before):  # "not that one" shows no way forward
+            state.failures = 0
         turn.kind = "option"
         if asked is not None:
             holding = [o for o in asked.options if left <= o.members]
@@ -435,7 +439,17 @@ class Engine:
         return [loaded.scene.get(i) for i in sorted(ids)]
 
 
+_DOUBTED_LAYOUT = "Then I may have misread where things are; let me ask another way."
 _BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
+
+
+def _passes_over_one(asked: Question | None, left: frozenset[str], before: frozenset[str]) -> bool:
+    """Whether the answer only said no to the one object pointed at. Such answers do not
+    end a run of dead ends: after 'none of those' a robot that points at each object in
+    turn is going round the table, and should offer to start over instead."""
+    if asked is None or not asked.feature.startswith("point:"):
+        return False
+    return before - left == {asked.feature.partition(":")[2]}
 
 
 def _record(constraint: Constraint, left: frozenset[str], snapped: bool) -> ConstraintRecord:
