@@ -48,3 +48,22 @@ def test_the_modifier_alone_grounds_the_compound() -> None:
                             ("a screwdriver", ("flathead-screwdriver-1", "phillips-screwdriver-1"))):
         grounded = plan_for(SCENE, request, PlanSettings(), read=read)
         assert grounded.grounding.candidates == wanted, request
+
+
+def test_a_food_modifier_says_what_the_thing_is_for_not_its_kind() -> None:
+    """'Some wine' is no empty wine glass, 'the butter' no butter knife (a wrong delivery before)."""
+    scene = parse_scene("""
+name: kitchen
+description: a wine glass, a butter knife and a mug of tea
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: wine-glass-1, category: wine glass, position: [-0.2, 0.4, 0.05]}
+  - {id: butter-knife-1, category: butter knife, position: [0.0, 0.4, 0.01]}
+  - {id: mug-1, category: mug, contents: tea, position: [0.2, 0.4, 0.05]}
+""", source="<test>")
+    seen = grounding_scene(ReadScene(scene))
+    assert "kind" not in seen.get("wine-glass-1").attributes
+    assert "kind" not in seen.get("butter-knife-1").attributes
+    grounded = plan_for(scene, "some wine", PlanSettings(), read=ReadScene(scene))
+    assert "wine-glass-1" not in grounded.grounding.candidates

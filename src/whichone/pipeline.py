@@ -79,11 +79,21 @@ KIND = "kind"
 def _as_grounded(obj: SceneObject, assumed: set[str]) -> SceneObject:
     attributes = {k: v for k, v in obj.attributes.items() if k not in assumed}
     modifier, _, head = obj.category.rpartition(" ")
-    if modifier and head and KIND not in attributes:
+    if modifier and head and KIND not in attributes and not _names_food(modifier):
         attributes[KIND] = modifier
     if attributes == dict(obj.attributes):
         return obj
     return replace(obj, attributes=attributes)
+
+
+def _names_food(modifier: str) -> bool:
+    """Whether a compound's modifier names a food or drink: a wine glass, a butter knife or a tea
+    towel is for it, not of its kind, and "some wine" or "the butter" does not mean it."""
+    from whichone.language.reading.senses import wordnet
+
+    net = wordnet()
+    senses = net.senses(modifier.split()[-1]) if net is not None else []
+    return bool(senses) and senses[0].lexname == "noun.food"
 
 
 def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backend | None = None,

@@ -244,3 +244,15 @@ def test_a_word_of_a_compound_english_has_is_no_typo() -> None:
 def test_things_said_to_be_numbered_or_labelled_are_still_on_the_table() -> None:
     reading = read("Five bottles, single line; numbered 1-5 from the left. A funnel.")
     assert categories(reading) == Counter({"bottle": 5, "funnel": 1})
+
+
+def test_a_computer_mouse_is_no_pet_and_a_brand_that_is_a_word_needs_its_capital() -> None:
+    """Audit of round 4: 'my mouse' on a desk was dropped as a pet (and a second mug read in its
+    place); 'a white dove ornament' became an ornament of the brand Dove."""
+    reader = make_reader("rules")
+    desk = reader.read("A keyboard, my mouse and a mug.")
+    assert sorted(o.category for o in desk.scene.objects) == ["keyboard", "mouse", "mug"]
+    (ornament, _cup) = reader.read("A white dove ornament and a cup.").scene.objects
+    assert "brand" not in ornament.attributes
+    (soap, _) = reader.read("A Dove soap and a cup.").scene.objects
+    assert (soap.category, soap.attributes.get("brand")) == ("soap", "dove")

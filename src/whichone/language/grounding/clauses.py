@@ -82,13 +82,22 @@ HEDGES = words("just only maybe perhaps though so well um uh")
 REFINING_HEADS = words("one ones kind sort type")
 
 
+def _bare_noun_phrase(said: str) -> bool:
+    """'that soda', 'the mug', 'a cola': a determiner and at most two words, the last its noun;
+    'the mug on the left' or 'a cup please' end in something else, which a describing word must
+    not be put before."""
+    words = said.lower().split()
+    return 1 <= len(words) <= 3 and words[0] in {"the", "a", "an", "that", "this", "my", "your", "some"} \
+        and words[-1] not in FILLERS | PARTICLES
+
+
 def _refined(before: str, part: str) -> str:
     """'that soda' + 'the diet one' -> 'that diet soda': words that only describe the one
     just named go before its noun; any other narrowing piece follows it."""
     said = part.split()
     lower = [w.lower() for w in said]
     if len(said) > 2 and lower[0] in {"the", "a", "an"} and lower[-1] in {"one", "ones"} \
-            and not set(lower[1:-1]) & NARROWING_STARTS and len(before.split()) > 0:
+            and not set(lower[1:-1]) & NARROWING_STARTS and _bare_noun_phrase(before):
         head, _, noun = before.rpartition(" ")
         if noun.lower() not in {"one", "ones"}:
             return f"{head} {' '.join(said[1:-1])} {noun}".strip()

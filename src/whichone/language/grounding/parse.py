@@ -217,6 +217,7 @@ def strip_lead_in(words: list[str]) -> list[str]:
 
 REMAINING_CUES = frozenset(("any", "some", "still", "anything", "much", "many"))
 SIDE_LEADS = frozenset(("the", "on", "to", "at", "far", "top", "bottom", "front", "back", "upper", "lower",
+                        "middle", "centre", "center", "rear",
                         "from", "your", "my", "its", "their", "his", "her"))
 
 

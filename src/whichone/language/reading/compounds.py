@@ -79,6 +79,12 @@ def _a_box(noun: str) -> bool:
     return net is not None and any(net.closure(s.name) & _BOX_SENSES for s in net.senses(noun)[:3])
 
 
+def _capitalised(tokens: list[Token] | None, k: int) -> bool:
+    """Whether the first `k` words were written with capitals (a brand that is also an English
+    word, 'Dove' or 'Mars', is a brand only so)."""
+    return tokens is not None and len(tokens) >= k and all(t.capital for t in tokens[:k])
+
+
 def _leading_brand(words: list[str], tokens: list[Token] | None) -> int:
     """How many first words of a compound are a brand: a listed brand ('Oral B electric
     toothbrush'), or a capitalised word English does not know ('a Brita water bottle',
@@ -87,7 +93,8 @@ def _leading_brand(words: list[str], tokens: list[Token] | None) -> int:
     if thing_of_brand(" ".join(words)) is not None:
         return 0
     for k in (2, 1):
-        if len(words) > k and thing_of_brand(" ".join(words[:k])) is not None:
+        if len(words) > k and thing_of_brand(" ".join(words[:k])) is not None \
+                and (k > 1 or _capitalised(tokens, k) or not known_word(words[0])):  # fmt: skip  # a white dove
             return k
     token = tokens[0] if tokens else None
     if token is not None and token.capital and token.pos == "PROPN" and not known_word(words[0]):
