@@ -89,11 +89,9 @@ def _as_grounded(obj: SceneObject, assumed: set[str]) -> SceneObject:
 def _names_food(modifier: str) -> bool:
     """Whether a compound's modifier names a food or drink: a wine glass, a butter knife or a tea
     towel is for it, not of its kind, and "some wine" or "the butter" does not mean it."""
-    from whichone.language.reading.senses import wordnet
+    from whichone.language.reading.senses import first_lexnames
 
-    net = wordnet()
-    senses = net.senses(modifier.split()[-1]) if net is not None else []
-    return bool(senses) and senses[0].lexname == "noun.food"
+    return first_lexnames(modifier.split()[-1])[:1] == ("noun.food",)
 
 
 def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backend | None = None,

@@ -24,6 +24,7 @@ from whichone.language.reading.chunk_types import CONTAINERS
 from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import (
     TOY_WORDS,
+    first_lexnames,
     is_container,
     known_noun,
     known_word,
@@ -49,20 +50,14 @@ def lexical(words: list[str]) -> bool:
     return known_noun(" ".join(words)) or known_noun("".join(words)) or known_noun("-".join(words))
 
 
-@lru_cache(maxsize=4096)
-def _first_lexnames(noun: str) -> tuple[str, ...]:
-    net = wordnet()
-    return tuple(s.lexname for s in net.senses(noun)[:3]) if net is not None else ()
-
-
 def named_by_head(modifier: str, head: str) -> bool:
     """Whether a made-up compound is named by its head alone: a food ('a sourdough loaf' is a
     loaf: its first senses are food, none a made thing), or a container ('a spice jar' is a
     jar holding spice, 'a pint glass' a glass holding a pint)."""
-    heads = _first_lexnames(head)
+    heads = first_lexnames(head)
     if heads and heads[0] == "noun.food" and "noun.artifact" not in heads:
         return True
-    act = _first_lexnames(modifier)[:1] == ("noun.act",)
+    act = first_lexnames(modifier)[:1] == ("noun.act",)
     if modifier in TOY_WORDS or act or purpose_compound(modifier, head):
         return False  # "a measuring jug", "a wash bottle": named for what is done with it
     return (head in CONTAINERS or is_container(head)) and not _a_box(head)

@@ -40,6 +40,14 @@ def wordnet() -> WordNet | None:
     return None if isinstance(found, WordNetMissing) else found
 
 
+@lru_cache(maxsize=4096)
+def first_lexnames(noun: str) -> tuple[str, ...]:
+    """The lexicographer files of a noun's first three senses ('noun.food', 'noun.artifact');
+    empty without WordNet."""
+    net = wordnet()
+    return tuple(s.lexname for s in net.senses(noun)[:3]) if net is not None else ()
+
+
 def _listed(noun: str) -> str | None:
     for kind, name in (("measure", "measures"), ("place", "places"), ("part", "parts"), ("person", "people")):
         if noun in words(name):
