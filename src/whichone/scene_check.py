@@ -84,6 +84,17 @@ class Validator:
                 raise self.fail(field, f"key {key!r} is not text{hint}")
         return value
 
+    def items(self, top: Mapping[str, Any], key: str, noun: str) -> list[Any]:
+        """The required, non-empty top-level list `key` of `noun`s ('objects', 'requests')."""
+        if key not in top:
+            raise self.fail(key, "missing (required)")
+        raw = top[key]
+        if not isinstance(raw, list):
+            raise self.fail(key, f"expected a list of {noun}s, found {_describe(raw)}")
+        if not raw:
+            raise self.fail(key, f"the list is empty; a scene needs at least one {noun}")
+        return raw
+
     def text(self, data: Mapping[str, Any], key: str, field: str) -> str:
         where = f"{field}.{key}" if field else key
         if key not in data:
@@ -109,13 +120,7 @@ class Validator:
         return Scene(name=name, description=description, objects=objects, requests=requests)
 
     def objects(self, top: Mapping[str, Any]) -> tuple[SceneObject, ...]:
-        if "objects" not in top:
-            raise self.fail("objects", "missing (required)")
-        raw = top["objects"]
-        if not isinstance(raw, list):
-            raise self.fail("objects", f"expected a list of objects, found {_describe(raw)}")
-        if not raw:
-            raise self.fail("objects", "the list is empty; a scene needs at least one object")
+        raw = self.items(top, "objects", "object")
         objects: list[SceneObject] = []
         first_index: dict[str, int] = {}
         for index, item in enumerate(raw):
@@ -224,13 +229,7 @@ class Validator:
     def requests(
         self, top: Mapping[str, Any], by_id: Mapping[str, SceneObject]
     ) -> tuple[Request, ...]:
-        if "requests" not in top:
-            raise self.fail("requests", "missing (required)")
-        raw = top["requests"]
-        if not isinstance(raw, list):
-            raise self.fail("requests", f"expected a list of requests, found {_describe(raw)}")
-        if not raw:
-            raise self.fail("requests", "the list is empty; a scene needs at least one request")
+        raw = self.items(top, "requests", "request")
         requests: list[Request] = []
         for index, item in enumerate(raw):
             field = f"requests[{index}]"
