@@ -22,11 +22,6 @@ def scene(objects: str) -> Scene:
     )
 
 
-@pytest.fixture(scope="module")
-def grounder() -> Grounder:
-    return make_grounder("rules", use_wordnet=False)
-
-
 MARKERS = scene("""\
   - {id: m1, category: marker, position: [0.0, 0.4, 0.01]}
   - {id: m2, category: marker, position: [0.1, 0.4, 0.01]}

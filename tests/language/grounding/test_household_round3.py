@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import pytest
 
-from whichone.language.grounding import Grounder, make_grounder
+from whichone.language.grounding import Grounder
 from whichone.scene import Scene
 from whichone.scene_io import parse_scene
 
@@ -19,11 +19,6 @@ def scene(objects: str) -> Scene:
         f"name: shelf\ndescription: a shelf\nobjects:\n{objects}requests:\n  - {{text: x, targets: []}}\n",
         source="<test>",
     )
-
-
-@pytest.fixture(scope="module")
-def grounder() -> Grounder:
-    return make_grounder("rules", use_wordnet=False)
 
 
 FRIDGE = scene("""\

@@ -54,11 +54,6 @@ objects:
 DRINKS = ("pepsi-1", "fanta-1", "redbull-1", "water-1", "coffee-1")
 
 
-@pytest.fixture(scope="module")
-def grounder() -> Grounder:
-    return make_grounder("rules", use_wordnet=False)
-
-
 def fits(grounder: Grounder, request: str, on: Scene = TABLE) -> set[str]:
     return set(grounder.ground(request, on).candidates)
 

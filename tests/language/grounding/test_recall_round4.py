@@ -22,11 +22,6 @@ def scene(text: str) -> Scene:
 
 
 @pytest.fixture(scope="module")
-def grounder() -> Grounder:
-    return make_grounder("rules", use_wordnet=False)
-
-
-@pytest.fixture(scope="module")
 def wordnet_grounder() -> Grounder:
     if not wordnet_installed():
         pytest.skip("WordNet is not installed")

@@ -22,11 +22,6 @@ def scene(objects: str) -> Scene:
     )
 
 
-@pytest.fixture(scope="module")
-def grounder() -> Grounder:
-    return make_grounder("rules", use_wordnet=False)
-
-
 DESK = scene("""\
   - {id: cup-1, category: cup, position: [0.0, 0.4, 0.05]}
   - {id: cup-2, category: cup, position: [0.2, 0.4, 0.05]}
