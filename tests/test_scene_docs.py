@@ -44,7 +44,8 @@ def test_every_field_the_loader_accepts_is_named_in_the_page() -> None:
 
 def keys_the_loader_reads() -> set[str]:
     """Every literal key the loader's code looks up: `self.text(data, "key", ...)`,
-    `"key" in data`, `data["key"]`, `data.get("key")`; read from its source."""
+    `self.items(top, "key", ...)`, `"key" in data`, `data["key"]`, `data.get("key")`; read from
+    its source."""
     found: set[str] = set()
 
     def literal(node: ast.AST) -> str | None:
@@ -52,7 +53,7 @@ def keys_the_loader_reads() -> set[str]:
 
     for node in ast.walk(ast.parse(inspect.getsource(scene_check))):
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute):
-            if node.func.attr == "text" and len(node.args) >= 2 and literal(node.args[1]):
+            if node.func.attr in ("text", "items") and len(node.args) >= 2 and literal(node.args[1]):
                 found.add(literal(node.args[1]) or "")
             if node.func.attr == "get" and node.args and literal(node.args[0]):
                 found.add(literal(node.args[0]) or "")
