@@ -12,106 +12,34 @@ Families group the features so that a baseline can be restricted to its own spac
 
 from __future__ import annotations
 
-import operator
-from bisect import bisect_right
 from collections.abc import Iterable, Iterator, Sequence
-from functools import lru_cache
-from itertools import combinations, compress
-from typing import NamedTuple
+from itertools import compress
 
 from whichone.errors import RequestError
-from whichone.features.colors import basic_color
-from whichone.features.levels import cluster_levels, contiguous_runs
 from whichone.features.naming import Namer
-from whichone.features.question import (
-    POINT_AXES,
-    IsObject,
-    Meaning,
-    Option,
-    Question,
-    RankRange,
-    Related,
-    ValueIn,
-    point_ranks,
-)
+from whichone.features.point_ranks import PointRanks
+from whichone.features.question import IsObject, Meaning, Option, Question, RankRange, Related, ValueIn
 from whichone.features.relations import near_index
+from whichone.features.splits import (
+    ALL_FAMILIES,
+    DEAD_KEPT,
+    DERIVED_FEATURES,
+    FAMILY_RANK,
+    SPATIAL_FEATURES,
+    Split,
+    bits,
+    categorical_splits,
+    flags,
+    ordered_splits,
+    placement_features,
+)
 from whichone.features.values import FeatureContext
 from whichone.phrasing import labels
 from whichone.phrasing.questions import plan_question_text
 from whichone.scene import TABLE, Scene
 
-FAMILY_RANK = {
-    "category": 0, "attribute": 1, "ordinal": 2, "spatial": 3, "relation": 4,
-    "basic_color": 5, "region": 6, "pointing": 7,
-}
-ALL_FAMILIES = frozenset(FAMILY_RANK)
-SPATIAL_FEATURES = ("layer", "axis:y", "axis:x")  # the study's order: layer, row, column
-MAX_VALUES_FOR_PAIRS = 12  # beyond this many values, "other" options single out one value
-DEAD_KEPT = 2  # sets remembered per feature where it has one value: a chain needs the last
-
-
-class Split(NamedTuple):
-    """A question in mask form. `spec[j]` says what option j means (values, run or flag).
-
-    A named tuple, not a dataclass: planners make hundreds of thousands of them.
-    """
-
-    feature: str
-    parts: tuple[int, ...]
-    spec: tuple[object, ...]
-    levels: int
-    rank: tuple[int, ...]
-
-
-DERIVED_FEATURES = {"basic_color": "attr:color"}
-"""Feature -> the feature its values are computed from."""
-
-
-def placement_features(scene: Scene) -> frozenset[str]:
-    """Features that hang on absolute coordinates (the table's thirds, a distance for
-    "next to"): meaningless when a reader laid the objects out from words."""
-    return frozenset({"region", *(f"next_to:{o.id}" for o in scene.objects)})
-
-
-_BIT_BYTES = bytes.maketrans(b"01", b"\x00\x01")
-
-
-def _flags(mask: int) -> bytes:
-    """The bits of `mask` as bytes 0/1, bit i at position i: `compress` picks by them at C speed."""
-    return bin(mask)[:1:-1].encode("ascii").translate(_BIT_BYTES)
-
-
-def bits(mask: int) -> Iterator[int]:
-    """Indices of the set bits of `mask`, lowest first."""
-    while mask:
-        low = mask & -mask
-        yield low.bit_length() - 1
-        mask ^= low
-
-
-@lru_cache(maxsize=4096)
-def _runs(levels: int, max_parts: int) -> tuple[tuple[tuple[tuple[int, int], ...], tuple[int, ...], int], ...]:
-    """Each way to cut `levels` into runs, with its cut points (0, ..., levels) and the
-    number of runs spanning several levels (less natural to name)."""
-    table = []
-    for runs in contiguous_runs(levels, max_parts):
-        cuts = (0, *(last + 1 for _, last in runs))
-        table.append((runs, cuts, sum(1 for first, last in runs if last > first)))
-    return tuple(table)
-
-
-class _AxisTable(NamedTuple):
-    """Candidates along one axis: sorted order, values in that order and by candidate, and
-    each distinct value (ascending) with the mask of candidates at it."""
-
-    order: list[int]
-    ordered: list[float]
-    values: list[float]
-    distinct: list[float]
-    groups: list[int]
-
-
-FEW_VALUES = 64
+# Re-exported: planners and the dialogue import these with the space they describe.
+__all__ = ["ALL_FAMILIES", "FAMILY_RANK", "QuestionSpace", "Split", "bits", "placement_features"]
 
 
 class QuestionSpace:
@@ -158,8 +86,7 @@ class QuestionSpace:
         self._cache: dict[int, list[Split]] = {}
         self._dead: dict[str, list[int]] = {}  # sets on which a feature has one value at most
         self._unknown: dict[str, int] = {}  # per feature, the candidates it has no value for
-        self._point_tables: dict[str, _AxisTable | None] = {}
-        self._ranks_memo: tuple[int, int, tuple[int, int, int]] | None = None
+        self._pointer = PointRanks(self.objects, self.context)
         self._prepare()
 
     # -- preparation -------------------------------------------------------------------------
@@ -322,13 +249,15 @@ class QuestionSpace:
             if mask & unknown[feature] or (seen and any(not mask & ~d for d in seen)):
                 continue
             index = index if index is not None else list(bits(mask))
-            yield from self._categorical_splits(feature, sub, values, index, mask, k, costs, below)
+            yield from categorical_splits(feature, sub, values, index, mask, k, costs, below, self._mark_dead)
         for feature, sub, numbers in self._ordered:
             seen = dead.get(feature)
             if mask & unknown[feature] or (seen and any(not mask & ~d for d in seen)):
                 continue
             index = index if index is not None else list(bits(mask))
-            yield from self._ordered_splits(feature, sub, numbers, index, mask, k, costs, below)
+            tolerance = self.context.tolerance if feature.startswith("axis:") else None
+            yield from ordered_splits(feature, sub, numbers, index, mask, k, costs, below, tolerance,
+                                      self._mark_dead)
         relation = FAMILY_RANK["relation"]
         for feature, sub, under_mask, _ in self._binary:
             inside = under_mask & mask
@@ -400,157 +329,14 @@ class QuestionSpace:
                 return False
         return True
 
-    def _categorical_splits(
-        self, feature: str, sub: int, values: list[str | None], index: list[int], mask: int,
-        k: int, costs: Sequence[int], below: int,
-    ) -> Iterator[Split]:
-        groups: dict[str, int] = {}
-        for i in index:
-            value = values[i]
-            if value is None:
-                return  # the feature says nothing about one candidate: cannot ask it
-            groups[value] = groups.get(value, 0) | (1 << i)
-        m = len(groups)
-        if m < 2:
-            self._mark_dead(feature, mask)
-            return
-        n = len(index)
-        family = FAMILY_RANK[_family(feature)]
-        ordered = list(groups)
-        sizes = {v: groups[v].bit_count() for v in ordered}
-        if m <= k and n + sum(costs[sizes[v]] for v in ordered) < below:
-            yield Split(feature, tuple(groups[v] for v in ordered), tuple((v,) for v in ordered), 0,
-                        (family, sub, 0, m))
-        most = min(k - 1, m - 2) if m <= MAX_VALUES_FOR_PAIRS else 1
-        hue = {v: basic_color(v) for v in ordered} if feature == "attr:color" else {}
-        for j in range(1, most + 1):
-            for chosen in combinations(ordered, j):
-                if hue and _names_a_hue_left_over(chosen, ordered, hue):
-                    continue
-                picked_size = sum(sizes[v] for v in chosen)
-                if n + sum(costs[sizes[v]] for v in chosen) + costs[n - picked_size] >= below:
-                    continue
-                picked = 0
-                for v in chosen:
-                    picked |= groups[v]
-                rest = tuple(v for v in ordered if v not in chosen)
-                yield Split(
-                    feature,
-                    (*(groups[v] for v in chosen), mask & ~picked),
-                    (*((v,) for v in chosen), rest),
-                    0,
-                    (family, sub, 1, j + 1),
-                )
-
-    def _ordered_splits(
-        self, feature: str, sub: int, numbers: list[float | None], index: list[int], mask: int,
-        k: int, costs: Sequence[int], below: int,
-    ) -> Iterator[Split]:
-        present: list[float] = []
-        for i in index:
-            value = numbers[i]
-            if value is None:
-                return
-            present.append(value)
-        tolerance = self.context.tolerance if feature.startswith("axis:") else None
-        levels = cluster_levels(present, tolerance)
-        m = max(levels) + 1
-        if m < 2:
-            if min(present) == max(present):  # one value: no subset has two levels either
-                self._mark_dead(feature, mask)
-            return
-        level_masks = [0] * m
-        for i, level in zip(index, levels, strict=True):
-            level_masks[level] |= 1 << i
-        prefix = [0]
-        for level_mask in level_masks:
-            prefix.append(prefix[-1] | level_mask)
-        count = [p.bit_count() for p in prefix]
-        n = count[m]
-        family = FAMILY_RANK[_family(feature)]
-        full = prefix[m]
-        for runs, cuts, composite in _runs(m, k):
-            if len(runs) == 2:
-                c = cuts[1]
-                if n + costs[count[c]] + costs[n - count[c]] >= below:
-                    continue
-                low = prefix[c]
-                parts: tuple[int, ...] = (low, full ^ low)
-            elif len(runs) == 3:
-                c1, c2 = cuts[1], cuts[2]
-                if n + costs[count[c1]] + costs[count[c2] - count[c1]] + costs[n - count[c2]] >= below:
-                    continue
-                low, high = prefix[c1], prefix[c2]
-                parts = (low, high ^ low, full ^ high)
-            else:
-                if n + sum(costs[count[cuts[j + 1]] - count[cuts[j]]]
-                           for j in range(len(runs))) >= below:
-                    continue
-                parts = tuple(prefix[cuts[j + 1]] ^ prefix[cuts[j]] for j in range(len(runs)))
-            yield Split(feature, parts, runs, m, (family, sub, composite, len(runs)))
-
     # -- materialising -----------------------------------------------------------------------
 
     def members(self, mask: int) -> frozenset[str]:
-        return frozenset(compress(self.ids, _flags(mask)))
+        return frozenset(compress(self.ids, flags(mask)))
 
     def ids_of(self, mask: int) -> tuple[str, ...]:
         """The ids in `mask`, in candidate order."""
-        return tuple(compress(self.ids, _flags(mask)))
-
-    def _point_ranks(self, mask: int, target: int) -> tuple[int, int, int]:
-        """`point_ranks` of candidate `target` among those in `mask`, without sorting them again.
-
-        A chain of pointing questions over a thousand candidates asks this a thousand times,
-        so each axis is sorted once and every question filters and counts at C speed.
-        """
-        memo = self._ranks_memo
-        if memo is not None and memo[0] == mask and memo[1] == target:
-            return memo[2]
-        flags = _flags(mask).ljust(self.n, b"\x00")
-        found: list[int] = []
-        for axis in POINT_AXES:
-            table = self._point_table(axis)
-            if table is None:  # some candidate has no value on this axis: the slow, general way
-                in_play = [self.objects[i] for i in bits(mask)]
-                ranks = point_ranks(in_play, self.context)[[o.id for o in in_play].index(self.ids[target])]
-                self._ranks_memo = (mask, target, ranks)
-                return ranks
-            tolerance = self.context.tolerance if axis.startswith("axis:") else None
-            value = table.values[target]
-            if len(table.distinct) <= FEW_VALUES:  # few values (rows, layers): one AND each
-                present = [v for v, group in zip(table.distinct, table.groups, strict=True)
-                           if v <= value and group & mask]
-            else:  # many values (a long row): pick the candidates at C speed
-                end = bisect_right(table.ordered, value)  # only what lies up to it counts
-                if table.ordered[0] == table.ordered[end - 1]:
-                    found.append(0)  # nothing lies before it on this axis
-                    continue
-                picked = operator.itemgetter(*table.order[:end])(flags)  # end > 1 here: a tuple
-                present = list(compress(table.ordered[:end], picked))
-            if tolerance is not None:
-                found.append(sum(map(tolerance.__lt__, map(operator.sub, present[1:], present[:-1]))))
-            else:
-                found.append(sum(map(operator.lt, present[:-1], present[1:])))
-        ranks = (found[0], found[1], found[2])
-        self._ranks_memo = (mask, target, ranks)
-        return ranks
-
-    def _point_table(self, axis: str) -> _AxisTable | None:
-        """The candidates sorted along `axis` (None if one has no value there)."""
-        if axis not in self._point_tables:
-            raw = [self.context.value(o, axis) for o in self.objects]
-            values = [v for v in raw if isinstance(v, float)]
-            if len(values) != len(raw):
-                self._point_tables[axis] = None
-            else:
-                order = sorted(range(self.n), key=values.__getitem__)
-                groups: dict[float, int] = {}
-                for i in order:
-                    groups[values[i]] = groups.get(values[i], 0) | (1 << i)
-                self._point_tables[axis] = _AxisTable(order, [values[i] for i in order], values,
-                                                      list(groups), list(groups.values()))
-        return self._point_tables[axis]
+        return tuple(compress(self.ids, flags(mask)))
 
     def question(self, split: Split) -> Question:
         """The `Question` (labels, text, meanings) for a split chosen by a planner."""
@@ -578,7 +364,7 @@ class QuestionSpace:
             return (f"{word} {name}" if holds else f"not {word} {name}"), relation
         if kind == "point":
             obj = self.scene.get(rest)
-            ranks = self._point_ranks(sum(split.parts), self.ids.index(rest))
+            ranks = self._pointer.ranks(sum(split.parts), self.ids.index(rest))
             meaning = IsObject(object=rest, position=obj.position, holds=bool(spec), ranks=ranks)
             return ("this one" if spec else "another one"), meaning
         if isinstance(spec, tuple) and spec and isinstance(spec[0], int):
@@ -601,19 +387,3 @@ class QuestionSpace:
         relation, _, anchor = value.partition(":")
         word = "in" if relation == "in" else "on"
         return f"{word} {self.name_of(anchor) or anchor}"
-
-
-def _names_a_hue_left_over(chosen: tuple[str, ...], values: list[str], hue: dict[str, str | None]) -> bool:
-    """Whether a named colour is also the hue of a colour left to "another colour": asked
-    "blue or another colour?", a person wanting the navy cup says "blue"."""
-    named = set(chosen)
-    return any(hue[v] in named for v in values if v not in named)
-
-
-def _family(feature: str) -> str:
-    kind = feature.partition(":")[0]
-    return {
-        "category": "category", "attr": "attribute", "ordinal": "ordinal", "axis": "spatial",
-        "layer": "spatial", "support": "relation", "under": "relation", "next_to": "relation",
-        "basic_color": "basic_color", "region": "region", "point": "pointing",
-    }[kind]
