@@ -62,10 +62,37 @@ def test_something_else_and_no_i_meant_recover_too() -> None:
         assert state.remaining == ["fanta-1", "water-1"]
 
 
-def test_a_single_object_brought_back_is_delivered() -> None:
+def test_a_single_object_brought_back_is_asked_about_before_it_is_delivered() -> None:
     engine, state = start(["pepsi-1", "redbull-1"], ["water-1"])
     state = engine.answer(state, "none of those")
+    assert state.status == "asking" and state.remaining == ["water-1"] and state.delivered is None
+    assert "Is it this one" in state.message and "(pointing at water-1)" in state.message
+    state = engine.answer(state, "yes")
     assert state.status == "done" and state.delivered == "water-1"
+
+
+def test_no_to_the_one_brought_back_brings_back_what_answers_ruled_out_then_gives_up() -> None:
+    engine, state = start(["pepsi-1", "redbull-1"], ["water-1"])
+    state = engine.answer(state, "none of those")
+    state = engine.answer(state, "no")  # not the water either: the cans come back, once
+    assert state.status == "asking" and set(state.remaining) == {"pepsi-1", "redbull-1"}
+    assert "water-1" in state.rejected and state.delivered is None
+    state = engine.answer(state, "none of those")
+    assert state.status != "done" and state.delivered is None
+
+
+def test_a_no_to_an_object_pointed_at_is_never_undone_by_none_of_those() -> None:
+    engine = Engine()  # grounding kept one object, unsure of it
+    state = engine.start(SCENE, "something with caffeine", ["pepsi-1"], held_back=["apple-1", "pear-1"],
+                         unsure=["pepsi-1"])
+    assert state.confirm == "pepsi-1" and "pointing at pepsi-1" in state.message
+    state = engine.answer(state, "no, another one")
+    assert "pepsi-1" in state.rejected and "pepsi-1" not in state.remaining
+    for _ in range(4):  # whatever else is said, the pepsi it said no to is not delivered
+        if state.status != "asking":
+            break
+        state = engine.answer(state, "none of those")
+    assert state.delivered != "pepsi-1"
 
 
 def test_then_what_earlier_answers_ruled_out_comes_back_once() -> None:
@@ -75,6 +102,8 @@ def test_then_what_earlier_answers_ruled_out_comes_back_once() -> None:
     state = engine.answer(state, "none of those")
     assert state.turns[-1].kind == "brought_back"
     assert not any(t.in_force for t in state.turns[:-1])  # the earlier answer no longer counts
+    assert state.remaining == ["pepsi-1"] and "pointing at pepsi-1" in state.message
+    state = engine.answer(state, "yes, that one")
     assert state.status == "done" and state.delivered == "pepsi-1"
 
 

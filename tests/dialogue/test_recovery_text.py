@@ -65,6 +65,8 @@ def test_text_mode_a_second_none_of_those_brings_back_what_grounding_left_out() 
     state = engine.answer(state, "none of those")
     state = engine.answer(state, "none of those")
     assert state.turns[-1].kind == "brought_back"
+    assert state.status == "asking" and state.remaining == ["plate-1"]  # alone: asked about first
+    state = engine.answer(state, "yes")
     assert state.status == "done" and state.delivered == "plate-1"
 
 
@@ -80,7 +82,8 @@ def test_objects_mode_brings_back_at_once() -> None:
     engine, state = start("objects")
     state = engine.answer(state, "none of those")
     assert not state.layout_doubted and state.turns[-1].kind == "brought_back"
-    assert state.delivered == "plate-1"
+    assert state.remaining == ["plate-1"] and state.delivered is None
+    assert engine.answer(state, "yes").delivered == "plate-1"
 
 
 def test_pointing_still_finds_each_cup_after_the_doubt() -> None:

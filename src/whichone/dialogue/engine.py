@@ -58,6 +58,9 @@ class EngineConfig:
     planner: str = "optimal"
     time_budget: float = 2.0
     failures_before_restart_offer: int = 2
+    pointing_in_doubt: int = 5
+    """After 'none of those', at most this many no's to objects pointed at one by one: then
+    the robot says it cannot find the thing rather than go round the whole table."""
     max_candidates: int = DEFAULT_MAX_CANDIDATES
 
 
@@ -174,7 +177,8 @@ class Engine:
         again cannot change; then one about another feature. None when none is left."""
         spent = recovery.spent(state.turns)
         confirm = recovery.confirmation(state, loaded.scene, loaded.context)
-        if confirm is not None and not recovery.is_spent(confirm, spent):
+        if confirm is not None and not recovery.is_spent(confirm, spent) \
+                and confirm.feature not in state.excluded:
             return confirm
         question = self._planned(state, loaded, state.basis, state.excluded)
         excluded = list(state.excluded)
@@ -250,6 +254,11 @@ class Engine:
     ) -> SessionState:
         kind = reading.kind
         reply = ""
+        if recovery.confirms_alone(state, asked) and asked is not None:
+            if _declines(reading):
+                return self._declined_alone(state, loaded, turn)
+            if reading.affirm is True:
+                return self._accepted_alone(state, loaded, turn, asked, text)
         if kind == "restart":
             self._restart(state, loaded, turn)
             turn.reply = state.message
@@ -284,14 +293,75 @@ class Engine:
             reply = self._narrow(state, loaded, turn, reading, asked, text)
         turn.candidates_left = list(state.remaining)
         state.turns.append(turn)  # before the next question: this answer may have spent one
-        if state.status == "asking" and len(state.remaining) == 1:
+        if state.status == "asking" and len(state.remaining) == 1 and self._confirm_first(state, turn, asked):
+            state.message = self._ask(state, loaded, reply)
+        elif state.status == "asking" and len(state.remaining) == 1:
             self._finish(state, loaded, state.remaining[0], reply)
         elif state.status == "asking":
-            if state.failures >= self.config.failures_before_restart_offer:
+            if recovery.pointed_in_doubt(state) >= self.config.pointing_in_doubt:
+                state.status = "nothing_fits"
+                state.message = f"{reply} {phrasing.cannot_find(len(state.remaining))}".strip()
+            elif state.failures >= self.config.failures_before_restart_offer and state.restarts:
+                state.status = "nothing_fits"  # started over once already: the same dead ends again
+                state.message = f"{reply} {phrasing.cannot_find(len(state.remaining))}".strip()
+            elif state.failures >= self.config.failures_before_restart_offer:
                 state.status = "confirm_restart"
                 state.message = f"{reply} {phrasing.offer_restart()}".strip()
             else:
                 state.message = self._ask(state, loaded, reply)
+        turn.reply = state.message
+        return state
+
+    @staticmethod
+    def _confirm_first(state: SessionState, turn: TurnRecord, asked: Question | None) -> bool:
+        """Whether the one candidate left is asked about before it is delivered: it came back
+        alone after 'none of those', or, once the person has said the candidates or the layout
+        were wrong, only the others were ruled out (nothing they said picked it)."""
+        left = state.remaining[0]
+        if state.confirm == left:
+            return True
+        eliminated = any(c.negated for c in turn.constraints) or (
+            asked is not None and asked.feature.startswith("point:") and asked.feature != f"point:{left}")
+        if turn.constraints and eliminated and recovery.in_doubt(state):
+            state.confirm = left
+            return True
+        return False
+
+    def _accepted_alone(self, state: SessionState, loaded: Loaded, turn: TurnRecord, asked: Question,
+                        text: str) -> SessionState:
+        """Yes to 'Is it this one?' about the one candidate left: it is delivered, and the
+        gesture is recorded as what the answer said."""
+        this = asked.options[0]
+        turn.kind, turn.option = "option", this.label
+        turn.constraints = [_record(Constraint(asked.feature, text.strip(), this.meaning), this.members, False)]
+        turn.candidates_left = list(state.remaining)
+        state.confirm = None
+        state.turns.append(turn)
+        self._finish(state, loaded, state.remaining[0], "")
+        turn.reply = state.message
+        return state
+
+    def _declined_alone(self, state: SessionState, loaded: Loaded, turn: TurnRecord) -> SessionState:
+        """No to 'Is it this one?' about the one candidate left: it is set aside for good, and
+        what else could be meant comes back; when nothing can, the robot says it cannot find it."""
+        pointed = state.remaining[0]
+        state.rejected = sorted({*state.rejected, pointed})
+        state.confirm = None
+        turn.kind = "none_of_these"
+        state.remaining = []
+        if brought := recovery.bring_back(state, loaded.scene):
+            turn.kind = "brought_back"
+            turn.note = f"not {pointed}; brought back {', '.join(state.remaining)}"
+            reply = _BROUGHT_BACK.format(them="it" if len(brought) == 1 else f"these {len(brought)}")
+            turn.candidates_left = list(state.remaining)
+            state.turns.append(turn)
+            state.message = self._ask(state, loaded, reply)
+        else:
+            turn.note = f"not {pointed}, and nothing else is left"
+            turn.candidates_left = []
+            state.turns.append(turn)
+            state.status = "nothing_fits"
+            state.message = phrasing.cannot_find(1)
         turn.reply = state.message
         return state
 
@@ -322,6 +392,12 @@ class Engine:
             return phrasing.no_information(list(resolution.skipped))
         turn.constraints = [_record(step.constraint, step.left, step.snapped) for step in resolution.steps]
         left = resolution.left(before)
+        if asked is not None and asked.feature.startswith("point:"):
+            pointed = asked.feature.partition(":")[2]
+            if pointed in before and pointed not in left:  # a no to the object pointed at
+                state.rejected = sorted({*state.rejected, pointed})
+            elif left == {pointed} and state.confirm == pointed:
+                state.confirm = None  # confirmed: delivered next
         if not _passes_over_one(asked, left, before):  # "not that one" shows no way forward
             state.failures = 0
         turn.kind = "option"
@@ -360,11 +436,15 @@ class Engine:
         state.basis = list(state.remaining)
 
     def _restart(self, state: SessionState, loaded: Loaded, turn: TurnRecord) -> None:
+        """Start over from the first candidates; a no to an object pointed at still holds."""
         for earlier in state.turns:
-            earlier.in_force = False
+            if recovery.pointed_rejection(earlier) is None:
+                earlier.in_force = False
         turn.kind, turn.in_force = "restart", False
-        state.remaining = list(state.initial)
-        state.basis = list(state.initial)
+        state.restarts += 1
+        state.confirm = None
+        state.remaining = [i for i in state.initial if i not in set(state.rejected)] or list(state.initial)
+        state.basis = list(state.remaining)
         state.excluded, state.failures, state.status = list(state.avoided), 0, "asking"
         turn.candidates_left = list(state.remaining)
         state.message = self._ask(state, loaded, phrasing.restarted())
@@ -441,6 +521,12 @@ class Engine:
 
 _DOUBTED_LAYOUT = "Then I may have misread where things are; let me ask another way."
 _BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
+
+
+def _declines(reading: Interpretation) -> bool:
+    """Whether an answer to 'Is it this one?' says no: a no, 'none of those', or a pick
+    that leaves nothing."""
+    return reading.kind == "none_of_these" or reading.affirm is False or reading.resolution.failed is not None
 
 
 def _passes_over_one(asked: Question | None, left: frozenset[str], before: frozenset[str]) -> bool:

@@ -44,15 +44,24 @@ def _signature(feature: str, options: Iterable[tuple[str, Iterable[str]]]) -> Si
 def is_spent(question: Question, spent: frozenset[Signature]) -> bool:
     """Whether `question` was answered in a way that asking it again cannot change: the same
     question over the same candidates, or, after 'none of those', the same options named
-    again over fewer of them (none of those kinds or places holds the thing, whichever
-    candidates are left: asking it again would go round in circles)."""
-    loose = _signature(question.feature, ((o.label, ()) for o in question.options))
-    return signature_of(question) in spent or loose in spent
+    again over fewer of them (none of those kinds or places holds the thing among those
+    candidates: asking it again would go round in circles). The same labels over other
+    objects (brought back, or left after a restart) are a new question."""
+    if signature_of(question) in spent:
+        return True
+    labels = tuple(o.label for o in question.options)
+    for feature, options in spent:
+        if feature != question.feature or tuple(label for label, _ in options) != labels:
+            continue
+        if all(o.members <= set(members) for o, (_, members) in zip(question.options, options, strict=True)):
+            return True
+    return False
 
 
 def spent(turns: Sequence[TurnRecord]) -> frozenset[Signature]:
-    """The questions already answered in a way that asking them again cannot change; after
-    'none of those', also the same options by their labels alone (see `is_spent`)."""
+    """The questions already answered in a way that asking them again cannot change (see
+    `is_spent`: after 'none of those' a question also spends its options over fewer of the
+    same candidates). Kept over a restart: what held none of it still holds none of it."""
     seen: Counter[Signature] = Counter()
     out: set[Signature] = set()
     for turn in turns:
@@ -61,7 +70,6 @@ def spent(turns: Sequence[TurnRecord]) -> frozenset[Signature]:
         sig = _signature(turn.feature, ((o.label, o.members) for o in turn.options))
         if turn.kind in SPENT_AT_ONCE:
             out.add(sig)
-            out.add(_signature(turn.feature, ((o.label, ()) for o in turn.options)))
         elif turn.kind in SPENT_ON_REPEAT:
             seen[sig] += 1
             if seen[sig] >= 2:
@@ -127,19 +135,35 @@ def stop_asking_layout(state: SessionState, scene: Scene, asked: Question) -> li
 
 def bring_back(state: SessionState, scene: Scene) -> list[str]:
     """The target is none of the candidates left: bring back what grounding left out, else
-    (once) what earlier answers ruled out, as the candidates. The ids that came back."""
+    (once) what earlier answers ruled out, as the candidates. The ids that came back. An
+    object the person said no to when pointed at never comes back: a gesture is not misread."""
     left = set(state.remaining)
-    back = [i for i in state.held_back if i not in left]
+    rejected = set(state.rejected)
+    back = [i for i in state.held_back if i not in left and i not in rejected]
     if back:
         state.held_back = []
     elif not state.recovered:
-        back = [i for i in state.initial if i not in left]
+        back = [i for i in state.initial if i not in left and i not in rejected]
         state.recovered = True
-        for earlier in state.turns:
-            earlier.in_force = False
+        _undo_answers(state)
     if back:
         _take(state, scene, back)
     return back
+
+
+def _undo_answers(state: SessionState) -> None:
+    """Earlier answers no longer count, except a no to an object pointed at."""
+    for earlier in state.turns:
+        if pointed_rejection(earlier) is None:
+            earlier.in_force = False
+
+
+def pointed_rejection(turn: TurnRecord) -> str | None:
+    """The object a turn said no to when the robot pointed at it, if it did."""
+    if turn.feature is None or not turn.feature.startswith("point:") or not turn.constraints:
+        return None
+    pointed = turn.feature.partition(":")[2]
+    return pointed if pointed not in turn.constraints[-1].left else None
 
 
 @dataclass(frozen=True)
@@ -158,32 +182,59 @@ def named_elsewhere(state: SessionState, scene: Scene, vocabulary: Vocabulary, t
     resolution = reading.resolution
     if resolution.failed is not None or not any(s.constraint.feature == "category" for s in resolution.steps):
         return None
-    picked = resolution.left(frozenset(o.id for o in scene.objects))
+    picked = resolution.left(frozenset(o.id for o in scene.objects)) - set(state.rejected)
     if not picked or picked & set(state.remaining):
         return None
-    for earlier in state.turns:
-        earlier.in_force = False
+    _undo_answers(state)
     state.recovered = True
     state.held_back = [i for i in state.held_back if i not in picked]
     ids = [o.id for o in scene.objects if o.id in picked]
     _take(state, scene, ids)
+    state.confirm = None  # the person named it: nothing to confirm
     return Named(ids, resolution.steps)
 
 
 def _take(state: SessionState, scene: Scene, ids: Sequence[str]) -> None:
-    """`ids` become the candidates, part of the session's from now on; re-plan over them."""
+    """`ids` become the candidates, part of the session's from now on; re-plan over them.
+    One alone is asked about before it is delivered: nothing the person said picked it."""
     order = {o.id: n for n, o in enumerate(scene.objects)}
     state.initial = sorted(dict.fromkeys([*state.initial, *ids]), key=lambda i: order.get(i, 0))
     state.remaining = [i for i in state.initial if i in set(ids)]
     state.basis = list(state.remaining)
     state.excluded, state.failures = list(state.avoided), 0
+    state.confirm = state.remaining[0] if len(state.remaining) == 1 else None
+
+
+def in_doubt(state: SessionState) -> bool:
+    """Whether the person has said that the robot's candidates or its layout are wrong: then a
+    candidate left only because the others were ruled out may not be the thing either."""
+    return state.layout_doubted or state.recovered or state.restarts > 0 or any(
+        t.kind in SPENT_AT_ONCE for t in state.turns)
+
+
+def pointed_in_doubt(state: SessionState) -> int:
+    """How many objects the person has said no to, pointed at one by one, since they first
+    said the candidates or the layout were wrong."""
+    count, doubted = 0, state.restarts > 0
+    for turn in state.turns:
+        if doubted and turn.feature is not None and turn.feature.startswith("point:") and (
+                pointed_rejection(turn) is not None or turn.kind in SPENT_AT_ONCE):
+            count += 1
+        doubted = doubted or turn.kind in SPENT_AT_ONCE
+    return count
+
+
+def confirms_alone(state: SessionState, asked: Question | None) -> bool:
+    """Whether `asked` is 'Is it this one?' about the one candidate left (see `confirmation`)."""
+    return (asked is not None and state.confirm is not None and state.remaining == [state.confirm]
+            and asked.feature == f"point:{state.confirm}")
 
 
 def confirmation(state: SessionState, scene: Scene, context: FeatureContext) -> Question | None:
-    """'Is it this one?' about the one unsure candidate, before it is delivered blind; the
-    other option is every other object in play."""
+    """'Is it this one?' about the candidate to confirm, before it is delivered blind; the
+    other option is every other object in play (none, when it is the one left)."""
     target = state.confirm
-    if target is None or target not in state.remaining or len(state.remaining) < 2:
+    if target is None or target not in state.remaining:
         return None
     objects = [scene.get(i) for i in state.remaining]
     ranks = point_ranks(objects, context)[state.remaining.index(target)]

@@ -92,7 +92,11 @@ class SessionState(BaseModel):
     unsure: list[str] = Field(default_factory=list,
                               description="candidates grounding kept without judging them")
     confirm: str | None = Field(default=None,
-                                description="the one unsure candidate the robot asks about before delivering")
+                                description="the one candidate the robot asks about before delivering: unsure, "
+                                            "brought back alone, or left by elimination after doubt")
+    rejected: list[str] = Field(default_factory=list,
+                                description="objects the person said no to when pointed at: never brought back")
+    restarts: int = Field(default=0, description="how often the session started over")
     status: Status = "asking"
     failures: int = 0
     turns: list[TurnRecord] = Field(default_factory=list)
