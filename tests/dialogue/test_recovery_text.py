@@ -11,9 +11,11 @@ candidates, and saying no to each object pointed at does not hide a run of dead 
 
 from __future__ import annotations
 
-from whichone.dialogue import Engine
+from whichone.dialogue import Engine, recovery
+from whichone.dialogue.engine import EngineConfig
 from whichone.dialogue.recovery import LAYOUT_KINDS, doubts_layout, layout_features
 from whichone.dialogue.state import Mode, SessionState
+from whichone.features.question import Option, Question
 from whichone.features.space import placement_features
 from whichone.scene import Scene
 from whichone.scene_io import parse_scene
@@ -152,3 +154,96 @@ def test_saying_no_to_each_object_pointed_at_does_not_end_a_run_of_dead_ends() -
     assert state.failures == 1 and len(state.remaining) == len(MIXED.objects) - 1
     state = engine.answer(state, "none of those")
     assert state.status == "confirm_restart"  # going round the table: it offers to start over
+
+
+def test_a_restart_is_offered_once_then_the_robot_says_it_cannot_find_it() -> None:
+    engine = Engine()
+    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects])
+    state = engine.answer(state, "none of those")
+    state = engine.answer(state, "no, another one")
+    state = engine.answer(state, "none of those")
+    assert state.status == "confirm_restart"
+    state = engine.answer(state, "yes")
+    assert state.restarts == 1
+    for _ in range(12):
+        if state.status != "asking":
+            break
+        asked = engine.question(state)
+        assert asked is not None
+        pointing = asked.feature.startswith("point:")
+        state = engine.answer(state, "no, another one" if pointing else "none of those")
+    assert state.status == "nothing_fits" and state.delivered is None  # no second offer, no loop
+    assert sum(t.kind == "restart" for t in state.turns) == 1
+
+
+def test_a_no_to_an_object_pointed_at_still_holds_after_a_restart() -> None:
+    engine = Engine()
+    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects])
+    state = engine.answer(state, "none of those")
+    pointed = engine.question(state)
+    assert pointed is not None and pointed.feature.startswith("point:")
+    state = engine.answer(state, "no, another one")
+    state = engine.answer(state, "start over")
+    gone = pointed.feature.partition(":")[2]
+    assert gone in state.rejected and gone not in state.remaining
+    assert [t.in_force for t in state.turns] == [False, True, False]  # the no stays in force
+
+
+def test_options_refused_over_other_objects_are_a_new_question() -> None:
+    engine, state = start("text")
+    asked = engine.question(state)
+    assert asked is not None
+    spent = recovery.spent([state.turns[0]] if state.turns else [])
+    assert not spent
+    state = engine.answer(state, "none of those")
+    spent = recovery.spent(state.turns)
+    fewer = Question(asked.feature, asked.text, tuple(
+        Option(o.label, frozenset(sorted(o.members)[:1]), o.meaning) for o in asked.options))
+    others = Question(asked.feature, asked.text, tuple(
+        Option(o.label, frozenset({"plate-1"}) if i == 0 else o.members, o.meaning)
+        for i, o in enumerate(asked.options)))
+    assert recovery.is_spent(asked, spent) and recovery.is_spent(fewer, spent)
+    assert not recovery.is_spent(others, spent)
+
+
+def test_answers_about_a_layout_in_doubt_no_longer_count() -> None:
+    engine, state = start("text")
+    asked = engine.question(state)
+    assert asked is not None
+    label = max(asked.options, key=lambda o: len(o.members)).label
+    assert 1 < len(next(o for o in asked.options if o.label == label).members) < len(CUPS)
+    state = engine.answer(state, label)  # answered against the layout as read
+    assert len(state.remaining) < len(CUPS) and state.status == "asking"
+    again = engine.question(state)
+    assert again is not None and again.feature.partition(":")[0] in LAYOUT_KINDS
+    state = engine.answer(state, "none of those")  # the layout itself is wrong
+    assert state.layout_doubted and state.remaining == CUPS  # what that answer ruled out is back
+    assert not state.turns[0].in_force
+
+
+def test_after_doubt_a_candidate_left_by_elimination_is_asked_about() -> None:
+    engine, state = start("text")
+    state = engine.answer(state, "none of those")  # the layout is doubted: pointing is left
+    while len(state.remaining) > 1 and state.status == "asking":
+        state = engine.answer(state, "no, another one")
+    assert state.status == "asking" and state.delivered is None and state.confirm == state.remaining[0]
+    state = engine.answer(state, "no")
+    assert state.delivered is None and state.remaining != ["cup-4"]
+
+
+def test_after_the_candidates_are_refused_the_robot_does_not_point_round_the_whole_table() -> None:
+    pegs = "".join(f"  - {{id: peg-{i}, category: peg, position: [0.0, 0.4, 0.01]}}\n" for i in range(12))
+    head = "name: pegs\ndescription: pegs\nrequests:\n  - {text: x, targets: []}\nobjects:\n"
+    many = parse_scene(head + pegs, source="<test>")
+    engine = Engine(config=EngineConfig(failures_before_restart_offer=9))
+    ids = [f"peg-{i}" for i in range(12)]
+    state = engine.start(many, "a peg", ids[:6], held_back=ids[6:])
+    state = engine.answer(state, "none of those")  # the candidates are refused: the others come back
+    assert state.turns[-1].kind == "brought_back"
+    noes = 0
+    while state.status == "asking":
+        asked = engine.question(state)
+        assert asked is not None and asked.feature.startswith("point:")  # look-alikes in a heap
+        state = engine.answer(state, "no, another one")
+        noes += 1
+    assert state.status == "nothing_fits" and noes == EngineConfig().pointing_in_doubt

@@ -59,8 +59,10 @@ class EngineConfig:
     time_budget: float = 2.0
     failures_before_restart_offer: int = 2
     pointing_in_doubt: int = 5
-    """After 'none of those', at most this many no's to objects pointed at one by one: then
-    the robot says it cannot find the thing rather than go round the whole table."""
+    """After 'none of those' refused the candidates, at most this many no's to objects pointed
+    at one by one: then the robot says it cannot find the thing rather than go round the table."""
+    pointing_after_layout_doubt: int = 10
+    """The same after 'none of those' doubted only the layout read from the description."""
     max_candidates: int = DEFAULT_MAX_CANDIDATES
 
 
@@ -270,7 +272,9 @@ class Engine:
             turn.kind = "none_of_these"
             state.confirm = None
             if asked is not None and recovery.doubts_layout(state, asked):
-                self._exclude(state, loaded, *recovery.stop_asking_layout(state, loaded.scene, asked))
+                features = recovery.stop_asking_layout(state, loaded.scene, asked)
+                self._undo_layout_answers(state, loaded, frozenset(features))
+                self._exclude(state, loaded, *features)
                 turn.note = recovery.DOUBTED
                 reply = _DOUBTED_LAYOUT
             elif brought := len(recovery.bring_back(state, loaded.scene)):
@@ -293,15 +297,15 @@ class Engine:
             reply = self._narrow(state, loaded, turn, reading, asked, text)
         turn.candidates_left = list(state.remaining)
         state.turns.append(turn)  # before the next question: this answer may have spent one
-        if state.status == "asking" and len(state.remaining) == 1 and self._confirm_first(state, turn, asked):
+        if state.status == "asking" and self._pointed_enough(state, turn):
+            state.status = "nothing_fits"
+            state.message = f"{reply} {phrasing.cannot_find(len(state.remaining))}".strip()
+        elif state.status == "asking" and len(state.remaining) == 1 and self._confirm_first(state, turn, asked):
             state.message = self._ask(state, loaded, reply)
         elif state.status == "asking" and len(state.remaining) == 1:
             self._finish(state, loaded, state.remaining[0], reply)
         elif state.status == "asking":
-            if recovery.pointed_in_doubt(state) >= self.config.pointing_in_doubt:
-                state.status = "nothing_fits"
-                state.message = f"{reply} {phrasing.cannot_find(len(state.remaining))}".strip()
-            elif state.failures >= self.config.failures_before_restart_offer and state.restarts:
+            if state.failures >= self.config.failures_before_restart_offer and state.restarts:
                 state.status = "nothing_fits"  # started over once already: the same dead ends again
                 state.message = f"{reply} {phrasing.cannot_find(len(state.remaining))}".strip()
             elif state.failures >= self.config.failures_before_restart_offer:
@@ -311,6 +315,13 @@ class Engine:
                 state.message = self._ask(state, loaded, reply)
         turn.reply = state.message
         return state
+
+    def _pointed_enough(self, state: SessionState, turn: TurnRecord) -> bool:
+        """Whether this no to an object pointed at is one too many, after 'none of those'."""
+        if recovery.pointed_rejection(turn) is None:
+            return False
+        refused, doubted = recovery.pointed_in_doubt(state)
+        return refused >= self.config.pointing_in_doubt or doubted >= self.config.pointing_after_layout_doubt
 
     @staticmethod
     def _confirm_first(state: SessionState, turn: TurnRecord, asked: Question | None) -> bool:
@@ -435,6 +446,31 @@ class Engine:
         state.excluded = sorted(excluded) if space.splits(space.full) else []
         state.basis = list(state.remaining)
 
+    def _undo_layout_answers(self, state: SessionState, loaded: Loaded, features: frozenset[str]) -> None:
+        """Earlier answers about the part of the layout now in doubt no longer count: they were
+        given against a layout the robot misread, so what they ruled out comes back (what else
+        those answers said still holds)."""
+        changed = False
+        for turn in state.turns:
+            if not turn.in_force or not turn.constraints:
+                continue
+            kept = [c for c in turn.constraints if c.feature not in features]
+            if len(kept) == len(turn.constraints):
+                continue
+            changed = True
+            turn.note = "; ".join(filter(None, (turn.note, _LAYOUT_ANSWER_UNDONE)))
+            if kept:
+                turn.constraints = kept
+            else:
+                turn.in_force = False
+        if not changed:
+            return
+        current = frozenset(state.initial) - set(state.rejected)
+        for turn in state.turns:
+            if turn.in_force and turn.constraints:
+                current = self._replay(loaded, current, turn.constraints) or current
+        state.remaining = [i for i in state.initial if i in current]
+
     def _restart(self, state: SessionState, loaded: Loaded, turn: TurnRecord) -> None:
         """Start over from the first candidates; a no to an object pointed at still holds."""
         for earlier in state.turns:
@@ -519,6 +555,7 @@ class Engine:
         return [loaded.scene.get(i) for i in sorted(ids)]
 
 
+_LAYOUT_ANSWER_UNDONE = "its answer about the doubted layout no longer counts"
 _DOUBTED_LAYOUT = "Then I may have misread where things are; let me ask another way."
 _BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
 
