@@ -59,10 +59,9 @@ class EngineConfig:
     time_budget: float = 2.0
     failures_before_restart_offer: int = 2
     pointing_in_doubt: int = 5
-    """After 'none of those' refused the candidates, at most this many no's to objects pointed
-    at one by one: then the robot says it cannot find the thing rather than go round the table."""
-    pointing_after_layout_doubt: int = 10
-    """The same after 'none of those' doubted only the layout read from the description."""
+    """After 'none of those' (about the candidates or the layout), at most this many no's to
+    objects pointed at one by one: then the robot says it cannot find the thing rather than
+    go round the table."""
     max_candidates: int = DEFAULT_MAX_CANDIDATES
 
 
@@ -320,8 +319,7 @@ class Engine:
         """Whether this no to an object pointed at is one too many, after 'none of those'."""
         if recovery.pointed_rejection(turn) is None:
             return False
-        refused, doubted = recovery.pointed_in_doubt(state)
-        return refused >= self.config.pointing_in_doubt or doubted >= self.config.pointing_after_layout_doubt
+        return recovery.pointed_in_doubt(state) >= self.config.pointing_in_doubt
 
     @staticmethod
     def _confirm_first(state: SessionState, turn: TurnRecord, asked: Question | None) -> bool:

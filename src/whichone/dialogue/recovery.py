@@ -212,20 +212,16 @@ def in_doubt(state: SessionState) -> bool:
         t.kind in SPENT_AT_ONCE for t in state.turns)
 
 
-def pointed_in_doubt(state: SessionState) -> tuple[int, int]:
-    """How many objects the person has said no to, pointed at one by one: since they first
-    said the candidates were wrong, and since they first doubted the layout alone (the
-    candidates then stand: pointing at each of them is an honest way to find the one)."""
-    refused = doubted = 0
-    candidates_doubted, layout_doubted = state.restarts > 0, False
+def pointed_in_doubt(state: SessionState) -> int:
+    """How many objects the person has said no to, pointed at one by one, since they first
+    said the candidates or the layout read from the description were wrong."""
+    count, doubted = 0, state.restarts > 0
     for turn in state.turns:
-        if turn.feature is not None and turn.feature.startswith("point:") and (
+        if doubted and turn.feature is not None and turn.feature.startswith("point:") and (
                 pointed_rejection(turn) is not None or turn.kind in SPENT_AT_ONCE):
-            refused += candidates_doubted
-            doubted += layout_doubted
-        layout_doubted = layout_doubted or turn.note == DOUBTED
-        candidates_doubted = candidates_doubted or (turn.kind in SPENT_AT_ONCE and turn.note != DOUBTED)
-    return refused, doubted
+            count += 1
+        doubted = doubted or turn.kind in SPENT_AT_ONCE
+    return count
 
 
 def confirms_alone(state: SessionState, asked: Question | None) -> bool:
