@@ -6,9 +6,11 @@ engine follows it, so a person answering with the option labels gets exactly the
 questions; when an answer settles more or less than was asked, or takes a turn the plan
 did not foresee, it re-plans from the candidates left. It never delivers while two
 candidates remain: an answer that would leave none is refused and explained, and after
-repeated dead ends the robot offers to start over (only with the person's yes). A question is
+repeated dead ends the robot offers to start over, once (only with the person's yes). A question is
 never asked again once answered in a way asking cannot change (`recovery.spent`); when
-none is left, the robot ends saying it cannot find what is meant.
+none is left, the robot ends saying it cannot find what is meant. A candidate nothing the
+person said picked (brought back alone, or left by elimination after "none of those") is
+asked about before it is delivered, and an object they said no to when pointed at stays out.
 """
 
 from __future__ import annotations
