@@ -65,7 +65,7 @@ def test_a_copy_of_a_title_is_a_book_and_a_binding_names_a_book() -> None:
     assert categories(reading) == Counter({"book": 4})
     titles = {o.attributes.get("title") for o in reading.scene.objects}
     assert "thinking, fast and slow" in titles
-    formats = Counter(o.attributes.get("format") for o in reading.scene.objects)
+    formats = Counter(o.attributes.get("kind") for o in reading.scene.objects)
     assert formats == Counter({"paperback": 2, "hardback": 1, None: 1})
 
 

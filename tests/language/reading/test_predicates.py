@@ -63,12 +63,28 @@ def test_states_said_in_several_words_are_one_state(text: str, category: str, st
         ("Three onions are not used.", "onion", "not used"),
         ("A pen that is not working lies on the left.", "pen", "not working"),
         ("A lantern (not yet lit) stands at the back.", "lantern", "unlit"),
+        ("A candle that is not lit and a lamp.", "candle", "not lit"),
+        ("A lamp on the left. The lamp is not switched on.", "lamp", "not on"),
     ],
 )
 def test_a_negated_state_is_never_the_state_itself(text: str, category: str, state: str) -> None:
     reading = read(text)
     assert set(states(reading, category)) == {state}
     assert "not" not in reading.unread
+
+
+def test_a_negated_predicate_gives_the_negated_state_to_its_subject_only() -> None:
+    reading = read(
+        "Two candles: one is lit, one is not lit. Four pencils. Three are sharp and one is not sharp."
+    )
+    assert sorted(map(str, states(reading, "candle"))) == ["lit", "not lit"]
+    assert sorted(map(str, states(reading, "pencil"))) == ["not sharp", "sharp", "sharp", "sharp"]
+    assert "not" not in reading.unread
+
+
+def test_a_negated_colour_says_nothing_of_the_colour() -> None:
+    reading = read("A mug that is not red, and a plate.")
+    assert states(reading, "mug", "color") == [None]
 
 
 def test_a_lid_on_a_pot_stays_an_object() -> None:

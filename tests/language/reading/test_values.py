@@ -44,3 +44,21 @@ def test_a_value_given_to_some_of_a_group_without_saying_which_is_assumed() -> N
     assert sorted(str(o.attributes.get("contents")) for o in glasses) == ["None", "None", "lager", "lager"]
     assert {"attr:contents", "attr:state"} <= reading.assumed_features
     assert any("which contents was not said" in a for a in reading.assumptions)
+
+
+def test_a_comparative_said_of_one_of_two_ranks_the_other_opposite() -> None:
+    reading = make_reader("rules").read("Two mugs, the taller one is red. Two jugs, the smaller one is blue.")
+    for category, said in (("mug", "red"), ("jug", "blue")):
+        objects = [o for o in reading.scene.objects if o.category == category]
+        sizes = {o.attributes.get("color"): o.attributes.get("size") for o in objects}
+        assert None not in sizes.values() and len(set(sizes.values())) == 2
+        other = next(v for k, v in sizes.items() if k != said)
+        assert isinstance(other, int) and isinstance(sizes[said], int)
+        assert (sizes[said] > other) == (category == "mug")
+
+
+def test_a_binding_word_is_the_kind_of_book() -> None:
+    reading = make_reader("rules").read("A paperback and two hardbacks.")
+    kinds = sorted(str(o.attributes.get("kind")) for o in reading.scene.objects)
+    assert kinds == ["hardback", "hardback", "paperback"]
+    assert all("format" not in o.attributes for o in reading.scene.objects)

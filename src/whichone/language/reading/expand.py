@@ -30,7 +30,7 @@ from whichone.language.reading.values import (
     _values,
     brands_as_written,
     contents_as_written,
-    drop_lone_ordinals,
+    sizes_as_compared,
 )
 from whichone.language.reading.words import plural
 from whichone.scene import AttributeValue, Scene, SceneObject
@@ -103,7 +103,7 @@ def expand(
         )
         for p in placed
     )
-    objects = contents_as_written(brands_as_written(drop_lone_ordinals(objects), description), description)
+    objects = contents_as_written(brands_as_written(sizes_as_compared(objects), description), description)
     scene = Scene(name=name, description=description, objects=objects)
     return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features),
                      conflicts=tuple(clashes))

@@ -72,6 +72,9 @@ def _negated(tokens: list[Token], k: int) -> tuple[int, str] | None:
     if j >= len(tokens):
         return None
     following = tokens[j]
+    phrase = _match(tokens, j) if following.text != "not" else None
+    if phrase is not None and phrase[0] > 1:  # "not switched on": not on
+        return j + phrase[0] - k, f"not {phrase[1]}"
     attribute = w.attribute_of(following.text)
     if attribute is None and _predicate_participle(tokens, k, j):
         attribute = ("state", following.text)  # "it is not finished", "a pen that is not working"

@@ -4,6 +4,8 @@ supplies the subject, reference and clause rules these call."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import CONTAINERS, COVERS, PARTS_OF_THINGS, Chunk, NounPhrase
 from whichone.language.reading.drafts import Book, Draft, Part
@@ -16,6 +18,19 @@ from whichone.language.reading.entities import (
 from whichone.language.reading.senses import is_thing
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
+_NOT = frozenset({"not", "n't", "never"})
+
+
+def negation(chunks: list[Chunk], k: int) -> NounPhrase | None:
+    """'is not lit', "isn't sharp": the adjectives after a 'not', negated. A state negated is
+    'not lit', as written (never 'lit'); any other attribute negated ('not red') says nothing
+    of what it is, and is left out. None where chunk `k` is no negation of adjectives."""
+    if chunks[k].kind != "other" or chunks[k].word not in _NOT or k + 1 >= len(chunks):
+        return None
+    np = chunks[k + 1].np
+    if chunks[k + 1].kind != "np" or np is None or not is_adjectives(np) or not np.attrs:
+        return None
+    return replace(np, attrs={key: f"not {v}" for key, v in np.attrs.items() if key == "state"}, different=[])
 
 
 class Predicates:
@@ -88,6 +103,10 @@ class Predicates:
                     subject.single.different.append(chunk.key)
             elif kind == "np" and chunk.np is not None and is_adjectives(chunk.np):
                 self.describe(self.said_of(subject, chunk) if k == 0 else subject, chunk.np)
+            elif (negated := negation(chunks, k)) is not None:
+                self.describe(subject, negated)  # "the candle on the left is not lit"
+                k += 2
+                continue
             elif kind == "np" and chunk.np is not None and self.nominal(subject, chunk):
                 pass
             elif kind == "hold":

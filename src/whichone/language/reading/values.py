@@ -4,12 +4,18 @@ what the expander notes while it does (defaults taken, features assumed)."""
 from __future__ import annotations
 
 import re
-from collections import Counter
 from dataclasses import dataclass, field, replace
 
 from whichone.language.reading.groups import GroupAttribute, ObjectGroup
 from whichone.language.reading.wordlists import mapping
-from whichone.language.reading.words import ORDINAL_KEYS, ordinal_value, plural, singular
+from whichone.language.reading.words import (
+    COMPARATIVES,
+    ORDINAL_KEYS,
+    SIZE_WORDS,
+    ordinal_value,
+    plural,
+    singular,
+)
 from whichone.scene import AttributeValue, SceneObject
 
 ORDER_WORDS = {
@@ -59,7 +65,7 @@ def _values(group: ObjectGroup, attribute: GroupAttribute, notes: _Notes) -> lis
     distinct = {v for v in values if v is not None}
     some = bool(distinct) and None in values  # "one of them is empty": which one was not said either
     if not attribute.in_order and (len(distinct) > 1 or some):
-        kind = "ordinal" if all(not isinstance(v, str) for v in distinct) else "attr"
+        kind = "ordinal" if all(_number(key, v) is not None for v in distinct) else "attr"
         shown = ", ".join(t or "?" for t in sequence)
         notes.assume(f"which of the {n} {many} has which {key} was not said: assumed {shown} {order}".rstrip(),
                      f"{kind}:{key}")  # fmt: skip
@@ -69,6 +75,8 @@ def _values(group: ObjectGroup, attribute: GroupAttribute, notes: _Notes) -> lis
 def _value(key: str, text: str) -> AttributeValue | None:
     if not text:
         return None
+    if text in SIZE_WORDS:
+        return text  # a word until it is known to compare (`sizes_as_compared`)
     number = ordinal_value(key, text)
     if number is None:
         return text
@@ -76,26 +84,59 @@ def _value(key: str, text: str) -> AttributeValue | None:
 
 
 
-def drop_lone_ordinals(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, ...]:
-    """Objects without ordinal values where they are the only one of their category.
+_Said = dict[int, dict[str, AttributeValue]]
 
-    An ordinal value means only its rank among objects of the same kind ("the larger of the
-    two boxes"); said of the only box ("a small box"), or alike of every box ("three small
-    boxes"), it sets none apart.
+
+def sizes_as_compared(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, ...]:
+    """Objects whose ordinal values are ranks only where they are compared.
+
+    A size ranks an object only among objects of the same kind that differ in it ("a big jug
+    and a small one"): there the words become numbers. Said of the only box ("a little box"),
+    or alike of every box ("three little boxes"), it sets none apart and is left out (scene
+    files record such a word about as often as not). A comparative or superlative ("the
+    taller one") always compares: of two, the other is the opposite.
     """
-    kinds = Counter(o.category for o in objects)
-    said: dict[tuple[str, str], set[AttributeValue | None]] = {}
-    for obj in objects:
+    kinds: dict[str, list[int]] = {}
+    for i, obj in enumerate(objects):
+        kinds.setdefault(obj.category, []).append(i)
+    said: _Said = {i: dict(o.attributes) for i, o in enumerate(objects)}
+    for members in kinds.values():
         for key in ORDINAL_KEYS:
-            said.setdefault((obj.category, key), set()).add(obj.attributes.get(key))
-    out = []
-    for obj in objects:
-        alike = {k for k in obj.attributes if k in ORDINAL_KEYS and (kinds[obj.category] == 1
-                                                                      or len(said[(obj.category, k)]) == 1)}
-        if alike:  # "three small vases": small sets no vase apart from another
-            obj = replace(obj, attributes={k: v for k, v in obj.attributes.items() if k not in alike})
-        out.append(obj)
-    return tuple(out)
+            values = [said[i].get(key) for i in members]
+            if all(v is None for v in values):
+                continue
+            _rank_or_word(key, members, values, said)
+    return tuple(
+        replace(o, attributes=said[i]) if said[i] != dict(o.attributes) else o for i, o in enumerate(objects)
+    )
+
+
+def _rank_or_word(key: str, members: list[int], values: list[AttributeValue | None], said: _Said) -> None:
+    """Set `key` on `members` as ranks where the values compare them, as words where not."""
+    distinct = {v for v in values if v is not None}
+    comparing = any(isinstance(v, str) and v in COMPARATIVES for v in distinct)
+    if not comparing and len(distinct) == 1 and (len(members) == 1 or None not in values):
+        for i in members:  # "a little box", "three little pots": no rank, and no use to ask on
+            said[i].pop(key, None)
+        return
+    numbers = [_number(key, v) for v in values]
+    known = {n for n in numbers if n is not None}
+    if comparing and len(known) == 1 and len(members) == 2:
+        said_one = known.pop()  # "the taller one" of two: the other is the shorter
+        numbers = [n if n is not None else (said_one - 1 if said_one > 3 else said_one + 1) for n in numbers]
+    for i, value in zip(members, numbers, strict=True):
+        if value is None:
+            said[i].pop(key, None)
+        else:
+            said[i][key] = int(value) if float(value).is_integer() else value
+
+
+def _number(key: str, value: AttributeValue | None) -> float | None:
+    if value is None:
+        return None
+    if isinstance(value, str):
+        return ordinal_value(key, value)
+    return float(value)
 
 
 _BETWEEN = r"(?:['\u2019]s)?[\s\-&+.]+"

@@ -16,6 +16,8 @@ COLOR_SHADES = frozenset({"light", "dark", "pale", "bright", "deep"})
 """Words that modify a following colour word ("light blue")."""
 
 SIZE_WORDS = {k: int(v) for k, v in mapping("sizes").items()}
+COMPARATIVES = frozenset(k for k in SIZE_WORDS if k.endswith(("er", "est")))
+"""Size words that compare ("taller", "the smallest"): a rank, never a word of its own."""
 """Size words on one ordinal scale: only their order matters."""
 
 ORDINAL_KEYS = frozenset({"size", "height", "length", "width", "weight"})
