@@ -303,3 +303,27 @@ def test_the_size_of_an_arrangement_is_not_the_size_of_its_members() -> None:
     reading = read("A little pyramid of six blocks, and a tall stack of three plates.")
     assert states(reading, "block", "size") == [None] * 6
     assert states(reading, "plate", "size") == [None] * 3
+
+
+def test_the_x_at_a_place_is_one_member_of_the_group() -> None:
+    reading = read(
+        "Three candles in a row. The candle on the left is not lit. Two mugs. The mug on the right is chipped."
+    )
+    assert states(reading, "candle") == ["not lit", None, None]
+    assert states(reading, "mug") == [None, "chipped"]
+
+
+def test_ones_after_a_counted_group_in_a_list_are_that_group() -> None:
+    reading = read(
+        "Two paintbrushes, a thin one and a fat one, and a jar. Two Sharpies, a black one and a red one."
+    )
+    kinds = sorted(o.category for o in reading.scene.objects)
+    assert kinds == ["jar", "marker", "marker", "paintbrush", "paintbrush"]
+    assert sorted(str(c) for c in states(reading, "marker", "color")) == ["black", "red"]
+    assert states(reading, "jar", "size") == [None]
+
+
+@pytest.mark.parametrize("state", ["chipped", "frayed", "charging", "dripping", "upright", "unopened"])
+def test_common_states_of_household_things_are_read(state: str) -> None:
+    reading = read(f"There are three mugs on the table. Two of them are {state}.")
+    assert sorted(map(str, states(reading, "mug"))) == ["None", state, state]

@@ -64,7 +64,7 @@ def test_adjectives_become_attributes() -> None:
                    "A large box stands behind it.")
     box, other = of(reading, "box")
     cup = of(reading, "cup")[0]
-    assert dict(box.attributes) == {"size": 2, "material": "wood", "pattern": "striped"}
+    assert dict(box.attributes) == {"size": 2, "material": "wooden", "pattern": "striped"}
     assert dict(other.attributes) == {"size": 4}
     assert dict(cup.attributes) == {"color": "light blue"}  # the only cup: its size sets it apart from nothing
 

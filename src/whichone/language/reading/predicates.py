@@ -68,6 +68,7 @@ class Predicates:
         raise NotImplementedError
 
     def predicate(self, subject: Entity, chunks: list[Chunk]) -> None:
+        subject = self.one_by_place(subject, chunks)
         k = 0
         while k < len(chunks):
             chunk = chunks[k]
@@ -123,6 +124,29 @@ class Predicates:
             else:
                 self.unread([chunk])
             k += 1
+
+    def one_by_place(self, subject: Entity, chunks: list[Chunk]) -> Entity:
+        """'The candle on the left is not lit' (of three candles): one of the group, the one at
+        that place, and not the group standing on the left. A place right after a singular
+        subject, then 'is', names the member; 'the candles are on the left' places them all."""
+        group = subject.single
+        if group is None or subject.part is not None or (group.count or 0) < 2 or len(chunks) < 3:
+            return subject
+        if chunks[0].kind != "pos" or chunks[1].kind != "filler" or chunks[1].word not in ("is", "was"):
+            return subject
+        place = chunks[0].word
+        said = [i for i, p in enumerate(group.parts) if p.order == place and p.count == 1]
+        if said:
+            entity = Entity([group], said[0])
+        elif sum(p.count or 0 for p in group.parts) < (group.count or 0):
+            part = Part(count=1, span=(chunks[0].start, chunks[0].end), order=place)
+            entity = Entity([group], self.book.add_part(group, part))
+        else:
+            return subject
+        chunks[0] = replace(chunks[0], kind="filler")  # used: the place names the member
+        self.refs.append(entity)
+        self.subject = entity
+        return entity
 
     def covered(self, target: Entity) -> Entity:
         """What 'in it' means when 'it' is a lid on something: the thing the lid covers."""

@@ -303,10 +303,14 @@ class _Reading(Referents):
         rest = chunks[k:]
         if is_apposition(phrases):
             return self.apposition(phrases), rest
+        head: list[Entity | None] = []
+        cut = next((m for m in range(2, len(phrases)) if is_apposition(phrases[:m])), None)
+        if cut is not None:  # "two brushes, a thin one and a fat one, and a jar": the ones are brushes
+            head, phrases = [self.apposition(phrases[:cut])], phrases[cut:]
         if len(phrases) > 1:
             self.share_plural_head(phrases)
             borrow_heads([p.np for p in phrases if p.np is not None])
-        entities = [self.subject_entity(p, phrases) for p in phrases]
+        entities = [*head, *(self.subject_entity(p, phrases) for p in phrases)]
         if any(e is None for e in entities):
             return None, chunks
         found = [e for e in entities if e is not None]
