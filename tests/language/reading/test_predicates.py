@@ -327,3 +327,11 @@ def test_ones_after_a_counted_group_in_a_list_are_that_group() -> None:
 def test_common_states_of_household_things_are_read(state: str) -> None:
     reading = read(f"There are three mugs on the table. Two of them are {state}.")
     assert sorted(map(str, states(reading, "mug"))) == ["None", state, state]
+
+
+def test_the_others_are_not_gives_the_rest_the_state_negated() -> None:
+    reading = read("Three mugs. One is chipped, the others are not. Five candles stand in a line. "
+                   "Two are lit, the others are not.")
+    assert sorted(map(str, states(reading, "mug"))) == ["chipped", "not chipped", "not chipped"]
+    assert sorted(map(str, states(reading, "candle"))) == ["lit", "lit", "unlit", "unlit", "unlit"]
+    assert "not" not in reading.unread

@@ -16,6 +16,7 @@ from whichone.language.reading.entities import (
     same_kind,
 )
 from whichone.language.reading.senses import is_thing
+from whichone.language.reading.wordlists import pairs
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 _NOT = frozenset({"not", "n't", "never"})
@@ -104,6 +105,9 @@ class Predicates:
                     subject.single.different.append(chunk.key)
             elif kind == "np" and chunk.np is not None and is_adjectives(chunk.np):
                 self.describe(self.said_of(subject, chunk) if k == 0 else subject, chunk.np)
+            elif kind == "other" and chunk.word in _NOT and k == len(chunks) - 1 \
+                    and self.the_others_not(subject):  # fmt: skip
+                pass  # "the others are not"
             elif (negated := negation(chunks, k)) is not None:
                 self.describe(subject, negated)  # "the candle on the left is not lit"
                 k += 2
@@ -147,6 +151,23 @@ class Predicates:
         self.refs.append(entity)
         self.subject = entity
         return entity
+
+    def the_others_not(self, subject: Entity) -> bool:
+        """'One is chipped, the others are not': the rest of the group get the state just said of
+        some of it, negated (its opposite where it has one: lit, unlit)."""
+        group = subject.single
+        if group is None or subject.part is None:
+            return False
+        said = next((p.attrs for i, p in reversed(list(enumerate(group.parts)))
+                     if i != subject.part and "state" in p.attrs), None)  # fmt: skip
+        if said is None:
+            return False
+        state = said["state"]
+        opposite = pairs("antonyms")
+        value = opposite.get(state) or next((a for a, b in opposite.items() if b == state), None)
+        negated = state[4:] if state.startswith("not ") else f"not {state}"
+        group.parts[subject.part].attrs["state"] = value or negated
+        return True
 
     def covered(self, target: Entity) -> Entity:
         """What 'in it' means when 'it' is a lid on something: the thing the lid covers."""
