@@ -335,11 +335,3 @@ def test_the_others_are_not_gives_the_rest_the_state_negated() -> None:
     assert sorted(map(str, states(reading, "mug"))) == ["chipped", "not chipped", "not chipped"]
     assert sorted(map(str, states(reading, "candle"))) == ["lit", "lit", "unlit", "unlit", "unlit"]
     assert "not" not in reading.unread
-
-
-def test_the_left_one_of_a_row_is_its_leftmost_object() -> None:
-    reading = read(
-        "Three bowls in a row. The right one is red, the left one is blue. Two mugs; the left one isn't lit."
-    )
-    assert states(reading, "bowl", "color") == ["blue", None, "red"]
-    assert states(reading, "mug") == ["not lit", None]

@@ -16,9 +16,6 @@ from whichone.language.reading.senses import known_noun
 from whichone.language.reading.wordlists import words
 
 _LAYERS = frozenset({"top", "bottom", "middle"})
-_PLACES = {"stack": _LAYERS, "pile": _LAYERS, "row": frozenset({"left", "right"}),
-           None: frozenset({"left", "right"}), "column": frozenset({"front", "back"})}  # fmt: skip
-"""The places that name one object of a group so arranged: 'the top one' of a stack, 'the left one' of a row."""
 
 
 class Referents(Predicates):
@@ -104,10 +101,9 @@ class Referents(Predicates):
         return self._ref(Entity([group], self.book.add_part(group, part)))
 
     def layer_of(self, group: Draft | None, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'the top one' of a stack in focus, 'the left one' of a row: that object, a part of one
-        ('the top one is blue')."""
-        if group is None or not group.count or group.count < 2 or np.plural \
-                or np.position not in _PLACES.get(group.arrangement, ()):  # fmt: skip
+        """'the top one' of a stack in focus: its top object, a part of one ('the top one is blue')."""
+        if group is None or group.arrangement not in ("stack", "pile") or not group.count or group.count < 2 \
+                or np.plural or np.position not in _LAYERS:  # fmt: skip
             return None
         said = [i for i, p in enumerate(group.parts) if p.order == np.position]
         if said:
