@@ -335,3 +335,9 @@ def test_the_others_are_not_gives_the_rest_the_state_negated() -> None:
     assert sorted(map(str, states(reading, "mug"))) == ["chipped", "not chipped", "not chipped"]
     assert sorted(map(str, states(reading, "candle"))) == ["lit", "lit", "unlit", "unlit", "unlit"]
     assert "not" not in reading.unread
+
+
+def test_the_x_in_the_middle_is_never_put_on_an_end() -> None:
+    reading = read("Three candles in a row. The candle in the middle is red.")
+    colours = states(reading, "candle", "color")
+    assert colours[0] is None or colours[0] == colours[2]

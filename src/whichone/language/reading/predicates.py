@@ -20,6 +20,7 @@ from whichone.language.reading.wordlists import pairs
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 _NOT = frozenset({"not", "n't", "never"})
+_ENDS = frozenset({"left", "right", "front", "back", "top", "bottom"})
 
 
 def negation(chunks: list[Chunk], k: int) -> NounPhrase | None:
@@ -139,6 +140,8 @@ class Predicates:
         if chunks[0].kind != "pos" or chunks[1].kind != "filler" or chunks[1].word not in ("is", "was"):
             return subject
         place = chunks[0].word
+        if place not in _ENDS:
+            return subject  # "the candle in the middle": which one of an even row, or of the rest, is not known
         said = [i for i, p in enumerate(group.parts) if p.order == place and p.count == 1]
         if said:
             entity = Entity([group], said[0])
