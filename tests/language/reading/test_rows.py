@@ -90,3 +90,12 @@ def test_a_flavour_before_a_food_names_what_the_row_holds() -> None:
     held = {o.attributes.get("contents") for o in reading.scene.objects}
     assert held == {"chopped tomatoes", "coconut milk"}
     assert not any("flavor" in o.attributes for o in reading.scene.objects)
+
+
+def test_values_listed_along_a_named_row_go_to_that_rows_objects_in_order() -> None:
+    reading = read("Eight tins in two rows of four. Front row: red, red, blue, white. "
+                   "The back row, from right to left: green, green, yellow, black.")
+    rows = grid(reading, "tin")
+    assert [o.attributes.get("color") for o in rows[0]] == ["red", "red", "blue", "white"]
+    assert [o.attributes.get("color") for o in rows[1]] == ["black", "yellow", "green", "green"]
+    assert not reading.unread

@@ -10,14 +10,20 @@ without a direction are only a distribution, and the expander says it assumed wh
 from __future__ import annotations
 
 from whichone.language.reading.drafts import Book, Draft, Part
+from whichone.language.reading.rows import give_row_values
 from whichone.language.reading.sequences import Sequence, SequenceFacts
 
 _PLACE_ORDER = {"base": "bottom", "end": "right"}
 
 
-def give_listed(facts: SequenceFacts, candidates: list[Draft], book: Book) -> None:
-    """Each run and the gradient of `facts` to its group; what fits none is reported unread."""
+def give_listed(facts: SequenceFacts, candidates: list[Draft], book: Book, row: str | None = None) -> None:
+    """Each run and the gradient of `facts` to its group; what fits none is reported unread.
+    `row`: the row of a grid the sentence names ('the back row, left to right: ...')."""
     for run in facts.runs:
+        values = [attrs for _, attrs, _ in run.items]
+        if row is not None and run.one_by_one and not run.pair and not run.one_of \
+                and give_row_values(row, values, bool(facts.backward), book):  # fmt: skip
+            continue
         before = [d for d in candidates if d.span[0] < run.start]
         if run.one_of:
             _one_of(run, before, book)

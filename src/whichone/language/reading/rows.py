@@ -131,7 +131,8 @@ def read_rows(tokens: list[Token], taken: set[int] | frozenset[int] = frozenset(
                 j = close + 1
         j += j < len(tokens) and tokens[j].text in _COPULA
         attrs, contents, end = _value(tokens, j)
-        if end == j or any(i in taken for i in range(k, end)) or line_axis is None:
+        if end == j or any(i in taken for i in range(k, end)) or line_axis is None \
+                or _listed(tokens, end, attrs):  # fmt: skip
             k += 1
             continue
         facts.lines.append(LineFact(line_axis, which, attrs, contents, (tokens[k].start, tokens[end - 1].end)))
@@ -139,6 +140,14 @@ def read_rows(tokens: list[Token], taken: set[int] | frozenset[int] = frozenset(
         axis = line_axis
         k = end
     return facts
+
+
+def _listed(tokens: list[Token], end: int, attrs: dict[str, str]) -> bool:
+    """'Front row: red, red, blue, white': the first of values listed along the row, not the row's one value."""
+    if not attrs or end + 1 >= len(tokens) or tokens[end].text != ",":
+        return False
+    following = w.attribute_of(tokens[end + 1].text)
+    return following is not None and following[0] in attrs
 
 
 def give_rows(facts: RowFacts, book: Book) -> None:
@@ -234,3 +243,32 @@ def _members(axis: str, index: int, rows: int, columns: int, count: int) -> list
     if axis == "row":
         return [m for m in range((index - 1) * columns + 1, index * columns + 1) if m <= count]
     return [r * columns + index for r in range(rows) if r * columns + index <= count]
+
+
+def row_named(tokens: list[Token]) -> str | None:
+    """'The back row, left to right: ...', 'Front row: ...': the row a sentence starts by naming."""
+    j = (len(tokens) > 0 and tokens[0].text in ("in", "on")) + 0
+    j += j < len(tokens) and tokens[j].text == "the"
+    if j + 1 < len(tokens) and tokens[j + 1].text == "row" and _which(tokens, j)[0]:
+        return tokens[j].text
+    return None
+
+
+def give_row_values(row: str, values: list[dict[str, str]], backward: bool, book: Book) -> bool:
+    """Values listed one by one along a named row of the latest grid ('the back row, left to
+    right: strawberry, strawberry, lemon, lemon'), when they are as many as the row holds."""
+    grid = next((d for d in reversed(book.drafts) if d.arrangement == "grid" and d.rows
+                 and (d.count or d.columns) and not d.dropped), None)  # fmt: skip
+    if grid is None or grid.rows is None or any(p.attrs or p.order != row for p in grid.parts):
+        return False  # (the row's own mention, "the back row", is a bare part of the grid)
+    count = grid.count or grid.rows * (grid.columns or 0)
+    columns = grid.columns or count // grid.rows
+    which, _ = _which([Token(row, 0, 0)], 0)
+    index = _line_index(which[0], grid.rows) if which else 0
+    members = _members("row", index, grid.rows, columns, count) if 1 <= index <= grid.rows else []
+    if not members or len(members) != len(values):
+        return False
+    grid.parts = []
+    for member, said in zip(members[::-1] if backward else members, values, strict=True):
+        grid.indexed.setdefault(member, {}).update({_held_key(k, grid): v for k, v in said.items()})
+    return True

@@ -40,7 +40,7 @@ from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.phrasal import merge_states
 from whichone.language.reading.referents import Referents
 from whichone.language.reading.result import ReadScene
-from whichone.language.reading.rows import give_row_places, give_rows, read_rows
+from whichone.language.reading.rows import give_row_places, give_rows, read_rows, row_named
 from whichone.language.reading.senses import is_thing, kind_of
 from whichone.language.reading.sequences import read_sequences
 from whichone.language.reading.spelling import correct
@@ -136,7 +136,7 @@ class _Reading(Referents):
             if lines.lines:
                 give_rows(lines, self.book)
             if not listed.empty:
-                give_listed(listed, self.listing_candidates(refs_before), self.book)
+                give_listed(listed, self.listing_candidates(refs_before), self.book, row=row_named(sentence))
 
     def colon_group(self) -> Draft | None:
         """The group whose members a colon lists: the subject's, else the one in focus ('... on the
