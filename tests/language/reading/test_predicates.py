@@ -341,3 +341,18 @@ def test_the_x_in_the_middle_is_never_put_on_an_end() -> None:
     reading = read("Three candles in a row. The candle in the middle is red.")
     colours = states(reading, "candle", "color")
     assert colours[0] is None or colours[0] == colours[2]
+
+
+def test_a_with_phrase_after_a_lists_last_item_is_said_of_that_item() -> None:
+    reading = read(
+        "mug, two spoons, bowl with three lemons, tea towel. "
+        "A spoon, a glass with water and three pots with lids."
+    )
+    bowl = next(o for o in reading.scene.objects if o.category == "bowl")
+    assert [o.inside for o in reading.scene.objects if o.category == "lemon"] == [bowl.id] * 3
+    glass = next(o for o in reading.scene.objects if o.category == "glass")
+    assert glass.attributes.get("contents") == "water"
+    assert not any(o.category == "water" for o in reading.scene.objects)
+    pots = {o.id for o in reading.scene.objects if o.category == "pot"}
+    assert sorted(t for o in reading.scene.objects if o.category == "lid" for t in o.rests_on) == sorted(pots)
+    assert not reading.unread

@@ -434,6 +434,16 @@ class Predicates:
         owner.attrs["contents"] = " ".join([*head.split()[:-1], w.singular(head.split()[-1])])
         return True
 
+    def _nearest(self, subject: Entity, chunk: Chunk) -> Entity:
+        """'mug, two spoons, bowl with three lemons': a 'with' right after a list's last item, with
+        nothing between, is said of that item, not of the list."""
+        if len(subject.drafts) < 2 or subject.part is not None:
+            return subject
+        last = subject.drafts[-1]
+        if last.span[1] <= chunk.start and not self.text[last.span[1] : chunk.start].strip():
+            return Entity([last])
+        return subject
+
     def _with_list(self, first: Entity, chunks: list[Chunk], k: int) -> tuple[Entity, int, bool]:
         """'with two pens and a ruler in it': the phrases listed before the relation, as one entity."""
         if not any(c.kind == "rel" for c in chunks[k:]):
@@ -458,6 +468,7 @@ class Predicates:
             return k
         np = chunks[k].np
         assert np is not None  # checked above
+        subject = self._nearest(subject, chunks[k - 1])
         owner = subject.single
         count_each = owner is not None and np.count is None and np.plural and (np.head or "") in {
             w.plural(c) for c in COVERS}  # fmt: skip
