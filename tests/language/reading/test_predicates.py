@@ -356,3 +356,14 @@ def test_a_with_phrase_after_a_lists_last_item_is_said_of_that_item() -> None:
     pots = {o.id for o in reading.scene.objects if o.category == "pot"}
     assert sorted(t for o in reading.scene.objects if o.category == "lid" for t in o.rests_on) == sorted(pots)
     assert not reading.unread
+
+
+def test_a_group_in_several_stacks_of_n_is_that_many_stacks_side_by_side() -> None:
+    reading = read("Eight plates in two piles of four. The left pile is all white.")
+    plates = reading.scene.objects
+    bottoms = [o for o in plates if not o.rests_on]
+    assert len(plates) == 8 and len(bottoms) == 2
+    left, right = sorted(bottoms, key=lambda o: o.position[0])
+    assert left.position[0] < right.position[0]
+    assert sorted(str(o.attributes.get("color")) for o in plates) == ["None"] * 4 + ["white"] * 4
+    assert all(o.attributes.get("color") == "white" for o in plates if o.position[0] == left.position[0])

@@ -306,6 +306,8 @@ class Predicates:
         if group is not None:
             if group.arrangement == "pyramid" and chunk.word == "stack":
                 return  # "stacked in a pyramid"
+            if self.split_into(group, chunk):
+                return
             if chunk.word == "grid" and chunk.count and not chunk.rows:  # "in three rows"
                 group.arrangement, group.rows = "grid", chunk.count
                 return
@@ -324,6 +326,26 @@ class Predicates:
                 text = f"the order of {names} was not said: assumed as listed, left to right"
                 self.book.assumptions.append(text)
                 self.book.features.add("axis:x")
+
+    def split_into(self, group: Draft, chunk: Chunk) -> bool:
+        """'Ten plates in two stacks of five': two stacks of five plates side by side (a family,
+        as 'two stacks of plates' opens), not one stack of ten."""
+        units, each = chunk.count or 0, chunk.columns or 0
+        if chunk.word not in ("stack", "pile") or units < 2 or not each or group.parts \
+                or group.count not in (None, units * each) or group.arrangement == "pyramid":  # fmt: skip
+            return False
+        group.count, group.arrangement, group.arrangement_said = each, chunk.word, True
+        made = [group]
+        for _ in range(units - 1):
+            twin = Draft(f"g{len(self.book.drafts) + 1}", group.category, each, group.span,
+                         arrangement=chunk.word, arrangement_said=True, attrs=dict(group.attrs),
+                         kinds=list(group.kinds), relations=list(group.relations))  # fmt: skip
+            self.book.drafts.append(twin)
+            made.append(twin)
+        self.book.families.append(made)
+        self.book.family_next = 0
+        self.book.chain(made, "row", self.direction)
+        return True
 
     def relate(self, subject: Entity, kind: str, target: Entity) -> None:
         if target.table:
