@@ -15,24 +15,12 @@ from whichone.language.reading.entities import (
     is_adjectives,
     same_kind,
 )
+from whichone.language.reading.negation import NEGATIONS, negate_rest, negation
+from whichone.language.reading.piles import split_into
 from whichone.language.reading.senses import is_thing
-from whichone.language.reading.wordlists import pairs
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
-_NOT = frozenset({"not", "n't", "never"})
 _ENDS = frozenset({"left", "right", "front", "back", "top", "bottom"})
-
-
-def negation(chunks: list[Chunk], k: int) -> NounPhrase | None:
-    """'is not lit', "isn't sharp": the adjectives after a 'not', negated. A state negated is
-    'not lit', as written (never 'lit'); any other attribute negated ('not red') says nothing
-    of what it is, and is left out. None where chunk `k` is no negation of adjectives."""
-    if chunks[k].kind != "other" or chunks[k].word not in _NOT or k + 1 >= len(chunks):
-        return None
-    np = chunks[k + 1].np
-    if chunks[k + 1].kind != "np" or np is None or not is_adjectives(np) or not np.attrs:
-        return None
-    return replace(np, attrs={key: f"not {v}" for key, v in np.attrs.items() if key == "state"}, different=[])
 
 
 class Predicates:
@@ -106,7 +94,7 @@ class Predicates:
                     subject.single.different.append(chunk.key)
             elif kind == "np" and chunk.np is not None and is_adjectives(chunk.np):
                 self.describe(self.said_of(subject, chunk) if k == 0 else subject, chunk.np)
-            elif kind == "other" and chunk.word in _NOT and k == len(chunks) - 1 \
+            elif kind == "other" and chunk.word in NEGATIONS and k == len(chunks) - 1 \
                     and self.the_others_not(subject):  # fmt: skip
                 pass  # "the others are not"
             elif (negated := negation(chunks, k)) is not None:
@@ -156,21 +144,9 @@ class Predicates:
         return entity
 
     def the_others_not(self, subject: Entity) -> bool:
-        """'One is chipped, the others are not': the rest of the group get the state just said of
-        some of it, negated (its opposite where it has one: lit, unlit)."""
+        """'One is chipped, the others are not' (`negation.negate_rest`)."""
         group = subject.single
-        if group is None or subject.part is None:
-            return False
-        said = next((p.attrs for i, p in reversed(list(enumerate(group.parts)))
-                     if i != subject.part and "state" in p.attrs), None)  # fmt: skip
-        if said is None:
-            return False
-        state = said["state"]
-        opposite = pairs("antonyms")
-        value = opposite.get(state) or next((a for a, b in opposite.items() if b == state), None)
-        negated = state[4:] if state.startswith("not ") else f"not {state}"
-        group.parts[subject.part].attrs["state"] = value or negated
-        return True
+        return group is not None and subject.part is not None and negate_rest(group, subject.part)
 
     def covered(self, target: Entity) -> Entity:
         """What 'in it' means when 'it' is a lid on something: the thing the lid covers."""
@@ -306,7 +282,7 @@ class Predicates:
         if group is not None:
             if group.arrangement == "pyramid" and chunk.word == "stack":
                 return  # "stacked in a pyramid"
-            if self.split_into(group, chunk):
+            if split_into(self.book, group, chunk, self.direction):
                 return
             if chunk.word == "grid" and chunk.count and not chunk.rows:  # "in three rows"
                 group.arrangement, group.rows = "grid", chunk.count
@@ -326,26 +302,6 @@ class Predicates:
                 text = f"the order of {names} was not said: assumed as listed, left to right"
                 self.book.assumptions.append(text)
                 self.book.features.add("axis:x")
-
-    def split_into(self, group: Draft, chunk: Chunk) -> bool:
-        """'Ten plates in two stacks of five': two stacks of five plates side by side (a family,
-        as 'two stacks of plates' opens), not one stack of ten."""
-        units, each = chunk.count or 0, chunk.columns or 0
-        if chunk.word not in ("stack", "pile") or units < 2 or not each or group.parts \
-                or group.count not in (None, units * each) or group.arrangement == "pyramid":  # fmt: skip
-            return False
-        group.count, group.arrangement, group.arrangement_said = each, chunk.word, True
-        made = [group]
-        for _ in range(units - 1):
-            twin = Draft(f"g{len(self.book.drafts) + 1}", group.category, each, group.span,
-                         arrangement=chunk.word, arrangement_said=True, attrs=dict(group.attrs),
-                         kinds=list(group.kinds), relations=list(group.relations))  # fmt: skip
-            self.book.drafts.append(twin)
-            made.append(twin)
-        self.book.families.append(made)
-        self.book.family_next = 0
-        self.book.chain(made, "row", self.direction)
-        return True
 
     def relate(self, subject: Entity, kind: str, target: Entity) -> None:
         if target.table:
