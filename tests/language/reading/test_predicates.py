@@ -63,12 +63,28 @@ def test_states_said_in_several_words_are_one_state(text: str, category: str, st
         ("Three onions are not used.", "onion", "not used"),
         ("A pen that is not working lies on the left.", "pen", "not working"),
         ("A lantern (not yet lit) stands at the back.", "lantern", "unlit"),
+        ("A candle that is not lit and a lamp.", "candle", "not lit"),
+        ("A lamp on the left. The lamp is not switched on.", "lamp", "not on"),
     ],
 )
 def test_a_negated_state_is_never_the_state_itself(text: str, category: str, state: str) -> None:
     reading = read(text)
     assert set(states(reading, category)) == {state}
     assert "not" not in reading.unread
+
+
+def test_a_negated_predicate_gives_the_negated_state_to_its_subject_only() -> None:
+    reading = read(
+        "Two candles: one is lit, one is not lit. Four pencils. Three are sharp and one is not sharp."
+    )
+    assert sorted(map(str, states(reading, "candle"))) == ["lit", "not lit"]
+    assert sorted(map(str, states(reading, "pencil"))) == ["not sharp", "sharp", "sharp", "sharp"]
+    assert "not" not in reading.unread
+
+
+def test_a_negated_colour_says_nothing_of_the_colour() -> None:
+    reading = read("A mug that is not red, and a plate.")
+    assert states(reading, "mug", "color") == [None]
 
 
 def test_a_lid_on_a_pot_stays_an_object() -> None:
@@ -287,3 +303,67 @@ def test_the_size_of_an_arrangement_is_not_the_size_of_its_members() -> None:
     reading = read("A little pyramid of six blocks, and a tall stack of three plates.")
     assert states(reading, "block", "size") == [None] * 6
     assert states(reading, "plate", "size") == [None] * 3
+
+
+def test_the_x_at_a_place_is_one_member_of_the_group() -> None:
+    reading = read(
+        "Three candles in a row. The candle on the left is not lit. Two mugs. The mug on the right is chipped."
+    )
+    assert states(reading, "candle") == ["not lit", None, None]
+    assert states(reading, "mug") == [None, "chipped"]
+
+
+def test_ones_after_a_counted_group_in_a_list_are_that_group() -> None:
+    reading = read(
+        "Two paintbrushes, a thin one and a fat one, and a jar. Two Sharpies, a black one and a red one."
+    )
+    kinds = sorted(o.category for o in reading.scene.objects)
+    assert kinds == ["jar", "marker", "marker", "paintbrush", "paintbrush"]
+    assert sorted(str(c) for c in states(reading, "marker", "color")) == ["black", "red"]
+    assert states(reading, "jar", "size") == [None]
+
+
+@pytest.mark.parametrize("state", ["chipped", "frayed", "charging", "dripping", "upright", "unopened"])
+def test_common_states_of_household_things_are_read(state: str) -> None:
+    reading = read(f"There are three mugs on the table. Two of them are {state}.")
+    assert sorted(map(str, states(reading, "mug"))) == ["None", state, state]
+
+
+def test_the_others_are_not_gives_the_rest_the_state_negated() -> None:
+    reading = read("Three mugs. One is chipped, the others are not. Five candles stand in a line. "
+                   "Two are lit, the others are not.")
+    assert sorted(map(str, states(reading, "mug"))) == ["chipped", "not chipped", "not chipped"]
+    assert sorted(map(str, states(reading, "candle"))) == ["lit", "lit", "unlit", "unlit", "unlit"]
+    assert "not" not in reading.unread
+
+
+def test_the_x_in_the_middle_is_never_put_on_an_end() -> None:
+    reading = read("Three candles in a row. The candle in the middle is red.")
+    colours = states(reading, "candle", "color")
+    assert colours[0] is None or colours[0] == colours[2]
+
+
+def test_a_with_phrase_after_a_lists_last_item_is_said_of_that_item() -> None:
+    reading = read(
+        "mug, two spoons, bowl with three lemons, tea towel. "
+        "A spoon, a glass with water and three pots with lids."
+    )
+    bowl = next(o for o in reading.scene.objects if o.category == "bowl")
+    assert [o.inside for o in reading.scene.objects if o.category == "lemon"] == [bowl.id] * 3
+    glass = next(o for o in reading.scene.objects if o.category == "glass")
+    assert glass.attributes.get("contents") == "water"
+    assert not any(o.category == "water" for o in reading.scene.objects)
+    pots = {o.id for o in reading.scene.objects if o.category == "pot"}
+    assert sorted(t for o in reading.scene.objects if o.category == "lid" for t in o.rests_on) == sorted(pots)
+    assert not reading.unread
+
+
+def test_a_group_in_several_stacks_of_n_is_that_many_stacks_side_by_side() -> None:
+    reading = read("Eight plates in two piles of four. The left pile is all white.")
+    plates = reading.scene.objects
+    bottoms = [o for o in plates if not o.rests_on]
+    assert len(plates) == 8 and len(bottoms) == 2
+    left, right = sorted(bottoms, key=lambda o: o.position[0])
+    assert left.position[0] < right.position[0]
+    assert sorted(str(o.attributes.get("color")) for o in plates) == ["None"] * 4 + ["white"] * 4
+    assert all(o.attributes.get("color") == "white" for o in plates if o.position[0] == left.position[0])

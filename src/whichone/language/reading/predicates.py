@@ -4,6 +4,8 @@ supplies the subject, reference and clause rules these call."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import CONTAINERS, COVERS, PARTS_OF_THINGS, Chunk, NounPhrase
 from whichone.language.reading.drafts import Book, Draft, Part
@@ -13,9 +15,12 @@ from whichone.language.reading.entities import (
     is_adjectives,
     same_kind,
 )
+from whichone.language.reading.negation import NEGATIONS, negate_rest, negation
+from whichone.language.reading.piles import split_into
 from whichone.language.reading.senses import is_thing
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
+_ENDS = frozenset({"left", "right", "front", "back", "top", "bottom"})
 
 
 class Predicates:
@@ -53,6 +58,7 @@ class Predicates:
         raise NotImplementedError
 
     def predicate(self, subject: Entity, chunks: list[Chunk]) -> None:
+        subject = self.one_by_place(subject, chunks)
         k = 0
         while k < len(chunks):
             chunk = chunks[k]
@@ -88,6 +94,13 @@ class Predicates:
                     subject.single.different.append(chunk.key)
             elif kind == "np" and chunk.np is not None and is_adjectives(chunk.np):
                 self.describe(self.said_of(subject, chunk) if k == 0 else subject, chunk.np)
+            elif kind == "other" and chunk.word in NEGATIONS and k == len(chunks) - 1 \
+                    and self.the_others_not(subject):  # fmt: skip
+                pass  # "the others are not"
+            elif (negated := negation(chunks, k)) is not None:
+                self.describe(subject, negated)  # "the candle on the left is not lit"
+                k += 2
+                continue
             elif kind == "np" and chunk.np is not None and self.nominal(subject, chunk):
                 pass
             elif kind == "hold":
@@ -104,6 +117,36 @@ class Predicates:
             else:
                 self.unread([chunk])
             k += 1
+
+    def one_by_place(self, subject: Entity, chunks: list[Chunk]) -> Entity:
+        """'The candle on the left is not lit' (of three candles): one of the group, the one at
+        that place, and not the group standing on the left. A place right after a singular
+        subject, then 'is', names the member; 'the candles are on the left' places them all."""
+        group = subject.single
+        if group is None or subject.part is not None or (group.count or 0) < 2 or len(chunks) < 3:
+            return subject
+        if chunks[0].kind != "pos" or chunks[1].kind != "filler" or chunks[1].word not in ("is", "was"):
+            return subject
+        place = chunks[0].word
+        if place not in _ENDS:
+            return subject  # "the candle in the middle": which one of an even row, or of the rest, is not known
+        said = [i for i, p in enumerate(group.parts) if p.order == place and p.count == 1]
+        if said:
+            entity = Entity([group], said[0])
+        elif sum(p.count or 0 for p in group.parts) < (group.count or 0):
+            part = Part(count=1, span=(chunks[0].start, chunks[0].end), order=place)
+            entity = Entity([group], self.book.add_part(group, part))
+        else:
+            return subject
+        chunks[0] = replace(chunks[0], kind="filler")  # used: the place names the member
+        self.refs.append(entity)
+        self.subject = entity
+        return entity
+
+    def the_others_not(self, subject: Entity) -> bool:
+        """'One is chipped, the others are not' (`negation.negate_rest`)."""
+        group = subject.single
+        return group is not None and subject.part is not None and negate_rest(group, subject.part)
 
     def covered(self, target: Entity) -> Entity:
         """What 'in it' means when 'it' is a lid on something: the thing the lid covers."""
@@ -239,6 +282,8 @@ class Predicates:
         if group is not None:
             if group.arrangement == "pyramid" and chunk.word == "stack":
                 return  # "stacked in a pyramid"
+            if split_into(self.book, group, chunk, self.direction):
+                return
             if chunk.word == "grid" and chunk.count and not chunk.rows:  # "in three rows"
                 group.arrangement, group.rows = "grid", chunk.count
                 return
@@ -367,6 +412,16 @@ class Predicates:
         owner.attrs["contents"] = " ".join([*head.split()[:-1], w.singular(head.split()[-1])])
         return True
 
+    def _nearest(self, subject: Entity, chunk: Chunk) -> Entity:
+        """'mug, two spoons, bowl with three lemons': a 'with' right after a list's last item, with
+        nothing between, is said of that item, not of the list."""
+        if len(subject.drafts) < 2 or subject.part is not None:
+            return subject
+        last = subject.drafts[-1]
+        if last.span[1] <= chunk.start and not self.text[last.span[1] : chunk.start].strip():
+            return Entity([last])
+        return subject
+
     def _with_list(self, first: Entity, chunks: list[Chunk], k: int) -> tuple[Entity, int, bool]:
         """'with two pens and a ruler in it': the phrases listed before the relation, as one entity."""
         if not any(c.kind == "rel" for c in chunks[k:]):
@@ -391,6 +446,7 @@ class Predicates:
             return k
         np = chunks[k].np
         assert np is not None  # checked above
+        subject = self._nearest(subject, chunks[k - 1])
         owner = subject.single
         count_each = owner is not None and np.count is None and np.plural and (np.head or "") in {
             w.plural(c) for c in COVERS}  # fmt: skip

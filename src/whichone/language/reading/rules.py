@@ -40,7 +40,7 @@ from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.phrasal import merge_states
 from whichone.language.reading.referents import Referents
 from whichone.language.reading.result import ReadScene
-from whichone.language.reading.rows import give_row_places, give_rows, read_rows
+from whichone.language.reading.rows import give_row_places, give_rows, read_rows, row_named
 from whichone.language.reading.senses import is_thing, kind_of
 from whichone.language.reading.sequences import read_sequences
 from whichone.language.reading.spelling import correct
@@ -136,7 +136,7 @@ class _Reading(Referents):
             if lines.lines:
                 give_rows(lines, self.book)
             if not listed.empty:
-                give_listed(listed, self.listing_candidates(refs_before), self.book)
+                give_listed(listed, self.listing_candidates(refs_before), self.book, row=row_named(sentence))
 
     def colon_group(self) -> Draft | None:
         """The group whose members a colon lists: the subject's, else the one in focus ('... on the
@@ -303,10 +303,14 @@ class _Reading(Referents):
         rest = chunks[k:]
         if is_apposition(phrases):
             return self.apposition(phrases), rest
+        head: list[Entity | None] = []
+        cut = next((m for m in range(2, len(phrases)) if is_apposition(phrases[:m])), None)
+        if cut is not None:  # "two brushes, a thin one and a fat one, and a jar": the ones are brushes
+            head, phrases = [self.apposition(phrases[:cut])], phrases[cut:]
         if len(phrases) > 1:
             self.share_plural_head(phrases)
             borrow_heads([p.np for p in phrases if p.np is not None])
-        entities = [self.subject_entity(p, phrases) for p in phrases]
+        entities = [*head, *(self.subject_entity(p, phrases) for p in phrases)]
         if any(e is None for e in entities):
             return None, chunks
         found = [e for e in entities if e is not None]
