@@ -287,3 +287,41 @@ def test_what_each_person_has_is_one_per_person() -> None:
 def test_a_list_of_counted_groups_is_not_some_of_the_first() -> None:
     reading = read("Twelve marbles, five marbles and a cup.")
     assert categories(reading) == Counter({"marble": 17, "cup": 1})
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("A plate and two cups. The milk is in the fridge.", {"plate": 1, "cup": 2}),
+        ("A plate and two cups. I put the butter back in the cupboard.", {"plate": 1, "cup": 2}),
+        ("A tray with a cup on it. The newspaper is on the bed, not the tray.", {"tray": 1, "cup": 1}),
+        ("A pot and a lid. The firewood is still in the shed.", {"pot": 1, "lid": 1}),
+    ],
+)  # fmt: skip
+def test_a_thing_said_to_be_in_another_place_is_no_object(text: str, expected: dict[str, int]) -> None:
+    reading = read(text)
+    assert categories(reading) == Counter(expected)
+    assert any("somewhere else" in phrase for phrase in reading.unread)
+
+
+def test_a_thing_made_or_seen_elsewhere_stays_an_object() -> None:
+    reading = read("A cup of tea I made in the kitchen and a plate.")
+    assert categories(reading) == Counter({"cup": 1, "plate": 1})
+
+
+def test_a_pronoun_said_to_be_elsewhere_is_no_thing_said_before() -> None:
+    reading = read("My phone is propped up against the jug. I was going to use the whisk but it's still in "
+                   "the dishwasher.")
+    assert categories(reading) == Counter({"phone": 1, "jug": 1})
+
+
+def test_a_sink_or_a_cupboard_is_a_place() -> None:
+    reading = read("By the sink there's a stack of four plates, and a cup next to the cupboard.")
+    assert categories(reading) == Counter({"plate": 4, "cup": 1})
+
+
+def test_what_a_fronted_relation_before_a_colon_lists_is_there() -> None:
+    reading = read("A cutting board at the front. On board: a knife and 2 onions.")
+    assert categories(reading) == Counter({"cutting board": 1, "knife": 1, "onion": 2})
+    board = next(o for o in reading.scene.objects if o.category == "cutting board")
+    assert all(board.id in o.rests_on for o in reading.scene.objects if o.category in ("knife", "onion"))

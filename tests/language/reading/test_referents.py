@@ -38,3 +38,10 @@ def test_the_top_or_bottom_one_of_a_stack_is_that_layer(text: str, expected: lis
 def test_the_other_two_of_a_group_without_two_others_are_not_its_objects() -> None:
     reading = read("Three plates in a row, and a jug. The other two are red.")
     assert all("color" not in o.attributes for o in reading.scene.objects)
+
+
+def test_a_value_said_again_names_the_thing_it_was_said_of() -> None:
+    reading = read("A red cup, a blue cup, a red plate. The red cup is full.")
+    cups = {o.attributes.get("color"): o.attributes.get("state") for o in reading.scene.objects
+            if o.category == "cup"}  # fmt: skip
+    assert cups == {"red": "full", "blue": None}

@@ -12,8 +12,11 @@ from whichone.language.reading.entities import (
     copy_attribute,
     is_adjectives,
     same_kind,
+    table,
 )
-from whichone.language.reading.senses import is_thing
+from whichone.language.reading.parse import Token
+from whichone.language.reading.senses import elsewhere, is_thing
+from whichone.language.reading.wordlists import words
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 
@@ -30,6 +33,8 @@ class Predicates:
     listing: bool
 
     each: bool
+    sentence: list[Token]
+    sentence_start: int
 
     def what_it_is(self, subject: Entity, chunks: list[Chunk], k: int) -> bool:
         raise NotImplementedError
@@ -68,6 +73,9 @@ class Predicates:
                         continue
                     k += 1
                     target_chunk = chunks[k]
+                if self.away(subject, chunk, target_chunk):
+                    k += 1
+                    continue
                 target = self.resolve(target_chunk, exclude=subject)
                 if target is None:
                     self.unread([chunk, target_chunk])
@@ -104,6 +112,25 @@ class Predicates:
             else:
                 self.unread([chunk])
             k += 1
+
+    def away(self, subject: Entity, relation: Chunk, target: Chunk) -> bool:
+        """'The milk is in the fridge', 'I put the butter back in the cupboard', 'the newspaper is on
+        the bed': a thing said to be (or put) in or on a place other than the table is elsewhere,
+        and no object of the table."""
+        np = target.np
+        if relation.word not in ("in", "on") or np is None or np.head is None or table(np.head) \
+                or subject.part is not None or not subject.drafts or subject.table \
+                or any(d.span[0] < self.sentence_start for d in subject.drafts) \
+                or not elsewhere(np.head, relation.word == "in"):  # fmt: skip
+            return False  # ("it's still in the dishwasher": 'it' is no thing said before)
+        before = [t for t in self.sentence if t.end <= relation.start][-3:]
+        if not before or (before[-1].lemma or before[-1].text).lower() not in words("elsewhere_glue"):
+            return False  # "a cup with tea I made in the kitchen": where it was made, not where it is
+        for draft in subject.drafts:
+            draft.dropped = True
+        where = self.text[relation.start : target.end]
+        self.book.unread.append(f"{where} (somewhere else, not on the table)")
+        return True
 
     def covered(self, target: Entity) -> Entity:
         """What 'in it' means when 'it' is a lid on something: the thing the lid covers."""

@@ -208,6 +208,18 @@ class Referents(Predicates):
                 return draft
         return None
 
+    def agreeing(self, head: str, attrs: dict[str, str], found: Draft) -> Draft:
+        """Of the groups `head` names, the latest whose said values agree with `attrs` ('a red cup, a
+        blue cup ... the red cup' is the first cup): a value said again names the thing it was said
+        of, never overwrites another's."""
+        if all(found.attrs.get(k, v) == v for k, v in attrs.items()):
+            return found
+        for draft in reversed(self.book.drafts):
+            if draft.category is not None and not draft.dropped and names_kind(head, draft.category) \
+                    and all(draft.attrs.get(k, v) == v for k, v in attrs.items()):  # fmt: skip
+                return draft
+        return found
+
     def _find(self, head: str, drafts: list[Draft]) -> Draft | None:
         for draft in reversed(drafts):
             if draft.category is not None and not draft.dropped and (names_kind(head, draft.category)

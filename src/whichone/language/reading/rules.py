@@ -33,6 +33,7 @@ from whichone.language.reading.entities import (
 )
 from whichone.language.reading.events import tells_a_story
 from whichone.language.reading.expand import expand
+from whichone.language.reading.headings import is_heading
 from whichone.language.reading.listing import give_listed
 from whichone.language.reading.mentions import first_mention, introduces, said_before
 from whichone.language.reading.ordinals import ORDINALS, OrdinalFacts, read_ordinals
@@ -100,10 +101,14 @@ class _Reading(Referents):
         self.sentence: list[Token] = []
         self.per_person: tuple[int, int] | None = None  # (people, first draft) after "each person has"
         self.others_said: dict[int, NounPhrase] = {}  # "the other two green": what follows 'the other'
+        self.fronted: tuple[str, Entity] | None = None  # "On the tray: a cup, a bowl": where the next ones are
 
     # --- driving -----------------------------------------------------------------------------
     def run(self) -> None:
-        for said in self.sentences:
+        for number, said in enumerate(self.sentences):
+            if is_heading(said, number == 0):
+                self.book.unread.append(f"{self.text[said[0].start : said[-1].end]} (a heading, not a thing)")
+                continue
             sentence = merge_states(said)
             self.sentence_start = sentence[0].start if sentence else 0
             self.sentence = sentence
@@ -116,6 +121,7 @@ class _Reading(Referents):
             self.part_group = None
             self.direction = None
             self.subject = None
+            self.fronted = None
             self.listing = False
             sets: Draft | None = None
             clause_before: list[Chunk] = []
@@ -225,6 +231,8 @@ class _Reading(Referents):
                 self.salvage(chunks)
                 return
             self.subject = subjects
+            if self.fronted is not None and not subjects.table:
+                self.relate(subjects, *self.fronted)
             self.predicate(subjects, rest)
         else:
             self.salvage(chunks)
@@ -256,6 +264,9 @@ class _Reading(Referents):
             for c in rest
             if c.kind not in ("dir", "filler", "table") or (c.kind == "dir" and self._set_direction(c))
         ]
+        if target is not None and not target.table and not rest and self.fronted is None:
+            self.fronted = (relation.word, target)  # "On board: a knife, 2 onions": each of them is on it
+            return
         if target is None or not rest or rest[0].kind not in ("np", "pron"):
             self.salvage(chunks)
             return
@@ -390,6 +401,8 @@ class _Reading(Referents):
                 return self._ref(Entity([focus]))
             if np.head is None and np.one and focus.category is not None:
                 np.head = focus.category
+            if np.head is None and any(p.category for p in focus.parts):
+                return None  # "Desk inventory: 4 highlighters, ..., top 1 grey": no more of a list's heading
             if np.head is None:
                 if np.count is None and not np.definite and self.listing and focus is self.part_group \
                         and np.attrs:  # "stacked: from the bottom up, red, white, ..."
@@ -420,13 +433,15 @@ class _Reading(Referents):
             if (listed := self.listed_part(np.head or "")) is not None:
                 return self._ref(listed)
             found = self.find(np.head or "")
+            if found is not None and np.attrs:
+                found = self.agreeing(np.head or "", np.attrs, found)  # "a red cup, a blue cup ... the red cup"
             if found is not None:
                 if np.attrs and not np.plural and not np.each and (found.count or 0) > 1:
                     member = self.member(found, np, span)  # "two bowls ... the white bowl"
                     if member is not None:
                         return member
                 if np.attrs:
-                    found.attrs.update(np.attrs)
+                    found.attrs.update({k: v for k, v in np.attrs.items() if k not in found.attrs})
                 return self._ref(Entity([found]))
         if table(np.head):
             return TABLE

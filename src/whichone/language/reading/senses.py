@@ -26,9 +26,16 @@ WEAK = frozenset({"noun.quantity", "noun.group", "noun.body", "noun.person", "no
 KINDS = ("measure", "place", "part", "person")
 PLACE_SENSES = frozenset({"building.n.01", "room.n.01", "facility.n.01", "establishment.n.04", "location.n.01",
                           "geographical_area.n.01", "celestial_body.n.01", "furniture.n.01",
-                          "body_of_water.n.01", "white_goods.n.01"})  # fmt: skip
+                          "body_of_water.n.01", "white_goods.n.01", "storage_space.n.01",
+                          "plumbing_fixture.n.01"})  # fmt: skip
 """WordNet senses whose nouns are no tabletop thing: buildings and rooms, places, the sun, furniture,
-large appliances ("still in the dishwasher", "by the fridge")."""
+large appliances, cupboards and drawers, sinks and taps ("still in the dishwasher", "by the fridge",
+"back in the cupboard", "next to the sink")."""
+_ENCLOSURES = frozenset({"building.n.01", "room.n.01", "facility.n.01", "establishment.n.04", "furniture.n.01",
+                         "white_goods.n.01", "storage_space.n.01", "plumbing_fixture.n.01"})  # fmt: skip
+"""Where a thing put is away from the table: a building, a room, furniture, a store, a sink ('in the
+shed', 'on the bed'; not 'in the corner', a place on the table)."""
+_STORES = frozenset({*_ENCLOSURES, "home_appliance.n.01"})
 _DEPICTIONS = frozenset({"representation.n.02", "artwork.n.01", "graphic_art.n.01", "art.n.01"})
 TOY_WORDS = frozenset({"toy", "model", "miniature", "lego", "play"})
 """A toy or a model of a place is a thing: 'a toy garage', 'a Lego fire station'."""
@@ -197,3 +204,16 @@ def noun_lemma(word: str, parsed: str) -> str:
         return parsed
     base = net.base_form(word)
     return base if base else singular(word)
+
+
+@lru_cache(maxsize=4096)
+def elsewhere(noun: str, inside: bool) -> bool:
+    """Whether a thing said to be in (`inside`) or on `noun` is somewhere else than the table: a
+    building, a room, furniture or a store ('in the shed', 'on the bed', 'back in the cupboard'),
+    or, for 'in', an appliance ('in the oven'); a thing on the stove, in a box or in the corner
+    is where the stove, the box or the corner is."""
+    net = wordnet()
+    senses = net.senses(noun)[:1] if net is not None else ()
+    if net is None or any(w in TOY_WORDS for w in noun.split()):
+        return False
+    return any(net.closure(s.name) & (_STORES if inside else _ENCLOSURES) for s in senses)
