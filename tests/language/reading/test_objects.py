@@ -325,3 +325,53 @@ def test_what_a_fronted_relation_before_a_colon_lists_is_there() -> None:
     assert categories(reading) == Counter({"cutting board": 1, "knife": 1, "onion": 2})
     board = next(o for o in reading.scene.objects if o.category == "cutting board")
     assert all(board.id in o.rests_on for o in reading.scene.objects if o.category in ("knife", "onion"))
+
+
+def test_a_teddy_is_a_teddy_bear() -> None:
+    reading = read("A teddy and a ball. The teddy is brown.")
+    assert categories(reading) == Counter({"teddy bear": 1, "ball": 1})
+    bear = next(o for o in reading.scene.objects if o.category == "teddy bear")
+    assert bear.attributes.get("color") == "brown"
+
+
+def test_a_picture_of_something_is_a_thing_and_the_list_goes_on() -> None:
+    assert categories(read("A picture of a cup, a plate.")) == Counter({"picture": 1, "plate": 1})
+
+
+def test_a_phrase_that_names_no_thing_leaves_the_rest_of_its_list_read_once() -> None:
+    reading = read("A photo of a dog, a plate and a cup.")
+    assert categories(reading) == Counter({"photo": 1, "plate": 1, "cup": 1})
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Three shipping labels in a row and a sticker.", {"shipping label": 3, "sticker": 1}),
+        ("A jar with a label and a cup.", {"jar": 1, "cup": 1}),
+        ("The jar has a label.", {"jar": 1}),
+        ("A mug with a picture on it, a plate.", {"mug": 1, "plate": 1}),
+    ],
+)  # fmt: skip
+def test_a_part_that_comes_off_is_a_thing_only_on_its_own(text: str, expected: dict[str, int]) -> None:
+    assert categories(read(text)) == Counter(expected)
+
+
+@pytest.mark.parametrize(
+    ("text", "expected", "kinds"),
+    [
+        ("Workbench. Hammer, two screwdrivers (one flathead, one Phillips), tape measure.",
+         {"hammer": 1, "screwdriver": 2, "tape measure": 1}, {"flathead", "phillips"}),
+        ("2 magnifying glasses (1 big, 1 small), 4 AA batteries.",
+         {"magnifying glass": 2, "battery": 4}, set()),
+    ],
+)  # fmt: skip
+def test_the_ones_that_make_up_a_counted_group_are_its_objects(
+    text: str, expected: dict[str, int], kinds: set[str]
+) -> None:
+    reading = read(text)
+    assert categories(reading) == Counter(expected)
+    assert {o.attributes.get("kind") for o in reading.scene.objects if o.category == "screwdriver"} >= kinds
+
+
+def test_ones_that_name_things_of_their_own_are_no_kinds() -> None:
+    assert categories(read("Two pieces of fruit: one apple, one pear.")) == Counter({"apple": 1, "pear": 1})

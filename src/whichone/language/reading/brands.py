@@ -46,3 +46,17 @@ def thing_of_form(head: str) -> tuple[str, str] | None:
     """(category, attribute) for a head that names a thing by its form ('a paperback' is a
     book of format paperback), or None."""
     return _forms().get(" ".join(head.lower().split()))
+
+
+def full_name(head: str) -> str | None:
+    """The whole name of a thing said by a short form of it ('a teddy' is a teddy bear), or None."""
+    return _clippings().get(" ".join(head.lower().split()))
+
+
+@cache
+def _clippings() -> dict[str, str]:
+    out: dict[str, str] = {}
+    for line in lines("clippings"):
+        short, _, whole = line.partition("=")
+        out[" ".join(short.split())] = " ".join(whole.split())
+    return out

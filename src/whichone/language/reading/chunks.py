@@ -12,7 +12,7 @@ character span in the description, for messages.
 from __future__ import annotations
 
 from whichone.language.reading import words as w
-from whichone.language.reading.brands import thing_of_brand, thing_of_form
+from whichone.language.reading.brands import full_name, thing_of_brand, thing_of_form
 from whichone.language.reading.chunk_types import (
     _NOT_ATTRIBUTES,
     _NOT_NOUNS,
@@ -420,6 +420,8 @@ class Chunker(HeadTail):
         if (form := thing_of_form(np.head)) is not None:  # "two paperbacks": books, format paperback
             np.attrs.setdefault(form[1], np.head)
             np.head = form[0]
+        if (full := full_name(np.head)) is not None:  # "my teddy": a teddy bear
+            np.head = full
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

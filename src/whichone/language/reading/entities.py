@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
-from whichone.language.reading.senses import known_noun
+from whichone.language.reading.senses import first_lexnames, known_noun
 
 
 @dataclass
@@ -92,10 +92,25 @@ def is_apposition(phrases: list[Chunk]) -> bool:
     return (
         first is not None and phrases[0].kind == "np" and first.head is not None and not first.definite
         and (first.count or 0) > 1 and len(ones) == len(phrases) - 1 > 0
-        and all(o.one and o.head is None and not o.definite and not o.plural and o.partitive is None
-                for o in ones)
+        and all(((o.one and o.head is None) or _counted_kind(o, first.head)) and not o.definite
+                and o.partitive is None and (o.count or 1) < (first.count or 0) for o in ones)
         and sum(o.count or 1 for o in ones) == first.count
     )  # fmt: skip
+
+
+def _counted_kind(np: NounPhrase, head: str) -> bool:
+    """'2 magnifying glasses (1 big, 1 small)', 'two screwdrivers (one flathead, one Phillips)':
+    a count with values only, or with a word that says which kind of the group's thing (it makes a
+    compound with the group's head, or names nothing made or eaten): some of the group, not more."""
+    if np.count is None or np.one or np.contents is not None:
+        return False
+    if np.head is None:
+        return bool(np.attrs)
+    if " " in np.head or np.attrs:
+        return False
+    senses = first_lexnames(np.head)[:1]
+    return known_noun(f"{np.head} {head.rsplit(' ', 1)[-1]}") or not senses \
+        or senses[0] not in ("noun.artifact", "noun.food", "noun.plant", "noun.object", "noun.substance")
 
 
 def copy_attribute(source: Draft, target: Draft, key: str) -> None:

@@ -53,6 +53,7 @@ class HeadTail(Cursor):
             return False
         inner = self.out.pop()
         np.unknown.append(f"of {inner.np.head if inner.np is not None and inner.np.head else 'it'}")
+        np.shows = True
         return True
 
     def title_length(self, k: int) -> int:

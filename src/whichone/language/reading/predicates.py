@@ -33,6 +33,7 @@ class Predicates:
     listing: bool
 
     each: bool
+    in_with: bool
     sentence: list[Token]
     sentence_start: int
 
@@ -353,8 +354,9 @@ class Predicates:
             rest = chunks[k + 1 :]
         else:
             saved, self.part_group = self.part_group, None
+            self.in_with = True  # "the jar has a label": a part of it
             objects, rest = self.subjects(chunks[k:])
-            self.part_group = saved
+            self.part_group, self.in_with = saved, False
             if objects is not None:
                 for draft in objects.drafts:
                     draft.relations.append((kind, group))
@@ -432,8 +434,9 @@ class Predicates:
                 k += 1 + (chunks[k].target is None and k + 1 < len(chunks) and chunks[k + 1].kind == "pron")
             return k
         saved_part_group, self.part_group = self.part_group, None
+        self.in_with = True
         objects = self.noun_entity(chunks[k], np)
-        self.part_group = saved_part_group
+        self.part_group, self.in_with = saved_part_group, False
         if objects is None:
             self.unread(chunks[k : k + 1])
             return k + 1

@@ -101,6 +101,7 @@ class _Reading(Referents):
         self.sentence: list[Token] = []
         self.per_person: tuple[int, int] | None = None  # (people, first draft) after "each person has"
         self.others_said: dict[int, NounPhrase] = {}  # "the other two green": what follows 'the other'
+        self.in_with = False  # reading what follows 'with': its parts are parts
         self.fronted: tuple[str, Entity] | None = None  # "On the tray: a cup, a bowl": where the next ones are
 
     # --- driving -----------------------------------------------------------------------------
@@ -314,13 +315,20 @@ class _Reading(Referents):
         rest = chunks[k:]
         if is_apposition(phrases):
             return self.apposition(phrases), rest
-        if len(phrases) > 1:
-            self.share_plural_head(phrases)
-            borrow_heads([p.np for p in phrases if p.np is not None])
-        entities = [self.subject_entity(p, phrases) for p in phrases]
-        if any(e is None for e in entities):
+        spans = self.appositions(phrases)  # "a hammer, two screwdrivers (one flathead, one Phillips)"
+        alone = [p for i, p in enumerate(phrases) if not any(a < i < b for a, b in spans)]
+        if len(alone) > 1:
+            self.share_plural_head(alone)
+            borrow_heads([p.np for p in alone if p.np is not None])
+        ends = dict(spans)
+        entities = [self.apposition(phrases[i : ends[i]]) if i in ends else self.subject_entity(p, phrases)
+                    for i, p in enumerate(phrases) if p in alone]  # fmt: skip
+        said = [p for p in phrases if p in alone]
+        unnamed = any(e is None and p.kind != "np" for p, e in zip(said, entities, strict=True)) \
+            or (None in entities and any(p.kind == "others" for p in said))  # "the other two are red"
+        found = [e for e in entities if e is not None]  # "a photo of a dog, a plate": the plate still
+        if not found or unnamed:
             return None, chunks
-        found = [e for e in entities if e is not None]
         if len(found) == 1:
             return found[0], rest
         drafts = [d for e in found for d in e.drafts]
@@ -332,12 +340,33 @@ class _Reading(Referents):
             self.book.chain(drafts, "row", self.direction)
         return listed, rest
 
+    def detached(self, np: NounPhrase) -> bool:
+        """A part that comes off its thing ('three shipping labels in a row', 'my sparkly sticker'), or
+        a depiction of something ('a picture of a cup'), said on its own: a thing, not a part of one;
+        'a jar with a label', 'its sticker' are parts."""
+        head = w.singular(np.head or "").rsplit(" ", 1)[-1]
+        return not self.in_with and not np.possessive and (np.shows or head in words("detachables"))
+
     def _others_left(self, count: int | None) -> bool:
         """'the other two': whether the group in focus has that many objects not yet said of."""
         group = self.focus()
         if group is None or not count:
             return False
         return count == (group.count or 0) - sum(p.count or 0 for p in group.parts)
+
+    @staticmethod
+    def appositions(phrases: list[Chunk]) -> list[tuple[int, int]]:
+        """Where in a list a counted group is followed by the ones that make it up: (first, end)."""
+        out: list[tuple[int, int]] = []
+        i = 0
+        while i < len(phrases) - 1:
+            end = next((j for j in range(len(phrases), i + 1, -1) if is_apposition(phrases[i:j])), None)
+            if end is not None:
+                out.append((i, end))
+                i = end
+            else:
+                i += 1
+        return out
 
     def apposition(self, phrases: list[Chunk]) -> Entity | None:
         """'two more cups, a red one and a blue one': the ones are the cups, listed in order."""
@@ -346,6 +375,10 @@ class _Reading(Referents):
             return None
         saved = self.part_group, self.listing
         self.part_group, self.listing = whole.single, True
+        for phrase in phrases[1:]:
+            if phrase.np is not None and phrase.np.head is not None:  # "one flathead": of kind flathead
+                phrase.np.attrs["kind"] = self.text[phrase.start : phrase.end].split()[-1].lower()
+                phrase.np.head = None
         members = [self.subject_entity(p, phrases) for p in phrases[1:]]
         self.part_group, self.listing = saved
         if any(m is None for m in members):
@@ -458,7 +491,7 @@ class _Reading(Referents):
         if np.head is not None and np.owned and np.count is None and np.head in words("pets"):
             self.book.unread.append(f"{self.book.phrase(span)} (a pet, not a thing on the table)")
             return None  # "Biscuit is our dog", "a drawing of our cat"
-        if np.head is not None and not np.one and not is_thing(np.head):
+        if np.head is not None and not np.one and not is_thing(np.head) and not self.detached(np):
             why = kind_of(np.head)
             if why == "person" and (np.count or 0) > 1:
                 self.people[w.singular(np.head)] = np.count or 0  # "a table for two persons": each one has
