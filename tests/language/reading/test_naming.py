@@ -256,3 +256,11 @@ def test_a_computer_mouse_is_no_pet_and_a_brand_that_is_a_word_needs_its_capital
     assert "brand" not in ornament.attributes
     (soap, _) = reader.read("A Dove soap and a cup.").scene.objects
     assert (soap.category, soap.attributes.get("brand")) == ("soap", "dove")
+
+
+def test_a_made_up_compound_whose_modifier_is_a_place_or_a_person_is_named_by_its_head() -> None:
+    reading = read("A lab notebook, a library book, baby scissors and a glue gun.")
+    assert categories(reading) == Counter({"notebook": 1, "book": 1, "scissors": 1, "glue gun": 1})
+    kinds = {o.category: o.attributes.get("kind") for o in reading.scene.objects}
+    assert kinds["notebook"] == "lab" and kinds["book"] == "library" and kinds["scissors"] == "baby"
+    assert name_compound(["party", "hat"]).head == ["party", "hat"]  # a party is an occasion, no place

@@ -10,7 +10,9 @@ packs are the exception: English names them by what they are for ("a juice box",
 egg carton", "a seed packet"), and so is a container named for what is done with it ("a
 measuring jug", "a wash bottle"). Any other made-up compound keeps its words ("glue gun",
 "label printer"): its head alone would name something else, or people name it by the
-whole. A toy is never named by its head ("a toy car" is no car).
+whole, unless its modifier names a place or a person, which says where or whose it is ("a lab
+notebook", "a library book", "kid scissors" are a notebook, a book, scissors). A toy is never
+named by its head ("a toy car" is no car).
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from whichone.language.reading.senses import (
     TOY_WORDS,
     first_lexnames,
     is_container,
+    kind_of,
     known_noun,
     known_word,
     noun_lemma,
@@ -60,6 +63,8 @@ def named_by_head(modifier: str, head: str) -> bool:
     act = first_lexnames(modifier)[:1] == ("noun.act",)
     if modifier in TOY_WORDS or act or purpose_compound(modifier, head):
         return False  # "a measuring jug", "a wash bottle": named for what is done with it
+    if kind_of(modifier) == "place" or first_lexnames(modifier)[:1] == ("noun.person",):
+        return True  # "a lab notebook", "a library book", "kid scissors": where or whose, not what it is
     return (head in CONTAINERS or is_container(head)) and not _a_box(head)
 
 
