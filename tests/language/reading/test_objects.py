@@ -375,3 +375,10 @@ def test_the_ones_that_make_up_a_counted_group_are_its_objects(
 
 def test_ones_that_name_things_of_their_own_are_no_kinds() -> None:
     assert categories(read("Two pieces of fruit: one apple, one pear.")) == Counter({"apple": 1, "pear": 1})
+
+
+def test_rows_of_things_counted_row_by_row_are_those_things() -> None:
+    reading = read("On the bench there are two rows of pots. The front row has five terracotta pots: the "
+                   "first three have basil in them and the rest have mint. The back row is four pots.")
+    assert categories(reading) == Counter({"pot": 9})
+    assert sum(o.attributes.get("material") == "terracotta" for o in reading.scene.objects) == 5

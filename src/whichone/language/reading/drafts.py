@@ -295,6 +295,9 @@ def _settle_count(book: Book, draft: Draft) -> None:
     parts = draft.parts
     known = sum(p.count or 0 for p in parts if not p.rest)
     if draft.count is None:
+        if parts and all(p.count for p in parts if not p.rest) and known and any(p.rest for p in parts):
+            draft.parts = parts = [p for p in parts if not p.rest]  # "has five pots: ... the rest have mint":
+            book.unread.append(f"the rest of {known} {draft.category or 'them'} (which ones was not said)")
         if parts and all(p.count for p in parts if not p.rest) and not any(p.rest for p in parts):
             draft.count = known
         elif draft.rows and draft.columns and (draft.mass or draft.arrangement == "grid"

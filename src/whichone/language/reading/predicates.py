@@ -340,9 +340,10 @@ class Predicates:
         if np.different and np.head is None:
             group.different.extend(np.different)
             return k + 1
-        if group.arrangement in ("stack", "pyramid", "pile") and (
+        lined = group.arrangement in ("row", "line", "column") and group.count is None and not group.parts
+        if (group.arrangement in ("stack", "pyramid", "pile") or lined) and (
             group.category is None or same_kind(np.head or "", group)
-        ):
+        ):  # "the front row has five pots" of "two rows of pots": the row's pots
             self.part_group = group
             self.clause(chunks[k:])
             return len(chunks)
