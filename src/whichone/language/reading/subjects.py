@@ -20,7 +20,7 @@ from whichone.language.reading.entities import (
 from whichone.language.reading.events import tells_a_story
 from whichone.language.reading.mentions import said_before
 from whichone.language.reading.referents import Referents
-from whichone.language.reading.senses import is_thing, kind_of
+from whichone.language.reading.senses import first_lexnames, is_container, is_thing, kind_of
 from whichone.language.reading.wordlists import words
 
 
@@ -85,6 +85,23 @@ class Subjects(Referents):
         if self.direction:
             self.book.chain(drafts, "row", self.direction)
         return listed, rest
+
+    def listed_contents(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'a row of six spice jars. From left to right: paprika, cumin, ...': a bare food or stuff
+        listed along a counted row of containers is what the next of them holds, not a thing."""
+        focus = self.focus()
+        head = np.head or ""
+        if focus is None or not focus.count or focus.category is None or not is_container(focus.category) \
+                or np.count is not None or np.definite or not np.bare or not head or same_kind(head, focus) \
+                or not (self.listing or self.direction) \
+                or first_lexnames(head)[:1] not in (("noun.food",), ("noun.substance",), ("noun.plant",)):  # fmt: skip
+            return None
+        if sum(p.count or 0 for p in focus.parts) >= focus.count:
+            return None
+        if self.direction:
+            focus.direction = self.direction
+        part = Part(count=1, attrs={**np.attrs, "contents": head}, span=span, listed=True)
+        return self._ref(Entity([focus], self.book.add_part(focus, part)))
 
     def detached(self, np: NounPhrase) -> bool:
         """A part that comes off its thing ('three shipping labels in a row', 'my sparkly sticker'), or
@@ -226,7 +243,7 @@ class Subjects(Referents):
             return TABLE
         if (some := self.some_of(np, span)) is not None:
             return some
-        if (held := self.row_contents(np, span)) is not None:
+        if (held := self.row_contents(np, span) or self.listed_contents(np, span)) is not None:
             return held
         layout = w.singular(np.head or "") in LAYOUT_NOUNS
         if np.arrangement and np.bare and np.count is None and not np.units and layout:
