@@ -382,3 +382,11 @@ def test_rows_of_things_counted_row_by_row_are_those_things() -> None:
                    "first three have basil in them and the rest have mint. The back row is four pots.")
     assert categories(reading) == Counter({"pot": 9})
     assert sum(o.attributes.get("material") == "terracotta" for o in reading.scene.objects) == 5
+
+
+def test_stuff_listed_along_a_row_of_containers_is_what_they_hold() -> None:
+    reading = read("There's a row of four spice jars. From left to right: paprika, cumin, cinnamon, oregano. "
+                   "In front of them are two spoons.")
+    assert categories(reading) == Counter({"jar": 4, "spoon": 2})
+    jars = sorted((o for o in reading.scene.objects if o.category == "jar"), key=lambda o: o.position[0])
+    assert [o.attributes.get("contents") for o in jars] == ["paprika", "cumin", "cinnamon", "oregano"]
