@@ -45,3 +45,11 @@ def test_a_value_said_again_names_the_thing_it_was_said_of() -> None:
     cups = {o.attributes.get("color"): o.attributes.get("state") for o in reading.scene.objects
             if o.category == "cup"}  # fmt: skip
     assert cups == {"red": "full", "blue": None}
+
+
+def test_a_thing_said_to_be_someone_elses_is_another_thing() -> None:
+    reading = read("What's left is her plate, the white one, with a croissant on it, and my plate, the "
+                   "blue one.")
+    assert sum(o.category == "plate" for o in reading.scene.objects) == 2
+    reading = read("A mug of tea. My mug is full.")
+    assert sum(o.category == "mug" for o in reading.scene.objects) == 1

@@ -52,6 +52,7 @@ class NounPhrase:
     definite: bool = False
     possessive: bool = False  # "its lid", "their handles": said of the thing just named
     owned: bool = False  # "my cup", "our cat": someone's
+    owner: str | None = None  # whose: "my", "her", "pauline" ("her plate ... my plate" are two)
     shows: bool = False  # "a picture of a cup": a depiction, what it shows said after 'of'
     vague: bool = False
     head: str | None = None

@@ -180,6 +180,7 @@ class Chunker(HeadTail):
             np.definite, k = True, 1
             np.possessive = word in ("its", "their")
             np.owned = word in ("my", "his", "her", "our", "your", "their")
+            np.owner = word if np.owned else None
             if self.word(1) in ("other", "others", "rest", "remaining"):
                 return False
             if (n := self.number(1)) is not None and not self.dimensions(1):
@@ -307,7 +308,7 @@ class Chunker(HeadTail):
                 self.i += 2
                 continue
             if not heads and not np.attrs and self.possessor():  # "Pauline's glasses", "grandpas cup"
-                np.definite, np.bare = True, False
+                np.definite, np.bare, np.owner = True, False, word.removesuffix("'s")
                 self.i += 1
                 continue
             if self.compound() or self.compound(closed=True):

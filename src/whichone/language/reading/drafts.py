@@ -73,6 +73,7 @@ class Draft:
     dropped: bool = False
     in_part: Part | None = None  # it is inside the objects of this part of its container group
     alternating: tuple[str, tuple[str, ...]] | None = None  # "alternating short and tall": size, values
+    owner: str | None = None  # whose it was said to be ("her plate")
     indexed: dict[int, dict[str, str]] = field(default_factory=dict)  # "the second is lit": 2 -> state lit
     rest_attrs: dict[str, str] = field(default_factory=dict)  # "the others are unlit"
     one_by_default: bool = False  # "bowl" or "the cutlery": one object, unless its parts are listed
@@ -121,6 +122,7 @@ class Book:
             draft = Draft(f"g{len(self.drafts) + 1}", category, count, span, attrs=dict(np.attrs),
                           different=list(np.different), kinds=list(np.kinds))  # fmt: skip
             draft.mass = count is None and np.plural and not np.definite and not np.vague and not np.units
+            draft.owner = np.owner
             if np.arrangement:
                 draft.arrangement, draft.arrangement_said = np.arrangement, True
                 draft.rows, draft.columns = np.rows, np.columns

@@ -94,7 +94,7 @@ class Subjects(Referents):
         if focus is None or not focus.count or focus.category is None or not is_container(focus.category) \
                 or np.count is not None or np.definite or not np.bare or not head or same_kind(head, focus) \
                 or not (self.listing or self.direction) \
-                or first_lexnames(head)[:1] not in (("noun.food",), ("noun.substance",), ("noun.plant",)):  # fmt: skip
+                or first_lexnames(head)[:1] not in _STUFF:  # fmt: skip
             return None
         if sum(p.count or 0 for p in focus.parts) >= focus.count:
             return None
@@ -229,6 +229,10 @@ class Subjects(Referents):
             if (listed := self.listed_part(np.head or "")) is not None:
                 return self._ref(listed)
             found = self.find(np.head or "")
+            if found is not None and np.owner and found.owner and np.owner != found.owner:
+                found = None  # "her plate, the white one, ... and my plate": another plate
+            if found is not None and np.owner and not found.owner and found.count == 1:
+                found.owner = np.owner  # "a mug ... my mug"
             if found is not None and np.attrs:
                 found = self.agreeing(np.head or "", np.attrs, found)  # "a red cup, a blue cup ... the red cup"
             if found is not None:
@@ -287,6 +291,8 @@ class Subjects(Referents):
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
 
+_STUFF = (("noun.food",), ("noun.substance",), ("noun.plant",))
+"""What a container holds, by WordNet's first sense: food, a substance, a plant ('paprika', 'basil')."""
 _PLACED_APART = frozenset({"on", "sitting", "lying", "resting", "standing", "leaning", "propped", "placed",
                            "beside", "next", "off", "upside"})  # fmt: skip
 """'Its lid sitting on top', 'its lid lying off to the side': said where it is, a cover is an object."""
