@@ -287,3 +287,106 @@ def test_what_each_person_has_is_one_per_person() -> None:
 def test_a_list_of_counted_groups_is_not_some_of_the_first() -> None:
     reading = read("Twelve marbles, five marbles and a cup.")
     assert categories(reading) == Counter({"marble": 17, "cup": 1})
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("A plate and two cups. The milk is in the fridge.", {"plate": 1, "cup": 2}),
+        ("A plate and two cups. I put the butter back in the cupboard.", {"plate": 1, "cup": 2}),
+        ("A tray with a cup on it. The newspaper is on the bed, not the tray.", {"tray": 1, "cup": 1}),
+        ("A pot and a lid. The firewood is still in the shed.", {"pot": 1, "lid": 1}),
+    ],
+)  # fmt: skip
+def test_a_thing_said_to_be_in_another_place_is_no_object(text: str, expected: dict[str, int]) -> None:
+    reading = read(text)
+    assert categories(reading) == Counter(expected)
+    assert any("somewhere else" in phrase for phrase in reading.unread)
+
+
+def test_a_thing_made_or_seen_elsewhere_stays_an_object() -> None:
+    reading = read("A cup of tea I made in the kitchen and a plate.")
+    assert categories(reading) == Counter({"cup": 1, "plate": 1})
+
+
+def test_a_pronoun_said_to_be_elsewhere_is_no_thing_said_before() -> None:
+    reading = read("My phone is propped up against the jug. I was going to use the whisk but it's still in "
+                   "the dishwasher.")
+    assert categories(reading) == Counter({"phone": 1, "jug": 1})
+
+
+def test_a_sink_or_a_cupboard_is_a_place() -> None:
+    reading = read("By the sink there's a stack of four plates, and a cup next to the cupboard.")
+    assert categories(reading) == Counter({"plate": 4, "cup": 1})
+
+
+def test_what_a_fronted_relation_before_a_colon_lists_is_there() -> None:
+    reading = read("A cutting board at the front. On board: a knife and 2 onions.")
+    assert categories(reading) == Counter({"cutting board": 1, "knife": 1, "onion": 2})
+    board = next(o for o in reading.scene.objects if o.category == "cutting board")
+    assert all(board.id in o.rests_on for o in reading.scene.objects if o.category in ("knife", "onion"))
+
+
+def test_a_teddy_is_a_teddy_bear() -> None:
+    reading = read("A teddy and a ball. The teddy is brown.")
+    assert categories(reading) == Counter({"teddy bear": 1, "ball": 1})
+    bear = next(o for o in reading.scene.objects if o.category == "teddy bear")
+    assert bear.attributes.get("color") == "brown"
+
+
+def test_a_picture_of_something_is_a_thing_and_the_list_goes_on() -> None:
+    assert categories(read("A picture of a cup, a plate.")) == Counter({"picture": 1, "plate": 1})
+
+
+def test_a_phrase_that_names_no_thing_leaves_the_rest_of_its_list_read_once() -> None:
+    reading = read("A photo of a dog, a plate and a cup.")
+    assert categories(reading) == Counter({"photo": 1, "plate": 1, "cup": 1})
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Three shipping labels in a row and a sticker.", {"shipping label": 3, "sticker": 1}),
+        ("A jar with a label and a cup.", {"jar": 1, "cup": 1}),
+        ("The jar has a label.", {"jar": 1}),
+        ("A mug with a picture on it, a plate.", {"mug": 1, "plate": 1}),
+    ],
+)  # fmt: skip
+def test_a_part_that_comes_off_is_a_thing_only_on_its_own(text: str, expected: dict[str, int]) -> None:
+    assert categories(read(text)) == Counter(expected)
+
+
+@pytest.mark.parametrize(
+    ("text", "expected", "kinds"),
+    [
+        ("Workbench. Hammer, two screwdrivers (one flathead, one Phillips), tape measure.",
+         {"hammer": 1, "screwdriver": 2, "tape measure": 1}, {"flathead", "phillips"}),
+        ("2 magnifying glasses (1 big, 1 small), 4 AA batteries.",
+         {"magnifying glass": 2, "battery": 4}, set()),
+    ],
+)  # fmt: skip
+def test_the_ones_that_make_up_a_counted_group_are_its_objects(
+    text: str, expected: dict[str, int], kinds: set[str]
+) -> None:
+    reading = read(text)
+    assert categories(reading) == Counter(expected)
+    assert {o.attributes.get("kind") for o in reading.scene.objects if o.category == "screwdriver"} >= kinds
+
+
+def test_ones_that_name_things_of_their_own_are_no_kinds() -> None:
+    assert categories(read("Two pieces of fruit: one apple, one pear.")) == Counter({"apple": 1, "pear": 1})
+
+
+def test_rows_of_things_counted_row_by_row_are_those_things() -> None:
+    reading = read("On the bench there are two rows of pots. The front row has five terracotta pots: the "
+                   "first three have basil in them and the rest have mint. The back row is four pots.")
+    assert categories(reading) == Counter({"pot": 9})
+    assert sum(o.attributes.get("material") == "terracotta" for o in reading.scene.objects) == 5
+
+
+def test_stuff_listed_along_a_row_of_containers_is_what_they_hold() -> None:
+    reading = read("There's a row of four spice jars. From left to right: paprika, cumin, cinnamon, oregano. "
+                   "In front of them are two spoons.")
+    assert categories(reading) == Counter({"jar": 4, "spoon": 2})
+    jars = sorted((o for o in reading.scene.objects if o.category == "jar"), key=lambda o: o.position[0])
+    assert [o.attributes.get("contents") for o in jars] == ["paprika", "cumin", "cinnamon", "oregano"]

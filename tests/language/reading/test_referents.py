@@ -38,3 +38,18 @@ def test_the_top_or_bottom_one_of_a_stack_is_that_layer(text: str, expected: lis
 def test_the_other_two_of_a_group_without_two_others_are_not_its_objects() -> None:
     reading = read("Three plates in a row, and a jug. The other two are red.")
     assert all("color" not in o.attributes for o in reading.scene.objects)
+
+
+def test_a_value_said_again_names_the_thing_it_was_said_of() -> None:
+    reading = read("A red cup, a blue cup, a red plate. The red cup is full.")
+    cups = {o.attributes.get("color"): o.attributes.get("state") for o in reading.scene.objects
+            if o.category == "cup"}  # fmt: skip
+    assert cups == {"red": "full", "blue": None}
+
+
+def test_a_thing_said_to_be_someone_elses_is_another_thing() -> None:
+    reading = read("What's left is her plate, the white one, with a croissant on it, and my plate, the "
+                   "blue one.")
+    assert sum(o.category == "plate" for o in reading.scene.objects) == 2
+    reading = read("A mug of tea. My mug is full.")
+    assert sum(o.category == "mug" for o in reading.scene.objects) == 1

@@ -12,7 +12,7 @@ character span in the description, for messages.
 from __future__ import annotations
 
 from whichone.language.reading import words as w
-from whichone.language.reading.brands import thing_of_brand, thing_of_form
+from whichone.language.reading.brands import full_name, thing_of_brand, thing_of_form
 from whichone.language.reading.chunk_types import (
     _NOT_ATTRIBUTES,
     _NOT_NOUNS,
@@ -180,6 +180,7 @@ class Chunker(HeadTail):
             np.definite, k = True, 1
             np.possessive = word in ("its", "their")
             np.owned = word in ("my", "his", "her", "our", "your", "their")
+            np.owner = word if np.owned else None
             if self.word(1) in ("other", "others", "rest", "remaining"):
                 return False
             if (n := self.number(1)) is not None and not self.dimensions(1):
@@ -307,7 +308,7 @@ class Chunker(HeadTail):
                 self.i += 2
                 continue
             if not heads and not np.attrs and self.possessor():  # "Pauline's glasses", "grandpas cup"
-                np.definite, np.bare = True, False
+                np.definite, np.bare, np.owner = True, False, word.removesuffix("'s")
                 self.i += 1
                 continue
             if self.compound() or self.compound(closed=True):
@@ -420,6 +421,8 @@ class Chunker(HeadTail):
         if (form := thing_of_form(np.head)) is not None:  # "two paperbacks": books, format paperback
             np.attrs.setdefault(form[1], np.head)
             np.head = form[0]
+        if (full := full_name(np.head)) is not None:  # "my teddy": a teddy bear
+            np.head = full
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

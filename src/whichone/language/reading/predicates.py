@@ -14,10 +14,13 @@ from whichone.language.reading.entities import (
     copy_attribute,
     is_adjectives,
     same_kind,
+    table,
 )
 from whichone.language.reading.negation import NEGATIONS, negate_rest, negation
+from whichone.language.reading.parse import Token
 from whichone.language.reading.piles import split_into
-from whichone.language.reading.senses import is_thing
+from whichone.language.reading.senses import elsewhere, is_thing
+from whichone.language.reading.wordlists import words
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 _ENDS = frozenset({"left", "right", "front", "back", "top", "bottom"})
@@ -35,6 +38,9 @@ class Predicates:
     listing: bool
 
     each: bool
+    in_with: bool
+    sentence: list[Token]
+    sentence_start: int
 
     def what_it_is(self, subject: Entity, chunks: list[Chunk], k: int) -> bool:
         raise NotImplementedError
@@ -74,6 +80,9 @@ class Predicates:
                         continue
                     k += 1
                     target_chunk = chunks[k]
+                if self.away(subject, chunk, target_chunk):
+                    k += 1
+                    continue
                 target = self.resolve(target_chunk, exclude=subject)
                 if target is None:
                     self.unread([chunk, target_chunk])
@@ -147,6 +156,25 @@ class Predicates:
         """'One is chipped, the others are not' (`negation.negate_rest`)."""
         group = subject.single
         return group is not None and subject.part is not None and negate_rest(group, subject.part)
+
+    def away(self, subject: Entity, relation: Chunk, target: Chunk) -> bool:
+        """'The milk is in the fridge', 'I put the butter back in the cupboard', 'the newspaper is on
+        the bed': a thing said to be (or put) in or on a place other than the table is elsewhere,
+        and no object of the table."""
+        np = target.np
+        if relation.word not in ("in", "on") or np is None or np.head is None or table(np.head) \
+                or subject.part is not None or not subject.drafts or subject.table \
+                or any(d.span[0] < self.sentence_start for d in subject.drafts) \
+                or not elsewhere(np.head, relation.word == "in"):  # fmt: skip
+            return False  # ("it's still in the dishwasher": 'it' is no thing said before)
+        before = [t for t in self.sentence if t.end <= relation.start][-3:]
+        if not before or (before[-1].lemma or before[-1].text).lower() not in words("elsewhere_glue"):
+            return False  # "a cup with tea I made in the kitchen": where it was made, not where it is
+        for draft in subject.drafts:
+            draft.dropped = True
+        where = self.text[relation.start : target.end]
+        self.book.unread.append(f"{where} (somewhere else, not on the table)")
+        return True
 
     def covered(self, target: Entity) -> Entity:
         """What 'in it' means when 'it' is a lid on something: the thing the lid covers."""
@@ -357,9 +385,10 @@ class Predicates:
         if np.different and np.head is None:
             group.different.extend(np.different)
             return k + 1
-        if group.arrangement in ("stack", "pyramid", "pile") and (
+        lined = group.arrangement in ("row", "line", "column") and group.count is None and not group.parts
+        if (group.arrangement in ("stack", "pyramid", "pile") or lined) and (
             group.category is None or same_kind(np.head or "", group)
-        ):
+        ):  # "the front row has five pots" of "two rows of pots": the row's pots
             self.part_group = group
             self.clause(chunks[k:])
             return len(chunks)
@@ -371,8 +400,9 @@ class Predicates:
             rest = chunks[k + 1 :]
         else:
             saved, self.part_group = self.part_group, None
+            self.in_with = True  # "the jar has a label": a part of it
             objects, rest = self.subjects(chunks[k:])
-            self.part_group = saved
+            self.part_group, self.in_with = saved, False
             if objects is not None:
                 for draft in objects.drafts:
                     draft.relations.append((kind, group))
@@ -461,8 +491,9 @@ class Predicates:
                 k += 1 + (chunks[k].target is None and k + 1 < len(chunks) and chunks[k + 1].kind == "pron")
             return k
         saved_part_group, self.part_group = self.part_group, None
+        self.in_with = True
         objects = self.noun_entity(chunks[k], np)
-        self.part_group = saved_part_group
+        self.part_group, self.in_with = saved_part_group, False
         if objects is None:
             self.unread(chunks[k : k + 1])
             return k + 1
