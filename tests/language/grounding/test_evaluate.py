@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from whichone.language.grounding.evaluate import Evaluator, join_words, plural
+from whichone.language.grounding.evaluate import Evaluator
 from whichone.language.grounding.knowledge import Knowledge
+from whichone.language.grounding.outcome import join_words, plural
 from whichone.language.grounding.query import ExtremeMod, Head, MiddleMod, NounPhrase, RelationMod
 from whichone.scene_io import parse_scene
 

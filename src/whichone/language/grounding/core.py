@@ -21,8 +21,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Literal, Protocol
 
 from whichone.errors import BackendConfigError, UnknownNameError
-from whichone.language.grounding.evaluate import Evaluator, Outcome
+from whichone.language.grounding.evaluate import Evaluator
 from whichone.language.grounding.knowledge import Knowledge
+from whichone.language.grounding.outcome import Outcome
 from whichone.language.grounding.parse import RequestParser
 from whichone.language.grounding.query import Query, Vocabulary
 from whichone.language.wordnet import DEBIAN_WORDNET

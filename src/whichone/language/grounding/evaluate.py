@@ -9,22 +9,12 @@ a doubt, which makes the grounding unconfident.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass, field
-
-from whichone.features.colors import basic_color
-from whichone.features.levels import DEFAULT_TOLERANCE, cluster_levels
-from whichone.language.grounding.concepts import (
-    ADJECTIVE_CONCEPTS,
-    CONCEPTS,
-    CONTENT_KEYS,
-    HEAD_CONCEPTS,
-    PACKAGE_HEADS,
-    Concept,
-)
-from whichone.language.grounding.knowledge import Knowledge, Verdict, key_forms, same_category
+from whichone.features.levels import DEFAULT_TOLERANCE
+from whichone.language.grounding.concepts import CONCEPTS, HEAD_CONCEPTS, PACKAGE_HEADS
+from whichone.language.grounding.knowledge import Verdict, key_forms, same_category
+from whichone.language.grounding.outcome import Outcome, article, join_words, plural, the_said
+from whichone.language.grounding.place_filters import PlaceFilters
 from whichone.language.grounding.query import (
-    NAME_KEYS,
     RELATIVE_KINDS,
     ConceptMod,
     ExclusionMod,
@@ -37,7 +27,6 @@ from whichone.language.grounding.query import (
     RankMod,
     RelationMod,
     ValueMod,
-    first_words,
     value_key,
 )
 from whichone.language.grounding.relations import (
@@ -47,110 +36,13 @@ from whichone.language.grounding.relations import (
     related,
     unstated_relation,
 )
-from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
-from whichone.scene import Scene, SceneObject
-
-_AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
-_AXIS_NAMES = {"x": "left to right", "y": "front to back", "z": "bottom to top"}
-_SIDE_WORDS = {("x", "min"): "left", ("x", "max"): "right", ("y", "min"): "front", ("y", "max"): "back",
-               ("z", "min"): "bottom", ("z", "max"): "top"}  # fmt: skip
+from whichone.language.grounding.value_filters import ValueFilters
+from whichone.language.lexicon import DETERMINERS
+from whichone.scene import SceneObject
 
 
-@dataclass
-class Outcome:
-    """What one noun phrase selects, the reason steps, and what is not sure."""
-
-    ids: list[str]
-    steps: list[str] = field(default_factory=list)
-    unresolved: list[str] = field(default_factory=list)
-    doubts: list[str] = field(default_factory=list)
-    empty_reason: str = ""
-    unsure: dict[str, str] = field(default_factory=dict)
-    """Kept ids the grounder could not judge, with why."""
-    excluded: dict[str, str] = field(default_factory=dict)
-    """Ids left out, with the reason knowledge gave."""
-
-    def keep(self, kept: Sequence[str], why: Callable[[str], str]) -> None:
-        """Narrow `ids` to `kept`, recording why each one dropped."""
-        left = set(kept)
-        for i in self.ids:
-            if i not in left:
-                self.excluded.setdefault(i, why(i))
-        self.ids = [i for i in self.ids if i in left]
-
-
-def join_words(items: Sequence[str]) -> str:
-    """'a', 'a and b', 'a, b and c'."""
-    items = list(items)
-    if len(items) <= 1:
-        return "".join(items)
-    return ", ".join(items[:-1]) + " and " + items[-1]
-
-
-def plural(word: str) -> str:
-    """A category's plural for reasons ('glass' -> 'glasses', 'grapes' stays)."""
-    irregular = {single: many for many, single in IRREGULAR_PLURALS.items()}
-    head, _, last = word.rpartition(" ")
-    if last in irregular:
-        return f"{head} {irregular[last]}".strip()
-    if word.endswith(("ss", "x", "ch", "sh")):
-        return word + "es"
-    if word.endswith("s"):
-        return word
-    if word.endswith("y") and word[-2:-1] not in "aeiou":
-        return word[:-1] + "ies"
-    return word + "s"
-
-
-class Evaluator:
+class Evaluator(ValueFilters, PlaceFilters):
     """Grounds noun phrases on one scene with one `Knowledge`."""
-
-    def __init__(self, scene: Scene, knowledge: Knowledge) -> None:
-        self.scene = scene
-        self.knowledge = knowledge
-        self._wordnet_noted = False
-
-    def objects(self, ids: Iterable[str]) -> list[SceneObject]:
-        return [self.scene.get(i) for i in ids]
-
-    def listing(self, ids: Sequence[str]) -> str:
-        """Ids when few, else how many of which categories."""
-        if not ids:
-            return "none"
-        if len(ids) <= 6:
-            return join_words(list(ids))
-        cats = list(dict.fromkeys(self.scene.get(i).category for i in ids))
-        return f"{len(ids)} " + join_words([plural(c) for c in cats])
-
-    @staticmethod
-    def _plain_head(obj: SceneObject, noun: str) -> bool:
-        """The object's category is the compound's head ('towel' for 'beach towel') and the
-        scene says no kind of it that would tell it apart."""
-        parts = noun.split()
-        return (len(parts) > 1 and bool(key_forms(obj.category) & key_forms(parts[-1]))
-                and not any(k.lower() in NAME_KEYS for k in obj.categorical()))
-
-    def thing(self, object_id: str) -> str:
-        """An object as a reason names it: 'a bottle of gin', 'a Sharpie marker', 'a cup'."""
-        obj = self.scene.get(object_id)
-        named = self.knowledge.words_of(obj, self.scene)
-        held = [v for v in named.contents if v not in obj.category.lower()]
-        if held:
-            return f"{_a(obj.category)} of {held[0]}"
-        brand = next((v for k, v in obj.categorical().items() if k.lower() == "brand"), None)
-        return f"{_a(brand)} {obj.category}" if brand else _a(obj.category)
-
-    def categories(self, ids: Sequence[str]) -> str:
-        return join_words(list(dict.fromkeys(self.scene.get(i).category for i in ids)))
-
-    def note_wordnet(self, out: Outcome) -> None:
-        """Say once, as a doubt, that WordNet is missing and only the word list was used."""
-        missing = self.knowledge.missing()
-        if missing and not self._wordnet_noted:
-            self._wordnet_noted = True
-            out.doubts.append(f"{missing}; only the built-in word list was used")
-
-    # -- phrases ---------------------------------------------------------------------------------
 
     def phrase(self, np: NounPhrase) -> Outcome:
         out = self.head(np.head, bool(np.modifiers))
@@ -190,7 +82,7 @@ class Evaluator:
             cats = join_words([c if len(ids) == 1 else plural(c) for c in head.categories] or [head.said])
             listed = f": {join_words(ids)}" if len(ids) <= 6 else ""
             out = Outcome(everything, [f"{len(ids)} {cats}{listed}"])
-            out.keep(ids, lambda i: f"{self.thing(i)} is not {_a(head.said)}")
+            out.keep(ids, lambda i: f"{self.thing(i)} is not {article(head.said)}")
             return out
         if head.kind == "concept":
             concept = CONCEPTS[head.concept]
@@ -244,9 +136,9 @@ class Evaluator:
         }
         for i in everything:
             if verdicts[i].value is None and i not in packed:
-                out.unsure[i] = f"could not tell whether {self.thing(i)} is {_a(noun)}"
+                out.unsure[i] = f"could not tell whether {self.thing(i)} is {article(noun)}"
         out.keep([i for i in everything if verdicts[i].value is not False or i in packed],
-                 lambda i: f"{self.thing(i)} is not {_a(noun)} ({verdicts[i].source})")
+                 lambda i: f"{self.thing(i)} is not {article(noun)} ({verdicts[i].source})")
         if known is None:
             out.unresolved.append(noun)
             self.note_wordnet(out)
@@ -301,8 +193,8 @@ class Evaluator:
         elif isinstance(mod, ExtremeMod):
             levels = self.levels(out.ids, mod.axis)
             pick = 0 if mod.direction == "min" else max(levels.values())
-            out.keep([i for i in out.ids if levels[i] == pick], lambda i: f"it is not {_the(mod.said)}")
-            out.steps.append(f"{_the(mod.said)}: {self.listing(out.ids)}")
+            out.keep([i for i in out.ids if levels[i] == pick], lambda i: f"it is not {the_said(mod.said)}")
+            out.steps.append(f"{the_said(mod.said)}: {self.listing(out.ids)}")
         elif isinstance(mod, MiddleMod):
             self.middle_filter(mod, out)
         elif isinstance(mod, RankMod):
@@ -316,149 +208,6 @@ class Evaluator:
             and not positive
         ):
             out.doubts.append(f"{mod.said!r} does not tell the {len(before)} candidates apart")
-
-    def value_filter(self, mod: ValueMod, out: Outcome, noun: str) -> None:
-        objs = self.objects(out.ids)
-        wanted = value_key(mod.value)
-        matches = [o.id for o in objs if wanted in {value_key(v) for v in o.categorical().values()}
-                   or any(value_key(v).endswith(f" {wanted}") for v in o.categorical().values())
-                   or any(value_key(v).startswith(f"{wanted} ") for k, v in o.categorical().items()
-                          if k.lower() in CONTENT_KEYS
-                          or (k.lower() == "brand" and wanted in first_words(frozenset((value_key(v),)))))]
-        # 'lemon' fits 'contents: lemon slices'; 'the jack' fits 'brand: jack daniel's'
-        if not matches and mod.kind == "material":  # terracotta is clay, oak is wood
-            matches = [o.id for o in objs if any(self.knowledge.household.made_of(value_key(v), wanted)
-                                                 for v in o.categorical().values())]
-        if not mod.negated and matches and mod.said in ADJECTIVE_CONCEPTS:
-            matches = self._unmarked(mod, objs, matches, out)
-        # 'water' also fits 'contents: sparkling water', 'red' fits 'dark red'.
-        if not matches and mod.kind == "color":
-            base = basic_color(wanted)
-            matches = [o.id for o in objs if base in {basic_color(v) for v in o.categorical().values()}]
-        if mod.negated:
-            out.keep([i for i in out.ids if i not in set(matches)], lambda i: f"it is {mod.said}")
-            out.steps.append(f"not {mod.said}: {self.listing(out.ids)}")
-            if not out.ids:
-                out.empty_reason = f"every {noun} is {mod.said}"
-            return
-        if matches:
-            out.keep(matches, lambda i: f"it is not {mod.said}")
-            out.steps.append(f"{mod.said}: {self.listing(matches)}")
-            return
-        keys = ATTRIBUTE_KINDS.get(mod.kind or "", ())
-        if keys and not any(k in o.attributes for o in objs for k in keys):
-            for o in objs:
-                out.unsure.setdefault(o.id, f"the scene does not say whether {self.thing(o.id)} is {mod.said}")
-            out.unresolved.append(mod.said)
-            out.doubts.append(f"the scene says nothing about the {mod.kind} of the {plural(noun)}")
-            return
-        if mod.kind == "state" and mod.value in STATE_OPPOSITES:
-            self._state_unsure(mod, objs, out, noun)
-            return
-        said_of = {o.category for o in objs if any(k in o.attributes for k in keys)}
-        unstated = [o.id for o in objs if keys and not any(k in o.attributes for k in keys)
-                    and (noun or o.category in said_of)]
-        if unstated:  # no cup here is said to be red: a cup whose colour is not given may be
-            for i in unstated:
-                out.unsure.setdefault(i, f"the scene does not say whether {self.thing(i)} is {mod.said}")
-            out.keep(unstated, lambda i: f"it is not {mod.said}")
-            out.doubts.append(f"no {noun or 'object'} here is said to be {mod.said}; "
-                              f"{self.listing(unstated)} may be")
-            return
-        out.keep([], lambda i: f"it is not {mod.said}")
-        out.empty_reason = f"no {noun} here is {mod.said}"
-
-    def _state_unsure(self, mod: ValueMod, objs: list[SceneObject], out: Outcome, noun: str) -> None:
-        """No object is said to be `full`: states are not exclusive (a dirty mug may be full),
-        so only the opposite state (empty), or for full and empty what it is said to hold,
-        rules one out; the others stay, unsure."""
-        opposite = STATE_OPPOSITES[mod.value]
-        kept: list[str] = []
-        for obj in objs:
-            values = {value_key(v) for v in obj.categorical().values()}
-            holds = any(k.lower() in CONTENT_KEYS for k in obj.categorical()) \
-                or bool(self.scene.contents(obj.id))
-            if opposite in values or (mod.value == "empty" and holds):
-                continue
-            kept.append(obj.id)
-            if not (mod.value == "full" and holds):
-                why = f"the scene does not say whether {self.thing(obj.id)} is {mod.said}"
-                out.unsure.setdefault(obj.id, why)
-        out.keep(kept, lambda i: f"it is {STATE_OPPOSITES[mod.value]}" if mod.value != "empty"
-                 else "it holds something")
-        if kept:
-            out.steps.append(f"may be {mod.said}: {self.listing(kept)}")
-            out.doubts.append(f"no {noun or 'object'} here is said to be {mod.said}")
-        else:
-            out.empty_reason = f"no {noun or 'object'} here is {mod.said}"
-
-    def _unmarked(self, mod: ValueMod, objs: list[SceneObject], matches: list[str], out: Outcome) -> list[str]:
-        """'a cold drink' where the scene marks some things `temperature: cold`: an object
-        without that attribute is not thereby not cold; what knowledge says of it decides
-        (a milkshake is cold), and where it cannot say, the object stays, unsure."""
-        wanted = value_key(mod.value)
-        keys = {k for o in objs if o.id in matches
-                for k, v in o.categorical().items() if value_key(v) == wanted}
-        concept, positive = (mod.said, True) if mod.said in CONCEPTS else ADJECTIVE_CONCEPTS[mod.said]
-        kept = list(matches)
-        for obj in objs:
-            if obj.id in matches or not keys:
-                continue
-            values = self.knowledge.words_of(obj, self.scene).values
-            if positive and values & CONCEPTS[concept].markers and not values & CONCEPTS[concept].anti_markers:
-                kept.append(obj.id)  # 'state: chilled' is cold too
-                continue
-            if any(k in obj.attributes for k in keys):
-                continue
-            verdict = self.knowledge.in_concept(obj, CONCEPTS[concept], self.scene)
-            if verdict.value is positive:
-                kept.append(obj.id)  # unknown ones stay out: the scene marks the ones that are
-        return [o.id for o in objs if o.id in set(kept)]
-
-    def concept_filter(self, ids: list[str], name: str, negated: bool, out: Outcome) -> list[str]:
-        concept = CONCEPTS[name]
-        kept: list[str] = []
-        unsure: list[str] = []
-        for i in ids:
-            verdict = self.knowledge.in_concept(self.scene.get(i), concept, self.scene)
-            if negated and concept.consumable and verdict.value is False and self._inedible(i):
-                # 'something non-alcoholic' asks for food or drink: a jigger is neither
-                out.excluded.setdefault(i, f"{self.thing(i)} is neither food nor drink")
-                continue
-            if verdict.value is None:
-                unsure.append(i)
-                kept.append(i)
-                out.unsure.setdefault(i, f"could not tell whether {self.thing(i)} is {concept.called(1)}")
-            elif verdict.value != negated:
-                kept.append(i)
-            else:
-                said = "is" if verdict.value else "is not"
-                out.excluded.setdefault(i, f"{self.thing(i)} {said} {concept.called(1)} ({verdict.source})")
-        self.note_wordnet(out)
-        marked = [i for i in kept if i not in unsure and self._marked(i, concept)]
-        if unsure and marked and not concept.closed_list and not negated:
-            # The scene says which ones are (state: dirty); the others it would have marked too.
-            for i in unsure:
-                out.unsure.pop(i, None)
-                out.excluded.setdefault(i, f"the scene marks {join_words(marked)} as {concept.called(1)}, "
-                                           f"and not this {self.scene.get(i).category}")
-            kept = [i for i in kept if i not in set(unsure)]
-            unsure = []
-        if unsure:
-            cats = self.categories(unsure)
-            verb = "is" if "," not in cats and " and " not in cats else "are"
-            out.doubts.append(f"could not tell whether {cats} {verb} {concept.called(len(unsure))}")
-        return kept
-
-    def _inedible(self, object_id: str) -> bool:
-        """Knowledge says the object is neither food nor drink."""
-        obj = self.scene.get(object_id)
-        return all(self.knowledge.in_concept(obj, CONCEPTS[c], self.scene).value is False
-                   for c in ("edible", "drinkable"))
-
-    def _marked(self, object_id: str, concept: Concept) -> bool:
-        """Whether one of the object's attribute values marks it as in `concept`."""
-        return bool(self.knowledge.words_of(self.scene.get(object_id), self.scene).values & concept.markers)
 
     def relation_filter(self, mod: RelationMod, out: Outcome, noun: str) -> None:
         if mod.relation == "part":  # 'with the flat tip': the scene lists no parts, so none is left out
@@ -565,75 +314,12 @@ class Evaluator:
         named = self.knowledge.words_of(obj, self.scene)
         return any(key_forms(p) & wanted for p in named.packages)
 
-    def ordinal_filter(self, mod: OrdinalMod, out: Outcome) -> None:
-        objs = self.objects(out.ids)
-        key = next((k for k in mod.word.keys if any(k in o.ordinal() for o in objs)), None)
-        if key is None:
-            out.unresolved.append(mod.said)
-            out.doubts.append(f"the scene gives no {mod.word.keys[0]} to tell which is {mod.said}")
-            return
-        have = [o for o in objs if key in o.ordinal()]
-        values = sorted({o.ordinal()[key] for o in have}, reverse=mod.word.direction == "max")
-        count = 1 if mod.word.degree != "positive" else max(1, len(values) // 2)
-        chosen = set(values[:count])
-        out.keep([o.id for o in have if o.ordinal()[key] in chosen], lambda i: f"it is not the {mod.said}")
-        out.steps.append(f"the {mod.said} by {key}: {self.listing(out.ids)}")
-
-    def levels(self, ids: Sequence[str], axis: Axis) -> dict[str, int]:
-        values = [self.scene.get(i).position[_AXIS_INDEX[axis]] for i in ids]
-        return dict(zip(ids, cluster_levels(values, DEFAULT_TOLERANCE), strict=True))
-
-    def middle_filter(self, mod: MiddleMod, out: Outcome) -> None:
-        best: tuple[int, Axis] = (0, "x")
-        for axis in ("x", "y", "z") if mod.axis is None else (mod.axis,):
-            count = len(set(self.levels(out.ids, axis).values()))
-            if count > best[0]:
-                best = (count, axis)
-        count, axis = best
-        levels = self.levels(out.ids, axis)
-        middle = {(count - 1) // 2, count // 2}
-        out.keep([i for i in out.ids if levels[i] in middle], lambda i: f"it is not {_the(mod.said)}")
-        along = f" ({_AXIS_NAMES[axis]})" if mod.axis is None else ""
-        out.steps.append(f"{_the(mod.said)}{along}: {self.listing(out.ids)}")
-
-    def rank_filter(self, mod: RankMod, out: Outcome) -> None:
-        if mod.side is None:
-            out.unresolved.append(mod.said)
-            out.doubts.append(f"{mod.said!r} needs a side to count from ('from the left')")
-            return
-        axis, direction = mod.side
-        levels = self.levels(out.ids, axis)
-        count = max(levels.values()) + 1
-        if mod.rank > count:
-            out.keep([], lambda i: f"there is no {mod.said} from the {_SIDE_WORDS[(axis, direction)]}")
-            out.empty_reason = f"there are only {count} from the {_SIDE_WORDS[(axis, direction)]}"
-            return
-        pick = mod.rank - 1 if direction == "min" else count - mod.rank
-        out.keep([i for i in out.ids if levels[i] == pick], lambda i: f"it is not the {mod.said}")
-        out.steps.append(f"the {mod.said} from the {_SIDE_WORDS[(axis, direction)]}: {self.listing(out.ids)}")
-
 
 POINTERS = frozenset(("it", "them", "this", "that", "these", "those", "one"))
 """Words that point back at something said before, not at a kind."""
-STATE_OPPOSITES = {"full": "empty", "empty": "full", "open": "closed", "closed": "open", "opened": "unopened",
-                   "unopened": "opened", "hot": "cold", "cold": "hot", "warm": "cold", "clean": "dirty",
-                   "dirty": "clean", "new": "old", "old": "new", "wet": "dry", "dry": "wet", "ripe": "unripe",
-                   "unripe": "ripe", "fresh": "stale", "stale": "fresh", "broken": "working", "lit": "unlit",
-                   "unlit": "lit", "sealed": "open"}  # fmt: skip
-"""States that rule each other out: a mug said to be dirty may still be full, not clean."""
 
 
 def _names_part(value: str, wanted: frozenset[str]) -> bool:
     """'tea' names 'tea bags' and 'mint tea': the value's first or last word."""
     words = value.split()
     return len(words) > 1 and bool((key_forms(words[0]) | key_forms(words[-1])) & wanted)
-
-
-def _a(noun: str) -> str:
-    """'an apple', 'a cup'; plurals and mass nouns read well enough with the article."""
-    return f"{'an' if noun[:1].lower() in 'aeiou' else 'a'} {noun}"
-
-
-def _the(said: str) -> str:
-    """'the leftmost' for an adjective, 'on the left' as said for a phrase."""
-    return said if " " in said else f"the {said}"

@@ -16,7 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from whichone.errors import BackendConfigError, BackendError, BackendRetryError
 from whichone.language.grounding.core import Grounder, Grounding, ObjectVerdict
-from whichone.language.grounding.evaluate import join_words
+from whichone.language.grounding.outcome import join_words
 from whichone.llm.backend import Backend, Message
 from whichone.scene import Scene, SceneObject
 
