@@ -57,7 +57,10 @@ class HouseholdJudge(Naming):
             return Verdict(True, "household")  # has it, or is a kind of it (a beaker is a container)
         inner = self.inner(obj, scene)
         if inner:  # a bottle of something: what it holds decides, and all of it must be known
+            contents = self.words_of(obj, scene).contents
             known = [self._names_of(p, obj, scene) for p in inner]
+            if contents:  # a brand the file does not know names the maker, not what it holds
+                known = [k for p, k in zip(inner, known, strict=True) if k or p in contents]
             if all(known) and all(self.household.has(k[0], concept.name) is False for k in known):
                 return Verdict(False, "household")
             if not all(known):

@@ -128,9 +128,20 @@ class Knowledge(HouseholdJudge):
         named = self.words_of(obj, scene)
         wanted_keys = key_forms(noun)
 
+        def closed_compound(phrase: str, keys: frozenset[str]) -> bool:
+            """A one-word compound ending in the noun asked for ('shoebox', 'lunchbox') is a
+            kind of it where WordNet lacks the word or has any sense that is one."""
+            word = phrase.lower()
+            if " " in word or not any(len(word) > len(k) + 2 and word.endswith(k) for k in keys):
+                return False
+            senses = loaded.senses(word)
+            return not senses or any(loaded.closure(s.name) & wanted for s in senses)
+
         def judge(phrase: str, depth: int = 0, backoff: bool = True) -> Verdict:
             if len(phrase.split()) > 1 and key_forms(phrase.split()[-1]) & wanted_keys:
                 return Verdict(True, "words")  # 'acrylic paint' is a paint
+            if closed_compound(phrase, wanted_keys):
+                return Verdict(True, "words")  # 'shoebox' is a box ('hourglass' is judged as any word)
             senses, backed = domain_senses(loaded, phrase), False
             if not senses and backoff:
                 senses, backed = head_senses(loaded, phrase), True

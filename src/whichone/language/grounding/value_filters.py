@@ -9,6 +9,7 @@ from whichone.language.grounding.evaluator_base import EvaluatorBase
 from whichone.language.grounding.outcome import Outcome, join_words, plural
 from whichone.language.grounding.query import ValueMod, first_words, value_key
 from whichone.language.lexicon import ATTRIBUTE_KINDS
+from whichone.language.reading.wordlists import lines
 from whichone.scene import SceneObject
 
 
@@ -70,25 +71,30 @@ class ValueFilters(EvaluatorBase):
         """No object is said to be `full`: states are not exclusive (a dirty mug may be full),
         so only the opposite state (empty), or for full and empty what it is said to hold,
         rules one out; the others stay, unsure."""
-        opposite = STATE_OPPOSITES[mod.value]
+        opposites = STATE_OPPOSITES[mod.value]
         kept: list[str] = []
         for obj in objs:
             values = {value_key(v) for v in obj.categorical().values()}
             holds = any(k.lower() in CONTENT_KEYS for k in obj.categorical()) \
                 or bool(self.scene.contents(obj.id))
-            if opposite in values or (mod.value == "empty" and holds):
+            if values & opposites or (mod.value == "empty" and holds):
                 continue
             kept.append(obj.id)
             if not (mod.value == "full" and holds):
                 why = f"the scene does not say whether {self.thing(obj.id)} is {mod.said}"
                 out.unsure.setdefault(obj.id, why)
-        out.keep(kept, lambda i: f"it is {STATE_OPPOSITES[mod.value]}" if mod.value != "empty"
+        out.keep(kept, lambda i: f"it is {self._state_of(i, opposites)}" if mod.value != "empty"
                  else "it holds something")
         if kept:
             out.steps.append(f"may be {mod.said}: {self.listing(kept)}")
             out.doubts.append(f"no {noun or 'object'} here is said to be {mod.said}")
         else:
             out.empty_reason = f"no {noun or 'object'} here is {mod.said}"
+
+    def _state_of(self, object_id: str, states: frozenset[str]) -> str:
+        """Which of `states` the scene gives the object ('closed' of closed and sealed)."""
+        values = {value_key(v) for v in self.scene.get(object_id).categorical().values()}
+        return " and ".join(sorted(values & states)) or " or ".join(sorted(states))
 
     def _unmarked(self, mod: ValueMod, objs: list[SceneObject], matches: list[str], out: Outcome) -> list[str]:
         """'a cold drink' where the scene marks some things `temperature: cold`: an object
@@ -159,9 +165,17 @@ class ValueFilters(EvaluatorBase):
         return bool(self.knowledge.words_of(self.scene.get(object_id), self.scene).values & concept.markers)
 
 
-STATE_OPPOSITES = {"full": "empty", "empty": "full", "open": "closed", "closed": "open", "opened": "unopened",
-                   "unopened": "opened", "hot": "cold", "cold": "hot", "warm": "cold", "clean": "dirty",
-                   "dirty": "clean", "new": "old", "old": "new", "wet": "dry", "dry": "wet", "ripe": "unripe",
-                   "unripe": "ripe", "fresh": "stale", "stale": "fresh", "broken": "working", "lit": "unlit",
-                   "unlit": "lit", "sealed": "open"}  # fmt: skip
-"""States that rule each other out: a mug said to be dirty may still be full, not clean."""
+def _state_opposites() -> dict[str, frozenset[str]]:
+    """Each state with every state it rules out, both ways, from the reader's list of
+    opposites (`reading/_data/antonyms.txt`), so the two never disagree."""
+    out: dict[str, set[str]] = {}
+    for line in lines("antonyms"):
+        first, _, second = line.partition(" ")
+        out.setdefault(first, set()).add(second.strip())
+        out.setdefault(second.strip(), set()).add(first)
+    return {state: frozenset(others) for state, others in out.items()}
+
+
+STATE_OPPOSITES = _state_opposites()
+"""States that rule each other out: a mug said to be dirty may still be full, not clean;
+one said to be warm or hot is not cold."""

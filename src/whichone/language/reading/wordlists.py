@@ -31,12 +31,13 @@ def words(name: str) -> frozenset[str]:
 
 @cache
 def pairs(name: str) -> dict[str, str]:
-    """`_data/<name>.txt` read as 'a b' lines, both ways: a -> b and b -> a."""
+    """`_data/<name>.txt` read as 'a b' lines, both ways: a -> b and b -> a; a word in more
+    than one line keeps its first pair (cold: hot, though 'warm cold' comes later)."""
     out: dict[str, str] = {}
     for line in lines(name):
         first, _, second = line.partition(" ")
-        out[first] = second.strip()
-        out[second.strip()] = first
+        out.setdefault(first, second.strip())
+        out.setdefault(second.strip(), first)
     return out
 
 

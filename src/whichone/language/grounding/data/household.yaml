@@ -143,13 +143,14 @@ properties:
     source: general
   fragrant:
     noun: fragrant
-    adjectives: [fragrant, scented, perfumed, aromatic, smelly]
+    adjectives: [fragrant, scented, perfumed, aromatic]
     markers: [scented, fragrant, perfumed]
     source: general
   sticky:
     noun: sticky
     adjectives: [sticky, adhesive, tacky, self-adhesive]
     markers: [adhesive, sticky, self-adhesive]
+    closed: true
     source: general
   moisturising:
     noun: moisturising
@@ -303,14 +304,14 @@ things:
   tomato juice: {is: [juice, mixer], lacks: [sweet], source: general}
   grenadine: {is: [mixer], has: [sweet], lacks: [alcoholic, caffeinated], source: general}
   smoothie: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
-  milk: {is: [drink], has: [dairy], lacks: [caffeinated, carbonated, alcoholic, spicy], source: general}
+  milk: {is: [drink], has: [dairy], lacks: [caffeinated, carbonated, alcoholic, spicy, sweet], source: general}
   chocolate milk: {is: [milk], has: [sweet], source: general}
   milkshake: {is: [drink], has: [sweet, cold, dairy], lacks: [caffeinated, carbonated], source: general}
   oat milk: {is: [milk], lacks: [dairy], source: general}
   soy milk: {is: [milk], lacks: [dairy], source: general}
   almond milk: {is: [milk], lacks: [dairy], source: general}
   hot drink: {is: [drink], has: [hot], source: general}
-  coffee: {is: [hot drink], has: [caffeinated, bitter], lacks: [alcoholic, carbonated], source: general}
+  coffee: {is: [hot drink], has: [caffeinated, bitter], lacks: [alcoholic, carbonated, sweet], source: general}
   espresso: {is: [coffee], source: general}
   latte: {is: [coffee], source: general}
   cappuccino: {is: [coffee], source: general}
@@ -321,7 +322,7 @@ things:
   cold brew: {is: [coffee], has: [cold], lacks: [hot], source: general}
   decaf: {is: [coffee], lacks: [caffeinated], source: general}
   decaf coffee: {is: [coffee], lacks: [caffeinated], source: general}
-  tea: {is: [hot drink], has: [caffeinated], lacks: [alcoholic, carbonated], source: general}
+  tea: {is: [hot drink], has: [caffeinated], lacks: [alcoholic, carbonated, sweet], source: general}
   black tea: {is: [tea], source: general}
   green tea: {is: [tea], source: general}
   earl grey: {is: [tea], source: general}
@@ -491,19 +492,27 @@ things:
   ice cream: {is: [food], has: [sweet, cold, dairy], lacks: [hot], source: general}
   yogurt: {is: [food], has: [cold, dairy], source: general}
   yoghurt: {is: [yogurt], source: general}
-  honey: {is: [sweetener], has: [sticky], source: general}
-  jam: {is: [food], has: [sweet], source: general}
+  honey: {is: [sweetener, spread], has: [sticky], source: general}
+  jam: {is: [spread], has: [sweet], source: general}
+  marmalade: {is: [jam], source: general}
+  chocolate spread: {is: [spread], has: [sweet], source: general}
+  chocolate hazelnut spread: {is: [chocolate spread], source: general}
+  hazelnut spread: {is: [chocolate spread], source: general}
+  peanut butter: {is: [spread], has: [salty], source: general}
+  margarine: {is: [spread], lacks: [sweet, dairy], source: general}
   sugar: {is: [sweetener], source: general}
   sugar packets: {is: [sugar], source: general}
   stevia: {is: [sweetener], source: general}
   agave syrup: {is: [syrup], source: general}
   artificial sweetener: {is: [sweetener], source: general}
-  gravy: {is: [sauce], has: [salty, hot], lacks: [sweet], source: general}
+  gravy: {is: [sauce], has: [salty], lacks: [sweet], source: general}  # hot or cold: a state the scene gives
   bread: {is: [food], lacks: [sweet], source: general}
+  bread roll: {is: [bread], source: general}
+  spread: {is: [food], source: general}
   toast: {is: [bread], source: general}
   bagel: {is: [bread], source: general}
   sandwich: {is: [food], source: general}
-  cheese: {is: [food], has: [salty, dairy], source: general}
+  cheese: {is: [food], has: [salty, dairy], lacks: [sweet], source: general}
   cream cheese: {is: [cheese], source: general}
   dairy cream: {is: [food], has: [dairy], source: general}
   clotted cream: {is: [dairy cream], source: general}
@@ -511,8 +520,9 @@ things:
   double cream: {is: [dairy cream], source: general}
   single cream: {is: [dairy cream], source: general}
   sour cream: {is: [dairy cream], source: general}
-  egg: {is: [food], source: general}
-  butter: {is: [food], has: [dairy], source: general}
+  egg: {is: [food], lacks: [sweet], source: general}
+  flour: {is: [food], lacks: [sweet], source: general}
+  butter: {is: [spread], has: [dairy], lacks: [sweet], source: general}
   soup: {is: [food], has: [hot], source: general}
   pizza: {is: [food], source: general}
   pasta: {is: [food], source: general}
@@ -524,14 +534,16 @@ things:
   sushi: {is: [food], source: general}
   burrito: {is: [food], source: general}
   curry: {is: [food], has: [spicy], source: general}
-  salsa: {is: [sauce], has: [spicy], source: general}
+  salsa: {is: [sauce], has: [spicy], lacks: [sweet], source: general}
   sauce: {is: [food], source: general}
   condiment: {is: [food], lacks: [caffeinated, alcoholic, carbonated], source: general}
+  creamer: {is: [condiment], source: general}
+  half-and-half: {is: [dairy cream], source: general}
   hot sauce: {is: [sauce, condiment], has: [spicy], lacks: [sweet], source: general}
   chili sauce: {is: [hot sauce], source: general}
   sriracha: {is: [hot sauce], source: general}
   wasabi: {is: [condiment], has: [spicy], source: general}
-  mustard: {is: [sauce, condiment], has: [spicy], source: general}
+  mustard: {is: [sauce, condiment], has: [spicy], lacks: [sweet], source: general}
   ketchup: {is: [sauce, condiment], has: [sweet], lacks: [spicy], source: general}
   barbecue sauce: {is: [sauce, condiment], has: [sweet], source: general}
   bbq sauce: {same: [barbecue sauce], source: general}
@@ -556,10 +568,10 @@ things:
   vegetable oil: {is: [cooking oil], source: general}
   sunflower oil: {is: [cooking oil], source: general}
   mayonnaise: {is: [sauce, condiment], lacks: [spicy, sweet], source: general}
-  soy sauce: {is: [sauce, condiment], has: [salty], source: general}
-  vinegar: {is: [condiment], has: [sour], source: general}
+  soy sauce: {is: [sauce, condiment], has: [salty], lacks: [sweet], source: general}
+  vinegar: {is: [condiment], has: [sour], lacks: [sweet], source: general}
   olive oil: {is: [cooking oil], source: general}
-  seasoning: {is: [condiment], source: general}
+  seasoning: {is: [condiment], lacks: [sweet], source: general}
   salt: {is: [seasoning], has: [salty], lacks: [drinkable], source: general}
   pepper: {is: [seasoning], has: [spicy], source: general}
   spice: {is: [seasoning], source: general}
@@ -623,6 +635,8 @@ things:
   notepad: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   paper: {is: [office supply], lacks: [writing, sharp], source: general}
   sticky notes: {is: [office supply], has: [sticky], lacks: [writing], source: general}
+  label: {is: [office supply], has: [sticky], lacks: [writing], source: general}
+  labels: {is: [label], source: general}
   post-it: {is: [office supply], has: [sticky], lacks: [writing], source: general}
   envelope: {is: [office supply], source: general}
   stapler: {is: [office supply], lacks: [writing, cutting], source: general}
@@ -631,7 +645,7 @@ things:
   tape: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   glue: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   glue stick: {is: [glue], source: general}
-  glue gun: {is: [office supply], source: general}
+  glue gun: {is: [office supply], has: [sticky], source: general}
   air freshener: {has: [fragrant], lacks: [edible, drinkable, writing, cutting], source: general}
   scented candle: {is: [candle], has: [fragrant], source: general}
   incense: {has: [fragrant], lacks: [edible, drinkable, writing, cutting], source: general}
@@ -641,7 +655,8 @@ things:
   masking tape: {is: [tape], source: general}
   washi tape: {is: [tape], source: general}
   double-sided tape: {is: [tape], source: general}
-  velcro: {has: [sticky], lacks: [edible, drinkable, writing, cutting], source: general}
+  velcro: {lacks: [edible, drinkable, writing, cutting], source: general}  # hooks and loops fasten; no adhesive
+  lint roller: {has: [sticky, cleaning], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   eraser: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   ruler: {is: [office supply], lacks: [writing, sharp], source: general}
   calculator: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
@@ -734,6 +749,9 @@ things:
   dish soap: {is: [soap], source: general}
   washing-up liquid: {is: [soap], source: general}
   detergent: {is: [cleaning supply], source: general}
+  laundry detergent: {is: [detergent], source: general}
+  fabric softener: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  dryer sheets: {is: [fabric softener], source: general}
   hand sanitizer: {is: [cleaning supply], source: general}
   sanitizer: {is: [cleaning supply], source: general}
   spray cleaner: {is: [cleaning supply], source: general}
@@ -742,7 +760,7 @@ things:
   shampoo: {is: [soap], source: general}
   body wash: {is: [soap], source: general}
   # -- bathroom -----------------------------------------------------------------------
-  toiletry: {lacks: [edible, drinkable, writing, cutting], source: wordnet}
+  toiletry: {lacks: [edible, drinkable, writing, cutting, cleaning], source: wordnet}
   toothbrush: {is: [toiletry], lacks: [sharp, cleaning], source: general}
   toothpaste: {is: [toiletry], lacks: [sharp, cleaning], source: general}
   comb: {is: [toiletry], lacks: [cleaning], source: general}
@@ -755,12 +773,12 @@ things:
   mouthwash: {is: [toiletry], lacks: [drinkable], source: general}
   floss: {is: [toiletry], source: general}
   dental floss: {same: [floss], source: general}
-  cotton swab: {is: [toiletry], source: general}
+  cotton swab: {is: [toiletry], has: [cleaning], source: general}
   cotton swabs: {is: [cotton swab], source: general}
   cotton buds: {is: [cotton swab], source: general}
-  cotton pads: {is: [toiletry], source: general}
-  cotton balls: {is: [toiletry], has: [soft], source: general}
-  cotton wool: {is: [toiletry], has: [soft], source: general}
+  cotton pads: {is: [toiletry], has: [cleaning], source: general}
+  cotton balls: {is: [toiletry], has: [soft, cleaning], source: general}
+  cotton wool: {is: [toiletry], has: [soft, cleaning], source: general}
   shaving foam: {is: [toiletry], source: general}
   shaving cream: {is: [shaving foam], source: general}
   shaving gel: {is: [shaving foam], source: general}
@@ -840,7 +858,12 @@ things:
   carton: {is: [container], source: general}
   thermos: {is: [container], source: general}
   flask: {is: [container], source: general}
-  lunchbox: {is: [container], source: general}
+  lunchbox: {is: [box], source: general}
+  shoebox: {is: [box], source: general}
+  matchbox: {is: [box], source: general}
+  toolbox: {is: [box], source: general}
+  breadbox: {is: [box], source: general}
+  pillbox: {is: [box], source: general}
   tupperware: {is: [container], source: general}
   tray: {is: [tableware], source: general}
   coaster: {is: [tableware], source: general}
@@ -889,19 +912,21 @@ things:
   sleeping pills: {is: [sleep aid, medicine], source: general}
   white noise machine: {is: [sleep aid, device], source: general}
   vitamins: {is: [medicine], source: general}
-  first aid supply: {lacks: [edible, drinkable, writing], source: general}
+  first aid supply: {lacks: [edible, drinkable, writing, cleaning], source: general}
   bandage: {is: [first aid supply], source: general}
+  adhesive bandage: {is: [bandage], has: [sticky], source: general}
   bandages: {is: [bandage], source: general}
   plaster: {same: [bandage], source: general}
   plasters: {is: [bandage], has: [sticky], source: general}
   gauze: {is: [bandage], source: general}
+  gauze pads: {is: [gauze], source: general}
   antiseptic: {is: [first aid supply], has: [cleaning], source: general}
   antiseptic wipes: {is: [antiseptic, wet wipe], source: general}
   alcohol wipes: {is: [antiseptic wipes], source: general}
   alcohol swabs: {is: [antiseptic wipes], source: general}
   iodine: {is: [antiseptic], source: general}
   antiseptic cream: {is: [antiseptic, first aid cream], source: general}
-  disinfectant: {is: [antiseptic, cleaning supply], source: general}
+  disinfectant: {is: [cleaning supply], source: general}  # for surfaces; an antiseptic is for skin
   hydrogen peroxide: {is: [antiseptic], source: general}
   rubbing alcohol: {is: [antiseptic], lacks: [drinkable], source: general}
   first aid cream: {is: [first aid supply], source: general}
@@ -915,7 +940,6 @@ things:
   face cream: {is: [moisturizer], source: general}
   petroleum jelly: {is: [toiletry], has: [moisturising], source: general}
   body butter: {is: [moisturizer], source: general}
-  cream: {is: [toiletry], has: [moisturising], source: general}
   conditioner: {is: [toiletry], source: general}
   hair tie: {is: [toiletry], source: general}
   scrunchie: {is: [hair tie], source: general}
@@ -970,7 +994,7 @@ things:
   parchment paper: {same: [baking paper], source: general}
   aluminium foil: {is: [kitchen tool], source: general}
   cling film: {is: [kitchen tool], source: general}
-  stove: {is: [appliance], has: [hot], source: general}
+  stove: {is: [appliance], has: [hot], source: general}  # a heat source: among what may burn you
   camping stove: {is: [stove], source: general}
   portable stove: {is: [stove], source: general}
   appliance: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
@@ -1004,7 +1028,7 @@ things:
   spray bottle: {is: [spray, bottle], source: general}
   head torch: {is: [headlamp], source: general}
   lamp: {is: [device, light], source: general}
-  light: {source: general}
+  light: {lacks: [cleaning], source: general}
   lantern: {is: [lamp], source: general}
   candle: {is: [light], lacks: [edible, drinkable, writing, cutting], source: general}
   torchlight: {same: [flashlight], source: general}
@@ -1037,22 +1061,23 @@ things:
   motor oil: {is: [lubricant], source: general}
   antifreeze: {lacks: [edible, drinkable, cleaning], source: general}
   washer fluid: {has: [cleaning], lacks: [edible, drinkable], source: general}
+  windshield washer fluid: {is: [washer fluid], source: general}
   car wash soap: {is: [soap], source: general}
   seam ripper: {is: [tool], has: [sharp, cutting], source: general}
   thimble: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   thread: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   fabric: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   pincushion: {lacks: [edible, drinkable, writing, cutting], source: general}
-  blanket: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
-  pillow: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  blanket: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  pillow: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   cushion: {same: [pillow], source: general}
   scarf: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
-  socks: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  socks: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   slippers: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   bib: {is: [baby supply], has: [soft], source: general}
   burp cloth: {is: [cloth, baby supply], source: general}
   throw: {same: [blanket], source: general}
-  sweater: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  sweater: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   jumper: {same: [sweater], source: general}
   hoodie: {is: [sweater], source: general}
   gloves: {is: [protective gear], source: general}
@@ -1087,15 +1112,16 @@ things:
   razor: {is: [cutting tool, toiletry], source: general}
   binder clip: {is: [office supply], source: general}
   clip: {is: [office supply], source: general}
-  lubricant: {lacks: [edible, drinkable, writing, cutting], source: general}
+  lubricant: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   chain oil: {is: [lubricant], source: general}
   machine oil: {is: [lubricant], source: general}
   bike oil: {is: [lubricant], source: general}
   sewing machine oil: {is: [machine oil], source: general}
   oil can: {is: [lubricant], source: general}
-  headphones: {lacks: [edible, drinkable, writing, cutting], source: general}
+  headphones: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  headset: {is: [headphones], source: general}
   earbuds: {is: [headphones], source: general}
-  speaker: {lacks: [edible, drinkable, writing, cutting], source: general}
+  speaker: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   multimeter: {is: [tool], source: general}
   voltage tester: {is: [tool], source: general}
   brick separator: {is: [tool], source: general}
@@ -1104,9 +1130,10 @@ things:
   hook: {lacks: [edible, drinkable], source: general}
   hand mixer: {is: [kitchen tool], source: general}
   stir stick: {is: [kitchen tool], source: general}
-  paintbrush: {lacks: [edible, drinkable, cutting], source: general}
+  paintbrush: {lacks: [edible, drinkable, cutting, cleaning], source: general}
   paint: {is: [craft supply], source: general}
-  craft supply: {lacks: [edible, drinkable], source: general}
+  paint tube: {is: [paint], source: general}
+  craft supply: {lacks: [edible, drinkable, cleaning], source: general}
   glitter: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
   construction paper: {is: [paper, craft supply], source: general}
   pipe cleaners: {is: [craft supply], source: general}
@@ -1148,20 +1175,21 @@ things:
   screw: {is: [tool], has: [sharp], lacks: [cutting], source: general}
   screws: {is: [screw], source: general}
   bolt: {is: [tool], lacks: [sharp, cutting], source: general}
-  glasses: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
-  phone: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
-  remote: {lacks: [edible, drinkable, writing, cutting], source: general}
+  glasses: {has: [fragile], lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  phone: {has: [fragile], lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  remote: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   tv remote: {is: [remote], source: general}
   vacuum: {is: [cleaning supply], lacks: [edible, drinkable, writing, cutting], source: general}
   vacuum cleaner: {is: [vacuum], source: general}
   dustpan: {is: [cleaning supply], source: general}
-  makeup remover: {is: [toiletry], source: general}
+  makeup remover: {is: [toiletry], has: [cleaning], source: general}
   makeup remover wipes: {is: [makeup remover, wipes], source: general}
   micellar water: {is: [makeup remover], lacks: [drinkable], source: general}
   cleansing wipes: {is: [makeup remover wipes], source: general}
   pacifier: {is: [baby supply], lacks: [edible, drinkable, writing, cutting], source: general}
+  onesie: {is: [baby supply], has: [soft], lacks: [sharp], source: general}
   dummy: {same: [pacifier], source: general}
-  baby supply: {source: general}
+  baby supply: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   cleanser: {is: [toiletry], source: general}
   stain remover: {is: [cleaning supply], source: general}
   puncture patches: {is: [tool], lacks: [edible, drinkable, writing, cutting], source: general}
@@ -1171,7 +1199,7 @@ things:
   tire lever: {same: [tyre lever], source: general}
   inner tube: {lacks: [edible, drinkable, writing, cutting], source: general}
   multi-tool: {is: [tool], has: [sharp], source: general}
-  keys: {lacks: [edible, drinkable, writing, cutting], source: general}
+  keys: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   wallet: {lacks: [edible, drinkable, writing, cutting], source: general}
   light bulb: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
   egg carton: {is: [carton], source: general}
@@ -1255,7 +1283,7 @@ brands:
   airpods: {is: [earbuds], source: general}
   kindle: {is: [e-reader], source: general}
   hellmann's: {is: [mayonnaise], source: general}
-  nutella: {is: [food], has: [sweet], source: general}
+  nutella: {is: [chocolate spread], has: [sweet], source: general}
   pringles: {is: [crisps], source: general}
   lay's: {is: [crisps], source: general}
   walkers: {is: [crisps], source: general}
@@ -1318,7 +1346,7 @@ brands:
   nyquil: {is: [cold medicine], source: general}
   dayquil: {is: [cold medicine], source: general}
   vicks: {is: [decongestant], source: general}
-  band-aid: {is: [bandage], source: general}
+  band-aid: {is: [adhesive bandage], source: general}
   q-tips: {is: [cotton swab], source: general}
   ace: {is: [elastic bandage], source: general}
   neosporin: {is: [antibiotic ointment], source: general}
@@ -1383,7 +1411,7 @@ materials:
   teak: {is: [wood], source: general}
   cedar: {is: [wood], source: general}
   mahogany: {is: [wood], source: general}
-  bamboo: {is: [wood], source: general}
+  bamboo: {is: [wood], source: general}  # a grass, but sold and used as wood
   olive wood: {is: [wood], source: general}
   acacia: {is: [wood], source: general}
   plywood: {is: [wood], source: general}
@@ -1402,7 +1430,7 @@ materials:
   silver: {is: [metal], source: general}
   gold: {is: [metal], source: general}
   pewter: {is: [metal], source: general}
-  enamel: {is: [metal], source: general}
+  enamel: {is: [metal], source: general}  # enamelware is enamel-coated steel
   plastic: {source: general}
   acrylic: {is: [plastic], source: general}
   melamine: {is: [plastic], source: general}
