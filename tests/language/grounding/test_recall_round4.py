@@ -137,8 +137,9 @@ def test_a_material_is_known_by_its_kinds(grounder: Grounder) -> None:
 def test_on_a_surface_the_scene_does_not_list_leaves_none_out(grounder: Grounder) -> None:
     """'on the tray' where no tray is listed: the tray they all stand on."""
     found = grounder.ground("is there any medicine on the tray?", SHED)
-    assert {"bottle-1", "box-1"} <= kept(found)
-    assert status(found)["twine-1"] == "excluded"
+    assert status(found) == {  # without WordNet a flower pot is unknown
+        "pot-1": "unsure", "pot-2": "unsure", "can-1": "excluded", "bottle-1": "unsure", "box-1": "unsure",
+        "twine-1": "excluded"}
 
 
 NURSERY = scene("""
@@ -156,14 +157,14 @@ objects:
 
 def test_soft_things_known_as_soft_stay_where_the_scene_marks_one(grounder: Grounder) -> None:
     found = grounder.ground("hand me something soft", NURSERY)
-    assert {"rattle-1", "toy-1", "cloth-1"} <= kept(found)
-    assert status(found)["thermometer-1"] == "excluded"
+    assert {i for i, s in status(found).items() if s == "fits"} == {"rattle-1", "toy-1", "cloth-1"}
+    assert kept(found) == {"rattle-1", "toy-1", "cloth-1"}
 
 
 def test_a_category_word_also_names_what_knowledge_files_under_it(grounder: Grounder) -> None:
     """'a toy' where the scene has a 'squeaky toy': the tennis ball is a toy too."""
     found = grounder.ground("a toy he can fetch", NURSERY)
-    assert {"ball-1", "squeaky-1"} <= kept(found)
+    assert kept(found) == {"rattle-1", "toy-1", "ball-1", "squeaky-1"}  # what he can fetch is not judged
 
 
 KITCHEN = scene("""
@@ -195,8 +196,7 @@ objects:
 )
 def test_needs_met_by_household_classes(grounder: Grounder, request_text: str, expected: set[str]) -> None:
     found = grounder.ground(request_text, KITCHEN)
-    assert expected <= kept(found)
-    assert "lamp-1" not in kept(found)
+    assert kept(found) == expected
 
 
 FRUIT = scene("""
@@ -214,8 +214,9 @@ objects:
 def test_wordnet_other_senses_keep_an_object(wordnet_grounder: Grounder) -> None:
     """'lime' is first a mineral in WordNet, then the fruit: it stays a citrus fruit candidate."""
     found = wordnet_grounder.ground("a citrus fruit", FRUIT)
-    assert {"lemon-1", "lime-1"} <= kept(found)
-    assert status(found)["fork-1"] == "excluded"
+    assert status(found) == {
+        "lemon-1": "fits", "lime-1": "unsure", "roll-1": "excluded", "lantern-1": "excluded",
+        "fork-1": "excluded"}
 
 
 def test_wordnet_compound_head_takes_the_sense_its_modifier_names(wordnet_grounder: Grounder) -> None:
@@ -271,7 +272,7 @@ def test_a_relative_clause_without_that(grounder: Grounder, request_text: str, e
 def test_a_relative_clause_has_a_gap(grounder: Grounder) -> None:
     """'that mug is mine, I'll wash it' is two clauses: washing it says nothing of which."""
     found = grounder.ground("that mug, I'll wash it", COUNTER)
-    assert {"mug-1", "mug-2"} <= kept(found)
+    assert kept(found) == {"mug-1", "mug-2"}
 
 
 @pytest.mark.parametrize(
@@ -307,7 +308,7 @@ def test_states_are_not_exclusive(grounder: Grounder) -> None:
     """No mug is said to be full: the dirty one may be, the one holding coffee is; the empty
     one is not."""
     found = grounder.ground("the mug that's still full", BREAK_ROOM)
-    assert {"mug-1", "mug-2"} <= kept(found)
+    assert kept(found) == {"mug-1", "mug-2"}
     assert status(found)["mug-3"] == "excluded"
     assert status(found)["mug-2"] == "unsure"
 
@@ -356,21 +357,22 @@ objects:
 
 
 @pytest.mark.parametrize(
-    ("request_text", "expected"),
+    ("request_text", "expected", "unsure"),
     [
-        ("watch out, is anything hot on there?", {"stove-1", "pot-1"}),
-        ("anything sticky? my worksheet keeps coming apart", {"glue-1"}),
-        ("my earbuds are in that little case, grab them for me", {"buds-1"}),
-        ("can he have a milk-bone? pass them here", {"bag-1"}),
+        ("watch out, is anything hot on there?", {"stove-1", "pot-1"}, set()),
+        ("anything sticky? my worksheet keeps coming apart", {"glue-1"}, {"case-1", "bag-1"}),
+        ("my earbuds are in that little case, grab them for me", {"buds-1"}, set()),
+        ("can he have a milk-bone? pass them here", {"bag-1"}, set()),
     ],
 )
-def test_talk_around_the_request(grounder: Grounder, request_text: str, expected: set[str]) -> None:
+def test_talk_around_the_request(
+    grounder: Grounder, request_text: str, expected: set[str], unsure: set[str]
+) -> None:
     """A dangling 'on there', a property that is also a need word, a reference clause after
     the statement that names the thing, a modal 'can' with another subject."""
     found = grounder.ground(request_text, CAMP)
-    assert expected <= kept(found)
-    assert all(status(found)[i] == "fits" for i in expected)
-    assert status(found)["mug-1"] != "fits"  # at most unsure: nothing says a tin mug is any of these
+    assert {i for i, s in status(found).items() if s == "fits"} == expected
+    assert {i for i, s in status(found).items() if s == "unsure"} == unsure  # what the file does not know
 
 
 def test_what_i_will_do_to_it_is_no_need(grounder: Grounder) -> None:
@@ -395,24 +397,27 @@ objects:
 """)
 
 
+TOOLS_IN_BAR = {"opener-1", "knife-1", "ruler-1"}
+
+
 @pytest.mark.parametrize(
-    ("request_text", "expected"),
+    ("request_text", "expected", "unsure"),
     [
-        ("which of these is a spirit? bring me one", {"gin-1"}),
-        ("need something to pop the cap off this beer", {"opener-1"}),
-        ("find me something to halve these strawberries with", {"knife-1"}),
-        ("I need something to rule a straight line with", {"ruler-1"}),
-        ("something that smells lovely", {"perfume-1"}),
-        ("something to drink, just not that cold tea", {"glass-1", "tonic-1"}),
-        ("something sticky to hold the gauze down", {"tape-1"}),
+        ("which of these is a spirit? bring me one", {"gin-1"}, set()),
+        ("need something to pop the cap off this beer", {"opener-1", "knife-1"}, set()),  # a knife prises a cap
+        ("find me something to halve these strawberries with", {"knife-1"}, set()),
+        ("I need something to rule a straight line with", {"ruler-1"}, set()),
+        # what may smell (drinks, the tape) stays unsure; the file says tools do not
+        ("something that smells lovely", {"perfume-1"}, {"gin-1", "tonic-1", "glass-1", "cup-1", "tape-1"}),
+        ("something to drink, just not that cold tea", {"gin-1", "glass-1", "tonic-1"}, set()),
+        ("something sticky to hold the gauze down", {"tape-1"}, set()),
     ],
 )
 def test_question_forms_uses_and_hedged_exclusions(
-    grounder: Grounder, request_text: str, expected: set[str]
+    grounder: Grounder, request_text: str, expected: set[str], unsure: set[str]
 ) -> None:
     """'which of these is', uses the household file names, 'just not that ...' narrows the
     thing named, 'smells lovely' is fragrant, 'hold it down' fastens rather than contains."""
     found = grounder.ground(request_text, BAR)
-    assert expected <= kept(found)
-    fits = {i for i, s in status(found).items() if s == "fits"}
-    assert expected <= fits and len(fits) <= len(expected) + 1  # the rest at most unsure
+    assert {i for i, s in status(found).items() if s == "fits"} == expected
+    assert {i for i, s in status(found).items() if s == "unsure"} == unsure

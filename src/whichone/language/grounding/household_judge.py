@@ -73,9 +73,18 @@ class HouseholdJudge(Naming):
         if False in said and not self._holds_unknown(obj, scene, concept):
             return Verdict(False, "household")
         entry = self.household.data.properties.get(concept.name)
-        if entry is not None and entry.closed and names and not self._holds_unknown(obj, scene):
+        if entry is not None and entry.closed and self._known_as_itself(obj, scene) \
+                and not self._holds_unknown(obj, scene):
             return Verdict(False, "household")  # a lamp is known, and not among what moisturises
         return None
+
+    def _known_as_itself(self, obj: SceneObject, scene: Scene | None) -> bool:
+        """Whether the household file knows what the object is by its category or what it
+        holds, not by its brand alone (a Scotch tape roll is no whisky)."""
+        named = self.words_of(obj, scene)
+        if named.contents:
+            return all(self._names_of(p, obj, scene) for p in named.contents)
+        return bool(self.household_names(_named(obj.category), None))
 
     def _holds_unknown(self, obj: SceneObject, scene: Scene | None, concept: Concept | None = None) -> bool:
         """A closed package whose contents the scene does not give, and whose brand is not

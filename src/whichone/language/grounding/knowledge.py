@@ -128,20 +128,24 @@ class Knowledge(HouseholdJudge):
         named = self.words_of(obj, scene)
         wanted_keys = key_forms(noun)
 
-        def closed_compound(phrase: str, keys: frozenset[str]) -> bool:
+        def closed_compound(phrase: str, keys: frozenset[str]) -> Verdict | None:
             """A one-word compound ending in the noun asked for ('shoebox', 'lunchbox') is a
-            kind of it where WordNet lacks the word or has any sense that is one."""
+            kind of it where WordNet lacks the word or has any sense that is one (None: no
+            such compound, or WordNet says it is none)."""
             word = phrase.lower()
             if " " in word or not any(len(word) > len(k) + 2 and word.endswith(k) for k in keys):
-                return False
+                return None
             senses = loaded.senses(word)
-            return not senses or any(loaded.closure(s.name) & wanted for s in senses)
+            if not senses:
+                return Verdict(True, "words")
+            return Verdict(True, "wordnet") if any(loaded.closure(s.name) & wanted for s in senses) else None
 
         def judge(phrase: str, depth: int = 0, backoff: bool = True) -> Verdict:
             if len(phrase.split()) > 1 and key_forms(phrase.split()[-1]) & wanted_keys:
                 return Verdict(True, "words")  # 'acrylic paint' is a paint
-            if closed_compound(phrase, wanted_keys):
-                return Verdict(True, "words")  # 'shoebox' is a box ('hourglass' is judged as any word)
+            closed = closed_compound(phrase, wanted_keys)
+            if closed is not None:
+                return closed  # 'shoebox' is a box ('hourglass' is judged as any word)
             senses, backed = domain_senses(loaded, phrase), False
             if not senses and backoff:
                 senses, backed = head_senses(loaded, phrase), True

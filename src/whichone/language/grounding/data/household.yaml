@@ -311,7 +311,7 @@ things:
   soy milk: {is: [milk], lacks: [dairy], source: general}
   almond milk: {is: [milk], lacks: [dairy], source: general}
   hot drink: {is: [drink], has: [hot], source: general}
-  coffee: {is: [hot drink], has: [caffeinated, bitter], lacks: [alcoholic, carbonated, sweet], source: general}
+  coffee: {is: [hot drink], has: [caffeinated, bitter], lacks: [alcoholic, carbonated], source: general}
   espresso: {is: [coffee], source: general}
   latte: {is: [coffee], source: general}
   cappuccino: {is: [coffee], source: general}
@@ -322,7 +322,7 @@ things:
   cold brew: {is: [coffee], has: [cold], lacks: [hot], source: general}
   decaf: {is: [coffee], lacks: [caffeinated], source: general}
   decaf coffee: {is: [coffee], lacks: [caffeinated], source: general}
-  tea: {is: [hot drink], has: [caffeinated], lacks: [alcoholic, carbonated, sweet], source: general}
+  tea: {is: [hot drink], has: [caffeinated], lacks: [alcoholic, carbonated], source: general}
   black tea: {is: [tea], source: general}
   green tea: {is: [tea], source: general}
   earl grey: {is: [tea], source: general}
@@ -630,7 +630,7 @@ things:
   crayon: {is: [writing implement], source: general}
   chalk: {is: [writing implement], source: general}
   stylus: {is: [writing implement], source: general}
-  office supply: {lacks: [edible, drinkable, cleaning], source: general}
+  office supply: {lacks: [edible, drinkable, cleaning, fragrant], source: general}
   notebook: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   notepad: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   paper: {is: [office supply], lacks: [writing, sharp], source: general}
@@ -643,6 +643,7 @@ things:
   staples: {is: [office supply], has: [sharp], source: general}
   paper clip: {is: [office supply], lacks: [writing, cutting], source: general}
   tape: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
+  tape roll: {is: [tape], source: general}
   glue: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   glue stick: {is: [glue], source: general}
   glue gun: {is: [office supply], has: [sticky], source: general}
@@ -832,8 +833,8 @@ things:
   knife sharpener: {is: [kitchen tool], source: general}
   corkscrew: {is: [kitchen tool], has: [sharp], source: general}
   can opener: {is: [kitchen tool], source: general}
-  kitchen tool: {is: [utensil], lacks: [edible, drinkable, writing, cleaning], source: general}
-  utensil: {lacks: [edible, drinkable, writing], source: wordnet}
+  kitchen tool: {is: [utensil], lacks: [edible, drinkable, writing, cleaning, fragrant], source: general}
+  utensil: {lacks: [edible, drinkable, writing, fragrant], source: wordnet}
   cutlery: {is: [tableware, utensil], source: general}
   silverware: {same: [cutlery], source: general}
   flatware: {same: [cutlery], source: general}
@@ -997,7 +998,7 @@ things:
   stove: {is: [appliance], has: [hot], source: general}  # a heat source: among what may burn you
   camping stove: {is: [stove], source: general}
   portable stove: {is: [stove], source: general}
-  appliance: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
+  appliance: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant], source: general}
   toaster: {is: [appliance], source: general}
   microwave: {is: [appliance], source: general}
   blender: {is: [appliance], source: general}
@@ -1019,7 +1020,7 @@ things:
   citronella candle: {is: [insect repellent, candle], source: general}
   mosquito coil: {is: [insect repellent], source: general}
   # -- electronics and lights --------------------------------------------------------
-  device: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
+  device: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant], source: general}
   flashlight: {is: [device, light], source: general}
   torch: {same: [flashlight], source: general}
   headlamp: {is: [flashlight], source: general}
@@ -1149,7 +1150,7 @@ things:
   nail polish remover: {is: [toiletry], source: general}
   protractor: {is: [office supply], source: general}
   # -- workshop -----------------------------------------------------------------------
-  tool: {lacks: [edible, drinkable, writing, cleaning], source: general}
+  tool: {lacks: [edible, drinkable, writing, cleaning, fragrant], source: general}
   hammer: {is: [tool], lacks: [sharp, cutting], source: general}
   screwdriver: {is: [tool], lacks: [cutting], source: general}
   wrench: {is: [tool], lacks: [sharp, cutting], source: general}
@@ -1187,7 +1188,6 @@ things:
   micellar water: {is: [makeup remover], lacks: [drinkable], source: general}
   cleansing wipes: {is: [makeup remover wipes], source: general}
   pacifier: {is: [baby supply], lacks: [edible, drinkable, writing, cutting], source: general}
-  onesie: {is: [baby supply], has: [soft], lacks: [sharp], source: general}
   dummy: {same: [pacifier], source: general}
   baby supply: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   cleanser: {is: [toiletry], source: general}
