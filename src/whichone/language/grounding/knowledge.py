@@ -32,6 +32,9 @@ from whichone.scene import Scene, SceneObject
 
 __all__ = ["Knowledge", "ObjectWords", "Verdict", "key_forms", "same_category"]
 
+HELD_LEXNAMES = frozenset(("noun.food", "noun.substance"))
+"""What a container may hold without the scene naming its kind (coffee, not black coffee)."""
+
 
 class Knowledge(HouseholdJudge):
     """Word lists, the household file and (lazily) WordNet, judging objects against concepts
@@ -109,7 +112,7 @@ class Knowledge(HouseholdJudge):
         """Whether `obj` is a kind of `noun` by WordNet ('a container' -> cup, bowl, pot)."""
         if self.household_kind(obj, noun, scene):
             return Verdict(True, "household")
-        if self._more_general(obj, noun, scene):
+        if self._more_general(obj, noun, scene) or self._holds_more_general(obj, noun, scene):
             return Verdict.unknown()  # a bottle of water may be the still water asked for
         by_wordnet = self._wordnet_kind(obj, noun, scene)
         if by_wordnet.value is None and self._known_to_household(obj, scene) and (
@@ -117,6 +120,18 @@ class Knowledge(HouseholdJudge):
         ):
             return Verdict(False, "household")  # both known to the household file, and not linked
         return by_wordnet
+
+    def _holds_more_general(self, obj: SceneObject, noun: str, scene: Scene | None) -> bool:
+        """What the object holds is, by WordNet, a kind above the food or drink asked for: a
+        mug of coffee may hold the black coffee asked for; the scene does not say which."""
+        loaded = self.wordnet
+        contents = self.words_of(obj, scene).contents
+        if isinstance(loaded, WordNetMissing) or not contents:
+            return False
+        asked = [s for s in loaded.senses(noun) if s.lexname in HELD_LEXNAMES]
+        above = set().union(*(loaded.closure(s.name) for s in asked)) - {s.name for s in asked}
+        held = [domain_sense(loaded, p) for p in contents]
+        return bool(above) and all(h is not None and h.name in above for h in held)
 
     def _wordnet_kind(self, obj: SceneObject, noun: str, scene: Scene | None) -> Verdict:
         loaded = self.wordnet
@@ -153,12 +168,18 @@ class Knowledge(HouseholdJudge):
             if closed is not None:
                 return closed  # 'shoebox' is a box ('hourglass' is judged as any word)
             senses, backed = domain_senses(loaded, phrase), False
+            parents = self.household.kinds(phrase.replace("-", " "))[1:2] if depth < 3 else ()
+            if not senses and parents:  # 'gauze pads' are gauze: the file knows what WordNet lacks
+                return judge(parents[0], depth + 1)
             if not senses and backoff:
                 senses, backed = head_senses(loaded, phrase), True
-            if not senses:  # a brand WordNet lacks: judge what the household file says it is
-                parents = self.household.kinds(phrase.replace("-", " "))[1:2] if depth < 3 else ()
-                return judge(parents[0], depth + 1) if parents else Verdict.unknown()
-            return wordnet_verdict(loaded, senses, wanted, wanted_keys, backed)
+            if not senses:
+                return Verdict.unknown()
+            verdict = wordnet_verdict(loaded, senses, wanted, wanted_keys, backed)
+            if verdict.value is False and parents:  # gauze is fabric to WordNet; a bandage to the file
+                by_parent = judge(parents[0], depth + 1)
+                return by_parent if by_parent.value else verdict
+            return verdict
 
         own = [judge(p) for p in named.own]
         inner = [judge(p, backoff=p in named.contents) for p in self.inner(obj, scene)]

@@ -100,19 +100,26 @@ class Naming:
         compounds = tuple(f"{f} {c}" for f in flavours for c in contents)  # chocolate + milk
         names = tuple(
             self._kind_name(v.lower(), category) for k, v in obj.categorical().items()
-            if k.lower() == "brand" or (k.lower() in NAME_KEYS and self.household.knows(v.lower()))
-        )  # 'kind: phillips' names nothing known; 'kind: hand towel' does
+            if k.lower() == "brand" or (k.lower() in NAME_KEYS and self._names_a_kind(v.lower(), category))
+        )  # 'kind: phillips' names nothing known; 'kind: hand towel' does, and 'kind: duct' on a tape roll
         names += tuple(  # 'scent: citronella' on a candle: a citronella candle
             joined for v in obj.categorical().values()
             if (joined := f"{v.lower()} {category}") not in names and self.household.knows(joined)
         )
         return ObjectWords(tuple(own), tuple(contents), tuple(packages), markers, names, value_words, compounds)
 
+    def _names_a_kind(self, value: str, category: str) -> bool:
+        """Whether a kind value names a known thing, alone or with the category's words."""
+        return self.household.knows(value) or self._kind_name(value, category) != value
+
     def _kind_name(self, value: str, category: str) -> str:
-        """A kind value with its category when the two name a known thing: a knife of kind
-        butter is a butter knife, not butter."""
+        """A kind value with its category (or the category's first words) when the two name a
+        known thing: a knife of kind butter is a butter knife, not butter."""
         joined = f"{value} {category}"
-        return joined if self.household.knows(joined) else value
+        if self.household.knows(joined):
+            return joined
+        # a tape roll of kind duct is duct tape: the kind with the word of the category it narrows
+        return next((j for w in category.split()[:-1] if self.household.knows(j := f"{value} {w}")), value)
 
     def _names_a_thing(self, words: str) -> bool:
         """Whether a category's first words name a thing it may hold ('cola', 'salt'), not a

@@ -768,7 +768,7 @@ things:
   hairbrush: {is: [toiletry], lacks: [cleaning], source: general}
   deodorant: {is: [toiletry], has: [fragrant], source: general}
   lotion: {is: [toiletry], has: [moisturising, soft], source: general}
-  hand cream: {is: [toiletry], has: [moisturising], source: general}
+  hand cream: {is: [lotion], has: [moisturising], source: general}
   sunscreen: {is: [toiletry], has: [moisturising], source: general}
   lip balm: {is: [toiletry], has: [moisturising], source: general}
   mouthwash: {is: [toiletry], lacks: [drinkable], source: general}
@@ -1284,6 +1284,7 @@ brands:
   kindle: {is: [e-reader], source: general}
   hellmann's: {is: [mayonnaise], source: general}
   nutella: {is: [chocolate spread], has: [sweet], source: general}
+  coffee-mate: {is: [creamer], has: [sweet], source: general}
   pringles: {is: [crisps], source: general}
   lay's: {is: [crisps], source: general}
   walkers: {is: [crisps], source: general}
