@@ -157,7 +157,6 @@ objects:
   - {id: mug-1, category: mug, position: [0.4, 0.3, 0.05]}
   - {id: hourglass-1, category: hourglass, position: [0.6, 0.3, 0.05]}
   - {id: glass-1, category: glass, position: [0.8, 0.3, 0.05]}
-  - {id: trowel-1, category: trowel, position: [1.0, 0.3, 0.01]}
   - {id: hairbrush-1, category: hairbrush, position: [1.2, 0.3, 0.01]}
 """)
 
@@ -172,9 +171,3 @@ def test_a_closed_compound_is_judged_by_wordnet(wordnet_grounder: Grounder) -> N
     """'hairbrush' ends in 'brush' and WordNet files it under brushes; an hourglass is no glass."""
     assert by_status(wordnet_grounder.ground("a brush", BOXES), "fits") == {"hairbrush-1"}
     assert set(wordnet_grounder.ground("a glass", BOXES).candidates) == {"glass-1"}
-
-
-def test_a_compound_wordnet_lacks_is_a_kind_of_its_head(wordnet_grounder: Grounder) -> None:
-    """WordNet has no 'hair tie': a trowel is no tie, so it is no hair tie."""
-    found = wordnet_grounder.ground("a hair tie", BOXES)
-    assert status(found)["trowel-1"] == "excluded"

@@ -180,9 +180,11 @@ class Evaluator(ValueFilters, PlaceFilters):
             out.unresolved.extend(ref.unresolved)
             out.doubts.extend(ref.doubts)
             sure = set(i for i in ref.ids if i not in ref.unsure)
-            if out.ids and all(i in sure for i in out.ids):
+            named = mod.ref.head.kind in ("category", "noun", "object") and not mod.ref.modifiers
+            if out.ids and all(i in sure for i in out.ids) and not named:
                 # "a pencil, but not the mechanical one" never asks for none of the pencils: the
-                # exception was misread, so recall first keeps them all and the planner asks
+                # exception was misread, so recall first keeps them all and the planner asks;
+                # "some tape, but not the duct tape" where all of it is duct tape asks for none
                 out.doubts.append(f"{mod.said!r} would leave out every candidate; all are kept")
             else:
                 out.keep([i for i in out.ids if i not in sure],

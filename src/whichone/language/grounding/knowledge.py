@@ -138,14 +138,8 @@ class Knowledge(HouseholdJudge):
         if isinstance(loaded, WordNetMissing):
             return Verdict.unknown()
         wanted = {s.name for s in loaded.senses(noun) if s.lexname in REQUEST_LEXNAMES}
-        if not wanted:
-            head = noun.lower().replace("-", " ").split()
-            if len(head) < 2:
-                return Verdict.unknown()
-            # A compound WordNet lacks is a kind of its head: what is no tie is no hair tie;
-            # a kind of the head may be one (a spoon may be the measuring spoon).
-            by_head = self._wordnet_kind(obj, head[-1], scene)
-            return Verdict(False, "wordnet") if by_head.value is False else Verdict.unknown()
+        if not wanted:  # a compound WordNet lacks ('measuring spoon'): it cannot say
+            return Verdict.unknown()
         named = self.words_of(obj, scene)
         wanted_keys = key_forms(noun)
 

@@ -268,7 +268,7 @@ things:
   # -- drinks ---------------------------------------------------------------------------
   drink: {has: [drinkable], lacks: [edible, sharp, writing, cutting, cleaning], source: general}
   beverage: {is: [drink], source: wordnet}
-  soft drink: {is: [drink], lacks: [alcoholic, hot, dairy], source: general}
+  soft drink: {is: [drink], lacks: [alcoholic, hot, dairy, spicy, salty], source: general}
   soda: {is: [soft drink], has: [carbonated, sweet], source: general}
   pop: {same: [soda], source: general}
   cola: {is: [soda, mixer], has: [caffeinated], source: general}
@@ -278,7 +278,7 @@ things:
   orange soda: {is: [soda], lacks: [caffeinated], source: general}
   lemon soda: {is: [soda], lacks: [caffeinated], source: general}
   lemon-lime soda: {is: [soda, mixer], lacks: [caffeinated], source: general}
-  ginger beer: {is: [soda, mixer], lacks: [caffeinated, alcoholic], source: general}
+  ginger beer: {is: [soda, mixer], has: [spicy], lacks: [caffeinated, alcoholic], source: general}
   ginger ale: {is: [soda, mixer], lacks: [caffeinated], source: general}
   root beer: {is: [soda], lacks: [alcoholic], source: general}
   tonic water: {is: [soda, mixer], has: [bitter], source: general}
@@ -326,7 +326,7 @@ things:
   black tea: {is: [tea], source: general}
   green tea: {is: [tea], source: general}
   earl grey: {is: [tea], source: general}
-  chai: {is: [tea], has: [sweet], source: general}
+  chai: {is: [tea], has: [sweet, spicy], source: general}
   herbal tea: {is: [hot drink], lacks: [caffeinated], source: general}
   peppermint tea: {is: [herbal tea], source: general}
   chamomile tea: {is: [herbal tea], source: general}
@@ -335,7 +335,7 @@ things:
   cocoa: {is: [hot chocolate], source: wordnet}
   broth: {is: [hot drink], lacks: [sweet, caffeinated], source: general}
   alcoholic drink: {is: [drink], has: [alcoholic], lacks: [caffeinated, dairy], source: general}
-  beer: {is: [alcoholic drink], has: [carbonated], source: general}
+  beer: {is: [alcoholic drink], has: [carbonated], lacks: [spicy, salty], source: general}
   lager: {is: [beer], source: general}
   light beer: {is: [beer], source: general}
   stout: {is: [beer], source: general}
@@ -371,7 +371,7 @@ things:
   tonic: {is: [tonic water], source: general}
   irish cream: {is: [liqueur], has: [dairy], source: general}
   liqueur: {is: [alcoholic drink], has: [sweet], source: general}
-  spirit: {is: [alcoholic drink], source: general}
+  spirit: {is: [alcoholic drink], lacks: [carbonated, salty, sour], source: general}
   # -- food -----------------------------------------------------------------------------
   food: {has: [edible], lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
   fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy, salty, dairy], source: general}
@@ -717,28 +717,29 @@ things:
   cleaning product: {same: [cleaning supply], source: general}
   cleaner: {is: [cleaning supply], source: general}
   cleaning supply: {has: [cleaning], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
-  napkin: {is: [cleaning supply], source: general}
-  paper towel: {is: [cleaning supply], source: general}
+  napkin: {is: [cleaning supply], lacks: [fragrant], source: general}
+  paper towel: {is: [cleaning supply], lacks: [fragrant], source: general}
   kitchen roll: {is: [paper towel], source: general}
-  tissue: {is: [cleaning supply], source: general}
+  tissue: {is: [cleaning supply], lacks: [fragrant], source: general}
   tissues: {is: [tissue], source: general}
   wet wipe: {is: [cleaning supply], source: general}
   wet wipes: {is: [wet wipe], source: general}
   wipes: {is: [wet wipe], source: general}
   baby wipes: {is: [wet wipe], source: general}
-  towel: {is: [cleaning supply], has: [soft], source: general}
+  towel: {is: [cleaning supply], has: [soft], lacks: [fragrant], source: general}
   hand towel: {is: [towel], source: general}
   tea towel: {is: [towel], source: general}
   dish towel: {is: [towel], source: general}
   washcloth: {is: [cleaning supply], source: general}
-  cloth: {is: [cleaning supply], has: [soft], source: general}
+  cloth: {is: [cleaning supply], has: [soft], lacks: [fragrant], source: general}
   muslin cloth: {is: [cloth], source: general}
   muslin: {is: [cloth], source: general}
   rag: {is: [cleaning supply], source: general}
   dishcloth: {is: [cleaning supply], source: general}
   microfiber cloth: {is: [cloth], source: general}
-  sponge: {is: [cleaning supply], has: [soft], source: general}
+  sponge: {is: [cleaning supply], has: [soft], lacks: [fragrant], source: general}
   scouring pad: {is: [scrubber], source: general}
+  scrub pad: {is: [scouring pad], source: general}
   steel wool: {is: [scrubber], source: general}
   scrubbing brush: {is: [scrub brush], source: general}
   scrubber: {is: [cleaning supply], source: general}
@@ -751,6 +752,8 @@ things:
   washing-up liquid: {is: [soap], source: general}
   detergent: {is: [cleaning supply], source: general}
   laundry detergent: {is: [detergent], source: general}
+  dishwasher pods: {is: [detergent], source: general}
+  dishwasher tablets: {is: [detergent], source: general}
   fabric softener: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   dryer sheets: {is: [fabric softener], source: general}
   hand sanitizer: {is: [cleaning supply], source: general}
@@ -942,7 +945,7 @@ things:
   petroleum jelly: {is: [toiletry], has: [moisturising], source: general}
   body butter: {is: [moisturizer], source: general}
   conditioner: {is: [toiletry], source: general}
-  hair tie: {is: [toiletry], source: general}
+  hair tie: {is: [toiletry], lacks: [fragrant], source: general}
   scrunchie: {is: [hair tie], source: general}
   hair band: {same: [hair tie], source: general}
   hair elastic: {is: [hair tie], source: general}
@@ -998,7 +1001,7 @@ things:
   stove: {is: [appliance], has: [hot], source: general}  # a heat source: among what may burn you
   camping stove: {is: [stove], source: general}
   portable stove: {is: [stove], source: general}
-  appliance: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant], source: general}
+  appliance: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant, soft], source: general}
   toaster: {is: [appliance], source: general}
   microwave: {is: [appliance], source: general}
   blender: {is: [appliance], source: general}
@@ -1020,7 +1023,7 @@ things:
   citronella candle: {is: [insect repellent, candle], source: general}
   mosquito coil: {is: [insect repellent], source: general}
   # -- electronics and lights --------------------------------------------------------
-  device: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant], source: general}
+  device: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant, soft], source: general}
   flashlight: {is: [device, light], source: general}
   torch: {same: [flashlight], source: general}
   headlamp: {is: [flashlight], source: general}
@@ -1097,7 +1100,7 @@ things:
   cold pack: {same: [ice pack], source: general}
   anti-itch cream: {is: [first aid cream], source: general}
   hydrocortisone cream: {is: [anti-itch cream], source: general}
-  makeup: {is: [toiletry], source: general}
+  makeup: {is: [toiletry], lacks: [fragrant], source: general}
   mascara: {is: [makeup], source: general}
   lipstick: {is: [makeup], source: general}
   lip gloss: {is: [makeup], source: general}
@@ -1121,6 +1124,7 @@ things:
   oil can: {is: [lubricant], source: general}
   headphones: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   headset: {is: [headphones], source: general}
+  webcam: {is: [device], source: general}
   earbuds: {is: [headphones], source: general}
   speaker: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   multimeter: {is: [tool], source: general}
@@ -1144,13 +1148,13 @@ things:
   yarn: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
   stickers: {is: [craft supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   modelling clay: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
-  play-doh: {is: [modelling clay], source: general}
+  play-doh: {is: [modelling clay], has: [soft], source: general}
   playdough: {is: [modelling clay], source: general}
   hair dryer: {is: [toiletry], source: general}
   nail polish remover: {is: [toiletry], source: general}
   protractor: {is: [office supply], source: general}
   # -- workshop -----------------------------------------------------------------------
-  tool: {lacks: [edible, drinkable, writing, cleaning, fragrant], source: general}
+  tool: {lacks: [edible, drinkable, writing, cleaning, fragrant, soft], source: general}
   hammer: {is: [tool], lacks: [sharp, cutting], source: general}
   screwdriver: {is: [tool], lacks: [cutting], source: general}
   wrench: {is: [tool], lacks: [sharp, cutting], source: general}
