@@ -171,3 +171,42 @@ def test_a_closed_compound_is_judged_by_wordnet(wordnet_grounder: Grounder) -> N
     """'hairbrush' ends in 'brush' and WordNet files it under brushes; an hourglass is no glass."""
     assert by_status(wordnet_grounder.ground("a brush", BOXES), "fits") == {"hairbrush-1"}
     assert set(wordnet_grounder.ground("a glass", BOXES).candidates) == {"glass-1"}
+
+
+GARAGE = scene("""
+name: garage
+description: a workbench
+objects:
+  - {id: tape-1, category: tape roll, kind: duct, position: [0.0, 0.2, 0.02]}
+  - {id: pack-1, category: pack, contents: gauze pads, position: [0.2, 0.2, 0.02]}
+  - {id: tube-1, category: tube, contents: hand cream, position: [0.4, 0.2, 0.02]}
+  - {id: mug-1, category: mug, contents: coffee, position: [0.6, 0.2, 0.05]}
+  - {id: mug-2, category: mug, contents: tea, position: [0.8, 0.2, 0.05]}
+  - {id: wrench-1, category: wrench, position: [1.0, 0.2, 0.01]}
+""")
+
+
+def test_a_kind_value_names_the_thing_with_the_category_words(grounder: Grounder) -> None:
+    """A tape roll of kind duct is duct tape."""
+    assert by_status(grounder.ground("the duct tape", GARAGE), "fits") == {"tape-1"}
+
+
+def test_an_exception_that_names_a_kind_is_meant(grounder: Grounder) -> None:
+    """All the tape is duct tape: 'some tape, but not the duct tape' asks for none of it."""
+    assert grounder.ground("some tape, but not the duct tape", GARAGE).candidates == ()
+
+
+def test_hand_cream_is_a_lotion(grounder: Grounder) -> None:
+    assert by_status(grounder.ground("some lotion", GARAGE), "fits") == {"tube-1"}
+
+
+def test_the_file_speaks_where_wordnet_files_a_thing_elsewhere(wordnet_grounder: Grounder) -> None:
+    """WordNet files gauze under fabrics; the file says it is a bandage, which is a dressing."""
+    found = wordnet_grounder.ground("a dressing", GARAGE)
+    assert status(found)["pack-1"] == "fits" and status(found)["wrench-1"] == "excluded"
+
+
+def test_what_a_mug_holds_may_be_the_kind_asked_for(wordnet_grounder: Grounder) -> None:
+    """Coffee is above black coffee in WordNet: the mug of coffee may hold it; tea does not."""
+    found = wordnet_grounder.ground("the black coffee", GARAGE)
+    assert status(found)["mug-1"] == "unsure" and status(found)["mug-2"] == "excluded"
