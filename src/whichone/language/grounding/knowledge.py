@@ -164,7 +164,9 @@ class Knowledge(HouseholdJudge):
             senses, backed = domain_senses(loaded, phrase), False
             parents = self.household.kinds(phrase.replace("-", " "))[1:2] if depth < 3 else ()
             if not senses and parents:  # 'gauze pads' are gauze: the file knows what WordNet lacks
-                return judge(parents[0], depth + 1)
+                by_parent = judge(parents[0], depth + 1)
+                if by_parent.value is not None:
+                    return by_parent
             if not senses and backoff:
                 senses, backed = head_senses(loaded, phrase), True
             if not senses:
