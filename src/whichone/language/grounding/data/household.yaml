@@ -143,13 +143,14 @@ properties:
     source: general
   fragrant:
     noun: fragrant
-    adjectives: [fragrant, scented, perfumed, aromatic, smelly]
+    adjectives: [fragrant, scented, perfumed, aromatic]
     markers: [scented, fragrant, perfumed]
     source: general
   sticky:
     noun: sticky
     adjectives: [sticky, adhesive, tacky, self-adhesive]
     markers: [adhesive, sticky, self-adhesive]
+    closed: true
     source: general
   moisturising:
     noun: moisturising
@@ -267,7 +268,7 @@ things:
   # -- drinks ---------------------------------------------------------------------------
   drink: {has: [drinkable], lacks: [edible, sharp, writing, cutting, cleaning], source: general}
   beverage: {is: [drink], source: wordnet}
-  soft drink: {is: [drink], lacks: [alcoholic, hot, dairy], source: general}
+  soft drink: {is: [drink], lacks: [alcoholic, hot, dairy, spicy, salty], source: general}
   soda: {is: [soft drink], has: [carbonated, sweet], source: general}
   pop: {same: [soda], source: general}
   cola: {is: [soda, mixer], has: [caffeinated], source: general}
@@ -277,7 +278,7 @@ things:
   orange soda: {is: [soda], lacks: [caffeinated], source: general}
   lemon soda: {is: [soda], lacks: [caffeinated], source: general}
   lemon-lime soda: {is: [soda, mixer], lacks: [caffeinated], source: general}
-  ginger beer: {is: [soda, mixer], lacks: [caffeinated, alcoholic], source: general}
+  ginger beer: {is: [soda, mixer], has: [spicy], lacks: [caffeinated, alcoholic], source: general}
   ginger ale: {is: [soda, mixer], lacks: [caffeinated], source: general}
   root beer: {is: [soda], lacks: [alcoholic], source: general}
   tonic water: {is: [soda, mixer], has: [bitter], source: general}
@@ -303,7 +304,7 @@ things:
   tomato juice: {is: [juice, mixer], lacks: [sweet], source: general}
   grenadine: {is: [mixer], has: [sweet], lacks: [alcoholic, caffeinated], source: general}
   smoothie: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
-  milk: {is: [drink], has: [dairy], lacks: [caffeinated, carbonated, alcoholic, spicy], source: general}
+  milk: {is: [drink], has: [dairy], lacks: [caffeinated, carbonated, alcoholic, spicy, sweet], source: general}
   chocolate milk: {is: [milk], has: [sweet], source: general}
   milkshake: {is: [drink], has: [sweet, cold, dairy], lacks: [caffeinated, carbonated], source: general}
   oat milk: {is: [milk], lacks: [dairy], source: general}
@@ -325,7 +326,7 @@ things:
   black tea: {is: [tea], source: general}
   green tea: {is: [tea], source: general}
   earl grey: {is: [tea], source: general}
-  chai: {is: [tea], has: [sweet], source: general}
+  chai: {is: [tea], has: [sweet, spicy], source: general}
   herbal tea: {is: [hot drink], lacks: [caffeinated], source: general}
   peppermint tea: {is: [herbal tea], source: general}
   chamomile tea: {is: [herbal tea], source: general}
@@ -334,7 +335,7 @@ things:
   cocoa: {is: [hot chocolate], source: wordnet}
   broth: {is: [hot drink], lacks: [sweet, caffeinated], source: general}
   alcoholic drink: {is: [drink], has: [alcoholic], lacks: [caffeinated, dairy], source: general}
-  beer: {is: [alcoholic drink], has: [carbonated], source: general}
+  beer: {is: [alcoholic drink], has: [carbonated], lacks: [spicy, salty], source: general}
   lager: {is: [beer], source: general}
   light beer: {is: [beer], source: general}
   stout: {is: [beer], source: general}
@@ -370,7 +371,7 @@ things:
   tonic: {is: [tonic water], source: general}
   irish cream: {is: [liqueur], has: [dairy], source: general}
   liqueur: {is: [alcoholic drink], has: [sweet], source: general}
-  spirit: {is: [alcoholic drink], source: general}
+  spirit: {is: [alcoholic drink], lacks: [carbonated, salty, sour], source: general}
   # -- food -----------------------------------------------------------------------------
   food: {has: [edible], lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
   fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy, salty, dairy], source: general}
@@ -491,19 +492,27 @@ things:
   ice cream: {is: [food], has: [sweet, cold, dairy], lacks: [hot], source: general}
   yogurt: {is: [food], has: [cold, dairy], source: general}
   yoghurt: {is: [yogurt], source: general}
-  honey: {is: [sweetener], has: [sticky], source: general}
-  jam: {is: [food], has: [sweet], source: general}
+  honey: {is: [sweetener, spread], has: [sticky], source: general}
+  jam: {is: [spread], has: [sweet], source: general}
+  marmalade: {is: [jam], source: general}
+  chocolate spread: {is: [spread], has: [sweet], source: general}
+  chocolate hazelnut spread: {is: [chocolate spread], source: general}
+  hazelnut spread: {is: [chocolate spread], source: general}
+  peanut butter: {is: [spread], has: [salty], source: general}
+  margarine: {is: [spread], lacks: [sweet, dairy], source: general}
   sugar: {is: [sweetener], source: general}
   sugar packets: {is: [sugar], source: general}
   stevia: {is: [sweetener], source: general}
   agave syrup: {is: [syrup], source: general}
   artificial sweetener: {is: [sweetener], source: general}
-  gravy: {is: [sauce], has: [salty, hot], lacks: [sweet], source: general}
+  gravy: {is: [sauce], has: [salty], lacks: [sweet], source: general}  # hot or cold: a state the scene gives
   bread: {is: [food], lacks: [sweet], source: general}
+  bread roll: {is: [bread], source: general}
+  spread: {is: [food], source: general}
   toast: {is: [bread], source: general}
   bagel: {is: [bread], source: general}
   sandwich: {is: [food], source: general}
-  cheese: {is: [food], has: [salty, dairy], source: general}
+  cheese: {is: [food], has: [salty, dairy], lacks: [sweet], source: general}
   cream cheese: {is: [cheese], source: general}
   dairy cream: {is: [food], has: [dairy], source: general}
   clotted cream: {is: [dairy cream], source: general}
@@ -511,8 +520,9 @@ things:
   double cream: {is: [dairy cream], source: general}
   single cream: {is: [dairy cream], source: general}
   sour cream: {is: [dairy cream], source: general}
-  egg: {is: [food], source: general}
-  butter: {is: [food], has: [dairy], source: general}
+  egg: {is: [food], lacks: [sweet], source: general}
+  flour: {is: [food], lacks: [sweet], source: general}
+  butter: {is: [spread], has: [dairy], lacks: [sweet], source: general}
   soup: {is: [food], has: [hot], source: general}
   pizza: {is: [food], source: general}
   pasta: {is: [food], source: general}
@@ -524,14 +534,16 @@ things:
   sushi: {is: [food], source: general}
   burrito: {is: [food], source: general}
   curry: {is: [food], has: [spicy], source: general}
-  salsa: {is: [sauce], has: [spicy], source: general}
+  salsa: {is: [sauce], has: [spicy], lacks: [sweet], source: general}
   sauce: {is: [food], source: general}
   condiment: {is: [food], lacks: [caffeinated, alcoholic, carbonated], source: general}
+  creamer: {is: [condiment], source: general}
+  half-and-half: {is: [dairy cream], source: general}
   hot sauce: {is: [sauce, condiment], has: [spicy], lacks: [sweet], source: general}
   chili sauce: {is: [hot sauce], source: general}
   sriracha: {is: [hot sauce], source: general}
   wasabi: {is: [condiment], has: [spicy], source: general}
-  mustard: {is: [sauce, condiment], has: [spicy], source: general}
+  mustard: {is: [sauce, condiment], has: [spicy], lacks: [sweet], source: general}
   ketchup: {is: [sauce, condiment], has: [sweet], lacks: [spicy], source: general}
   barbecue sauce: {is: [sauce, condiment], has: [sweet], source: general}
   bbq sauce: {same: [barbecue sauce], source: general}
@@ -556,10 +568,10 @@ things:
   vegetable oil: {is: [cooking oil], source: general}
   sunflower oil: {is: [cooking oil], source: general}
   mayonnaise: {is: [sauce, condiment], lacks: [spicy, sweet], source: general}
-  soy sauce: {is: [sauce, condiment], has: [salty], source: general}
-  vinegar: {is: [condiment], has: [sour], source: general}
+  soy sauce: {is: [sauce, condiment], has: [salty], lacks: [sweet], source: general}
+  vinegar: {is: [condiment], has: [sour], lacks: [sweet], source: general}
   olive oil: {is: [cooking oil], source: general}
-  seasoning: {is: [condiment], source: general}
+  seasoning: {is: [condiment], lacks: [sweet], source: general}
   salt: {is: [seasoning], has: [salty], lacks: [drinkable], source: general}
   pepper: {is: [seasoning], has: [spicy], source: general}
   spice: {is: [seasoning], source: general}
@@ -618,20 +630,23 @@ things:
   crayon: {is: [writing implement], source: general}
   chalk: {is: [writing implement], source: general}
   stylus: {is: [writing implement], source: general}
-  office supply: {lacks: [edible, drinkable, cleaning], source: general}
+  office supply: {lacks: [edible, drinkable, cleaning, fragrant], source: general}
   notebook: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   notepad: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   paper: {is: [office supply], lacks: [writing, sharp], source: general}
   sticky notes: {is: [office supply], has: [sticky], lacks: [writing], source: general}
+  label: {is: [office supply], has: [sticky], lacks: [writing], source: general}
+  labels: {is: [label], source: general}
   post-it: {is: [office supply], has: [sticky], lacks: [writing], source: general}
   envelope: {is: [office supply], source: general}
   stapler: {is: [office supply], lacks: [writing, cutting], source: general}
   staples: {is: [office supply], has: [sharp], source: general}
   paper clip: {is: [office supply], lacks: [writing, cutting], source: general}
   tape: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
+  tape roll: {is: [tape], source: general}
   glue: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   glue stick: {is: [glue], source: general}
-  glue gun: {is: [office supply], source: general}
+  glue gun: {is: [office supply], has: [sticky], source: general}
   air freshener: {has: [fragrant], lacks: [edible, drinkable, writing, cutting], source: general}
   scented candle: {is: [candle], has: [fragrant], source: general}
   incense: {has: [fragrant], lacks: [edible, drinkable, writing, cutting], source: general}
@@ -641,7 +656,8 @@ things:
   masking tape: {is: [tape], source: general}
   washi tape: {is: [tape], source: general}
   double-sided tape: {is: [tape], source: general}
-  velcro: {has: [sticky], lacks: [edible, drinkable, writing, cutting], source: general}
+  velcro: {lacks: [edible, drinkable, writing, cutting], source: general}  # hooks and loops fasten; no adhesive
+  lint roller: {has: [sticky, cleaning], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   eraser: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   ruler: {is: [office supply], lacks: [writing, sharp], source: general}
   calculator: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
@@ -701,28 +717,29 @@ things:
   cleaning product: {same: [cleaning supply], source: general}
   cleaner: {is: [cleaning supply], source: general}
   cleaning supply: {has: [cleaning], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
-  napkin: {is: [cleaning supply], source: general}
-  paper towel: {is: [cleaning supply], source: general}
+  napkin: {is: [cleaning supply], lacks: [fragrant], source: general}
+  paper towel: {is: [cleaning supply], lacks: [fragrant], source: general}
   kitchen roll: {is: [paper towel], source: general}
-  tissue: {is: [cleaning supply], source: general}
+  tissue: {is: [cleaning supply], lacks: [fragrant], source: general}
   tissues: {is: [tissue], source: general}
   wet wipe: {is: [cleaning supply], source: general}
   wet wipes: {is: [wet wipe], source: general}
   wipes: {is: [wet wipe], source: general}
   baby wipes: {is: [wet wipe], source: general}
-  towel: {is: [cleaning supply], has: [soft], source: general}
+  towel: {is: [cleaning supply], has: [soft], lacks: [fragrant], source: general}
   hand towel: {is: [towel], source: general}
   tea towel: {is: [towel], source: general}
   dish towel: {is: [towel], source: general}
   washcloth: {is: [cleaning supply], source: general}
-  cloth: {is: [cleaning supply], has: [soft], source: general}
+  cloth: {is: [cleaning supply], has: [soft], lacks: [fragrant], source: general}
   muslin cloth: {is: [cloth], source: general}
   muslin: {is: [cloth], source: general}
   rag: {is: [cleaning supply], source: general}
   dishcloth: {is: [cleaning supply], source: general}
   microfiber cloth: {is: [cloth], source: general}
-  sponge: {is: [cleaning supply], has: [soft], source: general}
+  sponge: {is: [cleaning supply], has: [soft], lacks: [fragrant], source: general}
   scouring pad: {is: [scrubber], source: general}
+  scrub pad: {is: [scouring pad], source: general}
   steel wool: {is: [scrubber], source: general}
   scrubbing brush: {is: [scrub brush], source: general}
   scrubber: {is: [cleaning supply], source: general}
@@ -734,6 +751,11 @@ things:
   dish soap: {is: [soap], source: general}
   washing-up liquid: {is: [soap], source: general}
   detergent: {is: [cleaning supply], source: general}
+  laundry detergent: {is: [detergent], source: general}
+  dishwasher pods: {is: [detergent], source: general}
+  dishwasher tablets: {is: [detergent], source: general}
+  fabric softener: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  dryer sheets: {is: [fabric softener], source: general}
   hand sanitizer: {is: [cleaning supply], source: general}
   sanitizer: {is: [cleaning supply], source: general}
   spray cleaner: {is: [cleaning supply], source: general}
@@ -742,25 +764,25 @@ things:
   shampoo: {is: [soap], source: general}
   body wash: {is: [soap], source: general}
   # -- bathroom -----------------------------------------------------------------------
-  toiletry: {lacks: [edible, drinkable, writing, cutting], source: wordnet}
+  toiletry: {lacks: [edible, drinkable, writing, cutting, cleaning], source: wordnet}
   toothbrush: {is: [toiletry], lacks: [sharp, cleaning], source: general}
   toothpaste: {is: [toiletry], lacks: [sharp, cleaning], source: general}
   comb: {is: [toiletry], lacks: [cleaning], source: general}
   hairbrush: {is: [toiletry], lacks: [cleaning], source: general}
   deodorant: {is: [toiletry], has: [fragrant], source: general}
   lotion: {is: [toiletry], has: [moisturising, soft], source: general}
-  hand cream: {is: [toiletry], has: [moisturising], source: general}
+  hand cream: {is: [lotion], has: [moisturising], source: general}
   sunscreen: {is: [toiletry], has: [moisturising], source: general}
   lip balm: {is: [toiletry], has: [moisturising], source: general}
   mouthwash: {is: [toiletry], lacks: [drinkable], source: general}
   floss: {is: [toiletry], source: general}
   dental floss: {same: [floss], source: general}
-  cotton swab: {is: [toiletry], source: general}
+  cotton swab: {is: [toiletry], has: [cleaning], source: general}
   cotton swabs: {is: [cotton swab], source: general}
   cotton buds: {is: [cotton swab], source: general}
-  cotton pads: {is: [toiletry], source: general}
-  cotton balls: {is: [toiletry], has: [soft], source: general}
-  cotton wool: {is: [toiletry], has: [soft], source: general}
+  cotton pads: {is: [toiletry], has: [cleaning], source: general}
+  cotton balls: {is: [toiletry], has: [soft, cleaning], source: general}
+  cotton wool: {is: [toiletry], has: [soft, cleaning], source: general}
   shaving foam: {is: [toiletry], source: general}
   shaving cream: {is: [shaving foam], source: general}
   shaving gel: {is: [shaving foam], source: general}
@@ -814,8 +836,8 @@ things:
   knife sharpener: {is: [kitchen tool], source: general}
   corkscrew: {is: [kitchen tool], has: [sharp], source: general}
   can opener: {is: [kitchen tool], source: general}
-  kitchen tool: {is: [utensil], lacks: [edible, drinkable, writing, cleaning], source: general}
-  utensil: {lacks: [edible, drinkable, writing], source: wordnet}
+  kitchen tool: {is: [utensil], lacks: [edible, drinkable, writing, cleaning, fragrant], source: general}
+  utensil: {lacks: [edible, drinkable, writing, fragrant], source: wordnet}
   cutlery: {is: [tableware, utensil], source: general}
   silverware: {same: [cutlery], source: general}
   flatware: {same: [cutlery], source: general}
@@ -840,7 +862,12 @@ things:
   carton: {is: [container], source: general}
   thermos: {is: [container], source: general}
   flask: {is: [container], source: general}
-  lunchbox: {is: [container], source: general}
+  lunchbox: {is: [box], source: general}
+  shoebox: {is: [box], source: general}
+  matchbox: {is: [box], source: general}
+  toolbox: {is: [box], source: general}
+  breadbox: {is: [box], source: general}
+  pillbox: {is: [box], source: general}
   tupperware: {is: [container], source: general}
   tray: {is: [tableware], source: general}
   coaster: {is: [tableware], source: general}
@@ -889,19 +916,21 @@ things:
   sleeping pills: {is: [sleep aid, medicine], source: general}
   white noise machine: {is: [sleep aid, device], source: general}
   vitamins: {is: [medicine], source: general}
-  first aid supply: {lacks: [edible, drinkable, writing], source: general}
+  first aid supply: {lacks: [edible, drinkable, writing, cleaning], source: general}
   bandage: {is: [first aid supply], source: general}
+  adhesive bandage: {is: [bandage], has: [sticky], source: general}
   bandages: {is: [bandage], source: general}
   plaster: {same: [bandage], source: general}
   plasters: {is: [bandage], has: [sticky], source: general}
   gauze: {is: [bandage], source: general}
+  gauze pads: {is: [gauze], source: general}
   antiseptic: {is: [first aid supply], has: [cleaning], source: general}
   antiseptic wipes: {is: [antiseptic, wet wipe], source: general}
   alcohol wipes: {is: [antiseptic wipes], source: general}
   alcohol swabs: {is: [antiseptic wipes], source: general}
   iodine: {is: [antiseptic], source: general}
   antiseptic cream: {is: [antiseptic, first aid cream], source: general}
-  disinfectant: {is: [antiseptic, cleaning supply], source: general}
+  disinfectant: {is: [cleaning supply], source: general}  # for surfaces; an antiseptic is for skin
   hydrogen peroxide: {is: [antiseptic], source: general}
   rubbing alcohol: {is: [antiseptic], lacks: [drinkable], source: general}
   first aid cream: {is: [first aid supply], source: general}
@@ -915,9 +944,8 @@ things:
   face cream: {is: [moisturizer], source: general}
   petroleum jelly: {is: [toiletry], has: [moisturising], source: general}
   body butter: {is: [moisturizer], source: general}
-  cream: {is: [toiletry], has: [moisturising], source: general}
   conditioner: {is: [toiletry], source: general}
-  hair tie: {is: [toiletry], source: general}
+  hair tie: {is: [toiletry], lacks: [fragrant], source: general}
   scrunchie: {is: [hair tie], source: general}
   hair band: {same: [hair tie], source: general}
   hair elastic: {is: [hair tie], source: general}
@@ -970,10 +998,10 @@ things:
   parchment paper: {same: [baking paper], source: general}
   aluminium foil: {is: [kitchen tool], source: general}
   cling film: {is: [kitchen tool], source: general}
-  stove: {is: [appliance], has: [hot], source: general}
+  stove: {is: [appliance], has: [hot], source: general}  # a heat source: among what may burn you
   camping stove: {is: [stove], source: general}
   portable stove: {is: [stove], source: general}
-  appliance: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
+  appliance: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant, soft], source: general}
   toaster: {is: [appliance], source: general}
   microwave: {is: [appliance], source: general}
   blender: {is: [appliance], source: general}
@@ -995,7 +1023,7 @@ things:
   citronella candle: {is: [insect repellent, candle], source: general}
   mosquito coil: {is: [insect repellent], source: general}
   # -- electronics and lights --------------------------------------------------------
-  device: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp], source: general}
+  device: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant, soft], source: general}
   flashlight: {is: [device, light], source: general}
   torch: {same: [flashlight], source: general}
   headlamp: {is: [flashlight], source: general}
@@ -1004,7 +1032,7 @@ things:
   spray bottle: {is: [spray, bottle], source: general}
   head torch: {is: [headlamp], source: general}
   lamp: {is: [device, light], source: general}
-  light: {source: general}
+  light: {lacks: [cleaning], source: general}
   lantern: {is: [lamp], source: general}
   candle: {is: [light], lacks: [edible, drinkable, writing, cutting], source: general}
   torchlight: {same: [flashlight], source: general}
@@ -1037,22 +1065,23 @@ things:
   motor oil: {is: [lubricant], source: general}
   antifreeze: {lacks: [edible, drinkable, cleaning], source: general}
   washer fluid: {has: [cleaning], lacks: [edible, drinkable], source: general}
+  windshield washer fluid: {is: [washer fluid], source: general}
   car wash soap: {is: [soap], source: general}
   seam ripper: {is: [tool], has: [sharp, cutting], source: general}
   thimble: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   thread: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   fabric: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   pincushion: {lacks: [edible, drinkable, writing, cutting], source: general}
-  blanket: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
-  pillow: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  blanket: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  pillow: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   cushion: {same: [pillow], source: general}
   scarf: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
-  socks: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  socks: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   slippers: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   bib: {is: [baby supply], has: [soft], source: general}
   burp cloth: {is: [cloth, baby supply], source: general}
   throw: {same: [blanket], source: general}
-  sweater: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  sweater: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   jumper: {same: [sweater], source: general}
   hoodie: {is: [sweater], source: general}
   gloves: {is: [protective gear], source: general}
@@ -1071,7 +1100,7 @@ things:
   cold pack: {same: [ice pack], source: general}
   anti-itch cream: {is: [first aid cream], source: general}
   hydrocortisone cream: {is: [anti-itch cream], source: general}
-  makeup: {is: [toiletry], source: general}
+  makeup: {is: [toiletry], lacks: [fragrant], source: general}
   mascara: {is: [makeup], source: general}
   lipstick: {is: [makeup], source: general}
   lip gloss: {is: [makeup], source: general}
@@ -1087,15 +1116,17 @@ things:
   razor: {is: [cutting tool, toiletry], source: general}
   binder clip: {is: [office supply], source: general}
   clip: {is: [office supply], source: general}
-  lubricant: {lacks: [edible, drinkable, writing, cutting], source: general}
+  lubricant: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   chain oil: {is: [lubricant], source: general}
   machine oil: {is: [lubricant], source: general}
   bike oil: {is: [lubricant], source: general}
   sewing machine oil: {is: [machine oil], source: general}
   oil can: {is: [lubricant], source: general}
-  headphones: {lacks: [edible, drinkable, writing, cutting], source: general}
+  headphones: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  headset: {is: [headphones], source: general}
+  webcam: {is: [device], source: general}
   earbuds: {is: [headphones], source: general}
-  speaker: {lacks: [edible, drinkable, writing, cutting], source: general}
+  speaker: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   multimeter: {is: [tool], source: general}
   voltage tester: {is: [tool], source: general}
   brick separator: {is: [tool], source: general}
@@ -1104,9 +1135,10 @@ things:
   hook: {lacks: [edible, drinkable], source: general}
   hand mixer: {is: [kitchen tool], source: general}
   stir stick: {is: [kitchen tool], source: general}
-  paintbrush: {lacks: [edible, drinkable, cutting], source: general}
+  paintbrush: {lacks: [edible, drinkable, cutting, cleaning], source: general}
   paint: {is: [craft supply], source: general}
-  craft supply: {lacks: [edible, drinkable], source: general}
+  paint tube: {is: [paint], source: general}
+  craft supply: {lacks: [edible, drinkable, cleaning], source: general}
   glitter: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
   construction paper: {is: [paper, craft supply], source: general}
   pipe cleaners: {is: [craft supply], source: general}
@@ -1116,13 +1148,13 @@ things:
   yarn: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
   stickers: {is: [craft supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   modelling clay: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
-  play-doh: {is: [modelling clay], source: general}
+  play-doh: {is: [modelling clay], has: [soft], source: general}
   playdough: {is: [modelling clay], source: general}
   hair dryer: {is: [toiletry], source: general}
   nail polish remover: {is: [toiletry], source: general}
   protractor: {is: [office supply], source: general}
   # -- workshop -----------------------------------------------------------------------
-  tool: {lacks: [edible, drinkable, writing, cleaning], source: general}
+  tool: {lacks: [edible, drinkable, writing, cleaning, fragrant, soft], source: general}
   hammer: {is: [tool], lacks: [sharp, cutting], source: general}
   screwdriver: {is: [tool], lacks: [cutting], source: general}
   wrench: {is: [tool], lacks: [sharp, cutting], source: general}
@@ -1148,20 +1180,20 @@ things:
   screw: {is: [tool], has: [sharp], lacks: [cutting], source: general}
   screws: {is: [screw], source: general}
   bolt: {is: [tool], lacks: [sharp, cutting], source: general}
-  glasses: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
-  phone: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
-  remote: {lacks: [edible, drinkable, writing, cutting], source: general}
+  glasses: {has: [fragile], lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  phone: {has: [fragile], lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  remote: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   tv remote: {is: [remote], source: general}
   vacuum: {is: [cleaning supply], lacks: [edible, drinkable, writing, cutting], source: general}
   vacuum cleaner: {is: [vacuum], source: general}
   dustpan: {is: [cleaning supply], source: general}
-  makeup remover: {is: [toiletry], source: general}
+  makeup remover: {is: [toiletry], has: [cleaning], source: general}
   makeup remover wipes: {is: [makeup remover, wipes], source: general}
   micellar water: {is: [makeup remover], lacks: [drinkable], source: general}
   cleansing wipes: {is: [makeup remover wipes], source: general}
   pacifier: {is: [baby supply], lacks: [edible, drinkable, writing, cutting], source: general}
   dummy: {same: [pacifier], source: general}
-  baby supply: {source: general}
+  baby supply: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   cleanser: {is: [toiletry], source: general}
   stain remover: {is: [cleaning supply], source: general}
   puncture patches: {is: [tool], lacks: [edible, drinkable, writing, cutting], source: general}
@@ -1171,7 +1203,7 @@ things:
   tire lever: {same: [tyre lever], source: general}
   inner tube: {lacks: [edible, drinkable, writing, cutting], source: general}
   multi-tool: {is: [tool], has: [sharp], source: general}
-  keys: {lacks: [edible, drinkable, writing, cutting], source: general}
+  keys: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
   wallet: {lacks: [edible, drinkable, writing, cutting], source: general}
   light bulb: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
   egg carton: {is: [carton], source: general}
@@ -1255,7 +1287,8 @@ brands:
   airpods: {is: [earbuds], source: general}
   kindle: {is: [e-reader], source: general}
   hellmann's: {is: [mayonnaise], source: general}
-  nutella: {is: [food], has: [sweet], source: general}
+  nutella: {is: [chocolate spread], has: [sweet], source: general}
+  coffee-mate: {is: [creamer], has: [sweet], source: general}
   pringles: {is: [crisps], source: general}
   lay's: {is: [crisps], source: general}
   walkers: {is: [crisps], source: general}
@@ -1318,7 +1351,7 @@ brands:
   nyquil: {is: [cold medicine], source: general}
   dayquil: {is: [cold medicine], source: general}
   vicks: {is: [decongestant], source: general}
-  band-aid: {is: [bandage], source: general}
+  band-aid: {is: [adhesive bandage], source: general}
   q-tips: {is: [cotton swab], source: general}
   ace: {is: [elastic bandage], source: general}
   neosporin: {is: [antibiotic ointment], source: general}
@@ -1383,7 +1416,7 @@ materials:
   teak: {is: [wood], source: general}
   cedar: {is: [wood], source: general}
   mahogany: {is: [wood], source: general}
-  bamboo: {is: [wood], source: general}
+  bamboo: {is: [wood], source: general}  # a grass, but sold and used as wood
   olive wood: {is: [wood], source: general}
   acacia: {is: [wood], source: general}
   plywood: {is: [wood], source: general}
@@ -1402,7 +1435,7 @@ materials:
   silver: {is: [metal], source: general}
   gold: {is: [metal], source: general}
   pewter: {is: [metal], source: general}
-  enamel: {is: [metal], source: general}
+  enamel: {is: [metal], source: general}  # enamelware is enamel-coated steel
   plastic: {source: general}
   acrylic: {is: [plastic], source: general}
   melamine: {is: [plastic], source: general}
