@@ -18,6 +18,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
+from whichone.language.grounding.request_words import POINTERS
 from whichone.language.lexicon import LEAD_VERBS, tokens, words
 
 Role = Literal["asks", "states", "purpose", "filler", "indifferent", "warning", "reference"]
@@ -41,7 +42,6 @@ INDIFFERENCE = words(
 )
 INDIFFERENCE_CORE = words("matter mind care whichever whatever fine works")
 WARNINGS = (("careful",), ("be", "careful"), ("watch", "out"), ("mind", "out"), ("caution",))
-POINTERS = words("it them that this one these those")
 PARTICLES = words("over up across along back here there please to me us now again")
 
 

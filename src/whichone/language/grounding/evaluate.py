@@ -47,6 +47,7 @@ from whichone.language.grounding.relations import (
     related,
     unstated_relation,
 )
+from whichone.language.grounding.request_words import POINTERS
 from whichone.language.lexicon import ATTRIBUTE_KINDS, DETERMINERS, IRREGULAR_PLURALS, Axis
 from whichone.scene import Scene, SceneObject
 
@@ -613,8 +614,6 @@ class Evaluator:
         out.steps.append(f"the {mod.said} from the {_SIDE_WORDS[(axis, direction)]}: {self.listing(out.ids)}")
 
 
-POINTERS = frozenset(("it", "them", "this", "that", "these", "those", "one"))
-"""Words that point back at something said before, not at a kind."""
 STATE_OPPOSITES = {"full": "empty", "empty": "full", "open": "closed", "closed": "open", "opened": "unopened",
                    "unopened": "opened", "hot": "cold", "cold": "hot", "warm": "cold", "clean": "dirty",
                    "dirty": "clean", "new": "old", "old": "new", "wet": "dry", "dry": "wet", "ripe": "unripe",

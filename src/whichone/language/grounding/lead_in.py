@@ -1,0 +1,121 @@
+"""The words around a request that say nothing about which thing: 'could you please bring
+me', 'where is', 'which of these is', 'would be nice', 'any ... left?'.
+
+Each shape is one branch of `strip_lead_in`; the words live in `_data/`."""
+
+from __future__ import annotations
+
+from whichone.language.grounding.wordlists import lines, sequences, words
+from whichone.language.lexicon import (
+    DETERMINERS,
+    LEAD_FILLERS,
+    LEAD_VERBS,
+    MIDDLE_WORDS,
+    POSITION_WORDS,
+    TRAILERS,
+)
+
+WHERE_AUX = words("where_aux")
+GONE_WORDS = words("gone_words")
+PLACE_TRAILERS = words("place_trailers")
+MORE_TRAILERS = lines("more_trailers")
+"""Words after the request that say nothing about which thing ('a cold beer would be nice')."""
+MOVE_VERBS = words("move_verbs")
+"""Verbs that, like 'bring', only say the thing should come to the speaker ('slide the
+Logitech over to me'), when the thing follows them."""
+OPENERS = words("lead_openers")
+AFTER_LEAD_VERB = words("after_lead_verb")
+WHICH_LEADS = sequences("which_leads")
+PLACE_PARTICLES = words("place_particles")
+PERMISSION_VERBS = words("permission_verbs")
+REMAINING_CUES = words("remaining_cues")
+SIDE_LEADS = words("side_leads")
+_ASKING = frozenset(("can", "could", "would", "will"))
+_ASKED = frozenset(("you", "i", "we"))
+_SPEAKER_LEADS = LEAD_FILLERS | LEAD_VERBS | {"'d", "'m", "am"}
+_AFTER_SPEAKER = (LEAD_FILLERS | {"'d", "'m", "am", "to", "have", "want", "need"}) - {"one"}
+
+
+def plain_positions(words_: list[str]) -> list[str]:
+    """'the very top', 'the very back': 'very' before a position word only stresses it."""
+    return [w for i, w in enumerate(words_)
+            if not (w == "very" and i + 1 < len(words_) and (words_[i + 1] in POSITION_WORDS
+                                                              or words_[i + 1] in MIDDLE_WORDS))]
+
+
+def strip_lead_in(words_: list[str]) -> list[str]:
+    """Drop 'could you please bring me', 'I'd like', 'where is' and trailing 'please'."""
+    out = list(words_)
+    changed = True
+    while out and changed:
+        changed = False
+        if out[0] in OPENERS:
+            out, changed = out[1:], True
+        elif len(out) > 1 and out[0] in _ASKING and out[1] in _ASKED:
+            out, changed = out[2:], True
+        elif out[0] in {"i", "we"} and len(out) > 1 and out[1] in _SPEAKER_LEADS:
+            out, changed = out[1:], True
+            while out and out[0] in _AFTER_SPEAKER:
+                out = out[1:]
+        elif out[0] in LEAD_VERBS or (
+            out[0] in MOVE_VERBS and len(out) > 1 and out[1] in DETERMINERS | {"me", "us"}
+        ):
+            out, changed = out[1:], True
+            while out and out[0] in AFTER_LEAD_VERB:
+                out = out[1:]
+        elif out[:2] in (["where", "is"], ["where", "are"], ["is", "there"], ["are", "there"]):
+            out, changed = out[2:], True
+        elif out[0] == "where" and len(out) > 2 and out[1] in WHERE_AUX:
+            out, changed = out[2:], True  # "where'd the haribo go", "where's my phone gone"
+            while len(out) > 1 and out[-1] in GONE_WORDS:
+                out = out[:-1]
+        elif len(out) > 3 and out[0] in {"do", "does", "did"} and out[1] in {"you", "we", "i", "they"} and (
+            out[2] in {"have", "got", "see"}
+        ):
+            out, changed = out[3:], True  # "do we have an antihistamine", "do you see a pen"
+        elif len(out) > 3 and out[0] in {"have", "has"} and out[1] in {"you", "we", "i"} and out[2] == "got":
+            out, changed = out[3:], True
+        elif len(out) > 1 and out[0] in {"got", "gotta", "gonna"}:
+            out, changed = out[1:], True  # "got a coke zero?", "gotta write this down"
+        elif len(out) > 1 and out[:2] in (["you", "got"], ["we", "got"], ["any", "chance"]):
+            out, changed = out[2:], True
+        elif len(out) > 2 and out[0] in {"is", "are"} and out[-1] in PLACE_TRAILERS:
+            out, changed = out[1:-1], True  # "is my sleep mask there?"
+            while len(out) > 1 and out[-1] in PLACE_PARTICLES:
+                out = out[:-1]  # "is anything hot on there?": where the user looks
+        elif out[0] == "which" and len(out) > 3 and (which := _which_lead(out)):
+            out, changed = out[which:], True  # "which of these is a spirit?", "which one's flammable?"
+        elif len(out) > 2 and out[:2] in (["is", "anything"], ["is", "something"], ["are", "any"]):
+            out, changed = out[1:], True  # "is anything on here still hot?"
+        elif len(out) > 2 and out[0] in {"can", "could", "may"} and out[1] in {"he", "she", "they", "it"}:
+            out, changed = out[2:], True  # "can he have a milk-bone?"
+            while out and out[0] in PERMISSION_VERBS:
+                out = out[1:]
+    out = _drop_remaining(out)
+    changed = True
+    while out and changed:
+        changed = False
+        for tail in (*TRAILERS, *MORE_TRAILERS):
+            size = len(tail.split())
+            if len(out) > size and out[-size:] == tail.split():
+                out, changed = out[:-size], True
+    return out
+
+
+def _which_lead(words_: list[str]) -> int:
+    """How many words 'which of these is', 'which one's', 'which ones are' take (0: none);
+    what follows says what the thing is ('a spirit', 'flammable')."""
+    for lead in WHICH_LEADS:
+        n = len(lead)
+        if tuple(words_[:n]) == lead and len(words_) > n + 1 and words_[n] in {"is", "are", "'s", "'re"}:
+            return n + 1
+    return 0
+
+
+def _drop_remaining(words_: list[str]) -> list[str]:
+    """'any Oreos left?', 'is there some milk still left': a last 'left' after the noun
+    means remaining, not the left side ('the one on the left', 'top left')."""
+    if len(words_) > 2 and words_[-1] == "left" and words_[-2] not in SIDE_LEADS \
+            and any(w in REMAINING_CUES for w in words_[:-1]):
+        return words_[:-1] if words_[-2] != "still" else words_[:-2]
+    return words_

@@ -1,0 +1,40 @@
+"""The request reader's word lists: data files in `_data/`, one entry a line, '#' starts a comment.
+
+Kept as data so that a list can grow by a whole class of words without touching a rule."""
+
+from __future__ import annotations
+
+from functools import cache
+from importlib import resources
+
+
+@cache
+def lines(name: str) -> tuple[str, ...]:
+    """The entries of `_data/<name>.txt`, in file order, lower case, spaces normalised."""
+    text = resources.files("whichone.language.grounding").joinpath("_data", f"{name}.txt").read_text("utf-8")
+    out = []
+    for line in text.splitlines():
+        entry = " ".join(line.split("#", 1)[0].lower().split())
+        if entry:
+            out.append(entry)
+    return tuple(out)
+
+
+@cache
+def words(name: str) -> frozenset[str]:
+    """The entries of `_data/<name>.txt` as a set."""
+    return frozenset(lines(name))
+
+
+def sequences(name: str) -> tuple[tuple[str, ...], ...]:
+    """The entries of `_data/<name>.txt` as word tuples, in file order ('which of these')."""
+    return tuple(tuple(entry.split()) for entry in lines(name))
+
+
+def mapping(name: str) -> dict[str, str]:
+    """`_data/<name>.txt` read as 'phrase: value' lines, in file order."""
+    out: dict[str, str] = {}
+    for entry in lines(name):
+        key, _, value = entry.partition(":")
+        out[key.strip()] = value.strip()
+    return out
