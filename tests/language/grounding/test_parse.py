@@ -139,11 +139,13 @@ def test_exclusion_and_alternatives(parse_on: Parse) -> None:
     assert [p.head.categories for p in query.phrases] == [("apple",), ("chocolate bar",)]
 
 
-def test_package_of_contents(parse_on: Parse) -> None:
+def test_a_container_of_objects_is_the_container(parse_on: Parse) -> None:
+    """'the cup of grapes' where the cup and the grapes are both objects: the cup, which holds
+    them, not the grapes in some cup."""
     np = parse_on("a cup of grapes", "snack-table.yaml")
-    assert np.head.categories == ("grapes",)
+    assert np.head.categories == ("cup",)
     (mod,) = np.modifiers
-    assert isinstance(mod, RelationMod) and mod.relation == "in" and mod.ref.head.categories == ("cup",)
+    assert isinstance(mod, RelationMod) and mod.relation == "has" and mod.ref.head.categories == ("grapes",)
     np = parse_on("a pair of grapes", "snack-table.yaml")  # a measure word: just the grapes
     assert np.head.categories == ("grapes",) and np.modifiers == ()
 

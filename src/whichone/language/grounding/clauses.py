@@ -32,6 +32,7 @@ CLAUSE_SUBJECTS = words("i we you it they he she that this my our there i'm im")
 """What follows a subordinating word when it opens a clause (not 'before the exam')."""
 FILLERS = words(
     "um umm uh uhh er erm hmm hm oh ah ugh argh ooh oops whoops damn darn gosh blimey phew well ok okay "
+    "ow ouch yikes eek oi dang eh "
     "sorry thanks thank you please yeah yes yep no nope hey "
     "hi so right alright quick quickly now cheers ta would could can will you if pretty pls"
 )
@@ -107,7 +108,7 @@ def _refined(before: str, part: str) -> str:
 def narrows(said: list[str]) -> bool:
     """'but no apples', 'not the red one', 'anything but white', 'the blue one', 'any kind',
     'just not the coffee'."""
-    if said[0] in NARROWING_STARTS:
+    if said[0] in NARROWING_STARTS or said[0] == "or":  # 'biscuits, or shortbread?': one more alternative
         return True
     if said[0] in HEDGES and len(said) > 1:
         return narrows(said[1:])
@@ -136,8 +137,11 @@ def is_filler(said: list[str]) -> bool:
     return all(w in FILLERS for w in said)
 
 
-def is_indifferent(said: list[str]) -> bool:
-    """'doesn't matter', 'either is fine', 'I don't mind': no preference, nothing named."""
+def is_indifferent(said: list[str], after_another: bool = False) -> bool:
+    """'doesn't matter', 'either is fine', 'I don't mind': no preference, nothing named; and,
+    after a clause that named the things, 'whichever's handy', 'whichever you can reach'."""
+    if after_another and said[0] == "whichever":
+        return True
     return all(w in INDIFFERENCE for w in said) and any(w in INDIFFERENCE_CORE for w in said)
 
 
@@ -151,6 +155,8 @@ def is_purpose(said: list[str]) -> bool:
 
 def is_reference(said: list[str]) -> bool:
     """'pass it over', 'hand them here': a verb and a pronoun for what was named before."""
+    if said[:1] == ["where"]:  # 'where is it?', 'where'd they go?'
+        said = [w for w in said[1:] if w not in {"is", "'s", "are", "'re", "did", "'d", "go", "gone", "went"}]
     rest = [w for w in said if w not in PARTICLES and w not in LEAD_VERBS and w not in FILLERS
             and w not in {"can", "could", "would", "will", "you", "for"}]
     return bool(rest) and all(w in POINTERS for w in rest)
@@ -164,7 +170,7 @@ def roles(text: str, states: Callable[[list[str], str], bool] | None = None) -> 
         role: Role = "asks"
         if is_filler(said):
             role = "filler"
-        elif is_indifferent(said):
+        elif is_indifferent(said, after_another=bool(out)):
             role = "indifferent"
         elif is_warning(said):
             role = "warning"

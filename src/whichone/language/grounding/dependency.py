@@ -94,8 +94,17 @@ def states_a_fact(words: tuple[Word, ...]) -> bool:
         subjects = _children(words, i, "nsubj", "nsubjpass", "expl")
         if not subjects or any(s.text in ("you", "u") for s in subjects) or word.lemma in ASKING_VERBS:
             return False
+        if _inverted(words, i, subjects):
+            return False  # 'could I get a fork?', 'is there a beer?': a question asks
         return not any(w.text in ("you", "u") for w in words)  # 'could you pass it' asks
     return False
+
+
+def _inverted(words: tuple[Word, ...], root: int, subjects: list[Word]) -> bool:
+    """The verb or its auxiliary before the subject: the word order of a question."""
+    first = min(words.index(s) for s in subjects)
+    verbs = [root, *(words.index(a) for a in _children(words, root, "aux"))]
+    return any(v < first for v in verbs)
 
 
 NOUN_MODIFIERS = frozenset(("compound", "amod"))
@@ -118,3 +127,52 @@ INDEFINITES = frozenset(("something", "anything", "thing", "stuff", "one"))
 
 def lemmas(words: tuple[Word, ...]) -> list[str]:
     return [w.lemma for w in words]
+
+
+def texts(words: tuple[Word, ...]) -> list[str]:
+    return [w.text for w in words]
+
+
+def _steps_up(words: tuple[Word, ...], low: int, high: int, most: int = 2) -> bool:
+    """Whether `high` is `low`'s head, or its head's head (at most `most` arcs up)."""
+    at = low
+    for _ in range(most):
+        if words[at].head == at:
+            return False
+        at = words[at].head
+        if at == high:
+            return True
+    return False
+
+
+def _joined(words: tuple[Word, ...], one: int, other: int) -> bool:
+    return _steps_up(words, one, other) or _steps_up(words, other, one)
+
+
+def linked(words: tuple[Word, ...], parts: list[str]) -> int:
+    """Where `parts` (content words: 'rule', 'line') start in the parse when each is found
+    (as said or as its lemma) and each next one hangs on the one before or it on that, within
+    two arcs ('rule a straight line', 'oil the baking tray', 'mark the key points'); else -1."""
+    if not parts:
+        return -1
+    places = [[i for i, w in enumerate(words) if part in (w.text, w.lemma)] for part in parts]
+    for first in places[0]:
+        at, ok = first, True
+        for options in places[1:]:
+            nxt = next((j for j in options if j > at and _joined(words, j, at)), -1)
+            if nxt < 0:
+                ok = False
+                break
+            at = nxt
+        if ok:
+            return first
+    return -1
+
+
+def about_the_speaker(words: tuple[Word, ...]) -> bool:
+    """A statement whose words name the speaker's own ('there's a splinter in my thumb'),
+    not a question or a request to the listener."""
+    if any(w.text in ("you", "u") for w in words) or asks_for_a_thing(words):
+        return False
+    states = any(w.dep == "ROOT" and w.lemma in ("be", "have", "get") for w in words)
+    return states and any(w.text in SPEAKER for w in words)

@@ -28,6 +28,9 @@ AFTER_LEAD_VERB = words("after_lead_verb")
 WHICH_LEADS = sequences("which_leads")
 PLACE_PARTICLES = words("place_particles")
 PERMISSION_VERBS = words("permission_verbs")
+ADVERBS_OF_TIME = frozenset(("still", "already", "yet"))
+WHAT_MODALS = frozenset(("can", "could", "should", "do", "might", "'d", "would", "will", "'ll"))
+SUBJECTS = words("subjects")
 REMAINING_CUES = words("remaining_cues")
 SIDE_LEADS = words("side_leads")
 _ASKING = frozenset(("can", "could", "would", "will"))
@@ -75,14 +78,18 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[3:], True  # "do we have an antihistamine", "do you see a pen"
         elif len(out) > 3 and out[0] in {"have", "has"} and out[1] in {"you", "we", "i"} and out[2] == "got":
             out, changed = out[3:], True
+        elif len(out) > 2 and (seen := _seen_lead(out)):
+            out, changed = out[seen:], True  # "anyone seen the tabasco?", "have you seen my keys?"
         elif len(out) > 1 and out[0] in {"got", "gotta", "gonna"}:
             out, changed = out[1:], True  # "got a coke zero?", "gotta write this down"
         elif len(out) > 1 and out[:2] in (["you", "got"], ["we", "got"], ["any", "chance"]):
             out, changed = out[2:], True
         elif len(out) > 2 and out[0] in {"is", "are"} and out[-1] in PLACE_TRAILERS:
             out, changed = out[1:-1], True  # "is my sleep mask there?"
-            while len(out) > 1 and out[-1] in PLACE_PARTICLES:
-                out = out[:-1]  # "is anything hot on there?": where the user looks
+            while len(out) > 1 and (out[-1] in PLACE_PARTICLES or out[-1] in ADVERBS_OF_TIME):
+                out = out[:-1]  # "is anything hot on there?", "is the gin still there?": where it is
+        elif out[0] == "what" and len(out) > 3 and (asked := _what_for(out)):
+            out, changed = asked, True  # "what can I cut this with?": something I can cut it with
         elif out[0] == "which" and len(out) > 3 and (which := _which_lead(out)):
             out, changed = out[which:], True  # "which of these is a spirit?", "which one's flammable?"
         elif len(out) > 2 and out[:2] in (["is", "anything"], ["is", "something"], ["are", "any"]):
@@ -100,6 +107,26 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             if len(out) > size and out[-size:] == tail.split():
                 out, changed = out[:-size], True
     return out
+
+
+def _what_for(words_: list[str]) -> list[str]:
+    """'what can I slice this box open with?', 'what do I use to open it?', 'what'll get it
+    off?': a question for a thing, which asks for something that does it ([] if none)."""
+    if words_[1] in WHAT_MODALS and words_[2] in {"i", "we"}:
+        return ["something", words_[2], "can", *words_[3:]]
+    if words_[1] in {"'ll", "will", "would", "'d", "could", "can", "might"} and words_[2] not in SUBJECTS:
+        return ["something", "that", "will", *words_[2:]]
+    return []
+
+
+def _seen_lead(words_: list[str]) -> int:
+    """How many words 'has anyone seen', 'you seen', 'anybody got' take (0: none)."""
+    at = 1 if words_[0] in {"has", "have", "did"} else 0
+    if words_[at] in {"anyone", "anybody", "you", "someone", "somebody"} and words_[at + 1 : at + 2] in (
+        ["seen"], ["see"], ["got"], ["have"], ["spotted"]
+    ):
+        return at + 2
+    return 0
 
 
 def _which_lead(words_: list[str]) -> int:

@@ -17,36 +17,66 @@ from whichone.language.grounding.concepts import NEEDS
 from whichone.language.grounding.household import NeedEntry
 from whichone.language.grounding.knowledge import Knowledge
 from whichone.language.grounding.query import ConceptMod, Head, NounPhrase
+from whichone.language.grounding.wordlists import words as word_list
 from whichone.language.lexicon import tokens
 
 FIRST_PERSON = frozenset(("i", "we", "my", "me", "us", "our", "'m", "im", "i'm"))
+INTERJECTIONS = word_list("interjections")
+PHRASE_DETERMINERS = frozenset(("the", "a", "an", "this", "these", "that", "those", "some"))
+"""Words of a need phrase the parse need not find next to the others ('rule a line')."""
 PURPOSE = frozenset(("to", "for"))
 """'something to measure with', 'for lighting the candles': a use, read like a need."""
 
 
-def _find(words: list[str], phrase: str) -> int:
-    """Where the words of `phrase` start in `words`, or -1."""
+Arcs = tuple[dependency.Word, ...] | None
+
+
+def _find(words: list[str], phrase: str, arcs: Arcs = None) -> int:
+    """Where the words of `phrase` start in `words`, or -1; with the parse of `words`, also
+    where its content words hang together ('rule a line' in 'rule a straight line')."""
     parts = phrase.split()
     for i in range(len(words) - len(parts) + 1):
         if words[i : i + len(parts)] == parts:
             return i
+    content = [p for p in parts if p not in PHRASE_DETERMINERS]
+    if arcs is not None and len(arcs) == len(words) and len(content) > 1:
+        return dependency.linked(arcs, content)
     return -1
 
 
-def _object_need(words: list[str], need: NeedEntry, bound: frozenset[str] = frozenset()) -> str | None:
-    """'it needs to be cleaned': a need word after one of the entry's `after` words."""
+def _object_need(words: list[str], need: NeedEntry, bound: frozenset[str] = frozenset(),
+                 arcs: Arcs = None) -> str | None:
+    """'it needs to be cleaned', 'the drawer is stuck': a need word after one of the entry's
+    `after` words; by the parse, never a word that only describes a noun ('a splinter stuck
+    in my thumb' is about the splinter, not a stuck drawer)."""
     for phrase in need.words:
-        at = _find(words, phrase)
-        if at > 0 and phrase not in bound and any(w in need.after for w in words[:at]):
+        at = _find(words, phrase, arcs)
+        if at > 0 and phrase not in bound and any(w in need.after for w in words[:at]) \
+                and not _describes_a_noun(arcs, phrase):
             return phrase
     return None
 
 
-def _personal_need(words: list[str], need: NeedEntry, bound: frozenset[str] = frozenset()) -> str | None:
-    """'I'm thirsty', 'my hands are sticky': a need word after a first-person word."""
+def _describes_a_noun(arcs: Arcs, phrase: str) -> bool:
+    """The parse has the one-word need only as a word on a noun ('a splinter stuck in ...')."""
+    if arcs is None or " " in phrase:
+        return False
+    found = [w for w in arcs if phrase in (w.text, w.lemma)]
+    return bool(found) and all(w.dep in ("acl", "amod") for w in found)
+
+
+def _personal_need(words: list[str], need: NeedEntry, bound: frozenset[str] = frozenset(),
+                   arcs: Arcs = None) -> str | None:
+    """'I'm thirsty', 'my hands are sticky': a need word after a first-person word; by the
+    parse, also a need word in a statement about the speaker's own ('there's a splinter in
+    my thumb')."""
     for phrase in need.words:
-        at = _find(words, phrase)
-        if at > 0 and phrase not in bound and any(w in FIRST_PERSON or w in PURPOSE for w in words[:at]):
+        at = _find(words, phrase, arcs)
+        if at < 0 or phrase in bound:
+            continue
+        if at > 0 and any(w in FIRST_PERSON or w in PURPOSE for w in words[:at]):
+            return phrase
+        if arcs is not None and len(arcs) == len(words) and dependency.about_the_speaker(arcs):
             return phrase
     return None
 
@@ -87,13 +117,13 @@ def find_need(
     Need words are looked for as said and, where spaCy parses, as lemmas ('squeaking');
     a word that only modifies a noun ('a hot dog') states none."""
     arcs = dependency.parse(text) if text else None
-    readings = [words] + ([dependency.lemmas(arcs)] if arcs is not None else [])
+    readings = [words] + ([dependency.texts(arcs), dependency.lemmas(arcs)] if arcs is not None else [])
     bound = bound_words(words, text, knowledge)
     shapes = ((_object_need, [n for n in NEEDS if n.after]),
               (_personal_need, [n for n in NEEDS if not n.after]))
     for rule, needs in shapes:
         found = [(need, said) for need in needs for seq in readings
-                 if (said := rule(seq, need, bound)) is not None]
+                 if (said := rule(seq, need, bound, arcs)) is not None]
         if not found and rule is _personal_need:
             found = [(need, said) for need in needs
                      if (said := _done_to_speaker(words, need, arcs)) is not None]
@@ -124,11 +154,21 @@ def statement(words: list[str], text: str = "") -> bool:
 
     By the dependency parse where spaCy is installed (the speaker is the subject, and the
     root verb does not ask for a thing), else by the first words."""
+    words = _after_interjections(words)
     lexical = bool(words) and words[0] in FIRST_PERSON and words[1:2] not in (["want"], ["need"], ["'d"])
     arcs = dependency.parse(text) if text else None
     if arcs is None:
         return lexical
     return lexical and dependency.speaker_is_subject(arcs) and not dependency.asks_for_a_thing(arcs)
+
+
+def _after_interjections(words: list[str]) -> list[str]:
+    """'ow, I just nicked my finger', 'oh no, I knocked it over': an interjection before the
+    speaker leaves the statement as it is."""
+    at = 0
+    while at < len(words) - 1 and (words[at] in INTERJECTIONS or words[at] == ","):
+        at += 1
+    return words[at:]
 
 
 def informative(phrase: NounPhrase, knowledge: Knowledge) -> bool:
@@ -158,7 +198,10 @@ def apply_needs(
     needed = need_phrases(said, head, text, knowledge)
     described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
     have = {m.concept for p in described for m in p.modifiers if isinstance(m, ConceptMod)}
-    if needed and all(_only_concepts(p, have) for p in needed):
+    wanted = [p for p in needed if p.head.kind == "vague"]
+    if needed and (all(_only_concepts(p, have) for p in needed) or (
+        wanted and all(_only_concepts(p, have) and _said_in_one_word(p) for p in wanted)
+    )):
         needed = ()  # the need says what the words already said ('something I can write with')
     if needed and described and not stated:
         return (*described, *needed)
@@ -175,6 +218,12 @@ def _unread_need(said: list[str], text: str, phrases: tuple[NounPhrase, ...], kn
     unread = {u for p in phrases for u in p.unresolved}
     found = find_need(said, text, knowledge) if unread else None
     return found is not None and set(found[1].split()) <= unread
+
+
+def _said_in_one_word(phrase: NounPhrase) -> bool:
+    """A need said by one word ('write') adds nothing to a purpose that said it; a longer one
+    ('draw a circle') is more particular, and its kinds (a compass) count."""
+    return all(len(m.said.removeprefix("needs: ").split()) == 1 for m in phrase.modifiers)
 
 
 def _only_concepts(phrase: NounPhrase, concepts: set[str]) -> bool:

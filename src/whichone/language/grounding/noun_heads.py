@@ -67,6 +67,11 @@ class HeadReader(PremodReader):
             elif before and after and self._group_noun(after[-1]):
                 unresolved_group = after  # 'the bottom block of the tall tower': a block; which tower
                 content = before          # the scene does not say, so none is left out
+            elif before and after and self._holder_of_objects(before[-1], after):
+                # 'the bowl of limes' where the bowl and the limes are objects: the bowl, holding them
+                held = NounPhrase(" ".join(after), self._noun_head(after))
+                extra.append(RelationMod(f"with {' '.join(after)}", "has", held))
+                content = before
             elif before and after and before[-1] in PACKAGE_HEADS:
                 package = NounPhrase(before[-1], self._noun_head([before[-1]]))
                 extra.append(RelationMod(f"in a {before[-1]}", "in", package))
@@ -96,6 +101,12 @@ class HeadReader(PremodReader):
         mods, unresolved = self._premods(pre)
         unresolved = [*unresolved, *unresolved_group]
         return head, [*extra, *mods], unresolved
+
+    def _holder_of_objects(self, holder: str, held: list[str]) -> bool:
+        """'bowl' in 'the bowl of limes' when the scene lists both as objects (not a can of
+        cola, which is one object): the container is the thing asked for."""
+        return holder in PACKAGE_HEADS and self._category_suffix([holder]) == 1 \
+            and self._category_suffix(held) == len(held)
 
     def _singular_value(self, content: list[str]) -> list[str]:
         """'the San Pellegrinos', 'two Snickers bars': a brand said in the plural is the brand."""

@@ -31,7 +31,7 @@ from whichone.language.grounding.relatives import (
     subject_relative,
 )
 from whichone.language.grounding.wordlists import words
-from whichone.language.lexicon import DETERMINERS, VAGUE_HEADS, tokens
+from whichone.language.lexicon import DETERMINERS, NEGATIONS, VAGUE_HEADS, tokens
 
 __all__ = ["RequestParser", "strip_lead_in"]
 
@@ -58,13 +58,22 @@ class RequestParser(PostmodReader):
                 return Query(text, named or merged)  # a clause that names nothing adds nothing
         said = [c.text for c in found if c.role in ("asks", "states")]
         if len(found) > 1 and said and len(said) < len(found):
-            # 'I need to protect my eyes while I solder': the main clauses say the need.
-            main = " , ".join(said)
-            phrases = apply_needs(main, self._phrases(main), self.knowledge, self._noun_head)
-            if any(_names_something(p, self.knowledge) or p.head.kind == "noun" for p in phrases):
-                return Query(text, phrases)
+            # 'I need to protect my eyes while I solder': the main clauses say the need; a clause
+            # that asks is read first ('could I get some cutlery? mine just fell on the floor').
+            for main in dict.fromkeys(m for m in (" , ".join(asks), " , ".join(said)) if m):
+                phrases = apply_needs(main, self._phrases(main), self.knowledge, self._noun_head)
+                if any(_names_something(p, self.knowledge) or p.head.kind == "noun" for p in phrases):
+                    return Query(text, phrases)
         whole = found[0].text if len(found) == 1 else text  # 'a snack, anything but chocolate' joined
-        return Query(text, apply_needs(text, self._phrases(whole), self.knowledge, self._noun_head))
+        phrases = apply_needs(text, self._phrases(whole), self.knowledge, self._noun_head)
+        unread = [w for p in phrases for w in p.unresolved]
+        if not asks and any(c.role == "states" for c in found) and unread \
+                and not any(self._category_at(unread, i) for i in range(len(unread))) \
+                and not any(_names_something(p, self.knowledge) for p in phrases):
+            # 'the sun's frying the back of my neck': a statement that names nothing known and
+            # no need this file reads; any object may be meant, never 'nothing fits'.
+            return Query(text, (NounPhrase(text, Head(text.strip(), "unknown")),))
+        return Query(text, phrases)
 
     def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
         """The noun phrases of one clause, split at 'or' where an alternative starts."""
@@ -78,7 +87,7 @@ class RequestParser(PostmodReader):
                 word == "or"
                 and parts[-1]
                 and (after in DETERMINERS | VAGUE_HEADS or self._category_at(words, i + 1)
-                     or self._thing_at(words, i + 1))
+                     or self._thing_at(words, i + 1) or self._nouns_either_side(words, i))
             ):
                 parts.append([])
             elif not (word == "either" and not parts[-1]):
@@ -86,6 +95,14 @@ class RequestParser(PostmodReader):
         return tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
 
     # -- noun phrases ---------------------------------------------------------------------------
+
+    def _nouns_either_side(self, words: list[str], i: int) -> bool:
+        """'biscuits or shortbread': words that describe nothing on both sides of 'or' are
+        two things ('black or white' describes one)."""
+        before, after = words[i - 1], words[i + 1] if i + 1 < len(words) else ""
+        return bool(after) and not any(
+            self._is_modifier(w) or w in DETERMINERS or w in NEGATIONS for w in (before, after)
+        )
 
     def noun_phrase(self, words: list[str]) -> NounPhrase:
         said = " ".join(words)

@@ -25,6 +25,7 @@ from whichone.language.grounding.query import (
 from whichone.language.grounding.relatives import CLAUSE_AUX, HOLDING_ENDS, MODAL_AUX
 from whichone.language.grounding.request_words import (
     AMOUNT_WORDS,
+    EXCLUSIONS,
     POSSESSIVES,
     PREPOSITION_WORDS,
     PREPOSITIONS,
@@ -34,7 +35,6 @@ from whichone.language.grounding.wordlists import lines, mapping, words
 from whichone.language.lexicon import (
     COPULAS,
     DETERMINERS,
-    EXCLUSIONS,
     FROM_SIDES,
     MADE_OF,
     MIDDLE_WORDS,
@@ -206,7 +206,8 @@ class PostmodReader(HeadReader):
             return [ConceptMod(" ".join(words[:2]), "fragrant", negated)], None, []  # 'smells lovely'
         having = False
         i = 0
-        while i < len(words) and (words[i] in COPULAS or words[i] in NEGATIONS or words[i] in MODAL_STEMS):
+        while i < len(words) and (words[i] in COPULAS or words[i] in NEGATIONS or words[i] in MODAL_STEMS
+                                  or words[i] in MODAL_AUX):  # 'that'll cut it
             if words[i] in NEGATIONS:
                 negated = not negated
             having = having or words[i] in {"has", "have", "had", "contains", "contain", "holds", "hold"}

@@ -33,6 +33,7 @@ from whichone.language.lexicon import (
 )
 
 ADVERBS_BEFORE_STATES = words("adverbs_before_states")
+PLACE_WORDS = words("place_trailers") | {"left", "in", "on", "inside", "out", "open", "sealed", "unopened"}
 """Adverbs that only grade the word after them ('still hot', 'nearly empty')."""
 
 
@@ -65,6 +66,9 @@ class PremodReader:
                 words[i + 1] in STATE_ADJECTIVES or words[i + 1] in ADJECTIVE_CONCEPTS
             ):  # 'still full', 'still hot': not 'still' water
                 i += 1
+                continue
+            if word in ADVERBS_BEFORE_STATES and words[i + 1 : i + 2] and words[i + 1] in PLACE_WORDS:
+                i += 2  # 'that's still there', 'still around': time and place, not 'still' water
                 continue
             if n:
                 said = " ".join(words[i : i + n])

@@ -4,12 +4,15 @@ from __future__ import annotations
 
 from collections.abc import Collection
 
-from whichone.language.grounding.wordlists import mapping, words
+from whichone.language.grounding.wordlists import lines, mapping, words
+from whichone.language.lexicon import EXCLUSIONS as _SHARED_EXCLUSIONS
 from whichone.language.lexicon import PREPOSITIONS as _SHARED_PREPOSITIONS
 
 PREPOSITIONS: dict[str, str] = {**_SHARED_PREPOSITIONS, **mapping("prepositions")}
 """The shared relation words, and a few more a request uses ('lying across the paint can')."""
 PREPOSITION_WORDS = frozenset(w for p in PREPOSITIONS for w in p.split()) | {"to", "for", "of"}
+EXCLUSIONS: tuple[str, ...] = (*lines("exclusions"), *_SHARED_EXCLUSIONS)
+"""Words that leave out what follows ('other than', 'besides'), the shared ones and a few more."""
 POSSESSIVES = words("possessives")
 AMOUNT_WORDS = words("amount_words")
 """'with a little sweetness', 'with a bit of a kick': how much, not what."""

@@ -182,7 +182,7 @@ needs:
   - {words: [breath, bad breath, breath smells, garlic breath], kinds: [mints, chewing gum, gum, mouthwash, toothpaste, toothbrush], source: general}
   - {words: [highlight, stand out, jump out, mark the important, mark the key, mark up], kinds: [highlighter, marker, pen, pencil], source: general}
   - {words: [tie, tie up, tie back, tie them, tie it, bundle], kinds: [string, twine, hair tie, rubber band, ribbon, yarn, zip ties, tape], source: general}
-  - {words: [grease, oil the, spray the pan, stop it sticking], kinds: [cooking oil, cooking spray, butter, baking paper], source: general}
+  - {words: [grease, oil the pan, oil the tray, oil the tin, oil the dish, oil the grill, spray the pan, stop it sticking], kinds: [cooking oil, cooking spray, butter, baking paper], source: general}
   - {words: [sweeten], want: [sweet], kinds: [sweetener], source: general}
   - {words: [scrub], want: [cleaning], source: general}
   - {words: [protect my eyes, my eyes, eye protection, eyes], kinds: [safety glasses, goggles, eye drops], source: general}
@@ -218,7 +218,7 @@ needs:
   - {words: [dark, gloomy], kinds: [flashlight, lamp, candle], after: [getting, is, "'s", too, so, really], source: general}
   - {words: [charge, charging, die, dying, dead, battery is low, low battery, flat battery], kinds: [charger, battery, power bank, cable], source: general}
   - {words: [call, phone, text], kinds: [phone], source: general}
-  - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip], source: general}
+  - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip, tape, rubber band], source: general}
   - {words: [stick, glue, tape up, fix this tear, seal], kinds: [glue, glue stick, glue gun, tape], source: general}
   - {words: [wipe my nose], kinds: [tissue], source: general}
   # Uses: what a tool is for ("something to measure with").
@@ -239,7 +239,7 @@ needs:
   - {words: [flip], kinds: [spatula, tongs], source: general}
   - {words: [hammer, nail, bang in], kinds: [hammer, mallet], source: general}
   - {words: [screw, unscrew, tighten, loosen, bolt, nut], kinds: [screwdriver, drill, wrench, pliers, multi-tool], source: general}
-  - {words: [straight line, rule a line, underline, draw a line, rule a straight], kinds: [ruler], source: general}
+  - {words: [straight line, rule a line, underline, draw a line], kinds: [ruler], source: general}
   - {words: [is straight, is level, straight, crooked, wonky, level], kinds: [level, spirit level, ruler], source: general}
   - {words: [are done, is done, cooked through, is cooked, are cooked], kinds: [meat thermometer, thermometer], source: general}
   - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
@@ -254,8 +254,8 @@ needs:
   - {words: [hungry, starving, peckish, famished, snack], want: [edible], source: general}
   - {words: [energy, fuel, refuel, carbs], want: [caffeinated], kinds: [energy gel, energy bar, energy drink, sports drink], source: general}
   - {words: [tired, sleepy, exhausted, drowsy, "wake up"], want: [caffeinated], source: general}
-  - {words: [sticky, dirty, filthy, grimy, grubby, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky], want: [cleaning], source: general}
-  - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
+  - {words: [sticky, dirty, filthy, grimy, grubby, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky, knocked over, tipped over, all over], want: [cleaning], source: general}
+  - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], kinds: [notebook, notepad, sticky notes], source: general}
   - {words: [cut, trim, slice, chop], want: [cutting], source: general}
   - {words: [pop the cap, cap off, pop open, uncork, lid off, get the cap, get the lid, prise off, pry off], kinds: [bottle opener, can opener, corkscrew, knife, screwdriver], source: general}
   - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener, box cutter, utility knife], source: general}
