@@ -138,3 +138,26 @@ def test_a_question_is_not_a_statement() -> None:
         assert arcs is not None and not dependency.states_a_fact(arcs), said
     arcs = dependency.parse("these papers keep falling apart")
     assert arcs is not None and dependency.states_a_fact(arcs)
+
+
+TABLE = scene("""
+name: table
+description: a dining table
+objects:
+  - {id: plate-1, category: plate, position: [0.0, 0.4, 0.01]}
+  - {id: plate-2, category: plate, position: [0.2, 0.4, 0.01]}
+  - {id: mug-1, category: mug, contents: coffee, position: [0.4, 0.4, 0.05]}
+  - {id: mug-2, category: mug, contents: tea, position: [0.5, 0.4, 0.05]}
+  - {id: jar-1, category: jar, contents: nails, position: [0.6, 0.4, 0.05]}
+  - {id: hammer-1, category: hammer, position: [0.7, 0.4, 0.02]}
+""")
+
+
+def test_the_subject_of_a_statement_before_it_is_the_thing(grounder: Grounder) -> None:
+    """'that coffee's mine, can you pass it?': 'it' is the coffee the statement is about."""
+    assert kept(grounder.ground("That coffee's mine, can you pass it?", TABLE)) == {"mug-1"}
+
+
+def test_the_clause_that_names_a_thing_here_wins_over_a_need_in_talk(grounder: Grounder) -> None:
+    """'I just topped up the nails in it, pass that jar back': the jar, not a hammer for nails."""
+    assert kept(grounder.ground("I just topped up the nails in it, pass that jar back.", TABLE)) == {"jar-1"}

@@ -66,6 +66,8 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[1:], True
             while out and out[0] in AFTER_LEAD_VERB:
                 out = out[1:]
+            if len(out) > 2 and out[-1] == "back" and out[-2] not in SIDE_LEADS | {"at", "in", "the", "very"}:
+                out = out[:-1]  # "pass that jar back": return it, not the one at the back
         elif out[:2] in (["where", "is"], ["where", "are"], ["is", "there"], ["are", "there"]):
             out, changed = out[2:], True
         elif out[0] == "where" and len(out) > 2 and out[1] in WHERE_AUX:

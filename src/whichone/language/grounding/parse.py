@@ -47,13 +47,16 @@ class RequestParser(PostmodReader):
         """The request's clauses that ask for a thing are read; the rest is talk around it
         (`clauses`). Where no clause names a thing, the whole text is read as before, so a
         need stated in any clause ("I spilled a bit") is found."""
-        found = clauses.roles(text, _says_how_things_are)
+        found = _pointed_subjects(clauses.roles(text, _says_how_things_are))
         asks = [c.text for c in found if c.role == "asks"]
         if len(found) > 1 and asks:
             read = _appositions([(c, self._phrases(c)) for c in asks])
             if any(_names_something(p, self.knowledge) for _, phrases in read for p in phrases):
-                merged = tuple(p for c, phrases in read for p in apply_needs(c, phrases, self.knowledge,
-                                                                               self._noun_head))
+                # 'I just topped up the nails in it, pass that jar back': the clause that names
+                # a thing here is the request; a need in the other ('nails') is only talk.
+                here = [(c, ps) for c, ps in read if any(p.head.kind in ("category", "object") for p in ps)]
+                merged = tuple(p for c, phrases in here or read for p in apply_needs(c, phrases, self.knowledge,
+                                                                                       self._noun_head))
                 named = tuple(p for p in merged if p.head.kind != "vague" or p.modifiers)
                 return Query(text, named or merged)  # a clause that names nothing adds nothing
         said = [c.text for c in found if c.role in ("asks", "states")]
@@ -134,6 +137,44 @@ class RequestParser(PostmodReader):
         if side is not None:
             mods = [replace(m, side=side) if isinstance(m, RankMod) and m.side is None else m for m in mods]
         return NounPhrase(said, head, tuple(mods), tuple(unresolved + more))
+
+
+def _pointed_subjects(found: list[clauses.Clause]) -> list[clauses.Clause]:
+    """'that plate's got the raw meat on it, bring it over', 'that coffee's mine, can you
+    pass it?': where a clause points back ('bring it'), the thing is the subject of the
+    statement beside it, and what the statement says of it describes it."""
+    if not any(c.role == "reference" for c in found):
+        return found
+    out = []
+    for i, clause in enumerate(found):
+        before_pointer = i + 1 < len(found) and found[i + 1].role == "reference"  # 'it' points back
+        pointed = before_pointer and clause.role in ("asks", "states")
+        said = _as_described(tokens(clause.text)) if pointed else None
+        out.append(clauses.Clause(" ".join(said), "asks") if said else clause)
+    return out
+
+
+def _as_described(words: list[str]) -> list[str] | None:
+    """['that', 'plate', "'s", 'got', 'meat', ...] -> ['that', 'plate', 'with', 'meat', ...];
+    a possessive predicate ('is mine') says nothing the scene shows."""
+    if len(words) < 3 or words[0] not in POINTING_DETERMINERS:
+        return None
+    at = next((j for j in range(2, len(words)) if words[j] in STATEMENT_VERBS), -1)
+    if at < 0 or any(w in STATEMENT_VERBS or w in DETERMINERS for w in words[1:at]):
+        return None
+    subject, rest = words[:at], words[at + 1 :]
+    if rest[:1] == ["got"]:
+        rest = rest[1:]
+    if not rest or rest[0] in OWNERS:
+        return subject
+    if words[at] in {"has", "have"} or words[at + 1 : at + 2] == ["got"]:
+        return [*subject, "with", *rest]
+    return [*subject, "that", "is", *rest]
+
+
+POINTING_DETERMINERS = frozenset(("that", "this", "these", "those", "the", "my", "your"))
+STATEMENT_VERBS = frozenset(("'s", "is", "are", "'re", "has", "have", "was", "were"))
+OWNERS = frozenset(("mine", "yours", "his", "hers", "ours", "theirs"))
 
 
 def _appositions(read: list[tuple[str, tuple[NounPhrase, ...]]]) -> list[tuple[str, tuple[NounPhrase, ...]]]:
