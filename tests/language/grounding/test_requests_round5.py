@@ -161,3 +161,28 @@ def test_the_subject_of_a_statement_before_it_is_the_thing(grounder: Grounder) -
 def test_the_clause_that_names_a_thing_here_wins_over_a_need_in_talk(grounder: Grounder) -> None:
     """'I just topped up the nails in it, pass that jar back': the jar, not a hammer for nails."""
     assert kept(grounder.ground("I just topped up the nails in it, pass that jar back.", TABLE)) == {"jar-1"}
+
+
+POTS = scene("""
+name: pots
+description: two pots
+objects:
+  - {id: pot-1, category: pot, material: plastic, contents: soil, position: [0.0, 0.4, 0.05]}
+  - {id: pot-2, category: pot, material: plastic, state: empty, position: [0.2, 0.4, 0.05]}
+""")
+
+
+def test_with_nothing_in_it_is_empty(grounder: Grounder) -> None:
+    assert kept(grounder.ground("the plastic pot with nothing in it", POTS)) == {"pot-2"}
+    assert kept(grounder.ground("the pot with something in it", POTS)) == {"pot-1"}
+
+
+@needs_parse
+@pytest.mark.parametrize(("said", "kind"), [
+    ("Ow, I just stabbed my finger again.", "thimble"),
+    ("I just nicked my finger.", "bandage"),
+    ("I can't tell if these burgers look done", "thermometer"),
+])
+def test_needs_a_shopper_would_name(said: str, kind: str) -> None:
+    found = find_need(tokens(said), said)
+    assert found is not None and kind in found[0].kinds, (said, found)

@@ -189,7 +189,7 @@ needs:
   - {words: [protect my hands, my hands safe], kinds: [gloves, work gloves], source: general}
   - {words: [teeth, tooth, breath, dentist], kinds: [toothbrush, toothpaste, floss, mouthwash], source: general}
   - {words: [ears, ear, earwax, ear wax], kinds: [cotton swab, ear drops], source: general}
-  - {words: [protect my finger, protect my fingers, prick my finger, pricking my finger], kinds: [thimble, gloves], source: general}
+  - {words: [protect my finger, protect my fingers, prick my finger, pricking my finger, stab my finger, poke my finger, jab my finger], kinds: [thimble, gloves], source: general}
   - {words: [twisted, sprained, sprain, swollen, swelling, bruise, bruised, rolled my ankle], kinds: [ice pack, elastic bandage, bandage, painkiller], source: general}
   - {words: [pulled a muscle, sore muscles, stiff, back hurts, my back, cramp], kinds: [heating pad, painkiller], source: general}
   - {words: [wrap, strap up, support my], kinds: [elastic bandage, bandage, medical tape], source: general}
@@ -199,7 +199,7 @@ needs:
   - {words: [allergic, allergy, allergies, hay fever, hives, stung, sting], kinds: [allergy medicine, epinephrine injector], source: general}
   - {words: [fever, feverish, temperature, "a temp"], kinds: [thermometer, painkiller], source: general}
   - {words: [splinter], kinds: [tweezers, needle, pin], source: general}
-  - {words: [cut my, cut myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
+  - {words: [cut my, cut myself, nick my, nicked my, nicked myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
   - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, keep me up, keep us up, keep us awake, perk me up, get me going, barely awake, half asleep, wake up, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
@@ -241,7 +241,7 @@ needs:
   - {words: [screw, unscrew, tighten, loosen, bolt, nut], kinds: [screwdriver, drill, wrench, pliers, multi-tool], source: general}
   - {words: [straight line, rule a line, underline, draw a line], kinds: [ruler], source: general}
   - {words: [is straight, is level, straight, crooked, wonky, level], kinds: [level, spirit level, ruler], source: general}
-  - {words: [are done, is done, cooked through, is cooked, are cooked], kinds: [meat thermometer, thermometer], source: general}
+  - {words: [are done, is done, look done, looks done, cooked through, is cooked, are cooked, cooked yet, done yet], kinds: [meat thermometer, thermometer], source: general}
   - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
   - {words: [coming apart, falling apart, come apart, came apart, fell apart, torn, ripped, come unstuck], kinds: [glue, glue stick, tape, stapler], source: general}
   - {words: [pull apart, separate, prise apart, pry apart], kinds: [brick separator, pliers, tweezers], source: general}
