@@ -163,19 +163,6 @@ def test_the_clause_that_names_a_thing_here_wins_over_a_need_in_talk(grounder: G
     assert kept(grounder.ground("I just topped up the nails in it, pass that jar back.", TABLE)) == {"jar-1"}
 
 
-POTS = scene("""
-name: pots
-description: two pots
-objects:
-  - {id: pot-1, category: pot, material: plastic, contents: soil, position: [0.0, 0.4, 0.05]}
-  - {id: pot-2, category: pot, material: plastic, state: empty, position: [0.2, 0.4, 0.05]}
-""")
-
-
-def test_with_nothing_in_it_is_empty(grounder: Grounder) -> None:
-    assert kept(grounder.ground("the plastic pot with nothing in it", POTS)) == {"pot-2"}
-    assert kept(grounder.ground("the pot with something in it", POTS)) == {"pot-1"}
-
 
 @needs_parse
 @pytest.mark.parametrize(("said", "kind"), [

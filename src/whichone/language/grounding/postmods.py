@@ -301,9 +301,6 @@ class PostmodReader(HeadReader):
                     break
             if words[:1] and words[0] in NEGATIONS:
                 words, negated = words[1:], not negated
-            if words in (["nothing"], ["something"], ["anything"]):
-                # 'the pot with nothing in it' is the empty one; 'with something in it' is not
-                return ValueMod("empty", "empty", "state", negated == (words[0] == "nothing"))
             nouns = [w for w in words if w not in DETERMINERS and w not in AMOUNT_WORDS]
             if len(nouns) == 1 and nouns[0] in PROPERTY_NOUNS:
                 return ConceptMod(" ".join([*prep, *words]), PROPERTY_NOUNS[nouns[0]], negated)
