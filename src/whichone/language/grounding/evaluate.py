@@ -36,6 +36,7 @@ from whichone.language.grounding.relations import (
     related,
     unstated_relation,
 )
+from whichone.language.grounding.request_words import POINTERS
 from whichone.language.grounding.value_filters import ValueFilters
 from whichone.language.lexicon import DETERMINERS
 from whichone.scene import SceneObject
@@ -315,10 +316,6 @@ class Evaluator(ValueFilters, PlaceFilters):
             return True  # 'a glass of red' is the wine glass that holds it
         named = self.knowledge.words_of(obj, self.scene)
         return any(key_forms(p) & wanted for p in named.packages)
-
-
-POINTERS = frozenset(("it", "them", "this", "that", "these", "those", "one"))
-"""Words that point back at something said before, not at a kind."""
 
 
 def _names_part(value: str, wanted: frozenset[str]) -> bool:

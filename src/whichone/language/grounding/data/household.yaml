@@ -183,14 +183,14 @@ needs:
   - {words: [breath, bad breath, breath smells, garlic breath], kinds: [mints, chewing gum, gum, mouthwash, toothpaste, toothbrush], source: general}
   - {words: [highlight, stand out, jump out, mark the important, mark the key, mark up], kinds: [highlighter, marker, pen, pencil], source: general}
   - {words: [tie, tie up, tie back, tie them, tie it, bundle], kinds: [string, twine, hair tie, rubber band, ribbon, yarn, zip ties, tape], source: general}
-  - {words: [grease, oil the, spray the pan, stop it sticking], kinds: [cooking oil, cooking spray, butter, baking paper], source: general}
+  - {words: [grease, oil the pan, oil the tray, oil the tin, oil the dish, oil the grill, spray the pan, stop it sticking], kinds: [cooking oil, cooking spray, butter, baking paper], source: general}
   - {words: [sweeten], want: [sweet], kinds: [sweetener], source: general}
   - {words: [scrub], want: [cleaning], source: general}
   - {words: [protect my eyes, my eyes, eye protection, eyes], kinds: [safety glasses, goggles, eye drops], source: general}
   - {words: [protect my hands, my hands safe], kinds: [gloves, work gloves], source: general}
   - {words: [teeth, tooth, breath, dentist], kinds: [toothbrush, toothpaste, floss, mouthwash], source: general}
   - {words: [ears, ear, earwax, ear wax], kinds: [cotton swab, ear drops], source: general}
-  - {words: [protect my finger, protect my fingers, prick my finger, pricking my finger], kinds: [thimble, gloves], source: general}
+  - {words: [protect my finger, protect my fingers, prick my finger, pricking my finger, stab my finger, poke my finger, jab my finger], kinds: [thimble, gloves], source: general}
   - {words: [twisted, sprained, sprain, swollen, swelling, bruise, bruised, rolled my ankle], kinds: [ice pack, elastic bandage, bandage, painkiller], source: general}
   - {words: [pulled a muscle, sore muscles, stiff, back hurts, my back, cramp], kinds: [heating pad, painkiller], source: general}
   - {words: [wrap, strap up, support my], kinds: [elastic bandage, bandage, medical tape], source: general}
@@ -200,7 +200,7 @@ needs:
   - {words: [allergic, allergy, allergies, hay fever, hives, stung, sting], kinds: [allergy medicine, epinephrine injector], source: general}
   - {words: [fever, feverish, temperature, "a temp"], kinds: [thermometer, painkiller], source: general}
   - {words: [splinter], kinds: [tweezers, needle, pin], source: general}
-  - {words: [cut my, cut myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
+  - {words: [cut my, cut myself, nick my, nicked my, nicked myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
   - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, keep me up, keep us up, keep us awake, perk me up, get me going, barely awake, half asleep, wake up, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
@@ -219,7 +219,7 @@ needs:
   - {words: [dark, gloomy], kinds: [flashlight, lamp, candle], after: [getting, is, "'s", too, so, really], source: general}
   - {words: [charge, charging, die, dying, dead, battery is low, low battery, flat battery], kinds: [charger, battery, power bank, cable], source: general}
   - {words: [call, phone, text], kinds: [phone], source: general}
-  - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip], source: general}
+  - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip, tape, rubber band], source: general}
   - {words: [stick, glue, tape up, fix this tear, seal], kinds: [glue, glue stick, glue gun, tape], source: general}
   - {words: [wipe my nose], kinds: [tissue], source: general}
   # Uses: what a tool is for ("something to measure with").
@@ -240,9 +240,9 @@ needs:
   - {words: [flip], kinds: [spatula, tongs], source: general}
   - {words: [hammer, nail, bang in], kinds: [hammer, mallet], source: general}
   - {words: [screw, unscrew, tighten, loosen, bolt, nut], kinds: [screwdriver, drill, wrench, pliers, multi-tool], source: general}
-  - {words: [straight line, rule a line, underline, draw a line, rule a straight], kinds: [ruler], source: general}
+  - {words: [straight line, rule a line, underline, draw a line], kinds: [ruler], source: general}
   - {words: [is straight, is level, straight, crooked, wonky, level], kinds: [level, spirit level, ruler], source: general}
-  - {words: [are done, is done, cooked through, is cooked, are cooked], kinds: [meat thermometer, thermometer], source: general}
+  - {words: [are done, is done, look done, looks done, cooked through, is cooked, are cooked, cooked yet, done yet], kinds: [meat thermometer, thermometer], source: general}
   - {words: [check if, test if, voltage, live wire], kinds: [multimeter, voltage tester], source: general}
   - {words: [coming apart, falling apart, come apart, came apart, fell apart, torn, ripped, come unstuck], kinds: [glue, glue stick, tape, stapler], source: general}
   - {words: [pull apart, separate, prise apart, pry apart], kinds: [brick separator, pliers, tweezers], source: general}
@@ -255,8 +255,8 @@ needs:
   - {words: [hungry, starving, peckish, famished, snack], want: [edible], source: general}
   - {words: [energy, fuel, refuel, carbs], want: [caffeinated], kinds: [energy gel, energy bar, energy drink, sports drink], source: general}
   - {words: [tired, sleepy, exhausted, drowsy, "wake up"], want: [caffeinated], source: general}
-  - {words: [sticky, dirty, filthy, grimy, grubby, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky], want: [cleaning], source: general}
-  - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], source: general}
+  - {words: [sticky, dirty, filthy, grimy, grubby, messy, spilled, spill, spilt, wipe, clean, greasy, mess, mucky, knocked over, tipped over, all over], want: [cleaning], source: general}
+  - {words: [write, "write down", "note down", jot, notes, sign, draw, scribble], want: [writing], kinds: [notebook, notepad, sticky notes], source: general}
   - {words: [cut, trim, slice, chop], want: [cutting], source: general}
   - {words: [pop the cap, cap off, pop open, uncork, lid off, get the cap, get the lid, prise off, pry off], kinds: [bottle opener, can opener, corkscrew, knife, screwdriver], source: general}
   - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener, box cutter, utility knife], source: general}
