@@ -67,3 +67,21 @@ objects:
     assert "kind" not in seen.get("butter-knife-1").attributes
     grounded = plan_for(scene, "some wine", PlanSettings(), read=ReadScene(scene))
     assert "wine-glass-1" not in grounded.grounding.candidates
+
+
+def _read_and_plan(description: str, request: str) -> tuple[str, ...]:
+    from whichone.language.reading import make_reader
+
+    read = make_reader("rules").read(description)
+    return tuple(plan_for(read.scene, request, PlanSettings(), read=read).grounding.candidates)
+
+
+def test_a_thing_read_as_not_in_a_state_is_never_the_one_in_that_state() -> None:
+    # 'not empty' ends in 'empty', but the red cup is the one cup known not to be empty
+    read_cups = _read_and_plan("A red cup and a blue cup. The red cup is not empty.", "the empty cup")
+    assert read_cups == ("cup-2",)
+    read_mugs = _read_and_plan("A red mug and a blue mug. The blue mug is not dirty.", "the dirty mug")
+    assert read_mugs == ("mug-1",)
+    # asked for 'not empty', the cup said to be so fits; the other may be: both stay
+    assert set(_read_and_plan("A red cup and a blue cup. The red cup is not empty.",
+                              "the cup that is not empty")) == {"cup-1", "cup-2"}

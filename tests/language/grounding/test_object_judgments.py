@@ -210,3 +210,21 @@ def test_what_a_mug_holds_may_be_the_kind_asked_for(wordnet_grounder: Grounder) 
     """Coffee is above black coffee in WordNet: the mug of coffee may hold it; tea does not."""
     found = wordnet_grounder.ground("the black coffee", GARAGE)
     assert status(found)["mug-1"] == "unsure" and status(found)["mug-2"] == "excluded"
+
+
+BASIN = scene("""
+name: basin
+description: a basin shelf
+objects:
+  - {id: tube-1, category: tube, contents: cleanser, position: [0.0, 0.2, 0.05]}
+  - {id: tube-2, category: tube, contents: floss, position: [0.1, 0.2, 0.05]}
+  - {id: towel-1, category: towel, position: [0.2, 0.2, 0.05]}
+  - {id: comb-1, category: comb, position: [0.3, 0.2, 0.05]}
+""")
+
+
+def test_a_toiletry_is_not_thereby_no_thing_to_clean_with(wordnet_grounder: Grounder) -> None:
+    """A face cleanser is a toiletry and cleans: the class says nothing of cleaning, and a comb does not."""
+    grounding = wordnet_grounder.ground("something to clean my face", BASIN)
+    assert "tube-1" in grounding.candidates and "towel-1" in grounding.candidates
+    assert status(grounding)["comb-1"] == "excluded"

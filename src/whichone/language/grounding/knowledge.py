@@ -79,8 +79,9 @@ class Knowledge(HouseholdJudge):
                 return Verdict(False, parts[0].source)
             return Verdict.unknown()
         named = self.words_of(obj, scene)
-        if named.values & concept.anti_markers:
-            return Verdict(False, "words")
+        denied = {v.lower()[4:] for v in obj.categorical().values() if v.lower().startswith("not ")}
+        if named.values & concept.anti_markers or denied & concept.markers:
+            return Verdict(False, "words")  # 'state: not dirty' is no dirty mug
         if named.values & concept.markers:
             return Verdict(True, "words")
         known = self.household_verdict(obj, concept, scene)

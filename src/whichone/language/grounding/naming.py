@@ -94,8 +94,10 @@ class Naming:
         values = [v.lower() for v in obj.categorical().values()]
         contents.extend(v.lower() for k, v in obj.categorical().items() if k.lower() in CONTENT_KEYS)
         packages.extend(values)
-        markers = frozenset(w for text in (category, *values) for w in (text, *text.replace(",", " ").split()))
-        value_words = frozenset(w for text in values for w in (text, *text.replace(",", " ").split()))
+        # A value read as negated ('not dirty') is kept whole: its words do not say it is dirty.
+        said = [v for v in values if not v.startswith("not ")]
+        markers = frozenset(w for text in (category, *said) for w in (text, *text.replace(",", " ").split()))
+        value_words = frozenset(w for text in said for w in (text, *text.replace(",", " ").split()))
         flavours = [v.lower() for k, v in obj.categorical().items() if k.lower() in ("flavor", "flavour")]
         compounds = tuple(f"{f} {c}" for f in flavours for c in contents)  # chocolate + milk
         names = tuple(

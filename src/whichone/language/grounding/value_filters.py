@@ -19,11 +19,22 @@ class ValueFilters(EvaluatorBase):
     def value_filter(self, mod: ValueMod, out: Outcome, noun: str) -> None:
         objs = self.objects(out.ids)
         wanted = value_key(mod.value)
-        matches = [o.id for o in objs if wanted in {value_key(v) for v in o.categorical().values()}
-                   or any(value_key(v).endswith(f" {wanted}") for v in o.categorical().values())
-                   or any(value_key(v).startswith(f"{wanted} ") for k, v in o.categorical().items()
+        # A value read as negated ('not empty', 'not chipped') never names the state itself.
+        said = {o.id: {k: v for k, v in o.categorical().items() if not value_key(v).startswith("not ")}
+                for o in objs}
+        matches = [o.id for o in objs if wanted in {value_key(v) for v in said[o.id].values()}
+                   or any(value_key(v).endswith(f" {wanted}") for v in said[o.id].values())
+                   or any(value_key(v).startswith(f"{wanted} ") for k, v in said[o.id].items()
                           if k.lower() in CONTENT_KEYS
                           or (k.lower() == "brand" and wanted in first_words(frozenset((value_key(v),)))))]
+        denied = {o.id for o in objs if any(value_key(v) == f"not {wanted}" for v in o.categorical().values())}
+        if denied and not mod.negated:  # 'the empty cup': the cup said to be not empty is not it
+            out.keep([i for i in out.ids if i not in denied], lambda i: f"it is not {mod.said}")
+            objs = [o for o in objs if o.id not in denied]
+            if not objs:
+                out.steps.append(f"{mod.said}: none")
+                out.empty_reason = f"no {noun or 'thing'} here is {mod.said}"
+                return
         # 'lemon' fits 'contents: lemon slices'; 'the jack' fits 'brand: jack daniel's'
         if not matches and mod.kind == "material":  # terracotta is clay, oak is wood
             matches = [o.id for o in objs if any(self.knowledge.household.made_of(value_key(v), wanted)

@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from whichone.language.reading.chunk_types import COVERS, Chunk, NounPhrase
-from whichone.language.reading.drafts import Book, Draft, Part
+from whichone.language.reading.drafts import Draft, Part
 from whichone.language.reading.entities import (
     Entity,
     is_adjectives,
@@ -26,40 +26,15 @@ _ENDS = frozenset({"left", "right", "front", "back", "top", "bottom"})
 
 
 class Predicates(Holding):
-    """The predicate rules, over the reading's state."""
+    """The predicate rules, over the reading's state (`Holding` declares the rest)."""
 
-    text: str
-    book: Book
     refs: list[Entity]
-    part_group: Draft | None
     direction: str | None
-    subject: Entity | None
     listing: bool
-
-    each: bool
-    in_with: bool
     sentence: list[Token]
     sentence_start: int
 
     def what_it_is(self, subject: Entity, chunks: list[Chunk], k: int) -> bool:
-        raise NotImplementedError
-
-    def unread(self, chunks: list[Chunk]) -> None:
-        raise NotImplementedError
-
-    def clause(self, chunks: list[Chunk]) -> None:
-        raise NotImplementedError
-
-    def subjects(self, chunks: list[Chunk]) -> tuple[Entity | None, list[Chunk]]:
-        raise NotImplementedError
-
-    def noun_entity(self, chunk: Chunk, np: NounPhrase) -> Entity | None:
-        raise NotImplementedError
-
-    def resolve(self, chunk: Chunk, exclude: Entity | None) -> Entity | None:
-        raise NotImplementedError
-
-    def _ref(self, entity: Entity) -> Entity:
         raise NotImplementedError
 
     def predicate(self, subject: Entity, chunks: list[Chunk]) -> None:

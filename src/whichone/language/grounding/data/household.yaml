@@ -764,7 +764,7 @@ things:
   shampoo: {is: [soap], source: general}
   body wash: {is: [soap], source: general}
   # -- bathroom -----------------------------------------------------------------------
-  toiletry: {lacks: [edible, drinkable, writing, cutting, cleaning], source: wordnet}
+  toiletry: {lacks: [edible, drinkable, writing, cutting], source: wordnet}
   toothbrush: {is: [toiletry], lacks: [sharp, cleaning], source: general}
   toothpaste: {is: [toiletry], lacks: [sharp, cleaning], source: general}
   comb: {is: [toiletry], lacks: [cleaning], source: general}
