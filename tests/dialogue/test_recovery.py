@@ -121,3 +121,24 @@ def test_sessions_from_grounding_hold_back_what_it_excluded() -> None:
     assert set(session.state.held_back) == {"fanta-1", "water-1", "apple-1", "pear-1"}
     session.answer("none of those")
     assert set(session.state.remaining) == {"fanta-1", "water-1", "apple-1", "pear-1"}
+
+
+def test_naming_a_set_aside_kind_at_is_it_this_one_brings_that_kind_back() -> None:
+    """"It's a pear" to "Is it this one?" (the water, alone) is the pear, not a plain no that
+    brings back the cans the person already refused."""
+    engine, state = start(["pepsi-1", "redbull-1"], ["water-1"])
+    state = engine.answer(state, "none of those")
+    assert state.remaining == ["water-1"] and state.status == "asking"
+    state = engine.answer(state, "it's a pear")
+    assert state.turns[-1].kind == "brought_back"
+    assert state.status == "done" and state.delivered == "pear-1"
+
+
+def test_a_kind_the_person_named_is_not_asked_about_again() -> None:
+    engine = Engine()
+    state = engine.start(SCENE, "something with caffeine", ["pepsi-1"], held_back=["water-1"],
+                         unsure=["pepsi-1"])
+    assert state.status == "asking"
+    state = engine.answer(state, "the apple")
+    assert state.status == "done" and state.delivered == "apple-1"
+    assert sum(1 for t in state.turns if t.kind != "brought_back") == 0

@@ -258,7 +258,9 @@ class Engine:
         kind = reading.kind
         reply = ""
         if recovery.confirms_alone(state, asked) and asked is not None:
-            if _declines(reading):
+            if _declines(reading) and not (  # "it's a pear": the set-aside pear, as at any question
+                    reading.resolution.failed is not None and reading.affirm is not False
+                    and recovery.names_set_aside(state, loaded.scene, loaded.vocabulary, text)):  # fmt: skip
                 return self._declined_alone(state, loaded, turn)
             if reading.affirm is True:
                 return self._accepted_alone(state, loaded, turn, asked, text)
@@ -331,6 +333,8 @@ class Engine:
         left = state.remaining[0]
         if state.confirm == left:
             return True
+        if turn.kind == "brought_back" and turn.note.startswith(_NAMED_ASIDE):
+            return False  # the person named it ("the apple"): nothing to confirm
         eliminated = any(c.negated for c in turn.constraints) or (
             asked is not None and asked.feature.startswith("point:") and asked.feature != f"point:{left}")
         if turn.constraints and eliminated and recovery.in_doubt(state):
@@ -391,7 +395,7 @@ class Engine:
             if named is not None:  # a kind the candidates had lost: those objects come back
                 turn.kind = "brought_back"
                 turn.constraints = [_record(s.constraint, s.left, s.snapped) for s in named.steps]
-                turn.note = f"named what was set aside: {', '.join(named.ids)}"
+                turn.note = f"{_NAMED_ASIDE}: {', '.join(named.ids)}"
                 return _BROUGHT_BACK.format(them="it" if len(named.ids) == 1 else f"these {len(named.ids)}")
             turn.kind = "contradiction"
             turn.note = f"{resolution.failed.phrase!r} fits none of the candidates left"
@@ -558,6 +562,7 @@ class Engine:
 _LAYOUT_ANSWER_UNDONE = "its answer about the doubted layout no longer counts"
 _DOUBTED_LAYOUT = "Then I may have misread where things are; let me ask another way."
 _BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
+_NAMED_ASIDE = "named what was set aside"
 
 
 def _declines(reading: Interpretation) -> bool:

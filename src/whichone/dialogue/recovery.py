@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 from whichone.dialogue.interpret import Interpretation, read_rules
 from whichone.dialogue.mentions import Vocabulary, find_phrase
-from whichone.dialogue.resolve import Step
+from whichone.dialogue.resolve import Resolution, Step
 from whichone.dialogue.state import SessionState, TurnRecord
 from whichone.dialogue.words import OTHER_THING, tokens
 from whichone.features.question import IsObject, Option, Question, point_ranks
@@ -178,13 +178,10 @@ def named_elsewhere(state: SessionState, scene: Scene, vocabulary: Vocabulary, t
     """An answer naming a kind none of the candidates is ("it's a paper clip" after the paper
     clips were set aside) means those objects: they come back and are the candidates,
     and the earlier answers that ruled them out no longer count."""
-    reading = read_rules(text, None, list(scene.objects), vocabulary)
-    resolution = reading.resolution
-    if resolution.failed is not None or not any(s.constraint.feature == "category" for s in resolution.steps):
+    found = _named_aside(state, scene, vocabulary, text)
+    if found is None:
         return None
-    picked = resolution.left(frozenset(o.id for o in scene.objects)) - set(state.rejected)
-    if not picked or picked & set(state.remaining):
-        return None
+    picked, resolution = found
     _undo_answers(state)
     state.recovered = True
     state.held_back = [i for i in state.held_back if i not in picked]
@@ -192,6 +189,24 @@ def named_elsewhere(state: SessionState, scene: Scene, vocabulary: Vocabulary, t
     _take(state, scene, ids)
     state.confirm = None  # the person named it: nothing to confirm
     return Named(ids, resolution.steps)
+
+
+def names_set_aside(state: SessionState, scene: Scene, vocabulary: Vocabulary, text: str) -> bool:
+    """Whether the answer names a kind that none of the candidates is but set-aside objects
+    are ("it's a pear" at "Is it this one?"): `named_elsewhere` would bring them back."""
+    return _named_aside(state, scene, vocabulary, text) is not None
+
+
+def _named_aside(state: SessionState, scene: Scene, vocabulary: Vocabulary,
+                 text: str) -> tuple[set[str], Resolution] | None:
+    reading = read_rules(text, None, list(scene.objects), vocabulary)
+    resolution = reading.resolution
+    if resolution.failed is not None or not any(s.constraint.feature == "category" for s in resolution.steps):
+        return None
+    picked = set(resolution.left(frozenset(o.id for o in scene.objects))) - set(state.rejected)
+    if not picked or picked & set(state.remaining):
+        return None
+    return picked, resolution
 
 
 def _take(state: SessionState, scene: Scene, ids: Sequence[str]) -> None:
