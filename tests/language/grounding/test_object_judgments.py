@@ -8,25 +8,17 @@ from __future__ import annotations
 
 import pytest
 
-from whichone.language.grounding import Grounder, Grounding, make_grounder
+from whichone.language.grounding import Grounder, Grounding
 from whichone.language.grounding.concepts import ADJECTIVE_CONCEPTS
 from whichone.language.grounding.household import household
 from whichone.language.grounding.value_filters import STATE_OPPOSITES
 from whichone.language.reading.wordlists import lines, pairs
-from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene
 from whichone.scene_io import parse_scene
 
 
 def scene(text: str) -> Scene:
     return parse_scene(text + "requests:\n  - {text: placeholder, targets: []}\n", source="<test>")
-
-
-@pytest.fixture(scope="module")
-def wordnet_grounder() -> Grounder:
-    if not wordnet_installed():
-        pytest.skip("WordNet is not installed")
-    return make_grounder("rules")
 
 
 def status(grounding: Grounding) -> dict[str, str]:
