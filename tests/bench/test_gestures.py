@@ -11,6 +11,7 @@ from __future__ import annotations
 from whichone.bench.mapping import TruthMap
 from whichone.bench.users import NONE_OF_THOSE, FreeUser, OptionsUser, UserAnswer
 from whichone.features.question import IsObject, Option, Question
+from whichone.features.space import QuestionSpace
 from whichone.features.values import FeatureContext
 from whichone.scene_io import parse_scene
 
@@ -136,3 +137,31 @@ def test_the_user_says_yes_to_the_container_holding_their_thing() -> None:
         assert isinstance(said, UserAnswer) and said.meant == 0  # the pot the soup is in
         said = user.answer(pointing_at_pot("pot-a"), in_play, POTS.get("rice-1"), context, foreign=True)
         assert isinstance(said, UserAnswer) and said.meant == 1  # the rice is in the other pot
+
+
+ROW_OF_POTS = parse_scene("""
+name: row-of-pots
+description: three pots in a row, soup in the middle one
+requests:
+  - {text: a pot, targets: [pot-1, pot-2, pot-3]}
+objects:
+  - {id: pot-1, category: pot, position: [-0.3, 0.4, 0.06]}
+  - {id: pot-2, category: pot, position: [0.0, 0.4, 0.06]}
+  - {id: soup-1, category: soup, in: pot-2, position: [0.0, 0.4, 0.04]}
+  - {id: pot-3, category: pot, position: [0.3, 0.4, 0.06]}
+""", source="<test>")
+
+
+def test_a_user_whose_thing_is_in_a_container_places_the_container() -> None:
+    """Asked which of a row of pots, a user after the soup counts the pot it is in; the soup
+    itself is not among those in play (this was an internal error while playing)."""
+    context = FeatureContext(ROW_OF_POTS)
+    space = QuestionSpace(ROW_OF_POTS, ("pot-1", "pot-2", "pot-3"), max_options=3)
+    question = next(space.question(s) for s in space.splits(space.full)
+                    if s.feature == "axis:x" and len(s.parts) == 3)
+    in_play = [ROW_OF_POTS.get(i) for i in ("pot-1", "pot-2", "pot-3")]
+    middle = next(i for i, o in enumerate(question.options) if "pot-2" in o.members)
+    for seed in range(8):
+        said = FreeUser(seed=seed).answer(question, in_play, ROW_OF_POTS.get("soup-1"), context, foreign=True)
+        assert isinstance(said, UserAnswer) and said.meant == middle, said
+        assert said.text not in {o.label for o in question.options} or "middle" in said.text
