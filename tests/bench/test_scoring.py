@@ -9,12 +9,13 @@ from whichone.bench.episodes import Episode, episodes
 from whichone.bench.mapping import TruthMap, map_objects
 from whichone.bench.robot import Ask, Finish, TreeSession, Turn
 from whichone.bench.scoring import judge, play
-from whichone.bench.users import FreeUser, OptionsUser
+from whichone.bench.users import NONE_OF_THOSE, FreeUser, OptionsUser
+from whichone.features.question import IsObject, Meaning, Option, Question
 from whichone.features.space import QuestionSpace
 from whichone.planners import Problem, make
 from whichone.planners.tree import Action
 from whichone.scene import Scene
-from whichone.scene_io import load_scene
+from whichone.scene_io import load_scene, parse_scene
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 SNACK = load_scene(EXAMPLES / "snack-table.yaml")
@@ -222,7 +223,84 @@ def test_text_mode_says_when_the_target_maps_to_nothing_the_robot_read() -> None
     assert not outcome.success and outcome.failure == (
         "no option of the question holds the target "
         "(no object the robot read maps to apple-1; unmapped: apple-x)")
-    left_out = play(apple(), Scripted([Ask(question), deliver("choc-1")]), OptionsUser(), "text",
-                    truth_start=["choc-1"], to_truth=TruthMap.identity(SNACK))
+    chocolates = QuestionSpace(SNACK, ("choc-1", "choc-2"))
+    about_chocolates = chocolates.question(chocolates.splits(chocolates.full)[0])
+    left_out = play(apple(), Scripted([Ask(about_chocolates), deliver("choc-1")]), OptionsUser(), "text",
+                    truth_start=["choc-1", "choc-2"], to_truth=TruthMap.identity(SNACK))
     assert left_out.failure == ("no option of the question holds the target "
                                 "(the robot's candidates leave out what maps to apple-1)")
+
+
+def test_text_mode_replays_over_what_none_of_those_brought_back() -> None:
+    """The robot starts with the chocolates; "none of those" brings the apple back and it
+    asks again over all three: the apple is then in play on the truth too, so the user
+    finds it, the answers single it out, and the delivery succeeds."""
+    chocolates = QuestionSpace(SNACK, ("choc-1", "choc-2"))
+    first = chocolates.question(chocolates.splits(chocolates.full)[0])
+    widened = QuestionSpace(SNACK, ("apple-1", "choc-1", "choc-2"), max_options=3)
+    second = next(widened.question(s) for s in widened.splits(widened.full) if len(s.parts) == 3)
+    robot = Scripted([Ask(first), Ask(second), deliver("apple-1", "toothbrush-1")])
+    outcome = play(apple(), robot, FreeUser(seed=2), "text", truth_start=["choc-1", "choc-2"],
+                   to_truth=TruthMap.identity(SNACK))
+    assert outcome.success, outcome
+    assert outcome.dialogue[0][1] == NONE_OF_THOSE  # the first question held no apple
+    assert outcome.questions == 2
+
+
+ROWS_AND_CAN = parse_scene("""
+name: rows-and-can
+description: four pots in two rows, a watering can behind them
+requests:
+  - {text: a pot, targets: [pot-f1, pot-f2, pot-b1, pot-b2]}
+objects:
+  - {id: pot-f1, category: pot, position: [-0.2, 0.3, 0.06]}
+  - {id: pot-f2, category: pot, position: [0.2, 0.3, 0.06]}
+  - {id: pot-b1, category: pot, position: [-0.2, 0.6, 0.06]}
+  - {id: pot-b2, category: pot, position: [0.2, 0.6, 0.06]}
+  - {id: can-1, category: watering can, position: [0.0, 0.9, 0.1]}
+""", source="<test>")
+
+
+class Remembering(Scripted):
+    """A scripted robot that reports, as the dialogue engine does, the constraints it took
+    from the answers so far and what the person said no to when it pointed."""
+
+    def __init__(self, turns: list[Turn], understood: list[list[tuple[Meaning, bool]]],
+                 set_aside: list[list[str]]) -> None:
+        super().__init__(turns)
+        self._understood, self._set_aside = understood, set_aside
+
+    def understood(self) -> list[tuple[Meaning, bool]]:
+        return [c for answered in self._understood[:len(self.answers)] for c in answered]
+
+    def set_aside(self) -> list[str]:
+        return [i for answered in self._set_aside[:len(self.answers)] for i in answered]
+
+
+def test_text_mode_replay_leaves_out_what_the_person_said_no_to() -> None:
+    """The can came back and was pointed at and refused; the rows are then counted among the
+    pots alone, by the robot and by the replay: the can, further back, is no third row."""
+    can = ROWS_AND_CAN.get("can-1")
+    pointing = Question("point:can-1", "Is it this one? (pointing at can-1)", (
+        Option("this one", frozenset({"can-1"}), IsObject("can-1", can.position, True, (0, 0, 0))),
+        Option("another one", frozenset({"pot-f1", "pot-f2", "pot-b1", "pot-b2"}),
+               IsObject("can-1", can.position, False, (0, 0, 0)))))
+    pots = QuestionSpace(ROWS_AND_CAN, ("pot-f1", "pot-f2", "pot-b1", "pot-b2"))
+    rows = next(pots.question(s) for s in pots.splits(pots.full) if s.feature == "axis:y")
+    front = next(o for o in rows.options if "pot-f1" in o.members)
+    pair = QuestionSpace(ROWS_AND_CAN, ("pot-f1", "pot-f2"))
+    sides = next(pair.question(s) for s in pair.splits(pair.full) if s.feature == "axis:x")
+    left = next(o for o in sides.options if "pot-f1" in o.members)
+    turns: list[Turn] = [Ask(pointing), Ask(rows), Ask(sides), deliver("pot-f1")]
+    understood: list[list[tuple[Meaning, bool]]] = [[], [(front.meaning, False)], [(left.meaning, False)]]
+    episode = Episode(ROWS_AND_CAN, 0, "pot-f1")
+    start = ["pot-f1", "pot-f2", "pot-b1", "pot-b2"]
+    refused = Remembering(list(turns), understood, [["can-1"], [], []])
+    outcome = play(episode, refused, FreeUser(seed=4, sees=TruthMap.identity(ROWS_AND_CAN)), "text",
+                   truth_start=start, to_truth=TruthMap.identity(ROWS_AND_CAN))
+    assert outcome.success, outcome
+    kept = Remembering(list(turns), understood, [[], [], []])  # as if the no were forgotten
+    outcome = play(episode, kept, FreeUser(seed=4, sees=TruthMap.identity(ROWS_AND_CAN)), "text",
+                   truth_start=start, to_truth=TruthMap.identity(ROWS_AND_CAN))
+    assert not outcome.success and outcome.failure is not None
+    assert outcome.failure.startswith("the answers leave")

@@ -81,6 +81,11 @@ class DialogueSession:
                 out.extend((meaning_from_data(c.meaning), c.negated) for c in turn.constraints)
         return out
 
+    def set_aside(self) -> list[str]:
+        """The objects the person said no to when pointed at: out for good, whatever comes
+        back later, so the scorer's replay leaves them out too."""
+        return list(self.state.rejected)
+
     def model_use(self) -> tuple[int, int]:
         stats = stats_of(self.backend)
         if stats is None or self._before is None:

@@ -47,7 +47,8 @@ def play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
     """Let the simulated user answer the robot until it finishes, then judge.
 
     Text mode replays each answer on the ground truth, starting from `truth_start`: the
-    true objects that the robot's own candidates stand for (default: the targets), and
+    true objects that the robot's own candidates stand for (default: the targets), widened
+    by those that candidates it brings back later stand for ("none of those"), and
     judges the actions through `to_truth` (no map: no robot object maps to anything).
     `said` collects each (question, answer) as it is said, so that a caller keeps the
     dialogue even when the robot raises midway.
@@ -68,6 +69,13 @@ def _play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
     questions = 0
     for _ in range(MAX_TURNS):
         turn = session.turn()
+        if mode == "text":
+            robot_candidates = turn.candidates if isinstance(turn, Finish) else turn.question.candidates
+            added = _widen(start, robot_candidates, to_truth)
+            if added and getattr(session, "understood", None) is None:
+                truth_in_play = truth_in_play + added
+            elif added:
+                truth_in_play = _replay(session, None, truth_in_play, start, context, to_truth)
         if isinstance(turn, Finish):
             return judge(episode, turn, questions, mode, truth_in_play, to_truth)
         questions += 1
@@ -96,11 +104,25 @@ def _play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
     return Outcome(False, questions, f"no end after {MAX_TURNS} questions", None, ())
 
 
+def _widen(start: list[str], candidates: Sequence[str] | frozenset[str],
+           to_truth: TruthMap | None) -> list[str]:
+    """Add to `start` the true objects that robot candidates it did not start with stand for
+    (objects "none of those" brought back), and return them: the replay then runs over what
+    the robot really considers, as objects mode does with the robot's own ids."""
+    if to_truth is None:
+        return []
+    added = list(dict.fromkeys(t for c in sorted(candidates)
+                               if (t := to_truth.truth(c)) is not None and t not in start))
+    start.extend(added)
+    return added
+
+
 def _replay(session: Session, meant: Meaning | None, truth_in_play: list[str], start: list[str],
             context: FeatureContext, to_truth: TruthMap | None = None) -> list[str]:
     """The true objects left. A session that reports what it understood (the dialogue
     engine: answers may settle more than was asked, or correct earlier ones) is replayed
-    from the start; otherwise the option the user meant narrows what was left."""
+    from the start, less what the person said no to when pointed at (`set_aside`, which
+    never comes back); otherwise the option the user meant narrows what was left."""
     scene = context.scene
     understood = getattr(session, "understood", None)
     if understood is None:
@@ -108,12 +130,17 @@ def _replay(session: Session, meant: Meaning | None, truth_in_play: list[str], s
             return truth_in_play
         picked = _picked(meant, [scene.get(i) for i in truth_in_play], context, to_truth)
         return [i for i in truth_in_play if i in picked]
-    left = list(start)
+    aside = {t for i in getattr(session, "set_aside", list)() if (t := _truth_of(i, to_truth)) is not None}
+    left = [i for i in start if i not in aside]
     for meaning, negated in understood():
         in_play = [scene.get(i) for i in left]
         picked = _picked(meaning, in_play, context, to_truth)
         left = [i for i in left if (i not in picked) == negated]
     return left
+
+
+def _truth_of(robot_id: str, to_truth: TruthMap | None) -> str | None:
+    return robot_id if to_truth is None else to_truth.truth(robot_id)
 
 
 def _picked(meaning: Meaning, in_play: Sequence[SceneObject], context: FeatureContext,
