@@ -20,7 +20,7 @@ from whichone.errors import DescriptionError
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.chunks import chunk_sentence
-from whichone.language.reading.drafts import Book, Draft, finish
+from whichone.language.reading.drafts import Book, Draft
 from whichone.language.reading.english import MESSAGE, check_english
 from whichone.language.reading.entities import (
     Entity,
@@ -28,6 +28,7 @@ from whichone.language.reading.entities import (
     same_kind,
 )
 from whichone.language.reading.expand import expand
+from whichone.language.reading.finish import finish
 from whichone.language.reading.headings import is_heading
 from whichone.language.reading.listing import give_listed
 from whichone.language.reading.mentions import first_mention, introduces

@@ -178,13 +178,13 @@ class Subjects(Referents):
             whole_group = whole.single
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
-        cover = (np.head or "") in COVERS | _SLEEVES
+        cover = (np.head or "") in COVERS | words("sleeves")
         after = [x.strip(",.;:!?") for x in self.text[span[1] :].split()[:1]]
         if np.possessive and np.count is None and cover and not self.find(np.head or "") \
-                and not set(after) & _PLACED_APART:
+                and not set(after) & words("placed_apart"):
             return None  # "a box with its lid open": its lid is part of it ("its lid on" is a lid)
-        if np.definite and np.count is None and (np.head or "") in COVERS and set(after) & _COVER_STATES \
-                and not self.find(np.head or ""):
+        stated = bool(set(after) & words("cover_states")) and not self.find(np.head or "")
+        if np.definite and np.count is None and (np.head or "") in COVERS and stated:
             return None  # "my laptop with the lid up": how it is, not a thing of its own
         if np.one and np.definite:
             return self.the_one(np, span)  # "the blue one is open"; "the right one": None
@@ -293,14 +293,5 @@ class Subjects(Referents):
 
 _STUFF = (("noun.food",), ("noun.substance",), ("noun.plant",))
 """What a container holds, by WordNet's first sense: food, a substance, a plant ('paprika', 'basil')."""
-_PLACED_APART = frozenset({"on", "sitting", "lying", "resting", "standing", "leaning", "propped", "placed",
-                           "beside", "next", "off", "upside"})  # fmt: skip
-"""'Its lid sitting on top', 'its lid lying off to the side': said where it is, a cover is an object."""
-_COVER_STATES = frozenset({"up", "down", "open", "closed", "shut", "ajar", "missing", "loose", "half"})
-"""'The lid up', 'the cap missing': a cover said with how it is, a state of its thing."""
-_SLEEVES = frozenset({"case", "sleeve", "holster", "sheath", "pouch"})
-"""What a thing is kept in as its own: 'my phone in its case' is the phone (its case says how it is)."""
-
-
 def _article(word: str) -> str:
     return "an" if word[:1] in "aeiou" else "a"
