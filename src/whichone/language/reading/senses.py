@@ -74,6 +74,8 @@ def kind_of(noun: str) -> str:
     whole = net.senses(noun) if net is not None and last != noun else ()
     if whole and whole[0].lexname in PHYSICAL:
         return "thing"  # "drill bit", "tape measure": the compound is a thing, whatever its head alone is
+    if _instrument(noun):
+        return "thing"  # "a card reader", "a CD player": a tool named by what it works on
     listed = _listed(last) if last != noun else None
     if listed is not None:
         return listed
@@ -100,6 +102,8 @@ def kind_of(noun: str) -> str:
     if first not in WEAK and len(senses) > 1 and senses[1].lexname in PHYSICAL - {"noun.animal"} \
             and first not in ("noun.location", "noun.time", "noun.shape"):
         return "thing"
+    if any(net.closure(s.name) & _PUBLICATIONS for s in senses[:2]):
+        return "thing"  # "a thick dictionary", "a cookbook": a published work is a printed copy on the table
     if first == "noun.quantity":
         return "measure"
     if first in ("noun.location", "noun.shape"):
@@ -109,6 +113,25 @@ def kind_of(noun: str) -> str:
     if first == "noun.body":
         return "part"
     return "abstract"
+
+
+_PUBLICATIONS = frozenset({"publication.n.01"})
+"""Published works: a dictionary, an atlas, a cookbook, a magazine are copies one can put down."""
+
+
+def _instrument(noun: str) -> bool:
+    """'card reader', 'bottle opener', 'CD player': an -er noun that WordNet knows only as a person,
+    after a physical thing it works on, names the instrument (English makes tools so), unless the
+    compound itself is known."""
+    net = wordnet()
+    *before, last = noun.split()
+    if net is None or not before or not last.endswith(("er", "or")) or net.senses(noun):
+        return False
+    senses = net.senses(last)
+    if not senses or any(s.lexname != "noun.person" for s in senses[:3]):
+        return False
+    modifier = net.senses(before[-1])
+    return bool(modifier) and modifier[0].lexname in ("noun.artifact", "noun.food", "noun.substance")
 
 
 @lru_cache(maxsize=4096)
