@@ -25,3 +25,18 @@ def test_a_published_work_is_a_copy_on_the_table() -> None:
 def test_an_er_noun_after_the_thing_it_works_on_is_a_tool_not_a_person() -> None:
     reading = read("The card reader sits beside a stapler.")
     assert categories(reading) == Counter({"card reader": 1, "stapler": 1})
+
+
+def test_a_living_thing_that_a_thing_has_on_it_is_a_picture() -> None:
+    reading = read("A tin with a fox on it, and my cup has a parrot on the front.")
+    assert categories(reading) == Counter({"tin": 1, "cup": 1})
+
+
+def test_a_toy_on_a_thing_is_still_a_thing() -> None:
+    reading = read("A plate with my toy horse on it.")
+    assert categories(reading) == Counter({"plate": 1, "toy horse": 1})
+
+
+def test_a_living_thing_on_a_place_of_the_table_or_a_computer_mouse_is_not_a_picture() -> None:
+    reading = read("A mat with a mouse on it, and a carton with two eggs on the left.")
+    assert categories(reading) == Counter({"mat": 1, "mouse": 1, "carton": 1, "egg": 2})

@@ -110,6 +110,26 @@ class Subjects(Referents):
         head = w.singular(np.head or "").rsplit(" ", 1)[-1]
         return not self.in_with and not np.possessive and (np.shows or head in words("detachables"))
 
+    def pictured(self, np: NounPhrase, span: tuple[int, int]) -> bool:
+        """'A mug with a fox on it', 'a tin that has roses painted on the lid': a living thing that a
+        thing has on it is a picture on it; animals and people on a table are said otherwise ('the cat
+        is asleep on the chair'), and a toy is owned or named so ('with my toy horse on it')."""
+        head = np.head or ""
+        after = [x.strip(",.;:!?") for x in self.text[span[1] :].lower().split()[:4]]
+        made = bool(after) and after[0] in words("picture_verbs")
+        if made:
+            after = after[1:]
+        if len(after) < 2 or after[0] != "on" or np.possessive or np.owned:
+            return False
+        named = w.singular(after[2]) if len(after) > 2 and after[1] == "the" else ""
+        surface = after[1] in ("it", "them", "its", "their") \
+            or (bool(named) and (named in words("picture_surfaces") or kind_of(named) != "place"))  # fmt: skip
+        living = ("noun.animal", "noun.person", *(("noun.plant",) if made else ()))
+        senses = first_lexnames(head)
+        everyday = w.singular(head) in words("household") or "noun.food" in senses[:2]  # a mouse, an egg
+        return surface and not everyday and senses[:1] in tuple((k,) for k in living) \
+            and not any(t in head.split() for t in ("toy", "model", "plastic", "stuffed"))
+
     def _others_left(self, count: int | None) -> bool:
         """'the other two': whether the group in focus has that many objects not yet said of."""
         group = self.focus()
@@ -178,6 +198,9 @@ class Subjects(Referents):
             whole_group = whole.single
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
+        if self.in_with and self.pictured(np, span):
+            self.book.unread.append(f"{self.book.phrase(span)} (a picture on a thing, not a thing of its own)")
+            return None  # "a mug with a fox on it", "it has roses painted on the lid"
         cover = (np.head or "") in COVERS | words("sleeves")
         after = [x.strip(",.;:!?") for x in self.text[span[1] :].split()[:1]]
         if np.possessive and np.count is None and cover and not self.find(np.head or "") \
