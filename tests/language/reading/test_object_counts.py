@@ -40,3 +40,16 @@ def test_a_toy_on_a_thing_is_still_a_thing() -> None:
 def test_a_living_thing_on_a_place_of_the_table_or_a_computer_mouse_is_not_a_picture() -> None:
     reading = read("A mat with a mouse on it, and a carton with two eggs on the left.")
     assert categories(reading) == Counter({"mat": 1, "mouse": 1, "carton": 1, "egg": 2})
+
+
+def test_a_substance_a_thing_holds_is_its_contents_not_an_object() -> None:
+    reading = read("A flask containing green liquid stands on the left. "
+                   "The beaker beside it holds a pink solution.")
+    assert categories(reading) == Counter({"flask": 1, "beaker": 1})
+    contents = {o.category: o.attributes.get("contents") for o in reading.scene.objects}
+    assert contents == {"flask": "green liquid", "beaker": "pink solution"}
+
+
+def test_a_counted_food_a_thing_holds_is_an_object() -> None:
+    reading = read("A dish holds a pear.")
+    assert categories(reading) == Counter({"dish": 1, "pear": 1})

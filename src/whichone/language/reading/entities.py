@@ -198,3 +198,17 @@ def position_index(position: str | None, n: int, following: int) -> int | None:
     if position == "third":
         return 2 if n > 2 else None
     return following if following < n else None
+
+
+def held_stuff_named(np: NounPhrase) -> str | None:
+    """'containing clear liquid', 'holds a blue solution', 'with cold tea': a substance, or food said
+    without an article, that a thing holds is what it holds, not an object of its own (WordNet's first
+    sense); its words are the thing's contents. Counted, plural or definite things are objects."""
+    head = np.head or ""
+    if not head or np.plural or np.definite or np.possessive or np.owned or np.each or np.vague \
+            or np.partitive is not None or np.count not in (None, 1):  # fmt: skip
+        return None
+    senses = first_lexnames(head) or first_lexnames(head.rsplit(" ", 1)[-1])
+    if senses[:1] != ("noun.substance",) and not (senses[:1] == ("noun.food",) and np.count is None):
+        return None
+    return " ".join([*np.attrs.values(), head])

@@ -7,8 +7,8 @@ from __future__ import annotations
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import CONTAINERS, COVERS, PARTS_OF_THINGS, Chunk, NounPhrase
 from whichone.language.reading.drafts import Book, Draft
-from whichone.language.reading.entities import Entity, copy_attribute, same_kind
-from whichone.language.reading.senses import is_thing
+from whichone.language.reading.entities import Entity, copy_attribute, held_stuff_named, same_kind
+from whichone.language.reading.senses import is_container, is_thing
 
 
 class Holding:
@@ -63,6 +63,10 @@ class Holding:
             self.part_group = group
             self.clause(chunks[k:])
             return len(chunks)
+        held = held_stuff_named(np)
+        if held is not None:
+            group.attrs["contents"] = held  # "a beaker containing clear liquid": what it holds
+            return k + 1
         kind = "on" if (np.head or "") in COVERS else "in"
         existing = next((d for d in self.book.drafts if d.category == np.head and any(
             t is group for _, t in d.relations)), None)  # fmt: skip
@@ -104,13 +108,17 @@ class Holding:
         (`contents`), like 'a cup of tea'; counted or described things ('a bowl with three apples',
         'a cup with green grapes in it') are objects, and so are plurals said to be in it."""
         head = np.head or ""
-        if owner is None or owner.category not in CONTAINERS or not head or np.count is not None or np.each \
+        stuff = held_stuff_named(np) is not None  # "a beaker with clear liquid": what it holds
+        category = owner.category or "" if owner is not None else ""
+        holder = category in CONTAINERS or (stuff and is_container(category))
+        if owner is None or not holder or not head or np.count is not None or np.each \
                 or np.vague or head in COVERS or head in PARTS_OF_THINGS or np.partitive is not None \
-                or np.attrs or (placed and np.plural):  # fmt: skip
+                or (np.attrs and not stuff) or (placed and np.plural):  # fmt: skip
             return False
         if np.definite and w.is_plural(head):
             return False  # "with the apples": ones already said
-        owner.attrs["contents"] = " ".join([*head.split()[:-1], w.singular(head.split()[-1])])
+        named = held_stuff_named(np) if np.attrs else None
+        owner.attrs["contents"] = named or " ".join([*head.split()[:-1], w.singular(head.split()[-1])])
         return True
 
     def _nearest(self, subject: Entity, chunk: Chunk) -> Entity:
