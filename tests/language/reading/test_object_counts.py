@@ -53,3 +53,13 @@ def test_a_substance_a_thing_holds_is_its_contents_not_an_object() -> None:
 def test_a_counted_food_a_thing_holds_is_an_object() -> None:
     reading = read("A dish holds a pear.")
     assert categories(reading) == Counter({"dish": 1, "pear": 1})
+
+
+def test_a_note_that_starts_with_a_noun_the_parser_took_for_a_verb_names_a_thing() -> None:
+    reading = read("Two bowls. Fork beside them. Comb behind it.")
+    assert categories(reading) == Counter({"bowl": 2, "fork": 1, "comb": 1})
+
+
+def test_a_participle_after_a_comma_says_how_the_thing_is() -> None:
+    reading = read("Notebook, opened. Ruler, pencil.")
+    assert categories(reading) == Counter({"notebook": 1, "ruler": 1, "pencil": 1})

@@ -22,6 +22,8 @@ def tells_a_story(sentence: list[Token], span: tuple[int, int]) -> bool:
     if head.dep != "nsubj" or not 0 <= head.head < len(sentence):
         return False
     verb = sentence[head.head]
+    if _comma_participle(sentence, head, verb):
+        return False
     if verb.pos != "VERB" or (verb.lemma or verb.text) in words("placing_verbs"):
         return False
     return verb.tag == "VBD" or any(
@@ -30,3 +32,12 @@ def tells_a_story(sentence: list[Token], span: tuple[int, int]) -> bool:
 
 
 _PAST_AUXILIARIES = frozenset({"did", "had", "'d"})
+
+
+def _comma_participle(sentence: list[Token], head: Token, verb: Token) -> bool:
+    """'Laptop, closed.', 'The kettle, unplugged': no comma parts a subject from its verb, so a
+    participle after a comma says how the thing is, not what it did."""
+    at = sentence.index(verb)
+    between = sentence[sentence.index(head) + 1 : at]
+    ends = at + 1 == len(sentence) or sentence[at + 1].text in (",", ";")
+    return bool(between) and all(t.text == "," for t in between) and verb.tag in ("VBD", "VBN") and ends

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import Any
 
@@ -131,7 +131,7 @@ def parse(text: str) -> list[list[Token]]:
                 sentence.append(words[index])
             index += 1
         position = {t.i: k for k, t in enumerate(sentence)}
-        out.append([
+        out.append(_fragment_head([
             Token(
                 "," if _dash(t) else _GLUED.get(t.text.lower(), t.text.lower()) if _glued(t)
                 else t.text.lower().removesuffix("'s"),
@@ -139,5 +139,25 @@ def parse(text: str) -> list[list[Token]]:
                 t.tag_, t.lemma_.lower(), t.dep_, position.get(t.head.i, -1),
             )
             for t in sentence
-        ])  # fmt: skip
+        ]))  # fmt: skip
     return out
+
+
+_CLAUSE_ARCS = frozenset({"nsubj", "nsubjpass", "expl", "dobj", "attr", "ccomp", "xcomp", "acomp"})
+
+
+def _fragment_head(sentence: list[Token]) -> list[Token]:
+    """'Spoon between them.', 'Till at back centre.': a note that starts with a noun the parser took
+    for a verb or a conjunction (no subject, no object, a preposition or colon next) names a thing."""
+    if len(sentence) < 2 or sentence[0].dep != "ROOT" or sentence[0].tag not in ("VB", "IN"):
+        return sentence
+    first, after = sentence[0], sentence[1]
+    if not (after.pos == "ADP" or after.text == ":") or any(
+        t.head == 0 and t.dep in _CLAUSE_ARCS for t in sentence[1:]
+    ):
+        return sentence
+    from whichone.language.reading.senses import known_noun  # senses reads no parse: no import circle
+
+    if not known_noun(first.text):
+        return sentence
+    return [replace(first, pos="NOUN", tag="NN", lemma=first.text), *sentence[1:]]
