@@ -63,3 +63,18 @@ def test_a_note_that_starts_with_a_noun_the_parser_took_for_a_verb_names_a_thing
 def test_a_participle_after_a_comma_says_how_the_thing_is() -> None:
     reading = read("Notebook, opened. Ruler, pencil.")
     assert categories(reading) == Counter({"notebook": 1, "ruler": 1, "pencil": 1})
+
+
+def test_pairs_counted_in_digits_or_words_are_two_things_each_or_one_paired_thing_each() -> None:
+    reading = read("3 pairs of chopsticks, one pair of tweezers and two pairs of shears.")
+    assert categories(reading) == Counter({"chopstick": 6, "tweezers": 1, "shears": 2})
+
+
+def test_counted_portions_are_the_stuff_they_are_portions_of() -> None:
+    reading = read("Two sheets of paper lie beside four rolls of tape.")
+    assert categories(reading) == Counter({"paper": 2, "tape": 4})
+
+
+def test_a_bare_noun_with_a_participle_after_a_comma_is_a_part_of_the_thing_before() -> None:
+    reading = read("Back left: a stapler, arm raised. A torch on the shelf edge, bulb pointing up.")
+    assert categories(reading) == Counter({"stapler": 1, "torch": 1})

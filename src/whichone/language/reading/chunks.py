@@ -175,6 +175,7 @@ class Chunker(HeadTail):
         start = self.i
         np = NounPhrase()
         k = 0
+        pairs = 0  # "a pair of", "two pairs of": how many pairs were said
         word = self.word()
         if word in ("the", "its", "their", "my", "his", "her", "our", "your"):
             np.definite, k = True, 1
@@ -187,6 +188,7 @@ class Chunker(HeadTail):
                 np.count, k = n[0], 1 + n[1]
         elif word in ("a", "an") and self.word(1) in ("pair", "couple") and self.word(2) == "of":
             np.count, k = 2, 3
+            pairs = 1 if self.word(1) == "pair" else 0
         elif word in ("left", "right", "front", "back", "top", "bottom", "middle") and self.i == 0 \
                 and self.word(1) in ARRANGEMENT_NOUNS:  # "Left tower, from the bottom up: ..."
             np.definite, k = True, 0
@@ -199,6 +201,8 @@ class Chunker(HeadTail):
             np.count, k = n
             if self.word(k) in ("single", "more", "other", "additional", "further", "extra"):
                 k += 1  # "two more cups" are two cups
+            if self.word(k) in ("pair", "pairs") and self.word(k + 1) == "of":
+                pairs, np.count, k = n[0], 2 * n[0], k + 2  # "two pairs of candlesticks": four
         elif word in w.VAGUE_COUNTS or word == "some" or (word == "a" and self.word(1) == "few"):
             np.vague, k = True, (2 if word == "a" else 1)
         elif word in ("each", "every") and self.word(1) not in ("other",):
@@ -241,11 +245,11 @@ class Chunker(HeadTail):
                 and np.position is None:  # fmt: skip
             self.i = start
             return False
-        if np.count == 2 and self.t[start].text == "a" and self.t[start + 1].text == "pair" and np.head:
+        if pairs and np.head:
             last = np.head.rsplit(" ", 1)[-1]
             if w.plural(last) in w.PAIRED_NOUNS or last in w.PAIRED_NOUNS:  # a pair of scissors is one object
                 np.count, np.head = (
-                    1,
+                    pairs,
                     np.head[: len(np.head) - len(last)] + (last if last in w.PAIRED_NOUNS else w.plural(last)),
                 )
         self.out.append(Chunk("np", self.t[start].start, self.t[self.i - 1].end, np=np))

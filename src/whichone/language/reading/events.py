@@ -35,9 +35,11 @@ _PAST_AUXILIARIES = frozenset({"did", "had", "'d"})
 
 
 def _comma_participle(sentence: list[Token], head: Token, verb: Token) -> bool:
-    """'Laptop, closed.', 'The kettle, unplugged': no comma parts a subject from its verb, so a
-    participle after a comma says how the thing is, not what it did."""
+    """'Laptop, closed.', 'The kettle, unplugged', 'a stapler, arm raised': no comma parts a subject
+    from its verb, so a participle after a comma (and a bare noun: an absolute phrase) says how the
+    thing is, not what it did."""
     at = sentence.index(verb)
     between = sentence[sentence.index(head) + 1 : at]
     ends = at + 1 == len(sentence) or sentence[at + 1].text in (",", ";")
-    return bool(between) and all(t.text == "," for t in between) and verb.tag in ("VBD", "VBN") and ends
+    absolute = bool(between) and between[0].text == "," and all(t.pos == "NOUN" for t in between[1:])
+    return absolute and verb.tag in ("VBD", "VBN") and ends  # "a stapler, arm raised": the arm's

@@ -110,6 +110,20 @@ class Subjects(Referents):
         head = w.singular(np.head or "").rsplit(" ", 1)[-1]
         return not self.in_with and not np.possessive and (np.shows or head in words("detachables"))
 
+    def absolute_part(self, np: NounPhrase, span: tuple[int, int]) -> bool:
+        """'Drill on its side, battery attached', 'knife, blade retracted', 'pipette, tip pointing left':
+        after a comma, a bare noun with a participle of how it sits, and nothing more to its clause, is
+        an absolute phrase, a part of the thing before it and how that part is."""
+        head = np.head or ""
+        if not np.bare or np.plural or not head or not self.text[: span[0]].rstrip().endswith(","):
+            return False
+        said = self.text[span[0] : span[1]].lower().split()
+        rest = self.text[span[1] :].lower()
+        clause = rest[: min([i for i in (rest.find(c) for c in ",;.:!?") if i >= 0] or [len(rest)])].split()
+        if said[-1] in words("absolute_states") and len(said) > 1:
+            clause = [said[-1], *clause]  # "tip pointing": the parser joined the participle to the noun
+        return bool(clause) and clause[0] in words("absolute_states") and len(clause) <= 3
+
     def pictured(self, np: NounPhrase, span: tuple[int, int]) -> bool:
         """'A mug with a fox on it', 'a tin that has roses painted on the lid': a living thing that a
         thing has on it is a picture on it; animals and people on a table are said otherwise ('the cat
@@ -198,6 +212,9 @@ class Subjects(Referents):
             whole_group = whole.single
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
+        if self.absolute_part(np, span):
+            self.book.unread.append(f"{self.book.phrase(span)} (a part said with how it sits, not a thing)")
+            return None  # "drill on its side, battery attached", "pipette, tip pointing left"
         if self.in_with and self.pictured(np, span):
             self.book.unread.append(f"{self.book.phrase(span)} (a picture on a thing, not a thing of its own)")
             return None  # "a mug with a fox on it", "it has roses painted on the lid"
