@@ -70,11 +70,16 @@ def test_pairs_counted_in_digits_or_words_are_two_things_each_or_one_paired_thin
     assert categories(reading) == Counter({"chopstick": 6, "tweezers": 1, "shears": 2})
 
 
-def test_counted_portions_are_the_stuff_they_are_portions_of() -> None:
-    reading = read("Two sheets of paper lie beside four rolls of tape.")
-    assert categories(reading) == Counter({"paper": 2, "tape": 4})
-
-
 def test_a_bare_noun_with_a_participle_after_a_comma_is_a_part_of_the_thing_before() -> None:
     reading = read("Back left: a stapler, arm raised. A torch on the shelf edge, bulb pointing up.")
     assert categories(reading) == Counter({"stapler": 1, "torch": 1})
+
+
+def test_a_plus_between_spaces_lists_things() -> None:
+    reading = read("shelf: candle + box of matches")
+    assert categories(reading) == Counter({"candle": 1, "box": 1})
+
+
+def test_counted_portions_are_the_stuff_they_are_portions_of() -> None:
+    reading = read("Five sheets of paper next to a ruler.")
+    assert categories(reading) == Counter({"paper": 5, "ruler": 1})

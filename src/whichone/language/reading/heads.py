@@ -73,10 +73,11 @@ class HeadTail(Cursor):
         rest = [t for t in words if not (t.capital and t.pos == "PROPN")]
         held = " ".join([*(t.text for t in rest[:-1]), _singular(rest[-1], rest[-1].text)]) if rest else ""
         branded = thing_of_brand(" ".join(t.text for t in words))
-        if np.head in words_of("portions") and branded is not None:
+        portion = w.singular(np.head or "") in words_of("portions")  # "three sheets of paper", too
+        if portion and branded is not None:
             np.head, np.attrs["brand"] = branded  # "two bars of Dove": two soaps, brand Dove
             return
-        if np.head in words_of("portions") and held:
+        if portion and held:
             np.head = held
             if brand:
                 np.attrs["brand"] = " ".join(brand)

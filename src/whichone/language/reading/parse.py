@@ -107,8 +107,9 @@ def _glued(token: Any) -> bool:
 
 
 def _dash(token: Any) -> bool:
-    """A dash between spaces ('Workbench - hammer, ...', 'a pile - three on the bottom'): a comma."""
-    dash = token.text in ("-", "--", "\u2013", "\u2014")
+    """A dash or plus between spaces ('Workbench - hammer, ...', 'a pile - three on the bottom',
+    'lamp + glass of water'): a comma."""
+    dash = token.text in ("-", "--", "\u2013", "\u2014", "+")  # "lamp + glass of water": a list
     return dash and token.i > 0 and bool(token.doc[token.i - 1].whitespace_)
 
 

@@ -102,7 +102,8 @@ def _material_after(tokens: list[Token], k: int) -> tuple[int, str] | None:
     """'cups from paper', 'a plank of wood', 'a bowl made of glass': (words used, material) after
     the noun at `k`; not for portions ('a sheet of paper' is paper) or before a noun ('of glass jars')."""
     noun = tokens[k]
-    if noun.pos not in ("NOUN", "PROPN") or noun.text in words("portions") or w.attribute_of(noun.text):
+    portion = w.singular(noun.text) in words("portions")  # "three sheets of paper" are paper, too
+    if noun.pos not in ("NOUN", "PROPN") or portion or w.attribute_of(noun.text):
         return None
     j = k + 1
     made = j < len(tokens) and tokens[j].text == "made"
