@@ -83,3 +83,9 @@ def test_a_plus_between_spaces_lists_things() -> None:
 def test_counted_portions_are_the_stuff_they_are_portions_of() -> None:
     reading = read("Five sheets of paper next to a ruler.")
     assert categories(reading) == Counter({"paper": 5, "ruler": 1})
+
+
+def test_an_er_noun_alone_stays_a_person_and_an_empty_noun_is_judged_without_error() -> None:
+    from whichone.language.reading.senses import kind_of
+
+    assert (kind_of("reader"), kind_of("dice reader"), kind_of("")) == ("person", "thing", "thing")

@@ -124,7 +124,8 @@ def _instrument(noun: str) -> bool:
     after a physical thing it works on, names the instrument (English makes tools so), unless the
     compound itself is known."""
     net = wordnet()
-    *before, last = noun.split()
+    before = noun.split()
+    last = before.pop() if before else ""
     if net is None or not before or not last.endswith(("er", "or")) or net.senses(noun):
         return False
     senses = net.senses(last)
