@@ -110,6 +110,40 @@ class Subjects(Referents):
         head = w.singular(np.head or "").rsplit(" ", 1)[-1]
         return not self.in_with and not np.possessive and (np.shows or head in words("detachables"))
 
+    def absolute_part(self, np: NounPhrase, span: tuple[int, int]) -> bool:
+        """'Drill on its side, battery attached', 'knife, blade retracted', 'pipette, tip pointing left':
+        after a comma, a bare noun with a participle of how it sits, and nothing more to its clause, is
+        an absolute phrase, a part of the thing before it and how that part is."""
+        head = np.head or ""
+        if not np.bare or np.plural or not head or not self.text[: span[0]].rstrip().endswith(","):
+            return False
+        said = self.text[span[0] : span[1]].lower().split()
+        rest = self.text[span[1] :].lower()
+        clause = rest[: min([i for i in (rest.find(c) for c in ",;.:!?") if i >= 0] or [len(rest)])].split()
+        if said[-1] in words("absolute_states") and len(said) > 1:
+            clause = [said[-1], *clause]  # "tip pointing": the parser joined the participle to the noun
+        return bool(clause) and clause[0] in words("absolute_states") and len(clause) <= 3
+
+    def pictured(self, np: NounPhrase, span: tuple[int, int]) -> bool:
+        """'A mug with a fox on it', 'a tin that has roses painted on the lid': a living thing that a
+        thing has on it is a picture on it; animals and people on a table are said otherwise ('the cat
+        is asleep on the chair'), and a toy is owned or named so ('with my toy horse on it')."""
+        head = np.head or ""
+        after = [x.strip(",.;:!?") for x in self.text[span[1] :].lower().split()[:4]]
+        made = bool(after) and after[0] in words("picture_verbs")
+        if made:
+            after = after[1:]
+        if len(after) < 2 or after[0] != "on" or np.possessive or np.owned:
+            return False
+        named = w.singular(after[2]) if len(after) > 2 and after[1] == "the" else ""
+        surface = after[1] in ("it", "them", "its", "their") \
+            or (bool(named) and (named in words("picture_surfaces") or kind_of(named) != "place"))  # fmt: skip
+        living = ("noun.animal", "noun.person", *(("noun.plant",) if made else ()))
+        senses = first_lexnames(head)
+        everyday = w.singular(head) in words("household") or "noun.food" in senses[:2]  # a mouse, an egg
+        return surface and not everyday and senses[:1] in tuple((k,) for k in living) \
+            and not any(t in head.split() for t in ("toy", "model", "plastic", "stuffed"))
+
     def _others_left(self, count: int | None) -> bool:
         """'the other two': whether the group in focus has that many objects not yet said of."""
         group = self.focus()
@@ -178,13 +212,19 @@ class Subjects(Referents):
             whole_group = whole.single
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
-        cover = (np.head or "") in COVERS | _SLEEVES
+        if self.absolute_part(np, span):
+            self.book.unread.append(f"{self.book.phrase(span)} (a part said with how it sits, not a thing)")
+            return None  # "drill on its side, battery attached", "pipette, tip pointing left"
+        if self.in_with and self.pictured(np, span):
+            self.book.unread.append(f"{self.book.phrase(span)} (a picture on a thing, not a thing of its own)")
+            return None  # "a mug with a fox on it", "it has roses painted on the lid"
+        cover = (np.head or "") in COVERS | words("sleeves")
         after = [x.strip(",.;:!?") for x in self.text[span[1] :].split()[:1]]
         if np.possessive and np.count is None and cover and not self.find(np.head or "") \
-                and not set(after) & _PLACED_APART:
+                and not set(after) & words("placed_apart"):
             return None  # "a box with its lid open": its lid is part of it ("its lid on" is a lid)
-        if np.definite and np.count is None and (np.head or "") in COVERS and set(after) & _COVER_STATES \
-                and not self.find(np.head or ""):
+        stated = bool(set(after) & words("cover_states")) and not self.find(np.head or "")
+        if np.definite and np.count is None and (np.head or "") in COVERS and stated:
             return None  # "my laptop with the lid up": how it is, not a thing of its own
         if np.one and np.definite:
             return self.the_one(np, span)  # "the blue one is open"; "the right one": None
@@ -293,14 +333,5 @@ class Subjects(Referents):
 
 _STUFF = (("noun.food",), ("noun.substance",), ("noun.plant",))
 """What a container holds, by WordNet's first sense: food, a substance, a plant ('paprika', 'basil')."""
-_PLACED_APART = frozenset({"on", "sitting", "lying", "resting", "standing", "leaning", "propped", "placed",
-                           "beside", "next", "off", "upside"})  # fmt: skip
-"""'Its lid sitting on top', 'its lid lying off to the side': said where it is, a cover is an object."""
-_COVER_STATES = frozenset({"up", "down", "open", "closed", "shut", "ajar", "missing", "loose", "half"})
-"""'The lid up', 'the cap missing': a cover said with how it is, a state of its thing."""
-_SLEEVES = frozenset({"case", "sleeve", "holster", "sheath", "pouch"})
-"""What a thing is kept in as its own: 'my phone in its case' is the phone (its case says how it is)."""
-
-
 def _article(word: str) -> str:
     return "an" if word[:1] in "aeiou" else "a"
