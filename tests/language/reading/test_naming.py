@@ -264,3 +264,15 @@ def test_a_made_up_compound_whose_modifier_is_a_place_or_a_person_is_named_by_it
     kinds = {o.category: o.attributes.get("kind") for o in reading.scene.objects}
     assert kinds["notebook"] == "lab" and kinds["book"] == "library" and kinds["scissors"] == "baby"
     assert name_compound(["party", "hat"]).head == ["party", "hat"]  # a party is an occasion, no place
+
+
+def test_a_strand_wound_into_a_ball_a_skein_or_a_coil_is_the_strand() -> None:
+    reading = read("She left a skein of green wool and a coil of rope beside two balls of string.")
+    assert categories(reading) == Counter({"wool": 1, "rope": 1, "string": 2})
+    wool = next(o for o in reading.scene.objects if o.category == "wool")
+    assert wool.attributes.get("color") == "green"
+
+
+def test_a_plural_is_read_by_its_regular_singular_where_that_names_a_thing() -> None:
+    reading = read("The nurse put four syringes and two leaves on the tray.")
+    assert categories(reading) == Counter({"syringe": 4, "leaf": 2, "tray": 1})

@@ -8,7 +8,7 @@ from whichone.language.reading.brands import thing_of_brand
 from whichone.language.reading.chunk_types import ARRANGEMENT_NOUNS, Chunk, NounPhrase, _nounish, _singular
 from whichone.language.reading.cursor import Cursor
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import depicts
+from whichone.language.reading.senses import depicts, known_noun
 from whichone.language.reading.wordlists import words as words_of
 
 _TITLE_GLUE = frozenset({",", "and", "of", "the", "a", "an", "in", "to", "&", ":", "'s"})
@@ -77,7 +77,11 @@ class HeadTail(Cursor):
             np.head, np.attrs["brand"] = branded  # "two bars of Dove": two soaps, brand Dove
             return
         if np.head in words_of("portions") and held:
-            np.head = held
+            said = [t.text for t in rest]
+            while len(said) > 1 and not known_noun(" ".join(said)) and (attribute := w.attribute_of(said[0])):
+                np.attrs.setdefault(*attribute)  # "two balls of yellow wool": wool, yellow
+                said.pop(0)
+            np.head = " ".join([*said[:-1], held.split()[-1]])
             if brand:
                 np.attrs["brand"] = " ".join(brand)
             return

@@ -201,9 +201,19 @@ def noun_lemma(word: str, parsed: str) -> str:
     if net is None:
         return parsed if parsed != word else singular(word)
     if parsed != word and known_noun(parsed) and net.base_form(parsed) == parsed:
-        return parsed
+        return _thing_form(parsed, singular(word))
     base = net.base_form(word)
     return base if base else singular(word)
+
+
+def _thing_form(parsed: str, regular: str) -> str:
+    """Of two singulars of one plural, the regular one where it names a thing: the parser reads
+    'syringes' as the plural of 'syrinx' (a panpipe), but a plural is regular unless English says
+    otherwise, and 'syringe' is a made thing; 'leaves' stay leaves ('leave' is no thing)."""
+    if regular == parsed or not known_noun(regular):
+        return parsed
+    first = first_lexnames(regular)[:1]
+    return regular if first and first[0] in PHYSICAL else parsed
 
 
 @lru_cache(maxsize=4096)
