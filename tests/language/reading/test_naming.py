@@ -276,3 +276,8 @@ def test_a_strand_wound_into_a_ball_a_skein_or_a_coil_is_the_strand() -> None:
 def test_a_plural_is_read_by_its_regular_singular_where_that_names_a_thing() -> None:
     reading = read("The nurse put four syringes and two leaves on the tray.")
     assert categories(reading) == Counter({"syringe": 4, "leaf": 2, "tray": 1})
+
+
+def test_a_portion_of_a_plural_is_one_object_named_by_the_plural() -> None:
+    reading = read("Mum put a bunch of red grapes and a roll of bin bags on the counter.")
+    assert categories(reading) == Counter({"grapes": 1, "bin bags": 1})

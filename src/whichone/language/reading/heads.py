@@ -68,7 +68,8 @@ class HeadTail(Cursor):
 
     def of_contents(self, np: NounPhrase, words: list[Token]) -> None:
         """'a jar of honey': one object, the jar, holding honey; 'a can of Coke': a can, brand
-        coke; 'a roll of tape': the tape itself."""
+        coke; 'a roll of tape': the tape itself; 'a bunch of grapes', 'a roll of paper towels':
+        one object, named by the plural, as people name it."""
         brand = [t.text for t in words if t.capital and t.pos == "PROPN"]
         rest = [t for t in words if not (t.capital and t.pos == "PROPN")]
         held = " ".join([*(t.text for t in rest[:-1]), _singular(rest[-1], rest[-1].text)]) if rest else ""
@@ -81,7 +82,8 @@ class HeadTail(Cursor):
             while len(said) > 1 and not known_noun(" ".join(said)) and (attribute := w.attribute_of(said[0])):
                 np.attrs.setdefault(*attribute)  # "two balls of yellow wool": wool, yellow
                 said.pop(0)
-            np.head = " ".join([*said[:-1], held.split()[-1]])
+            many = rest[-1].plural_noun and rest[-1].text == said[-1]  # "a bunch of grapes": the grapes
+            np.head = " ".join([*said[:-1], said[-1] if many else held.split()[-1]])
             if brand:
                 np.attrs["brand"] = " ".join(brand)
             return
