@@ -281,3 +281,10 @@ def test_a_plural_is_read_by_its_regular_singular_where_that_names_a_thing() -> 
 def test_a_portion_of_a_plural_is_one_object_named_by_the_plural() -> None:
     reading = read("Mum put a bunch of red grapes and a roll of bin bags on the counter.")
     assert categories(reading) == Counter({"grapes": 1, "bin bags": 1})
+
+
+def test_an_adjective_before_its_head_says_the_kind_even_where_wordnet_lists_the_pair() -> None:
+    reading = read("An electric toothbrush stands beside a graduated cylinder and a petri dish.")
+    assert categories(reading) == Counter({"toothbrush": 1, "graduated cylinder": 1, "petri dish": 1})
+    brush = next(o for o in reading.scene.objects if o.category == "toothbrush")
+    assert brush.attributes.get("kind") == "electric"

@@ -30,7 +30,7 @@ from whichone.language.reading.chunk_types import (
     _plural,
     _singular,
 )
-from whichone.language.reading.compounds import name_compound
+from whichone.language.reading.compounds import kind_before_head, name_compound
 from whichone.language.reading.heads import HeadTail
 from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import kind_of, noun_only
@@ -309,6 +309,11 @@ class Chunker(HeadTail):
                 continue
             if not heads and not np.attrs and self.possessor():  # "Pauline's glasses", "grandpas cup"
                 np.definite, np.bare, np.owner = True, False, word.removesuffix("'s")
+                self.i += 1
+                continue
+            if not heads and token is not None and token.pos == "ADJ" and self.compound() \
+                    and kind_before_head(word, w.singular(nxt)):  # fmt: skip
+                np.kinds.append(word)  # "an adjustable wrench": a wrench, of that kind
                 self.i += 1
                 continue
             if self.compound() or self.compound(closed=True):

@@ -79,6 +79,21 @@ def _a_box(noun: str) -> bool:
     return net is not None and any(net.closure(s.name) & _BOX_SENSES for s in net.senses(noun)[:3])
 
 
+@lru_cache(maxsize=4096)
+def kind_before_head(adjective: str, head: str) -> bool:
+    """Whether '<adjective> <head>', a noun WordNet lists, is a <head> of the kind the adjective
+    says, and named as that <head> ('an adjustable wrench', 'an electric toothbrush', 'a digital
+    thermometer'): WordNet files the compound under a sense of its head. Not so where the head
+    alone names something else ('a graduated cylinder' is no cylinder, 'a hot plate' no plate,
+    'a sweet potato' no potato)."""
+    net = wordnet()
+    senses = net.senses(f"{adjective} {head}") if net is not None else ()
+    if net is None or not senses or not net.known_as(adjective, "a"):
+        return False  # "a petri dish": a name, not an adjective
+    above = net.closure(senses[0].name) - {senses[0].name}
+    return any(head in net.lemma_names(name) for name in above)
+
+
 def _capitalised(tokens: list[Token] | None, k: int) -> bool:
     """Whether the first `k` words were written with capitals (a brand that is also an English
     word, 'Dove' or 'Mars', is a brand only so)."""
