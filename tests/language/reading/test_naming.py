@@ -288,3 +288,13 @@ def test_an_adjective_before_its_head_says_the_kind_even_where_wordnet_lists_the
     assert categories(reading) == Counter({"toothbrush": 1, "graduated cylinder": 1, "petri dish": 1})
     brush = next(o for o in reading.scene.objects if o.category == "toothbrush")
     assert brush.attributes.get("kind") == "electric"
+
+
+def test_a_written_work_wordnet_files_as_a_book_is_a_thing_on_the_table() -> None:
+    reading = read("A dictionary and a cookbook lie beside a mug.")
+    assert categories(reading) == Counter({"dictionary": 1, "cookbook": 1, "mug": 1})
+
+
+def test_an_agent_noun_after_a_made_thing_names_a_device_not_a_person() -> None:
+    reading = read("A card reader sits next to a seam ripper and a mug.")
+    assert categories(reading) == Counter({"card reader": 1, "seam ripper": 1, "mug": 1})

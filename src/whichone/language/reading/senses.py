@@ -74,6 +74,8 @@ def kind_of(noun: str) -> str:
     whole = net.senses(noun) if net is not None and last != noun else ()
     if whole and whole[0].lexname in PHYSICAL:
         return "thing"  # "drill bit", "tape measure": the compound is a thing, whatever its head alone is
+    if not whole and last != noun and _a_device(noun.rsplit(" ", 2)[-2], last):
+        return "thing"  # "a card reader", "a seam ripper": what reads cards, not who
     listed = _listed(last) if last != noun else None
     if listed is not None:
         return listed
@@ -95,6 +97,8 @@ def kind_of(noun: str) -> str:
         return "thing"  # "fabric squares", "a Rubik's cube": a shape of something is a thing
     if first in PHYSICAL or first == "noun.possession":  # a coin is money, and money is a possession
         return "thing"
+    if first == "noun.communication" and "artifact.n.01" in net.closure(senses[0].name):
+        return "thing"  # "a dictionary", "a cookbook": a written work WordNet files as a made thing (a book)
     if first in WEAK and any(s.lexname in PHYSICAL - {"noun.animal"} for s in senses[1:5]):
         return "thing"
     if first not in WEAK and len(senses) > 1 and senses[1].lexname in PHYSICAL - {"noun.animal"} \
@@ -109,6 +113,14 @@ def kind_of(noun: str) -> str:
     if first == "noun.body":
         return "part"
     return "abstract"
+
+
+def _a_device(modifier: str, agent: str) -> bool:
+    """Whether '<modifier> <agent>', a compound WordNet lacks, names a device by what it does to a
+    made thing ('a card reader', 'a seam ripper', 'a pill crusher'): the head is an agent noun (its
+    first sense a person, '-er' or '-or') and the modifier's first sense is a made thing."""
+    return agent.endswith(("er", "or")) and first_lexnames(agent)[:1] == ("noun.person",) \
+        and first_lexnames(modifier)[:1] == ("noun.artifact",)  # fmt: skip
 
 
 @lru_cache(maxsize=4096)
