@@ -120,3 +120,10 @@ def test_knows_the_issue_examples_and_their_traps(loaded: WordNet) -> None:
     assert not loaded.knows("box cutter")
     assert loaded.knows("chocolate bar") and loaded.knows("eraser")
     assert "drink" in loaded.lemma_names("beverage.n.01")
+
+
+@requires_wordnet
+def test_tagged_counts_say_which_use_of_a_word_is_the_usual_one(loaded: WordNet) -> None:
+    assert loaded.tagged_count("pour", "v") > 0 == loaded.tagged_count("pour", "n")
+    assert loaded.tagged_count("coffee", "n") > loaded.tagged_count("coffee", "v")
+    assert loaded.tagged_count("no such word", "n") == 0

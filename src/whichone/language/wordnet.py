@@ -210,6 +210,16 @@ class WordNet:
             return None
         return min(others, key=lambda f: (len(f), f)).replace("_", " ")
 
+    def tagged_count(self, word: str, pos: str) -> int:
+        """How often `word` was tagged as part of speech `pos` ('n', 'v') in WordNet's sense-tagged
+        corpus (``cntlist.rev``; 0 where that file is missing): which use of a word is the usual one."""
+        key = "_".join(word.lower().split())
+        with self._lock:
+            return sum(
+                int(lemma.count()) for synset in self._reader.synsets(key, pos) for lemma in synset.lemmas()
+                if str(lemma.name()).lower() == key
+            )  # fmt: skip
+
     def knows(self, phrase: str) -> bool:
         return bool(self.senses(phrase))
 

@@ -298,3 +298,8 @@ def test_a_written_work_wordnet_files_as_a_book_is_a_thing_on_the_table() -> Non
 def test_an_agent_noun_after_a_made_thing_names_a_device_not_a_person() -> None:
     reading = read("A card reader sits next to a seam ripper and a mug.")
     assert categories(reading) == Counter({"card reader": 1, "seam ripper": 1, "mug": 1})
+
+
+def test_a_container_named_by_a_word_english_uses_mostly_as_a_verb_keeps_its_name() -> None:
+    reading = read("A wash bottle and a weigh boat stand by a water bottle and a spice jar.")
+    assert categories(reading) == Counter({"wash bottle": 1, "weigh boat": 1, "water bottle": 1, "jar": 1})

@@ -60,12 +60,29 @@ def named_by_head(modifier: str, head: str) -> bool:
     heads = first_lexnames(head)
     if heads and heads[0] == "noun.food" and "noun.artifact" not in heads:
         return True
-    act = first_lexnames(modifier)[:1] == ("noun.act",)
+    act = first_lexnames(modifier)[:1] == ("noun.act",) or _mostly_a_verb(modifier)
     if modifier in TOY_WORDS or act or purpose_compound(modifier, head):
         return False  # "a measuring jug", "a wash bottle": named for what is done with it
     if kind_of(modifier) == "place" or first_lexnames(modifier)[:1] == ("noun.person",):
         return True  # "a lab notebook", "a library book", "kid scissors": where or whose, not what it is
     return (head in CONTAINERS or is_container(head)) and not _a_box(head)
+
+
+@lru_cache(maxsize=4096)
+def _mostly_a_verb(word: str) -> bool:
+    """Whether English uses `word` mostly as a verb (WordNet's tagged counts: at least twice as often,
+    and often enough to tell), so that before a container it says what is done with it ('a wash
+    bottle', 'a weigh boat', 'a squeeze bottle', 'a paint pot'), not what it holds ('a water
+    bottle', 'a spice jar') or how it is made ('a brush pot', 'a zip bag')."""
+    net = wordnet()
+    if net is None:
+        return False
+    as_verb = net.tagged_count(word, "v")
+    return as_verb >= _TOLD and as_verb >= 2 * net.tagged_count(word, "n")
+
+
+_TOLD = 5
+"""Tagged uses below which WordNet's counts say nothing of a word's usual part of speech."""
 
 
 _BOX_SENSES = frozenset({"box.n.01", "package.n.02"})
