@@ -303,3 +303,9 @@ def test_an_agent_noun_after_a_made_thing_names_a_device_not_a_person() -> None:
 def test_a_container_named_by_a_word_english_uses_mostly_as_a_verb_keeps_its_name() -> None:
     reading = read("A wash bottle and a weigh boat stand by a water bottle and a spice jar.")
     assert categories(reading) == Counter({"wash bottle": 1, "weigh boat": 1, "water bottle": 1, "jar": 1})
+
+
+def test_a_bic_is_a_pen_but_a_bic_razor_is_a_razor() -> None:
+    reading = read("A red Bic and a Bic razor lie by the mug.")
+    assert categories(reading) == Counter({"pen": 1, "razor": 1, "mug": 1})
+    assert all(o.attributes.get("brand") == "bic" for o in reading.scene.objects if o.category != "mug")
