@@ -8,7 +8,10 @@ does one for a container, which says what it holds, is for or is made of ("a spi
 jar", "a shampoo bottle", "a biscuit tin", "a wire basket", "a pint glass"). Boxes and
 packs are the exception: English names them by what they are for ("a juice box", "an
 egg carton", "a seed packet"), and so is a container named for what is done with it ("a
-measuring jug", "a wash bottle"). Any other made-up compound keeps its words ("glue gun",
+measuring jug", "a wash bottle", "a paint pot": a modifier English uses mostly as a verb). An
+adjective before its head says the kind even where WordNet lists the pair, if WordNet files
+the pair under its head ("an adjustable wrench" is a wrench; "a graduated cylinder" is no
+cylinder). Any other made-up compound keeps its words ("glue gun",
 "label printer"): its head alone would name something else, or people name it by the
 whole, unless its modifier names a place or a person, which says where or whose it is ("a lab
 notebook", "a library book", "kid scissors" are a notebook, a book, scissors). A toy is never
