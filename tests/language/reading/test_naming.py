@@ -264,3 +264,48 @@ def test_a_made_up_compound_whose_modifier_is_a_place_or_a_person_is_named_by_it
     kinds = {o.category: o.attributes.get("kind") for o in reading.scene.objects}
     assert kinds["notebook"] == "lab" and kinds["book"] == "library" and kinds["scissors"] == "baby"
     assert name_compound(["party", "hat"]).head == ["party", "hat"]  # a party is an occasion, no place
+
+
+def test_a_strand_wound_into_a_ball_a_skein_or_a_coil_is_the_strand() -> None:
+    reading = read("She left a skein of green wool and a coil of rope beside two balls of string.")
+    assert categories(reading) == Counter({"wool": 1, "rope": 1, "string": 2})
+    wool = next(o for o in reading.scene.objects if o.category == "wool")
+    assert wool.attributes.get("color") == "green"
+
+
+def test_a_plural_is_read_by_its_regular_singular_where_that_names_a_thing() -> None:
+    reading = read("The nurse put four syringes and two leaves on the tray.")
+    assert categories(reading) == Counter({"syringe": 4, "leaf": 2, "tray": 1})
+
+
+def test_a_portion_of_a_plural_is_one_object_named_by_the_plural() -> None:
+    reading = read("Mum put a bunch of red grapes and a roll of bin bags on the counter.")
+    assert categories(reading) == Counter({"grapes": 1, "bin bags": 1})
+
+
+def test_an_adjective_before_its_head_says_the_kind_even_where_wordnet_lists_the_pair() -> None:
+    reading = read("An electric toothbrush stands beside a graduated cylinder and a petri dish.")
+    assert categories(reading) == Counter({"toothbrush": 1, "graduated cylinder": 1, "petri dish": 1})
+    brush = next(o for o in reading.scene.objects if o.category == "toothbrush")
+    assert brush.attributes.get("kind") == "electric"
+
+
+def test_a_written_work_wordnet_files_as_a_book_is_a_thing_on_the_table() -> None:
+    reading = read("A dictionary and a cookbook lie beside a mug.")
+    assert categories(reading) == Counter({"dictionary": 1, "cookbook": 1, "mug": 1})
+
+
+def test_an_agent_noun_after_a_made_thing_names_a_device_not_a_person() -> None:
+    reading = read("A card reader sits next to a seam ripper and a mug.")
+    assert categories(reading) == Counter({"card reader": 1, "seam ripper": 1, "mug": 1})
+
+
+def test_a_container_named_by_a_word_english_uses_mostly_as_a_verb_keeps_its_name() -> None:
+    reading = read("A wash bottle and a weigh boat stand by a water bottle and a spice jar.")
+    assert categories(reading) == Counter({"wash bottle": 1, "weigh boat": 1, "water bottle": 1, "jar": 1})
+
+
+def test_a_bic_is_a_pen_but_a_bic_razor_is_a_razor() -> None:
+    reading = read("A red Bic and a Bic razor lie by the mug.")
+    assert categories(reading) == Counter({"pen": 1, "razor": 1, "mug": 1})
+    assert all(o.attributes.get("brand") == "bic" for o in reading.scene.objects if o.category != "mug")

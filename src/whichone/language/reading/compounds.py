@@ -8,7 +8,10 @@ does one for a container, which says what it holds, is for or is made of ("a spi
 jar", "a shampoo bottle", "a biscuit tin", "a wire basket", "a pint glass"). Boxes and
 packs are the exception: English names them by what they are for ("a juice box", "an
 egg carton", "a seed packet"), and so is a container named for what is done with it ("a
-measuring jug", "a wash bottle"). Any other made-up compound keeps its words ("glue gun",
+measuring jug", "a wash bottle", "a paint pot": a modifier English uses mostly as a verb). An
+adjective before its head says the kind even where WordNet lists the pair, if WordNet files
+the pair under its head ("an adjustable wrench" is a wrench; "a graduated cylinder" is no
+cylinder). Any other made-up compound keeps its words ("glue gun",
 "label printer"): its head alone would name something else, or people name it by the
 whole, unless its modifier names a place or a person, which says where or whose it is ("a lab
 notebook", "a library book", "kid scissors" are a notebook, a book, scissors). A toy is never
@@ -60,12 +63,29 @@ def named_by_head(modifier: str, head: str) -> bool:
     heads = first_lexnames(head)
     if heads and heads[0] == "noun.food" and "noun.artifact" not in heads:
         return True
-    act = first_lexnames(modifier)[:1] == ("noun.act",)
+    act = first_lexnames(modifier)[:1] == ("noun.act",) or _mostly_a_verb(modifier)
     if modifier in TOY_WORDS or act or purpose_compound(modifier, head):
         return False  # "a measuring jug", "a wash bottle": named for what is done with it
     if kind_of(modifier) == "place" or first_lexnames(modifier)[:1] == ("noun.person",):
         return True  # "a lab notebook", "a library book", "kid scissors": where or whose, not what it is
     return (head in CONTAINERS or is_container(head)) and not _a_box(head)
+
+
+@lru_cache(maxsize=4096)
+def _mostly_a_verb(word: str) -> bool:
+    """Whether English uses `word` mostly as a verb (WordNet's tagged counts: at least twice as often,
+    and often enough to tell), so that before a container it says what is done with it ('a wash
+    bottle', 'a weigh boat', 'a squeeze bottle', 'a paint pot'), not what it holds ('a water
+    bottle', 'a spice jar') or how it is made ('a brush pot', 'a zip bag')."""
+    net = wordnet()
+    if net is None:
+        return False
+    as_verb = net.tagged_count(word, "v")
+    return as_verb >= _TOLD and as_verb >= 2 * net.tagged_count(word, "n")
+
+
+_TOLD = 5
+"""Tagged uses below which WordNet's counts say nothing of a word's usual part of speech."""
 
 
 _BOX_SENSES = frozenset({"box.n.01", "package.n.02"})
@@ -77,6 +97,21 @@ def _a_box(noun: str) -> bool:
     box', 'an egg carton', 'a seed packet', 'a jewellery box'), the compound being the name."""
     net = wordnet()
     return net is not None and any(net.closure(s.name) & _BOX_SENSES for s in net.senses(noun)[:3])
+
+
+@lru_cache(maxsize=4096)
+def kind_before_head(adjective: str, head: str) -> bool:
+    """Whether '<adjective> <head>', a noun WordNet lists, is a <head> of the kind the adjective
+    says, and named as that <head> ('an adjustable wrench', 'an electric toothbrush', 'a digital
+    thermometer'): WordNet files the compound under a sense of its head. Not so where the head
+    alone names something else ('a graduated cylinder' is no cylinder, 'a hot plate' no plate,
+    'a sweet potato' no potato)."""
+    net = wordnet()
+    senses = net.senses(f"{adjective} {head}") if net is not None else ()
+    if net is None or not senses or not net.known_as(adjective, "a"):
+        return False  # "a petri dish": a name, not an adjective
+    above = net.closure(senses[0].name) - {senses[0].name}
+    return any(head in net.lemma_names(name) for name in above)
 
 
 def _capitalised(tokens: list[Token] | None, k: int) -> bool:

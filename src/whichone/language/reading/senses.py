@@ -97,6 +97,8 @@ def kind_of(noun: str) -> str:
         return "thing"  # "fabric squares", "a Rubik's cube": a shape of something is a thing
     if first in PHYSICAL or first == "noun.possession":  # a coin is money, and money is a possession
         return "thing"
+    if first == "noun.communication" and "artifact.n.01" in net.closure(senses[0].name):
+        return "thing"  # "a dictionary", "a cookbook": a written work WordNet files as a made thing (a book)
     if first in WEAK and any(s.lexname in PHYSICAL - {"noun.animal"} for s in senses[1:5]):
         return "thing"
     if first not in WEAK and len(senses) > 1 and senses[1].lexname in PHYSICAL - {"noun.animal"} \
@@ -120,7 +122,7 @@ _PUBLICATIONS = frozenset({"publication.n.01"})
 
 
 def _instrument(noun: str) -> bool:
-    """'card reader', 'bottle opener', 'CD player': an -er noun that WordNet knows only as a person,
+    """'card reader', 'seam ripper', 'CD player': an -er noun whose first WordNet sense is a person,
     after a physical thing it works on, names the instrument (English makes tools so), unless the
     compound itself is known."""
     net = wordnet()
@@ -128,8 +130,7 @@ def _instrument(noun: str) -> bool:
     last = before.pop() if before else ""
     if net is None or not before or not last.endswith(("er", "or")) or net.senses(noun):
         return False
-    senses = net.senses(last)
-    if not senses or any(s.lexname != "noun.person" for s in senses[:3]):
+    if first_lexnames(last)[:1] != ("noun.person",):  # "a seam ripper": its first sense a person
         return False
     modifier = net.senses(before[-1])
     return bool(modifier) and modifier[0].lexname in ("noun.artifact", "noun.food", "noun.substance")
@@ -225,9 +226,19 @@ def noun_lemma(word: str, parsed: str) -> str:
     if net is None:
         return parsed if parsed != word else singular(word)
     if parsed != word and known_noun(parsed) and net.base_form(parsed) == parsed:
-        return parsed
+        return _thing_form(parsed, singular(word))
     base = net.base_form(word)
     return base if base else singular(word)
+
+
+def _thing_form(parsed: str, regular: str) -> str:
+    """Of two singulars of one plural, the regular one where it names a thing: the parser reads
+    'syringes' as the plural of 'syrinx' (a panpipe), but a plural is regular unless English says
+    otherwise, and 'syringe' is a made thing; 'leaves' stay leaves ('leave' is no thing)."""
+    if regular == parsed or not known_noun(regular):
+        return parsed
+    first = first_lexnames(regular)[:1]
+    return regular if first and first[0] in PHYSICAL else parsed
 
 
 @lru_cache(maxsize=4096)
