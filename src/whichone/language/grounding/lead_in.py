@@ -28,15 +28,27 @@ AFTER_LEAD_VERB = words("after_lead_verb")
 WHICH_LEADS = sequences("which_leads")
 PLACE_PARTICLES = words("place_particles")
 PERMISSION_VERBS = words("permission_verbs")
-ADVERBS_OF_TIME = frozenset(("still", "already", "yet"))
-WHAT_MODALS = frozenset(("can", "could", "should", "do", "might", "'d", "would", "will", "'ll"))
+ADVERBS_OF_TIME = words("adverbs_of_time")
+WHAT_MODALS = words("what_modals")
+WHAT_THING_MODALS = words("what_thing_modals")
 SUBJECTS = words("subjects")
 REMAINING_CUES = words("remaining_cues")
 SIDE_LEADS = words("side_leads")
-_ASKING = frozenset(("can", "could", "would", "will"))
-_ASKED = frozenset(("you", "i", "we"))
-_SPEAKER_LEADS = LEAD_FILLERS | LEAD_VERBS | {"'d", "'m", "am"}
-_AFTER_SPEAKER = (LEAD_FILLERS | {"'d", "'m", "am", "to", "have", "want", "need"}) - {"one"}
+_ASKING = words("asking_modals")
+_ASKED = words("asked_persons")
+SPEAKERS = words("speakers")
+_SPEAKER_VERBS = words("speaker_verbs")
+_SPEAKER_LEADS = LEAD_FILLERS | LEAD_VERBS | _SPEAKER_VERBS
+_AFTER_SPEAKER = (LEAD_FILLERS | _SPEAKER_VERBS | words("after_speaker")) - {"one"}
+WHERE_LEADS = sequences("where_leads")
+ASKING_PAIRS = sequences("asking_pairs")
+ASKING_ANY = sequences("asking_any")
+GOT_OPENERS = words("got_openers")
+DO_AUX, DO_PERSONS, DO_VERBS = words("do_aux"), words("do_persons"), words("do_verbs")
+HAVE_PERSONS = words("have_persons")
+SEEN_AUX, SEEN_ASKERS, SEEN_VERBS = words("seen_aux"), words("seen_askers"), words("seen_verbs")
+PERMISSION_MODALS, THIRD_PERSONS = words("permission_modals"), words("third_persons")
+WHICH_VERBS = words("which_verbs")
 
 
 def plain_positions(words_: list[str]) -> list[str]:
@@ -56,7 +68,7 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[1:], True
         elif len(out) > 1 and out[0] in _ASKING and out[1] in _ASKED:
             out, changed = out[2:], True
-        elif out[0] in {"i", "we"} and len(out) > 1 and out[1] in _SPEAKER_LEADS:
+        elif out[0] in SPEAKERS and len(out) > 1 and out[1] in _SPEAKER_LEADS:
             out, changed = out[1:], True
             while out and out[0] in _AFTER_SPEAKER:
                 out = out[1:]
@@ -68,23 +80,21 @@ def strip_lead_in(words_: list[str]) -> list[str]:
                 out = out[1:]
             if len(out) > 2 and out[-1] == "back" and out[-2] not in SIDE_LEADS | {"at", "in", "the", "very"}:
                 out = out[:-1]  # "pass that jar back": return it, not the one at the back
-        elif out[:2] in (["where", "is"], ["where", "are"], ["is", "there"], ["are", "there"]):
+        elif tuple(out[:2]) in WHERE_LEADS:
             out, changed = out[2:], True
         elif out[0] == "where" and len(out) > 2 and out[1] in WHERE_AUX:
             out, changed = out[2:], True  # "where'd the haribo go", "where's my phone gone"
             while len(out) > 1 and out[-1] in GONE_WORDS:
                 out = out[:-1]
-        elif len(out) > 3 and out[0] in {"do", "does", "did"} and out[1] in {"you", "we", "i", "they"} and (
-            out[2] in {"have", "got", "see"}
-        ):
+        elif len(out) > 3 and out[0] in DO_AUX and out[1] in DO_PERSONS and out[2] in DO_VERBS:
             out, changed = out[3:], True  # "do we have an antihistamine", "do you see a pen"
-        elif len(out) > 3 and out[0] in {"have", "has"} and out[1] in {"you", "we", "i"} and out[2] == "got":
+        elif len(out) > 3 and out[0] in {"have", "has"} and out[1] in HAVE_PERSONS and out[2] == "got":
             out, changed = out[3:], True
         elif len(out) > 2 and (seen := _seen_lead(out)):
             out, changed = out[seen:], True  # "anyone seen the tabasco?", "have you seen my keys?"
-        elif len(out) > 1 and out[0] in {"got", "gotta", "gonna"}:
+        elif len(out) > 1 and out[0] in GOT_OPENERS:
             out, changed = out[1:], True  # "got a coke zero?", "gotta write this down"
-        elif len(out) > 1 and out[:2] in (["you", "got"], ["we", "got"], ["any", "chance"]):
+        elif len(out) > 1 and tuple(out[:2]) in ASKING_PAIRS:
             out, changed = out[2:], True
         elif len(out) > 2 and out[0] in {"is", "are"} and out[-1] in PLACE_TRAILERS:
             out, changed = out[1:-1], True  # "is my sleep mask there?"
@@ -94,9 +104,9 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = asked, True  # "what can I cut this with?": something I can cut it with
         elif out[0] == "which" and len(out) > 3 and (which := _which_lead(out)):
             out, changed = out[which:], True  # "which of these is a spirit?", "which one's flammable?"
-        elif len(out) > 2 and out[:2] in (["is", "anything"], ["is", "something"], ["are", "any"]):
+        elif len(out) > 2 and tuple(out[:2]) in ASKING_ANY:
             out, changed = out[1:], True  # "is anything on here still hot?"
-        elif len(out) > 2 and out[0] in {"can", "could", "may"} and out[1] in {"he", "she", "they", "it"}:
+        elif len(out) > 2 and out[0] in PERMISSION_MODALS and out[1] in THIRD_PERSONS:
             out, changed = out[2:], True  # "can he have a milk-bone?"
             while out and out[0] in PERMISSION_VERBS:
                 out = out[1:]
@@ -114,19 +124,17 @@ def strip_lead_in(words_: list[str]) -> list[str]:
 def _what_for(words_: list[str]) -> list[str]:
     """'what can I slice this box open with?', 'what do I use to open it?', 'what'll get it
     off?': a question for a thing, which asks for something that does it ([] if none)."""
-    if words_[1] in WHAT_MODALS and words_[2] in {"i", "we"}:
+    if words_[1] in WHAT_MODALS and words_[2] in SPEAKERS:
         return ["something", words_[2], "can", *words_[3:]]
-    if words_[1] in {"'ll", "will", "would", "'d", "could", "can", "might"} and words_[2] not in SUBJECTS:
+    if words_[1] in WHAT_THING_MODALS and words_[2] not in SUBJECTS:
         return ["something", "that", "will", *words_[2:]]
     return []
 
 
 def _seen_lead(words_: list[str]) -> int:
     """How many words 'has anyone seen', 'you seen', 'anybody got' take (0: none)."""
-    at = 1 if words_[0] in {"has", "have", "did"} else 0
-    if words_[at] in {"anyone", "anybody", "you", "someone", "somebody"} and words_[at + 1 : at + 2] in (
-        ["seen"], ["see"], ["got"], ["have"], ["spotted"]
-    ):
+    at = 1 if words_[0] in SEEN_AUX else 0
+    if words_[at] in SEEN_ASKERS and words_[at + 1] in SEEN_VERBS:
         return at + 2
     return 0
 
@@ -136,7 +144,7 @@ def _which_lead(words_: list[str]) -> int:
     what follows says what the thing is ('a spirit', 'flammable')."""
     for lead in WHICH_LEADS:
         n = len(lead)
-        if tuple(words_[:n]) == lead and len(words_) > n + 1 and words_[n] in {"is", "are", "'s", "'re"}:
+        if tuple(words_[:n]) == lead and len(words_) > n + 1 and words_[n] in WHICH_VERBS:
             return n + 1
     return 0
 

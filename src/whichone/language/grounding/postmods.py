@@ -65,6 +65,7 @@ MODALS = words("modals")
 FASTENING = words("fastening")
 """'hold it down', 'keep them together': a particle that makes holding fastening."""
 PLEASANT = words("pleasant")
+SMELL_FORMS = words("smell_forms")
 MODAL_STEMS = words("modal_stems")
 """What the tokenizer leaves of "won't", "can't", "shan't" before "n't"."""
 NEED_VERBS = frozenset(w for need in NEEDS for w in need.words if " " not in w) | frozenset(PURPOSE_VERBS)
@@ -202,7 +203,7 @@ class PostmodReader(HeadReader):
         self, words: list[str], negated: bool
     ) -> tuple[list[Modifier], tuple[Axis, Direction] | None, list[str]]:
         """What follows 'that'/'which': '(does not) come in a can', 'is blue', 'has caffeine'."""
-        if len(words) > 1 and words[0] in {"smells", "smell", "smelling"} and words[1] in PLEASANT:
+        if len(words) > 1 and words[0] in SMELL_FORMS and words[1] in PLEASANT:
             return [ConceptMod(" ".join(words[:2]), "fragrant", negated)], None, []  # 'smells lovely'
         having = False
         i = 0
