@@ -10,12 +10,13 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from grounding_help import kept, scene
 
 from whichone.errors import BackendConfigError, UnknownNameError
 from whichone.language.grounding import Grounder, Grounding, RulesGrounder, make_grounder
 from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene
-from whichone.scene_io import load_scene, parse_scene
+from whichone.scene_io import load_scene
 
 EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 EXAMPLE_REQUESTS = [
@@ -27,7 +28,6 @@ INSTALLED = wordnet_installed()
 requires_wordnet = pytest.mark.skipif(
     not INSTALLED, reason="WordNet not installed: apt-get install -y wordnet-base; pip install nltk"
 )
-
 
 
 @pytest.fixture
@@ -48,11 +48,6 @@ def no_wordnet(tmp_path: Path) -> Grounder:
     """The loader pointed at an empty folder: what a machine without wordnet-base sees."""
     (tmp_path / "no-wordnet").mkdir()
     return make_grounder("rules", wordnet_source=tmp_path / "no-wordnet", cache=tmp_path / "cache")
-
-
-def scene(text: str) -> Scene:
-    """A scene from YAML; the requests are the tests' own, so the file lists one placeholder."""
-    return parse_scene(text + "requests:\n  - {text: placeholder, targets: []}\n", source="<test>")
 
 
 DRINKS = scene("""
@@ -93,10 +88,6 @@ objects:
   - {id: grapes-3, category: grapes, position: [0.2, 0.4, 0.02], color: green}
   - {id: apple-1, category: apple, position: [0.3, 0.4, 0.04], color: red}
 """)
-
-
-def ids(grounding: Grounding) -> set[str]:
-    return set(grounding.candidates)
 
 
 def in_scene_order(grounding: Grounding, where: Scene) -> bool:
@@ -140,13 +131,13 @@ def test_the_issue_reason_for_something_to_eat(rules: Grounder) -> None:
 
 def test_plurals_synonyms_and_multi_word_categories(words_only: Grounder) -> None:
     snack = load_scene(EXAMPLES / "snack-table.yaml")
-    assert ids(words_only.ground("bring me the chocolate bars", snack)) == {"choc-1", "choc-2"}
-    assert ids(words_only.ground("a candy bar please", snack)) == {"choc-1", "choc-2"}
-    assert ids(words_only.ground("grapes", snack)) == {"grapes-1"}
-    assert ids(words_only.ground("some grape", snack)) == {"grapes-1"}
-    assert ids(words_only.ground("hand me the utility knife", DESK)) == {"cutter-1"}
-    assert ids(words_only.ground("the box cutters", DESK)) == {"cutter-1"}
-    assert ids(words_only.ground("could you please pass me a pair of scissors", DESK)) == {"scissors-1"}
+    assert kept(words_only.ground("bring me the chocolate bars", snack)) == {"choc-1", "choc-2"}
+    assert kept(words_only.ground("a candy bar please", snack)) == {"choc-1", "choc-2"}
+    assert kept(words_only.ground("grapes", snack)) == {"grapes-1"}
+    assert kept(words_only.ground("some grape", snack)) == {"grapes-1"}
+    assert kept(words_only.ground("hand me the utility knife", DESK)) == {"cutter-1"}
+    assert kept(words_only.ground("the box cutters", DESK)) == {"cutter-1"}
+    assert kept(words_only.ground("could you please pass me a pair of scissors", DESK)) == {"scissors-1"}
 
 
 def test_a_noun_names_a_compound_category_by_its_head(words_only: Grounder) -> None:
@@ -157,18 +148,18 @@ objects:
   - {id: car-1, category: toy car, position: [0, 0.4, 0.02], color: red}
   - {id: car-2, category: toy car, position: [0.1, 0.4, 0.02], color: blue}
 """)
-    assert ids(words_only.ground("the red car", cars)) == {"car-1"}
+    assert kept(words_only.ground("the red car", cars)) == {"car-1"}
 
 
 def test_attribute_words_narrow_the_set(words_only: Grounder) -> None:
     cups = load_scene(EXAMPLES / "four-cups.yaml")
-    assert ids(words_only.ground("a blue cup", cups)) == {"cup-1", "cup-3"}
-    assert ids(words_only.ground("the purple chocolate bar", load_scene(EXAMPLES / "snack-table.yaml"))) == {
+    assert kept(words_only.ground("a blue cup", cups)) == {"cup-1", "cup-3"}
+    assert kept(words_only.ground("the purple chocolate bar", load_scene(EXAMPLES / "snack-table.yaml"))) == {
         "choc-1"
     }
-    assert ids(words_only.ground("the steel knife", DESK)) == {"knife-1"}
-    assert ids(words_only.ground("a plastic bottle", DRINKS)) == {"water-1"}
-    assert ids(words_only.ground("the blue one", cups)) == {"cup-1", "cup-3"}
+    assert kept(words_only.ground("the steel knife", DESK)) == {"knife-1"}
+    assert kept(words_only.ground("a plastic bottle", DRINKS)) == {"water-1"}
+    assert kept(words_only.ground("the blue one", cups)) == {"cup-1", "cup-3"}
 
 
 def test_ordinal_attributes_compare_among_the_candidates_left(words_only: Grounder) -> None:
@@ -191,13 +182,13 @@ def test_an_ordinal_word_the_scene_cannot_compare_is_flagged(words_only: Grounde
 
 def test_position_words_pick_rows_columns_and_layers(words_only: Grounder) -> None:
     plums = load_scene(EXAMPLES / "plum-pyramid.yaml")
-    assert ids(words_only.ground("the leftmost plum", plums)) == {"p-b-00", "p-b-03", "p-b-06"}
+    assert kept(words_only.ground("the leftmost plum", plums)) == {"p-b-00", "p-b-03", "p-b-06"}
     assert words_only.ground("the top plum", plums).candidates == ("p-t-00",)
     assert words_only.ground("the plum at the top", plums).candidates == ("p-t-00",)
-    assert ids(words_only.ground("a plum in the bottom layer", plums)) == {f"p-b-0{i}" for i in range(9)}
-    assert ids(words_only.ground("a plum from the middle layer", plums)) == {f"p-m-0{i}" for i in range(4)}
-    assert ids(words_only.ground("the plum closest to me", plums)) == {"p-b-00", "p-b-01", "p-b-02"}
-    assert ids(words_only.ground("the second plum from the left", plums)) == {"p-m-00", "p-m-02"}
+    assert kept(words_only.ground("a plum in the bottom layer", plums)) == {f"p-b-0{i}" for i in range(9)}
+    assert kept(words_only.ground("a plum from the middle layer", plums)) == {f"p-m-0{i}" for i in range(4)}
+    assert kept(words_only.ground("the plum closest to me", plums)) == {"p-b-00", "p-b-01", "p-b-02"}
+    assert kept(words_only.ground("the second plum from the left", plums)) == {"p-m-00", "p-m-02"}
     books = load_scene(EXAMPLES / "book-stack.yaml")
     assert words_only.ground("the book on top", books).candidates == ("book-blue",)
     assert words_only.ground("the bottom book", books).candidates == ("book-red",)
@@ -212,7 +203,7 @@ def test_position_words_pick_rows_columns_and_layers(words_only: Grounder) -> No
 
 def test_containers_and_their_contents(words_only: Grounder) -> None:
     assert words_only.ground("the grapes in the blue bowl", BOWLS).candidates == ("grapes-1",)
-    assert ids(words_only.ground("the bowl with grapes in it", BOWLS)) == {"bowl-blue", "bowl-white"}
+    assert kept(words_only.ground("the bowl with grapes in it", BOWLS)) == {"bowl-blue", "bowl-white"}
     assert words_only.ground("the grapes that are not in a bowl", BOWLS).candidates == ("grapes-3",)
     assert words_only.ground("the red grapes", BOWLS).candidates == ("grapes-2",)
     books = load_scene(EXAMPLES / "book-stack.yaml")
@@ -237,23 +228,23 @@ def test_relations_on_under_next_to_and_left_of(words_only: Grounder) -> None:
 
 
 def test_vague_requests_through_wordnet_and_the_word_list(rules: Grounder) -> None:
-    assert ids(rules.ground("something I can write with", DESK)) == {"pen-1", "pencil-1", "marker-1"}
-    assert ids(rules.ground("something to cut with", DESK)) == {"scissors-1", "cutter-1", "knife-1"}
-    assert ids(rules.ground("a writing implement", DESK)) == {"pen-1", "pencil-1", "marker-1"}
+    assert kept(rules.ground("something I can write with", DESK)) == {"pen-1", "pencil-1", "marker-1"}
+    assert kept(rules.ground("something to cut with", DESK)) == {"scissors-1", "cutter-1", "knife-1"}
+    assert kept(rules.ground("a writing implement", DESK)) == {"pen-1", "pencil-1", "marker-1"}
     drinks = {"cola-1", "lemonade-1", "coffee-1", "decaf-1", "tea-1", "water-1", "herbal-1"}
     found = rules.ground("bring me something to drink", DRINKS)
-    assert ids(found) == drinks and found.confident, found.reason  # not the mug: its coffee is its own object
-    assert ids(rules.ground("that caffeinated drink", DRINKS)) == {"cola-1", "coffee-1", "tea-1"}
-    assert ids(rules.ground("a canned drink", DRINKS)) == {"cola-1", "lemonade-1"}
-    assert ids(rules.ground("the decaffeinated coffee", DRINKS)) == {"decaf-1"}
-    assert ids(rules.ground("a drink without caffeine", DRINKS)) == {
+    assert kept(found) == drinks and found.confident, found.reason  # not the mug: its coffee is its own object
+    assert kept(rules.ground("that caffeinated drink", DRINKS)) == {"cola-1", "coffee-1", "tea-1"}
+    assert kept(rules.ground("a canned drink", DRINKS)) == {"cola-1", "lemonade-1"}
+    assert kept(rules.ground("the decaffeinated coffee", DRINKS)) == {"decaf-1"}
+    assert kept(rules.ground("a drink without caffeine", DRINKS)) == {
         "lemonade-1",
         "decaf-1",
         "water-1",
         "herbal-1",
     }
-    assert ids(rules.ground("some fruit", BOWLS)) == {"grapes-1", "grapes-2", "grapes-3", "apple-1"}
-    assert ids(rules.ground("a container", BOWLS)) == {"bowl-blue", "bowl-white"}
+    assert kept(rules.ground("some fruit", BOWLS)) == {"grapes-1", "grapes-2", "grapes-3", "apple-1"}
+    assert kept(rules.ground("a container", BOWLS)) == {"bowl-blue", "bowl-white"}
 
 
 def test_wordnet_decides_what_the_word_list_does_not_hold(rules: Grounder, words_only: Grounder) -> None:
@@ -267,7 +258,7 @@ objects:
 """)
     found = rules.ground("something to eat", odd)
     assert found.candidates == ("strudel-1",) and found.confident  # and not the cup (a sense meaning punch)
-    assert ids(rules.ground("a tool", odd)) == {"driver-1"}
+    assert kept(rules.ground("a tool", odd)) == {"driver-1"}
     guessed = words_only.ground("something to eat", odd)
     # Without WordNet the strudel cannot be judged: it stays, marked unsure; the others are known.
     assert guessed.candidates == guessed.unsure == ("strudel-1",) and not guessed.confident
@@ -277,36 +268,36 @@ objects:
 
 def test_negation_a_drink_that_does_not_come_in_a_can(rules: Grounder) -> None:
     found = rules.ground("a drink that doesn't come in a can", DRINKS)
-    assert ids(found) == {"coffee-1", "decaf-1", "tea-1", "water-1", "herbal-1"}
+    assert kept(found) == {"coffee-1", "decaf-1", "tea-1", "water-1", "herbal-1"}
     assert found.confident
-    assert ids(rules.ground("a drink that is not in a can", DRINKS)) == ids(found)
-    assert ids(rules.ground("a drink that comes in a can", DRINKS)) == {"cola-1", "lemonade-1"}
+    assert kept(rules.ground("a drink that is not in a can", DRINKS)) == kept(found)
+    assert kept(rules.ground("a drink that comes in a can", DRINKS)) == {"cola-1", "lemonade-1"}
 
 
 def test_exclusions(words_only: Grounder) -> None:
     snack = load_scene(EXAMPLES / "snack-table.yaml")
-    assert ids(words_only.ground("something to eat but not the apple", snack)) == {
+    assert kept(words_only.ground("something to eat but not the apple", snack)) == {
         "choc-1",
         "choc-2",
         "grapes-1",
     }
-    assert ids(words_only.ground("something to eat except the chocolate bars", snack)) == {
+    assert kept(words_only.ground("something to eat except the chocolate bars", snack)) == {
         "apple-1",
         "grapes-1",
     }
-    assert ids(words_only.ground("something to eat that is not the apple", snack)) == {
+    assert kept(words_only.ground("something to eat that is not the apple", snack)) == {
         "choc-1",
         "choc-2",
         "grapes-1",
     }
     cups = load_scene(EXAMPLES / "four-cups.yaml")
-    assert ids(words_only.ground("a cup that is not blue", cups)) == {"cup-2", "cup-4"}
+    assert kept(words_only.ground("a cup that is not blue", cups)) == {"cup-2", "cup-4"}
 
 
 def test_alternatives_are_united(words_only: Grounder) -> None:
     snack = load_scene(EXAMPLES / "snack-table.yaml")
-    assert ids(words_only.ground("an apple or a chocolate bar", snack)) == {"apple-1", "choc-1", "choc-2"}
-    assert ids(words_only.ground("an apple or a banana", snack)) == {"apple-1"}
+    assert kept(words_only.ground("an apple or a chocolate bar", snack)) == {"apple-1", "choc-1", "choc-2"}
+    assert kept(words_only.ground("an apple or a banana", snack)) == {"apple-1"}
 
 
 # -- nothing fits, ambiguity, what cannot be read ------------------------------------------------
@@ -338,7 +329,7 @@ def test_uninterpretable_requests_list_what_was_not_understood(rules: Grounder) 
 def test_words_it_cannot_use_are_flagged_but_the_rest_still_counts(words_only: Grounder) -> None:
     cups = load_scene(EXAMPLES / "four-cups.yaml")
     found = words_only.ground("the shiny blue cup", cups)
-    assert ids(found) == {"cup-1", "cup-3"} and found.unresolved == ("shiny",) and not found.confident
+    assert kept(found) == {"cup-1", "cup-3"} and found.unresolved == ("shiny",) and not found.confident
     found = words_only.ground("the other cup", cups)
     assert "other" in found.unresolved and not found.confident
     found = words_only.ground("the wooden cup", cups)  # a known kind of word the scene says nothing about
@@ -362,7 +353,7 @@ def test_ambiguous_requests_are_not_confident(words_only: Grounder) -> None:
 def test_without_wordnet_the_word_list_answers_and_says_so(no_wordnet: Grounder) -> None:
     snack = load_scene(EXAMPLES / "snack-table.yaml")
     found = no_wordnet.ground("give me something to eat", snack)
-    assert ids(found) == {"apple-1", "choc-1", "choc-2", "grapes-1"}
+    assert kept(found) == {"apple-1", "choc-1", "choc-2", "grapes-1"}
     assert not found.confident
     assert "apt-get install" in found.reason and "wordnet-base" in found.reason and "word list" in found.reason
     assert no_wordnet.ground(

@@ -8,19 +8,10 @@ scene does state (a black marker is not red) leaves an object out.
 from __future__ import annotations
 
 import pytest
+from grounding_help import objects_scene as scene
 
 from whichone.language.grounding import Grounder, make_grounder
 from whichone.language.wordnet import wordnet_installed
-from whichone.scene import Scene
-from whichone.scene_io import parse_scene
-
-
-def scene(objects: str) -> Scene:
-    return parse_scene(
-        f"name: read\ndescription: as read\nobjects:\n{objects}requests:\n  - {{text: x, targets: []}}\n",
-        source="<test>",
-    )
-
 
 MARKERS = scene("""\
   - {id: m1, category: marker, position: [0.0, 0.4, 0.01]}

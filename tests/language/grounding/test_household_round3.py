@@ -8,18 +8,9 @@ wants a thermometer, thirsty plants want a watering can, a headlamp is a light.
 from __future__ import annotations
 
 import pytest
+from grounding_help import objects_scene as scene
 
 from whichone.language.grounding import Grounder
-from whichone.scene import Scene
-from whichone.scene_io import parse_scene
-
-
-def scene(objects: str) -> Scene:
-    return parse_scene(
-        f"name: shelf\ndescription: a shelf\nobjects:\n{objects}requests:\n  - {{text: x, targets: []}}\n",
-        source="<test>",
-    )
-
 
 FRIDGE = scene("""\
   - {id: lager, category: can, contents: beer, position: [0.0, 0.4, 0.06]}

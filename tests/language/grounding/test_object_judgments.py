@@ -7,26 +7,13 @@ what stays unsure (the file or WordNet cannot say), and what is left out for a r
 from __future__ import annotations
 
 import pytest
+from grounding_help import by_status, scene, status
 
-from whichone.language.grounding import Grounder, Grounding
+from whichone.language.grounding import Grounder
 from whichone.language.grounding.concepts import ADJECTIVE_CONCEPTS
 from whichone.language.grounding.household import household
 from whichone.language.grounding.value_filters import STATE_OPPOSITES
 from whichone.language.reading.wordlists import lines, pairs
-from whichone.scene import Scene
-from whichone.scene_io import parse_scene
-
-
-def scene(text: str) -> Scene:
-    return parse_scene(text + "requests:\n  - {text: placeholder, targets: []}\n", source="<test>")
-
-
-def status(grounding: Grounding) -> dict[str, str]:
-    return {v.id: v.status for v in grounding.verdicts}
-
-
-def by_status(grounding: Grounding, wanted: str) -> set[str]:
-    return {i for i, s in status(grounding).items() if s == wanted}
 
 
 def test_state_opposites_are_the_readers_antonyms_both_ways() -> None:

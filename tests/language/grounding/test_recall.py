@@ -9,16 +9,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from grounding_help import scene
 
 from whichone.language.grounding import Grounder, Grounding, make_grounder
 from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene
-from whichone.scene_io import parse_scene
-
-
-def scene(text: str) -> Scene:
-    return parse_scene(text + "requests:\n  - {text: placeholder, targets: []}\n", source="<test>")
-
 
 FIVE_DRINKS = scene("""
 name: five-drinks

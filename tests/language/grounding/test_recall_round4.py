@@ -8,25 +8,11 @@ knowledge. The scenes are written here, not taken from a benchmark.
 from __future__ import annotations
 
 import pytest
+from grounding_help import kept, scene, status
 
 from whichone.errors import InputError
-from whichone.language.grounding import Grounder, Grounding
+from whichone.language.grounding import Grounder
 from whichone.language.grounding.household import parse_household
-from whichone.scene import Scene
-from whichone.scene_io import parse_scene
-
-
-def scene(text: str) -> Scene:
-    return parse_scene(text + "requests:\n  - {text: placeholder, targets: []}\n", source="<test>")
-
-
-def status(grounding: Grounding) -> dict[str, str]:
-    return {v.id: v.status for v in grounding.verdicts}
-
-
-def kept(grounding: Grounding) -> set[str]:
-    return set(grounding.candidates)
-
 
 DESK = scene("""
 name: desk

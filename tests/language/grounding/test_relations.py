@@ -8,19 +8,10 @@ its holdings still decides.
 from __future__ import annotations
 
 import pytest
+from grounding_help import objects_scene as scene
 
 from whichone.language.grounding import Grounder, make_grounder
 from whichone.language.wordnet import wordnet_installed
-from whichone.scene import Scene
-from whichone.scene_io import parse_scene
-
-
-def scene(objects: str) -> Scene:
-    return parse_scene(
-        f"name: read\ndescription: as read\nobjects:\n{objects}requests:\n  - {{text: x, targets: []}}\n",
-        source="<test>",
-    )
-
 
 DESK = scene("""\
   - {id: cup-1, category: cup, position: [0.0, 0.4, 0.05]}

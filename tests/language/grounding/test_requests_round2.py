@@ -8,19 +8,14 @@ where they are not installed (CI installs both).
 from __future__ import annotations
 
 import pytest
+from grounding_help import objects_scene as scene
 
 from whichone.language.grounding import Grounding, clauses, dependency, make_grounder
 from whichone.language.wordnet import wordnet_installed
 from whichone.scene import Scene
-from whichone.scene_io import parse_scene
 
 needs_wordnet = pytest.mark.skipif(not wordnet_installed(), reason="WordNet is not installed")
 needs_spacy = pytest.mark.skipif(not dependency.available(), reason="spaCy's English model is not installed")
-
-
-def scene(objects: str) -> Scene:
-    text = "name: t\ndescription: a table\nobjects:\n" + objects + "requests:\n  - {text: x, targets: []}\n"
-    return parse_scene(text, source="<test>")
 
 
 def ground(request: str, where: Scene, *, wordnet: bool = True) -> Grounding:

@@ -9,24 +9,15 @@ parse (verb and object) rather than as a run of words.
 from __future__ import annotations
 
 import pytest
+from grounding_help import kept, scene
 
-from whichone.language.grounding import Grounder, Grounding, dependency
+from whichone.language.grounding import Grounder, dependency
 from whichone.language.grounding.clauses import roles
 from whichone.language.grounding.lead_in import strip_lead_in
 from whichone.language.grounding.needs import find_need, statement
 from whichone.language.lexicon import tokens
-from whichone.scene import Scene
-from whichone.scene_io import parse_scene
 
 needs_parse = pytest.mark.skipif(not dependency.available(), reason="spaCy's English model is not installed")
-
-
-def scene(text: str) -> Scene:
-    return parse_scene(text + "requests:\n  - {text: placeholder, targets: []}\n", source="<test>")
-
-
-def kept(grounding: Grounding) -> set[str]:
-    return set(grounding.candidates)
 
 
 KITCHEN = scene("""
@@ -161,7 +152,6 @@ def test_the_subject_of_a_statement_before_it_is_the_thing(grounder: Grounder) -
 def test_the_clause_that_names_a_thing_here_wins_over_a_need_in_talk(grounder: Grounder) -> None:
     """'I just topped up the nails in it, pass that jar back': the jar, not a hammer for nails."""
     assert kept(grounder.ground("I just topped up the nails in it, pass that jar back.", TABLE)) == {"jar-1"}
-
 
 
 @needs_parse
