@@ -12,6 +12,7 @@ from whichone.language.lexicon import (
     LEAD_VERBS,
     MIDDLE_WORDS,
     POSITION_WORDS,
+    PREPOSITIONS,
     TRAILERS,
 )
 
@@ -20,6 +21,7 @@ GONE_WORDS = words("gone_words")
 PLACE_TRAILERS = words("place_trailers")
 MORE_TRAILERS = lines("more_trailers")
 """Words after the request that say nothing about which thing ('a cold beer would be nice')."""
+ALL_TRAILERS = tuple(sorted((*TRAILERS, *MORE_TRAILERS), key=lambda tail: -len(tail.split())))
 MOVE_VERBS = words("move_verbs")
 """Verbs that, like 'bring', only say the thing should come to the speaker ('slide the
 Logitech over to me'), when the thing follows them."""
@@ -34,6 +36,12 @@ WHAT_THING_MODALS = words("what_thing_modals")
 SUBJECTS = words("subjects")
 REMAINING_CUES = words("remaining_cues")
 SIDE_LEADS = words("side_leads")
+SPEAKER_ADVERBS = words("speaker_adverbs")
+SPEAKER_WANTS = sequences("speaker_wants")
+DIRECTION_PARTICLES = words("direction_particles")
+DIRECTION_GOALS = words("direction_goals")
+DIRECTION_OWNERS = words("direction_owners")
+TIME_PREPOSITIONS = words("place_particles") | words("place_trailers") | frozenset(PREPOSITIONS)
 _ASKING = words("asking_modals")
 _ASKED = words("asked_persons")
 SPEAKERS = words("speakers")
@@ -49,6 +57,43 @@ HAVE_PERSONS = words("have_persons")
 SEEN_AUX, SEEN_ASKERS, SEEN_VERBS = words("seen_aux"), words("seen_askers"), words("seen_verbs")
 PERMISSION_MODALS, THIRD_PERSONS = words("permission_modals"), words("third_persons")
 WHICH_VERBS = words("which_verbs")
+
+
+def _after_adverbs(words_: list[str], at: int) -> str:
+    """The first word from `at` on that is not an adverb of degree ('I really | need')."""
+    while at < len(words_) - 1 and words_[at] in SPEAKER_ADVERBS:
+        at += 1
+    return words_[at] if at < len(words_) else ""
+
+
+def wants(words_: list[str]) -> int:
+    """How many words 'I could (really) do with', "I'd kill for" take after the speaker (0: none)."""
+    kept = [j for j in range(1, min(len(words_), 8)) if words_[j] not in SPEAKER_ADVERBS]
+    for lead in SPEAKER_WANTS:
+        n = len(lead)
+        if len(kept) > n and tuple(words_[j] for j in kept[:n]) == lead:
+            return kept[n - 1] + 1
+    return 0
+
+
+def _drop_direction(words_: list[str]) -> list[str]:
+    """'the bread down this end', 'a condiment down my way', 'the salt over our side': after a
+    verb of passing, a last particle of motion and the speaker's end says where, not which."""
+    if len(words_) > 4 and words_[-1] in DIRECTION_GOALS and words_[-2] in DIRECTION_OWNERS \
+            and words_[-3] in DIRECTION_PARTICLES:
+        return words_[:-3]
+    return words_
+
+
+def plain_times(words_: list[str]) -> list[str]:
+    """'a bit of wine still in it', 'that iron that is still plugged in': 'still' or 'already'
+    before a preposition or a participle says when, not that a drink is not fizzy."""
+    return [w for i, w in enumerate(words_)
+            if not (w in ADVERBS_OF_TIME and 0 < i < len(words_) - 1 and _starts_a_when(words_[i + 1]))]
+
+
+def _starts_a_when(word: str) -> bool:
+    return word in TIME_PREPOSITIONS or (len(word) > 4 and word.endswith(("ed", "ing")))
 
 
 def plain_positions(words_: list[str]) -> list[str]:
@@ -68,8 +113,12 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[1:], True
         elif len(out) > 1 and out[0] in _ASKING and out[1] in _ASKED:
             out, changed = out[2:], True
-        elif out[0] in SPEAKERS and len(out) > 1 and out[1] in _SPEAKER_LEADS:
+        elif out[0] in SPEAKERS and (said_wants := wants(out)):
+            out, changed = out[said_wants:], True  # 'I could do with a coffee', "I'd kill for a beer"
+        elif out[0] in SPEAKERS and len(out) > 1 and _after_adverbs(out, 1) in _SPEAKER_LEADS:
             out, changed = out[1:], True
+            while out and out[0] in SPEAKER_ADVERBS:
+                out = out[1:]  # "I really need", 'we just want'
             while out and out[0] in _AFTER_SPEAKER:
                 out = out[1:]
         elif out[0] in LEAD_VERBS or (
@@ -78,6 +127,7 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[1:], True
             while out and out[0] in AFTER_LEAD_VERB:
                 out = out[1:]
+            out = _drop_direction(out)  # 'pass the bread down this end': where it goes, not which
             if len(out) > 2 and out[-1] == "back" and out[-2] not in SIDE_LEADS | {"at", "in", "the", "very"}:
                 out = out[:-1]  # "pass that jar back": return it, not the one at the back
         elif tuple(out[:2]) in WHERE_LEADS:
@@ -114,7 +164,7 @@ def strip_lead_in(words_: list[str]) -> list[str]:
     changed = True
     while out and changed:
         changed = False
-        for tail in (*TRAILERS, *MORE_TRAILERS):
+        for tail in ALL_TRAILERS:  # the longest first: 'down this way' before 'this way'
             size = len(tail.split())
             if len(out) > size and out[-size:] == tail.split():
                 out, changed = out[:-size], True

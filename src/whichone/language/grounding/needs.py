@@ -16,6 +16,7 @@ from whichone.language.grounding import dependency
 from whichone.language.grounding.concepts import NEEDS
 from whichone.language.grounding.household import NeedEntry
 from whichone.language.grounding.knowledge import Knowledge
+from whichone.language.grounding.lead_in import wants
 from whichone.language.grounding.query import ConceptMod, Head, NounPhrase
 from whichone.language.grounding.wordlists import words as word_list
 from whichone.language.lexicon import tokens
@@ -155,7 +156,8 @@ def statement(words: list[str], text: str = "") -> bool:
     By the dependency parse where spaCy is installed (the speaker is the subject, and the
     root verb does not ask for a thing), else by the first words."""
     words = _after_interjections(words)
-    lexical = bool(words) and words[0] in FIRST_PERSON and words[1:2] not in (["want"], ["need"], ["'d"])
+    lexical = bool(words) and words[0] in FIRST_PERSON and words[1:2] not in (["want"], ["need"], ["'d"]) \
+        and not wants(words)  # 'I could do with a coffee', 'I fancy a biscuit' ask
     arcs = dependency.parse(text) if text else None
     if arcs is None:
         return lexical

@@ -11,8 +11,9 @@ scene's own words (its categories and attribute values) so that multi-word categ
 from dataclasses import replace
 
 from whichone.language.grounding import clauses, dependency
+from whichone.language.grounding.concepts import PROPERTY_NOUNS
 from whichone.language.grounding.knowledge import Knowledge
-from whichone.language.grounding.lead_in import plain_positions, strip_lead_in
+from whichone.language.grounding.lead_in import plain_positions, plain_times, strip_lead_in
 from whichone.language.grounding.needs import apply_needs, informative, statement
 from whichone.language.grounding.postmods import NEED_VERBS, PostmodReader
 from whichone.language.grounding.query import (
@@ -80,7 +81,8 @@ class RequestParser(PostmodReader):
 
     def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
         """The noun phrases of one clause, split at 'or' where an alternative starts."""
-        words = plain_positions(strip_lead_in(tokens(text)))
+        words = plain_times(plain_positions(strip_lead_in(tokens(text))))
+        words = _doses(words)
         if len(words) > 2 and _acts_on(words):
             words = ["something", "to", *words]  # 'I need to open this box': a thing to open it with
         parts: list[list[str]] = [[]]
@@ -207,6 +209,18 @@ def _says_how_things_are(words: list[str], text: str) -> bool:
         return True
     arcs = dependency.parse(text)
     return arcs is not None and dependency.states_a_fact(arcs)
+
+
+DOSE_NOUNS = words("dose_nouns")
+
+
+def _doses(said: list[str]) -> list[str]:
+    """'a caffeine hit', 'a sugar rush': a dose of a property's substance is something with it."""
+    for i in range(1, len(said)):
+        if said[i] in DOSE_NOUNS and said[i - 1] in PROPERTY_NOUNS and said[i - 1] != said[i]:
+            start = i - 2 if i > 1 and said[i - 2] in DETERMINERS else i - 1
+            return [*said[:start], "something", "with", said[i - 1], *said[i + 1 :]]
+    return said
 
 
 def _acts_on(words: list[str]) -> bool:

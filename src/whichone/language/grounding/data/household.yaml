@@ -178,6 +178,7 @@ needs:
   - {words: [floss, flossing], kinds: [floss, floss picks], source: general}
   - {words: [dry, cracked, cracking, rough, chapped, flaky, peeling], kinds: [lotion, hand cream, moisturizer, lip balm], after: [hands, hand, skin, lips, face, feet, knuckles, elbows, fingers, heels], source: general}
   - {words: [bland, tasteless, needs salt, needs seasoning, needs more flavour, needs more flavor, no flavour, no flavor, no taste, underseasoned], kinds: [seasoning, condiment, sauce, gravy, butter], after: [is, are, "'s", taste, tastes, bit, so, too, really, very, a, this, these, it], source: general}
+  - {words: [too bitter, so bitter, too strong, too sour, too tart], kinds: [sugar, sweetener, honey, milk], after: [is, are, "'s", way, far, much, bit, a, so, really, taste, tastes, this, it, coffee, tea], source: general}
   - {words: [out of the oven, from the oven, too hot to touch, too hot to hold, hot tray, hot pan, hot dish], kinds: [oven mitt, pot holder, tea towel], source: general}
   - {words: [sharpen, sharpening], after: [need, needs, to, want, have, gotta, got], kinds: [pencil sharpener, sharpener, knife sharpener, craft knife, utility knife, knife], source: general}
   - {words: [breath, bad breath, breath smells, garlic breath], kinds: [mints, chewing gum, gum, mouthwash, toothpaste, toothbrush], source: general}
@@ -220,13 +221,13 @@ needs:
   - {words: [charge, charging, die, dying, dead, battery is low, low battery, flat battery], kinds: [charger, battery, power bank, cable], source: general}
   - {words: [call, phone, text], kinds: [phone], source: general}
   - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip, tape, rubber band], source: general}
-  - {words: [stick, glue, tape up, fix this tear, seal], kinds: [glue, glue stick, glue gun, tape], source: general}
+  - {words: [stick, glue, tape up, fix this tear, seal, stuck together, stay stuck, stay together, stick together, stuck down, come unstuck, came unstuck, coming unstuck], kinds: [glue, glue stick, glue gun, tape], source: general}
   - {words: [wipe my nose], kinds: [tissue], source: general}
   # Uses: what a tool is for ("something to measure with").
   - {words: [measure, measuring], kinds: [ruler, tape measure, measuring cup, measuring spoon, protractor], source: general}
   - {words: [listen, music, hear], kinds: [headphones, earbuds, speaker], source: general}
   - {words: [light the, light a, light up, lighting], kinds: [lighter, matches], source: general}
-  - {words: [rub out, erase, rubbing out, rub], kinds: [eraser], source: general}
+  - {words: [rub out, erase, rubbing out, rub, mistake, mistakes, made a mistake, typo, typos, misspelled, misspelt, messed up on, got it wrong, cross out], kinds: [eraser], source: general}
   - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick, spatula, cocktail shaker, bar spoon], source: general}
   - {words: [a shot, shots, pour a measure], kinds: [jigger, shot glass], source: general}
   - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
