@@ -84,3 +84,21 @@ def test_a_drink_too_bitter_needs_something_to_sweeten_or_soften_it(grounder: Gr
 def test_a_mistake_and_things_that_must_stay_stuck_are_needs(grounder: Grounder, request_: str,
                                                             wanted: set[str]) -> None:
     assert kept(grounder.ground(request_, DESK)) == wanted
+
+
+FRIDGE = objects_scene("""\
+  - {id: carton-1, category: carton, contents: orange juice, position: [-0.2, 0.4, 0.1]}
+  - {id: carton-2, category: carton, contents: milk, position: [-0.1, 0.4, 0.1]}
+  - {id: bottle-1, category: bottle, contents: water, position: [0.0, 0.4, 0.1]}
+  - {id: cheese-1, category: cheese, position: [0.1, 0.4, 0.03]}
+""")
+
+
+def test_a_bare_kind_after_a_negated_copula_is_left_out(grounder: Grounder) -> None:
+    found = grounder.ground("A drink that isn't juice.", FRIDGE)
+    assert kept(found) == {"carton-2", "bottle-1"} and found.unresolved == ()
+
+
+def test_a_kind_left_out_beside_a_need_is_left_out_of_what_meets_it(grounder: Grounder) -> None:
+    found = grounder.ground("Something to sweeten my coffee that isn't honey.", CAFE)
+    assert "bowl-1" in kept(found) and "jar-1" not in kept(found)

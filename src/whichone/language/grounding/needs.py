@@ -11,13 +11,14 @@ dirty). The need words and what meets them live in `data/household.yaml`.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 
 from whichone.language.grounding import dependency
 from whichone.language.grounding.concepts import NEEDS
 from whichone.language.grounding.household import NeedEntry
 from whichone.language.grounding.knowledge import Knowledge
 from whichone.language.grounding.lead_in import wants
-from whichone.language.grounding.query import ConceptMod, Head, NounPhrase
+from whichone.language.grounding.query import ConceptMod, ExclusionMod, Head, NounPhrase
 from whichone.language.grounding.wordlists import words as word_list
 from whichone.language.lexicon import tokens
 
@@ -198,7 +199,11 @@ def apply_needs(
     if not stated and known and not _unread_need(said, text, phrases, knowledge):
         return phrases
     needed = need_phrases(said, head, text, knowledge)
-    described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
+    described = [p for p in phrases if p.head.kind == "vague"
+                 and any(not isinstance(m, ExclusionMod) for m in p.modifiers)]
+    if needed and not described:  # 'something to sweeten my tea that isn't sugar': the need, less sugar
+        needed = _less(needed, [m for p in phrases if p.head.kind == "vague" for m in p.modifiers
+                                if isinstance(m, ExclusionMod)])
     have = {m.concept for p in described for m in p.modifiers if isinstance(m, ConceptMod)}
     wanted = [p for p in needed if p.head.kind == "vague"]
     if needed and (all(_only_concepts(p, have) for p in needed) or (
@@ -212,6 +217,11 @@ def apply_needs(
     if stated and not known:
         return (NounPhrase(text, Head(text.strip(), "unknown")),)
     return phrases
+
+
+def _less(phrases: tuple[NounPhrase, ...], exclusions: list[ExclusionMod]) -> tuple[NounPhrase, ...]:
+    """Each phrase with the exclusions the request said beside its need."""
+    return tuple(replace(p, modifiers=(*p.modifiers, *exclusions)) for p in phrases) if exclusions else phrases
 
 
 def _unread_need(said: list[str], text: str, phrases: tuple[NounPhrase, ...], knowledge: Knowledge) -> bool:

@@ -230,6 +230,8 @@ class PostmodReader(HeadReader):
             ref = self.noun_phrase(rest)
             said = " ".join(rest)
             return [ExclusionMod(f"not {said}", ref) if negated else RelationMod(said, "is", ref)], None, []
+        if negated and (kind := self._names_a_kind(rest)) is not None:
+            return [ExclusionMod(f"not {' '.join(rest)}", kind)], None, []  # 'a drink that isn't juice'
         cut = next((j for j in range(len(rest)) if self._postmod_at(rest, j) and j > 0), len(rest))
         if self._postmod_at(rest, 0):
             cut = 0
@@ -239,6 +241,16 @@ class PostmodReader(HeadReader):
         mods: list[Modifier] = [_negate(m) if negated else m for m in adjectives]
         post, side, more = self._postmods(rest[cut:], negated=negated)
         return [*mods, *post], side, unresolved + more
+
+    def _names_a_kind(self, words: list[str]) -> NounPhrase | None:
+        """'(isn't) juice', '(is not) sugar': a bare noun after the copula names a kind of thing,
+        the phrase for it, when knowledge or the scene knows it and nothing else is said."""
+        if not words or any(w in PREPOSITION_WORDS or w in NEGATIONS for w in words):
+            return None
+        ref = self.noun_phrase(words)
+        known = ref.head.kind in ("category", "concept") or (
+            ref.head.kind == "noun" and self.knowledge.household.knows(ref.head.said))
+        return ref if known and not ref.modifiers and not ref.unresolved else None
 
     def _done_with(self, words: list[str]) -> tuple[Modifier, ...]:
         """What a relative clause says was done with the thing: a thing put into, poured
