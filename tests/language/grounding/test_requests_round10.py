@@ -102,3 +102,23 @@ def test_a_bare_kind_after_a_negated_copula_is_left_out(grounder: Grounder) -> N
 def test_a_kind_left_out_beside_a_need_is_left_out_of_what_meets_it(grounder: Grounder) -> None:
     found = grounder.ground("Something to sweeten my coffee that isn't honey.", CAFE)
     assert "bowl-1" in kept(found) and "jar-1" not in kept(found)
+
+
+PANTRY = objects_scene("""\
+  - {id: jar-1, category: jar, contents: spread, flavor: hazelnut, position: [-0.3, 0.4, 0.06]}
+  - {id: jar-2, category: jar, contents: jam, flavor: strawberry, position: [-0.2, 0.4, 0.06]}
+  - {id: box-1, category: box, contents: tea, flavor: mint, position: [-0.1, 0.4, 0.05]}
+  - {id: tin-1, category: tin, contents: sweets, flavor: mint, position: [0.0, 0.4, 0.03]}
+  - {id: candle-1, category: candle, position: [0.1, 0.4, 0.1]}
+""")
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("anything hazelnut-flavoured?", {"jar-1"}),
+    ("something strawberry flavoured", {"jar-2"}),
+    ("something tasting of mint", {"box-1", "tin-1"}),
+    ("something minty that isn't in a box", {"tin-1"}),  # the clause is the thing's, not the mint's
+])
+def test_a_flavour_said_of_a_thing_is_what_it_has(grounder: Grounder, request_: str, wanted: set[str]) -> None:
+    found = grounder.ground(request_, PANTRY)
+    assert kept(found) == wanted and found.unresolved == ()

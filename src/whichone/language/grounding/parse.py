@@ -12,6 +12,7 @@ from dataclasses import replace
 
 from whichone.language.grounding import clauses, dependency
 from whichone.language.grounding.concepts import PROPERTY_NOUNS
+from whichone.language.grounding.flavours import as_had
 from whichone.language.grounding.knowledge import Knowledge
 from whichone.language.grounding.lead_in import plain_positions, plain_times, strip_lead_in
 from whichone.language.grounding.needs import apply_needs, informative, statement
@@ -82,7 +83,7 @@ class RequestParser(PostmodReader):
     def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
         """The noun phrases of one clause, split at 'or' where an alternative starts."""
         words = plain_times(plain_positions(strip_lead_in(tokens(text))))
-        words = _doses(words)
+        words = as_had(_doses(words), self._names_a_thing)
         if len(words) > 2 and _acts_on(words):
             words = ["something", "to", *words]  # 'I need to open this box': a thing to open it with
         parts: list[list[str]] = [[]]
@@ -98,6 +99,10 @@ class RequestParser(PostmodReader):
             elif not (word == "either" and not parts[-1]):
                 parts[-1].append(word)
         return tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
+
+    def _names_a_thing(self, word: str) -> bool:
+        """Whether a word names a thing household knowledge or the scene knows ('hazelnut')."""
+        return self.knowledge.household.knows(word) or word in self.vocabulary.values
 
     # -- noun phrases ---------------------------------------------------------------------------
 

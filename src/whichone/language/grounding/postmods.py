@@ -163,6 +163,10 @@ class PostmodReader(HeadReader):
                     end = _purpose_at(words, i + n_prep + 1)  # 'without caffeine | to drink'
                     if words[i + n_prep : i + n_prep + 1] in (["here"], ["there"]):
                         end = i + n_prep + 1  # 'on here | still hot': where the user looks, then more
+                    if words[i + n_prep + 1 : i + n_prep + 2] and words[i + n_prep + 1] in RELATIVE_PRONOUNS \
+                            and words[i + n_prep] not in DETERMINERS | VAGUE_HEADS:
+                        end = i + n_prep + 1  # 'something with chocolate | that's not in a bag': a bare
+                        # noun after the preposition takes no clause; the clause is the thing's
                     mods.append(self._relation(words[i : i + n_prep], words[i + n_prep : end], negated))
                     negated, i = False, end
                 elif n_pos:

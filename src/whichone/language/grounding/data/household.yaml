@@ -203,6 +203,7 @@ needs:
   - {words: [splinter], kinds: [tweezers, needle, pin], source: general}
   - {words: [cut my, cut myself, nick my, nicked my, nicked myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
+  - {words: [wake me at, wake me up at, wake us at, wake us up at, wake me in the morning, wake me tomorrow, set an alarm, alarm, go off at, goes off at, up on time, oversleep, sleep through], kinds: [alarm clock, phone, clock], source: general}
   - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, keep me up, keep us up, keep us awake, perk me up, get me going, barely awake, half asleep, wake up, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
   - {words: [skin, lips, chapped, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
@@ -227,7 +228,7 @@ needs:
   - {words: [measure, measuring], kinds: [ruler, tape measure, measuring cup, measuring spoon, protractor], source: general}
   - {words: [listen, music, hear], kinds: [headphones, earbuds, speaker], source: general}
   - {words: [light the, light a, light up, lighting], kinds: [lighter, matches], source: general}
-  - {words: [rub out, erase, rubbing out, rub, mistake, mistakes, made a mistake, typo, typos, misspelled, misspelt, messed up on, got it wrong, cross out], kinds: [eraser], source: general}
+  - {words: [rub out, erase, rubbing out, rub, mistake, mistakes, made a mistake, typo, typos, misspelled, misspelt, messed up on, got it wrong, cross out, wrong answer, wrote the wrong, wrote it wrong, spelled it wrong, spelt it wrong], kinds: [eraser], source: general}
   - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick, spatula, cocktail shaker, bar spoon], source: general}
   - {words: [a shot, shots, pour a measure], kinds: [jigger, shot glass], source: general}
   - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
