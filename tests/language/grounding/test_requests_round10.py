@@ -122,3 +122,17 @@ PANTRY = objects_scene("""\
 def test_a_flavour_said_of_a_thing_is_what_it_has(grounder: Grounder, request_: str, wanted: set[str]) -> None:
     found = grounder.ground(request_, PANTRY)
     assert kept(found) == wanted and found.unresolved == ()
+
+
+def test_left_before_where_it_is_means_remaining_not_the_left_side(grounder: Grounder) -> None:
+    juices = objects_scene("""\
+  - {id: carton-1, category: carton, contents: apple juice, position: [-0.3, 0.4, 0.1]}
+  - {id: carton-2, category: carton, contents: apple juice, position: [0.3, 0.4, 0.1]}
+  - {id: mug-1, category: mug, position: [0.0, 0.4, 0.05]}
+""")
+    assert kept(grounder.ground("Any apple juice left on the table?", juices)) == {"carton-1", "carton-2"}
+
+
+def test_the_furniture_a_thing_is_taken_from_says_nothing_of_which(grounder: Grounder) -> None:
+    found = grounder.ground("Grab the toaster off the shelf.", TABLE)
+    assert kept(found) == {"toaster-1"} and found.unresolved == ()

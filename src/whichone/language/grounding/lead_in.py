@@ -35,9 +35,13 @@ WHAT_MODALS = words("what_modals")
 WHAT_THING_MODALS = words("what_thing_modals")
 SUBJECTS = words("subjects")
 REMAINING_CUES = words("remaining_cues")
+LEFT_IN = PLACE_PARTICLES | PLACE_TRAILERS
+"""'left on the table', 'left in the fridge', 'left over there': what remains, then where."""
 SIDE_LEADS = words("side_leads")
 SPEAKER_ADVERBS = words("speaker_adverbs")
 SPEAKER_WANTS = sequences("speaker_wants")
+FURNITURE = words("furniture")
+TAKEN_FROM = words("taken_from")
 DIRECTION_PARTICLES = words("direction_particles")
 DIRECTION_GOALS = words("direction_goals")
 DIRECTION_OWNERS = words("direction_owners")
@@ -85,6 +89,14 @@ def _drop_direction(words_: list[str]) -> list[str]:
     return words_
 
 
+def _drop_taken_from(words_: list[str]) -> list[str]:
+    """'grab my Advil off the shelf', 'take the mug from the counter': after a verb of taking,
+    the furniture it is taken from says where it is, which every object on the table shares."""
+    if len(words_) > 3 and words_[-1] in FURNITURE and words_[-2] in DETERMINERS and words_[-3] in TAKEN_FROM:
+        return words_[:-3]
+    return words_
+
+
 def plain_times(words_: list[str]) -> list[str]:
     """'a bit of wine still in it', 'that iron that is still plugged in': 'still' or 'already'
     before a preposition or a participle says when, not that a drink is not fizzy."""
@@ -127,7 +139,7 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[1:], True
             while out and out[0] in AFTER_LEAD_VERB:
                 out = out[1:]
-            out = _drop_direction(out)  # 'pass the bread down this end': where it goes, not which
+            out = _drop_taken_from(_drop_direction(out))  # 'pass the bread down this end', 'off the shelf'
             if len(out) > 2 and out[-1] == "back" and out[-2] not in SIDE_LEADS | {"at", "in", "the", "very"}:
                 out = out[:-1]  # "pass that jar back": return it, not the one at the back
         elif tuple(out[:2]) in WHERE_LEADS:
@@ -205,4 +217,8 @@ def _drop_remaining(words_: list[str]) -> list[str]:
     if len(words_) > 2 and words_[-1] == "left" and words_[-2] not in SIDE_LEADS \
             and any(w in REMAINING_CUES for w in words_[:-1]):
         return words_[:-1] if words_[-2] != "still" else words_[:-2]
+    at = next((k for k in range(2, len(words_) - 2) if words_[k] == "left" and words_[k + 1] in LEFT_IN), 0)
+    if at and words_[at - 1] not in SIDE_LEADS and any(w in REMAINING_CUES for w in words_[:at]):
+        # 'anything sweet left on the table?': remaining, and then where
+        return words_[: at - 1 if words_[at - 1] == "still" else at] + words_[at + 1 :]
     return words_
