@@ -117,7 +117,7 @@ PANTRY = objects_scene("""\
     ("anything hazelnut-flavoured?", {"jar-1"}),
     ("something strawberry flavoured", {"jar-2"}),
     ("something tasting of mint", {"box-1", "tin-1"}),
-    ("something minty that isn't in a box", {"tin-1"}),  # the clause is the thing's, not the mint's
+    ("something mint-flavoured that isn't in a box", {"tin-1"}),  # the clause is the thing's, not the mint's
 ])
 def test_a_flavour_said_of_a_thing_is_what_it_has(grounder: Grounder, request_: str, wanted: set[str]) -> None:
     found = grounder.ground(request_, PANTRY)
@@ -136,3 +136,13 @@ def test_left_before_where_it_is_means_remaining_not_the_left_side(grounder: Gro
 def test_the_furniture_a_thing_is_taken_from_says_nothing_of_which(grounder: Grounder) -> None:
     found = grounder.ground("Grab the toaster off the shelf.", TABLE)
     assert kept(found) == {"toaster-1"} and found.unresolved == ()
+
+
+def test_a_need_said_about_what_is_left_out_does_not_replace_the_request(grounder: Grounder) -> None:
+    camp = objects_scene("""\
+  - {id: lighter-1, category: lighter, position: [-0.2, 0.4, 0.02]}
+  - {id: matches-1, category: box of matches, position: [0.0, 0.4, 0.02]}
+  - {id: towel-1, category: towel, position: [0.2, 0.4, 0.02]}
+""")
+    found = grounder.ground("something to make a flame with, but not the matches, they're soaked", camp)
+    assert "lighter-1" in kept(found) and "matches-1" not in kept(found)

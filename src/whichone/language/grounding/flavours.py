@@ -1,5 +1,5 @@
 """A flavour said of a thing is what it has: 'anything hazelnut-flavoured', 'something
-tasting of mint', 'something chocolatey' ask for something with hazelnut, mint, chocolate.
+tasting of mint' ask for something with hazelnut or mint.
 
 Read before the noun phrase, so the rest of the parser sees 'something with hazelnut'."""
 
@@ -30,8 +30,6 @@ def as_had(said: list[str], known: Callable[[str], bool]) -> list[str]:
             flavour = stem  # 'hazelnut-flavoured'
         elif out and word in FLAVOUR_WORDS and known(out[-1]):
             flavour = out.pop()  # 'hazelnut flavoured'
-        elif out and out[-1] in VAGUE_HEADS and (flavour := _y_stem(word, known)):
-            pass  # 'something chocolatey'
         else:
             out.append(word)
             i += 1
@@ -43,14 +41,3 @@ def as_had(said: list[str], known: Callable[[str], bool]) -> list[str]:
             out += ["with", flavour]
             i += 1
     return out
-
-
-def _y_stem(word: str, known: Callable[[str], bool]) -> str:
-    """'chocolatey' -> 'chocolate', 'nutty' -> 'nut', 'minty' -> 'mint' when that names a thing."""
-    if len(word) < 5 or not word.endswith("y") or known(word):
-        return ""
-    base = word[:-2] if word.endswith("ey") else word[:-1]
-    for stem in (base, base + "e", base[:-1] if len(base) > 2 and base[-1] == base[-2] else "", word[:-1]):
-        if stem and known(stem):
-            return stem
-    return ""

@@ -18,7 +18,7 @@ from whichone.language.grounding.concepts import NEEDS
 from whichone.language.grounding.household import NeedEntry
 from whichone.language.grounding.knowledge import Knowledge
 from whichone.language.grounding.lead_in import wants
-from whichone.language.grounding.query import ConceptMod, ExclusionMod, Head, NounPhrase
+from whichone.language.grounding.query import ConceptMod, ExclusionMod, Head, Modifier, NounPhrase
 from whichone.language.grounding.wordlists import words as word_list
 from whichone.language.lexicon import tokens
 
@@ -199,11 +199,11 @@ def apply_needs(
     if not stated and known and not _unread_need(said, text, phrases, knowledge):
         return phrases
     needed = need_phrases(said, head, text, knowledge)
-    described = [p for p in phrases if p.head.kind == "vague"
-                 and any(not isinstance(m, ExclusionMod) for m in p.modifiers)]
-    if needed and not described:  # 'something to sweeten my tea that isn't sugar': the need, less sugar
-        needed = _less(needed, [m for p in phrases if p.head.kind == "vague" for m in p.modifiers
-                                if isinstance(m, ExclusionMod)])
+    described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
+    leaving_out = [p for p in described if _says_the_need_unread(p, said, text, knowledge)]
+    if needed and leaving_out and len(leaving_out) == len(described):
+        # 'something to sweeten my tea that isn't sugar': the need, less sugar
+        needed, described = _less(needed, [m for p in leaving_out for m in p.modifiers]), []
     have = {m.concept for p in described for m in p.modifiers if isinstance(m, ConceptMod)}
     wanted = [p for p in needed if p.head.kind == "vague"]
     if needed and (all(_only_concepts(p, have) for p in needed) or (
@@ -219,7 +219,16 @@ def apply_needs(
     return phrases
 
 
-def _less(phrases: tuple[NounPhrase, ...], exclusions: list[ExclusionMod]) -> tuple[NounPhrase, ...]:
+def _says_the_need_unread(phrase: NounPhrase, said: list[str], text: str, knowledge: Knowledge) -> bool:
+    """The phrase only leaves kinds out, and the need is in the words it could not read
+    ('to sweeten my tea'), so what it leaves out is left out of what meets the need."""
+    if not all(isinstance(m, ExclusionMod) for m in phrase.modifiers):
+        return False
+    found = find_need(said, text, knowledge) if phrase.unresolved else None
+    return found is not None and set(found[1].split()) <= set(phrase.unresolved)
+
+
+def _less(phrases: tuple[NounPhrase, ...], exclusions: list[Modifier]) -> tuple[NounPhrase, ...]:
     """Each phrase with the exclusions the request said beside its need."""
     return tuple(replace(p, modifiers=(*p.modifiers, *exclusions)) for p in phrases) if exclusions else phrases
 
