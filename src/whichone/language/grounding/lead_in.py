@@ -12,6 +12,7 @@ from whichone.language.lexicon import (
     LEAD_VERBS,
     MIDDLE_WORDS,
     POSITION_WORDS,
+    PREPOSITIONS,
     TRAILERS,
 )
 
@@ -20,6 +21,7 @@ GONE_WORDS = words("gone_words")
 PLACE_TRAILERS = words("place_trailers")
 MORE_TRAILERS = lines("more_trailers")
 """Words after the request that say nothing about which thing ('a cold beer would be nice')."""
+ALL_TRAILERS = tuple(sorted((*TRAILERS, *MORE_TRAILERS), key=lambda tail: -len(tail.split())))
 MOVE_VERBS = words("move_verbs")
 """Verbs that, like 'bring', only say the thing should come to the speaker ('slide the
 Logitech over to me'), when the thing follows them."""
@@ -28,15 +30,82 @@ AFTER_LEAD_VERB = words("after_lead_verb")
 WHICH_LEADS = sequences("which_leads")
 PLACE_PARTICLES = words("place_particles")
 PERMISSION_VERBS = words("permission_verbs")
-ADVERBS_OF_TIME = frozenset(("still", "already", "yet"))
-WHAT_MODALS = frozenset(("can", "could", "should", "do", "might", "'d", "would", "will", "'ll"))
+ADVERBS_OF_TIME = words("adverbs_of_time")
+WHAT_MODALS = words("what_modals")
+WHAT_THING_MODALS = words("what_thing_modals")
 SUBJECTS = words("subjects")
 REMAINING_CUES = words("remaining_cues")
+LEFT_IN = PLACE_PARTICLES | PLACE_TRAILERS
+"""'left on the table', 'left in the fridge', 'left over there': what remains, then where."""
 SIDE_LEADS = words("side_leads")
-_ASKING = frozenset(("can", "could", "would", "will"))
-_ASKED = frozenset(("you", "i", "we"))
-_SPEAKER_LEADS = LEAD_FILLERS | LEAD_VERBS | {"'d", "'m", "am"}
-_AFTER_SPEAKER = (LEAD_FILLERS | {"'d", "'m", "am", "to", "have", "want", "need"}) - {"one"}
+SPEAKER_ADVERBS = words("speaker_adverbs")
+SPEAKER_WANTS = sequences("speaker_wants")
+FURNITURE = words("furniture")
+TAKEN_FROM = words("taken_from")
+DIRECTION_PARTICLES = words("direction_particles")
+DIRECTION_GOALS = words("direction_goals")
+DIRECTION_OWNERS = words("direction_owners")
+TIME_PREPOSITIONS = words("place_particles") | words("place_trailers") | frozenset(PREPOSITIONS)
+_ASKING = words("asking_modals")
+_ASKED = words("asked_persons")
+SPEAKERS = words("speakers")
+_SPEAKER_VERBS = words("speaker_verbs")
+_SPEAKER_LEADS = LEAD_FILLERS | LEAD_VERBS | _SPEAKER_VERBS
+_AFTER_SPEAKER = (LEAD_FILLERS | _SPEAKER_VERBS | words("after_speaker")) - {"one"}
+WHERE_LEADS = sequences("where_leads")
+ASKING_PAIRS = sequences("asking_pairs")
+ASKING_ANY = sequences("asking_any")
+GOT_OPENERS = words("got_openers")
+DO_AUX, DO_PERSONS, DO_VERBS = words("do_aux"), words("do_persons"), words("do_verbs")
+HAVE_PERSONS = words("have_persons")
+SEEN_AUX, SEEN_ASKERS, SEEN_VERBS = words("seen_aux"), words("seen_askers"), words("seen_verbs")
+PERMISSION_MODALS, THIRD_PERSONS = words("permission_modals"), words("third_persons")
+WHICH_VERBS = words("which_verbs")
+
+
+def _after_adverbs(words_: list[str], at: int) -> str:
+    """The first word from `at` on that is not an adverb of degree ('I really | need')."""
+    while at < len(words_) - 1 and words_[at] in SPEAKER_ADVERBS:
+        at += 1
+    return words_[at] if at < len(words_) else ""
+
+
+def wants(words_: list[str]) -> int:
+    """How many words 'I could (really) do with', "I'd kill for" take after the speaker (0: none)."""
+    kept = [j for j in range(1, min(len(words_), 8)) if words_[j] not in SPEAKER_ADVERBS]
+    for lead in SPEAKER_WANTS:
+        n = len(lead)
+        if len(kept) > n and tuple(words_[j] for j in kept[:n]) == lead:
+            return kept[n - 1] + 1
+    return 0
+
+
+def _drop_direction(words_: list[str]) -> list[str]:
+    """'the bread down this end', 'a condiment down my way', 'the salt over our side': after a
+    verb of passing, a last particle of motion and the speaker's end says where, not which."""
+    if len(words_) > 4 and words_[-1] in DIRECTION_GOALS and words_[-2] in DIRECTION_OWNERS \
+            and words_[-3] in DIRECTION_PARTICLES:
+        return words_[:-3]
+    return words_
+
+
+def _drop_taken_from(words_: list[str]) -> list[str]:
+    """'grab my Advil off the shelf', 'take the mug from the counter': after a verb of taking,
+    the furniture it is taken from says where it is, which every object on the table shares."""
+    if len(words_) > 3 and words_[-1] in FURNITURE and words_[-2] in DETERMINERS and words_[-3] in TAKEN_FROM:
+        return words_[:-3]
+    return words_
+
+
+def plain_times(words_: list[str]) -> list[str]:
+    """'a bit of wine still in it', 'that iron that is still plugged in': 'still' or 'already'
+    before a preposition or a participle says when, not that a drink is not fizzy."""
+    return [w for i, w in enumerate(words_)
+            if not (w in ADVERBS_OF_TIME and 0 < i < len(words_) - 1 and _starts_a_when(words_[i + 1]))]
+
+
+def _starts_a_when(word: str) -> bool:
+    return word in TIME_PREPOSITIONS or (len(word) > 4 and word.endswith(("ed", "ing")))
 
 
 def plain_positions(words_: list[str]) -> list[str]:
@@ -56,8 +125,12 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[1:], True
         elif len(out) > 1 and out[0] in _ASKING and out[1] in _ASKED:
             out, changed = out[2:], True
-        elif out[0] in {"i", "we"} and len(out) > 1 and out[1] in _SPEAKER_LEADS:
+        elif out[0] in SPEAKERS and (said_wants := wants(out)):
+            out, changed = out[said_wants:], True  # 'I could do with a coffee', "I'd kill for a beer"
+        elif out[0] in SPEAKERS and len(out) > 1 and _after_adverbs(out, 1) in _SPEAKER_LEADS:
             out, changed = out[1:], True
+            while out and out[0] in SPEAKER_ADVERBS:
+                out = out[1:]  # "I really need", 'we just want'
             while out and out[0] in _AFTER_SPEAKER:
                 out = out[1:]
         elif out[0] in LEAD_VERBS or (
@@ -66,25 +139,24 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[1:], True
             while out and out[0] in AFTER_LEAD_VERB:
                 out = out[1:]
+            out = _drop_taken_from(_drop_direction(out))  # 'pass the bread down this end', 'off the shelf'
             if len(out) > 2 and out[-1] == "back" and out[-2] not in SIDE_LEADS | {"at", "in", "the", "very"}:
                 out = out[:-1]  # "pass that jar back": return it, not the one at the back
-        elif out[:2] in (["where", "is"], ["where", "are"], ["is", "there"], ["are", "there"]):
+        elif tuple(out[:2]) in WHERE_LEADS:
             out, changed = out[2:], True
         elif out[0] == "where" and len(out) > 2 and out[1] in WHERE_AUX:
             out, changed = out[2:], True  # "where'd the haribo go", "where's my phone gone"
             while len(out) > 1 and out[-1] in GONE_WORDS:
                 out = out[:-1]
-        elif len(out) > 3 and out[0] in {"do", "does", "did"} and out[1] in {"you", "we", "i", "they"} and (
-            out[2] in {"have", "got", "see"}
-        ):
+        elif len(out) > 3 and out[0] in DO_AUX and out[1] in DO_PERSONS and out[2] in DO_VERBS:
             out, changed = out[3:], True  # "do we have an antihistamine", "do you see a pen"
-        elif len(out) > 3 and out[0] in {"have", "has"} and out[1] in {"you", "we", "i"} and out[2] == "got":
+        elif len(out) > 3 and out[0] in {"have", "has"} and out[1] in HAVE_PERSONS and out[2] == "got":
             out, changed = out[3:], True
         elif len(out) > 2 and (seen := _seen_lead(out)):
             out, changed = out[seen:], True  # "anyone seen the tabasco?", "have you seen my keys?"
-        elif len(out) > 1 and out[0] in {"got", "gotta", "gonna"}:
+        elif len(out) > 1 and out[0] in GOT_OPENERS:
             out, changed = out[1:], True  # "got a coke zero?", "gotta write this down"
-        elif len(out) > 1 and out[:2] in (["you", "got"], ["we", "got"], ["any", "chance"]):
+        elif len(out) > 1 and tuple(out[:2]) in ASKING_PAIRS:
             out, changed = out[2:], True
         elif len(out) > 2 and out[0] in {"is", "are"} and out[-1] in PLACE_TRAILERS:
             out, changed = out[1:-1], True  # "is my sleep mask there?"
@@ -94,9 +166,9 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = asked, True  # "what can I cut this with?": something I can cut it with
         elif out[0] == "which" and len(out) > 3 and (which := _which_lead(out)):
             out, changed = out[which:], True  # "which of these is a spirit?", "which one's flammable?"
-        elif len(out) > 2 and out[:2] in (["is", "anything"], ["is", "something"], ["are", "any"]):
+        elif len(out) > 2 and tuple(out[:2]) in ASKING_ANY:
             out, changed = out[1:], True  # "is anything on here still hot?"
-        elif len(out) > 2 and out[0] in {"can", "could", "may"} and out[1] in {"he", "she", "they", "it"}:
+        elif len(out) > 2 and out[0] in PERMISSION_MODALS and out[1] in THIRD_PERSONS:
             out, changed = out[2:], True  # "can he have a milk-bone?"
             while out and out[0] in PERMISSION_VERBS:
                 out = out[1:]
@@ -104,7 +176,7 @@ def strip_lead_in(words_: list[str]) -> list[str]:
     changed = True
     while out and changed:
         changed = False
-        for tail in (*TRAILERS, *MORE_TRAILERS):
+        for tail in ALL_TRAILERS:  # the longest first: 'down this way' before 'this way'
             size = len(tail.split())
             if len(out) > size and out[-size:] == tail.split():
                 out, changed = out[:-size], True
@@ -114,19 +186,17 @@ def strip_lead_in(words_: list[str]) -> list[str]:
 def _what_for(words_: list[str]) -> list[str]:
     """'what can I slice this box open with?', 'what do I use to open it?', 'what'll get it
     off?': a question for a thing, which asks for something that does it ([] if none)."""
-    if words_[1] in WHAT_MODALS and words_[2] in {"i", "we"}:
+    if words_[1] in WHAT_MODALS and words_[2] in SPEAKERS:
         return ["something", words_[2], "can", *words_[3:]]
-    if words_[1] in {"'ll", "will", "would", "'d", "could", "can", "might"} and words_[2] not in SUBJECTS:
+    if words_[1] in WHAT_THING_MODALS and words_[2] not in SUBJECTS:
         return ["something", "that", "will", *words_[2:]]
     return []
 
 
 def _seen_lead(words_: list[str]) -> int:
     """How many words 'has anyone seen', 'you seen', 'anybody got' take (0: none)."""
-    at = 1 if words_[0] in {"has", "have", "did"} else 0
-    if words_[at] in {"anyone", "anybody", "you", "someone", "somebody"} and words_[at + 1 : at + 2] in (
-        ["seen"], ["see"], ["got"], ["have"], ["spotted"]
-    ):
+    at = 1 if words_[0] in SEEN_AUX else 0
+    if words_[at] in SEEN_ASKERS and words_[at + 1] in SEEN_VERBS:
         return at + 2
     return 0
 
@@ -136,7 +206,7 @@ def _which_lead(words_: list[str]) -> int:
     what follows says what the thing is ('a spirit', 'flammable')."""
     for lead in WHICH_LEADS:
         n = len(lead)
-        if tuple(words_[:n]) == lead and len(words_) > n + 1 and words_[n] in {"is", "are", "'s", "'re"}:
+        if tuple(words_[:n]) == lead and len(words_) > n + 1 and words_[n] in WHICH_VERBS:
             return n + 1
     return 0
 
@@ -147,4 +217,8 @@ def _drop_remaining(words_: list[str]) -> list[str]:
     if len(words_) > 2 and words_[-1] == "left" and words_[-2] not in SIDE_LEADS \
             and any(w in REMAINING_CUES for w in words_[:-1]):
         return words_[:-1] if words_[-2] != "still" else words_[:-2]
+    at = next((k for k in range(2, len(words_) - 2) if words_[k] == "left" and words_[k + 1] in LEFT_IN), 0)
+    if at and words_[at - 1] not in SIDE_LEADS and any(w in REMAINING_CUES for w in words_[:at]):
+        # 'anything sweet left on the table?': remaining, and then where
+        return words_[: at - 1 if words_[at - 1] == "still" else at] + words_[at + 1 :]
     return words_

@@ -11,12 +11,14 @@ dirty). The need words and what meets them live in `data/household.yaml`.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 
 from whichone.language.grounding import dependency
 from whichone.language.grounding.concepts import NEEDS
 from whichone.language.grounding.household import NeedEntry
 from whichone.language.grounding.knowledge import Knowledge
-from whichone.language.grounding.query import ConceptMod, Head, NounPhrase
+from whichone.language.grounding.lead_in import wants
+from whichone.language.grounding.query import ConceptMod, ExclusionMod, Head, Modifier, NounPhrase
 from whichone.language.grounding.wordlists import words as word_list
 from whichone.language.lexicon import tokens
 
@@ -155,7 +157,8 @@ def statement(words: list[str], text: str = "") -> bool:
     By the dependency parse where spaCy is installed (the speaker is the subject, and the
     root verb does not ask for a thing), else by the first words."""
     words = _after_interjections(words)
-    lexical = bool(words) and words[0] in FIRST_PERSON and words[1:2] not in (["want"], ["need"], ["'d"])
+    lexical = bool(words) and words[0] in FIRST_PERSON and words[1:2] not in (["want"], ["need"], ["'d"]) \
+        and not wants(words)  # 'I could do with a coffee', 'I fancy a biscuit' ask
     arcs = dependency.parse(text) if text else None
     if arcs is None:
         return lexical
@@ -197,6 +200,10 @@ def apply_needs(
         return phrases
     needed = need_phrases(said, head, text, knowledge)
     described = [p for p in phrases if p.head.kind == "vague" and p.modifiers]
+    leaving_out = [p for p in described if _says_the_need_unread(p, said, text, knowledge)]
+    if needed and leaving_out and len(leaving_out) == len(described):
+        # 'something to sweeten my tea that isn't sugar': the need, less sugar
+        needed, described = _less(needed, [m for p in leaving_out for m in p.modifiers]), []
     have = {m.concept for p in described for m in p.modifiers if isinstance(m, ConceptMod)}
     wanted = [p for p in needed if p.head.kind == "vague"]
     if needed and (all(_only_concepts(p, have) for p in needed) or (
@@ -210,6 +217,20 @@ def apply_needs(
     if stated and not known:
         return (NounPhrase(text, Head(text.strip(), "unknown")),)
     return phrases
+
+
+def _says_the_need_unread(phrase: NounPhrase, said: list[str], text: str, knowledge: Knowledge) -> bool:
+    """The phrase only leaves kinds out, and the need is in the words it could not read
+    ('to sweeten my tea'), so what it leaves out is left out of what meets the need."""
+    if not all(isinstance(m, ExclusionMod) for m in phrase.modifiers):
+        return False
+    found = find_need(said, text, knowledge) if phrase.unresolved else None
+    return found is not None and set(found[1].split()) <= set(phrase.unresolved)
+
+
+def _less(phrases: tuple[NounPhrase, ...], exclusions: list[Modifier]) -> tuple[NounPhrase, ...]:
+    """Each phrase with the exclusions the request said beside its need."""
+    return tuple(replace(p, modifiers=(*p.modifiers, *exclusions)) for p in phrases) if exclusions else phrases
 
 
 def _unread_need(said: list[str], text: str, phrases: tuple[NounPhrase, ...], knowledge: Knowledge) -> bool:

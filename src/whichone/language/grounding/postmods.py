@@ -65,6 +65,7 @@ MODALS = words("modals")
 FASTENING = words("fastening")
 """'hold it down', 'keep them together': a particle that makes holding fastening."""
 PLEASANT = words("pleasant")
+SMELL_FORMS = words("smell_forms")
 MODAL_STEMS = words("modal_stems")
 """What the tokenizer leaves of "won't", "can't", "shan't" before "n't"."""
 NEED_VERBS = frozenset(w for need in NEEDS for w in need.words if " " not in w) | frozenset(PURPOSE_VERBS)
@@ -162,6 +163,10 @@ class PostmodReader(HeadReader):
                     end = _purpose_at(words, i + n_prep + 1)  # 'without caffeine | to drink'
                     if words[i + n_prep : i + n_prep + 1] in (["here"], ["there"]):
                         end = i + n_prep + 1  # 'on here | still hot': where the user looks, then more
+                    if words[i + n_prep + 1 : i + n_prep + 2] and words[i + n_prep + 1] in RELATIVE_PRONOUNS \
+                            and words[i + n_prep] not in DETERMINERS | VAGUE_HEADS:
+                        end = i + n_prep + 1  # 'something with chocolate | that's not in a bag': a bare
+                        # noun after the preposition takes no clause; the clause is the thing's
                     mods.append(self._relation(words[i : i + n_prep], words[i + n_prep : end], negated))
                     negated, i = False, end
                 elif n_pos:
@@ -202,7 +207,7 @@ class PostmodReader(HeadReader):
         self, words: list[str], negated: bool
     ) -> tuple[list[Modifier], tuple[Axis, Direction] | None, list[str]]:
         """What follows 'that'/'which': '(does not) come in a can', 'is blue', 'has caffeine'."""
-        if len(words) > 1 and words[0] in {"smells", "smell", "smelling"} and words[1] in PLEASANT:
+        if len(words) > 1 and words[0] in SMELL_FORMS and words[1] in PLEASANT:
             return [ConceptMod(" ".join(words[:2]), "fragrant", negated)], None, []  # 'smells lovely'
         having = False
         i = 0
@@ -229,6 +234,8 @@ class PostmodReader(HeadReader):
             ref = self.noun_phrase(rest)
             said = " ".join(rest)
             return [ExclusionMod(f"not {said}", ref) if negated else RelationMod(said, "is", ref)], None, []
+        if negated and (kind := self._names_a_kind(rest)) is not None:
+            return [ExclusionMod(f"not {' '.join(rest)}", kind)], None, []  # 'a drink that isn't juice'
         cut = next((j for j in range(len(rest)) if self._postmod_at(rest, j) and j > 0), len(rest))
         if self._postmod_at(rest, 0):
             cut = 0
@@ -238,6 +245,16 @@ class PostmodReader(HeadReader):
         mods: list[Modifier] = [_negate(m) if negated else m for m in adjectives]
         post, side, more = self._postmods(rest[cut:], negated=negated)
         return [*mods, *post], side, unresolved + more
+
+    def _names_a_kind(self, words: list[str]) -> NounPhrase | None:
+        """'(isn't) juice', '(is not) sugar': a bare noun after the copula names a kind of thing,
+        the phrase for it, when knowledge or the scene knows it and nothing else is said."""
+        if not words or any(w in PREPOSITION_WORDS or w in NEGATIONS for w in words):
+            return None
+        ref = self.noun_phrase(words)
+        known = ref.head.kind in ("category", "concept") or (
+            ref.head.kind == "noun" and self.knowledge.household.knows(ref.head.said))
+        return ref if known and not ref.modifiers and not ref.unresolved else None
 
     def _done_with(self, words: list[str]) -> tuple[Modifier, ...]:
         """What a relative clause says was done with the thing: a thing put into, poured

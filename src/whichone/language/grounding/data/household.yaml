@@ -178,6 +178,7 @@ needs:
   - {words: [floss, flossing], kinds: [floss, floss picks], source: general}
   - {words: [dry, cracked, cracking, rough, chapped, flaky, peeling], kinds: [lotion, hand cream, moisturizer, lip balm], after: [hands, hand, skin, lips, face, feet, knuckles, elbows, fingers, heels], source: general}
   - {words: [bland, tasteless, needs salt, needs seasoning, needs more flavour, needs more flavor, no flavour, no flavor, no taste, underseasoned], kinds: [seasoning, condiment, sauce, gravy, butter], after: [is, are, "'s", taste, tastes, bit, so, too, really, very, a, this, these, it], source: general}
+  - {words: [too bitter, so bitter, too strong, too sour, too tart], kinds: [sugar, sweetener, honey, milk], after: [is, are, "'s", way, far, much, bit, a, so, really, taste, tastes, this, it, coffee, tea], source: general}
   - {words: [out of the oven, from the oven, too hot to touch, too hot to hold, hot tray, hot pan, hot dish], kinds: [oven mitt, pot holder, tea towel], source: general}
   - {words: [sharpen, sharpening], after: [need, needs, to, want, have, gotta, got], kinds: [pencil sharpener, sharpener, knife sharpener, craft knife, utility knife, knife], source: general}
   - {words: [breath, bad breath, breath smells, garlic breath], kinds: [mints, chewing gum, gum, mouthwash, toothpaste, toothbrush], source: general}
@@ -202,6 +203,7 @@ needs:
   - {words: [splinter], kinds: [tweezers, needle, pin], source: general}
   - {words: [cut my, cut myself, nick my, nicked my, nicked myself, bleeding, graze, scrape, scraped, wound, blister], kinds: [bandage, antiseptic, first aid cream, gauze], source: general}
   - {words: [burn, burned, burnt], kinds: [first aid cream, aloe vera, bandage], source: general}
+  - {words: [wake me at, wake me up at, wake us at, wake us up at, wake me in the morning, wake me tomorrow, set an alarm, alarm, go off at, goes off at, up on time, oversleep, sleep through], kinds: [alarm clock, phone, clock], source: general}
   - {words: [falling asleep, sleepy, tired, drowsy, exhausted, pick-me-up, pick me up, wake me up, energy boost, boost, keep me going, keep me awake, keep me up, keep us up, keep us awake, perk me up, get me going, barely awake, half asleep, wake up, knackered, worn out, "'m beat", "am beat", shattered], want: [caffeinated], source: general}
   - {words: [sleep, asleep, insomnia], kinds: [sleep aid, herbal tea], source: general}
   - {words: [skin, lips, chapped, sunburn, sunburnt], kinds: [lotion, lip balm, moisturizer, sunscreen, aloe vera], source: general}
@@ -220,13 +222,13 @@ needs:
   - {words: [charge, charging, die, dying, dead, battery is low, low battery, flat battery], kinds: [charger, battery, power bank, cable], source: general}
   - {words: [call, phone, text], kinds: [phone], source: general}
   - {words: [papers together, staple, hold these, keep together], kinds: [stapler, paper clip, binder clip, clip, tape, rubber band], source: general}
-  - {words: [stick, glue, tape up, fix this tear, seal], kinds: [glue, glue stick, glue gun, tape], source: general}
+  - {words: [stick, glue, tape up, fix this tear, seal, stuck together, stay stuck, stay together, stick together, stuck down, come unstuck, came unstuck, coming unstuck], kinds: [glue, glue stick, glue gun, tape], source: general}
   - {words: [wipe my nose], kinds: [tissue], source: general}
   # Uses: what a tool is for ("something to measure with").
   - {words: [measure, measuring], kinds: [ruler, tape measure, measuring cup, measuring spoon, protractor], source: general}
   - {words: [listen, music, hear], kinds: [headphones, earbuds, speaker], source: general}
   - {words: [light the, light a, light up, lighting], kinds: [lighter, matches], source: general}
-  - {words: [rub out, erase, rubbing out, rub], kinds: [eraser], source: general}
+  - {words: [rub out, erase, rubbing out, rub, mistake, mistakes, made a mistake, typo, typos, misspelled, misspelt, messed up on, got it wrong, cross out, wrong answer, wrote the wrong, wrote it wrong, spelled it wrong, spelt it wrong], kinds: [eraser], source: general}
   - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick, spatula, cocktail shaker, bar spoon], source: general}
   - {words: [a shot, shots, pour a measure], kinds: [jigger, shot glass], source: general}
   - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
