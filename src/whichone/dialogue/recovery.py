@@ -27,6 +27,11 @@ from whichone.scene import Scene
 Signature = tuple[str, tuple[tuple[str, tuple[str, ...]], ...]]
 """A question as the person met it: its feature and each option's label and members."""
 
+BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
+"""What the robot says when what it had left out comes back."""
+NAMED_ASIDE = "named what was set aside"
+"""The note of a turn whose answer named a kind the candidates had lost."""
+
 SPENT_AT_ONCE = frozenset({"none_of_these", "brought_back"})
 """Answers saying no option holds the thing: the same question can only get them again."""
 SPENT_ON_REPEAT = frozenset({"contradiction", "unclear"})

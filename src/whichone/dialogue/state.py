@@ -8,9 +8,12 @@ basis, which are deterministic.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from pydantic import BaseModel, Field
+
+if TYPE_CHECKING:
+    from whichone.dialogue.resolve import Constraint
 
 Status = Literal["asking", "confirm_restart", "done", "nothing_fits"]
 Mode = Literal["objects", "text"]
@@ -25,6 +28,13 @@ class ConstraintRecord(BaseModel):
     meaning: dict[str, Any]
     left: list[str] = Field(description="candidate ids left after this constraint")
     snapped: bool = Field(default=False, description="a bare word taken to mean the whole asked option")
+
+    @classmethod
+    def of(cls, constraint: Constraint, left: frozenset[str], snapped: bool) -> ConstraintRecord:
+        """A resolved constraint as stored, with the candidates it left."""
+        data = constraint.to_data()
+        return cls(feature=data["feature"], phrase=data["phrase"], negated=data["negated"],
+                   meaning=data["meaning"], left=sorted(left), snapped=snapped)
 
 
 class ActionRecord(BaseModel):
