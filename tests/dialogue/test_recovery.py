@@ -77,8 +77,10 @@ def test_no_to_the_one_brought_back_brings_back_what_answers_ruled_out_then_give
     state = engine.answer(state, "no")  # not the water either: the cans come back, once
     assert state.status == "asking" and set(state.remaining) == {"pepsi-1", "redbull-1"}
     assert "water-1" in state.rejected and state.delivered is None
-    state = engine.answer(state, "none of those")
-    assert state.status != "done" and state.delivered is None
+    state = engine.answer(state, "none of those")  # nothing is left to bring back: it asks another way
+    assert state.status == "asking" and state.delivered is None and state.failures == 1
+    assert state.remaining == ["pepsi-1", "redbull-1"] and state.rejected == ["water-1"]
+    assert state.turns[-1].kind == "none_of_these" and "the only ones I see" in state.message
 
 
 def test_a_no_to_an_object_pointed_at_is_never_undone_by_none_of_those() -> None:
@@ -88,11 +90,11 @@ def test_a_no_to_an_object_pointed_at_is_never_undone_by_none_of_those() -> None
     assert state.confirm == "pepsi-1" and "pointing at pepsi-1" in state.message
     state = engine.answer(state, "no, another one")
     assert "pepsi-1" in state.rejected and "pepsi-1" not in state.remaining
-    for _ in range(4):  # whatever else is said, the pepsi it said no to is not delivered
-        if state.status != "asking":
-            break
+    assert state.status == "asking" and state.remaining == ["apple-1", "pear-1"]
+    for _ in range(2):  # the pepsi it said no to does not come back: it offers to start over
         state = engine.answer(state, "none of those")
-    assert state.delivered != "pepsi-1"
+        assert state.remaining == ["apple-1", "pear-1"] and state.turns[-1].kind == "none_of_these"
+    assert state.status == "confirm_restart" and state.delivered is None
 
 
 def test_then_what_earlier_answers_ruled_out_comes_back_once() -> None:

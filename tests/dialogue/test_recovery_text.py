@@ -227,8 +227,10 @@ def test_after_doubt_a_candidate_left_by_elimination_is_asked_about() -> None:
     while len(state.remaining) > 1 and state.status == "asking":
         state = engine.answer(state, "no, another one")
     assert state.status == "asking" and state.delivered is None and state.confirm == state.remaining[0]
-    state = engine.answer(state, "no")
-    assert state.delivered is None and state.remaining != ["cup-4"]
+    state = engine.answer(state, "no")  # not that cup either: what grounding left out comes back
+    assert state.status == "asking" and state.delivered is None
+    assert state.rejected == CUPS and state.remaining == ["plate-1"] and state.confirm == "plate-1"
+    assert state.turns[-1].kind == "brought_back" and "(pointing at plate-1)" in state.message
 
 
 def test_after_the_candidates_are_refused_the_robot_does_not_point_round_the_whole_table() -> None:
