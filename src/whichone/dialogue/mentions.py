@@ -121,9 +121,9 @@ def find_mentions(tokens: Sequence[str], vocabulary: Vocabulary, asked: Question
     if asked is not None:
         found.extend(_yes_no_mentions(tokens, asked))
     said = [m for m in found if m.priority == 0]
-    if said and _inside_a_longer_rank(said[0], found):
-        found.remove(said[0])  # "smallest" in "the 2nd smallest": the longer phrase is what was said
-        said = []
+    if said and _inside_a_longer_phrase(said[0], found):
+        found.remove(said[0])  # "smallest" in "the 2nd smallest", "chocolate" in "the chocolate
+        said = []  # bar": the longer phrase is what was said
     if said:  # what overlaps the label said, about the same feature, is that label misread
         label_span = set(range(said[0].start, said[0].end))
         found = [m for m in found if m.priority == 0 or m.feature != said[0].feature
@@ -140,10 +140,18 @@ def find_mentions(tokens: Sequence[str], vocabulary: Vocabulary, asked: Question
     return [_negate(m, tokens, taken) for m in chosen]
 
 
-def _inside_a_longer_rank(label: Mention, found: Sequence[Mention]) -> bool:
-    """Whether an ordinal or count about the asked feature spans the label and more."""
-    return any(isinstance(m.descriptor, RankWords) and not m.descriptor.vague and m.feature == label.feature
-               and m.start <= label.start and m.end >= label.end and m.length > label.length for m in found)
+def _inside_a_longer_phrase(label: Mention, found: Sequence[Mention]) -> bool:
+    """Whether an ordinal or count, or a value of the scene ("chocolate bar" around the
+    label "chocolate"), about the asked feature spans the label and more: a label's words
+    inside a longer name are part of that name, not the label said."""
+    return any(_says_more(m) and m.feature == label.feature and m.start <= label.start
+               and m.end >= label.end and m.length > label.length for m in found)
+
+
+def _says_more(mention: Mention) -> bool:
+    if isinstance(mention.descriptor, RankWords):
+        return not mention.descriptor.vague
+    return isinstance(mention.descriptor, ValueIn)
 
 
 def _negate(mention: Mention, tokens: Sequence[str], taken: set[int]) -> Mention:
