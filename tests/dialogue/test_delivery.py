@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from whichone.dialogue import Engine
+from whichone.dialogue.recovery import POINTED_NOES_IN_DOUBT
 from whichone.scene import Scene
 from whichone.scene_io import parse_scene
 
@@ -14,31 +15,36 @@ def heap(n: int) -> Scene:
                        + pegs, source="<test>")
 
 
-def test_after_no_to_each_object_pointed_at_the_last_one_is_asked_about() -> None:
+PEGS = [f"peg-{i}" for i in range(POINTED_NOES_IN_DOUBT + 1)]
+
+
+def test_after_a_run_of_no_to_objects_pointed_at_the_last_one_is_asked_about() -> None:
     engine = Engine()
-    state = engine.start(heap(3), "a peg", ["peg-0", "peg-1", "peg-2"], mode="text")
-    for pointed in ("peg-0", "peg-1"):
+    state = engine.start(heap(len(PEGS)), "a peg", PEGS, mode="text")
+    for pointed in PEGS[:-1]:
         asked = engine.question(state)
         assert asked is not None and asked.feature == f"point:{pointed}"
         state = engine.answer(state, "no, another one")
     assert state.status == "asking" and state.delivered is None
-    assert state.remaining == ["peg-2"] and state.confirm == "peg-2" and "(pointing at peg-2)" in state.message
+    assert state.remaining == PEGS[-1:] and state.confirm == PEGS[-1]
+    assert f"(pointing at {PEGS[-1]})" in state.message
     state = engine.answer(state, "no")  # not that one either: nothing the robot read is the thing
-    assert state.status == "nothing_fits" and state.delivered is None
-    assert state.rejected == ["peg-0", "peg-1", "peg-2"]
+    assert state.status == "nothing_fits" and state.delivered is None and state.rejected == PEGS
 
 
 def test_yes_to_the_last_one_delivers_it() -> None:
     engine = Engine()
-    state = engine.start(heap(3), "a peg", ["peg-0", "peg-1", "peg-2"], mode="text")
-    state = engine.answer(state, "no")
-    state = engine.answer(state, "no")
+    state = engine.start(heap(len(PEGS)), "a peg", PEGS, mode="text")
+    for _ in PEGS[:-1]:
+        state = engine.answer(state, "no")
     state = engine.answer(state, "yes, that one")
-    assert state.status == "done" and state.delivered == "peg-2"
+    assert state.status == "done" and state.delivered == PEGS[-1]
 
 
-def test_one_no_between_two_delivers_the_other_at_once() -> None:
+def test_a_short_run_of_no_delivers_the_last_at_once() -> None:
     engine = Engine()
-    state = engine.start(heap(2), "a peg", ["peg-0", "peg-1"], mode="text")
-    state = engine.answer(state, "no, another one")
-    assert state.status == "done" and state.delivered == "peg-1"
+    few = PEGS[:POINTED_NOES_IN_DOUBT]  # one no fewer than puts them in doubt
+    state = engine.start(heap(len(few)), "a peg", few, mode="text")
+    for _ in few[:-1]:
+        state = engine.answer(state, "no, another one")
+    assert state.status == "done" and state.delivered == few[-1]
