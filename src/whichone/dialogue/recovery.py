@@ -27,6 +27,11 @@ from whichone.scene import Scene
 Signature = tuple[str, tuple[tuple[str, tuple[str, ...]], ...]]
 """A question as the person met it: its feature and each option's label and members."""
 
+BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
+"""What the robot says when what it had left out comes back."""
+NAMED_ASIDE = "named what was set aside"
+"""The note of a turn whose answer named a kind the candidates had lost."""
+
 SPENT_AT_ONCE = frozenset({"none_of_these", "brought_back"})
 """Answers saying no option holds the thing: the same question can only get them again."""
 SPENT_ON_REPEAT = frozenset({"contradiction", "unclear"})
@@ -220,11 +225,26 @@ def _take(state: SessionState, scene: Scene, ids: Sequence[str]) -> None:
     state.confirm = state.remaining[0] if len(state.remaining) == 1 else None
 
 
+POINTED_NOES_IN_DOUBT = 4
+"""No's to objects pointed at one by one, in force, that put the candidates in doubt. With a
+right reading the last of n look-alikes is the thing, and asking about it costs a question
+only when it is that one; a long run of no's is more often a misread scene (a count read
+too high, things placed on the wrong plate), where delivering the last would be a guess."""
+
+
 def in_doubt(state: SessionState) -> bool:
-    """Whether the person has said that the robot's candidates or its layout are wrong: then a
-    candidate left only because the others were ruled out may not be the thing either."""
+    """Whether the person has said that the robot's candidates or its layout are wrong, or no
+    to several objects it pointed at: then a candidate left only because the others were ruled
+    out may not be the thing either. A robot that points at one thing after another and hears
+    no each time may be pointing where its reading, not the person, put the thing
+    (`POINTED_NOES_IN_DOUBT`)."""
     return state.layout_doubted or state.recovered or state.restarts > 0 or any(
-        t.kind in SPENT_AT_ONCE for t in state.turns)
+        t.kind in SPENT_AT_ONCE for t in state.turns) or pointed_noes(state) >= POINTED_NOES_IN_DOUBT
+
+
+def pointed_noes(state: SessionState) -> int:
+    """How many objects the person has said no to when pointed at, in the answers in force."""
+    return sum(1 for t in state.turns if t.in_force and pointed_rejection(t) is not None)
 
 
 def pointed_in_doubt(state: SessionState) -> int:
