@@ -116,3 +116,12 @@ def test_kinds_by_wordnet(with_wordnet: Knowledge) -> None:
     assert with_wordnet.kind_of(thing("screwdriver"), "tool").value is True
     assert with_wordnet.kind_of(thing("apple"), "tool").value is False
     assert with_wordnet.kind_of(thing("apple"), "flurb") == Verdict.unknown()
+
+
+def test_a_negated_value_denies_its_state_and_names_nothing() -> None:
+    """One rule for every judge: 'not dirty' denies dirty; a plain value denies nothing."""
+    from whichone.language.grounding.object_words import affirmed, denied_value
+
+    assert denied_value("Not Dirty") == "dirty"
+    assert denied_value("nothing") is None and denied_value("dirty") is None
+    assert affirmed(["not empty", "red", "knotted"]) == ["red", "knotted"]

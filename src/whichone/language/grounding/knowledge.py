@@ -14,6 +14,7 @@ from whichone.language.grounding.object_words import (
     KNOWN_WORDS,
     ObjectWords,
     Verdict,
+    denied_value,
     key_forms,
     list_keys,
     same_category,
@@ -79,7 +80,7 @@ class Knowledge(HouseholdJudge):
                 return Verdict(False, parts[0].source)
             return Verdict.unknown()
         named = self.words_of(obj, scene)
-        denied = {v.lower()[4:] for v in obj.categorical().values() if v.lower().startswith("not ")}
+        denied = {d for v in obj.categorical().values() if (d := denied_value(v)) is not None}
         if named.values & concept.anti_markers or denied & concept.markers:
             return Verdict(False, "words")  # 'state: not dirty' is no dirty mug
         if named.values & concept.markers:

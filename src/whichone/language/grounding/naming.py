@@ -7,7 +7,7 @@ from pathlib import Path
 
 from whichone.language.grounding.concepts import CONTENT_KEYS, PACKAGE_HEADS
 from whichone.language.grounding.household import Household, household
-from whichone.language.grounding.object_words import HOLDERS, KNOWN_WORDS, ObjectWords, key_forms
+from whichone.language.grounding.object_words import HOLDERS, KNOWN_WORDS, ObjectWords, affirmed, key_forms
 from whichone.language.grounding.query import NAME_KEYS
 from whichone.language.grounding.wordnet_senses import domain_sense
 from whichone.language.wordnet import DEBIAN_WORDNET, Sense, WordNet, WordNetMissing, open_wordnet
@@ -95,7 +95,7 @@ class Naming:
         contents.extend(v.lower() for k, v in obj.categorical().items() if k.lower() in CONTENT_KEYS)
         packages.extend(values)
         # A value read as negated ('not dirty') is kept whole: its words do not say it is dirty.
-        said = [v for v in values if not v.startswith("not ")]
+        said = affirmed(values)
         markers = frozenset(w for text in (category, *said) for w in (text, *text.replace(",", " ").split()))
         value_words = frozenset(w for text in said for w in (text, *text.replace(",", " ").split()))
         flavours = [v.lower() for k, v in obj.categorical().items() if k.lower() in ("flavor", "flavour")]

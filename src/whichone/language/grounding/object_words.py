@@ -3,6 +3,7 @@ object is called by (`ObjectWords`), and how a said word matches a category."""
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Literal
@@ -24,6 +25,19 @@ HOLDERS = frozenset(
 """Heads of a category that hold what its first words name: 'pass the salt' means the salt shaker."""
 
 
+def denied_value(value: str) -> str | None:
+    """What a value read as negated denies ('not dirty' -> 'dirty'; None for a plain value).
+
+    The one rule every judge shares: a value read as 'not X' never names X, so neither
+    a value filter, nor a concept's markers, nor the words an object is called by take it
+    as saying X; it only rules X out."""
+    lowered = value.lower()
+    return lowered[4:] if lowered.startswith("not ") else None
+
+
+def affirmed(values: Iterable[str]) -> list[str]:
+    """The values that are not read as negated, in order (see `denied_value`)."""
+    return [v for v in values if denied_value(v) is None]
 
 
 @dataclass(frozen=True)

@@ -6,6 +6,7 @@ from __future__ import annotations
 from whichone.features.colors import basic_color
 from whichone.language.grounding.concepts import ADJECTIVE_CONCEPTS, CONCEPTS, CONTENT_KEYS, Concept
 from whichone.language.grounding.evaluator_base import EvaluatorBase
+from whichone.language.grounding.object_words import denied_value
 from whichone.language.grounding.outcome import Outcome, join_words, plural
 from whichone.language.grounding.query import ValueMod, first_words, value_key
 from whichone.language.lexicon import ATTRIBUTE_KINDS
@@ -20,14 +21,15 @@ class ValueFilters(EvaluatorBase):
         objs = self.objects(out.ids)
         wanted = value_key(mod.value)
         # A value read as negated ('not empty', 'not chipped') never names the state itself.
-        said = {o.id: {k: v for k, v in o.categorical().items() if not value_key(v).startswith("not ")}
+        said = {o.id: {k: v for k, v in o.categorical().items() if denied_value(value_key(v)) is None}
                 for o in objs}
         matches = [o.id for o in objs if wanted in {value_key(v) for v in said[o.id].values()}
                    or any(value_key(v).endswith(f" {wanted}") for v in said[o.id].values())
                    or any(value_key(v).startswith(f"{wanted} ") for k, v in said[o.id].items()
                           if k.lower() in CONTENT_KEYS
                           or (k.lower() == "brand" and wanted in first_words(frozenset((value_key(v),)))))]
-        denied = {o.id for o in objs if any(value_key(v) == f"not {wanted}" for v in o.categorical().values())}
+        denied = {o.id for o in objs
+                  if any(denied_value(value_key(v)) == wanted for v in o.categorical().values())}
         if denied and not mod.negated:  # 'the empty cup': the cup said to be not empty is not it
             out.keep([i for i in out.ids if i not in denied], lambda i: f"it is not {mod.said}")
             objs = [o for o in objs if o.id not in denied]
