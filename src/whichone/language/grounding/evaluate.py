@@ -182,6 +182,11 @@ class Evaluator(ValueFilters, PlaceFilters):
             out.doubts.extend(ref.doubts)
             sure = set(i for i in ref.ids if i not in ref.unsure)
             named = mod.ref.head.kind in ("category", "noun", "object") and not mod.ref.modifiers
+            # 'other than the Tylenol', 'not the white one': values the scene states of every
+            # candidate leave them all out, and nothing fits (the same as naming them)
+            stated = mod.ref.head.kind == "vague" and bool(mod.ref.modifiers) and all(
+                isinstance(m, ValueMod) and not m.negated for m in mod.ref.modifiers)
+            named = named or stated
             if out.ids and all(i in sure for i in out.ids) and not named:
                 # "a pencil, but not the mechanical one" never asks for none of the pencils: the
                 # exception was misread, so recall first keeps them all and the planner asks;

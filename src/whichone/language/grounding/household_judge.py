@@ -23,8 +23,11 @@ class HouseholdJudge(Naming):
         phrases = [*named.own, *named.names, *(named.contents if contents else ()),
                    *(named.compounds if contents else ())]
         found: list[str] = []
+        held: list[str] = []  # the entries its contents name
         for said in phrases:
             brand = said in named.names
+            if said in named.contents:
+                held.extend(self._entries_named(said))
             phrase = said if brand else _before_with(said)  # 'tea with honey' is tea
             keys = [phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))]
             heads = [] if brand else [k for k in _head_keys(phrase) if self.household.knows(k)]
@@ -38,7 +41,14 @@ class HouseholdJudge(Naming):
                         found.append(key)
                     if key in keys:
                         break
-        return _most_specific(self.household, found)
+        return _most_specific(self.household, _makers_give_way(self.household, obj, found, held))
+
+    def _entries_named(self, phrase: str) -> list[str]:
+        """The entries a content phrase names, as household_names reads it ('chamomile tea bags':
+        chamomile tea)."""
+        phrase = _before_with(phrase)
+        keys = [phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))]
+        return [k for k in (*keys, *_modifier_keys(phrase)) if self.household.knows(k)][:1]
 
     def household_kind(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> bool:
         """Whether the household file makes `obj` a kind of `noun` (a pepsi is a cola)."""
@@ -168,6 +178,19 @@ is not thereby maybe a cola."""
 
 def _too_general(names: Iterable[str]) -> bool:
     return any(n in ROOT_KINDS for n in names)
+
+
+def _makers_give_way(household_: Household, obj: SceneObject, found: list[str], held: list[str]) -> list[str]:
+    """Without the brand's entry where what the object holds is known and the brand is no
+    kind of it: a brand names its maker, the contents what this one is (a Twinings box of
+    chamomile tea bags is herbal tea, not the Twinings' usual tea; a Diet Coke can of cola
+    stays a diet cola, which is a cola)."""
+    if not held:
+        return found
+    brands = {v.lower() for k, v in obj.categorical().items() if k.lower() == "brand"}
+    brands |= {b.replace("-", " ") for b in brands}
+    return [n for n in found if n not in brands or n in held
+            or any(key_forms(h) & key_forms(k) for h in held for k in household_.kinds(n)[1:])]
 
 
 def _before_with(phrase: str) -> str:

@@ -327,10 +327,18 @@ things:
   green tea: {is: [tea], source: general}
   earl grey: {is: [tea], source: general}
   chai: {is: [tea], has: [sweet, spicy], source: general}
-  herbal tea: {is: [hot drink], lacks: [caffeinated], source: general}
+  herbal tea: {is: [tea], lacks: [caffeinated], source: general}
   peppermint tea: {is: [herbal tea], source: general}
   chamomile tea: {is: [herbal tea], source: general}
   rooibos: {is: [herbal tea], source: general}
+  rooibos tea: {is: [herbal tea], source: general}
+  mint tea: {is: [herbal tea], source: general}
+  camomile tea: {is: [herbal tea], source: general}
+  fruit tea: {is: [herbal tea], source: general}
+  hibiscus tea: {is: [herbal tea], source: general}
+  ginger tea: {is: [herbal tea], source: general}
+  lemon and ginger tea: {is: [herbal tea], source: general}
+  tisane: {same: [herbal tea], source: general}
   hot chocolate: {is: [hot drink], has: [sweet], source: general}
   cocoa: {is: [hot chocolate], source: wordnet}
   broth: {is: [hot drink], lacks: [sweet, caffeinated], source: general}
@@ -477,12 +485,23 @@ things:
   biscuit: {is: [snack], same: [cookie], has: [sweet], source: general}
   biscuits: {is: [biscuit], source: general}
   cake: {is: [food], has: [sweet], source: general}
-  muffin: {is: [cake], source: general}
+  muffin: {is: [cake, pastry], source: general}
   cupcake: {is: [cake], source: general}
   donut: {is: [cake], source: general}
   doughnut: {is: [cake], source: general}
   brownie: {is: [cake], source: general}
-  croissant: {is: [food], source: general}
+  croissant: {is: [pastry], source: general}
+  pastry: {is: [food], source: general}
+  pastries: {same: [pastry], source: general}
+  pain au chocolat: {is: [pastry], has: [sweet], source: general}
+  danish: {is: [pastry], has: [sweet], source: general}
+  danish pastry: {is: [danish], source: general}
+  cinnamon roll: {is: [pastry], has: [sweet], source: general}
+  cinnamon bun: {same: [cinnamon roll], source: general}
+  eclair: {is: [pastry], has: [sweet], source: general}
+  turnover: {is: [pastry], source: general}
+  scone: {is: [pastry], source: general}
+  puff pastry: {is: [pastry], source: general}
   granola bar: {is: [snack], has: [sweet], source: general}
   snack bar: {is: [snack], has: [sweet], source: general}
   protein bar: {is: [snack], source: general}
@@ -814,7 +833,7 @@ things:
   cup: {is: [tableware, container], source: general}
   teacup: {is: [cup], has: [fragile], source: general}
   mug: {is: [tableware, container], source: general}
-  glass: {is: [tableware, container], has: [fragile], source: general}
+  glass: {is: [tableware, container, glassware], has: [fragile], source: general}
   wine glass: {is: [glass], source: general}
   tumbler: {is: [glass], source: general}
   plate: {is: [tableware], source: general}
@@ -1075,15 +1094,39 @@ things:
   blanket: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   pillow: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   cushion: {same: [pillow], source: general}
-  scarf: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
-  socks: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
-  slippers: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  scarf: {is: [clothing], has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  socks: {is: [clothing], has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  slippers: {is: [clothing], has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   bib: {is: [baby supply], has: [soft], source: general}
   burp cloth: {is: [cloth, baby supply], source: general}
   throw: {same: [blanket], source: general}
-  sweater: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  sweater: {is: [clothing], has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   jumper: {same: [sweater], source: general}
   hoodie: {is: [sweater], source: general}
+  clothing: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  clothes: {same: [clothing], source: general}
+  onesie: {is: [clothing, baby supply], has: [soft], source: general}
+  t-shirt: {is: [clothing], source: general}
+  shirt: {is: [clothing], source: general}
+  pajamas: {is: [clothing], has: [soft], source: general}
+  pyjamas: {same: [pajamas], source: general}
+  jacket: {is: [clothing], source: general}
+  coat: {is: [clothing], source: general}
+  jeans: {is: [clothing], source: general}
+  trousers: {is: [clothing], source: general}
+  shorts: {is: [clothing], source: general}
+  dress: {is: [clothing], source: general}
+  skirt: {is: [clothing], source: general}
+  leggings: {is: [clothing], source: general}
+  hat: {is: [clothing], source: general}
+  beanie: {is: [hat], source: general}
+  shoes: {is: [clothing], source: general}
+  sneakers: {is: [shoes], source: general}
+  trainers: {same: [sneakers], source: general}
+  boots: {is: [shoes], source: general}
+  sandals: {is: [shoes], source: general}
+  flip-flops: {is: [sandals], source: general}
+  swimsuit: {is: [clothing], source: general}
   gloves: {is: [protective gear], source: general}
   work gloves: {is: [gloves], source: general}
   protective gear: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
@@ -1133,6 +1176,16 @@ things:
   crowbar: {is: [tool], source: general}
   mallet: {is: [tool], lacks: [sharp], source: general}
   hook: {lacks: [edible, drinkable], source: general}
+  bait: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  fishing bait: {same: [bait], source: general}
+  live bait: {is: [bait], source: general}
+  worms: {is: [bait], source: general}
+  earthworms: {is: [worms], source: general}
+  nightcrawlers: {is: [worms], source: general}
+  mealworms: {is: [bait], source: general}
+  maggots: {is: [bait], source: general}
+  lure: {is: [bait], has: [sharp], source: general}
+  fishing lure: {is: [lure], source: general}
   hand mixer: {is: [kitchen tool], source: general}
   stir stick: {is: [kitchen tool], source: general}
   paintbrush: {lacks: [edible, drinkable, cutting, cleaning], source: general}
@@ -1208,11 +1261,18 @@ things:
   light bulb: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
   egg carton: {is: [carton], source: general}
   # -- lab glassware: containers ---------------------------------------------------------
-  beaker: {is: [container], has: [fragile], source: general}
-  erlenmeyer flask: {is: [flask], has: [fragile], source: general}
-  test tube: {is: [container], has: [fragile], source: general}
-  graduated cylinder: {is: [container], source: general}
+  glassware: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
+  beaker: {is: [container, glassware], has: [fragile], source: general}
+  erlenmeyer flask: {is: [flask, glassware], has: [fragile], source: general}
+  test tube: {is: [container, glassware], has: [fragile], source: general}
+  graduated cylinder: {is: [container, glassware], source: general}
   measuring cylinder: {same: [graduated cylinder], source: general}
+  conical flask: {same: [erlenmeyer flask], source: general}
+  volumetric flask: {is: [flask, glassware], source: general}
+  round-bottom flask: {is: [flask, glassware], source: general}
+  florence flask: {is: [flask, glassware], source: general}
+  watch glass: {is: [glassware], source: general}
+  lab glassware: {is: [glassware], source: general}
   petri dish: {is: [container], source: general}
   measuring jug: {is: [jug], source: general}
 
@@ -1253,6 +1313,8 @@ brands:
   snapple: {is: [iced tea], source: general}
   lipton: {is: [tea], source: general}
   twinings: {is: [tea], source: general}
+  kinder: {is: [chocolate bar], source: general}
+  kinder bueno: {is: [chocolate bar], source: general}
   nescafe: {is: [coffee], source: general}
   nespresso: {is: [coffee], source: general}
   starbucks: {is: [coffee], source: general}

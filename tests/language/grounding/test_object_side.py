@@ -1,0 +1,104 @@
+"""The object side of grounding: how each object is judged fits / unsure / excluded.
+
+Each scene and request here is made up for the rule it checks; every test fails without
+the rule it names.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from whichone.language.grounding import Grounder
+from whichone.scene import Scene
+from whichone.scene_io import parse_scene
+
+
+def scene(text: str) -> Scene:
+    return parse_scene(text + "requests:\n  - {text: placeholder, targets: []}\n", source="<test>")
+
+
+def status(grounder: Grounder, request: str, on: Scene) -> dict[str, str]:
+    return {v.id: v.status for v in grounder.ground(request, on).verdicts}
+
+
+MEDICINE = scene("""
+name: medicine
+description: a bottle of Advil, a Nurofen box and a white mug and a blue mug
+objects:
+  - {id: advil-1, category: bottle, brand: advil, contents: ibuprofen, position: [-0.2, 0.4, 0.06]}
+  - {id: nurofen-1, category: box, brand: nurofen, contents: ibuprofen tablets, position: [-0.1, 0.4, 0.03]}
+  - {id: mug-1, category: mug, color: white, state: clean, position: [0.1, 0.4, 0.05]}
+  - {id: mug-2, category: mug, color: blue, state: dirty, position: [0.2, 0.4, 0.05]}
+""")
+
+
+@pytest.mark.parametrize("request_text", ["a clean mug, but not the white one",
+                                          "a clean mug other than the white one"])
+def test_an_exception_by_a_stated_value_may_leave_nothing(grounder: Grounder, request_text: str) -> None:
+    """The only clean mug is the white one: 'not the white one' asks for none of them, so
+    nothing fits; keeping the white mug would hand over what the person ruled out."""
+    assert grounder.ground(request_text, MEDICINE).candidates == ()
+
+
+def test_an_exception_by_a_brand_may_leave_nothing(wordnet_grounder: Grounder) -> None:
+    on = scene("""
+name: one-brand
+description: a bottle of Advil and a pencil
+objects:
+  - {id: advil-1, category: bottle, brand: advil, contents: ibuprofen, position: [-0.2, 0.4, 0.06]}
+  - {id: pencil-1, category: pencil, position: [0.2, 0.4, 0.01]}
+""")
+    assert wordnet_grounder.ground("any ibuprofen other than the Advil?", on).candidates == ()
+
+
+TEA_AND_LAB = scene("""
+name: tea-and-lab
+description: a tea tray beside a lab bench, with a few baked things and a tackle tub
+objects:
+  - {id: box-1, category: box, brand: twinings, contents: rooibos tea bags, position: [-0.5, 0.4, 0.05]}
+  - {id: box-2, category: box, brand: twinings, contents: earl grey tea bags, position: [-0.4, 0.4, 0.05]}
+  - {id: beaker-1, category: beaker, contents: water, position: [-0.3, 0.4, 0.06]}
+  - {id: tube-1, category: test tube, position: [-0.2, 0.4, 0.06]}
+  - {id: mug-1, category: mug, position: [-0.1, 0.4, 0.05]}
+  - {id: danish-1, category: danish, position: [0.0, 0.4, 0.02]}
+  - {id: scone-1, category: scone, position: [0.1, 0.4, 0.02]}
+  - {id: banana-1, category: banana, position: [0.2, 0.4, 0.02]}
+  - {id: tub-1, category: tub, contents: mealworms, position: [0.3, 0.4, 0.04]}
+  - {id: kinder-1, category: wrapper, brand: kinder, position: [0.4, 0.4, 0.01]}
+  - {id: onesie-1, category: onesie, color: white, position: [0.5, 0.4, 0.01]}
+""")
+
+
+def test_what_a_package_holds_speaks_over_its_makers_usual_kind(grounder: Grounder) -> None:
+    """Twinings makes tea (with caffeine); its box of rooibos tea bags holds herbal tea."""
+    got = status(grounder, "a tea without caffeine", TEA_AND_LAB)
+    assert got["box-1"] == "fits" and got["box-2"] == "excluded"
+
+
+def test_lab_glassware_is_glassware(grounder: Grounder) -> None:
+    got = status(grounder, "a piece of glassware", TEA_AND_LAB)
+    assert got["beaker-1"] == got["tube-1"] == "fits"
+    assert got["danish-1"] == got["tub-1"] == "excluded"
+
+
+def test_a_pastry_is_any_of_the_bakery_pastries(grounder: Grounder) -> None:
+    got = status(grounder, "a pastry, please", TEA_AND_LAB)
+    assert got["danish-1"] == got["scone-1"] == "fits"
+    assert got["banana-1"] == "excluded"
+
+
+def test_live_bait_is_bait(grounder: Grounder) -> None:
+    got = status(grounder, "hand me the bait", TEA_AND_LAB)
+    assert got["tub-1"] == "fits" and got["banana-1"] == "excluded"
+
+
+def test_a_kinder_is_a_chocolate_bar(grounder: Grounder) -> None:
+    assert status(grounder, "a chocolate bar", TEA_AND_LAB)["kinder-1"] == "fits"
+
+
+def test_clothing_is_no_food(grounder: Grounder) -> None:
+    """A onesie is clothing, known to be no food: left out with that reason, not unsure."""
+    grounding = grounder.ground("something to eat", TEA_AND_LAB)
+    verdict = next(v for v in grounding.verdicts if v.id == "onesie-1")
+    assert verdict.status == "excluded" and "household" in verdict.reason
+    assert status(grounder, "clothes that aren't black", TEA_AND_LAB)["onesie-1"] == "fits"
