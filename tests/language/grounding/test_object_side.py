@@ -102,3 +102,59 @@ def test_clothing_is_no_food(grounder: Grounder) -> None:
     verdict = next(v for v in grounding.verdicts if v.id == "onesie-1")
     assert verdict.status == "excluded" and "household" in verdict.reason
     assert status(grounder, "clothes that aren't black", TEA_AND_LAB)["onesie-1"] == "fits"
+
+
+PICNIC = scene("""
+name: picnic
+description: a picnic basket, a cooler, a bowl of lime wedges, a mug of coffee, a slice of cake, a
+  deodorant, tweezers, a face wash, a paper towel and a hand vacuum
+objects:
+  - {id: basket-1, category: basket, position: [-0.5, 0.4, 0.1]}
+  - {id: bowl-1, category: bowl, contents: lime wedges, position: [-0.3, 0.4, 0.04]}
+  - {id: mug-1, category: mug, contents: coffee, position: [-0.2, 0.4, 0.05]}
+  - {id: cake-1, category: cake, position: [-0.1, 0.4, 0.03]}
+  - {id: deo-1, category: deodorant, position: [0.0, 0.4, 0.06]}
+  - {id: tweezers-1, category: tweezers, position: [0.1, 0.4, 0.01]}
+  - {id: wash-1, category: face wash, position: [0.2, 0.4, 0.06]}
+  - {id: towel-1, category: paper towel, position: [0.3, 0.4, 0.06]}
+  - {id: vacuum-1, category: hand vacuum, position: [0.4, 0.4, 0.08]}
+""")
+
+
+def test_a_thing_the_file_lacks_is_judged_by_the_nearest_kind_above_it(wordnet_grounder: Grounder) -> None:
+    """The household file does not list baskets; WordNet puts a basket under container, and
+    the file says a container cleans nothing and is no food: left out, with the reason."""
+    grounding = wordnet_grounder.ground("something to clean up with", PICNIC)
+    basket = next(v for v in grounding.verdicts if v.id == "basket-1")
+    assert basket.status == "excluded" and "wordnet" in basket.reason
+    assert {v.id: v.status for v in wordnet_grounder.ground("something to eat", PICNIC).verdicts}[
+        "basket-1"] == "excluded"
+
+
+def test_toiletries_clean_only_when_they_are_cleansers(grounder: Grounder) -> None:
+    got = status(grounder, "something to clean up with", PICNIC)
+    assert got["deo-1"] == got["tweezers-1"] == "excluded"
+    assert got["wash-1"] == got["towel-1"] == got["vacuum-1"] == "fits"
+
+
+def test_a_portion_is_what_it_is_cut_from(grounder: Grounder) -> None:
+    """Lime wedges are lime, and lime is sour: a bowl of them is known, not unsure."""
+    assert status(grounder, "something sour", PICNIC)["bowl-1"] == "fits"
+
+
+SPOONS = scene("""
+name: spoons
+description: a wooden spoon, a wood spatula and a metal spoon
+objects:
+  - {id: spoon-1, category: spoon, material: wooden, position: [-0.2, 0.4, 0.01]}
+  - {id: spatula-1, category: spatula, material: wood, position: [0.0, 0.4, 0.01]}
+  - {id: spoon-2, category: spoon, material: metal, position: [0.2, 0.4, 0.01]}
+""")
+
+
+@pytest.mark.parametrize(("request_text", "expected"), [
+    ("the wood spoon", ("spoon-1",)), ("the wooden spatula", ("spatula-1",)),
+])
+def test_a_material_said_as_noun_or_adjective_is_one_material(grounder: Grounder, request_text: str,
+                                                               expected: tuple[str, ...]) -> None:
+    assert grounder.ground(request_text, SPOONS).candidates == expected

@@ -10,7 +10,9 @@ from whichone.language.grounding.household import Household
 from whichone.language.grounding.naming import Naming
 from whichone.language.grounding.object_words import SEALED, Verdict, key_forms
 from whichone.language.grounding.query import NAME_KEYS
+from whichone.language.grounding.wordnet_senses import domain_sense, head_sense
 from whichone.language.lexicon import word_forms
+from whichone.language.wordnet import WordNetMissing
 from whichone.scene import Scene, SceneObject
 
 
@@ -86,6 +88,39 @@ class HouseholdJudge(Naming):
         if entry is not None and entry.closed and self._known_as_itself(obj, scene) \
                 and not self._holds_unknown(obj, scene):
             return Verdict(False, "household")  # a lamp is known, and not among what moisturises
+        return self._lacked_above(obj, scene, concept) if not names else None
+
+    def _lacked_above(self, obj: SceneObject, scene: Scene | None, concept: Concept) -> Verdict | None:
+        """No when the nearest WordNet hypernym the household file knows lacks the property:
+        a basket the file does not know is, to WordNet, a container, which cleans nothing
+        and is no food. Only ever a no, and only for a thing that holds nothing said."""
+        named = self.words_of(obj, scene)
+        if named.contents or named.names or (scene is not None and scene.contents(obj.id)) \
+                or self._holds_unknown(obj, scene):
+            return None
+        above = self.household_above(named.own[0])
+        if above is None:
+            return None
+        lacks = self.household.has(above, concept.name) is False
+        if concept.consumable:
+            lacks = lacks or all(self.household.has(above, p) is False for p in ("edible", "drinkable"))
+        return Verdict(False, "wordnet") if lacks else None
+
+    def household_above(self, phrase: str) -> str | None:
+        """The household entry nearest above `phrase`'s WordNet sense (its own sense, or its
+        head's for a compound WordNet lacks), by the hypernyms' lemmas, nearest first."""
+        loaded = self.wordnet
+        if isinstance(loaded, WordNetMissing):
+            return None
+        sense = domain_sense(loaded, phrase) or head_sense(loaded, phrase)
+        if sense is None or sense.lexname not in ("noun.artifact", "noun.food", "noun.substance"):
+            return None
+        ancestors = sorted(loaded.closure(sense.name) - {sense.name},
+                           key=lambda a: (-len(loaded.closure(a)), a))  # more above it: nearer
+        for ancestor in ancestors:
+            for lemma in loaded.lemma_names(ancestor):
+                if self.household.knows(lemma.lower()):
+                    return lemma.lower()
         return None
 
     def _known_as_itself(self, obj: SceneObject, scene: Scene | None) -> bool:
@@ -164,7 +199,10 @@ class HouseholdJudge(Naming):
 
 PORTIONS = frozenset(("packet", "packets", "sachet", "sachets", "cube", "cubes", "pod", "pods", "stick",
                       "sticks", "capsule", "capsules", "tablet", "tablets", "pill", "pills", "bar", "bars",
-                      "slice", "slices"))
+                      "slice", "slices", "wedge", "wedges", "chunk", "chunks", "piece", "pieces", "segment",
+                      "segments", "half", "halves", "quarter", "quarters", "ring", "rings", "strip", "strips",
+                      "cube", "cubes", "bite", "bites", "flake", "flakes", "shaving", "shavings", "sliver",
+                      "slivers", "spear", "spears", "twist", "twists", "peel", "zest"))
 """Heads that say how a thing comes, not what it is ('sugar cubes', 'coffee pods')."""
 
 

@@ -9,7 +9,7 @@ from whichone.language.grounding.evaluator_base import EvaluatorBase
 from whichone.language.grounding.object_words import denied_value
 from whichone.language.grounding.outcome import Outcome, join_words, plural
 from whichone.language.grounding.query import ValueMod, first_words, value_key
-from whichone.language.lexicon import ATTRIBUTE_KINDS
+from whichone.language.lexicon import ATTRIBUTE_KINDS, MATERIAL_ADJECTIVES
 from whichone.language.reading.wordlists import lines
 from whichone.scene import SceneObject
 
@@ -38,9 +38,12 @@ class ValueFilters(EvaluatorBase):
                 out.empty_reason = f"no {noun or 'thing'} here is {mod.said}"
                 return
         # 'lemon' fits 'contents: lemon slices'; 'the jack' fits 'brand: jack daniel's'
-        if not matches and mod.kind == "material":  # terracotta is clay, oak is wood
-            matches = [o.id for o in objs if any(self.knowledge.household.made_of(value_key(v), wanted)
-                                                 for v in o.categorical().values())]
+        if not matches and (mod.kind == "material" or wanted in MATERIAL_ADJECTIVES):
+            # terracotta is clay, oak is wood; 'wood' and 'wooden' name the same material
+            made, stuff = self.knowledge.household.made_of, MATERIAL_ADJECTIVES.get(wanted, wanted)
+            matches = [o.id for o in objs if any(
+                (m := MATERIAL_ADJECTIVES.get(value_key(v), value_key(v))) == stuff or made(m, stuff)
+                for v in o.categorical().values())]
         if not mod.negated and matches and mod.said in ADJECTIVE_CONCEPTS:
             matches = self._unmarked(mod, objs, matches, out)
         # 'water' also fits 'contents: sparkling water', 'red' fits 'dark red'.

@@ -783,7 +783,7 @@ things:
   shampoo: {is: [soap], source: general}
   body wash: {is: [soap], source: general}
   # -- bathroom -----------------------------------------------------------------------
-  toiletry: {lacks: [edible, drinkable, writing, cutting], source: wordnet}
+  toiletry: {lacks: [edible, drinkable, writing, cutting, cleaning], source: wordnet}
   toothbrush: {is: [toiletry], lacks: [sharp, cleaning], source: general}
   toothpaste: {is: [toiletry], lacks: [sharp, cleaning], source: general}
   comb: {is: [toiletry], lacks: [cleaning], source: general}
@@ -1239,6 +1239,9 @@ things:
   tv remote: {is: [remote], source: general}
   vacuum: {is: [cleaning supply], lacks: [edible, drinkable, writing, cutting], source: general}
   vacuum cleaner: {is: [vacuum], source: general}
+  hand vacuum: {is: [vacuum], source: general}
+  handheld vacuum: {is: [vacuum], source: general}
+  dustbuster: {is: [hand vacuum], source: general}
   dustpan: {is: [cleaning supply], source: general}
   makeup remover: {is: [toiletry], has: [cleaning], source: general}
   makeup remover wipes: {is: [makeup remover, wipes], source: general}
@@ -1247,7 +1250,10 @@ things:
   pacifier: {is: [baby supply], lacks: [edible, drinkable, writing, cutting], source: general}
   dummy: {same: [pacifier], source: general}
   baby supply: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
-  cleanser: {is: [toiletry], source: general}
+  cleanser: {is: [toiletry], has: [cleaning], source: general}
+  face wash: {is: [cleanser], source: general}
+  face cleanser: {is: [cleanser], source: general}
+  facial cleanser: {is: [cleanser], source: general}
   stain remover: {is: [cleaning supply], source: general}
   puncture patches: {is: [tool], lacks: [edible, drinkable, writing, cutting], source: general}
   patch kit: {same: [puncture patches], source: general}
