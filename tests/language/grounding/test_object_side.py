@@ -158,3 +158,28 @@ objects:
 def test_a_material_said_as_noun_or_adjective_is_one_material(grounder: Grounder, request_text: str,
                                                                expected: tuple[str, ...]) -> None:
     assert grounder.ground(request_text, SPOONS).candidates == expected
+
+
+WORKBENCH = scene("""
+name: workbench
+description: a Stanley tape measure, a utility knife, a hair straightener and a jar of moisturizer
+objects:
+  - {id: tape-1, category: tape measure, brand: stanley, position: [-0.3, 0.4, 0.03]}
+  - {id: knife-1, category: utility knife, position: [-0.1, 0.4, 0.01]}
+  - {id: straightener-1, category: hair straightener, position: [0.1, 0.4, 0.02]}
+  - {id: jar-1, category: jar, contents: moisturizer, position: [0.3, 0.4, 0.05]}
+""")
+
+
+def test_a_makers_name_gives_way_to_what_the_thing_is(grounder: Grounder) -> None:
+    """Stanley makes knives and tape measures: a Stanley tape measure is a tape measure,
+    not sharp."""
+    got = status(grounder, "something sharp", WORKBENCH)
+    assert got["tape-1"] == "excluded" and got["knife-1"] == "fits"
+
+
+def test_a_closed_property_rules_out_what_wordnet_files_under_a_known_kind(wordnet_grounder: Grounder) -> None:
+    """The file lists what moisturises; a hair straightener, unknown to it, is to WordNet a
+    kind of thing the file knows, and that kind is not among them."""
+    got = status(wordnet_grounder, "something moisturizing", WORKBENCH)
+    assert got["straightener-1"] == "excluded" and got["jar-1"] == "fits"

@@ -25,11 +25,14 @@ class HouseholdJudge(Naming):
         phrases = [*named.own, *named.names, *(named.contents if contents else ()),
                    *(named.compounds if contents else ())]
         found: list[str] = []
-        held: list[str] = []  # the entries its contents name
+        held = [e for p in named.contents for e in self._entries_named(p)] if contents else []
+        if not named.contents:  # no package: what it is, by its category (a Stanley tape measure)
+            own = [e for p in named.own for e in self._entries_named(p)]
+            package = any(p.split()[-1] in PACKAGE_HEADS | SEALED for p in named.own if p.split()) or any(
+                "container" in self.household.kinds(e) for e in own)
+            held = [] if package else own
         for said in phrases:
             brand = said in named.names
-            if said in named.contents:
-                held.extend(self._entries_named(said))
             phrase = said if brand else _before_with(said)  # 'tea with honey' is tea
             keys = [phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))]
             heads = [] if brand else [k for k in _head_keys(phrase) if self.household.knows(k)]
@@ -50,6 +53,8 @@ class HouseholdJudge(Naming):
         chamomile tea)."""
         phrase = _before_with(phrase)
         keys = [phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))]
+        if set(keys) & PORTIONS:
+            return []  # bare 'tablets', 'pills': how it comes; the brand says what it is
         return [k for k in (*keys, *_modifier_keys(phrase)) if self.household.knows(k)][:1]
 
     def household_kind(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> bool:
@@ -101,7 +106,9 @@ class HouseholdJudge(Naming):
         above = self.household_above(named.own[0])
         if above is None:
             return None
-        lacks = self.household.has(above, concept.name) is False
+        said = self.household.has(above, concept.name)
+        entry = self.household.data.properties.get(concept.name)
+        lacks = said is False or (said is None and entry is not None and entry.closed)  # the file lists all
         if concept.consumable:
             lacks = lacks or all(self.household.has(above, p) is False for p in ("edible", "drinkable"))
         return Verdict(False, "wordnet") if lacks else None
@@ -219,10 +226,11 @@ def _too_general(names: Iterable[str]) -> bool:
 
 
 def _makers_give_way(household_: Household, obj: SceneObject, found: list[str], held: list[str]) -> list[str]:
-    """Without the brand's entry where what the object holds is known and the brand is no
-    kind of it: a brand names its maker, the contents what this one is (a Twinings box of
-    chamomile tea bags is herbal tea, not the Twinings' usual tea; a Diet Coke can of cola
-    stays a diet cola, which is a cola)."""
+    """Without the brand's entry where what the object holds (or, for no package, what its
+    category names) is known and the brand is no kind of it: a brand names its maker, the
+    contents or category what this one is (a Twinings box of chamomile tea bags is herbal
+    tea, not the Twinings' usual tea; a Stanley tape measure is no Stanley knife; a Diet Coke
+    can of cola stays a diet cola, which is a cola)."""
     if not held:
         return found
     brands = {v.lower() for k, v in obj.categorical().items() if k.lower() == "brand"}
