@@ -183,3 +183,42 @@ def test_a_closed_property_rules_out_what_wordnet_files_under_a_known_kind(wordn
     kind of thing the file knows, and that kind is not among them."""
     got = status(wordnet_grounder, "something moisturizing", WORKBENCH)
     assert got["straightener-1"] == "excluded" and got["jar-1"] == "fits"
+
+
+SNACKS = scene("""
+name: snacks
+description: a bag of crisps, an apple, a slice of bread, a chocolate bar, a tube of toothpaste, a pack of gum and a pen
+objects:
+  - {id: bag-1, category: bag, contents: crisps, position: [-0.4, 0.4, 0.05]}
+  - {id: apple-1, category: apple, position: [-0.3, 0.4, 0.04]}
+  - {id: bread-1, category: bread, position: [-0.2, 0.4, 0.02]}
+  - {id: bar-1, category: chocolate bar, position: [-0.1, 0.4, 0.01]}
+  - {id: tube-1, category: toothpaste, position: [0.0, 0.4, 0.02]}
+  - {id: gum-1, category: pack, contents: gum, position: [0.1, 0.4, 0.01]}
+  - {id: pen-1, category: pen, position: [0.2, 0.4, 0.01]}
+""")
+
+
+def test_crunchy_chewy_chocolatey_and_minty_are_properties(grounder: Grounder) -> None:
+    """Words for how food is to eat or what it tastes of: knowledge says which have it, and
+    what is no food (or, for the closed lists, not listed) is left out with a reason."""
+    crunchy = status(grounder, "something crunchy", SNACKS)
+    assert crunchy["bag-1"] == crunchy["apple-1"] == "fits" and crunchy["pen-1"] == "excluded"
+    chocolatey = status(grounder, "something chocolatey", SNACKS)
+    assert chocolatey["bar-1"] == "fits" and chocolatey["apple-1"] == chocolatey["pen-1"] == "excluded"
+    minty = status(grounder, "something minty", SNACKS)
+    assert minty["tube-1"] == minty["gum-1"] == "fits" and minty["bread-1"] == minty["pen-1"] == "excluded"
+    assert status(grounder, "something chewy", SNACKS)["gum-1"] == "fits"
+
+
+def test_a_brand_that_gives_way_still_names_its_thing(grounder: Grounder) -> None:
+    """The Stanley tape measure is no knife, but it is still 'the Stanley'."""
+    assert grounder.ground("the Stanley", WORKBENCH).candidates == ("tape-1",)
+    on = scene("""
+name: notes
+description: a pad of Post-it notes and a pen
+objects:
+  - {id: notes-1, category: sticky notes, brand: post-it, position: [-0.2, 0.4, 0.01]}
+  - {id: pen-1, category: pen, position: [0.2, 0.4, 0.01]}
+""")
+    assert grounder.ground("toss me the Post-its", on).candidates == ("notes-1",)

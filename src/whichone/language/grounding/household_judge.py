@@ -58,8 +58,12 @@ class HouseholdJudge(Naming):
         return [k for k in (*keys, *_modifier_keys(phrase)) if self.household.knows(k)][:1]
 
     def household_kind(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> bool:
-        """Whether the household file makes `obj` a kind of `noun` (a pepsi is a cola)."""
+        """Whether the household file makes `obj` a kind of `noun` (a pepsi is a cola); a brand
+        the object's category or contents speak over still names it ('the Post-its')."""
         wanted = key_forms(noun)
+        brands = [v for k, v in obj.categorical().items() if k.lower() == "brand"]
+        if any(key_forms(b) & wanted or key_forms(b.replace("-", " ")) & wanted for b in brands):
+            return True
         return any(
             key_forms(kind) & wanted
             for name in self.household_names(obj, scene)

@@ -163,6 +163,33 @@ properties:
     nouns: [kick, punch, buzz]
     any_of: [spicy, caffeinated, alcoholic]
     source: general
+  crunchy:
+    consumable: true
+    noun: crunchy
+    adjectives: [crunchy, crispy]
+    negatives: [soggy]
+    markers: [crunchy, crispy]
+    anti_markers: [soggy]
+    source: general
+  chocolatey:
+    consumable: true
+    noun: chocolatey
+    adjectives: [chocolatey, chocolaty]
+    markers: [chocolate, chocolatey, cocoa]
+    closed: true
+    source: general
+  minty:
+    noun: minty
+    adjectives: [minty, pepperminty]
+    markers: [mint, minty, peppermint, spearmint, menthol]
+    closed: true
+    source: general
+  chewy:
+    consumable: true
+    noun: chewy
+    adjectives: [chewy]
+    markers: [chewy]
+    source: general
 
 needs:
   # Specific needs first: the first entry whose words appear wins.
@@ -305,7 +332,7 @@ things:
   grenadine: {is: [mixer], has: [sweet], lacks: [alcoholic, caffeinated], source: general}
   smoothie: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
   milk: {is: [drink], has: [dairy], lacks: [caffeinated, carbonated, alcoholic, spicy, sweet], source: general}
-  chocolate milk: {is: [milk], has: [sweet], source: general}
+  chocolate milk: {is: [milk], has: [chocolatey, sweet], source: general}
   milkshake: {is: [drink], has: [sweet, cold, dairy], lacks: [caffeinated, carbonated], source: general}
   oat milk: {is: [milk], lacks: [dairy], source: general}
   soy milk: {is: [milk], lacks: [dairy], source: general}
@@ -316,7 +343,7 @@ things:
   latte: {is: [coffee], source: general}
   cappuccino: {is: [coffee], source: general}
   americano: {is: [coffee], source: general}
-  mocha: {is: [coffee], has: [sweet], source: general}
+  mocha: {is: [coffee], has: [chocolatey, sweet], source: general}
   flat white: {is: [coffee], source: general}
   iced coffee: {is: [coffee], has: [cold], lacks: [hot], source: general}
   cold brew: {is: [coffee], has: [cold], lacks: [hot], source: general}
@@ -328,18 +355,18 @@ things:
   earl grey: {is: [tea], source: general}
   chai: {is: [tea], has: [sweet, spicy], source: general}
   herbal tea: {is: [tea], lacks: [caffeinated], source: general}
-  peppermint tea: {is: [herbal tea], source: general}
+  peppermint tea: {is: [herbal tea], has: [minty], source: general}
   chamomile tea: {is: [herbal tea], source: general}
   rooibos: {is: [herbal tea], source: general}
   rooibos tea: {is: [herbal tea], source: general}
-  mint tea: {is: [herbal tea], source: general}
+  mint tea: {is: [herbal tea], has: [minty], source: general}
   camomile tea: {is: [herbal tea], source: general}
   fruit tea: {is: [herbal tea], source: general}
   hibiscus tea: {is: [herbal tea], source: general}
   ginger tea: {is: [herbal tea], source: general}
   lemon and ginger tea: {is: [herbal tea], source: general}
   tisane: {same: [herbal tea], source: general}
-  hot chocolate: {is: [hot drink], has: [sweet], source: general}
+  hot chocolate: {is: [hot drink], has: [chocolatey, sweet], source: general}
   cocoa: {is: [hot chocolate], source: wordnet}
   broth: {is: [hot drink], lacks: [sweet, caffeinated], source: general}
   alcoholic drink: {is: [drink], has: [alcoholic], lacks: [caffeinated, dairy], source: general}
@@ -383,7 +410,7 @@ things:
   # -- food -----------------------------------------------------------------------------
   food: {has: [edible], lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
   fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy, salty, dairy], source: general}
-  apple: {is: [fruit], has: [fragile], source: general}
+  apple: {is: [fruit], has: [crunchy, fragile], source: general}
   banana: {is: [fruit], source: general}
   orange: {is: [fruit], has: [sour], source: general}
   lemon: {is: [fruit], has: [sour], lacks: [sweet], source: general}
@@ -409,7 +436,7 @@ things:
   mandarin: {is: [fruit], source: general}
   avocado: {is: [fruit], lacks: [sweet], source: general}
   vegetable: {is: [food], lacks: [sweet, caffeinated, alcoholic, dairy], source: general}
-  carrot: {is: [vegetable], source: general}
+  carrot: {is: [vegetable], has: [crunchy], source: general}
   tomato: {is: [vegetable], source: general}
   cucumber: {is: [vegetable], source: general}
   potato: {is: [vegetable], source: general}
@@ -423,8 +450,8 @@ things:
   jalapeno: {is: [chili pepper], source: general}
   jalapeño: {is: [chili pepper], source: general}
   snack: {is: [food], source: general}
-  crisps: {is: [snack], has: [salty], lacks: [sweet], source: general}
-  chips: {is: [snack], has: [salty], lacks: [sweet], source: general}
+  crisps: {is: [snack], has: [crunchy, salty], lacks: [sweet], source: general}
+  chips: {is: [snack], has: [crunchy, salty], lacks: [sweet], source: general}
   potato chips: {is: [crisps], source: general}
   jalapeno crisps: {is: [crisps], has: [spicy], source: general}
   jalapeño crisps: {is: [crisps], has: [spicy], source: general}
@@ -433,12 +460,12 @@ things:
   chili crisps: {is: [crisps], has: [spicy], source: general}
   tortilla chips: {is: [chips], source: general}
   pretzel: {is: [snack], has: [salty], lacks: [sweet], source: general}
-  pretzels: {is: [snack], has: [salty], lacks: [sweet], source: general}
-  popcorn: {is: [snack], has: [salty], source: general}
+  pretzels: {is: [snack], has: [crunchy, salty], lacks: [sweet], source: general}
+  popcorn: {is: [snack], has: [crunchy, salty], source: general}
   kettle corn: {is: [popcorn], has: [sweet], source: general}
   olives: {is: [food], has: [salty], lacks: [sweet], source: general}
   beef jerky: {is: [meat], has: [salty], source: general}
-  jerky: {is: [beef jerky], source: general}
+  jerky: {is: [beef jerky], has: [chewy], source: general}
   seaweed snack: {is: [snack], has: [salty], source: general}
   rice cakes: {is: [snack], source: general}
   trail mix: {is: [nuts], has: [sweet], source: general}
@@ -449,31 +476,31 @@ things:
   hazelnuts: {is: [nuts], source: general}
   pecans: {is: [nuts], source: general}
   macadamia nuts: {is: [nuts], source: general}
-  nuts: {is: [snack], has: [salty], source: general}
+  nuts: {is: [snack], has: [crunchy, salty], source: general}
   peanuts: {is: [nuts], source: general}
   almonds: {is: [nuts], source: general}
-  crackers: {is: [snack], has: [salty], source: general}
+  crackers: {is: [snack], has: [crunchy, salty], source: general}
   cracker: {is: [snack], has: [salty], source: general}
   sweets: {is: [snack], has: [sweet], lacks: [salty], source: general}
   candy: {same: [sweets], source: general}
-  chocolate: {is: [sweets], source: general}
+  chocolate: {is: [sweets], has: [chocolatey], source: general}
   chocolate bar: {is: [chocolate], source: general}
   candy bar: {is: [sweets], source: general}
-  gum: {is: [sweets], source: general}
+  gum: {is: [sweets], has: [chewy, minty], source: general}
   chewing gum: {is: [gum], source: general}
   lollipop: {is: [sweets], source: general}
   gummy bears: {is: [gummies], source: general}
-  gummies: {is: [sweets], source: general}
+  gummies: {is: [sweets], has: [chewy], source: general}
   gummy worms: {is: [gummies], source: general}
   gummy candy: {is: [gummies], source: general}
   jelly beans: {is: [sweets], source: general}
   jelly babies: {is: [sweets], source: general}
-  marshmallows: {is: [sweets], source: general}
-  licorice: {is: [sweets], source: general}
+  marshmallows: {is: [sweets], has: [chewy], source: general}
+  licorice: {is: [sweets], has: [chewy], source: general}
   liquorice: {is: [licorice], source: general}
-  toffee: {is: [sweets], source: general}
+  toffee: {is: [sweets], has: [chewy], source: general}
   fudge: {is: [sweets], source: general}
-  caramel: {is: [sweets], source: general}
+  caramel: {is: [sweets], has: [chewy], source: general}
   hard candy: {is: [sweets], source: general}
   sour candy: {is: [sweets], has: [sour], source: general}
   sour sweets: {is: [sweets], has: [sour], source: general}
@@ -489,7 +516,7 @@ things:
   cupcake: {is: [cake], source: general}
   donut: {is: [cake], source: general}
   doughnut: {is: [cake], source: general}
-  brownie: {is: [cake], source: general}
+  brownie: {is: [cake], has: [chocolatey], source: general}
   croissant: {is: [pastry], source: general}
   pastry: {is: [food], source: general}
   pastries: {same: [pastry], source: general}
@@ -514,7 +541,7 @@ things:
   honey: {is: [sweetener, spread], has: [sticky], source: general}
   jam: {is: [spread], has: [sweet], source: general}
   marmalade: {is: [jam], source: general}
-  chocolate spread: {is: [spread], has: [sweet], source: general}
+  chocolate spread: {is: [spread], has: [chocolatey, sweet], source: general}
   chocolate hazelnut spread: {is: [chocolate spread], source: general}
   hazelnut spread: {is: [chocolate spread], source: general}
   peanut butter: {is: [spread], has: [salty], source: general}
@@ -528,7 +555,7 @@ things:
   bread: {is: [food], lacks: [sweet], source: general}
   bread roll: {is: [bread], source: general}
   spread: {is: [food], source: general}
-  toast: {is: [bread], source: general}
+  toast: {is: [bread], has: [crunchy], source: general}
   bagel: {is: [bread], source: general}
   sandwich: {is: [food], source: general}
   cheese: {is: [food], has: [salty, dairy], lacks: [sweet], source: general}
@@ -549,7 +576,7 @@ things:
   instant noodles: {is: [noodles], source: general}
   rice: {is: [food], source: general}
   salad: {is: [food], source: general}
-  cereal: {is: [food], source: general}
+  cereal: {is: [food], has: [crunchy], source: general}
   sushi: {is: [food], source: general}
   burrito: {is: [food], source: general}
   curry: {is: [food], has: [spicy], source: general}
@@ -630,7 +657,7 @@ things:
   syrup: {is: [sweetener], has: [sticky], source: general}
   maple syrup: {is: [syrup], source: general}
   black pepper: {is: [pepper], source: general}
-  mints: {is: [sweets], source: general}
+  mints: {is: [sweets], has: [minty], source: general}
   # -- writing and office ---------------------------------------------------------------
   writing implement: {has: [writing], lacks: [edible, drinkable, cleaning, cutting, dirty], source: wordnet}
   pen: {is: [writing implement], source: general}
@@ -785,7 +812,7 @@ things:
   # -- bathroom -----------------------------------------------------------------------
   toiletry: {lacks: [edible, drinkable, writing, cutting, cleaning], source: wordnet}
   toothbrush: {is: [toiletry], lacks: [sharp, cleaning], source: general}
-  toothpaste: {is: [toiletry], lacks: [sharp, cleaning], source: general}
+  toothpaste: {is: [toiletry], lacks: [sharp, cleaning], has: [minty], source: general}
   comb: {is: [toiletry], lacks: [cleaning], source: general}
   hairbrush: {is: [toiletry], lacks: [cleaning], source: general}
   deodorant: {is: [toiletry], has: [fragrant], source: general}
@@ -793,7 +820,7 @@ things:
   hand cream: {is: [lotion], has: [moisturising], source: general}
   sunscreen: {is: [toiletry], has: [moisturising], source: general}
   lip balm: {is: [toiletry], has: [moisturising], source: general}
-  mouthwash: {is: [toiletry], lacks: [drinkable], source: general}
+  mouthwash: {is: [toiletry], lacks: [drinkable], has: [minty], source: general}
   floss: {is: [toiletry], source: general}
   dental floss: {same: [floss], source: general}
   cotton swab: {is: [toiletry], has: [cleaning], source: general}
