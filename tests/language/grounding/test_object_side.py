@@ -187,7 +187,7 @@ def test_a_closed_property_rules_out_what_wordnet_files_under_a_known_kind(wordn
 
 SNACKS = scene("""
 name: snacks
-description: a bag of crisps, an apple, a slice of bread, a chocolate bar, a tube of toothpaste, a pack of gum and a pen
+description: a bag of crisps, an apple, some bread, a chocolate bar, toothpaste, gum and a pen
 objects:
   - {id: bag-1, category: bag, contents: crisps, position: [-0.4, 0.4, 0.05]}
   - {id: apple-1, category: apple, position: [-0.3, 0.4, 0.04]}
