@@ -196,6 +196,7 @@ objects:
   - {id: tube-1, category: toothpaste, position: [0.0, 0.4, 0.02]}
   - {id: gum-1, category: pack, contents: gum, position: [0.1, 0.4, 0.01]}
   - {id: pen-1, category: pen, position: [0.2, 0.4, 0.01]}
+  - {id: bowl-1, category: bowl, brand: "m&m's", contents: "m&m's", position: [0.3, 0.4, 0.04]}
 """)
 
 
@@ -205,7 +206,7 @@ def test_crunchy_chewy_chocolatey_and_minty_are_properties(grounder: Grounder) -
     crunchy = status(grounder, "something crunchy", SNACKS)
     assert crunchy["bag-1"] == crunchy["apple-1"] == "fits" and crunchy["pen-1"] == "excluded"
     chocolatey = status(grounder, "something chocolatey", SNACKS)
-    assert chocolatey["bar-1"] == "fits" and chocolatey["apple-1"] == chocolatey["pen-1"] == "excluded"
+    assert chocolatey["bar-1"] == chocolatey["bowl-1"] == "fits" and chocolatey["apple-1"] == chocolatey["pen-1"] == "excluded"
     minty = status(grounder, "something minty", SNACKS)
     assert minty["tube-1"] == minty["gum-1"] == "fits" and minty["bread-1"] == minty["pen-1"] == "excluded"
     assert status(grounder, "something chewy", SNACKS)["gum-1"] == "fits"

@@ -1406,7 +1406,7 @@ brands:
   cadbury: {is: [chocolate], source: general}
   toblerone: {is: [chocolate bar], source: general}
   hershey's: {is: [chocolate], source: general}
-  m&m's: {is: [sweets], source: general}
+  m&m's: {is: [chocolate], source: general}
   haribo: {is: [sweets], source: general}
   skittles: {is: [sweets], source: general}
   oreo: {is: [cookie], source: general}
