@@ -206,7 +206,8 @@ def test_crunchy_chewy_chocolatey_and_minty_are_properties(grounder: Grounder) -
     crunchy = status(grounder, "something crunchy", SNACKS)
     assert crunchy["bag-1"] == crunchy["apple-1"] == "fits" and crunchy["pen-1"] == "excluded"
     chocolatey = status(grounder, "something chocolatey", SNACKS)
-    assert chocolatey["bar-1"] == chocolatey["bowl-1"] == "fits" and chocolatey["apple-1"] == chocolatey["pen-1"] == "excluded"
+    assert chocolatey["bar-1"] == chocolatey["bowl-1"] == "fits"
+    assert chocolatey["apple-1"] == chocolatey["pen-1"] == "excluded"
     minty = status(grounder, "something minty", SNACKS)
     assert minty["tube-1"] == minty["gum-1"] == "fits" and minty["bread-1"] == minty["pen-1"] == "excluded"
     assert status(grounder, "something chewy", SNACKS)["gum-1"] == "fits"
