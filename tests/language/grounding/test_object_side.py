@@ -224,20 +224,3 @@ objects:
   - {id: pen-1, category: pen, position: [0.2, 0.4, 0.01]}
 """)
     assert grounder.ground("toss me the Post-its", on).candidates == ("notes-1",)
-
-
-GARAGE = scene("""
-name: garage
-description: a jug of motor oil, a bottle of washer fluid, a shaker bottle of protein shake and a rag
-objects:
-  - {id: jug-1, category: jug, contents: motor oil, position: [-0.3, 0.4, 0.1]}
-  - {id: bottle-1, category: bottle, contents: washer fluid, position: [-0.1, 0.4, 0.1]}
-  - {id: shaker-1, category: shaker bottle, contents: protein shake, position: [0.1, 0.4, 0.1]}
-  - {id: rag-1, category: rag, position: [0.3, 0.4, 0.01]}
-""")
-
-
-def test_car_fluids_and_a_protein_shake(wordnet_grounder: Grounder) -> None:
-    fluids = status(wordnet_grounder, "one of the car fluids", GARAGE)
-    assert fluids["jug-1"] == fluids["bottle-1"] == "fits" and fluids["shaker-1"] == "excluded"
-    assert status(wordnet_grounder, "I could use a drink", GARAGE)["shaker-1"] == "fits"

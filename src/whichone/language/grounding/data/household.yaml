@@ -334,8 +334,6 @@ things:
   milk: {is: [drink], has: [dairy], lacks: [caffeinated, carbonated, alcoholic, spicy, sweet], source: general}
   chocolate milk: {is: [milk], has: [chocolatey, sweet], source: general}
   milkshake: {is: [drink], has: [sweet, cold, dairy], lacks: [caffeinated, carbonated], source: general}
-  protein shake: {is: [drink], lacks: [caffeinated, carbonated, alcoholic], source: general}
-  shake: {same: [milkshake], source: general}
   oat milk: {is: [milk], lacks: [dairy], source: general}
   soy milk: {is: [milk], lacks: [dairy], source: general}
   almond milk: {is: [milk], lacks: [dairy], source: general}
@@ -1110,14 +1108,9 @@ things:
   pressure gauge: {same: [tyre gauge], source: general}
   pump: {is: [tool], source: general}
   bucket: {is: [container], source: general}
-  car fluid: {lacks: [edible, drinkable], source: general}
-  car fluids: {same: [car fluid], source: general}
-  motor oil: {is: [lubricant, car fluid], source: general}
-  engine oil: {same: [motor oil], source: general}
-  brake fluid: {is: [car fluid], lacks: [cleaning], source: general}
-  coolant: {is: [car fluid], same: [antifreeze], source: general}
-  antifreeze: {is: [car fluid], lacks: [edible, drinkable, cleaning], source: general}
-  washer fluid: {is: [car fluid], has: [cleaning], lacks: [edible, drinkable], source: general}
+  motor oil: {is: [lubricant], source: general}
+  antifreeze: {lacks: [edible, drinkable, cleaning], source: general}
+  washer fluid: {has: [cleaning], lacks: [edible, drinkable], source: general}
   windshield washer fluid: {is: [washer fluid], source: general}
   car wash soap: {is: [soap], source: general}
   seam ripper: {is: [tool], has: [sharp, cutting], source: general}
