@@ -10,7 +10,9 @@ from whichone.language.grounding.household import Household
 from whichone.language.grounding.naming import Naming
 from whichone.language.grounding.object_words import SEALED, Verdict, key_forms
 from whichone.language.grounding.query import NAME_KEYS
+from whichone.language.grounding.wordnet_senses import domain_sense, head_sense
 from whichone.language.lexicon import word_forms
+from whichone.language.wordnet import WordNetMissing
 from whichone.scene import Scene, SceneObject
 
 
@@ -23,6 +25,12 @@ class HouseholdJudge(Naming):
         phrases = [*named.own, *named.names, *(named.contents if contents else ()),
                    *(named.compounds if contents else ())]
         found: list[str] = []
+        held = [e for p in named.contents for e in self._entries_named(p)] if contents else []
+        if not named.contents:  # no package: what it is, by its category (a Stanley tape measure)
+            own = [e for p in named.own for e in self._entries_named(p)]
+            package = any(p.split()[-1] in PACKAGE_HEADS | SEALED for p in named.own if p.split()) or any(
+                "container" in self.household.kinds(e) for e in own)
+            held = [] if package else own
         for said in phrases:
             brand = said in named.names
             phrase = said if brand else _before_with(said)  # 'tea with honey' is tea
@@ -38,11 +46,24 @@ class HouseholdJudge(Naming):
                         found.append(key)
                     if key in keys:
                         break
-        return _most_specific(self.household, found)
+        return _most_specific(self.household, _makers_give_way(self.household, obj, found, held))
+
+    def _entries_named(self, phrase: str) -> list[str]:
+        """The entries a content phrase names, as household_names reads it ('chamomile tea bags':
+        chamomile tea)."""
+        phrase = _before_with(phrase)
+        keys = [phrase, phrase.replace("-", " "), *sorted(key_forms(phrase))]
+        if set(keys) & PORTIONS:
+            return []  # bare 'tablets', 'pills': how it comes; the brand says what it is
+        return [k for k in (*keys, *_modifier_keys(phrase)) if self.household.knows(k)][:1]
 
     def household_kind(self, obj: SceneObject, noun: str, scene: Scene | None = None) -> bool:
-        """Whether the household file makes `obj` a kind of `noun` (a pepsi is a cola)."""
+        """Whether the household file makes `obj` a kind of `noun` (a pepsi is a cola); a brand
+        the object's category or contents speak over still names it ('the Post-its')."""
         wanted = key_forms(noun)
+        brands = [v for k, v in obj.categorical().items() if k.lower() == "brand"]
+        if any(key_forms(b) & wanted or key_forms(b.replace("-", " ")) & wanted for b in brands):
+            return True
         return any(
             key_forms(kind) & wanted
             for name in self.household_names(obj, scene)
@@ -76,6 +97,41 @@ class HouseholdJudge(Naming):
         if entry is not None and entry.closed and self._known_as_itself(obj, scene) \
                 and not self._holds_unknown(obj, scene):
             return Verdict(False, "household")  # a lamp is known, and not among what moisturises
+        return self._lacked_above(obj, scene, concept) if not names else None
+
+    def _lacked_above(self, obj: SceneObject, scene: Scene | None, concept: Concept) -> Verdict | None:
+        """No when the nearest WordNet hypernym the household file knows lacks the property:
+        a basket the file does not know is, to WordNet, a container, which cleans nothing
+        and is no food. Only ever a no, and only for a thing that holds nothing said."""
+        named = self.words_of(obj, scene)
+        if named.contents or named.names or (scene is not None and scene.contents(obj.id)) \
+                or self._holds_unknown(obj, scene):
+            return None
+        above = self.household_above(named.own[0])
+        if above is None:
+            return None
+        said = self.household.has(above, concept.name)
+        entry = self.household.data.properties.get(concept.name)
+        lacks = said is False or (said is None and entry is not None and entry.closed)  # the file lists all
+        if concept.consumable:
+            lacks = lacks or all(self.household.has(above, p) is False for p in ("edible", "drinkable"))
+        return Verdict(False, "wordnet") if lacks else None
+
+    def household_above(self, phrase: str) -> str | None:
+        """The household entry nearest above `phrase`'s WordNet sense (its own sense, or its
+        head's for a compound WordNet lacks), by the hypernyms' lemmas, nearest first."""
+        loaded = self.wordnet
+        if isinstance(loaded, WordNetMissing):
+            return None
+        sense = domain_sense(loaded, phrase) or head_sense(loaded, phrase)
+        if sense is None or sense.lexname not in ("noun.artifact", "noun.food", "noun.substance"):
+            return None
+        ancestors = sorted(loaded.closure(sense.name) - {sense.name},
+                           key=lambda a: (-len(loaded.closure(a)), a))  # more above it: nearer
+        for ancestor in ancestors:
+            for lemma in loaded.lemma_names(ancestor):
+                if self.household.knows(lemma.lower()):
+                    return lemma.lower()
         return None
 
     def _known_as_itself(self, obj: SceneObject, scene: Scene | None) -> bool:
@@ -154,7 +210,10 @@ class HouseholdJudge(Naming):
 
 PORTIONS = frozenset(("packet", "packets", "sachet", "sachets", "cube", "cubes", "pod", "pods", "stick",
                       "sticks", "capsule", "capsules", "tablet", "tablets", "pill", "pills", "bar", "bars",
-                      "slice", "slices"))
+                      "slice", "slices", "wedge", "wedges", "chunk", "chunks", "piece", "pieces", "segment",
+                      "segments", "half", "halves", "quarter", "quarters", "ring", "rings", "strip", "strips",
+                      "cube", "cubes", "bite", "bites", "flake", "flakes", "shaving", "shavings", "sliver",
+                      "slivers", "spear", "spears", "twist", "twists", "peel", "zest"))
 """Heads that say how a thing comes, not what it is ('sugar cubes', 'coffee pods')."""
 
 
@@ -168,6 +227,20 @@ is not thereby maybe a cola."""
 
 def _too_general(names: Iterable[str]) -> bool:
     return any(n in ROOT_KINDS for n in names)
+
+
+def _makers_give_way(household_: Household, obj: SceneObject, found: list[str], held: list[str]) -> list[str]:
+    """Without the brand's entry where what the object holds (or, for no package, what its
+    category names) is known and the brand is no kind of it: a brand names its maker, the
+    contents or category what this one is (a Twinings box of chamomile tea bags is herbal
+    tea, not the Twinings' usual tea; a Stanley tape measure is no Stanley knife; a Diet Coke
+    can of cola stays a diet cola, which is a cola)."""
+    if not held:
+        return found
+    brands = {v.lower() for k, v in obj.categorical().items() if k.lower() == "brand"}
+    brands |= {b.replace("-", " ") for b in brands}
+    return [n for n in found if n not in brands or n in held
+            or any(key_forms(h) & key_forms(k) for h in held for k in household_.kinds(n)[1:])]
 
 
 def _before_with(phrase: str) -> str:

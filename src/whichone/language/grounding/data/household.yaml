@@ -163,6 +163,33 @@ properties:
     nouns: [kick, punch, buzz]
     any_of: [spicy, caffeinated, alcoholic]
     source: general
+  crunchy:
+    consumable: true
+    noun: crunchy
+    adjectives: [crunchy, crispy]
+    negatives: [soggy]
+    markers: [crunchy, crispy]
+    anti_markers: [soggy]
+    source: general
+  chocolatey:
+    consumable: true
+    noun: chocolatey
+    adjectives: [chocolatey, chocolaty]
+    markers: [chocolate, chocolatey, cocoa]
+    closed: true
+    source: general
+  minty:
+    noun: minty
+    adjectives: [minty, pepperminty]
+    markers: [mint, minty, peppermint, spearmint, menthol]
+    closed: true
+    source: general
+  chewy:
+    consumable: true
+    noun: chewy
+    adjectives: [chewy]
+    markers: [chewy]
+    source: general
 
 needs:
   # Specific needs first: the first entry whose words appear wins.
@@ -307,7 +334,7 @@ things:
   grenadine: {is: [mixer], has: [sweet], lacks: [alcoholic, caffeinated], source: general}
   smoothie: {is: [soft drink], has: [sweet], lacks: [caffeinated, carbonated], source: general}
   milk: {is: [drink], has: [dairy], lacks: [caffeinated, carbonated, alcoholic, spicy, sweet], source: general}
-  chocolate milk: {is: [milk], has: [sweet], source: general}
+  chocolate milk: {is: [milk], has: [chocolatey, sweet], source: general}
   milkshake: {is: [drink], has: [sweet, cold, dairy], lacks: [caffeinated, carbonated], source: general}
   oat milk: {is: [milk], lacks: [dairy], source: general}
   soy milk: {is: [milk], lacks: [dairy], source: general}
@@ -318,7 +345,7 @@ things:
   latte: {is: [coffee], source: general}
   cappuccino: {is: [coffee], source: general}
   americano: {is: [coffee], source: general}
-  mocha: {is: [coffee], has: [sweet], source: general}
+  mocha: {is: [coffee], has: [chocolatey, sweet], source: general}
   flat white: {is: [coffee], source: general}
   iced coffee: {is: [coffee], has: [cold], lacks: [hot], source: general}
   cold brew: {is: [coffee], has: [cold], lacks: [hot], source: general}
@@ -329,11 +356,19 @@ things:
   green tea: {is: [tea], source: general}
   earl grey: {is: [tea], source: general}
   chai: {is: [tea], has: [sweet, spicy], source: general}
-  herbal tea: {is: [hot drink], lacks: [caffeinated], source: general}
-  peppermint tea: {is: [herbal tea], source: general}
+  herbal tea: {is: [tea], lacks: [caffeinated], source: general}
+  peppermint tea: {is: [herbal tea], has: [minty], source: general}
   chamomile tea: {is: [herbal tea], source: general}
   rooibos: {is: [herbal tea], source: general}
-  hot chocolate: {is: [hot drink], has: [sweet], source: general}
+  rooibos tea: {is: [herbal tea], source: general}
+  mint tea: {is: [herbal tea], has: [minty], source: general}
+  camomile tea: {is: [herbal tea], source: general}
+  fruit tea: {is: [herbal tea], source: general}
+  hibiscus tea: {is: [herbal tea], source: general}
+  ginger tea: {is: [herbal tea], source: general}
+  lemon and ginger tea: {is: [herbal tea], source: general}
+  tisane: {same: [herbal tea], source: general}
+  hot chocolate: {is: [hot drink], has: [chocolatey, sweet], source: general}
   cocoa: {is: [hot chocolate], source: wordnet}
   broth: {is: [hot drink], lacks: [sweet, caffeinated], source: general}
   alcoholic drink: {is: [drink], has: [alcoholic], lacks: [caffeinated, dairy], source: general}
@@ -377,7 +412,7 @@ things:
   # -- food -----------------------------------------------------------------------------
   food: {has: [edible], lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
   fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy, salty, dairy], source: general}
-  apple: {is: [fruit], has: [fragile], source: general}
+  apple: {is: [fruit], has: [crunchy, fragile], source: general}
   banana: {is: [fruit], source: general}
   orange: {is: [fruit], has: [sour], source: general}
   lemon: {is: [fruit], has: [sour], lacks: [sweet], source: general}
@@ -403,7 +438,7 @@ things:
   mandarin: {is: [fruit], source: general}
   avocado: {is: [fruit], lacks: [sweet], source: general}
   vegetable: {is: [food], lacks: [sweet, caffeinated, alcoholic, dairy], source: general}
-  carrot: {is: [vegetable], source: general}
+  carrot: {is: [vegetable], has: [crunchy], source: general}
   tomato: {is: [vegetable], source: general}
   cucumber: {is: [vegetable], source: general}
   potato: {is: [vegetable], source: general}
@@ -417,8 +452,8 @@ things:
   jalapeno: {is: [chili pepper], source: general}
   jalapeño: {is: [chili pepper], source: general}
   snack: {is: [food], source: general}
-  crisps: {is: [snack], has: [salty], lacks: [sweet], source: general}
-  chips: {is: [snack], has: [salty], lacks: [sweet], source: general}
+  crisps: {is: [snack], has: [crunchy, salty], lacks: [sweet], source: general}
+  chips: {is: [snack], has: [crunchy, salty], lacks: [sweet], source: general}
   potato chips: {is: [crisps], source: general}
   jalapeno crisps: {is: [crisps], has: [spicy], source: general}
   jalapeño crisps: {is: [crisps], has: [spicy], source: general}
@@ -427,12 +462,12 @@ things:
   chili crisps: {is: [crisps], has: [spicy], source: general}
   tortilla chips: {is: [chips], source: general}
   pretzel: {is: [snack], has: [salty], lacks: [sweet], source: general}
-  pretzels: {is: [snack], has: [salty], lacks: [sweet], source: general}
-  popcorn: {is: [snack], has: [salty], source: general}
+  pretzels: {is: [snack], has: [crunchy, salty], lacks: [sweet], source: general}
+  popcorn: {is: [snack], has: [crunchy, salty], source: general}
   kettle corn: {is: [popcorn], has: [sweet], source: general}
   olives: {is: [food], has: [salty], lacks: [sweet], source: general}
   beef jerky: {is: [meat], has: [salty], source: general}
-  jerky: {is: [beef jerky], source: general}
+  jerky: {is: [beef jerky], has: [chewy], source: general}
   seaweed snack: {is: [snack], has: [salty], source: general}
   rice cakes: {is: [snack], source: general}
   trail mix: {is: [nuts], has: [sweet], source: general}
@@ -443,31 +478,31 @@ things:
   hazelnuts: {is: [nuts], source: general}
   pecans: {is: [nuts], source: general}
   macadamia nuts: {is: [nuts], source: general}
-  nuts: {is: [snack], has: [salty], source: general}
+  nuts: {is: [snack], has: [crunchy, salty], source: general}
   peanuts: {is: [nuts], source: general}
   almonds: {is: [nuts], source: general}
-  crackers: {is: [snack], has: [salty], source: general}
+  crackers: {is: [snack], has: [crunchy, salty], source: general}
   cracker: {is: [snack], has: [salty], source: general}
   sweets: {is: [snack], has: [sweet], lacks: [salty], source: general}
   candy: {same: [sweets], source: general}
-  chocolate: {is: [sweets], source: general}
+  chocolate: {is: [sweets], has: [chocolatey], source: general}
   chocolate bar: {is: [chocolate], source: general}
   candy bar: {is: [sweets], source: general}
-  gum: {is: [sweets], source: general}
+  gum: {is: [sweets], has: [chewy, minty], source: general}
   chewing gum: {is: [gum], source: general}
   lollipop: {is: [sweets], source: general}
   gummy bears: {is: [gummies], source: general}
-  gummies: {is: [sweets], source: general}
+  gummies: {is: [sweets], has: [chewy], source: general}
   gummy worms: {is: [gummies], source: general}
   gummy candy: {is: [gummies], source: general}
   jelly beans: {is: [sweets], source: general}
   jelly babies: {is: [sweets], source: general}
-  marshmallows: {is: [sweets], source: general}
-  licorice: {is: [sweets], source: general}
+  marshmallows: {is: [sweets], has: [chewy], source: general}
+  licorice: {is: [sweets], has: [chewy], source: general}
   liquorice: {is: [licorice], source: general}
-  toffee: {is: [sweets], source: general}
+  toffee: {is: [sweets], has: [chewy], source: general}
   fudge: {is: [sweets], source: general}
-  caramel: {is: [sweets], source: general}
+  caramel: {is: [sweets], has: [chewy], source: general}
   hard candy: {is: [sweets], source: general}
   sour candy: {is: [sweets], has: [sour], source: general}
   sour sweets: {is: [sweets], has: [sour], source: general}
@@ -479,12 +514,23 @@ things:
   biscuit: {is: [snack], same: [cookie], has: [sweet], source: general}
   biscuits: {is: [biscuit], source: general}
   cake: {is: [food], has: [sweet], source: general}
-  muffin: {is: [cake], source: general}
+  muffin: {is: [cake, pastry], source: general}
   cupcake: {is: [cake], source: general}
   donut: {is: [cake], source: general}
   doughnut: {is: [cake], source: general}
-  brownie: {is: [cake], source: general}
-  croissant: {is: [food], source: general}
+  brownie: {is: [cake], has: [chocolatey], source: general}
+  croissant: {is: [pastry], source: general}
+  pastry: {is: [food], source: general}
+  pastries: {same: [pastry], source: general}
+  pain au chocolat: {is: [pastry], has: [sweet], source: general}
+  danish: {is: [pastry], has: [sweet], source: general}
+  danish pastry: {is: [danish], source: general}
+  cinnamon roll: {is: [pastry], has: [sweet], source: general}
+  cinnamon bun: {same: [cinnamon roll], source: general}
+  eclair: {is: [pastry], has: [sweet], source: general}
+  turnover: {is: [pastry], source: general}
+  scone: {is: [pastry], source: general}
+  puff pastry: {is: [pastry], source: general}
   granola bar: {is: [snack], has: [sweet], source: general}
   snack bar: {is: [snack], has: [sweet], source: general}
   protein bar: {is: [snack], source: general}
@@ -497,7 +543,7 @@ things:
   honey: {is: [sweetener, spread], has: [sticky], source: general}
   jam: {is: [spread], has: [sweet], source: general}
   marmalade: {is: [jam], source: general}
-  chocolate spread: {is: [spread], has: [sweet], source: general}
+  chocolate spread: {is: [spread], has: [chocolatey, sweet], source: general}
   chocolate hazelnut spread: {is: [chocolate spread], source: general}
   hazelnut spread: {is: [chocolate spread], source: general}
   peanut butter: {is: [spread], has: [salty], source: general}
@@ -511,7 +557,7 @@ things:
   bread: {is: [food], lacks: [sweet], source: general}
   bread roll: {is: [bread], source: general}
   spread: {is: [food], source: general}
-  toast: {is: [bread], source: general}
+  toast: {is: [bread], has: [crunchy], source: general}
   bagel: {is: [bread], source: general}
   sandwich: {is: [food], source: general}
   cheese: {is: [food], has: [salty, dairy], lacks: [sweet], source: general}
@@ -532,7 +578,7 @@ things:
   instant noodles: {is: [noodles], source: general}
   rice: {is: [food], source: general}
   salad: {is: [food], source: general}
-  cereal: {is: [food], source: general}
+  cereal: {is: [food], has: [crunchy], source: general}
   sushi: {is: [food], source: general}
   burrito: {is: [food], source: general}
   curry: {is: [food], has: [spicy], source: general}
@@ -613,7 +659,7 @@ things:
   syrup: {is: [sweetener], has: [sticky], source: general}
   maple syrup: {is: [syrup], source: general}
   black pepper: {is: [pepper], source: general}
-  mints: {is: [sweets], source: general}
+  mints: {is: [sweets], has: [minty], source: general}
   # -- writing and office ---------------------------------------------------------------
   writing implement: {has: [writing], lacks: [edible, drinkable, cleaning, cutting, dirty], source: wordnet}
   pen: {is: [writing implement], source: general}
@@ -766,9 +812,9 @@ things:
   shampoo: {is: [soap], source: general}
   body wash: {is: [soap], source: general}
   # -- bathroom -----------------------------------------------------------------------
-  toiletry: {lacks: [edible, drinkable, writing, cutting], source: wordnet}
+  toiletry: {lacks: [edible, drinkable, writing, cutting, cleaning], source: wordnet}
   toothbrush: {is: [toiletry], lacks: [sharp, cleaning], source: general}
-  toothpaste: {is: [toiletry], lacks: [sharp, cleaning], source: general}
+  toothpaste: {is: [toiletry], lacks: [sharp, cleaning], has: [minty], source: general}
   comb: {is: [toiletry], lacks: [cleaning], source: general}
   hairbrush: {is: [toiletry], lacks: [cleaning], source: general}
   deodorant: {is: [toiletry], has: [fragrant], source: general}
@@ -776,7 +822,7 @@ things:
   hand cream: {is: [lotion], has: [moisturising], source: general}
   sunscreen: {is: [toiletry], has: [moisturising], source: general}
   lip balm: {is: [toiletry], has: [moisturising], source: general}
-  mouthwash: {is: [toiletry], lacks: [drinkable], source: general}
+  mouthwash: {is: [toiletry], lacks: [drinkable], has: [minty], source: general}
   floss: {is: [toiletry], source: general}
   dental floss: {same: [floss], source: general}
   cotton swab: {is: [toiletry], has: [cleaning], source: general}
@@ -816,7 +862,7 @@ things:
   cup: {is: [tableware, container], source: general}
   teacup: {is: [cup], has: [fragile], source: general}
   mug: {is: [tableware, container], source: general}
-  glass: {is: [tableware, container], has: [fragile], source: general}
+  glass: {is: [tableware, container, glassware], has: [fragile], source: general}
   wine glass: {is: [glass], source: general}
   tumbler: {is: [glass], source: general}
   plate: {is: [tableware], source: general}
@@ -1077,15 +1123,39 @@ things:
   blanket: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   pillow: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   cushion: {same: [pillow], source: general}
-  scarf: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
-  socks: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
-  slippers: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  scarf: {is: [clothing], has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  socks: {is: [clothing], has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  slippers: {is: [clothing], has: [soft], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   bib: {is: [baby supply], has: [soft], source: general}
   burp cloth: {is: [cloth, baby supply], source: general}
   throw: {same: [blanket], source: general}
-  sweater: {has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
+  sweater: {is: [clothing], has: [soft], lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
   jumper: {same: [sweater], source: general}
   hoodie: {is: [sweater], source: general}
+  clothing: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  clothes: {same: [clothing], source: general}
+  onesie: {is: [clothing, baby supply], has: [soft], source: general}
+  t-shirt: {is: [clothing], source: general}
+  shirt: {is: [clothing], source: general}
+  pajamas: {is: [clothing], has: [soft], source: general}
+  pyjamas: {same: [pajamas], source: general}
+  jacket: {is: [clothing], source: general}
+  coat: {is: [clothing], source: general}
+  jeans: {is: [clothing], source: general}
+  trousers: {is: [clothing], source: general}
+  shorts: {is: [clothing], source: general}
+  dress: {is: [clothing], source: general}
+  skirt: {is: [clothing], source: general}
+  leggings: {is: [clothing], source: general}
+  hat: {is: [clothing], source: general}
+  beanie: {is: [hat], source: general}
+  shoes: {is: [clothing], source: general}
+  sneakers: {is: [shoes], source: general}
+  trainers: {same: [sneakers], source: general}
+  boots: {is: [shoes], source: general}
+  sandals: {is: [shoes], source: general}
+  flip-flops: {is: [sandals], source: general}
+  swimsuit: {is: [clothing], source: general}
   gloves: {is: [protective gear], source: general}
   work gloves: {is: [gloves], source: general}
   protective gear: {lacks: [edible, drinkable, writing, cutting, sharp, cleaning], source: general}
@@ -1135,6 +1205,16 @@ things:
   crowbar: {is: [tool], source: general}
   mallet: {is: [tool], lacks: [sharp], source: general}
   hook: {lacks: [edible, drinkable], source: general}
+  bait: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  fishing bait: {same: [bait], source: general}
+  live bait: {is: [bait], source: general}
+  worms: {is: [bait], source: general}
+  earthworms: {is: [worms], source: general}
+  nightcrawlers: {is: [worms], source: general}
+  mealworms: {is: [bait], source: general}
+  maggots: {is: [bait], source: general}
+  lure: {is: [bait], has: [sharp], source: general}
+  fishing lure: {is: [lure], source: general}
   hand mixer: {is: [kitchen tool], source: general}
   stir stick: {is: [kitchen tool], source: general}
   paintbrush: {lacks: [edible, drinkable, cutting, cleaning], source: general}
@@ -1188,6 +1268,9 @@ things:
   tv remote: {is: [remote], source: general}
   vacuum: {is: [cleaning supply], lacks: [edible, drinkable, writing, cutting], source: general}
   vacuum cleaner: {is: [vacuum], source: general}
+  hand vacuum: {is: [vacuum], source: general}
+  handheld vacuum: {is: [vacuum], source: general}
+  dustbuster: {is: [hand vacuum], source: general}
   dustpan: {is: [cleaning supply], source: general}
   makeup remover: {is: [toiletry], has: [cleaning], source: general}
   makeup remover wipes: {is: [makeup remover, wipes], source: general}
@@ -1196,7 +1279,10 @@ things:
   pacifier: {is: [baby supply], lacks: [edible, drinkable, writing, cutting], source: general}
   dummy: {same: [pacifier], source: general}
   baby supply: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
-  cleanser: {is: [toiletry], source: general}
+  cleanser: {is: [toiletry], has: [cleaning], source: general}
+  face wash: {is: [cleanser], source: general}
+  face cleanser: {is: [cleanser], source: general}
+  facial cleanser: {is: [cleanser], source: general}
   stain remover: {is: [cleaning supply], source: general}
   puncture patches: {is: [tool], lacks: [edible, drinkable, writing, cutting], source: general}
   patch kit: {same: [puncture patches], source: general}
@@ -1210,11 +1296,18 @@ things:
   light bulb: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
   egg carton: {is: [carton], source: general}
   # -- lab glassware: containers ---------------------------------------------------------
-  beaker: {is: [container], has: [fragile], source: general}
-  erlenmeyer flask: {is: [flask], has: [fragile], source: general}
-  test tube: {is: [container], has: [fragile], source: general}
-  graduated cylinder: {is: [container], source: general}
+  glassware: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
+  beaker: {is: [container, glassware], has: [fragile], source: general}
+  erlenmeyer flask: {is: [flask, glassware], has: [fragile], source: general}
+  test tube: {is: [container, glassware], has: [fragile], source: general}
+  graduated cylinder: {is: [container, glassware], source: general}
   measuring cylinder: {same: [graduated cylinder], source: general}
+  conical flask: {same: [erlenmeyer flask], source: general}
+  volumetric flask: {is: [flask, glassware], source: general}
+  round-bottom flask: {is: [flask, glassware], source: general}
+  florence flask: {is: [flask, glassware], source: general}
+  watch glass: {is: [glassware], source: general}
+  lab glassware: {is: [glassware], source: general}
   petri dish: {is: [container], source: general}
   measuring jug: {is: [jug], source: general}
 
@@ -1255,6 +1348,8 @@ brands:
   snapple: {is: [iced tea], source: general}
   lipton: {is: [tea], source: general}
   twinings: {is: [tea], source: general}
+  kinder: {is: [chocolate bar], source: general}
+  kinder bueno: {is: [chocolate bar], source: general}
   nescafe: {is: [coffee], source: general}
   nespresso: {is: [coffee], source: general}
   starbucks: {is: [coffee], source: general}
@@ -1306,7 +1401,7 @@ brands:
   cadbury: {is: [chocolate], source: general}
   toblerone: {is: [chocolate bar], source: general}
   hershey's: {is: [chocolate], source: general}
-  m&m's: {is: [sweets], source: general}
+  m&m's: {is: [chocolate], source: general}
   haribo: {is: [sweets], source: general}
   skittles: {is: [sweets], source: general}
   oreo: {is: [cookie], source: general}
