@@ -367,3 +367,17 @@ def test_a_group_in_several_stacks_of_n_is_that_many_stacks_side_by_side() -> No
     assert left.position[0] < right.position[0]
     assert sorted(str(o.attributes.get("color")) for o in plates) == ["None"] * 4 + ["white"] * 4
     assert all(o.attributes.get("color") == "white" for o in plates if o.position[0] == left.position[0])
+
+
+def test_an_adjective_right_after_a_lists_last_item_is_that_items() -> None:
+    """'a jar of jam that's nearly empty', 'a teapot gone cold': no verb of the list's own, so
+    the state is the last item's; 'are' or 'both' make it the whole list's."""
+    reading = read("On the bench: a kettle, a jar of jam that's nearly empty, and a sponge.")
+    assert states(reading, "jar") == ["nearly empty"]
+    assert states(reading, "kettle") == [None]
+    reading = read("A saucer, a teapot gone cold and a spoon.")
+    assert states(reading, "teapot") == ["cold"]
+    assert states(reading, "saucer") == [None]
+    reading = read("The saucer and the teapot are cold.")
+    assert states(reading, "saucer") == ["cold"]
+    assert states(reading, "teapot") == ["cold"]

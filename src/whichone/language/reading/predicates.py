@@ -4,6 +4,7 @@ supplies the subject, reference and clause rules these call."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 from whichone.language.reading.chunk_types import COVERS, Chunk, NounPhrase
@@ -23,6 +24,7 @@ from whichone.language.reading.wordlists import words
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
 _ENDS = frozenset({"left", "right", "front", "back", "top", "bottom"})
+_WORD = re.compile(r"[a-z]+(?:'[a-z]+)?|'[a-z]+")
 
 
 class Predicates(Holding):
@@ -76,7 +78,8 @@ class Predicates(Holding):
                 if subject.single is not None:
                     subject.single.different.append(chunk.key)
             elif kind == "np" and chunk.np is not None and is_adjectives(chunk.np):
-                self.describe(self.said_of(subject, chunk) if k == 0 else subject, chunk.np)
+                plain = all(c.kind in ("filler", "other") for c in chunks[:k])
+                self.describe(self.said_of(subject, chunk) if plain else subject, chunk.np)
             elif kind == "other" and chunk.word in NEGATIONS and k == len(chunks) - 1 \
                     and self.the_others_not(subject):  # fmt: skip
                 pass  # "the others are not"
@@ -194,9 +197,11 @@ class Predicates(Holding):
         if len(subject.drafts) < 2 or subject.part is not None:
             return subject
         last = subject.drafts[-1]
-        between = self.text[last.span[1] : chunk.start]
-        if between.strip() in (",", "(", ", (") and last.span[1] <= chunk.start:
-            return Entity([last])
+        if last.span[1] > chunk.start:
+            return subject
+        between = self.text[last.span[1] : chunk.start].lower().replace("\u2019", "'")
+        if not set(_WORD.findall(between)) & words("list_copulas"):
+            return Entity([last])  # "a tub of ice cream that's melting", "a mug gone cold": the tub's, the mug's
         return subject
 
     def describe(self, subject: Entity, np: NounPhrase) -> None:
