@@ -41,3 +41,20 @@ def test_numbers_of_another_kind_are_not_given_to_the_group_in_focus() -> None:
 def test_a_state_said_in_two_words() -> None:
     reading = read("A mug of cocoa, gone stone cold.")
     assert states(reading, "mug") == ["cold"]
+
+
+def _by_row(reading: ReadScene, category: str) -> list[list[object]]:
+    """States row by row, front row first, each left to right."""
+    objects = [o for o in reading.scene.objects if o.category == category]
+    ys = sorted({round(o.position[1], 3) for o in objects})
+    return [[o.attributes.get("state") for o in sorted((o for o in objects if round(o.position[1], 3) == y),
+                                                         key=lambda o: o.position[0])] for y in ys]
+
+
+def test_a_place_counted_in_a_row_named_after_it() -> None:
+    """'the third scone from the left in the back row', 'the first scone of the front row': one
+    scone, in that row; not the whole tray, nor the whole row."""
+    reading = read("Eight scones on a tray in two rows of four. The third scone from the left in the back row is burnt.")
+    assert _by_row(reading, "scone") == [[None] * 4, [None, None, "burnt", None]]
+    reading = read("Eight scones on a tray in two rows of four. The first scone of the front row is burnt.")
+    assert _by_row(reading, "scone") == [["burnt", None, None, None], [None] * 4]

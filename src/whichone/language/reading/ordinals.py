@@ -71,7 +71,7 @@ def _number(tokens: list[Token], j: int) -> int | None:
 def _skip_noun(tokens: list[Token], j: int) -> int:
     """'the second spanner (in the line) is rusty': the noun after an ordinal, and where it is."""
     if j < len(tokens) and tokens[j].pos == "NOUN" and tokens[j].text not in _ARRANGED \
-            and j + 1 < len(tokens) and tokens[j + 1].text in _COPULA | {"in", "on", "from"}:  # fmt: skip
+            and j + 1 < len(tokens) and tokens[j + 1].text in _COPULA | {"in", "on", "from", "of"}:  # fmt: skip
         j += 1
         if tokens[j].text in ("in", "on") and j + 2 < len(tokens) and tokens[j + 1].text == "the" \
                 and tokens[j + 2].text in _ARRANGED | {"line", "stack", "pile", "tower"}:  # fmt: skip
@@ -138,6 +138,17 @@ def _row_scope(tokens: list[Token], facts: OrdinalFacts) -> int:
     return 0
 
 
+def _in_row(tokens: list[Token], j: int, facts: OrdinalFacts, placed: bool) -> int:
+    """'the second muffin (from the left) in the front row is burnt': the row the place counts in,
+    said after the place; the index after it."""
+    if placed and facts.line is None and j + 3 < len(tokens) and tokens[j].text in ("in", "of", "on") \
+            and tokens[j + 1].text == "the" and tokens[j + 2].text in _LINE_PLACES \
+            and tokens[j + 3].text == "row":  # fmt: skip
+        facts.line = tokens[j + 2].text
+        return j + 4
+    return j
+
+
 def _held(tokens: list[Token], k: int) -> tuple[dict[str, str], int]:
     """'(are) cumin': one noun ending the clause, what the objects hold, or a flavour."""
     if k >= len(tokens) or tokens[k].pos not in ("NOUN", "PROPN"):
@@ -195,10 +206,12 @@ def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
                 j += 1
             else:
                 break
+        j = _in_row(tokens, j, facts, bool(places))
         if j + 2 < len(tokens) and tokens[j].text == "from" and tokens[j + 1].text == "the" \
                 and tokens[j + 2].text in ("left", "right"):  # fmt: skip
             facts.from_right = tokens[j + 2].text == "right"
             j += 3
+        j = _in_row(tokens, j, facts, bool(places))
         rest = False
         every_other = j + 1 < len(tokens) and tokens[j].text == "every" and tokens[j + 1].text == "other"
         if not places and facts.indexed and j < len(tokens) and (tokens[j].text in _REST or every_other):
