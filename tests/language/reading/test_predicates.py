@@ -381,3 +381,12 @@ def test_an_adjective_right_after_a_lists_last_item_is_that_items() -> None:
     reading = read("The saucer and the teapot are cold.")
     assert states(reading, "saucer") == ["cold"]
     assert states(reading, "teapot") == ["cold"]
+
+
+def test_full_of_something_says_what_it_holds_not_a_state() -> None:
+    """'a crate full of apples' is a crate of apples; 'half full of water' still says how full."""
+    reading = read("A crate full of onions sits on the left. On the right, a jug half full of milk.")
+    crate = next(o for o in reading.scene.objects if o.category == "crate")
+    jug = next(o for o in reading.scene.objects if o.category == "jug")
+    assert dict(crate.attributes) == {"contents": "onions"}
+    assert jug.attributes.get("state") == "half full" and jug.attributes.get("contents") == "milk"

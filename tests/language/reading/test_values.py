@@ -62,3 +62,11 @@ def test_a_binding_word_is_the_kind_of_book() -> None:
     kinds = sorted(str(o.attributes.get("kind")) for o in reading.scene.objects)
     assert kinds == ["hardback", "hardback", "paperback"]
     assert all("format" not in o.attributes for o in reading.scene.objects)
+
+
+def test_contents_as_written_after_a_misspelling_and_for_an_ie_plural() -> None:
+    """'a tin of nials' holds nails, as the corrected text gives them; 'brownies' are not 'browny'."""
+    reading = make_reader("rules").read("On the shelf: a tin of nials, a box of brownies and a torch.")
+    held = {o.category: o.attributes.get("contents") for o in reading.scene.objects}
+    assert held["tin"] == "nails"
+    assert held["box"] == "brownies"

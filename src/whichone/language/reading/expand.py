@@ -71,13 +71,15 @@ def expand(
     assumed_features: Sequence[str] = (),
     conflicts: Sequence[str] = (),
     strict: bool = False,
+    corrected: str | None = None,
 ) -> ReadScene:
     """The objects of `groups`, with every problem reported.
 
     A part whose numbers clash (a 3 by 3 grid of eight) is dropped and noted in
     `conflicts`, or raises `ContradictionError` when `strict`. Other problems (a relation
     to an unknown group) drop the part at fault and are reported in `unread`; the notes
-    given by the caller come first in the result.
+    given by the caller come first in the result. `corrected`: the description with its
+    misspellings corrected, where contents are looked up as written ('a box of nials').
     """
     notes = _Notes(list(unread), list(assumptions), set(assumed_features))
     clashes = list(conflicts)
@@ -103,7 +105,8 @@ def expand(
         )
         for p in placed
     )
-    objects = contents_as_written(brands_as_written(sizes_as_compared(objects), description), description)
+    objects = brands_as_written(sizes_as_compared(objects), description)
+    objects = contents_as_written(objects, description if corrected is None else corrected)
     scene = Scene(name=name, description=description, objects=objects)
     return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features),
                      conflicts=tuple(clashes))

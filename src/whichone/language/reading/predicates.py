@@ -209,6 +209,8 @@ class Predicates(Holding):
         target = self.book.attrs_of(subject.drafts[0], subject.part) if subject.drafts else None
         if target is None:
             return
+        if np.attrs.get("state") == "full" and "contents" in np.attrs:
+            np.attrs.pop("state")  # "a tin full of buttons": what it holds, as "a tin of buttons"
         target.update(np.attrs)
         if subject.single is not None and subject.part is None:
             subject.single.different.extend(np.different)

@@ -71,6 +71,7 @@ class RulesReader:
             assumed_features=sorted(reading.book.features),
             conflicts=reading.book.conflicts,
             strict=self.strict,
+            corrected=text,
         )
         if not read.scene.objects:
             raise DescriptionError(f"{MESSAGE}, and name the objects on the table: no object was found in "

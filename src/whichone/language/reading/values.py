@@ -216,6 +216,6 @@ def _as_written(held: str, written: list[str]) -> str:
         last = written[k + n - 1]
         if last == words[-1]:
             return held  # said in the singular somewhere: as read
-        if last != words[-1] and singular(last) == words[-1]:
+        if last != words[-1] and (singular(last) == words[-1] or last in (words[-1] + "s", words[-1] + "es")):
             plurals.append(last)
     return " ".join([*words[:-1], plurals[0]]) if plurals else held
