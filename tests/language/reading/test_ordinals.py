@@ -54,7 +54,8 @@ def _by_row(reading: ReadScene, category: str) -> list[list[object]]:
 def test_a_place_counted_in_a_row_named_after_it() -> None:
     """'the third scone from the left in the back row', 'the first scone of the front row': one
     scone, in that row; not the whole tray, nor the whole row."""
-    reading = read("Eight scones on a tray in two rows of four. The third scone from the left in the back row is burnt.")
+    reading = read("Eight scones on a tray in two rows of four. "
+                   "The third scone from the left in the back row is burnt.")
     assert _by_row(reading, "scone") == [[None] * 4, [None, None, "burnt", None]]
     reading = read("Eight scones on a tray in two rows of four. The first scone of the front row is burnt.")
     assert _by_row(reading, "scone") == [["burnt", None, None, None], [None] * 4]

@@ -201,7 +201,7 @@ class Predicates(Holding):
             return subject
         between = self.text[last.span[1] : chunk.start].lower().replace("\u2019", "'")
         if not set(_WORD.findall(between)) & words("list_copulas"):
-            return Entity([last])  # "a tub of ice cream that's melting", "a mug gone cold": the tub's, the mug's
+            return Entity([last])  # "a tub of ice cream that's melting", "a mug gone cold": the tub, the mug
         return subject
 
     def describe(self, subject: Entity, np: NounPhrase) -> None:
