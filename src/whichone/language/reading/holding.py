@@ -9,6 +9,7 @@ from whichone.language.reading.chunk_types import CONTAINERS, COVERS, PARTS_OF_T
 from whichone.language.reading.drafts import Book, Draft
 from whichone.language.reading.entities import Entity, copy_attribute, same_kind
 from whichone.language.reading.senses import is_thing
+from whichone.language.reading.wordlists import words
 
 
 class Holding:
@@ -43,6 +44,9 @@ class Holding:
         raise NotImplementedError
 
     def relate(self, subject: Entity, kind: str, target: Entity) -> None:
+        raise NotImplementedError
+
+    def arrange(self, subject: Entity, chunk: Chunk) -> None:
         raise NotImplementedError
 
     def hold(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
@@ -172,6 +176,10 @@ class Holding:
             return k + 1
         k += 1
         objects, k, listed = self._with_list(objects, chunks, k)
+        if k < len(chunks) and chunks[k].kind == "arr" and objects.single is not None \
+                and (objects.single.count or 0) > 1:  # fmt: skip
+            self.arrange(objects, chunks[k])  # "a tray with twelve muffins in three rows": the muffins' rows
+            k += 1
         if k < len(chunks) and chunks[k].kind == "rel":
             relation = chunks[k]
             target_chunk = relation.target
@@ -192,8 +200,9 @@ class Holding:
             self.unread([chunks[k - 1]])
             return k
         head = np.head or ""
-        if head in COVERS:
-            self.relate(objects, "on", Entity([owner]))
+        if head in COVERS or (head not in PARTS_OF_THINGS and (owner.category or "").rsplit(" ", 1)[-1]
+                              in words("supports") and (np.count or 0) >= 1 and k >= len(chunks)):  # fmt: skip
+            self.relate(objects, "on", Entity([owner]))  # "a tray with six buns": on the tray, said no other place
         elif owner.category in CONTAINERS and head not in PARTS_OF_THINGS:
             self.relate(objects, "in", Entity([owner]))
         elif head not in PARTS_OF_THINGS and is_thing(head) and (np.count or 0) >= 1:
