@@ -202,7 +202,7 @@ class Holding:
         head = np.head or ""
         if head in COVERS or (head not in PARTS_OF_THINGS and (owner.category or "").rsplit(" ", 1)[-1]
                               in words("supports") and (np.count or 0) >= 1 and k >= len(chunks)):  # fmt: skip
-            self.relate(objects, "on", Entity([owner]))  # "a tray with six buns": on the tray, said no other place
+            self.relate(objects, "on", Entity([owner]))  # "a tray with six buns": on it, no other place said
         elif owner.category in CONTAINERS and head not in PARTS_OF_THINGS:
             self.relate(objects, "in", Entity([owner]))
         elif head not in PARTS_OF_THINGS and is_thing(head) and (np.count or 0) >= 1:
