@@ -99,3 +99,23 @@ def test_values_listed_along_a_named_row_go_to_that_rows_objects_in_order() -> N
     assert [o.attributes.get("color") for o in rows[0]] == ["red", "red", "blue", "white"]
     assert [o.attributes.get("color") for o in rows[1]] == ["black", "yellow", "green", "green"]
     assert not reading.unread
+
+
+def test_an_adverb_in_a_row_value_says_nothing_of_it() -> None:
+    """'the back row jars are still empty': empty, the back row only, not every jar."""
+    reading = read("Six jars in two rows of three. The front row is honey, "
+                   "and the back row jars are still empty.")
+    rows = grid(reading, "jar")
+    assert [o.attributes.get("state") for o in rows[1]] == ["empty"] * 3
+    assert [o.attributes.get("state") for o in rows[0]] == [None] * 3
+
+
+def test_a_column_that_has_coloured_lids_and_the_columns_after_it_in_short() -> None:
+    """'the left column has green lids, the middle column white': lids of each colour (a value
+    given without its noun takes the noun said just before); a participle is a state."""
+    reading = read("Six pots in two rows of three. The left column has green lids, the middle column "
+                   "white and the right column black. The back row are watered.")
+    rows = grid(reading, "pot")
+    assert [o.attributes.get("lid") for o in rows[0]] == ["green", "white", "black"]
+    assert [o.attributes.get("state") for o in rows[1]] == ["watered"] * 3
+    assert all("contents" not in o.attributes for row in rows for o in row)

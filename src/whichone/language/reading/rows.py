@@ -70,7 +70,8 @@ def _value(tokens: list[Token], j: int) -> tuple[dict[str, str], list[Token], in
         tokens[end].text == "and" and end + 1 < len(tokens) and tokens[end + 1].text in ("the", *_NEAR, *_FAR)
     ):
         end += 1
-    words = [t for t in tokens[j:end] if t.text not in ("all", "the", "a", "an")]
+    words = [t for t in tokens[j:end] if t.text not in ("all", "the", "a", "an", "has", "have")
+             and not (t.pos == "ADV" and w.attribute_of(t.text) is None)]  # "still empty", "all vanilla"
     attrs: dict[str, str] = {}
     for pair in _FILLED:
         if tuple(t.text for t in words[:2]) == pair:
@@ -81,12 +82,16 @@ def _value(tokens: list[Token], j: int) -> tuple[dict[str, str], list[Token], in
         if (said := known[i]) is not None and said[0] == "flavor" and known[i + 1] is None \
                 and words[i + 1].pos == "NOUN":  # fmt: skip
             known[i] = None
+    if len(words) == 1 and known[0] is None and words[0].tag == "VBN":
+        known[0] = ("state", words[0].text)  # "the middle row are treated": a state, not what they hold
     nouns = [t for t, k in zip(words, known, strict=True) if k is None]
     for attribute in known:
         if attribute is not None:
             attrs.setdefault(*attribute)
     if nouns and any(t.pos not in ("NOUN", "PROPN", "ADJ", "VERB") for t in nouns):
         return {}, [], j
+    if nouns and not attrs and j < len(tokens) and tokens[j].text == "the":
+        return {}, [], end  # "the front row are the controls": what they are, no value of theirs
     return attrs, nouns, end
 
 
@@ -135,6 +140,9 @@ def read_rows(tokens: list[Token], taken: set[int] | frozenset[int] = frozenset(
                 or _listed(tokens, end, attrs):  # fmt: skip
             k += 1
             continue
+        if attrs and not contents and facts.lines and facts.lines[-1].contents \
+                and set(attrs) == set(facts.lines[-1].attrs) and "state" not in attrs:  # fmt: skip
+            contents = facts.lines[-1].contents  # "the left column has red labels, the middle yellow": labels
         facts.lines.append(LineFact(line_axis, which, attrs, contents, (tokens[k].start, tokens[end - 1].end)))
         facts.used.update(range(k, end))
         axis = line_axis
@@ -163,6 +171,9 @@ def give_rows(facts: RowFacts, book: Book) -> None:
     for line in facts.lines:
         size = rows if line.axis == "row" else columns
         said = _said(line, grid)
+        if not said:
+            book.unread.append(book.phrase(line.span))
+            continue
         for place in line.which:
             index = _line_index(place, size)
             if not 1 <= index <= size or not said:
