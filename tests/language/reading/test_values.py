@@ -70,3 +70,12 @@ def test_contents_as_written_after_a_misspelling_and_for_an_ie_plural() -> None:
     held = {o.category: o.attributes.get("contents") for o in reading.scene.objects}
     assert held["tin"] == "nails"
     assert held["box"] == "brownies"
+
+
+def test_a_containers_food_or_substance_kind_is_what_it_holds() -> None:
+    """'a flour canister' holds flour, as 'a canister of flour' does; 'a rice jar full of
+    buttons' says what it holds, and its kind stays."""
+    reading = make_reader("rules").read("A flour canister, a rice jar full of buttons and a wooden spoon.")
+    said = {o.category: dict(o.attributes) for o in reading.scene.objects}
+    assert said["canister"] == {"contents": "flour"}
+    assert said["jar"] == {"kind": "rice", "contents": "buttons"}

@@ -30,6 +30,7 @@ from whichone.language.reading.values import (
     _values,
     brands_as_written,
     contents_as_written,
+    kinds_as_contents,
     sizes_as_compared,
 )
 from whichone.language.reading.words import plural
@@ -105,7 +106,7 @@ def expand(
         )
         for p in placed
     )
-    objects = brands_as_written(sizes_as_compared(objects), description)
+    objects = kinds_as_contents(brands_as_written(sizes_as_compared(objects), description))
     objects = contents_as_written(objects, description if corrected is None else corrected)
     scene = Scene(name=name, description=description, objects=objects)
     return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features),

@@ -7,6 +7,7 @@ import re
 from dataclasses import dataclass, field, replace
 
 from whichone.language.reading.groups import GroupAttribute, ObjectGroup
+from whichone.language.reading.senses import first_lexnames, is_container
 from whichone.language.reading.wordlists import mapping
 from whichone.language.reading.words import (
     COMPARATIVES,
@@ -219,3 +220,22 @@ def _as_written(held: str, written: list[str]) -> str:
         if last != words[-1] and (singular(last) == words[-1] or last in (words[-1] + "s", words[-1] + "es")):
             plurals.append(last)
     return " ".join([*words[:-1], plurals[0]]) if plurals else held
+
+
+_HELD_STUFF = frozenset({"noun.food", "noun.substance"})
+
+
+def kinds_as_contents(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, ...]:
+    """`objects` with a container's kind that is a food or a substance read as what it holds: a
+    'paint tin', a 'flour canister', a 'sugar jar' hold paint, flour, sugar, as 'a tin of paint'
+    does; where the text says what it holds ('an old coffee tin full of screws') the kind stays."""
+    out = []
+    for obj in objects:
+        kind = obj.attributes.get("kind")
+        if isinstance(kind, str) and "contents" not in obj.attributes and " " not in kind \
+                and first_lexnames(kind)[:1] and first_lexnames(kind)[0] in _HELD_STUFF \
+                and is_container(obj.category.rsplit(" ", 1)[-1]):  # fmt: skip
+            said = {k: v for k, v in obj.attributes.items() if k != "kind"}
+            obj = replace(obj, attributes={**said, "contents": kind})
+        out.append(obj)
+    return tuple(out)
