@@ -18,6 +18,7 @@ from dataclasses import replace
 
 from whichone.errors import DescriptionError
 from whichone.language.reading import words as w
+from whichone.language.reading.appositives import describe_appositives
 from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.chunks import chunk_sentence
 from whichone.language.reading.drafts import Book, Draft, finish
@@ -112,7 +113,7 @@ class _Reading(Subjects):
             listed = read_sequences(sentence, facts.used | lines.used)
             used = facts.used | lines.used | listed.used
             refs_before = len(self.refs)
-            chunks = chunk_sentence([t for i, t in enumerate(sentence) if i not in used])
+            chunks = describe_appositives(chunk_sentence([t for i, t in enumerate(sentence) if i not in used]))
             self.part_group = None
             self.direction = None
             self.subject = None
