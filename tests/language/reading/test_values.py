@@ -79,3 +79,9 @@ def test_a_containers_food_or_substance_kind_is_what_it_holds() -> None:
     said = {o.category: dict(o.attributes) for o in reading.scene.objects}
     assert said["canister"] == {"contents": "flour"}
     assert said["jar"] == {"kind": "rice", "contents": "buttons"}
+
+
+def test_a_glass_of_a_wines_colour_holds_that_wine() -> None:
+    reading = make_reader("rules").read("A glass of white, a carafe of red and a jug of milk.")
+    held = {o.category: o.attributes.get("contents") for o in reading.scene.objects}
+    assert held == {"glass": "white wine", "carafe": "red wine", "jug": "milk"}

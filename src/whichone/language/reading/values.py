@@ -8,7 +8,7 @@ from dataclasses import dataclass, field, replace
 
 from whichone.language.reading.groups import GroupAttribute, ObjectGroup
 from whichone.language.reading.senses import first_lexnames, is_container
-from whichone.language.reading.wordlists import mapping
+from whichone.language.reading.wordlists import mapping, words
 from whichone.language.reading.words import (
     COMPARATIVES,
     ORDINAL_KEYS,
@@ -228,10 +228,14 @@ _HELD_STUFF = frozenset({"noun.food", "noun.substance"})
 def kinds_as_contents(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, ...]:
     """`objects` with a container's kind that is a food or a substance read as what it holds: a
     'paint tin', a 'flour canister', a 'sugar jar' hold paint, flour, sugar, as 'a tin of paint'
-    does; where the text says what it holds ('an old coffee tin full of screws') the kind stays."""
+    does; where the text says what it holds ('an old coffee tin full of screws') the kind stays.
+    A glass or bottle of a wine's colour ('a glass of red') holds that wine."""
     out = []
     for obj in objects:
         kind = obj.attributes.get("kind")
+        held = obj.attributes.get("contents")
+        if held in words("wine_colors") and obj.category.rsplit(" ", 1)[-1] in words("wine_vessels"):
+            obj = replace(obj, attributes={**obj.attributes, "contents": f"{held} wine"})  # "a glass of red"
         if isinstance(kind, str) and "contents" not in obj.attributes and " " not in kind \
                 and first_lexnames(kind)[:1] and first_lexnames(kind)[0] in _HELD_STUFF \
                 and is_container(obj.category.rsplit(" ", 1)[-1]):  # fmt: skip
