@@ -79,6 +79,8 @@ def test_a_containers_food_or_substance_kind_is_what_it_holds() -> None:
     said = {o.category: dict(o.attributes) for o in reading.scene.objects}
     assert said["canister"] == {"contents": "flour"}
     assert said["jar"] == {"kind": "rice", "contents": "buttons"}
+    bowl = make_reader("rules").read("A glass mixing bowl.").scene.objects[0]
+    assert "contents" not in bowl.attributes  # glass: what it is made of, not what it holds
 
 
 def test_a_glass_of_a_wines_colour_holds_that_wine() -> None:
