@@ -72,17 +72,6 @@ def test_contents_as_written_after_a_misspelling_and_for_an_ie_plural() -> None:
     assert held["box"] == "brownies"
 
 
-def test_a_containers_food_or_substance_kind_is_what_it_holds() -> None:
-    """'a flour canister' holds flour, as 'a canister of flour' does; 'a rice jar full of
-    buttons' says what it holds, and its kind stays."""
-    reading = make_reader("rules").read("A flour canister, a rice jar full of buttons and a wooden spoon.")
-    said = {o.category: dict(o.attributes) for o in reading.scene.objects}
-    assert said["canister"] == {"contents": "flour"}
-    assert said["jar"] == {"kind": "rice", "contents": "buttons"}
-    bowl = make_reader("rules").read("A glass mixing bowl.").scene.objects[0]
-    assert "contents" not in bowl.attributes  # glass: what it is made of, not what it holds
-
-
 def test_a_glass_of_a_wines_colour_holds_that_wine() -> None:
     reading = make_reader("rules").read("A glass of white, a carafe of red and a jug of milk.")
     held = {o.category: o.attributes.get("contents") for o in reading.scene.objects}

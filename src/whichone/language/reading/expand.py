@@ -30,8 +30,8 @@ from whichone.language.reading.values import (
     _values,
     brands_as_written,
     contents_as_written,
-    kinds_as_contents,
     sizes_as_compared,
+    wines_as_contents,
 )
 from whichone.language.reading.words import plural
 from whichone.scene import AttributeValue, Scene, SceneObject
@@ -106,7 +106,7 @@ def expand(
         )
         for p in placed
     )
-    objects = kinds_as_contents(brands_as_written(sizes_as_compared(objects), description))
+    objects = wines_as_contents(brands_as_written(sizes_as_compared(objects), description))
     objects = contents_as_written(objects, description if corrected is None else corrected)
     scene = Scene(name=name, description=description, objects=objects)
     return ReadScene(scene, tuple(notes.unread), tuple(notes.assumptions), frozenset(notes.features),

@@ -7,13 +7,11 @@ import re
 from dataclasses import dataclass, field, replace
 
 from whichone.language.reading.groups import GroupAttribute, ObjectGroup
-from whichone.language.reading.senses import first_lexnames, is_container
 from whichone.language.reading.wordlists import mapping, words
 from whichone.language.reading.words import (
     COMPARATIVES,
     ORDINAL_KEYS,
     SIZE_WORDS,
-    attribute_of,
     ordinal_value,
     plural,
     singular,
@@ -223,26 +221,13 @@ def _as_written(held: str, written: list[str]) -> str:
     return " ".join([*words[:-1], plurals[0]]) if plurals else held
 
 
-_HELD_STUFF = frozenset({"noun.food", "noun.substance"})
 
-
-def kinds_as_contents(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, ...]:
-    """`objects` with a container's kind that is a food or a substance read as what it holds: a
-    'paint tin', a 'flour canister', a 'sugar jar' hold paint, flour, sugar, as 'a tin of paint'
-    does; where the text says what it holds ('an old coffee tin full of screws'), or the word is a
-    material ('a glass bowl'), the kind stays.
-    A glass or bottle of a wine's colour ('a glass of red') holds that wine."""
+def wines_as_contents(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, ...]:
+    """`objects` with a glass or bottle of a wine's colour ('a glass of red') holding that wine."""
     out = []
     for obj in objects:
-        kind = obj.attributes.get("kind")
         held = obj.attributes.get("contents")
         if held in words("wine_colors") and obj.category.rsplit(" ", 1)[-1] in words("wine_vessels"):
-            obj = replace(obj, attributes={**obj.attributes, "contents": f"{held} wine"})  # "a glass of red"
-        if isinstance(kind, str) and "contents" not in obj.attributes and " " not in kind \
-                and attribute_of(kind) is None \
-                and first_lexnames(kind)[:1] and first_lexnames(kind)[0] in _HELD_STUFF \
-                and is_container(obj.category.rsplit(" ", 1)[-1]):  # fmt: skip
-            said = {k: v for k, v in obj.attributes.items() if k != "kind"}
-            obj = replace(obj, attributes={**said, "contents": kind})
+            obj = replace(obj, attributes={**obj.attributes, "contents": f"{held} wine"})
         out.append(obj)
     return tuple(out)
