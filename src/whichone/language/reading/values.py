@@ -7,7 +7,7 @@ import re
 from dataclasses import dataclass, field, replace
 
 from whichone.language.reading.groups import GroupAttribute, ObjectGroup
-from whichone.language.reading.wordlists import mapping
+from whichone.language.reading.wordlists import mapping, words
 from whichone.language.reading.words import (
     COMPARATIVES,
     ORDINAL_KEYS,
@@ -216,6 +216,18 @@ def _as_written(held: str, written: list[str]) -> str:
         last = written[k + n - 1]
         if last == words[-1]:
             return held  # said in the singular somewhere: as read
-        if last != words[-1] and singular(last) == words[-1]:
+        if last != words[-1] and (singular(last) == words[-1] or last in (words[-1] + "s", words[-1] + "es")):
             plurals.append(last)
     return " ".join([*words[:-1], plurals[0]]) if plurals else held
+
+
+
+def wines_as_contents(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, ...]:
+    """`objects` with a glass or bottle of a wine's colour ('a glass of red') holding that wine."""
+    out = []
+    for obj in objects:
+        held = obj.attributes.get("contents")
+        if held in words("wine_colors") and obj.category.rsplit(" ", 1)[-1] in words("wine_vessels"):
+            obj = replace(obj, attributes={**obj.attributes, "contents": f"{held} wine"})
+        out.append(obj)
+    return tuple(out)
