@@ -225,26 +225,11 @@ def _take(state: SessionState, scene: Scene, ids: Sequence[str]) -> None:
     state.confirm = state.remaining[0] if len(state.remaining) == 1 else None
 
 
-POINTED_NOES_IN_DOUBT = 4
-"""No's to objects pointed at one by one, in force, that put the candidates in doubt. With a
-right reading the last of n look-alikes is the thing, and asking about it costs a question
-only when it is that one; a long run of no's is more often a misread scene (a count read
-too high, things placed on the wrong plate), where delivering the last would be a guess."""
-
-
 def in_doubt(state: SessionState) -> bool:
-    """Whether the person has said that the robot's candidates or its layout are wrong, or no
-    to several objects it pointed at: then a candidate left only because the others were ruled
-    out may not be the thing either. A robot that points at one thing after another and hears
-    no each time may be pointing where its reading, not the person, put the thing
-    (`POINTED_NOES_IN_DOUBT`)."""
+    """Whether the person has said that the robot's candidates or its layout are wrong: then a
+    candidate left only because the others were ruled out may not be the thing either."""
     return state.layout_doubted or state.recovered or state.restarts > 0 or any(
-        t.kind in SPENT_AT_ONCE for t in state.turns) or pointed_noes(state) >= POINTED_NOES_IN_DOUBT
-
-
-def pointed_noes(state: SessionState) -> int:
-    """How many objects the person has said no to when pointed at, in the answers in force."""
-    return sum(1 for t in state.turns if t.in_force and pointed_rejection(t) is not None)
+        t.kind in SPENT_AT_ONCE for t in state.turns)
 
 
 def pointed_in_doubt(state: SessionState) -> int:
