@@ -27,9 +27,20 @@ def test_an_er_noun_after_the_thing_it_works_on_is_a_tool_not_a_person() -> None
     assert categories(reading) == Counter({"card reader": 1, "stapler": 1})
 
 
-def test_a_living_thing_that_a_thing_has_on_it_is_a_picture() -> None:
-    reading = read("A tin with a fox on it, and my cup has a parrot on the front.")
+def test_a_living_thing_put_on_a_thing_or_on_its_face_is_a_picture() -> None:
+    reading = read("A tin with a fox painted on it, and my cup has a parrot on the front.")
     assert categories(reading) == Counter({"tin": 1, "cup": 1})
+    assert any("picture" in phrase for phrase in reading.unread)
+
+
+def test_a_living_thing_said_only_to_be_on_a_thing_is_really_there() -> None:
+    reading = read("A plate with a crab on it, a tray with a duck on it, and a fork.")
+    assert categories(reading) == Counter({"plate": 1, "crab": 1, "tray": 1, "duck": 1, "fork": 1})
+
+
+def test_a_pictured_thing_is_judged_by_its_head_word() -> None:
+    reading = read("A mug with a cartoon fox printed on it, and a spoon.")
+    assert categories(reading) == Counter({"mug": 1, "spoon": 1})
 
 
 def test_a_toy_on_a_thing_is_still_a_thing() -> None:

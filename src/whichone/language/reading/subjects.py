@@ -125,9 +125,10 @@ class Subjects(Referents):
         return bool(clause) and clause[0] in words("absolute_states") and len(clause) <= 3
 
     def pictured(self, np: NounPhrase, span: tuple[int, int]) -> bool:
-        """'A mug with a fox on it', 'a tin that has roses painted on the lid': a living thing that a
-        thing has on it is a picture on it; animals and people on a table are said otherwise ('the cat
-        is asleep on the chair'), and a toy is owned or named so ('with my toy horse on it')."""
+        """'A mug with a fox printed on it', 'a tin that has roses painted on the lid', 'a cup with a
+        parrot on the front': a living thing put on a thing, or on its face, is a picture on it. Said
+        only 'on it', it is really there ('a plate with a crab on it', 'a cushion with the cat on
+        it'), and a toy is owned or named so ('with my toy horse on it')."""
         head = np.head or ""
         after = [x.strip(",.;:!?") for x in self.text[span[1] :].lower().split()[:4]]
         made = bool(after) and after[0] in words("picture_verbs")
@@ -136,10 +137,11 @@ class Subjects(Referents):
         if len(after) < 2 or after[0] != "on" or np.possessive or np.owned:
             return False
         named = w.singular(after[2]) if len(after) > 2 and after[1] == "the" else ""
-        surface = after[1] in ("it", "them", "its", "their") \
-            or (bool(named) and (named in words("picture_surfaces") or kind_of(named) != "place"))  # fmt: skip
+        on_a_face = bool(named) and named in words("picture_surfaces")  # "a parrot on the front"
+        surface = on_a_face or (made and (after[1] in ("it", "them", "its", "their")
+                                          or (bool(named) and kind_of(named) != "place")))
         living = ("noun.animal", "noun.person", *(("noun.plant",) if made else ()))
-        senses = first_lexnames(head)
+        senses = first_lexnames(head.rsplit(" ", 1)[-1])  # "a cartoon fox printed on it": a fox
         everyday = w.singular(head) in words("household") or "noun.food" in senses[:2]  # a mouse, an egg
         return surface and not everyday and senses[:1] in tuple((k,) for k in living) \
             and not any(t in head.split() for t in ("toy", "model", "plastic", "stuffed"))
