@@ -207,9 +207,19 @@ def test_crunchy_chewy_chocolatey_and_minty_are_properties(grounder: Grounder) -
     assert crunchy["bag-1"] == crunchy["apple-1"] == "fits" and crunchy["pen-1"] == "excluded"
     chocolatey = status(grounder, "something chocolatey", SNACKS)
     assert chocolatey["bar-1"] == chocolatey["bowl-1"] == "fits"
-    assert chocolatey["apple-1"] == chocolatey["pen-1"] == "excluded"
+    assert chocolatey["pen-1"] == "excluded" and chocolatey["apple-1"] == "unsure"  # a food not listed
     minty = status(grounder, "something minty", SNACKS)
     assert minty["tube-1"] == minty["gum-1"] == "fits" and minty["bread-1"] == minty["pen-1"] == "excluded"
+    biscuits = scene("""
+name: biscuits
+description: a chocolate chip cookie, a packet of Oreo biscuits and a stapler
+objects:
+  - {id: cookie-1, category: chocolate chip cookie, position: [-0.2, 0.4, 0.01]}
+  - {id: pack-1, category: biscuits, brand: oreo, position: [0.0, 0.4, 0.02]}
+  - {id: stapler-1, category: stapler, position: [0.2, 0.4, 0.03]}
+""")
+    chocolatey = status(grounder, "something chocolatey", biscuits)  # a chocolate chip cookie is chocolatey
+    assert chocolatey == {"cookie-1": "fits", "pack-1": "unsure", "stapler-1": "excluded"}
     assert status(grounder, "something chewy", SNACKS)["gum-1"] == "fits"
 
 
@@ -224,3 +234,18 @@ objects:
   - {id: pen-1, category: pen, position: [0.2, 0.4, 0.01]}
 """)
     assert grounder.ground("toss me the Post-its", on).candidates == ("notes-1",)
+
+
+def test_the_reason_says_fits_only_of_what_fits(grounder: Grounder) -> None:
+    """Unsure objects stay candidates, but the reason does not call them crunchy."""
+    found = grounder.ground("something crunchy", scene("""
+name: crunch
+description: a bag of crisps, a banana and a yoghurt
+objects:
+  - {id: bag-1, category: bag, contents: crisps, position: [-0.2, 0.4, 0.05]}
+  - {id: banana-1, category: banana, position: [0.0, 0.4, 0.02]}
+  - {id: pot-1, category: yoghurt, position: [0.2, 0.4, 0.04]}
+"""))
+    assert set(found.candidates) == {"bag-1", "banana-1", "pot-1"}
+    steps = found.reason.split("; ")
+    assert steps[0] == "bag is crunchy" and "could not tell whether banana and yoghurt are crunchy" in steps

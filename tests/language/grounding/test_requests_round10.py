@@ -101,7 +101,7 @@ def test_a_bare_kind_after_a_negated_copula_is_left_out(grounder: Grounder) -> N
 
 def test_a_kind_left_out_beside_a_need_is_left_out_of_what_meets_it(grounder: Grounder) -> None:
     found = grounder.ground("Something to sweeten my coffee that isn't honey.", CAFE)
-    assert "bowl-1" in kept(found) and "jar-1" not in kept(found)
+    assert kept(found) == {"bowl-1"}  # the sugar bowl; not the honey, nor whatever is merely sweet
 
 
 PANTRY = objects_scene("""\

@@ -176,7 +176,6 @@ properties:
     noun: chocolatey
     adjectives: [chocolatey, chocolaty]
     markers: [chocolate, chocolatey, cocoa]
-    closed: true
     source: general
   minty:
     noun: minty
@@ -212,7 +211,7 @@ needs:
   - {words: [highlight, stand out, jump out, mark the important, mark the key, mark up], kinds: [highlighter, marker, pen, pencil], source: general}
   - {words: [tie, tie up, tie back, tie them, tie it, bundle], kinds: [string, twine, hair tie, rubber band, ribbon, yarn, zip ties, tape], source: general}
   - {words: [grease, oil the pan, oil the tray, oil the tin, oil the dish, oil the grill, spray the pan, stop it sticking], kinds: [cooking oil, cooking spray, butter, baking paper], source: general}
-  - {words: [sweeten], want: [sweet], kinds: [sweetener], source: general}
+  - {words: [sweeten], kinds: [sweetener, sugar, honey, syrup], source: general}
   - {words: [scrub], want: [cleaning], source: general}
   - {words: [protect my eyes, my eyes, eye protection, eyes], kinds: [safety glasses, goggles, eye drops], source: general}
   - {words: [protect my hands, my hands safe], kinds: [gloves, work gloves], source: general}
@@ -255,7 +254,7 @@ needs:
   - {words: [measure, measuring], kinds: [ruler, tape measure, measuring cup, measuring spoon, protractor], source: general}
   - {words: [listen, music, hear], kinds: [headphones, earbuds, speaker], source: general}
   - {words: [light the, light a, light up, lighting], kinds: [lighter, matches], source: general}
-  - {words: [rub out, erase, rubbing out, rub, mistake, mistakes, made a mistake, typo, typos, misspelled, misspelt, messed up on, got it wrong, cross out, wrong answer, wrote the wrong, wrote it wrong, spelled it wrong, spelt it wrong], kinds: [eraser], source: general}
+  - {words: [rub out, erase, rubbing out, rub, mistake, mistakes, made a mistake, typo, typos, misspelled, misspelt, got it wrong, cross out, wrong answer, wrote the wrong, wrote it wrong, spelled it wrong, spelt it wrong], kinds: [eraser], source: general}
   - {words: [beat, whisk, stir, mix], kinds: [whisk, spoon, fork, hand mixer, stir stick, spatula, cocktail shaker, bar spoon], source: general}
   - {words: [a shot, shots, pour a measure], kinds: [jigger, shot glass], source: general}
   - {words: [pry, prise, lever, open the lid], kinds: [screwdriver, crowbar, knife, bottle opener], source: general}
