@@ -7,18 +7,15 @@ the rule it names.
 from __future__ import annotations
 
 import pytest
+from grounding_help import scene, status
 
 from whichone.language.grounding import Grounder
 from whichone.scene import Scene
-from whichone.scene_io import parse_scene
 
 
-def scene(text: str) -> Scene:
-    return parse_scene(text + "requests:\n  - {text: placeholder, targets: []}\n", source="<test>")
-
-
-def status(grounder: Grounder, request: str, on: Scene) -> dict[str, str]:
-    return {v.id: v.status for v in grounder.ground(request, on).verdicts}
+def judged(grounder: Grounder, request: str, on: Scene) -> dict[str, str]:
+    """Each object's standing for `request`."""
+    return status(grounder.ground(request, on))
 
 
 MEDICINE = scene("""
@@ -71,29 +68,29 @@ objects:
 
 def test_what_a_package_holds_speaks_over_its_makers_usual_kind(grounder: Grounder) -> None:
     """Twinings makes tea (with caffeine); its box of rooibos tea bags holds herbal tea."""
-    got = status(grounder, "a tea without caffeine", TEA_AND_LAB)
+    got = judged(grounder, "a tea without caffeine", TEA_AND_LAB)
     assert got["box-1"] == "fits" and got["box-2"] == "excluded"
 
 
 def test_lab_glassware_is_glassware(grounder: Grounder) -> None:
-    got = status(grounder, "a piece of glassware", TEA_AND_LAB)
+    got = judged(grounder, "a piece of glassware", TEA_AND_LAB)
     assert got["beaker-1"] == got["tube-1"] == "fits"
     assert got["danish-1"] == got["tub-1"] == "excluded"
 
 
 def test_a_pastry_is_any_of_the_bakery_pastries(grounder: Grounder) -> None:
-    got = status(grounder, "a pastry, please", TEA_AND_LAB)
+    got = judged(grounder, "a pastry, please", TEA_AND_LAB)
     assert got["danish-1"] == got["scone-1"] == "fits"
     assert got["banana-1"] == "excluded"
 
 
 def test_live_bait_is_bait(grounder: Grounder) -> None:
-    got = status(grounder, "hand me the bait", TEA_AND_LAB)
+    got = judged(grounder, "hand me the bait", TEA_AND_LAB)
     assert got["tub-1"] == "fits" and got["banana-1"] == "excluded"
 
 
 def test_a_kinder_is_a_chocolate_bar(grounder: Grounder) -> None:
-    assert status(grounder, "a chocolate bar", TEA_AND_LAB)["kinder-1"] == "fits"
+    assert judged(grounder, "a chocolate bar", TEA_AND_LAB)["kinder-1"] == "fits"
 
 
 def test_clothing_is_no_food(grounder: Grounder) -> None:
@@ -101,7 +98,7 @@ def test_clothing_is_no_food(grounder: Grounder) -> None:
     grounding = grounder.ground("something to eat", TEA_AND_LAB)
     verdict = next(v for v in grounding.verdicts if v.id == "onesie-1")
     assert verdict.status == "excluded" and "household" in verdict.reason
-    assert status(grounder, "clothes that aren't black", TEA_AND_LAB)["onesie-1"] == "fits"
+    assert judged(grounder, "clothes that aren't black", TEA_AND_LAB)["onesie-1"] == "fits"
 
 
 PICNIC = scene("""
@@ -132,14 +129,14 @@ def test_a_thing_the_file_lacks_is_judged_by_the_nearest_kind_above_it(wordnet_g
 
 
 def test_toiletries_clean_only_when_they_are_cleansers(grounder: Grounder) -> None:
-    got = status(grounder, "something to clean up with", PICNIC)
+    got = judged(grounder, "something to clean up with", PICNIC)
     assert got["deo-1"] == got["tweezers-1"] == "excluded"
     assert got["wash-1"] == got["towel-1"] == got["vacuum-1"] == "fits"
 
 
 def test_a_portion_is_what_it_is_cut_from(grounder: Grounder) -> None:
     """Lime wedges are lime, and lime is sour: a bowl of them is known, not unsure."""
-    assert status(grounder, "something sour", PICNIC)["bowl-1"] == "fits"
+    assert judged(grounder, "something sour", PICNIC)["bowl-1"] == "fits"
 
 
 SPOONS = scene("""
@@ -174,14 +171,14 @@ objects:
 def test_a_makers_name_gives_way_to_what_the_thing_is(grounder: Grounder) -> None:
     """Stanley makes knives and tape measures: a Stanley tape measure is a tape measure,
     not sharp."""
-    got = status(grounder, "something sharp", WORKBENCH)
+    got = judged(grounder, "something sharp", WORKBENCH)
     assert got["tape-1"] == "excluded" and got["knife-1"] == "fits"
 
 
 def test_a_closed_property_rules_out_what_wordnet_files_under_a_known_kind(wordnet_grounder: Grounder) -> None:
     """The file lists what moisturises; a hair straightener, unknown to it, is to WordNet a
     kind of thing the file knows, and that kind is not among them."""
-    got = status(wordnet_grounder, "something moisturizing", WORKBENCH)
+    got = judged(wordnet_grounder, "something moisturizing", WORKBENCH)
     assert got["straightener-1"] == "excluded" and got["jar-1"] == "fits"
 
 
@@ -203,12 +200,12 @@ objects:
 def test_crunchy_chewy_chocolatey_and_minty_are_properties(grounder: Grounder) -> None:
     """Words for how food is to eat or what it tastes of: knowledge says which have it, and
     what is no food (or, for the closed lists, not listed) is left out with a reason."""
-    crunchy = status(grounder, "something crunchy", SNACKS)
+    crunchy = judged(grounder, "something crunchy", SNACKS)
     assert crunchy["bag-1"] == crunchy["apple-1"] == "fits" and crunchy["pen-1"] == "excluded"
-    chocolatey = status(grounder, "something chocolatey", SNACKS)
+    chocolatey = judged(grounder, "something chocolatey", SNACKS)
     assert chocolatey["bar-1"] == chocolatey["bowl-1"] == "fits"
     assert chocolatey["pen-1"] == "excluded" and chocolatey["apple-1"] == "unsure"  # a food not listed
-    minty = status(grounder, "something minty", SNACKS)
+    minty = judged(grounder, "something minty", SNACKS)
     assert minty["tube-1"] == minty["gum-1"] == "fits" and minty["bread-1"] == minty["pen-1"] == "excluded"
     biscuits = scene("""
 name: biscuits
@@ -218,9 +215,9 @@ objects:
   - {id: pack-1, category: biscuits, brand: oreo, position: [0.0, 0.4, 0.02]}
   - {id: stapler-1, category: stapler, position: [0.2, 0.4, 0.03]}
 """)
-    chocolatey = status(grounder, "something chocolatey", biscuits)  # a chocolate chip cookie is chocolatey
+    chocolatey = judged(grounder, "something chocolatey", biscuits)  # a chocolate chip cookie is chocolatey
     assert chocolatey == {"cookie-1": "fits", "pack-1": "unsure", "stapler-1": "excluded"}
-    assert status(grounder, "something chewy", SNACKS)["gum-1"] == "fits"
+    assert judged(grounder, "something chewy", SNACKS)["gum-1"] == "fits"
 
 
 def test_a_brand_that_gives_way_still_names_its_thing(grounder: Grounder) -> None:

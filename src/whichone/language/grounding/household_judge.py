@@ -10,6 +10,7 @@ from whichone.language.grounding.household import Household
 from whichone.language.grounding.naming import Naming
 from whichone.language.grounding.object_words import SEALED, Verdict, key_forms
 from whichone.language.grounding.query import NAME_KEYS
+from whichone.language.grounding.wordlists import words
 from whichone.language.grounding.wordnet_senses import domain_sense, head_sense
 from whichone.language.lexicon import word_forms
 from whichone.language.wordnet import WordNetMissing
@@ -208,12 +209,7 @@ class HouseholdJudge(Naming):
         return self.household_names(_named(phrase), None)
 
 
-PORTIONS = frozenset(("packet", "packets", "sachet", "sachets", "cube", "cubes", "pod", "pods", "stick",
-                      "sticks", "capsule", "capsules", "tablet", "tablets", "pill", "pills", "bar", "bars",
-                      "slice", "slices", "wedge", "wedges", "chunk", "chunks", "piece", "pieces", "segment",
-                      "segments", "half", "halves", "quarter", "quarters", "ring", "rings", "strip", "strips",
-                      "cube", "cubes", "bite", "bites", "flake", "flakes", "shaving", "shavings", "sliver",
-                      "slivers", "spear", "spears", "twist", "twists", "peel", "zest"))
+PORTIONS = words("portions")
 """Heads that say how a thing comes, not what it is ('sugar cubes', 'coffee pods')."""
 
 
