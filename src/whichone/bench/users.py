@@ -117,10 +117,9 @@ def _seen_gesture(question: Question, target: SceneObject, sees: TruthMap, scene
     return wanted[0] if len(wanted) == 1 else None
 
 
-def _in_play_for(target: SceneObject, in_play: Sequence[SceneObject], scene: Scene) -> str | None:
-    """The object in play that stands for the target: itself, else the container holding it
-    (the soup is not counted among the pots; the pot it is in is)."""
-    ids = [o.id for o in in_play]
+def _in_play_for(target: SceneObject, ids: Sequence[str], scene: Scene) -> str | None:
+    """The object in play (`ids`) that stands for the target: itself, else the container
+    holding it (the soup is not counted among the pots; the pot it is in is)."""
     return next((i for i in scene.holders(target.id) if i in ids), None)
 
 
@@ -239,15 +238,16 @@ class FreeUser:
             if not isinstance(value, int | float):
                 return None
             values.append(float(value))
-        placed = _in_play_for(target, in_play, context.scene)
+        ids = [o.id for o in in_play]
+        placed = _in_play_for(target, ids, context.scene)
         if placed is None:
             return None
         tolerance = context.tolerance if feature.startswith("axis:") else None
         levels = cluster_levels(values, tolerance)
         count = max(levels) + 1
-        mine = levels[[o.id for o in in_play].index(placed)]
+        mine = levels[ids.index(placed)]
         alone = count == len(in_play)
-        choices: list[str] = self._group_phrases(about, feature, levels, [o.id for o in in_play], option)
+        choices: list[str] = self._group_phrases(about, feature, levels, ids, option)
         end_words = _ENDS.get(about.name if about.kind == "number" else feature)
         if end_words is not None:
             if mine == 0:

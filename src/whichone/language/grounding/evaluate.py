@@ -91,9 +91,7 @@ class Evaluator(ValueFilters, PlaceFilters):
             out.keep(self.concept_filter(everything, head.concept, False, out),
                      lambda i: out.excluded.get(i, f"{self.scene.get(i).category} is not {concept.called(1)}"))
             if out.ids:
-                if fitting := [i for i in out.ids if i not in out.unsure]:  # the unsure say why themselves
-                    verb = "is" if len(fitting) == 1 else "are"
-                    out.steps.append(f"{self.categories(fitting)} {verb} {concept.called(len(fitting))}")
+                self.say_which_fit(out, concept.called)
             else:
                 out.empty_reason = f"nothing here is {concept.called(1)}"
             return out
@@ -170,10 +168,8 @@ class Evaluator(ValueFilters, PlaceFilters):
             out.keep(self.concept_filter(out.ids, mod.concept, mod.negated, out),
                      lambda i: out.excluded.get(i, f"{self.scene.get(i).category} is not {called_one}"))
             if out.ids:
-                if fitting := [i for i in out.ids if i not in out.unsure]:  # the unsure say why themselves
-                    called = ("not " if mod.negated else "") + concept.called(len(fitting))
-                    verb = "is" if len(fitting) == 1 else "are"
-                    out.steps.append(f"{self.categories(fitting)} {verb} {called}")
+                negation = "not " if mod.negated else ""
+                self.say_which_fit(out, lambda n: negation + concept.called(n))
             else:
                 called = ("not " if mod.negated else "") + concept.called(1)
                 out.empty_reason = f"no {noun} here is {called}" if noun else f"nothing here is {called}"

@@ -3,7 +3,7 @@ names an object ('a bottle of gin', 'a Sharpie marker')."""
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 from whichone.language.grounding.knowledge import Knowledge, key_forms
 from whichone.language.grounding.outcome import Outcome, article, join_words, plural
@@ -51,6 +51,14 @@ class EvaluatorBase:
 
     def categories(self, ids: Sequence[str]) -> str:
         return join_words(list(dict.fromkeys(self.scene.get(i).category for i in ids)))
+
+    def say_which_fit(self, out: Outcome, called: Callable[[int], str]) -> None:
+        """The step 'bag is crunchy', of the objects that fit only: the unsure ones keep their
+        candidacy and say why themselves ('could not tell whether a banana is crunchy')."""
+        fitting = [i for i in out.ids if i not in out.unsure]
+        if fitting:
+            verb = "is" if len(fitting) == 1 else "are"
+            out.steps.append(f"{self.categories(fitting)} {verb} {called(len(fitting))}")
 
     def note_wordnet(self, out: Outcome) -> None:
         """Say once, as a doubt, that WordNet is missing and only the word list was used."""
