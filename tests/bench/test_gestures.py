@@ -99,6 +99,9 @@ def test_the_judge_replays_a_pointing_answer_on_the_object_the_user_saw() -> Non
         def understood(self) -> list[tuple[Meaning, bool]]:
             return [(m, False) for m in said]
 
+        def set_aside(self) -> list[str]:
+            return []
+
     for target in ("clip-a", "clip-b", "clip-c", "clip-d"):
         said.clear()
         outcome = play(Episode(TRUTH, 0, target), PointsInTurn(), FreeUser(seed=1, sees=SEES), "text",

@@ -8,10 +8,10 @@ session that interprets free answers and re-plans.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 from whichone.errors import PlanningError
-from whichone.features.question import Question
+from whichone.features.question import Meaning, Question
 from whichone.planners.tree import Action, Plan, PlanNode
 
 
@@ -37,6 +37,23 @@ class Session(Protocol):
 
     def answer(self, option: int | None, text: str) -> None:
         """The person's answer: the option they meant (options mode) and/or its words."""
+        ...
+
+
+@runtime_checkable
+class ReplayableSession(Session, Protocol):
+    """A session that reports what it understood, so the judge can replay it on the truth.
+
+    The dialogue engine is one: answers may settle more than was asked or correct earlier
+    ones, so the judge replays every constraint still in force from the start rather than
+    following the option the user meant."""
+
+    def understood(self) -> list[tuple[Meaning, bool]]:
+        """Every constraint still in force, in order, with whether it was negated."""
+        ...
+
+    def set_aside(self) -> list[str]:
+        """The objects the person said no to when pointed at: out for good."""
         ...
 
 

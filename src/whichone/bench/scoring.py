@@ -19,7 +19,7 @@ from typing import Literal
 
 from whichone.bench.episodes import Episode
 from whichone.bench.mapping import TruthMap
-from whichone.bench.robot import Finish, Session
+from whichone.bench.robot import Finish, ReplayableSession, Session
 from whichone.bench.users import NoAnswer, SimulatedUser, UserAnswer
 from whichone.features.question import IsObject, Meaning, select
 from whichone.features.values import FeatureContext
@@ -72,7 +72,7 @@ def _play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
         if mode == "text":
             robot_candidates = turn.candidates if isinstance(turn, Finish) else turn.question.candidates
             added = _widen(start, robot_candidates, to_truth)
-            if added and getattr(session, "understood", None) is None:
+            if added and not isinstance(session, ReplayableSession):
                 truth_in_play = truth_in_play + added
             elif added:
                 truth_in_play = _replay(session, None, truth_in_play, start, context, to_truth)
@@ -124,15 +124,14 @@ def _replay(session: Session, meant: Meaning | None, truth_in_play: list[str], s
     from the start, less what the person said no to when pointed at (`set_aside`, which
     never comes back); otherwise the option the user meant narrows what was left."""
     scene = context.scene
-    understood = getattr(session, "understood", None)
-    if understood is None:
+    if not isinstance(session, ReplayableSession):
         if meant is None:  # the user said none of those: nothing narrowed
             return truth_in_play
         picked = _picked(meant, [scene.get(i) for i in truth_in_play], context, to_truth)
         return [i for i in truth_in_play if i in picked]
-    aside = {t for i in getattr(session, "set_aside", list)() if (t := _truth_of(i, to_truth)) is not None}
+    aside = {t for i in session.set_aside() if (t := _truth_of(i, to_truth)) is not None}
     left = [i for i in start if i not in aside]
-    for meaning, negated in understood():
+    for meaning, negated in session.understood():
         in_play = [scene.get(i) for i in left]
         picked = _picked(meaning, in_play, context, to_truth)
         left = [i for i in left if (i not in picked) == negated]
