@@ -146,3 +146,19 @@ def test_a_brand_read_as_contents_names_its_can() -> None:
     assert set(found.unmapped) == {"can-2"}  # two cans read, three true: the other is not guessed
     loose = scene(obj("coke-1", "coke", 0.0))  # not read inside anything: a brand is no category
     assert not map_objects(loose, truth, wordnet=False).pairs
+
+
+def test_a_compound_maps_onto_its_head_noun_either_way_once_the_names_are_done() -> None:
+    """Writers split on "coffee mug" against "mug": the thing is the same, so a read compound
+    pairs with a true head noun (and the other way), but only over what the names left."""
+    robot = scene(obj("m", "coffee mug", 0.0), obj("g", "glass", 0.2), obj("w", "wine glass", 0.4))
+    truth = scene(obj("m1", "mug", 0.0), obj("g1", "water glass", 0.2), obj("w1", "wine glass", 0.4))
+    found = map_objects(robot, truth, wordnet=False)
+    assert dict(found.pairs) == {"m": "m1", "g": "g1", "w": "w1"} and not found.unmapped
+
+
+def test_two_compounds_with_the_same_head_do_not_pair() -> None:
+    """A "travel mug" read is not the truth's "coffee mug": neither is the bare head."""
+    robot = scene(obj("m", "travel mug", 0.0))
+    truth = scene(obj("m1", "coffee mug", 0.0))
+    assert not map_objects(robot, truth, wordnet=False).pairs

@@ -129,6 +129,8 @@ class _Mapper:
         self.stage(self.lemma_keys, self.lemma_keys)
         self.synonym_stage()
         self.stage(self.head_keys, self.head_keys)
+        self.stage(self.compound_head, self.bare_noun)
+        self.stage(self.bare_noun, self.compound_head)
         self.container_stage()
         unmapped = tuple(o.id for o in self.robot.objects if o.id not in self.pairs)
         notes = [note for note, about in self.notes if set(about) & set(unmapped)]  # still true
@@ -145,6 +147,16 @@ class _Mapper:
         keys = [f"{words[-1]}|{' '.join(words[:-1])}"] if len(words) > 1 else []
         keys.extend(f"{' '.join(words)}|{value.lower()}" for value in obj.categorical().values())
         return keys
+
+    def compound_head(self, obj: SceneObject) -> list[str]:
+        """"coffee mug" gives "mug"; a one-word category gives nothing."""
+        words = lemma(obj.category, self.wordnet).split()
+        return [words[-1]] if len(words) > 1 else []
+
+    def bare_noun(self, obj: SceneObject) -> list[str]:
+        """A one-word category ("mug"); a compound gives nothing."""
+        words = lemma(obj.category, self.wordnet).split()
+        return words if len(words) == 1 else []
 
     def free_robot(self) -> list[SceneObject]:
         return [o for o in self.robot.objects if o.id not in self.pairs]
