@@ -234,6 +234,12 @@ class WordNet:
                 self._closures[sense] = frozenset(names)
             return self._closures[sense]
 
+    def hypernyms(self, sense: str) -> tuple[str, ...]:
+        """The synsets directly above this one (a coffee mug's: 'mug.n.04')."""
+        with self._lock:
+            synset = self._reader.synset(sense)
+            return tuple(str(s.name()) for s in (*synset.hypernyms(), *synset.instance_hypernyms()))
+
     def definition(self, sense: str) -> str:
         """The synset's gloss ('a disposable cup made of paper; for holding drinks')."""
         with self._lock:

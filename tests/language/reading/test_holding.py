@@ -2,11 +2,7 @@
 
 from __future__ import annotations
 
-from whichone.language.reading import ReadScene, make_reader
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
+from reading_help import read
 
 
 def test_an_arrangement_after_the_things_a_tray_has_is_theirs() -> None:

@@ -5,17 +5,11 @@ from __future__ import annotations
 
 from collections import Counter
 
-from whichone.language.reading import ReadScene, make_reader
+from reading_help import categories, read
+
+from whichone.language.reading import make_reader
 from whichone.language.reading.compounds import name_compound
 from whichone.language.reading.spelling import suggestion
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
-
-
-def categories(reading: ReadScene) -> Counter[str]:
-    return Counter(o.category for o in reading.scene.objects)
 
 
 def test_a_group_counted_after_it_was_named_in_the_plural_is_named_in_the_singular() -> None:
@@ -45,6 +39,15 @@ def test_a_made_up_compound_for_a_container_is_the_container_of_that_kind() -> N
 def test_a_compound_english_has_as_one_word_keeps_its_head_and_its_modifier() -> None:
     reading = read("A watering can, a wine glass, a test tube and a toy car.")
     assert categories(reading) == Counter({"watering can": 1, "wine glass": 1, "test tube": 1, "toy car": 1})
+
+
+def test_a_vessel_english_names_for_the_food_it_holds_is_called_by_its_head() -> None:
+    reading = read("A soup bowl, two coffee cups, a jam jar and a ketchup bottle on the side.")
+    assert categories(reading) == Counter({"bowl": 1, "cup": 2, "jar": 1, "bottle": 1})
+    assert {o.category: o.attributes.get("kind") for o in reading.scene.objects}["cup"] == "coffee"
+    # a glass is first a material, a dish also a meal; WordNet files an egg cup as crockery
+    reading = read("A wine glass, a butter dish, an egg cup and a sugar bowl.")
+    assert categories(reading) == Counter({"wine glass": 1, "butter dish": 1, "egg cup": 1, "sugar bowl": 1})
 
 
 def test_a_brand_before_a_compound_is_the_brand_of_the_thing_it_names() -> None:

@@ -6,15 +6,7 @@ from __future__ import annotations
 
 from collections import Counter
 
-from whichone.language.reading import ReadScene, make_reader
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
-
-
-def categories(reading: ReadScene) -> Counter[str]:
-    return Counter(o.category for o in reading.scene.objects)
+from reading_help import categories, read
 
 
 def test_a_published_work_is_a_copy_on_the_table() -> None:

@@ -6,17 +6,9 @@ from __future__ import annotations
 from collections import Counter
 
 import pytest
+from reading_help import categories, read
 
-from whichone.language.reading import ReadScene, make_reader
 from whichone.language.reading.spelling import is_closed_compound, suggestion
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
-
-
-def categories(reading: ReadScene) -> Counter[str]:
-    return Counter(o.category for o in reading.scene.objects)
 
 
 def test_a_compound_keeps_the_spacing_it_was_written_with() -> None:

@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-from whichone.language.reading import ReadScene, make_reader
+from reading_help import read
 
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
+from whichone.language.reading import ReadScene
 
 
 def states(reading: ReadScene, category: str) -> list[object]:

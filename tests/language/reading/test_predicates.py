@@ -4,16 +4,13 @@ describe, states said in several words, and values given by place in the order."
 from __future__ import annotations
 
 import pytest
+from reading_help import read
 
-from whichone.language.reading import ReadScene, make_reader
+from whichone.language.reading import ReadScene
 from whichone.language.wordnet import wordnet_installed
 from whichone.scene import SceneObject
 
 needs_wordnet = pytest.mark.skipif(not wordnet_installed(), reason="WordNet (wordnet-base) is not installed")
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
 
 
 def along(reading: ReadScene, category: str) -> list[SceneObject]:

@@ -3,12 +3,9 @@
 from __future__ import annotations
 
 import pytest
+from reading_help import read
 
-from whichone.language.reading import ReadScene, make_reader
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
+from whichone.language.reading import ReadScene
 
 
 def bottom_up(reading: ReadScene, category: str) -> list[object]:

@@ -3,12 +3,10 @@ the rest, noun phrases as contents, and rows the grid does not have."""
 
 from __future__ import annotations
 
-from whichone.language.reading import ReadScene, make_reader
+from reading_help import read
+
+from whichone.language.reading import ReadScene
 from whichone.scene import SceneObject
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
 
 
 def grid(reading: ReadScene, category: str) -> list[list[SceneObject]]:

@@ -4,17 +4,14 @@ contradictions and what it says it could not read."""
 from __future__ import annotations
 
 import pytest
+from reading_help import read
 
 from whichone.errors import ContradictionError, DescriptionError
 from whichone.features.levels import cluster_levels
 from whichone.features.values import FeatureContext
-from whichone.language.reading import ReadScene, make_reader
+from whichone.language.reading import ReadScene
 from whichone.language.reading.rules import RulesReader
 from whichone.scene import SceneObject
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
 
 
 def of(reading: ReadScene, category: str) -> list[SceneObject]:

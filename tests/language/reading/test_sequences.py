@@ -4,15 +4,12 @@ counted runs as a distribution, pairs, size gradients, and the direction they ar
 from __future__ import annotations
 
 import pytest
+from reading_help import read
 
-from whichone.language.reading import ReadScene, make_reader
+from whichone.language.reading import ReadScene
 from whichone.language.reading.parse import parse
 from whichone.language.reading.sequences import read_sequences
 from whichone.scene import SceneObject
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
 
 
 def along(reading: ReadScene, category: str, key: str = "x") -> list[SceneObject]:

@@ -2,23 +2,13 @@
 
 from __future__ import annotations
 
-from collections import Counter
-
 import pytest
+from reading_help import categories, read
 
 from whichone.errors import DescriptionError
-from whichone.language.reading import ReadScene, make_reader
 from whichone.language.wordnet import wordnet_installed
 
 needs_wordnet = pytest.mark.skipif(not wordnet_installed(), reason="WordNet (wordnet-base) is not installed")
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
-
-
-def categories(reading: ReadScene) -> Counter[str]:
-    return Counter(o.category for o in reading.scene.objects)
 
 
 def test_a_bare_noun_in_a_list_is_one_object() -> None:

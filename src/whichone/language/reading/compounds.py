@@ -56,6 +56,27 @@ def lexical(words: list[str]) -> bool:
     return known_noun(" ".join(words)) or known_noun("".join(words)) or known_noun("-".join(words))
 
 
+@lru_cache(maxsize=4096)
+def vessel_for_food(modifier: str, head: str) -> bool:
+    """Whether '<modifier> <head>', a noun WordNet lists, is a vessel or a piece of tableware
+    named for the food or drink it is for, filed directly under its head ('a coffee mug', 'a
+    dinner plate', 'a jam jar', 'a soup bowl'): a person calls it by its head, the modifier
+    saying its kind. Not so where the head alone also names a material or a food ('a wine
+    glass', 'a butter dish': a glass is first a material, a dish also a meal), or where WordNet files the compound elsewhere ('an egg cup' is crockery, 'a sugar bowl' a dish,
+    'a butter knife' a table knife)."""
+    net = wordnet()
+    if net is None or first_lexnames(modifier)[:1] != ("noun.food",) \
+            or set(first_lexnames(head)) & {"noun.substance", "noun.food"}:  # fmt: skip
+        return False
+    senses = net.senses(f"{modifier} {head}") or net.senses(f"{modifier}{head}")
+    if not senses or not net.closure(senses[0].name) & _SERVING_SENSES:
+        return False
+    return any(head in net.lemma_names(name) for name in net.hypernyms(senses[0].name))
+
+
+_SERVING_SENSES = frozenset({"container.n.01", "tableware.n.01"})
+
+
 def named_by_head(modifier: str, head: str) -> bool:
     """Whether a made-up compound is named by its head alone: a food ('a sourdough loaf' is a
     loaf: its first senses are food, none a made thing), or a container ('a spice jar' is a
@@ -143,6 +164,8 @@ def name_compound(words: list[str], tokens: list[Token] | None = None) -> Naming
         naming = name_compound(words[branded:], tokens[branded:] if tokens is not None else None)
         naming.brand = " ".join(words[:branded])  # "my Brita water bottle": a water bottle, brand Brita
         return naming
+    if len(words) == 2 and vessel_for_food(*words):
+        return Naming(words[1:], kinds=words[:1])  # "a coffee mug": a mug, of kind coffee
     if len(words) < 2 or lexical(words) or words[0] in TOY_WORDS:  # a toy car is no car
         return Naming(list(words))
     suffix = next((k for k in range(1, len(words) - 1) if lexical(words[k:])), len(words) - 1)
