@@ -382,3 +382,8 @@ def test_stuff_listed_along_a_row_of_containers_is_what_they_hold() -> None:
     assert categories(reading) == Counter({"jar": 4, "spoon": 2})
     jars = sorted((o for o in reading.scene.objects if o.category == "jar"), key=lambda o: o.position[0])
     assert [o.attributes.get("contents") for o in jars] == ["paprika", "cumin", "cinnamon", "oregano"]
+
+
+def test_furniture_things_stand_on_is_a_place_not_a_thing() -> None:
+    reading = read("Two cups on the trolley, a jug by the windowsill and a lamp on the nightstand.")
+    assert categories(reading) == Counter({"cup": 2, "jug": 1, "lamp": 1})

@@ -1,21 +1,26 @@
 """The request reader's word lists: data files in `_data/`, one entry a line, '#' starts a comment.
 
-Kept as data so that a list can grow by a whole class of words without touching a rule."""
+Kept as data so that a list can grow by a whole class of words without touching a rule. A line
+`@<name> [tag]` takes in a list shared with the description's reader (`whichone.language.shared_words`)."""
 
 from __future__ import annotations
 
 from functools import cache
 from importlib import resources
 
+from whichone.language.shared_words import expand
+
 
 @cache
 def lines(name: str) -> tuple[str, ...]:
     """The entries of `_data/<name>.txt`, in file order, lower case, spaces normalised."""
     text = resources.files("whichone.language.grounding").joinpath("_data", f"{name}.txt").read_text("utf-8")
-    out = []
+    out: list[str] = []
     for line in text.splitlines():
         entry = " ".join(line.split("#", 1)[0].lower().split())
-        if entry:
+        if (included := expand(entry)) is not None:
+            out.extend(included)  # "@portions packed": a list both readers share
+        elif entry:
             out.append(entry)
     return tuple(out)
 

@@ -62,8 +62,9 @@ def vessel_for_food(modifier: str, head: str) -> bool:
     named for the food or drink it is for, filed directly under its head ('a coffee mug', 'a
     dinner plate', 'a jam jar', 'a soup bowl'): a person calls it by its head, the modifier
     saying its kind. Not so where the head alone also names a material or a food ('a wine
-    glass', 'a butter dish': a glass is first a material, a dish also a meal), or where WordNet files the compound elsewhere ('an egg cup' is crockery, 'a sugar bowl' a dish,
-    'a butter knife' a table knife)."""
+    glass', 'a butter dish': a glass is first a material, a dish also a meal), or where WordNet
+    files the compound elsewhere ('an egg cup' is crockery, 'a sugar bowl' a dish, 'a butter
+    knife' a table knife)."""
     net = wordnet()
     if net is None or first_lexnames(modifier)[:1] != ("noun.food",) \
             or set(first_lexnames(head)) & {"noun.substance", "noun.food"}:  # fmt: skip

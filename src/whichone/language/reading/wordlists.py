@@ -1,9 +1,12 @@
-"""The reader's word lists: data files in `_data/`, one entry a line, '#' starts a comment."""
+"""The reader's word lists: data files in `_data/`, one entry a line, '#' starts a comment; a line
+`@<name> [tag]` takes in a list shared with the request reader (`whichone.language.shared_words`)."""
 
 from __future__ import annotations
 
 from functools import cache
 from importlib import resources
+
+from whichone.language.shared_words import expand
 
 _WORD_PER_ITEM = frozenset({"household"})
 """Lists of single words, many to a line."""
@@ -13,10 +16,12 @@ _WORD_PER_ITEM = frozenset({"household"})
 def lines(name: str) -> tuple[str, ...]:
     """The entries of `_data/<name>.txt`, in file order, lower case."""
     text = resources.files("whichone.language.reading").joinpath("_data", f"{name}.txt").read_text("utf-8")
-    out = []
+    out: list[str] = []
     for line in text.splitlines():
         entry = line.split("#", 1)[0].strip().lower()
-        if entry and name in _WORD_PER_ITEM:
+        if (included := expand(entry)) is not None:
+            out.extend(included)  # "@furniture": a list both readers share
+        elif entry and name in _WORD_PER_ITEM:
             out.extend(entry.split())
         elif entry:
             out.append(entry)
