@@ -113,6 +113,12 @@ def test_a_short_unknown_word_is_only_corrected_by_a_swap_or_a_letter_added() ->
     assert categories(reading) == Counter({"usb stick": 2, "laptop": 1})
 
 
+def test_a_standard_in_capitals_is_part_of_the_name_and_no_brand() -> None:
+    reading = read("A couple of USB sticks, an HDMI cable and an HP printer.")
+    assert categories(reading) == Counter({"usb stick": 2, "hdmi cable": 1, "printer": 1})
+    assert [o.attributes.get("brand") for o in reading.scene.objects] == [None, None, None, "hp"]
+
+
 def test_a_definite_phrase_after_there_is_brings_in_a_thing_not_said_before() -> None:
     reading = read("On the left there's the toaster. In the middle is the fruit bowl, and behind it "
                    "the kettle.")

@@ -7,7 +7,7 @@ from __future__ import annotations
 from functools import cache
 
 from whichone.language.reading import words as w
-from whichone.language.reading.wordlists import lines
+from whichone.language.reading.wordlists import lines, words
 
 
 @cache
@@ -60,3 +60,9 @@ def _clippings() -> dict[str, str]:
         short, _, whole = line.partition("=")
         out[" ".join(short.split())] = " ".join(whole.split())
     return out
+
+
+def names_a_standard(word: str) -> bool:
+    """Whether a word in capitals is a technical standard that is part of the thing's name ('a USB
+    stick', 'an SD card'), not the maker a capitalised word before a noun usually is."""
+    return word.lower() in words("standards")

@@ -12,7 +12,7 @@ character span in the description, for messages.
 from __future__ import annotations
 
 from whichone.language.reading import words as w
-from whichone.language.reading.brands import full_name, thing_of_brand, thing_of_form
+from whichone.language.reading.brands import full_name, names_a_standard, thing_of_brand, thing_of_form
 from whichone.language.reading.chunk_types import (
     _NOT_ATTRIBUTES,
     _NOT_NOUNS,
@@ -381,6 +381,7 @@ class Chunker(HeadTail):
                     and self.i > 0
                     and self.nounish(1)
                     and np.count is not None
+                    and not names_a_standard(word)  # "two USB sticks": the standard is the name's
                 ):
                     if names_a_time(word):
                         np.unknown.append(word)  # "ten Christmas baubles": a season, not a brand

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from whichone.language.reading import words as w
-from whichone.language.reading.brands import thing_of_brand
+from whichone.language.reading.brands import names_a_standard, thing_of_brand
 from whichone.language.reading.chunk_types import CONTAINERS
 from whichone.language.reading.parse import Token
 from whichone.language.reading.senses import (
@@ -154,7 +154,8 @@ def _leading_brand(words: list[str], tokens: list[Token] | None) -> int:
                 and (k > 1 or _capitalised(tokens, k) or not known_word(words[0])):  # fmt: skip  # a white dove
             return k
     token = tokens[0] if tokens else None
-    if token is not None and token.capital and token.pos == "PROPN" and not known_word(words[0]):
+    if token is not None and token.capital and token.pos == "PROPN" and not known_word(words[0]) \
+            and not names_a_standard(words[0]):  # fmt: skip  # "a USB stick" is no brand's stick
         return 1
     return 0
 
