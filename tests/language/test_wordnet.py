@@ -127,3 +127,10 @@ def test_tagged_counts_say_which_use_of_a_word_is_the_usual_one(loaded: WordNet)
     assert loaded.tagged_count("pour", "v") > 0 == loaded.tagged_count("pour", "n")
     assert loaded.tagged_count("coffee", "n") > loaded.tagged_count("coffee", "v")
     assert loaded.tagged_count("no such word", "n") == 0
+
+
+@requires_wordnet
+def test_hypernyms_are_the_synsets_directly_above(loaded: WordNet) -> None:
+    assert loaded.hypernyms("coffee_mug.n.01") == ("mug.n.04",)
+    assert "container.n.01" in loaded.closure("coffee_mug.n.01")
+    assert "container.n.01" not in loaded.hypernyms("coffee_mug.n.01")  # only the step above
