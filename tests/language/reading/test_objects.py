@@ -6,17 +6,9 @@ from __future__ import annotations
 from collections import Counter
 
 import pytest
+from reading_help import categories, read
 
-from whichone.language.reading import ReadScene, make_reader
 from whichone.language.reading.spelling import is_closed_compound, suggestion
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
-
-
-def categories(reading: ReadScene) -> Counter[str]:
-    return Counter(o.category for o in reading.scene.objects)
 
 
 def test_a_compound_keeps_the_spacing_it_was_written_with() -> None:
@@ -390,3 +382,8 @@ def test_stuff_listed_along_a_row_of_containers_is_what_they_hold() -> None:
     assert categories(reading) == Counter({"jar": 4, "spoon": 2})
     jars = sorted((o for o in reading.scene.objects if o.category == "jar"), key=lambda o: o.position[0])
     assert [o.attributes.get("contents") for o in jars] == ["paprika", "cumin", "cinnamon", "oregano"]
+
+
+def test_furniture_things_stand_on_is_a_place_not_a_thing() -> None:
+    reading = read("Two cups on the trolley, a jug by the windowsill and a lamp on the nightstand.")
+    assert categories(reading) == Counter({"cup": 2, "jug": 1, "lamp": 1})
