@@ -149,3 +149,28 @@ def test_assumed_colours_are_not_asked_as_basic_colours_either() -> None:
     space = QuestionSpace(scene, scene.requests[0].targets, families=families, avoid=iter(["attr:color"]))
     features = {s.feature for s in space.splits(space.full, distinct=False)}
     assert features and not features & {"attr:color", "basic_color"}
+
+
+DRINKS = """
+name: gym-drinks
+description: A bottle, a water bottle, a can and a tube of gel.
+requests: [{text: a drink, targets: [bottle-1, bottle-2, can-1, tube-1]}]
+objects:
+  - {id: bottle-1, category: bottle, position: [0.0, 0.4, 0.1]}
+  - {id: bottle-2, category: water bottle, position: [0.2, 0.4, 0.1]}
+  - {id: can-1, category: can, position: [0.4, 0.4, 0.06]}
+  - {id: tube-1, category: tube, position: [0.6, 0.4, 0.02]}
+"""
+
+
+def test_a_head_noun_is_not_offered_while_its_compound_is_left_to_something_else() -> None:
+    """'Bottle, can or something else?' is true of the water bottle twice over: a person
+    wanting it says 'bottle'. The head is named only with every kind it names."""
+    scene = parse_scene(DRINKS)
+    space = QuestionSpace(scene, scene.requests[0].targets, max_options=3, families={"category"})
+    options = [tuple(o.label for o in space.question(s).options)
+               for s in space.splits(space.full, distinct=False)]
+    assert options  # the category is still asked
+    for labels in options:
+        if "something else" in labels:
+            assert "bottle" not in labels or "water bottle" in labels, labels

@@ -101,9 +101,12 @@ def categorical_splits(
                     (family, sub, 0, m))
     most = min(k - 1, m - 2) if m <= MAX_VALUES_FOR_PAIRS else 1
     hue = {v: basic_color(v) for v in ordered} if feature == "attr:color" else {}
+    kinds = kinds_named_by_heads(tuple(ordered)) if feature == "category" else {}
     for j in range(1, most + 1):
         for chosen in combinations(ordered, j):
             if hue and names_a_hue_left_over(chosen, ordered, hue):
+                continue
+            if kinds and names_a_kind_left_over(chosen, kinds):
                 continue
             picked_size = sum(sizes[v] for v in chosen)
             if n + sum(costs[sizes[v]] for v in chosen) + costs[n - picked_size] >= below:
@@ -175,6 +178,25 @@ def names_a_hue_left_over(chosen: tuple[str, ...], values: list[str], hue: dict[
     "blue or another colour?", a person wanting the navy cup says "blue"."""
     named = set(chosen)
     return any(hue[v] in named for v in values if v not in named)
+
+
+@lru_cache(maxsize=4096)
+def kinds_named_by_heads(values: tuple[str, ...]) -> dict[str, frozenset[str]]:
+    """Each category that ends another one ("bottle" of "water bottle"), with those it ends:
+    a compound is a kind of its head (a spray can is a can), so the head's name is true of it."""
+    out: dict[str, frozenset[str]] = {}
+    for head in values:
+        longer = frozenset(v for v in values if v.endswith(f" {head}"))
+        if longer:
+            out[head] = longer
+    return out
+
+
+def names_a_kind_left_over(chosen: tuple[str, ...], kinds: dict[str, frozenset[str]]) -> bool:
+    """Whether a named category also names a category left to "something else": asked
+    "bottle, can or something else?", a person wanting the water bottle says "bottle"."""
+    named = set(chosen)
+    return any(not kinds[v] <= named for v in chosen if v in kinds)
 
 
 def family_of(feature: str) -> str:
