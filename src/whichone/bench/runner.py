@@ -179,8 +179,13 @@ def failure_of(outcome: Outcome, episode: Episode, robot: RobotPlan, config: Ben
 
 
 def make_session(robot: RobotPlan, config: BenchConfig) -> Session:
-    """Options answers follow the tree; free answers go through the dialogue engine."""
-    if config.answers == "options":
+    """Free answers, and options answers where grounding judged the objects (objects mode),
+    go through the dialogue engine, the robot that chat and the service run: with option
+    labels for answers it asks exactly the planned questions, and it also asks about a lone
+    candidate grounding could not judge ("Is it this one?") before handing it over, which
+    the tree alone delivers unasked. Options answers to the oracle's candidates (and in
+    text mode) follow the tree."""
+    if config.answers == "options" and (config.grounding == "oracle" or config.mode == "text"):
         return TreeSession(robot.plan)
     return DialogueSession.start(robot, config.max_options, config.mode, backend_for(config),
                                  config.max_candidates)
