@@ -191,3 +191,42 @@ def test_a_question_where_nothing_fits_is_in_the_dialogue() -> None:
     assert outcome.failure == "asked a question although nothing fits"
     assert outcome.questions == len(outcome.dialogue) == 1
     assert outcome.dialogue[0][0] == "Which colour: blue or red?"
+
+
+def test_where_nothing_fits_a_free_user_asked_anyway_says_none_of_those() -> None:
+    """A person asked about things they do not want says so; the robot that then says
+    nothing fits has done right, at the cost of the question."""
+    from whichone.bench.episodes import Episode
+    from whichone.bench.robot import Ask, Finish
+    from whichone.bench.scoring import play
+    from whichone.bench.users import FreeUser
+    from whichone.features.question import IsObject, Option, Question, ValueIn
+
+    scene = load_scene(EXAMPLES / "four-cups.yaml")
+    ids = [o.id for o in scene.objects]
+    colours = Question(feature="attr:color", text="Which colour: blue or red?",
+                       options=(Option("blue", frozenset(ids[:2]), ValueIn("attr:color", ("blue",))),
+                                Option("red", frozenset(ids[2:]), ValueIn("attr:color", ("red",)))))
+    pointing = Question(feature="pointing", text="Is it this one?",
+                        options=(Option("this one", frozenset(ids[:1]),
+                                        IsObject(ids[0], (0.0, 0.0, 0.0), True)),
+                                 Option("another one", frozenset(ids[1:]),
+                                        IsObject(ids[0], (0.0, 0.0, 0.0), False))))
+
+    class AsksThenGivesUp:
+        def __init__(self) -> None:
+            self.heard: list[str] = []
+
+        def turn(self) -> Ask | Finish:
+            if len(self.heard) < 2:
+                return Ask((colours, pointing)[len(self.heard)])
+            return Finish((), True, ())
+
+        def answer(self, option: int | None, text: str) -> None:
+            self.heard.append(text)
+
+    session = AsksThenGivesUp()
+    outcome = play(Episode(scene, 0, None), session, FreeUser(seed=3), "objects")
+    assert outcome.success and outcome.questions == 2
+    assert session.heard[0] == "none of those"
+    assert session.heard[1].startswith(("no", "not"))

@@ -79,9 +79,14 @@ def _play(episode: Episode, session: Session, user: SimulatedUser, mode: Mode,
         if isinstance(turn, Finish):
             return judge(episode, turn, questions, mode, truth_in_play, to_truth)
         questions += 1
-        if target is None:
-            said.append((turn.question.text, "(nothing fits: the user has no answer)"))
-            return Outcome(False, questions, "asked a question although nothing fits", None, ())
+        if target is None:  # a person asked anyway says that none of it is what they want
+            refusal = user.answer_nothing(turn.question)
+            if isinstance(refusal, NoAnswer):
+                said.append((turn.question.text, "(nothing fits: the user has no answer)"))
+                return Outcome(False, questions, refusal.reason, None, ())
+            said.append((turn.question.text, refusal.text))
+            session.answer(None, refusal.text)
+            continue
         if mode == "objects":
             in_play = [scene.get(i) for i in sorted(turn.question.candidates) if i in scene.by_id]
         else:

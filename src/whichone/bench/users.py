@@ -6,6 +6,10 @@ mean is the one whose words are true of their target, never the option's meaning
 When no option's words hold the target, or several do, the labels have failed the person:
 `OptionsUser` gives up with `LABEL_MISFIT`, `FreeUser` says "none of those".
 
+Where nothing fits the request, a person asked anyway says so in words ("none of those",
+or "no" to "is it this one?"): `FreeUser` does; `OptionsUser`, who can only pick one of a
+planned tree's options, has no answer (`NOTHING_TO_PICK`).
+
 `FreeUser` answers in its own words (seeded): the target's category or value, its place
 in its own terms ("the 3rd from the left", "the one in the 2nd row from the front", "one
 of the middle ones"), yes or no. It never tells the robot the option index.
@@ -38,6 +42,7 @@ if TYPE_CHECKING:
     from whichone.bench.mapping import TruthMap
 
 LABEL_MISFIT = "label does not denote the target"
+NOTHING_TO_PICK = "asked a question although nothing fits"
 
 
 @dataclass(frozen=True)
@@ -62,6 +67,10 @@ class SimulatedUser(Protocol):
         """The answer, or why there is none.
 
         `foreign`: the robot read the scene itself, so its ids are not the truth's."""
+        ...
+
+    def answer_nothing(self, question: Question) -> UserAnswer | NoAnswer:
+        """The answer of a person for whom nothing on the table fits, or why there is none."""
         ...
 
 
@@ -136,6 +145,10 @@ class OptionsUser:
             return NoAnswer(LABEL_MISFIT)
         return UserAnswer(option=index, text=question.options[index].label, meant=index)
 
+    def answer_nothing(self, question: Question) -> UserAnswer | NoAnswer:
+        """A planned tree's options are all candidates: none of them is "none"."""
+        return NoAnswer(NOTHING_TO_PICK)
+
 
 _ENDS = {  # feature -> (phrases for the target at the low end, at the high end, in the middle)
     "axis:x": (("the one on the left", "the leftmost one", "on the far left"),
@@ -197,6 +210,13 @@ class FreeUser:
         if self.rng.random() < self.EXTRA_RATE:
             phrase = self._with_extra(phrase, about, target)
         return UserAnswer(option=None, text=self.rng.choice(_WRAP).format(phrase), meant=index)
+
+    def answer_nothing(self, question: Question) -> UserAnswer | NoAnswer:
+        """ "No" to a yes-or-no question (its other option is "not ..." or "another ..."),
+        else "none of those"."""
+        if any(o.label.startswith(("not ", "another ")) for o in question.options):
+            return UserAnswer(option=None, text=self.rng.choice(_NO), meant=None)
+        return UserAnswer(option=None, text=NONE_OF_THOSE, meant=None)
 
     def _phrase(self, about: Topic, question: Question, index: int, in_play: Sequence[SceneObject],
                 target: SceneObject, context: FeatureContext) -> str:
