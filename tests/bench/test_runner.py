@@ -213,13 +213,19 @@ def test_where_nothing_fits_a_free_user_asked_anyway_says_none_of_those() -> Non
                                  Option("another one", frozenset(ids[1:]),
                                         IsObject(ids[0], (0.0, 0.0, 0.0), False))))
 
+    places = Question(feature="place", text="Where on the table: left, right or another part of the table?",
+                      options=(Option("left", frozenset(ids[:1]), ValueIn("place", ("left",))),
+                               Option("right", frozenset(ids[1:2]), ValueIn("place", ("right",))),
+                               Option("another part of the table", frozenset(ids[2:]),
+                                      ValueIn("place", ("middle",)))))
+
     class AsksThenGivesUp:
         def __init__(self) -> None:
             self.heard: list[str] = []
 
         def turn(self) -> Ask | Finish:
-            if len(self.heard) < 2:
-                return Ask((colours, pointing)[len(self.heard)])
+            if len(self.heard) < 3:
+                return Ask((colours, pointing, places)[len(self.heard)])
             return Finish((), True, ())
 
         def answer(self, option: int | None, text: str) -> None:
@@ -227,6 +233,6 @@ def test_where_nothing_fits_a_free_user_asked_anyway_says_none_of_those() -> Non
 
     session = AsksThenGivesUp()
     outcome = play(Episode(scene, 0, None), session, FreeUser(seed=3), "objects")
-    assert outcome.success and outcome.questions == 2
-    assert session.heard[0] == "none of those"
+    assert outcome.success and outcome.questions == 3
+    assert session.heard[0] == session.heard[2] == "none of those"
     assert session.heard[1].startswith(("no", "not"))

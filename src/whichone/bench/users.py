@@ -212,9 +212,10 @@ class FreeUser:
         return UserAnswer(option=None, text=self.rng.choice(_WRAP).format(phrase), meant=index)
 
     def answer_nothing(self, question: Question) -> UserAnswer | NoAnswer:
-        """ "No" to a yes-or-no question (its other option is "not ..." or "another ..."),
-        else "none of those"."""
-        if any(o.label.startswith(("not ", "another ")) for o in question.options):
+        """ "No" to a yes-or-no question (two options, the other "not ..." or "another ..."),
+        else "none of those" ("another part of the table" among three is not a no)."""
+        if len(question.options) == 2 and any(o.label.startswith(("not ", "another "))
+                                               for o in question.options):
             return UserAnswer(option=None, text=self.rng.choice(_NO), meant=None)
         return UserAnswer(option=None, text=NONE_OF_THOSE, meant=None)
 
