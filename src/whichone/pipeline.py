@@ -6,8 +6,9 @@ they read, ground and plan the same way. Objects mode skips the reading.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol, TypeVar, cast
 
 from pydantic import ValidationError
 
@@ -15,7 +16,7 @@ from whichone.errors import SceneError
 from whichone.features.space import placement_features
 from whichone.planners import Plan, Planner, Problem, make
 from whichone.planners.base import DEFAULT_MAX_CANDIDATES
-from whichone.scene import Request, Scene, SceneObject
+from whichone.scene import AttributeValue, Request, Scene, SceneObject
 
 if TYPE_CHECKING:
     from whichone.language.grounding import Grounding
@@ -76,6 +77,77 @@ KIND = "kind"
 """The attribute a compound category's modifier becomes ("flathead" of "flathead screwdriver")."""
 
 
+_Found = TypeVar("_Found", covariant=True)
+
+
+class GroundsRequests(Protocol[_Found]):
+    """Anything with the grounders' `ground(request, scene)`."""
+
+    def ground(self, request: str, scene: Scene) -> _Found: ...
+
+
+MAX_ASSUMED_TRIES = 12
+"""At most this many assumed values are tried per request (each is one more grounding)."""
+
+
+def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene) -> _Found:
+    """Ground `request` on the reading as grounding sees it, keeping what an assumed value hides.
+
+    Without the values the reader assumed, "a glass of red wine" finds no glass of red wine
+    among four glasses read as "two of red wine and two of white": nothing fits, though two
+    of them are what was asked for. An object whose assumed value is one the text gave its
+    kind (any of the glasses may be the red wine) and that fits with it stays a candidate,
+    unsure, and the questions find which; a value no object of its kind was given ("a glass
+    of beer") still fits none.
+    """
+    seen = grounding_scene(read)
+    found = grounder.ground(request, seen)
+    from whichone.language.grounding import Grounding, ObjectVerdict
+
+    if seen is read.scene or not isinstance(found, Grounding):
+        return found
+    kept = set(found.candidates)
+    may: dict[str, str] = {}
+    for variant, why in _assumed_variants(read.scene, seen):
+        other = grounder.ground(request, variant)
+        fitting = other.candidates if isinstance(other, Grounding) else ()
+        for object_id in fitting:
+            if object_id not in kept and object_id not in may and object_id in why:
+                may[object_id] = why[object_id]
+    if not may:
+        return found
+    order = [o.id for o in read.scene.objects]
+    candidates = tuple(i for i in order if i in kept or i in may)
+    verdicts = tuple(ObjectVerdict(v.id, "unsure", may[v.id]) if v.id in may else v for v in found.verdicts)
+    said = (found.reason, *dict.fromkeys(may.values()))
+    reason = "; ".join(r for r in said if r and not r.startswith("nothing fits"))
+    widened = replace(found, candidates=candidates, verdicts=verdicts, reason=reason, confident=False)
+    return cast(_Found, widened)
+
+
+def _assumed_variants(read: Scene, seen: Scene) -> Iterator[tuple[Scene, dict[str, str]]]:
+    """The grounding scene with one assumed value given to every object of its kind that
+    does not show that key, for each value the reader gave the kind ("one of the glasses is
+    empty": any of them may be); with why each such object may fit."""
+    values: dict[tuple[str, str], list[AttributeValue]] = {}
+    for mine, shown in zip(read.objects, seen.objects, strict=True):
+        for key in mine.attributes.keys() - shown.attributes.keys():
+            found = values.setdefault((mine.category, key), [])
+            if mine.attributes[key] not in found:
+                found.append(mine.attributes[key])
+    tries = 0
+    for (category, key), given in values.items():
+        ids = {o.id for o in seen.objects if o.category == category and key not in o.attributes}
+        for value in given:
+            tries += 1
+            if tries > MAX_ASSUMED_TRIES:
+                return
+            variant = tuple(replace(o, attributes={**o.attributes, key: value}) if o.id in ids else o
+                            for o in seen.objects)
+            why = f"the {key} of each {category} was assumed, not read: it may be {value}"
+            yield replace(seen, objects=variant), dict.fromkeys(ids, why)
+
+
 def _as_grounded(obj: SceneObject, assumed: set[str]) -> SceneObject:
     attributes = {k: v for k, v in obj.attributes.items() if k not in assumed}
     modifier, _, head = obj.category.rpartition(" ")
@@ -100,7 +172,7 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
     from whichone.language.grounding import make_grounder
 
     grounder = make_grounder(settings.grounder, backend)
-    grounding = grounder.ground(request, grounding_scene(read) if read else scene)
+    grounding = ground_read(grounder, request, read) if read else grounder.ground(request, scene)
     problem = Problem(
         scene=scene,
         candidates=grounding.candidates,

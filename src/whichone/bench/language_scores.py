@@ -14,7 +14,7 @@ from whichone.language.grounding import Grounder
 from whichone.language.grounding.report import precision_recall
 from whichone.language.reading import ReadScene
 from whichone.language.reading.scoring import score
-from whichone.pipeline import grounding_scene
+from whichone.pipeline import ground_read
 from whichone.scene import Scene
 
 
@@ -34,7 +34,7 @@ def language_scores(truth: Scene, read: ReadScene, grounder: Grounder) -> Langua
     to_truth = dict(reading.matched)
     precisions, recalls = [], []
     for request in truth.requests:
-        found = grounder.ground(request.text, grounding_scene(read)).candidates
+        found = ground_read(grounder, request.text, read).candidates
         mapped = [to_truth.get(c, f"(unmatched {c})") for c in found]
         precision, recall = precision_recall(mapped, request.targets)
         precisions.append(precision)

@@ -18,7 +18,7 @@ from whichone.errors import NotAvailableError
 from whichone.features.space import placement_features
 from whichone.language.reading import ReadScene
 from whichone.llm.backend import Backend
-from whichone.pipeline import grounding_scene, reader_refusal
+from whichone.pipeline import ground_read, reader_refusal
 from whichone.scene import Scene
 
 
@@ -132,7 +132,10 @@ def from_text(description: str, request: str, reader: SceneReader, grounder: Req
         read = reader.read(description)
     except ValidationError as error:  # a value the reader's own models refuse, e.g. a count
         raise reader_refusal(error) from None
-    found = grounder.ground(request, grounding_scene(read) if isinstance(read, ReadScene) else read.scene)
+    if isinstance(read, ReadScene):
+        found = ground_read(grounder, request, read)
+    else:
+        found = grounder.ground(request, read.scene)
     assumed: Collection[str] = getattr(read, "assumed_features", frozenset())
     # Positions were laid out from words: features on absolute coordinates mean nothing.
     avoid = frozenset(assumed) | placement_features(read.scene)
