@@ -6,7 +6,6 @@ they read, ground and plan the same way. Objects mode skips the reading.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Protocol, TypeVar, cast
 
@@ -90,15 +89,31 @@ MAX_ASSUMED_TRIES = 12
 """At most this many assumed values are tried per request (each is one more grounding)."""
 
 
+@dataclass(frozen=True)
+class _Assumed:
+    """The objects of one kind whose `key` grounding does not see, and the values the reader
+    gave that kind: whichever each object has is one of them."""
+
+    category: str
+    key: str
+    ids: frozenset[str]
+    values: tuple[AttributeValue, ...]
+
+    def given(self, scene: Scene, value: AttributeValue) -> Scene:
+        objects = tuple(replace(o, attributes={**o.attributes, self.key: value}) if o.id in self.ids else o
+                        for o in scene.objects)
+        return replace(scene, objects=objects)
+
+
 def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene) -> _Found:
-    """Ground `request` on the reading as grounding sees it, keeping what an assumed value hides.
+    """Ground `request` on the reading as grounding sees it, judging what an assumed value hides.
 
     Without the values the reader assumed, "a glass of red wine" finds no glass of red wine
     among four glasses read as "two of red wine and two of white": nothing fits, though two
-    of them are what was asked for. An object whose assumed value is one the text gave its
-    kind (any of the glasses may be the red wine) and that fits with it stays a candidate,
-    unsure, and the questions find which; a value no object of its kind was given ("a glass
-    of beer") still fits none.
+    of them are what was asked for. Each object whose value was assumed has one of the
+    values the text gave its kind, so it is tried with each: one that fits with any stays a
+    candidate, unsure, and the questions find which; one left unsure that fits with none
+    ("the mustard" among jars of honey and of jam) is excluded.
     """
     seen = grounding_scene(read)
     found = grounder.ground(request, seen)
@@ -106,46 +121,54 @@ def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene
 
     if seen is read.scene or not isinstance(found, Grounding):
         return found
-    kept = set(found.candidates)
+    kept, unsure = set(found.candidates), set(found.unsure)
     may: dict[str, str] = {}
-    for variant, why in _assumed_variants(read.scene, seen):
-        other = grounder.ground(request, variant)
-        fitting = other.candidates if isinstance(other, Grounding) else ()
-        for object_id in fitting:
-            if object_id not in kept and object_id not in may and object_id in why:
-                may[object_id] = why[object_id]
-    if not may:
+    never: dict[str, str] = {}
+    tries = 0
+    for assumed in _assumed(read.scene, seen):
+        if tries + len(assumed.values) > MAX_ASSUMED_TRIES:
+            break
+        tries += len(assumed.values)
+        fitting: set[str] = set()
+        for value in assumed.values:
+            other = grounder.ground(request, assumed.given(seen, value))
+            fits = set(other.candidates if isinstance(other, Grounding) else ()) & assumed.ids
+            fitting |= fits
+            for object_id in sorted(fits - kept):
+                may.setdefault(object_id, f"the {assumed.key} of each {assumed.category} was assumed, "
+                                          f"not read: it may be {value}")
+        shown = " or ".join(str(v) for v in assumed.values)
+        for object_id in sorted((assumed.ids & unsure) - fitting):
+            never.setdefault(object_id, f"whether its {assumed.key} is {shown}, it does not fit")
+    never = {i: why for i, why in never.items() if i not in may}
+    if not may and not never:
         return found
-    order = [o.id for o in read.scene.objects]
-    candidates = tuple(i for i in order if i in kept or i in may)
-    verdicts = tuple(ObjectVerdict(v.id, "unsure", may[v.id]) if v.id in may else v for v in found.verdicts)
+    candidates = tuple(o.id for o in read.scene.objects if (o.id in kept or o.id in may) and o.id not in never)
+    verdicts = tuple(ObjectVerdict(v.id, "unsure", may[v.id]) if v.id in may
+                     else ObjectVerdict(v.id, "excluded", never[v.id]) if v.id in never else v
+                     for v in found.verdicts)
     said = (found.reason, *dict.fromkeys(may.values()))
     reason = "; ".join(r for r in said if r and not r.startswith("nothing fits"))
+    if not candidates:
+        reason = f"nothing fits: {'; '.join(dict.fromkeys(never.values()))}"
     widened = replace(found, candidates=candidates, verdicts=verdicts, reason=reason, confident=False)
     return cast(_Found, widened)
 
 
-def _assumed_variants(read: Scene, seen: Scene) -> Iterator[tuple[Scene, dict[str, str]]]:
-    """The grounding scene with one assumed value given to every object of its kind that
-    does not show that key, for each value the reader gave the kind ("one of the glasses is
-    empty": any of them may be); with why each such object may fit."""
+def _assumed(read: Scene, seen: Scene) -> list[_Assumed]:
+    """For each kind and key whose values grounding does not see, the objects of that kind
+    that do not show the key ("one of the glasses is empty": any of them may be) and the
+    values the reader gave the kind."""
     values: dict[tuple[str, str], list[AttributeValue]] = {}
     for mine, shown in zip(read.objects, seen.objects, strict=True):
-        for key in mine.attributes.keys() - shown.attributes.keys():
+        for key in sorted(mine.attributes.keys() - shown.attributes.keys()):
             found = values.setdefault((mine.category, key), [])
             if mine.attributes[key] not in found:
                 found.append(mine.attributes[key])
-    tries = 0
-    for (category, key), given in values.items():
-        ids = {o.id for o in seen.objects if o.category == category and key not in o.attributes}
-        for value in given:
-            tries += 1
-            if tries > MAX_ASSUMED_TRIES:
-                return
-            variant = tuple(replace(o, attributes={**o.attributes, key: value}) if o.id in ids else o
-                            for o in seen.objects)
-            why = f"the {key} of each {category} was assumed, not read: it may be {value}"
-            yield replace(seen, objects=variant), dict.fromkeys(ids, why)
+    found_in = [(category, key, frozenset(o.id for o in seen.objects
+                                          if o.category == category and key not in o.attributes), given)
+                for (category, key), given in values.items()]
+    return [_Assumed(category, key, ids, tuple(given)) for category, key, ids, given in found_in]
 
 
 def _as_grounded(obj: SceneObject, assumed: set[str]) -> SceneObject:
