@@ -1,8 +1,9 @@
-"""The reading as grounding sees it (`whichone.pipeline.grounding_scene`).
+"""The reading as grounding sees it (`whichone.pipeline.grounding_scene`, `ground_read`).
 
 A compound category answers to its modifier as a kind ("the flathead" of a flathead
 screwdriver), as a screwdriver whose kind is flathead does in objects mode; values the
-reader only assumed are left out.
+reader only assumed are left out, and each object that lost one is judged with every value
+the text gave its kind: unsure when one fits, excluded when none does.
 """
 
 from __future__ import annotations
@@ -85,3 +86,48 @@ def test_a_thing_read_as_not_in_a_state_is_never_the_one_in_that_state() -> None
     # asked for 'not empty', the cup said to be so fits; the other may be: both stay
     assert set(_read_and_plan("A red cup and a blue cup. The red cup is not empty.",
                               "the cup that is not empty")) == {"cup-1", "cup-2"}
+
+
+GLASSES: Scene = parse_scene("""
+name: drinks
+description: four glasses, two of cider and two of apple juice, and a jug
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: glass-1, category: glass, contents: cider, position: [-0.3, 0.4, 0.06]}
+  - {id: glass-2, category: glass, contents: cider, position: [-0.1, 0.4, 0.06]}
+  - {id: glass-3, category: glass, contents: apple juice, position: [0.1, 0.4, 0.06]}
+  - {id: glass-4, category: glass, contents: apple juice, position: [0.3, 0.4, 0.06]}
+  - {id: jug-1, category: jug, position: [0.5, 0.4, 0.1]}
+""", source="<test>")
+
+
+def test_an_assumed_value_leaves_each_object_that_may_have_it_a_candidate() -> None:
+    """Which glass holds the cider was assumed: any glass may be the one asked for, none is sure."""
+    read = ReadScene(GLASSES, assumed_features=frozenset({"attr:contents"}))
+    grounding = plan_for(GLASSES, "a glass of cider", PlanSettings(), read=read).grounding
+    assert grounding.candidates == ("glass-1", "glass-2", "glass-3", "glass-4")
+    assert set(grounding.unsure) == set(grounding.candidates)
+    assert "assumed" in grounding.reason
+    # a value the text gave no glass still fits none
+    assert plan_for(GLASSES, "a glass of milk", PlanSettings(), read=read).grounding.candidates == ()
+
+
+def test_an_object_that_fits_with_none_of_its_kinds_values_is_excluded() -> None:
+    """Jars read as one of honey and one of jam, which is which assumed: neither is the mustard."""
+    jars = parse_scene("""
+name: breakfast
+description: two jars, one of honey and one of jam
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: jar-1, category: jar, contents: honey, position: [-0.1, 0.4, 0.05]}
+  - {id: jar-2, category: jar, contents: jam, position: [0.1, 0.4, 0.05]}
+""", source="<test>")
+    read = ReadScene(jars, assumed_features=frozenset({"attr:contents"}))
+    mustard = plan_for(jars, "the mustard", PlanSettings(), read=read).grounding
+    assert mustard.candidates == ()
+    assert {v.id: v.status for v in mustard.verdicts} == {"jar-1": "excluded", "jar-2": "excluded"}
+    assert "honey or jam" in mustard.reason
+    honey = plan_for(jars, "the honey", PlanSettings(), read=read).grounding
+    assert set(honey.candidates) == {"jar-1", "jar-2"}
