@@ -90,7 +90,7 @@ def test_a_thing_read_as_not_in_a_state_is_never_the_one_in_that_state() -> None
 
 GLASSES: Scene = parse_scene("""
 name: drinks
-description: four glasses, two of cider and two of apple juice, and a jug
+description: four glasses, two of cider and two of apple juice, and a jug of water
 requests:
   - {text: placeholder, targets: []}
 objects:
@@ -98,8 +98,19 @@ objects:
   - {id: glass-2, category: glass, contents: cider, position: [-0.1, 0.4, 0.06]}
   - {id: glass-3, category: glass, contents: apple juice, position: [0.1, 0.4, 0.06]}
   - {id: glass-4, category: glass, contents: apple juice, position: [0.3, 0.4, 0.06]}
-  - {id: jug-1, category: jug, position: [0.5, 0.4, 0.1]}
+  - {id: jug-1, category: jug, contents: water, position: [0.5, 0.4, 0.1]}
 """, source="<test>")
+
+
+def test_the_only_object_of_its_kind_keeps_what_was_read_of_it() -> None:
+    """Which glass has which contents was assumed; the one jug's water was read, and fits surely."""
+    read = ReadScene(GLASSES, assumed_features=frozenset({"attr:contents"}))
+    seen = grounding_scene(read)
+    assert seen.get("jug-1").attributes["contents"] == "water"
+    assert "contents" not in seen.get("glass-1").attributes
+    water = plan_for(GLASSES, "the water", PlanSettings(), read=read).grounding
+    assert water.candidates == ("jug-1",)
+    assert water.unsure == ()
 
 
 def test_an_assumed_value_leaves_each_object_that_may_have_it_a_candidate() -> None:

@@ -6,6 +6,7 @@ they read, ground and plan the same way. Objects mode skips the reading.
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Protocol, TypeVar, cast
 
@@ -62,11 +63,15 @@ def grounding_scene(read: ReadScene) -> Scene:
     cup" on an assumed placement would be a confident guess. Without those values the
     request keeps every cup, says it could not tell, and the questions find the one.
 
+    A value is assumed only of which of several objects of a kind has it: the only object of
+    its kind (the one mug, "of tea") keeps what was read of it.
+
     A reader names "a flathead screwdriver" by its compound; a person asks for "the
     flathead" or "the wine one", as they would of a screwdriver whose kind is flathead.
     """
     names = {f.partition(":")[2] for f in read.assumed_features if f.startswith(("attr:", "ordinal:"))}
-    objects = tuple(_as_grounded(o, names) for o in read.scene.objects)
+    kinds = Counter(o.category for o in read.scene.objects)
+    objects = tuple(_as_grounded(o, names if kinds[o.category] > 1 else set()) for o in read.scene.objects)
     if objects == read.scene.objects:
         return read.scene
     return replace(read.scene, objects=objects)
