@@ -3,7 +3,7 @@
 A compound category answers to its modifier as a kind ("the flathead" of a flathead
 screwdriver), as a screwdriver whose kind is flathead does in objects mode; values the
 reader only assumed are left out, and each object that lost one is judged with every value
-the text gave its kind: unsure when one fits, excluded when none does.
+the text gave its kind: a candidate, unsure, when one fits.
 """
 
 from __future__ import annotations
@@ -122,23 +122,3 @@ def test_an_assumed_value_leaves_each_object_that_may_have_it_a_candidate() -> N
     assert "assumed" in grounding.reason
     # a value the text gave no glass still fits none
     assert plan_for(GLASSES, "a glass of milk", PlanSettings(), read=read).grounding.candidates == ()
-
-
-def test_an_object_that_fits_with_none_of_its_kinds_values_is_excluded() -> None:
-    """Jars read as one of honey and one of jam, which is which assumed: neither is the mustard."""
-    jars = parse_scene("""
-name: breakfast
-description: two jars, one of honey and one of jam
-requests:
-  - {text: placeholder, targets: []}
-objects:
-  - {id: jar-1, category: jar, contents: honey, position: [-0.1, 0.4, 0.05]}
-  - {id: jar-2, category: jar, contents: jam, position: [0.1, 0.4, 0.05]}
-""", source="<test>")
-    read = ReadScene(jars, assumed_features=frozenset({"attr:contents"}))
-    mustard = plan_for(jars, "the mustard", PlanSettings(), read=read).grounding
-    assert mustard.candidates == ()
-    assert {v.id: v.status for v in mustard.verdicts} == {"jar-1": "excluded", "jar-2": "excluded"}
-    assert "honey or jam" in mustard.reason
-    honey = plan_for(jars, "the honey", PlanSettings(), read=read).grounding
-    assert set(honey.candidates) == {"jar-1", "jar-2"}

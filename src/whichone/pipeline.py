@@ -111,14 +111,14 @@ class _Assumed:
 
 
 def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene) -> _Found:
-    """Ground `request` on the reading as grounding sees it, judging what an assumed value hides.
+    """Ground `request` on the reading as grounding sees it, keeping what an assumed value hides.
 
     Without the values the reader assumed, "a glass of red wine" finds no glass of red wine
     among four glasses read as "two of red wine and two of white": nothing fits, though two
-    of them are what was asked for. Each object whose value was assumed has one of the
+    of them are what was asked for. Each object whose value was assumed may have any of the
     values the text gave its kind, so it is tried with each: one that fits with any stays a
-    candidate, unsure, and the questions find which; one left unsure that fits with none
-    ("the mustard" among jars of honey and of jam) is excluded.
+    candidate, unsure, and the questions find which. None is excluded for fitting with none:
+    the reader may have left a value of the kind unread ("the other one" is broken).
     """
     seen = grounding_scene(read)
     found = grounder.ground(request, seen)
@@ -126,36 +126,25 @@ def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene
 
     if seen is read.scene or not isinstance(found, Grounding):
         return found
-    kept, unsure = set(found.candidates), set(found.unsure)
+    kept = set(found.candidates)
     may: dict[str, str] = {}
-    never: dict[str, str] = {}
     tries = 0
     for assumed in _assumed(read.scene, seen):
         if tries + len(assumed.values) > MAX_ASSUMED_TRIES:
             break
         tries += len(assumed.values)
-        fitting: set[str] = set()
         for value in assumed.values:
             other = grounder.ground(request, assumed.given(seen, value))
             fits = set(other.candidates if isinstance(other, Grounding) else ()) & assumed.ids
-            fitting |= fits
             for object_id in sorted(fits - kept):
                 may.setdefault(object_id, f"the {assumed.key} of each {assumed.category} was assumed, "
                                           f"not read: it may be {value}")
-        shown = " or ".join(str(v) for v in assumed.values)
-        for object_id in sorted((assumed.ids & unsure) - fitting):
-            never.setdefault(object_id, f"whether its {assumed.key} is {shown}, it does not fit")
-    never = {i: why for i, why in never.items() if i not in may}
-    if not may and not never:
+    if not may:
         return found
-    candidates = tuple(o.id for o in read.scene.objects if (o.id in kept or o.id in may) and o.id not in never)
-    verdicts = tuple(ObjectVerdict(v.id, "unsure", may[v.id]) if v.id in may
-                     else ObjectVerdict(v.id, "excluded", never[v.id]) if v.id in never else v
-                     for v in found.verdicts)
+    candidates = tuple(o.id for o in read.scene.objects if o.id in kept or o.id in may)
+    verdicts = tuple(ObjectVerdict(v.id, "unsure", may[v.id]) if v.id in may else v for v in found.verdicts)
     said = (found.reason, *dict.fromkeys(may.values()))
     reason = "; ".join(r for r in said if r and not r.startswith("nothing fits"))
-    if not candidates:
-        reason = f"nothing fits: {'; '.join(dict.fromkeys(never.values()))}"
     widened = replace(found, candidates=candidates, verdicts=verdicts, reason=reason, confident=False)
     return cast(_Found, widened)
 
