@@ -1,8 +1,9 @@
-"""The reading as grounding sees it (`whichone.pipeline.grounding_scene`).
+"""The reading as grounding sees it (`whichone.pipeline.grounding_scene`, `ground_read`).
 
 A compound category answers to its modifier as a kind ("the flathead" of a flathead
 screwdriver), as a screwdriver whose kind is flathead does in objects mode; values the
-reader only assumed are left out.
+reader only assumed are left out, and each object that lost one is judged with every value
+the text gave its kind: a candidate, unsure, when one fits.
 """
 
 from __future__ import annotations
@@ -85,3 +86,39 @@ def test_a_thing_read_as_not_in_a_state_is_never_the_one_in_that_state() -> None
     # asked for 'not empty', the cup said to be so fits; the other may be: both stay
     assert set(_read_and_plan("A red cup and a blue cup. The red cup is not empty.",
                               "the cup that is not empty")) == {"cup-1", "cup-2"}
+
+
+GLASSES: Scene = parse_scene("""
+name: drinks
+description: four glasses, two of cider and two of apple juice, and a jug of water
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: glass-1, category: glass, contents: cider, position: [-0.3, 0.4, 0.06]}
+  - {id: glass-2, category: glass, contents: cider, position: [-0.1, 0.4, 0.06]}
+  - {id: glass-3, category: glass, contents: apple juice, position: [0.1, 0.4, 0.06]}
+  - {id: glass-4, category: glass, contents: apple juice, position: [0.3, 0.4, 0.06]}
+  - {id: jug-1, category: jug, contents: water, position: [0.5, 0.4, 0.1]}
+""", source="<test>")
+
+
+def test_the_only_object_of_its_kind_keeps_what_was_read_of_it() -> None:
+    """Which glass has which contents was assumed; the one jug's water was read, and fits surely."""
+    read = ReadScene(GLASSES, assumed_features=frozenset({"attr:contents"}))
+    seen = grounding_scene(read)
+    assert seen.get("jug-1").attributes["contents"] == "water"
+    assert "contents" not in seen.get("glass-1").attributes
+    water = plan_for(GLASSES, "the water", PlanSettings(), read=read).grounding
+    assert water.candidates == ("jug-1",)
+    assert water.unsure == ()
+
+
+def test_an_assumed_value_leaves_each_object_that_may_have_it_a_candidate() -> None:
+    """Which glass holds the cider was assumed: any glass may be the one asked for, none is sure."""
+    read = ReadScene(GLASSES, assumed_features=frozenset({"attr:contents"}))
+    grounding = plan_for(GLASSES, "a glass of cider", PlanSettings(), read=read).grounding
+    assert grounding.candidates == ("glass-1", "glass-2", "glass-3", "glass-4")
+    assert set(grounding.unsure) == set(grounding.candidates)
+    assert "assumed" in grounding.reason
+    # a value the text gave no glass still fits none
+    assert plan_for(GLASSES, "a glass of milk", PlanSettings(), read=read).grounding.candidates == ()

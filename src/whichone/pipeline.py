@@ -6,8 +6,9 @@ they read, ground and plan the same way. Objects mode skips the reading.
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol, TypeVar, cast
 
 from pydantic import ValidationError
 
@@ -15,7 +16,7 @@ from whichone.errors import SceneError
 from whichone.features.space import placement_features
 from whichone.planners import Plan, Planner, Problem, make
 from whichone.planners.base import DEFAULT_MAX_CANDIDATES
-from whichone.scene import Request, Scene, SceneObject
+from whichone.scene import AttributeValue, Request, Scene, SceneObject
 
 if TYPE_CHECKING:
     from whichone.language.grounding import Grounding
@@ -62,11 +63,15 @@ def grounding_scene(read: ReadScene) -> Scene:
     cup" on an assumed placement would be a confident guess. Without those values the
     request keeps every cup, says it could not tell, and the questions find the one.
 
+    A value is assumed only of which of several objects of a kind has it: the only object of
+    its kind (the one mug, "of tea") keeps what was read of it.
+
     A reader names "a flathead screwdriver" by its compound; a person asks for "the
     flathead" or "the wine one", as they would of a screwdriver whose kind is flathead.
     """
     names = {f.partition(":")[2] for f in read.assumed_features if f.startswith(("attr:", "ordinal:"))}
-    objects = tuple(_as_grounded(o, names) for o in read.scene.objects)
+    kinds = Counter(o.category for o in read.scene.objects)
+    objects = tuple(_as_grounded(o, names if kinds[o.category] > 1 else set()) for o in read.scene.objects)
     if objects == read.scene.objects:
         return read.scene
     return replace(read.scene, objects=objects)
@@ -74,6 +79,90 @@ def grounding_scene(read: ReadScene) -> Scene:
 
 KIND = "kind"
 """The attribute a compound category's modifier becomes ("flathead" of "flathead screwdriver")."""
+
+
+_Found = TypeVar("_Found", covariant=True)
+
+
+class GroundsRequests(Protocol[_Found]):
+    """Anything with the grounders' `ground(request, scene)`."""
+
+    def ground(self, request: str, scene: Scene) -> _Found: ...
+
+
+MAX_ASSUMED_TRIES = 12
+"""At most this many assumed values are tried per request (each is one more grounding)."""
+
+
+@dataclass(frozen=True)
+class _Assumed:
+    """The objects of one kind whose `key` grounding does not see, and the values the reader
+    gave that kind: whichever each object has is one of them."""
+
+    category: str
+    key: str
+    ids: frozenset[str]
+    values: tuple[AttributeValue, ...]
+
+    def given(self, scene: Scene, value: AttributeValue) -> Scene:
+        objects = tuple(replace(o, attributes={**o.attributes, self.key: value}) if o.id in self.ids else o
+                        for o in scene.objects)
+        return replace(scene, objects=objects)
+
+
+def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene) -> _Found:
+    """Ground `request` on the reading as grounding sees it, keeping what an assumed value hides.
+
+    Without the values the reader assumed, "a glass of red wine" finds no glass of red wine
+    among four glasses read as "two of red wine and two of white": nothing fits, though two
+    of them are what was asked for. Each object whose value was assumed may have any of the
+    values the text gave its kind, so it is tried with each: one that fits with any stays a
+    candidate, unsure, and the questions find which. None is excluded for fitting with none:
+    the reader may have left a value of the kind unread ("the other one" is broken).
+    """
+    seen = grounding_scene(read)
+    found = grounder.ground(request, seen)
+    from whichone.language.grounding import Grounding, ObjectVerdict
+
+    if seen is read.scene or not isinstance(found, Grounding):
+        return found
+    kept = set(found.candidates)
+    may: dict[str, str] = {}
+    tries = 0
+    for assumed in _assumed(read.scene, seen):
+        if tries + len(assumed.values) > MAX_ASSUMED_TRIES:
+            break
+        tries += len(assumed.values)
+        for value in assumed.values:
+            other = grounder.ground(request, assumed.given(seen, value))
+            fits = set(other.candidates if isinstance(other, Grounding) else ()) & assumed.ids
+            for object_id in sorted(fits - kept):
+                may.setdefault(object_id, f"the {assumed.key} of each {assumed.category} was assumed, "
+                                          f"not read: it may be {value}")
+    if not may:
+        return found
+    candidates = tuple(o.id for o in read.scene.objects if o.id in kept or o.id in may)
+    verdicts = tuple(ObjectVerdict(v.id, "unsure", may[v.id]) if v.id in may else v for v in found.verdicts)
+    said = (found.reason, *dict.fromkeys(may.values()))
+    reason = "; ".join(r for r in said if r and not r.startswith("nothing fits"))
+    widened = replace(found, candidates=candidates, verdicts=verdicts, reason=reason, confident=False)
+    return cast(_Found, widened)
+
+
+def _assumed(read: Scene, seen: Scene) -> list[_Assumed]:
+    """For each kind and key whose values grounding does not see, the objects of that kind
+    that do not show the key ("one of the glasses is empty": any of them may be) and the
+    values the reader gave the kind."""
+    values: dict[tuple[str, str], list[AttributeValue]] = {}
+    for mine, shown in zip(read.objects, seen.objects, strict=True):
+        for key in sorted(mine.attributes.keys() - shown.attributes.keys()):
+            found = values.setdefault((mine.category, key), [])
+            if mine.attributes[key] not in found:
+                found.append(mine.attributes[key])
+    found_in = [(category, key, frozenset(o.id for o in seen.objects
+                                          if o.category == category and key not in o.attributes), given)
+                for (category, key), given in values.items()]
+    return [_Assumed(category, key, ids, tuple(given)) for category, key, ids, given in found_in]
 
 
 def _as_grounded(obj: SceneObject, assumed: set[str]) -> SceneObject:
@@ -100,7 +189,7 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
     from whichone.language.grounding import make_grounder
 
     grounder = make_grounder(settings.grounder, backend)
-    grounding = grounder.ground(request, grounding_scene(read) if read else scene)
+    grounding = ground_read(grounder, request, read) if read else grounder.ground(request, scene)
     problem = Problem(
         scene=scene,
         candidates=grounding.candidates,
