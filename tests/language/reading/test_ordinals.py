@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+from collections import Counter
+
+import pytest
+
 from whichone.language.reading import ReadScene, make_reader
 
 
@@ -59,3 +63,26 @@ def test_a_place_counted_in_a_row_named_after_it() -> None:
     assert _by_row(reading, "scone") == [[None] * 4, [None, None, "burnt", None]]
     reading = read("Eight scones on a tray in two rows of four. The first scone of the front row is burnt.")
     assert _by_row(reading, "scone") == [["burnt", None, None, None], [None] * 4]
+
+
+def _values(reading: ReadScene, category: str, key: str) -> Counter[object]:
+    return Counter(o.attributes.get(key) for o in reading.scene.objects if o.category == category)
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "key", "expected"),
+    [
+        ("A box of ten eggs. The eggs are all brown apart from two white ones.", "egg", "color",
+         {"brown": 8, "white": 2}),
+        ("Six mugs on a tray, all blue except one yellow one.", "mug", "color", {"blue": 5, "yellow": 1}),
+        ("Four candles: all lit but one, which is unlit.", "candle", "state", {"lit": 3, "unlit": 1}),
+        ("Five jars in a row, all full except for one.", "jar", "state", {"full": 4, None: 1}),
+    ],
+)  # fmt: skip
+def test_all_but_a_count_gives_the_count_the_other_value(
+    text: str, category: str, key: str, expected: dict[object, int]
+) -> None:
+    reading = read(text)
+    assert _values(reading, category, key) == Counter(expected)
+    assert f"attr:{key}" in reading.assumed_features  # which ones was not said
+    assert not any("except" in u or "apart" in u or "but" in u for u in reading.unread)

@@ -53,3 +53,20 @@ def test_a_thing_said_to_be_someone_elses_is_another_thing() -> None:
     assert sum(o.category == "plate" for o in reading.scene.objects) == 2
     reading = read("A mug of tea. My mug is full.")
     assert sum(o.category == "mug" for o in reading.scene.objects) == 1
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Three jars in a line: jam, jam, honey.", ["jam", "jam", "honey"]),
+        ("Four tins in a row, from left to right: beans, soup, tuna, peaches.",
+         ["beans", "soup", "tuna", "peaches"]),
+        ("Two bottles in a row: vinegar, oil.", ["vinegar", "oil"]),
+    ],
+)  # fmt: skip
+def test_stuff_listed_after_a_row_in_the_same_sentence_fills_each_container_in_turn(
+    text: str, expected: list[str]
+) -> None:
+    reading = read(text)
+    containers = sorted(reading.scene.objects, key=lambda o: o.position[0])
+    assert [o.attributes.get("contents") for o in containers] == expected

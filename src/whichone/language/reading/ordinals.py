@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import parse_number
+from whichone.language.reading.drafts import Book, Draft, Part
 from whichone.language.reading.parse import Token
 from whichone.language.reading.wordlists import pairs
 
@@ -39,10 +40,11 @@ class OrdinalFacts:
     used: set[int] = field(default_factory=set)  # token indices read here
     nouns: list[str] = field(default_factory=list)  # "boxes 2 and 4": what the numbers count
     line: str | None = None  # "in the back row, the second is ...": the row the places are in
+    counted: list[tuple[int, dict[str, str]]] = field(default_factory=list)  # "all brown but one white one"
 
     @property
     def empty(self) -> bool:
-        return not self.indexed and not self.rest
+        return not self.indexed and not self.rest and not self.counted
 
 
 def _adjectives(tokens: list[Token], k: int) -> tuple[dict[str, str], int]:
@@ -122,6 +124,62 @@ def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
     for place in places:
         facts.indexed.setdefault(place, {}).update(said)
     facts.used.update(range(start, end))
+
+
+_EXCEPT_WORDS = (("except", "for"), ("except",), ("apart", "from"), ("but",), ("save", "for"), ("save",),
+                 ("other", "than"), ("besides",))  # fmt: skip
+_WHICH = frozenset({"which", "that", "who"})
+_ONES = frozenset({"one", "ones"})
+
+
+def _except_at(tokens: list[Token], k: int) -> int:
+    """The index after an exception word at `k` ('except (for)', 'apart from', 'but'), or `k`."""
+    for phrase in _EXCEPT_WORDS:
+        if all(k + i < len(tokens) and tokens[k + i].text == x for i, x in enumerate(phrase)):
+            return k + len(phrase)
+    return k
+
+
+def _counted_exception(tokens: list[Token], facts: OrdinalFacts) -> None:
+    """'all brown apart from one white one', 'all red except two, which are blue', 'all white but
+    one': a count of the group, not a place in it, is set apart; the rest take the first value."""
+    if facts.indexed or facts.counted:
+        return
+    for k in range(1, len(tokens)):
+        after = _except_at(tokens, k)
+        if after == k or k in facts.used:
+            continue
+        before = w.attribute_of(tokens[k - 1].text)
+        start = k - 1
+        while start > 0 and tokens[start - 1].text in ("all", "of", "them", "are", "is", "were", "was"):
+            start -= 1
+        if before is None or "all" not in {t.text for t in tokens[start : k - 1]}:
+            continue
+        if after >= len(tokens):
+            continue
+        word = tokens[after].text
+        count = 1 if word in ("a", "an", "one") else parse_number(word) if tokens[after].pos == "NUM" else None
+        if not count:
+            continue
+        j = after + 1
+        said, end = _adjectives(tokens, j)  # "one white one", "two blue ones"
+        if said and end < len(tokens) and tokens[end].text in ("one", "ones"):
+            end += 1
+        elif not said and j < len(tokens) and tokens[j].text in ("one", "ones"):
+            j += 1  # "all red except one, which is blue"
+        if not said:
+            m = j + (j < len(tokens) and tokens[j].text == ",")
+            if m + 1 < len(tokens) and tokens[m].text in _WHICH and tokens[m + 1].text in _COPULA:
+                said, end = _adjectives(tokens, m + 2)
+            end = end if said else j
+        if said and next(iter(said)) != before[0]:
+            continue
+        if end < len(tokens) and tokens[end].pos in ("NOUN", "PROPN") and tokens[end].text not in _ONES:
+            continue  # "all red except one blue cup on the left": a noun phrase of its own
+        facts.rest.update([before])
+        facts.counted.append((count, said))
+        facts.used.update(range(start, end))
+        return
 
 
 _LINE_PLACES = frozenset({"front", "back", "middle", "first", "second", "third", "last", "rear", "near", "far"})
@@ -242,4 +300,17 @@ def read_ordinals(tokens: list[Token], text: str = "") -> OrdinalFacts:
                 continue
         k = max(k + 1, start + 1)
     _exception(tokens, facts, text)
+    _counted_exception(tokens, facts)
     return facts
+
+
+def give_counted(facts: OrdinalFacts, group: Draft, book: Book, span: tuple[int, int]) -> bool:
+    """'All brown apart from one white one': the group becomes the counted exception and the
+    rest (which of them is which was not said); False where the group cannot take it."""
+    taken = sum(count for count, _ in facts.counted)
+    if not facts.counted or group.count is None or group.parts or taken >= group.count:
+        return False
+    for count, said in facts.counted:
+        book.add_part(group, Part(count=count, span=span, attrs=dict(said)))
+    book.add_part(group, Part(count=group.count - taken, span=span, attrs=dict(facts.rest), rest=True))
+    return True

@@ -33,7 +33,7 @@ from whichone.language.reading.finish import finish
 from whichone.language.reading.headings import is_heading
 from whichone.language.reading.listing import give_listed
 from whichone.language.reading.mentions import first_mention, introduces
-from whichone.language.reading.ordinals import ORDINALS, OrdinalFacts, read_ordinals
+from whichone.language.reading.ordinals import ORDINALS, OrdinalFacts, give_counted, read_ordinals
 from whichone.language.reading.parse import Token, parse, spell_times
 from whichone.language.reading.phrasal import merge_states
 from whichone.language.reading.result import ReadScene
@@ -135,7 +135,7 @@ class _Reading(Subjects):
                 self.sets_of(sets, mark)
             self.for_each_person()
             if not facts.empty:
-                self.ordinals(facts, sentence)
+                self.ordinals(facts, sentence, refs_before)
             if lines.lines:
                 give_rows(lines, self.book)
             if not listed.empty:
@@ -154,11 +154,17 @@ class _Reading(Subjects):
             return self.focus()
         return None
 
-    def ordinals(self, facts: OrdinalFacts, sentence: list[Token]) -> None:
+    def ordinals(self, facts: OrdinalFacts, sentence: list[Token], refs_before: int) -> None:
         """'The second and fourth are lit': values for objects of the group in focus, by place."""
         if facts.line is not None and give_row_places(facts, self.book):
             return
         group = self.focus()
+        if facts.counted:  # "all brown apart from one white one": of the sentence's group that has more
+            used = sorted(facts.used)
+            span = (sentence[used[0]].start, sentence[used[-1]].end)
+            if not any(give_counted(facts, g, self.book, span) for g in self.listing_candidates(refs_before)):
+                self.book.unread.append(self.text[span[0] : span[1]])
+            return
         places = [p for p in facts.indexed if p > 0]
         counted = group is not None and all(same_kind(w.singular(noun), group) for noun in facts.nouns)
         if group is None or group.count is None or group.parts or (places and max(places) > group.count) \
