@@ -36,9 +36,9 @@ class HeadTail(Cursor):
     def contents_length(self, k: int) -> int:
         """How many words from `k` ahead name what a container holds ('olive oil', 'Heinz ketchup')."""
         n = 0
-        while (token := self.token(k + n)) is not None and token.text.isalpha() and _nounish(token.text) \
-                and (token.pos in ("NOUN", "PROPN", "ADJ") or token.tag == "VBN") \
-                and token.text not in ARRANGEMENT_NOUNS:  # fmt: skip  # "baked beans", "chopped nuts"
+        while (token := self.token(k + n)) is not None and (_flavour(token) or (token.text.isalpha()
+                and _nounish(token.text) and (token.pos in ("NOUN", "PROPN", "ADJ") or token.tag == "VBN")
+                and token.text not in ARRANGEMENT_NOUNS)):  # fmt: skip  # "baked beans", "chopped nuts"
             n += 1
         while n and (last := self.token(k + n - 1)) is not None and last.pos not in ("NOUN", "PROPN"):
             n -= 1
@@ -70,6 +70,9 @@ class HeadTail(Cursor):
         """'a jar of honey': one object, the jar, holding honey; 'a can of Coke': a can, brand
         coke; 'a roll of tape': the tape itself; 'a bunch of grapes', 'a roll of paper towels':
         one object, named by the plural, as people name it."""
+        for token in [t for t in words if _flavour(t)]:  # "a bag of salt and vinegar crisps"
+            np.attrs["flavor"] = token.text
+        words = [t for t in words if not _flavour(t)]
         brand = [t.text for t in words if t.capital and t.pos == "PROPN"]
         rest = [t for t in words if not (t.capital and t.pos == "PROPN")]
         held = " ".join([*(t.text for t in rest[:-1]), _singular(rest[-1], rest[-1].text)]) if rest else ""
@@ -152,3 +155,9 @@ class HeadTail(Cursor):
 
 def _either_side_words() -> tuple[tuple[str, ...], ...]:
     return tuple((first, second) for first in ("either", "each", "both") for second in ("side", "sides"))
+
+
+def _flavour(token: Token) -> bool:
+    """A flavour of two foods, merged into one token ('salt and vinegar')."""
+    said = w.attribute_of(token.text) if " and " in token.text else None
+    return said is not None and said[0] == "flavor"

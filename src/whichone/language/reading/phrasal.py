@@ -16,7 +16,7 @@ from functools import cache
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import ARRANGEMENT_NOUNS, CONTAINERS
 from whichone.language.reading.parse import Token
-from whichone.language.reading.senses import is_container, wordnet
+from whichone.language.reading.senses import first_lexnames, is_container, wordnet
 from whichone.language.reading.wordlists import lines, pairs, words
 
 
@@ -138,9 +138,62 @@ def made_of(material: str, head: str) -> bool:
 
 
 def merge_states(tokens: list[Token]) -> list[Token]:
-    """`tokens` with each state phrase as one adjective token, and a material said after its
-    noun ('cups from paper') as an adjective before it."""
-    return _rewrite(_rewrite(_rewrite(tokens, _colour_word), _material_first), _state_token)
+    """`tokens` with each state phrase as one adjective token, a material said after its
+    noun ('cups from paper') as an adjective before it, and two foods joined before a food
+    ('sour cream and onion crisps') as one flavour."""
+    merged = _rewrite(_rewrite(_rewrite(tokens, _colour_word), _material_first), _state_token)
+    return _rewrite(merged, _flavour_pair)
+
+
+def _food_words(tokens: list[Token], k: int) -> int:
+    """How many words (1 or 2) at `k` name one food ('onion', 'sour cream'), or 0."""
+    for n in (2, 1):
+        said = tokens[k : k + n]
+        if len(said) < n or any(t.tag not in ("NN", "NNP", "JJ") or not t.text.isalpha() for t in said):
+            continue
+        if said[-1].tag == "JJ" or (n == 1 and said[0].tag == "JJ"):
+            continue
+        if is_food(" ".join(t.text for t in said)):
+            return n
+    return 0
+
+
+@cache
+def is_food(text: str) -> bool:
+    """Whether a word names a food or a flavour in any of its senses ('onion', 'vinegar')."""
+    if text in w.FLAVORS:
+        return True
+    net = wordnet()
+    return net is not None and any(s.lexname == "noun.food" for s in net.senses(text))
+
+
+def flavour_pair(text: str) -> bool:
+    """Whether `text` is two foods joined by 'and' ('salt and vinegar'), one flavour."""
+    first, joined, second = text.partition(" and ")
+    return bool(joined) and is_food(first) and is_food(second)
+
+
+def _flavour_pair(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | None:
+    """'salt and vinegar crisps', 'sour cream and onion Pringles' at `k`: before a food or a
+    brand, two foods joined by 'and' are its one flavour, not two things; not 'salt and pepper
+    shakers' (a shaker is no food) nor 'two apples and orange juice' (a plural is counted)."""
+    left = _food_words(tokens, k)
+    j = k + left
+    if not left or j >= len(tokens) or tokens[j].text not in ("and", "&"):
+        return None
+    right = _food_words(tokens, j + 1)
+    end = j + 1 + right
+    if not right or end >= len(tokens):
+        return None
+    product = tokens[end]
+    food = product.pos == "NOUN" and "noun.food" in {first_lexnames(n)[:1][0] for n in {product.text,
+                                                    w.singular(product.text)} if first_lexnames(n)}
+    if not (food or (product.pos == "PROPN" and product.capital)):
+        return None
+    text = " ".join(t.text for t in tokens[k:end]).replace(" & ", " and ")
+    first, last = tokens[k], tokens[end - 1]
+    return end - k, [replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod",
+                             head=first.head)], 0
 
 
 # A rewrite at `k`: (tokens it replaces, the tokens put in their place, which of those the

@@ -72,8 +72,8 @@ class Referents(Predicates):
         group = self.part_group
         if not self.listing or subject is None or subject.part is None or group is None \
                 or subject.single is not group or np.count is not None or np.definite or np.head is None \
-                or same_kind(np.head, group) or group.parts[subject.part].listed:  # fmt: skip
-            return None  # after "jars in a row: jam, honey", each item is the next jar's, not the last's
+                or same_kind(np.head, group):  # fmt: skip
+            return None
         said = self.book.phrase(span).lower().split()
         said[-1] = w.singular(said[-1])
         group.parts[subject.part].attrs["contents"] = " ".join(said)

@@ -103,6 +103,15 @@ class Subjects(Referents):
         part = Part(count=1, attrs={**np.attrs, "contents": head}, span=span, listed=True)
         return self._ref(Entity([focus], self.book.add_part(focus, part)))
 
+    def next_listed(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'jars in a row: jam, jam, honey': after one listed item, the next is what the next container
+        holds, not more of what the last one holds (`row_contents`)."""
+        subject, group = self.subject, self.part_group
+        if subject is None or subject.part is None or group is None or subject.single is not group \
+                or not group.parts[subject.part].listed:  # fmt: skip
+            return None
+        return self.listed_contents(np, span)
+
     def detached(self, np: NounPhrase) -> bool:
         """A part that comes off its thing ('three shipping labels in a row', 'my sparkly sticker'), or
         a depiction of something ('a picture of a cup'), said on its own: a thing, not a part of one;
@@ -289,7 +298,8 @@ class Subjects(Referents):
             return TABLE
         if (some := self.some_of(np, span)) is not None:
             return some
-        if (held := self.row_contents(np, span) or self.listed_contents(np, span)) is not None:
+        held = self.next_listed(np, span) or self.row_contents(np, span) or self.listed_contents(np, span)
+        if held is not None:
             return held
         layout = w.singular(np.head or "") in LAYOUT_NOUNS
         if np.arrangement and np.bare and np.count is None and not np.units and layout:

@@ -76,9 +76,17 @@ def attribute_of(word: str) -> tuple[str, str] | None:
         return ("state", word)
     if " " in word and (state := _state_phrase(word)) is not None:
         return ("state", state)
+    if " and " in word and _flavour_pair(word):
+        return ("flavor", word)  # "salt and vinegar", merged by `whichone.language.reading.phrasal`
     if word in _SHAPES:
         return ("shape", word)
     return None
+
+
+def _flavour_pair(text: str) -> bool:
+    from whichone.language.reading.phrasal import flavour_pair
+
+    return flavour_pair(text)
 
 
 def _state_phrase(text: str) -> str | None:

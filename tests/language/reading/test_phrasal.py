@@ -1,0 +1,40 @@
+"""Words read as one before the chunker (`phrasal`): two foods joined before a food are one flavour."""
+
+from __future__ import annotations
+
+import pytest
+
+from whichone.language.reading import ReadScene, make_reader
+
+
+def read(text: str) -> ReadScene:
+    return make_reader("rules").read(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "expected"),
+    [
+        ("A bag of salt and vinegar crisps and a can of Coke.", "bag",
+         {"flavor": "salt and vinegar", "contents": "crisps"}),
+        ("Two packets of cheese and onion crisps.", "packet",
+         {"flavor": "cheese and onion", "contents": "crisps"}),
+        ("A tube of sour cream and onion Pringles.", "tube",
+         {"flavor": "sour cream and onion", "brand": "pringles"}),
+        ("A cheese and tomato sandwich on a plate.", "sandwich", {"flavor": "cheese and tomato"}),
+    ],
+)  # fmt: skip
+def test_two_foods_joined_before_a_food_are_its_flavour(
+    text: str, category: str, expected: dict[str, str]
+) -> None:
+    reading = read(text)
+    things = [o for o in reading.scene.objects if o.category == category]
+    assert things
+    for thing in things:
+        assert {k: thing.attributes.get(k) for k in expected} == expected
+    assert not reading.unread
+
+
+def test_foods_before_no_food_stay_things() -> None:
+    reading = read("Salt and pepper shakers, two apples and orange juice.")
+    assert not any(" and " in str(v) for o in reading.scene.objects for v in o.attributes.values())
+    assert {o.category for o in reading.scene.objects} >= {"apple", "shaker"}
