@@ -128,3 +128,20 @@ def test_a_value_said_again_with_a_place_is_where_that_one_is() -> None:
     reading = read("Two notebooks (one red, 1 grey, red on the left), a pair of scissors.")
     assert values(along(reading, "notebook"), "color") == ["red", "grey"]
     assert not any("these values" in u for u in reading.unread)
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "expected"),
+    [
+        ("A stack of four plates, from the bottom up: white, white, blue and a red one on top.", "plate",
+         ["white", "white", "blue", "red"]),
+        ("A tower of five blocks, from the bottom up: red, yellow, red, blue, and then a small green one at "
+         "the top.", "block", ["red", "yellow", "red", "blue", "green"]),
+    ],
+)  # fmt: skip
+def test_a_run_may_end_with_its_last_value_said_as_a_noun_phrase(
+    text: str, category: str, expected: list[str]
+) -> None:
+    reading = read(text)
+    objects = sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: o.position[2])
+    assert [o.attributes.get("color") for o in objects] == expected

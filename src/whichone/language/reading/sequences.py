@@ -140,8 +140,12 @@ def _value(tokens: list[Token], k: int) -> tuple[tuple[str, str] | None, int]:
     return attribute, k + 1
 
 
-def _item(tokens: list[Token], k: int) -> tuple[tuple[int, tuple[str, str], str | None] | None, int]:
-    """One item of a run at `k`: [count] value [one] [at the bottom] [again]."""
+def _item(
+    tokens: list[Token], k: int, last: str | None = None
+) -> tuple[tuple[int, tuple[str, str], str | None] | None, int]:
+    """One item of a run at `k`: [count] value [one] [at the bottom] [again]. With `last` (the
+    run's key), the run's last item may be said as a noun phrase: '..., blue, and a (little)
+    green one (at the top)'."""
     if k >= len(tokens):
         return None, k
     count = 1
@@ -152,12 +156,18 @@ def _item(tokens: list[Token], k: int) -> tuple[tuple[int, tuple[str, str], str 
     elif word.isdigit() or (tokens[j].pos == "NUM" and (n := parse_number(word)) is not None):
         count = int(word) if word.isdigit() else n  # type: ignore[assignment]
         j += 1
+    if last is not None and j > k:
+        while j < len(tokens) and (said := w.attribute_of(tokens[j].text)) is not None and said[0] != last \
+                and said[0] == "size":  # fmt: skip
+            j += 1  # "and a little yellow one"
     value, j = _value(tokens, j)
     if value is None:
         return None, k
     place = None
-    if j < len(tokens) and tokens[j].text in ("one", "ones") and not _next_item(tokens, j, value[0]):
+    one = j < len(tokens) and tokens[j].text in ("one", "ones") and not _next_item(tokens, j, value[0])
+    if one and (last is None or value[0] != last or j == k + 1):
         return None, k  # "a red one on the left": a noun phrase of its own
+    j += one
     while j < len(tokens) and tokens[j].text in _SKIP_AFTER_VALUE:
         j += 1
     if j < len(tokens) and tokens[j].text in _PLACE_PREPS:
@@ -168,7 +178,7 @@ def _item(tokens: list[Token], k: int) -> tuple[tuple[int, tuple[str, str], str 
         j += 1
     following = tokens[j] if j < len(tokens) else None
     if following is not None and following.pos in ("NOUN", "PROPN") and w.attribute_of(following.text) is None \
-            and following.text not in _JOINS:  # fmt: skip
+            and following.text not in _JOINS and not one:  # fmt: skip
         return None, k  # "red and blue cups": a noun phrase
     return (count, value, place), j
 
@@ -190,6 +200,11 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
         join_words: list[str] = []
         while True:
             item, end = _item(tokens, j)
+            ends = False
+            if len(items) >= 2 and join_words and (item is None or item[1][0] != items[0][1][0]):
+                then = j < len(tokens) and tokens[j].text == "then"  # ", and then a green one"
+                item, end = _item(tokens, j + then, last=items[0][1][0])  # "..., blue and a green one"
+                ends = item is not None
             if item is None or (items and item[1][0] != items[0][1][0]):
                 break
             items.append(item)
@@ -197,6 +212,8 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
             bare_and.append(join_words == ["and"] and end == j + 1)
             commas += pending
             j = end
+            if ends:
+                break
             joined = pending = 0
             join_words = []
             while j < len(tokens) and tokens[j].text in _JOINS and joined < 2:
