@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from whichone.language.reading import ReadScene, make_reader
 
 
@@ -28,3 +30,19 @@ def test_a_plate_with_things_has_them_on_it_unless_a_place_is_said() -> None:
     knife = next(o for o in reading.scene.objects if o.category == "knife")
     assert [o.rests_on for o in pears] == [(plate.id,), (plate.id,)]
     assert knife.rests_on == ()
+
+
+@pytest.mark.parametrize(
+    ("text", "owner", "held"),
+    [
+        ("There's a tea towel with four mugs upside down on it.", "tea towel", "mug"),
+        ("A tray with two glasses upside down on it, and a jug.", "tray", "glass"),
+    ],
+)  # fmt: skip
+def test_adjectives_after_the_things_with_the_owner_are_theirs(text: str, owner: str, held: str) -> None:
+    reading = read(text)
+    holder = next(o for o in reading.scene.objects if o.category == owner)
+    things = [o for o in reading.scene.objects if o.category == held]
+    assert "state" not in holder.attributes
+    assert things and all(o.attributes.get("state") == "upside down" for o in things)
+    assert all(o.rests_on == (holder.id,) for o in things)

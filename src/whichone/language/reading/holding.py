@@ -49,6 +49,9 @@ class Holding:
     def arrange(self, subject: Entity, chunk: Chunk) -> None:
         raise NotImplementedError
 
+    def describe(self, subject: Entity, np: NounPhrase) -> None:
+        raise NotImplementedError
+
     def hold(self, subject: Entity, chunks: list[Chunk], k: int) -> int:
         """'A bowl holds three apples', 'the left stack has a red book at the bottom'."""
         group = subject.single
@@ -184,6 +187,9 @@ class Holding:
             return k + 1
         k += 1
         objects, k, listed = self._with_list(objects, chunks, k)
+        if k + 1 < len(chunks) and _said_after(chunks[k]) and chunks[k + 1].kind == "rel":
+            self.describe(objects, chunks[k].np or NounPhrase())  # "two mugs upside down on it"
+            k += 1
         if k < len(chunks) and chunks[k].kind == "arr" and objects.single is not None \
                 and (objects.single.count or 0) > 1:  # fmt: skip
             self.arrange(objects, chunks[k])  # "a tray with twelve muffins in three rows": the muffins' rows
@@ -221,3 +227,11 @@ class Holding:
             )
             self.book.drop(objects.drafts)
         return k
+
+
+def _said_after(chunk: Chunk) -> bool:
+    """Adjectives alone after a noun, before where it is ('with two mugs upside down on it'): the
+    noun's state, not the owner's."""
+    np = chunk.np
+    return chunk.kind == "np" and np is not None and np.head is None and np.count is None and not np.one \
+        and bool(np.attrs) and not np.definite  # fmt: skip
