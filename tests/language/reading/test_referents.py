@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections import Counter
+
 import pytest
 
 from whichone.language.reading import ReadScene, make_reader
@@ -70,3 +72,17 @@ def test_stuff_listed_after_a_row_in_the_same_sentence_fills_each_container_in_t
     reading = read(text)
     containers = sorted(reading.scene.objects, key=lambda o: o.position[0])
     assert [o.attributes.get("contents") for o in containers] == expected
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "A box of six eggs, two brown ones and four white ones.",
+        "Carton of 6 eggs in the middle, lid open, 2 brown ones at the front and the other 4 white.",
+    ],
+)
+def test_counted_ones_are_of_the_kind_said_with_that_many(text: str) -> None:
+    reading = read(text)
+    colours = Counter(o.attributes.get("color") for o in reading.scene.objects if o.category == "egg")
+    assert colours == Counter({"brown": 2, "white": 4})
+    assert sum(o.category != "egg" for o in reading.scene.objects) == 1  # the box or carton, once

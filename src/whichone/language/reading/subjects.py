@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import COVERS, Chunk, NounPhrase
-from whichone.language.reading.drafts import LAYOUT_NOUNS, Part
+from whichone.language.reading.drafts import LAYOUT_NOUNS, Draft, Part
 from whichone.language.reading.entities import (
     TABLE,
     Entity,
@@ -102,6 +102,15 @@ class Subjects(Referents):
             focus.direction = self.direction
         part = Part(count=1, attrs={**np.attrs, "contents": head}, span=span, listed=True)
         return self._ref(Entity([focus], self.book.add_part(focus, part)))
+
+    def ones_kind(self, np: NounPhrase, focus: Draft) -> str | None:
+        """What 'two brown ones' are: the focus's kind, unless fewer of it were said ('a box of six
+        eggs, two brown ones'): then the latest kind said with that many."""
+        if np.count and np.count > 1 and (focus.count or 1) < np.count:
+            for draft in reversed(self.book.drafts):
+                if draft.category and not draft.dropped and (draft.count or 0) >= np.count:
+                    return draft.category
+        return focus.category
 
     def next_listed(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
         """'jars in a row: jam, jam, honey': after one listed item, the next is what the next container
@@ -247,7 +256,7 @@ class Subjects(Referents):
                 focus.count = np.count  # "the right one is two high"
                 return self._ref(Entity([focus]))
             if np.head is None and np.one and focus.category is not None:
-                np.head = focus.category
+                np.head = self.ones_kind(np, focus)
             if np.head is None and any(p.category for p in focus.parts):
                 return None  # "Desk inventory: 4 highlighters, ..., top 1 grey": no more of a list's heading
             if np.head is None:
