@@ -3,6 +3,8 @@ counted runs as a distribution, pairs, size gradients, and the direction they ar
 
 from __future__ import annotations
 
+from collections import Counter
+
 import pytest
 
 from whichone.language.reading import ReadScene, make_reader
@@ -145,3 +147,11 @@ def test_a_run_may_end_with_its_last_value_said_as_a_noun_phrase(
     reading = read(text)
     objects = sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: o.position[2])
     assert [o.attributes.get("color") for o in objects] == expected
+
+
+def test_counted_flavours_after_a_plural_share_out_its_objects() -> None:
+    reading = read("Five yogurts, two strawberry and three vanilla.")
+    assert Counter(o.category for o in reading.scene.objects) == Counter({"yogurt": 5})
+    assert Counter(o.attributes.get("flavor") for o in reading.scene.objects) == Counter(
+        {"strawberry": 2, "vanilla": 3}
+    )

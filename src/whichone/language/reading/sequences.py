@@ -241,7 +241,10 @@ def _runs(tokens: list[Token], facts: SequenceFacts) -> None:
         plus = _plus_between(tokens, spans[0][1] - 1, spans[1][0])
         pair = len(items) == 2 and not commas and not lead and not plus
         last = spans[-1][1]
-        if pair and (items[0][0] != 1 or items[1][0] != 1 or items[0][2] or tokens[k].text in _COUNT_WORDS):
+        counted_flavours = items[0][1][0] == "flavor" and k > 1 and tokens[k - 1].text == "," \
+            and tokens[k - 2].tag == "NNS" and items[0][0] > 1 and items[1][0] > 1  # fmt: skip
+        if pair and not counted_flavours and (items[0][0] != 1 or items[1][0] != 1 or items[0][2]
+                                              or tokens[k].text in _COUNT_WORDS):
             k = last
             continue
         _place_said_again(items)
