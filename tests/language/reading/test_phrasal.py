@@ -3,12 +3,7 @@
 from __future__ import annotations
 
 import pytest
-
-from whichone.language.reading import ReadScene, make_reader
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
+from reading_help import read
 
 
 @pytest.mark.parametrize(
