@@ -194,9 +194,15 @@ class Chunker(HeadTail):
             np.definite, k = True, 0
         elif word in ("a", "an", "another", "single") and self.number() is None:
             np.count, k = 1, 1 + (word != "single" and self.word(1) in ("single", "lone", "solitary"))
-        elif (m := self.measure(0)) and self.nounish(m):
+        elif (m := self.measure(0)) and self.measured_noun(m) and not self.counted_before_unit(m):
             np.count, k = 1, m  # "250 g block of butter": one block, its weight said
             np.unknown.append(" ".join(t.text for t in self.t[self.i : self.i + m]))
+        elif (m := self.measures(0)) and not self.counted_before_unit(m):
+            if self.word(m) == "of" and (held := self.contents_length(m + 1)):
+                m += 1 + held  # "250 ml of milk": an amount of it, held by what holds it
+            said = " ".join(t.text for t in self.t[self.i : self.i + m])
+            self.emit("other", m, word=said)  # "15 cm behind", "80, 120 and 240 grit": how much, not how many
+            return True
         elif (n := self.number()) is not None and not self.dimensions(0):
             np.count, k = n
             if self.word(k) in ("single", "more", "other", "additional", "further", "extra"):
@@ -211,7 +217,7 @@ class Chunker(HeadTail):
             k = 0
         elif not (self.word().replace(" ", "").isalpha() and (self._bare_noun_ok() or _adjective(word))):
             return False
-        if np.count is not None and (m := self.measure(k)) and self.nounish(k + m):
+        if np.count is not None and (m := self.measure(k)) and self.measured_noun(k + m):
             np.unknown.append(" ".join(t.text for t in self.t[self.i + k : self.i + k + m]))
             k += m  # "a 250 g block", "three 100 ml beakers": how much each holds, not how many
         np.bare = k == 0 and np.count is None and not (np.definite or np.vague or np.each)

@@ -147,6 +147,35 @@ class Cursor:
             return 0
         return n[1] + 1
 
+    def measures(self, k: int) -> int:
+        """Tokens used by amounts that share the last one's unit ('80, 120 and 240 grit', '5 or
+        10 ml'), or 0: each number there is how much of something, none is how many."""
+        j = k
+        while (n := self.number(j)) is not None and not self.measure(j):
+            j += n[1]
+            if self.word(j) not in (",", "and", "or", "to"):
+                return 0
+            j += 1 + (self.word(j) == "," and self.word(j + 1) in ("and", "or"))
+        return j - k + self.measure(j) if self.measure(j) else 0
+
+    def counted_before_unit(self, m: int) -> bool:
+        """'4 pint glasses', '3 pound coins': a number above one, a unit in the singular, then a
+        plural noun: the number counts the nouns and the unit sizes each ('a 4 pint jug' does not)."""
+        n = self.number(0)
+        unit, after = self.token(m - 1), self.token(m)
+        singular_unit = unit is not None and unit.text == w.singular(unit.text)
+        return n is not None and n[0] > 1 and n[1] + 1 == m and singular_unit \
+            and after is not None and after.plural_noun and after.text != w.singular(after.text)  # fmt: skip
+
+    def measured_noun(self, m: int) -> bool:
+        """A noun after an amount, perhaps after one word of how it is ('100 mL graduated cylinder',
+        '60 watt LED bulb'): the amount is the noun's size, not its count."""
+        token = self.token(m)
+        if self.nounish(m):
+            return True
+        return token is not None and token.pos in ("ADJ", "VERB") and token.tag not in ("VBZ", "VBP") \
+            and self.nounish(m + 1)  # fmt: skip
+
     # -- the chunker ------------------------------------------------------------------------
 
     def dimensions(self, k: int) -> tuple[int, int, int] | None:

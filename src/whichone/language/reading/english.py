@@ -33,7 +33,8 @@ def _stop_words() -> frozenset[str]:
 def _reader_words() -> frozenset[str]:
     return (
         w.COLORS | frozenset(w.SIZE_WORDS) | w.FILLERS | w.HOLD_VERBS | w.VAGUE_COUNTS | w.TABLE_WORDS
-        | words("household") | words("places") | words("measures") | words("people") | words("numbers")
+        | words("household") | words("places") | words("measures") | words("units") | words("people")
+        | words("numbers")
         | frozenset(mapping("arrangement_nouns")) | frozenset(mapping("position_words"))
         | frozenset(mapping("relations")) | frozenset(w for _, _, p in phrase_table() for w in p.split())
     )  # fmt: skip

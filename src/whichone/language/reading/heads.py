@@ -130,6 +130,10 @@ class HeadTail(Cursor):
         elif self.word() == "of" and (n := self.contents_length(1)):
             self.of_contents(np, self.t[self.i + 1 : self.i + 1 + n])
             self.i += 1 + n
+        elif self.word() == "of" and (m := self.measure(1)) and (n := self.contents_length(1 + m)):
+            np.unknown.append(" ".join(t.text for t in self.t[self.i + 1 : self.i + 1 + m]))
+            self.of_contents(np, self.t[self.i + 1 + m : self.i + 1 + m + n])  # "two sheets of 120 grit paper"
+            self.i += 1 + m + n
         elif self.word() == "of" and self.number(1) is not None and np.count in (None, 1):
             self.i += 1  # "a box of 48 crayons": the crayons are objects, in the box
             inner_start = self.i

@@ -166,9 +166,12 @@ _NOT_UNITS = frozenset({"lot", "bit", "lots", "bits"})
 
 @lru_cache(maxsize=1024)
 def is_unit(word: str) -> bool:
-    """Whether a word is a unit of measure ('g', 'ml', 'litre', 'inches'): a listed measure whose
-    first WordNet sense is a quantity ('a lot', 'a bit' are vague amounts, not units)."""
+    """Whether a word is a unit of measure ('g', 'ml', 'litre', 'inches', 'grit'): a listed unit, or
+    a listed measure whose first WordNet sense is a quantity ('a lot', 'a bit' are vague amounts,
+    not units)."""
     word = " ".join(word.lower().split())
+    if word in words("units") or singular(word) in words("units"):
+        return True
     if word in _NOT_UNITS or (word not in words("measures") and singular(word) not in words("measures")):
         return False
     net = wordnet()
