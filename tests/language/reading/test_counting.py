@@ -31,3 +31,18 @@ def test_numbers_sharing_a_unit_are_amounts_not_counts() -> None:
 def test_a_count_then_a_singular_unit_then_a_plural_counts_the_plural() -> None:
     reading = read("4 pint glasses and 3 pound coins.")
     assert sum(categories(reading).values()) == 7
+
+
+def test_a_thing_on_each_of_a_group_is_one_per_member() -> None:
+    reading = read("Two plates with a sandwich on each. Three cups, a spoon in each.")
+    assert categories(reading) == Counter({"plate": 2, "sandwich": 2, "cup": 3, "spoon": 3})
+    objects = {o.id: o for o in reading.scene.objects}
+    assert {objects[f"sandwich-{k}"].rests_on for k in (1, 2)} == {("plate-1",), ("plate-2",)}
+    assert {objects[f"spoon-{k}"].inside for k in (1, 2, 3)} == {"cup-1", "cup-2", "cup-3"}
+
+
+def test_so_many_on_each_of_a_group_are_shared_out_evenly() -> None:
+    reading = read("Three trays with two cups on each.")
+    cups = [o for o in reading.scene.objects if o.category == "cup"]
+    assert len(cups) == 6
+    assert Counter(c.rests_on for c in cups) == Counter({("tray-1",): 2, ("tray-2",): 2, ("tray-3",): 2})

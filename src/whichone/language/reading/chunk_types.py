@@ -62,6 +62,7 @@ class NounPhrase:
     different: list[str] = field(default_factory=list)
     kinds: list[str] = field(default_factory=list)  # adjectives read by their ending only
     each: bool = False
+    each_in: str | None = None  # "a spoon in each", "a sandwich on each": in or on each of a group said
     unknown: list[str] = field(default_factory=list)  # adjectives the reader has no attribute for
     bare: bool = False  # no determiner and no count: "bowl, three lemons" (one bowl)
     partitive: Chunk | None = None  # "two of them", "one of the cups"

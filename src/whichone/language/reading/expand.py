@@ -335,11 +335,13 @@ def _settle(
         bases = below
     cx = sum(p.position[0] for p in bases) / len(bases)
     cy = sum(p.position[1] for p in bases) / len(bases)
-    one_each = len(row) == len(bases) > 1 and not any(p.rests_on for p in row)
+    per = len(row) // len(bases) if len(bases) > 1 and len(row) % len(bases) == 0 else 0
+    one_each = per > 0 and not any(p.rests_on for p in row)
     for k, p in enumerate(row):
-        if one_each:  # three lids on three pots: one on each
-            x, y, z = bases[k].position[0], bases[k].position[1], p.size.height / 2
-            nearest = bases[k]
+        if one_each:  # three lids on three pots: one on each; six cups on three trays: two on each
+            nearest = bases[k // per]
+            shift = (k % per - (per - 1) / 2) * p.size.width * 1.1
+            x, y, z = nearest.position[0] + shift, nearest.position[1], p.size.height / 2
         else:
             x, y, z = cx + p.position[0], cy + p.position[1], p.position[2]
             nearest = min(bases, key=lambda b: math.dist(b.position[:2], (x, y)))

@@ -150,6 +150,7 @@ class HeadTail(Cursor):
             self.i += 1
         elif self.word() in ("in", "on") and self.word(1) == "each" and np.count is not None:
             np.each = True  # "four plates in each": so many in each of the groups just named
+            np.each_in = self.word()
             self.i += 2
         self.out[-1].end = self.t[self.i - 1].end
 

@@ -167,6 +167,8 @@ class Holding:
             np.head, np.count = w.singular(np.head), owner.count
         elif self.each and owner is not None and (owner.count or 0) > 1 and np.count == 1:
             np.count = owner.count  # "four placemats, each one with a bowl on it": four bowls
+        elif np.each_in is not None and owner is not None and (owner.count or 0) > 1 and np.count:
+            np.count *= owner.count or 1  # "two plates with a sandwich on each": two sandwiches
         placed = k + 1 < len(chunks) and chunks[k + 1].kind == "rel" and chunks[k + 1].word == "in"
         if self.held_stuff(owner, np, placed):
             k += 1  # "a cup with tea (in it)": what the cup holds, not an object of its own
@@ -208,7 +210,9 @@ class Holding:
             self.unread([chunks[k - 1]])
             return k
         head = np.head or ""
-        if head in COVERS or (head not in PARTS_OF_THINGS and (owner.category or "").rsplit(" ", 1)[-1]
+        if np.each_in is not None:
+            self.relate(objects, np.each_in, Entity([owner]))  # "two bowls with an apple in each"
+        elif head in COVERS or (head not in PARTS_OF_THINGS and (owner.category or "").rsplit(" ", 1)[-1]
                               in words("supports") and (np.count or 0) >= 1 and k >= len(chunks)):  # fmt: skip
             self.relate(objects, "on", Entity([owner]))  # "a tray with six buns": on it, no other place said
         elif owner.category in CONTAINERS and head not in PARTS_OF_THINGS:

@@ -263,6 +263,8 @@ class Subjects(Referents):
                 for draft in family:
                     draft.count = np.count
                 return self._ref(Entity(family))
+            if (each := self.one_in_each(np, span)) is not None:
+                return each
         again = np.bare and np.count is None and not self.listing and not np.arrangement \
             and said_before(np, self)  # "Salt and pepper shakers. Salt"; "two spoons ... spoons to the right"
         if np.definite or np.each or again:
@@ -332,6 +334,18 @@ class Subjects(Referents):
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
+
+    def one_in_each(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'Three cups, a spoon in each': so many things in (or on) each of the group in focus."""
+        holder = self.focus()
+        if np.each_in is None or self.in_with or holder is None or (holder.count or 0) < 2 \
+                or np.head is None or same_kind(np.head, holder) or not is_thing(np.head):  # fmt: skip
+            return None
+        np.count = (np.count or 1) * (holder.count or 1)
+        made = Entity(self.book.new_groups(np, span))
+        self.relate(made, np.each_in, Entity([holder]))
+        return self._ref(made)
+
 
 _STUFF = (("noun.food",), ("noun.substance",), ("noun.plant",))
 """What a container holds, by WordNet's first sense: food, a substance, a plant ('paprika', 'basil')."""
