@@ -46,3 +46,16 @@ def test_so_many_on_each_of_a_group_are_shared_out_evenly() -> None:
     cups = [o for o in reading.scene.objects if o.category == "cup"]
     assert len(cups) == 6
     assert Counter(c.rests_on for c in cups) == Counter({("tray-1",): 2, ("tray-2",): 2, ("tray-3",): 2})
+
+
+def test_a_part_with_a_participle_of_how_it_is_is_no_object() -> None:
+    reading = read("A lamp, bulb lit, a phone, screen cracked, and a mug.")
+    assert categories(reading) == Counter({"lamp": 1, "phone": 1, "mug": 1})
+
+
+def test_a_thing_said_with_where_it_is_placed_is_an_object() -> None:
+    reading = read("A beaker, glass pipette lying flat. A bowl, spoon resting in it.")
+    assert categories(reading) == Counter({"beaker": 1, "pipette": 1, "bowl": 1, "spoon": 1})
+    objects = {o.category: o for o in reading.scene.objects}
+    assert objects["spoon"].inside == objects["bowl"].id
+    assert objects["bowl"].inside is None

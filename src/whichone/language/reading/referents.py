@@ -236,10 +236,13 @@ class Referents(Predicates):
             if not plural and self.each and self.subject is not None and exclude is not None \
                     and exclude.drafts != self.subject.drafts:  # fmt: skip
                 return self.subject  # "each one with a bowl on it": on each one
+            last = exclude.drafts[-1:] if exclude is not None and len(exclude.drafts) > 1 and not plural else []
             for entity in reversed(self.refs):
                 if entity.table or (exclude is not None and entity.drafts == exclude.drafts
                                     and entity.part == exclude.part):  # fmt: skip
                     continue
+                if last and entity.drafts == last:
+                    continue  # "a bowl, spoon resting in it": not in itself, in the one said before it
                 if is_plural(entity) == plural:
                     return entity
             return None

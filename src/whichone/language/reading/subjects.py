@@ -19,8 +19,9 @@ from whichone.language.reading.entities import (
 )
 from whichone.language.reading.events import tells_a_story
 from whichone.language.reading.mentions import said_before
+from whichone.language.reading.parse import Token
 from whichone.language.reading.referents import Referents
-from whichone.language.reading.senses import first_lexnames, is_container, is_thing, kind_of
+from whichone.language.reading.senses import first_lexnames, is_container, is_thing, kind_of, wordnet
 from whichone.language.reading.wordlists import words
 
 
@@ -111,18 +112,28 @@ class Subjects(Referents):
         return not self.in_with and not np.possessive and (np.shows or head in words("detachables"))
 
     def absolute_part(self, np: NounPhrase, span: tuple[int, int]) -> bool:
-        """'Drill on its side, battery attached', 'knife, blade retracted', 'pipette, tip pointing left':
-        after a comma, a bare noun with a participle of how it sits, and nothing more to its clause, is
-        an absolute phrase, a part of the thing before it and how that part is."""
+        """'Drill on its side, battery attached', 'lamp, bulb lit', 'pipette, tip pointing left':
+        after a comma, a bare noun with a participle (or a word of how it sits: 'screen up', 'lid
+        off') and little more to its clause is an absolute phrase, a part of the thing before it and
+        how that part is. Placed somewhere ('a bowl, spoon resting in it'), it is a thing."""
         head = np.head or ""
         if not np.bare or np.plural or not head or not self.text[: span[0]].rstrip().endswith(","):
             return False
-        said = self.text[span[0] : span[1]].lower().split()
-        rest = self.text[span[1] :].lower()
-        clause = rest[: min([i for i in (rest.find(c) for c in ",;.:!?") if i >= 0] or [len(rest)])].split()
-        if said[-1] in words("absolute_states") and len(said) > 1:
+        said = [t for t in self.sentence if span[0] <= t.start < span[1]]
+        rest = [t for t in self.sentence if t.start >= span[1]]
+        end = next((i for i, t in enumerate(rest) if t.text in (",", ";", ":")), len(rest))
+        clause = rest[:end]
+        if len(said) > 1 and _how_it_sits(said[-1]):
             clause = [said[-1], *clause]  # "tip pointing": the parser joined the participle to the noun
-        return bool(clause) and clause[0] in words("absolute_states") and len(clause) <= 3
+        if not clause or not _how_it_sits(clause[0]) or len(clause) > 3:
+            return False
+        if clause[0].tag in ("IN", "RP") and len(clause) > 1:
+            return False  # "knife on the board": where it is, not how a part sits ('lid on')
+        if clause[0].text in words("absolute_states"):
+            return True
+        placed = clause[0].lemma in words("placing_verbs") or (len(clause) > 1 and clause[1].tag == "IN")
+        return not placed  # "pipette lying flat", "spoon resting in it", "fork placed beside it": a thing
+
 
     def pictured(self, np: NounPhrase, span: tuple[int, int]) -> bool:
         """'A mug with a fox printed on it', 'a tin that has roses painted on the lid', 'a cup with a
@@ -345,6 +356,16 @@ class Subjects(Referents):
         made = Entity(self.book.new_groups(np, span))
         self.relate(made, np.each_in, Entity([holder]))
         return self._ref(made)
+
+
+def _how_it_sits(token: Token) -> bool:
+    """A participle by the parse ('attached', 'cracked', 'resting'), a verb's -ed or -ing form the
+    parser took for something else ('bulb lit' as a name), or a word of how a part sits ('up')."""
+    if token.text in words("absolute_states") or token.tag in ("VBN", "VBD", "VBG"):
+        return True
+    net = wordnet()
+    return token.text.endswith(("ed", "ing")) and net is not None and net.known_as(token.text, "v") \
+        and not net.known_as(token.text, "n")  # fmt: skip
 
 
 _STUFF = (("noun.food",), ("noun.substance",), ("noun.plant",))
