@@ -155,7 +155,7 @@ class Subjects(Referents):
         senses = first_lexnames(head.rsplit(" ", 1)[-1])  # "a cartoon fox printed on it": a fox
         everyday = w.singular(head) in words("household") or "noun.food" in senses[:2]  # a mouse, an egg
         return surface and not everyday and senses[:1] in tuple((k,) for k in living) \
-            and not any(t in head.split() for t in ("toy", "model", "plastic", "stuffed"))
+            and not any(t in words("likenesses") for t in head.split())
 
     def _others_left(self, count: int | None) -> bool:
         """'the other two': whether the group in focus has that many objects not yet said of."""
