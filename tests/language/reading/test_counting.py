@@ -59,3 +59,8 @@ def test_a_thing_said_with_where_it_is_placed_is_an_object() -> None:
     objects = {o.category: o for o in reading.scene.objects}
     assert objects["spoon"].inside == objects["bowl"].id
     assert objects["bowl"].inside is None
+
+
+def test_kinds_listed_for_a_counted_group_are_its_members() -> None:
+    reading = read("A hammer. Two screwdrivers behind the hammer: flathead on the left, Phillips on the right.")
+    assert categories(reading) == Counter({"hammer": 1, "screwdriver": 2})

@@ -336,8 +336,11 @@ class Subjects(Referents):
                 return self._ref(Entity([group]))
         if group is not None:
             other = None if same_kind(np.head or "", group) else np.head
+            kinds = list(np.kinds)
+            if other is not None and self.listing and np.bare and _sub_kind(other, group.category or ""):
+                other, kinds = None, [*kinds, np.head or ""]  # "two screwdrivers: flathead on the left, ..."
             part = Part(count=np.count if np.count is not None else 1, attrs=dict(np.attrs), span=span,
-                        category=other, kinds=list(np.kinds),
+                        category=other, kinds=kinds,
                         listed=self.listing and np.count in (None, 1) and not np.definite)  # fmt: skip
             if np.contents is not None and np.contents.head:
                 inside = self.book.contents(np.contents, group, span)
@@ -356,6 +359,25 @@ class Subjects(Referents):
         made = Entity(self.book.new_groups(np, span))
         self.relate(made, np.each_in, Entity([holder]))
         return self._ref(made)
+
+
+def _sub_kind(word: str, category: str) -> bool:
+    """'Phillips', 'flathead' listed for screwdrivers: a word that names a kind of the group's
+    thing ('Phillips screwdriver' in WordNet), or no everyday thing on its own (WordNet files
+    'flathead' as a fish), so a kind of the listed thing; 'saw' listed for tools is a saw."""
+    if not category or " " in word:
+        return False
+    net = wordnet()
+    if net is None:
+        return False
+    head = category.rsplit(" ", 1)[-1]
+    if net.senses(f"{word} {head}"):
+        return True
+    senses = net.senses(word)
+    return word not in words("household") and (not senses or senses[0].lexname not in PHYSICAL_THINGS)
+
+
+PHYSICAL_THINGS = frozenset({"noun.artifact", "noun.food", "noun.plant", "noun.object", "noun.substance"})
 
 
 def _how_it_sits(token: Token) -> bool:
