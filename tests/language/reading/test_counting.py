@@ -54,8 +54,10 @@ def test_a_part_with_a_participle_of_how_it_is_is_no_object() -> None:
 
 
 def test_a_thing_said_with_where_it_is_placed_is_an_object() -> None:
-    reading = read("A beaker, glass pipette lying flat. A bowl, spoon resting in it.")
-    assert categories(reading) == Counter({"beaker": 1, "pipette": 1, "bowl": 1, "spoon": 1})
+    reading = read("A beaker, glass pipette lying flat. A bowl, spoon resting in it. "
+                   "A comb, small towel (folded).")
+    assert categories(reading) == Counter({"beaker": 1, "pipette": 1, "bowl": 1, "spoon": 1,
+                                           "comb": 1, "towel": 1})
     objects = {o.category: o for o in reading.scene.objects}
     assert objects["spoon"].inside == objects["bowl"].id
     assert objects["bowl"].inside is None

@@ -127,6 +127,8 @@ class Subjects(Referents):
             clause = [said[-1], *clause]  # "tip pointing": the parser joined the participle to the noun
         if not clause or not _how_it_sits(clause[0]) or len(clause) > 3:
             return False
+        if clause[0].start >= span[1] and self.text[span[1] : clause[0].start].strip():
+            return False  # "small towel (folded)": said of the towel itself, in brackets
         if clause[0].tag in ("IN", "RP") and len(clause) > 1:
             return False  # "knife on the board": where it is, not how a part sits ('lid on')
         if clause[0].text in words("absolute_states"):
