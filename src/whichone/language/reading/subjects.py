@@ -19,8 +19,9 @@ from whichone.language.reading.entities import (
 )
 from whichone.language.reading.events import tells_a_story
 from whichone.language.reading.mentions import said_before
+from whichone.language.reading.parse import Token
 from whichone.language.reading.referents import Referents
-from whichone.language.reading.senses import first_lexnames, is_container, is_thing, kind_of
+from whichone.language.reading.senses import first_lexnames, is_container, is_thing, kind_of, wordnet
 from whichone.language.reading.wordlists import words
 
 
@@ -129,18 +130,30 @@ class Subjects(Referents):
         return not self.in_with and not np.possessive and (np.shows or head in words("detachables"))
 
     def absolute_part(self, np: NounPhrase, span: tuple[int, int]) -> bool:
-        """'Drill on its side, battery attached', 'knife, blade retracted', 'pipette, tip pointing left':
-        after a comma, a bare noun with a participle of how it sits, and nothing more to its clause, is
-        an absolute phrase, a part of the thing before it and how that part is."""
+        """'Drill on its side, battery attached', 'lamp, bulb lit', 'pipette, tip pointing left':
+        after a comma, a bare noun with a participle (or a word of how it sits: 'screen up', 'lid
+        off') and little more to its clause is an absolute phrase, a part of the thing before it and
+        how that part is. Placed somewhere ('a bowl, spoon resting in it'), it is a thing."""
         head = np.head or ""
         if not np.bare or np.plural or not head or not self.text[: span[0]].rstrip().endswith(","):
             return False
-        said = self.text[span[0] : span[1]].lower().split()
-        rest = self.text[span[1] :].lower()
-        clause = rest[: min([i for i in (rest.find(c) for c in ",;.:!?") if i >= 0] or [len(rest)])].split()
-        if said[-1] in words("absolute_states") and len(said) > 1:
+        said = [t for t in self.sentence if span[0] <= t.start < span[1]]
+        rest = [t for t in self.sentence if t.start >= span[1]]
+        end = next((i for i, t in enumerate(rest) if t.text in (",", ";", ":")), len(rest))
+        clause = rest[:end]
+        if len(said) > 1 and _how_it_sits(said[-1]):
             clause = [said[-1], *clause]  # "tip pointing": the parser joined the participle to the noun
-        return bool(clause) and clause[0] in words("absolute_states") and len(clause) <= 3
+        if not clause or not _how_it_sits(clause[0]) or len(clause) > 3:
+            return False
+        if clause[0].start >= span[1] and self.text[span[1] : clause[0].start].strip():
+            return False  # "small towel (folded)": said of the towel itself, in brackets
+        if clause[0].tag in ("IN", "RP") and len(clause) > 1:
+            return False  # "knife on the board": where it is, not how a part sits ('lid on')
+        if clause[0].text in words("absolute_states"):
+            return True
+        placed = clause[0].lemma in words("placing_verbs") or (len(clause) > 1 and clause[1].tag == "IN")
+        return not placed  # "pipette lying flat", "spoon resting in it", "fork placed beside it": a thing
+
 
     def pictured(self, np: NounPhrase, span: tuple[int, int]) -> bool:
         """'A mug with a fox printed on it', 'a tin that has roses painted on the lid', 'a cup with a
@@ -162,7 +175,7 @@ class Subjects(Referents):
         senses = first_lexnames(head.rsplit(" ", 1)[-1])  # "a cartoon fox printed on it": a fox
         everyday = w.singular(head) in words("household") or "noun.food" in senses[:2]  # a mouse, an egg
         return surface and not everyday and senses[:1] in tuple((k,) for k in living) \
-            and not any(t in head.split() for t in ("toy", "model", "plastic", "stuffed"))
+            and not any(t in words("likenesses") for t in head.split())
 
     def _others_left(self, count: int | None) -> bool:
         """'the other two': whether the group in focus has that many objects not yet said of."""
@@ -281,6 +294,8 @@ class Subjects(Referents):
                 for draft in family:
                     draft.count = np.count
                 return self._ref(Entity(family))
+            if (each := self.one_in_each(np, span)) is not None:
+                return each
         again = np.bare and np.count is None and not self.listing and not np.arrangement \
             and said_before(np, self)  # "Salt and pepper shakers. Salt"; "two spoons ... spoons to the right"
         if np.definite or np.each or again:
@@ -342,8 +357,11 @@ class Subjects(Referents):
                 return self._ref(Entity([group]))
         if group is not None:
             other = None if same_kind(np.head or "", group) else np.head
+            kinds = list(np.kinds)
+            if other is not None and self.listing and np.bare and _sub_kind(other, group.category or ""):
+                other, kinds = None, [*kinds, np.head or ""]  # "two screwdrivers: flathead on the left, ..."
             part = Part(count=np.count if np.count is not None else 1, attrs=dict(np.attrs), span=span,
-                        category=other, kinds=list(np.kinds),
+                        category=other, kinds=kinds,
                         listed=self.listing and np.count in (None, 1) and not np.definite)  # fmt: skip
             if np.contents is not None and np.contents.head:
                 inside = self.book.contents(np.contents, group, span)
@@ -351,6 +369,47 @@ class Subjects(Referents):
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
+
+    def one_in_each(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
+        """'Three cups, a spoon in each': so many things in (or on) each of the group in focus."""
+        holder = self.focus()
+        if np.each_in is None or self.in_with or holder is None or (holder.count or 0) < 2 \
+                or np.head is None or same_kind(np.head, holder) or not is_thing(np.head):  # fmt: skip
+            return None
+        np.count = (np.count or 1) * (holder.count or 1)
+        made = Entity(self.book.new_groups(np, span))
+        self.relate(made, np.each_in, Entity([holder]))
+        return self._ref(made)
+
+
+def _sub_kind(word: str, category: str) -> bool:
+    """'Phillips', 'flathead' listed for screwdrivers: a word that names a kind of the group's
+    thing ('Phillips screwdriver' in WordNet), or no everyday thing on its own (WordNet files
+    'flathead' as a fish), so a kind of the listed thing; 'saw' listed for tools is a saw."""
+    if not category or " " in word:
+        return False
+    net = wordnet()
+    if net is None:
+        return False
+    head = category.rsplit(" ", 1)[-1]
+    if net.senses(f"{word} {head}"):
+        return True
+    senses = net.senses(word)
+    return word not in words("household") and (not senses or senses[0].lexname not in PHYSICAL_THINGS)
+
+
+PHYSICAL_THINGS = frozenset({"noun.artifact", "noun.food", "noun.plant", "noun.object", "noun.substance"})
+
+
+def _how_it_sits(token: Token) -> bool:
+    """A participle by the parse ('attached', 'cracked', 'resting'), a verb's -ed or -ing form the
+    parser took for something else ('bulb lit' as a name), or a word of how a part sits ('up')."""
+    if token.text in words("absolute_states") or token.tag in ("VBN", "VBD", "VBG"):
+        return True
+    net = wordnet()
+    return token.text.endswith(("ed", "ing")) and net is not None and net.known_as(token.text, "v") \
+        and not net.known_as(token.text, "n")  # fmt: skip
+
 
 _STUFF = (("noun.food",), ("noun.substance",), ("noun.plant",))
 """What a container holds, by WordNet's first sense: food, a substance, a plant ('paprika', 'basil')."""
