@@ -5,15 +5,7 @@ from __future__ import annotations
 
 from collections import Counter
 
-from whichone.language.reading import ReadScene, make_reader
-
-
-def read(text: str) -> ReadScene:
-    return make_reader("rules").read(text)
-
-
-def categories(reading: ReadScene) -> Counter[str]:
-    return Counter(o.category for o in reading.scene.objects)
+from reading_help import categories, read
 
 
 def test_a_number_with_a_unit_before_a_described_noun_is_its_size() -> None:
