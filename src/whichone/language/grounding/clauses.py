@@ -34,7 +34,8 @@ FILLERS = words(
     "um umm uh uhh er erm hmm hm oh ah ugh argh ooh oops whoops damn darn gosh blimey phew well ok okay "
     "ow ouch yikes eek oi dang eh "
     "sorry thanks thank you please yeah yes yep no nope hey "
-    "hi so right alright quick quickly now cheers ta would could can will you if pretty pls"
+    "hi so right alright quick quickly now cheers ta would could can will you if pretty pls "
+    "obviously though even actually honestly naturally"
 )
 """Words of a clause that asks nothing by itself ('um', 'would you', 'thanks')."""
 INDIFFERENCE = words(

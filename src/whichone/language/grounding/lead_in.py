@@ -5,8 +5,10 @@ Each shape is one branch of `strip_lead_in`; the words live in `_data/`."""
 
 from __future__ import annotations
 
+from whichone.language.grounding.request_words import EXCLUSIONS, PREPOSITION_WORDS, longest
 from whichone.language.grounding.wordlists import lines, sequences, words
 from whichone.language.lexicon import (
+    COPULAS,
     DETERMINERS,
     LEAD_FILLERS,
     LEAD_VERBS,
@@ -172,7 +174,7 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[2:], True  # "can he have a milk-bone?"
             while out and out[0] in PERMISSION_VERBS:
                 out = out[1:]
-    out = _drop_remaining(out)
+    out = _drop_where_to_look(_drop_remaining(out))
     changed = True
     while out and changed:
         changed = False
@@ -209,6 +211,31 @@ def _which_lead(words_: list[str]) -> int:
         if tuple(words_[:n]) == lead and len(words_) > n + 1 and words_[n] in WHICH_VERBS:
             return n + 1
     return 0
+
+
+def _drop_where_to_look(words_: list[str]) -> list[str]:
+    """'any Smirnoff back there', 'any slug pellets around', 'a power tool here other than
+    the DeWalt', 'any bread going': an adverb of place (with a particle of direction before
+    it) right after the noun, at the end or before what it leaves out, says where the
+    speaker looks or that it is to be had, not which thing. After a preposition it is the
+    preposition's place ('in there'), and after a verb it is the clause's ('is there')."""
+    for k in range(len(words_) - 1, 0, -1):
+        word, before = words_[k], words_[k - 1]
+        last = k == len(words_) - 1
+        if not (last or longest(words_, k + 1, EXCLUSIONS)) or word not in PLACE_TRAILERS | {"going"}:
+            continue
+        if word == "going" and not (last and any(w in REMAINING_CUES for w in words_[:k])):
+            continue
+        start = k - 1 if before in WHERE_PARTICLES and k > 1 else k
+        head_end = words_[start - 1]
+        if start < 1 or head_end in DETERMINERS | PREPOSITION_WORDS | COPULAS | WHERE_PARTICLES:
+            continue
+        return words_[:start] + words_[k + 1 :]
+    return words_
+
+
+WHERE_PARTICLES = words("where_particles")
+"""'back there', 'up there', 'over here': particles of direction before an adverb of place."""
 
 
 def _drop_remaining(words_: list[str]) -> list[str]:

@@ -32,6 +32,7 @@ from whichone.language.grounding.relatives import (
     reduced_relative,
     subject_relative,
 )
+from whichone.language.grounding.request_words import EXCLUSIONS, PREPOSITIONS, longest
 from whichone.language.grounding.wordlists import words
 from whichone.language.lexicon import DETERMINERS, NEGATIONS, VAGUE_HEADS, tokens
 
@@ -100,6 +101,18 @@ class RequestParser(PostmodReader):
                 parts[-1].append(word)
         return tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
 
+    def _joins_modifiers(self, words: list[str], at: int) -> bool:
+        """'fizzy but with no sugar', 'a soda but without ice', 'small but sharp': 'but' between
+        what describes the thing and more that describes it adds, as 'and' does. After a vague
+        head or a determiner it leaves out ('anything but sharp', 'all but the red')."""
+        if not 0 < at < len(words) - 1 or words[at] != "but" or words[at - 1] in VAGUE_HEADS | DETERMINERS:
+            return False
+        after = words[at + 1]
+        if after in NEGATIONS or after in DETERMINERS or longest(words, at, EXCLUSIONS) > 1:
+            return False  # 'but not the red', 'but no apples'
+        preposition = longest(words, at + 1, PREPOSITIONS) > 0 and after not in {"of", "to", "for"}
+        return preposition or (self._is_modifier(words[at - 1]) and self._is_modifier(after))
+
     def _names_a_thing(self, word: str) -> bool:
         """Whether a word names a thing household knowledge or the scene knows ('hazelnut')."""
         return self.knowledge.household.knows(word) or word in self.vocabulary.values
@@ -138,6 +151,8 @@ class RequestParser(PostmodReader):
         ):
             words = words[2:]
         cut = next((i for i in range(len(words)) if self._postmod_at(words, i)), len(words))
+        if self._joins_modifiers(words, cut):  # 'something fizzy but with no sugar': and, not except
+            return self.noun_phrase([*words[:cut], *words[cut + 1 :]])
         head, pre, unresolved = self._head_and_premods(words[:cut])
         post, side, more = self._postmods(words[cut:], negated=False)
         mods = [*reversed(pre), *post]

@@ -1,0 +1,63 @@
+"""How a request is read, session 13 (tuned on grounding-r1..r10, checked on r11's aggregates).
+
+Each test is a class of English, in scenes written here: 'but' that adds to a description
+instead of leaving out ('fizzy but with no sugar'), an adverb of place after the noun that
+says where to look ('any vodka up there', 'any bread going'), and a sentence adverb at the
+end ('not the car though').
+"""
+
+from __future__ import annotations
+
+import pytest
+from grounding_help import kept, objects_scene
+
+from whichone.language.grounding import Grounder
+from whichone.language.grounding.lead_in import strip_lead_in
+
+DRINKS = objects_scene("""\
+  - {id: can-1, category: can, brand: la croix, contents: sparkling water, position: [-0.3, 0.4, 0.05]}
+  - {id: can-2, category: can, brand: coca-cola, position: [-0.2, 0.4, 0.05]}
+  - {id: bottle-1, category: bottle, contents: orange juice, position: [-0.1, 0.4, 0.1]}
+  - {id: bottle-2, category: bottle, contents: vodka, position: [0.0, 0.4, 0.1]}
+  - {id: knife-1, category: knife, size: small, position: [0.1, 0.4, 0.01]}
+  - {id: scissors-1, category: scissors, size: large, position: [0.2, 0.4, 0.01]}
+  - {id: loaf-1, category: bread, position: [0.3, 0.4, 0.05]}
+  - {id: car-1, category: toy car, position: [0.4, 0.4, 0.03]}
+  - {id: bear-1, category: teddy bear, position: [0.5, 0.4, 0.1]}
+""")
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("Something fizzy but with no sugar.", {"can-1"}),
+    ("A drink but without any sugar in it", {"can-1", "bottle-2"}),
+])
+def test_but_before_a_preposition_adds_to_the_description(grounder: Grounder, request_: str,
+                                                          wanted: set[str]) -> None:
+    assert kept(grounder.ground(request_, DRINKS)) == wanted
+    # after a vague head, or with 'not', 'but' still leaves out
+    assert kept(grounder.ground("anything but the coke", DRINKS)) & {"can-2", "can-1"} == {"can-1"}
+    assert kept(grounder.ground("a drink, but not the juice", DRINKS)) == {"can-1", "can-2", "bottle-2"}
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("Is there any vodka up there?", {"bottle-2"}),
+    ("any vodka back there", {"bottle-2"}),
+    ("Got any bread going?", {"loaf-1"}),
+    ("Is there a knife around?", {"knife-1"}),
+    ("Is there a drink here other than the juice?", {"can-1", "can-2", "bottle-2"}),
+])
+def test_an_adverb_of_place_after_the_noun_says_where_to_look(grounder: Grounder, request_: str,
+                                                              wanted: set[str]) -> None:
+    found = grounder.ground(request_, DRINKS)
+    assert kept(found) == wanted and found.unresolved == ()
+    # after a preposition the adverb is the preposition's place, kept
+    assert strip_lead_in(["is", "there", "anything", "in", "there"]) == ["anything", "in", "there"]
+
+
+@pytest.mark.parametrize("request_", [
+    "Can I have a toy? Not the car though.",
+    "A toy, but not the car, obviously.",
+])
+def test_a_sentence_adverb_at_the_end_says_nothing_of_which(grounder: Grounder, request_: str) -> None:
+    found = grounder.ground(request_, DRINKS)
+    assert kept(found) == {"bear-1"} and found.unresolved == ()
