@@ -61,3 +61,37 @@ def test_an_adverb_of_place_after_the_noun_says_where_to_look(grounder: Grounder
 def test_a_sentence_adverb_at_the_end_says_nothing_of_which(grounder: Grounder, request_: str) -> None:
     found = grounder.ground(request_, DRINKS)
     assert kept(found) == {"bear-1"} and found.unresolved == ()
+
+
+CLOTHES = objects_scene("""\
+  - {id: sock-1, category: sock, color: black, position: [-0.3, 0.4, 0.0]}
+  - {id: sock-2, category: sock, color: white, position: [-0.2, 0.4, 0.0]}
+  - {id: sock-3, category: sock, color: red, position: [-0.1, 0.4, 0.0]}
+  - {id: shirt-1, category: shirt, color: blue, position: [0.0, 0.4, 0.0]}
+  - {id: spool-1, category: spool, contents: thread, color: yellow, position: [0.1, 0.4, 0.02]}
+  - {id: spool-2, category: spool, contents: thread, color: green, position: [0.2, 0.4, 0.02]}
+  - {id: spool-3, category: spool, contents: thread, color: navy, position: [0.3, 0.4, 0.02]}
+""")
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("Clothes that aren't white or black.", {"shirt-1", "sock-3"}),
+    ("a sock that is not red or white", {"sock-1"}),
+    ("a sock, not black or white", {"sock-3"}),
+    ("Do you have a sock? Not the red, black or white.", set()),
+])
+def test_or_after_a_negation_says_neither(grounder: Grounder, request_: str, wanted: set[str]) -> None:
+    assert kept(grounder.ground(request_, CLOTHES)) == wanted
+    # without a negation 'or' still gives alternatives
+    assert kept(grounder.ground("a red or a white sock", CLOTHES)) == {"sock-2", "sock-3"}
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("a spool in any colour other than yellow", {"spool-2", "spool-3"}),
+    ("a sock in any color but black", {"sock-2", "sock-3"}),
+    ("Is there a spool in some other colour? Not the yellow or the navy.", {"spool-2"}),
+    ("a sock in red", {"sock-3"}),
+])
+def test_in_a_colour_says_the_colour_of_the_thing(grounder: Grounder, request_: str, wanted: set[str]) -> None:
+    found = grounder.ground(request_, CLOTHES)
+    assert kept(found) == wanted and found.unresolved == ()

@@ -58,12 +58,16 @@ def split(text: str) -> list[str]:
     that narrows the one before ('some fruit, but no apples', 'a pen, the blue one') stays
     with it."""
     out: list[str] = []
+    narrowed = False
     for piece in _BREAKS.split(text):
         for part in _at_subordinators(piece):
             part = part.strip()
             if not tokens(part):
                 continue
-            if out and narrows(tokens(part)):
+            if out and narrowed and continues_a_list(tokens(part)):
+                out[-1] = f"{out[-1]} , {part}"  # 'not the white, black or navy': one list left out
+            elif out and narrows(tokens(part)):
+                narrowed = True
                 said = part.split()
                 while len(said) > 1 and tokens(said[0])[:1] and tokens(said[0])[0] in HEDGES:
                     said = said[1:]  # 'just not the coffee': not the coffee
@@ -72,8 +76,18 @@ def split(text: str) -> list[str]:
                     part = " ".join(said[1:])  # 'a snack, anything but chocolate': the snack, but not
                 out[-1] = _refined(out[-1], part)
             else:
+                narrowed = False
                 out.append(part)
     return out
+
+
+def continues_a_list(said: list[str]) -> bool:
+    """'black or navy', 'navy': after a piece that leaves out, a short piece of single words
+    that ends the list ('not the white, black or navy') belongs to it."""
+    if len(said) == 1:
+        return said[0] not in FILLERS and said[0] not in VAGUE_STARTS
+    return len(said) == 3 and said[1] in {"or", "and", "nor"} and not set(said) & (FILLERS - {"no"}) \
+        and said[0] not in VAGUE_STARTS
 
 
 NARROWING_STARTS = words("but not except excluding without apart other no preferably ideally only")

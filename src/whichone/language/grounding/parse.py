@@ -93,6 +93,7 @@ class RequestParser(PostmodReader):
             if (
                 word == "or"
                 and parts[-1]
+                and not self._neither(parts[-1], words, i)
                 and (after in DETERMINERS | VAGUE_HEADS or self._category_at(words, i + 1)
                      or self._thing_at(words, i + 1) or self._nouns_either_side(words, i))
             ):
@@ -100,6 +101,14 @@ class RequestParser(PostmodReader):
             elif not (word == "either" and not parts[-1]):
                 parts[-1].append(word)
         return tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
+
+    def _neither(self, part: list[str], words: list[str], at: int) -> bool:
+        """'that isn't white or black', 'not red or blue': after a negation, 'or' between two
+        describing words says neither, within one phrase, not two alternatives."""
+        skip = 2 if words[at + 1 : at + 2] in (["the"], ["a"], ["an"]) else 1  # 'not the red or the blue'
+        after = words[at + skip] if at + skip < len(words) else ""
+        return any(w in NEGATIONS for w in part) and bool(after) and self._is_modifier(part[-1]) \
+            and self._is_modifier(after)
 
     def _joins_modifiers(self, words: list[str], at: int) -> bool:
         """'fizzy but with no sugar', 'a soda but without ice', 'small but sharp': 'but' between

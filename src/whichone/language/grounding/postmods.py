@@ -48,6 +48,7 @@ from whichone.language.lexicon import (
     Direction,
 )
 
+COLOUR_NOUNS = frozenset(("colour", "color", "colours", "colors", "shade", "shades"))
 WITH_TAILS = tuple(tuple(t.split()) for t in lines("with_tails"))
 """'with water in it', 'with ice on top': words after the thing held that only point back."""
 EXCLUDING = tuple(e for e in EXCLUSIONS if e != "not")
@@ -114,8 +115,9 @@ class PostmodReader(HeadReader):
             elif word in NEGATIONS and exclusion == 0:
                 negated, i = not negated, i + 1
             elif exclusion or (negated and word in DETERMINERS | VAGUE_HEADS):
-                ref = self.noun_phrase(words[i + exclusion :])
-                mods.append(ExclusionMod(" ".join(words[i:]), ref))
+                said = " ".join(words[i:])
+                items = self._listed(words[i + exclusion :])
+                mods.extend(ExclusionMod(said, self.noun_phrase(item)) for item in items)
                 negated, i = False, len(words)
             elif word in RELATIVE_PRONOUNS or word in PREDICATE_VERBS:
                 more_mods, more_side, more = self._clause(rest if word in RELATIVE_PRONOUNS else words[i:],
@@ -167,7 +169,9 @@ class PostmodReader(HeadReader):
                             and words[i + n_prep] not in DETERMINERS | VAGUE_HEADS:
                         end = i + n_prep + 1  # 'something with chocolate | that's not in a bag': a bare
                         # noun after the preposition takes no clause; the clause is the thing's
-                    mods.append(self._relation(words[i : i + n_prep], words[i + n_prep : end], negated))
+                    coloured = self._in_colour(words[i : i + n_prep], words[i + n_prep : end], negated)
+                    mods.extend(coloured if coloured is not None
+                                else [self._relation(words[i : i + n_prep], words[i + n_prep : end], negated)])
                     negated, i = False, end
                 elif n_pos:
                     said = " ".join(words[i : i + n_pos])
@@ -185,6 +189,30 @@ class PostmodReader(HeadReader):
                     unresolved.append(word)
                     i += 1
         return mods, side, unresolved
+
+    def _listed(self, words: list[str]) -> list[list[str]]:
+        """'the white, black or navy', 'red or blue': a list of describing words after what
+        leaves out is one thing left out each; anything else is one phrase."""
+        joins = {",", "or", "nor", "and"}
+        content = [w for w in words if w not in joins and w not in DETERMINERS]
+        if len(content) > 1 and set(words) & joins and all(self._is_modifier(w) for w in content):
+            return [[w] for w in content]
+        return [words]
+
+    def _in_colour(self, prep: list[str], words: list[str], negated: bool) -> list[Modifier] | None:
+        """'in any colour other than yellow', 'in a colour but black', 'in red': what the
+        colour phrase says is said of the thing itself; 'other' only points at the rest."""
+        if prep != ["in"] or not words:
+            return None
+        kept = [w for j, w in enumerate(words)
+                if w not in {"other", "another"} or words[j + 1 : j + 2] == ["than"]]
+        ref = self.noun_phrase(kept)
+        colour = ref.head.said in COLOUR_NOUNS or (ref.head.kind == "vague" and not ref.head.said)
+        said_of_colour = all(isinstance(m, ExclusionMod) or (isinstance(m, ValueMod) and m.kind == "color")
+                             for m in ref.modifiers)
+        if not colour or not ref.modifiers or ref.unresolved or not said_of_colour:
+            return None
+        return [_negate(m) if negated and isinstance(m, ValueMod) else m for m in ref.modifiers]
 
     def _dimension(self, words: list[str], i: int) -> tuple[Modifier, int] | None:
         """'in the bottom layer', 'from the front row', 'on the left side': (modifier, words used)."""

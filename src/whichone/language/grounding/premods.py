@@ -53,7 +53,7 @@ class PremodReader:
         while i < len(words):
             word = words[i]
             n = longest(words, i, self.vocabulary.values)
-            if word in {"and", ","} or (word in VAGUE_HEADS and i + 1 < len(words)):
+            if word in {"and", ",", "or"} or (word in VAGUE_HEADS and i + 1 < len(words)):
                 i += 1
                 continue
             if word in NEGATIONS or word == "non":
