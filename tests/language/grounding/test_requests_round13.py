@@ -95,3 +95,35 @@ def test_or_after_a_negation_says_neither(grounder: Grounder, request_: str, wan
 def test_in_a_colour_says_the_colour_of_the_thing(grounder: Grounder, request_: str, wanted: set[str]) -> None:
     found = grounder.ground(request_, CLOTHES)
     assert kept(found) == wanted and found.unresolved == ()
+
+
+STUDIO = objects_scene("""\
+  - {id: jar-1, category: jar, contents: water, position: [-0.3, 0.4, 0.06]}
+  - {id: tin-1, category: tin, position: [-0.2, 0.4, 0.05]}
+  - {id: pad-1, category: notepad, position: [-0.1, 0.4, 0.01]}
+  - {id: pencil-1, category: pencil, position: [0.0, 0.4, 0.01]}
+  - {id: cup-1, category: cup, state: empty, position: [0.1, 0.4, 0.05]}
+  - {id: cup-2, category: cup, contents: tea, position: [0.2, 0.4, 0.05]}
+  - {id: brush-1, category: paintbrush, in: jar-1, position: [-0.3, 0.4, 0.1]}
+  - {id: clip-1, category: paper clip, in: tin-1, position: [-0.2, 0.4, 0.06]}
+""")
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("Pass the jar I've been soaking my brushes in.", {"jar-1"}),
+    ("the tin they're all in", {"tin-1"}),
+])
+def test_a_preposition_that_ends_a_relative_clause_points_at_the_thing(
+        wordnet_grounder: Grounder, request_: str, wanted: set[str]) -> None:
+    assert kept(wordnet_grounder.ground(request_, STUDIO)) == wanted
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("Something empty I can drink out of.", {"cup-1"}),
+    ("a cup I can drink out of", {"cup-1", "cup-2"}),
+])
+def test_a_use_that_ends_in_a_place_asks_for_the_ground_not_the_tool(grounder: Grounder, request_: str,
+                                                                     wanted: set[str]) -> None:
+    # a thing to write on is no pen; a thing to drink out of is no drink: neither is left out
+    assert wanted <= kept(grounder.ground(request_, STUDIO))
+    assert kept(grounder.ground("something I can write with", STUDIO)) == {"pencil-1"}

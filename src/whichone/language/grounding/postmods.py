@@ -55,6 +55,10 @@ EXCLUDING = tuple(e for e in EXCLUSIONS if e != "not")
 DIMENSIONS: dict[str, Axis] = mapping("dimensions")  # type: ignore[assignment]
 """'the bottom layer', 'the front row', 'the middle column': which axis the word counts along."""
 CONSUMED = frozenset(("edible", "drinkable"))
+TOOL_USES = frozenset(("cutting", "writing", "cleaning"))
+GROUND_ENDS = frozenset(("on", "onto", "in", "into", "off", "from", "of"))
+"""'to chop these onions on', 'to rinse my brushes in': a use ending in a preposition of place
+asks for the ground or the vessel of the work, not the tool, which says nothing of which."""
 INSTRUMENT_ENDS = words("instrument_ends")
 """'something to eat it with', 'something to drink out of': the thing is a tool, not food."""
 CHANGE_VERBS = words("change_verbs")
@@ -161,7 +165,9 @@ class PostmodReader(HeadReader):
                 i = len(words)
             else:
                 n_prep, n_pos = longest(words, i, PREPOSITIONS), longest(words, i, POSITION_PHRASES)
-                if n_prep and (n_prep > n_pos or (n_prep == n_pos and i + n_prep < len(words))):
+                if n_prep and n_pos == 0 and i + n_prep == len(words):
+                    i += n_prep  # 'the box they're all in': the clause's gap is the thing itself
+                elif n_prep and (n_prep > n_pos or (n_prep == n_pos and i + n_prep < len(words))):
                     end = _purpose_at(words, i + n_prep + 1)  # 'without caffeine | to drink'
                     if words[i + n_prep : i + n_prep + 1] in (["here"], ["there"]):
                         end = i + n_prep + 1  # 'on here | still hot': where the user looks, then more
@@ -330,6 +336,8 @@ class PostmodReader(HeadReader):
                 concept = PURPOSE_VERBS[word]
                 if concept in CONSUMED and words[-1] in INSTRUMENT_ENDS and len(words) > 2:
                     return None
+                if concept in TOOL_USES and words[-1] in GROUND_ENDS and len(words) > at + 2:
+                    return None  # 'I can chop these onions on', 'to scribble a note on': where, not with
                 if concept == "container" and set(words[at + 1 :]) & FASTENING:
                     return None  # 'to hold the gauze down' fastens it; it does not hold it inside
                 return ConceptMod(" ".join(words), concept)
