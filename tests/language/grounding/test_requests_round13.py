@@ -127,3 +127,22 @@ def test_a_use_that_ends_in_a_place_asks_for_the_ground_not_the_tool(grounder: G
     # a thing to write on is no pen; a thing to drink out of is no drink: neither is left out
     assert wanted <= kept(grounder.ground(request_, STUDIO))
     assert kept(grounder.ground("something I can write with", STUDIO)) == {"pencil-1"}
+
+
+GARAGE = objects_scene("""\
+  - {id: gauge-1, category: tire pressure gauge, position: [-0.3, 0.4, 0.02]}
+  - {id: remote-1, category: remote, position: [-0.2, 0.4, 0.02]}
+  - {id: tape-1, category: tape, position: [-0.1, 0.4, 0.02]}
+  - {id: bowl-1, category: bowl, material: plastic, position: [0.0, 0.4, 0.05]}
+""")
+
+
+@pytest.mark.parametrize(("request_", "wanted"), [
+    ("The tyres look soft. Hand me that gauge thing.", {"gauge-1"}),
+    ("pass the remote thingy", {"remote-1"}),
+])
+def test_a_vague_noun_after_a_noun_leaves_the_noun_as_head(grounder: Grounder, request_: str,
+                                                           wanted: set[str]) -> None:
+    found = grounder.ground(request_, GARAGE)
+    assert kept(found) == wanted and found.unresolved == ()
+    assert kept(grounder.ground("the plastic thing", GARAGE)) == {"bowl-1"}  # a describing word stays one

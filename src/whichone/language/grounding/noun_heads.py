@@ -31,6 +31,8 @@ from whichone.language.lexicon import (
 )
 
 MEASURE_WORDS = words("measure_words")
+THING_WORDS = words("thing_words")
+"""'the gauge thing', 'that remote thingy': a vague noun after a noun that names the thing."""
 """'a pair of scissors', 'a slice of cake': the noun after 'of' is the thing."""
 
 
@@ -57,6 +59,9 @@ class HeadReader(PremodReader):
         content = [
             w for w in words if w not in DETERMINERS and w not in NUMBER_WORDS - {"one"} and not w.isdigit()
         ]
+        if len(content) > 1 and content[-1] in THING_WORDS and not self._is_modifier(content[-2]) \
+                and (self._category_suffix(content[:-1]) or self.knowledge.household.knows(content[-2])):
+            content = content[:-1]  # 'that gauge thing', 'the charger thingy': the noun before names it
         extra: list[Modifier] = []
         unresolved_group: list[str] = []
         at = len(content) - 1 - content[::-1].index("of") if "of" in content else -1
