@@ -32,6 +32,7 @@ from whichone.language.grounding.relatives import (
     reduced_relative,
     subject_relative,
 )
+from whichone.language.grounding.request_words import EXCLUSIONS, PREPOSITIONS, longest
 from whichone.language.grounding.wordlists import words
 from whichone.language.lexicon import DETERMINERS, NEGATIONS, VAGUE_HEADS, tokens
 
@@ -92,6 +93,7 @@ class RequestParser(PostmodReader):
             if (
                 word == "or"
                 and parts[-1]
+                and not self._neither(parts[-1], words, i)
                 and (after in DETERMINERS | VAGUE_HEADS or self._category_at(words, i + 1)
                      or self._thing_at(words, i + 1) or self._nouns_either_side(words, i))
             ):
@@ -99,6 +101,26 @@ class RequestParser(PostmodReader):
             elif not (word == "either" and not parts[-1]):
                 parts[-1].append(word)
         return tuple(self.noun_phrase(p) for p in parts if p) or (NounPhrase("", Head("", "vague")),)
+
+    def _neither(self, part: list[str], words: list[str], at: int) -> bool:
+        """'that isn't white or black', 'not red or blue': after a negation, 'or' between two
+        describing words says neither, within one phrase, not two alternatives."""
+        skip = 2 if words[at + 1 : at + 2] in (["the"], ["a"], ["an"]) else 1  # 'not the red or the blue'
+        after = words[at + skip] if at + skip < len(words) else ""
+        return any(w in NEGATIONS for w in part) and bool(after) and self._is_modifier(part[-1]) \
+            and self._is_modifier(after)
+
+    def _joins_modifiers(self, words: list[str], at: int) -> bool:
+        """'fizzy but with no sugar', 'a soda but without ice', 'small but sharp': 'but' between
+        what describes the thing and more that describes it adds, as 'and' does. After a vague
+        head or a determiner it leaves out ('anything but sharp', 'all but the red')."""
+        if not 0 < at < len(words) - 1 or words[at] != "but" or words[at - 1] in VAGUE_HEADS | DETERMINERS:
+            return False
+        after = words[at + 1]
+        if after in NEGATIONS or after in DETERMINERS or longest(words, at, EXCLUSIONS) > 1:
+            return False  # 'but not the red', 'but no apples'
+        preposition = longest(words, at + 1, PREPOSITIONS) > 0 and after not in {"of", "to", "for"}
+        return preposition or (self._is_modifier(words[at - 1]) and self._is_modifier(after))
 
     def _names_a_thing(self, word: str) -> bool:
         """Whether a word names a thing household knowledge or the scene knows ('hazelnut')."""
@@ -138,6 +160,8 @@ class RequestParser(PostmodReader):
         ):
             words = words[2:]
         cut = next((i for i in range(len(words)) if self._postmod_at(words, i)), len(words))
+        if self._joins_modifiers(words, cut):  # 'something fizzy but with no sugar': and, not except
+            return self.noun_phrase([*words[:cut], *words[cut + 1 :]])
         head, pre, unresolved = self._head_and_premods(words[:cut])
         post, side, more = self._postmods(words[cut:], negated=False)
         mods = [*reversed(pre), *post]
