@@ -28,10 +28,15 @@ from whichone.language.grounding.wordnet_senses import (
     wordnet_verdict,
 )
 from whichone.language.lexicon import phrase_key
-from whichone.language.wordnet import WordNetMissing
+from whichone.language.wordnet import Sense, WordNet, WordNetMissing
 from whichone.scene import Scene, SceneObject
 
 __all__ = ["Knowledge", "ObjectWords", "Verdict", "key_forms", "same_category"]
+
+_DOMAIN_GROUPS = {"noun.food": "food", "noun.artifact": "thing",
+                  "noun.plant": "living", "noun.animal": "living"}
+"""WordNet domains whose members are never kinds of each other's: a food is no tool. Not
+substances: WordNet files a gel as a substance and a lotion as an artifact."""
 
 HELD_LEXNAMES = frozenset(("noun.food", "noun.substance"))
 """What a container may hold without the scene naming its kind (coffee, not black coffee)."""
@@ -100,6 +105,11 @@ class Knowledge(HouseholdJudge):
         if concept.through_package:
             phrases.extend(named.packages)
         verdicts = [self.phrase_in(p, concept) for p in phrases]
+        if verdicts[0].value is not None:
+            # a compound WordNet judges whole ('diaper cream', a toiletry) is not judged again
+            # by WordNet on its head alone ('cream', a food); the word lists still speak
+            verdicts = [v for i, v in enumerate(verdicts)
+                        if not (0 < i < len(named.own) and v.source == "wordnet")]
         for verdict in verdicts:
             if verdict.value:
                 return verdict
@@ -117,11 +127,36 @@ class Knowledge(HouseholdJudge):
         if self._more_general(obj, noun, scene) or self._holds_more_general(obj, noun, scene):
             return Verdict.unknown()  # a bottle of water may be the still water asked for
         by_wordnet = self._wordnet_kind(obj, noun, scene)
+        if by_wordnet.value is None and self._not_even_parent(obj, noun, scene):
+            return Verdict(False, "wordnet")
         if by_wordnet.value is None and self._known_to_household(obj, scene) and (
             key_forms(noun) & {phrase_key(n) for n in self.household.entries}
         ):
             return Verdict(False, "household")  # both known to the household file, and not linked
         return by_wordnet
+
+    def _not_even_parent(self, obj: SceneObject, noun: str, scene: Scene | None) -> bool:
+        """A noun WordNet lacks ('power bank', 'Pepto-Bismol') that the household file knows
+        is a kind of its parent there (a charger, a stomach medicine): a thing of another
+        domain than that parent's, and by WordNet no kind of it, is none of the noun either
+        (a can of beans, a food, is no charger, so no power bank). Within one domain WordNet's
+        taxonomy of tools and utensils is too narrow to say no. Only ever a no."""
+        loaded = self.wordnet
+        if isinstance(loaded, WordNetMissing) or _wordnet_nouns(loaded, noun) \
+                or self._holds_unknown(obj, scene):
+            return False
+        entry = next((k for k in sorted(key_forms(noun)) if self.household.knows(k)), "")
+        parents = [(k, _group(domain_sense(loaded, k))) for k in self.household.kinds(entry)[1:]
+                   if _wordnet_nouns(loaded, k)]  # the nearest WordNet files in a domain
+        parent, group = next(((k, g) for k, g in parents if g is not None), ("", None))
+        if group is None:
+            return False
+        named = self.words_of(obj, scene)
+        senses = [domain_sense(loaded, p) or head_sense(loaded, p) for p in named.contents or named.own[:1]]
+        domains = {_group(s) for s in senses}
+        if None in domains or group in domains:
+            return False
+        return self._wordnet_kind(obj, parent, scene).value is False
 
     def _holds_more_general(self, obj: SceneObject, noun: str, scene: Scene | None) -> bool:
         """What the object holds is, by WordNet, a kind above the food or drink asked for: a
@@ -193,3 +228,13 @@ class Knowledge(HouseholdJudge):
         decided = [v for v in own if v.value is not None]
         return decided[0] if decided else Verdict.unknown()
 
+
+
+def _wordnet_nouns(loaded: WordNet, noun: str) -> bool:
+    """Whether WordNet has a sense of `noun` that may name a tabletop thing."""
+    return any(s.lexname in REQUEST_LEXNAMES for s in loaded.senses(noun))
+
+
+def _group(sense: Sense | None) -> str | None:
+    """The domain group of a sense (see `_DOMAIN_GROUPS`), None where it has none."""
+    return None if sense is None else _DOMAIN_GROUPS.get(sense.lexname)

@@ -63,27 +63,36 @@ def domain_senses(wordnet: WordNet, phrase: str) -> tuple[Sense, ...]:
 
 def head_senses(wordnet: WordNet, phrase: str) -> tuple[Sense, ...]:
     """For a compound WordNet lacks, its head's artifact and food senses, the one its
-    modifier is a kind of first: a 'bread roll' is the roll that is bread, not a film roll."""
+    modifier is a kind of first: a 'bread roll' is the roll that is bread, not a film roll;
+    then those of the modifier's own domain: a 'diaper cream' is the cream that is a thing
+    (a toiletry), not the cream of milk."""
     parts = phrase.lower().replace("-", " ").split()
     if len(parts) < 2 or wordnet.knows(phrase):
         return ()
     senses = tuple(s for s in wordnet.senses(parts[-1]) if s.lexname in DOMAIN_LEXNAMES)
-    modifier = {s.name for s in wordnet.senses(" ".join(parts[:-1]))}
+    modifier_senses = wordnet.senses(" ".join(parts[:-1]))
+    modifier = {s.name for s in modifier_senses}
     kin = tuple(s for s in senses if wordnet.closure(s.name) & modifier)
-    return (*kin, *(s for s in senses if s not in kin))
+    domain = _modifier_domain(modifier_senses)
+    same = tuple(s for s in senses if s.lexname == domain and s not in kin)
+    return (*kin, *same, *(s for s in senses if s not in kin and s not in same))
+
+
+def _modifier_domain(senses: tuple[Sense, ...]) -> str | None:
+    """The domain a modifier's first sense gives its compound: a thing's ('diaper') gives
+    things, a food's gives food; a body part's ('hand', 'face') gives things, what is put
+    on the body being a toiletry, not a food. None where its first sense is neither."""
+    if not senses or senses[0].lexname not in (*DOMAIN_LEXNAMES, "noun.body"):
+        return None
+    return "noun.artifact" if senses[0].lexname == "noun.body" else senses[0].lexname
 
 
 def head_sense(wordnet: WordNet, phrase: str) -> Sense | None:
     """For a compound WordNet lacks ('wall anchors', 'chili flakes'), its head's sense, when
     that is an artifact or food: a modifier narrows a thing, it does not change what it is.
     Living senses are not taken ('gummy worms' are no worms)."""
-    parts = phrase.lower().replace("-", " ").split()
-    if len(parts) < 2 or wordnet.knows(phrase):
-        return None
-    for sense in wordnet.senses(parts[-1]):
-        if sense.lexname in DOMAIN_LEXNAMES:
-            return sense
-    return None
+    senses = head_senses(wordnet, phrase)
+    return senses[0] if senses else None
 
 
 def domain_sense(wordnet: WordNet, phrase: str) -> Sense | None:
