@@ -68,3 +68,22 @@ def test_a_food_wordnet_lacks_leaves_out_what_is_no_food(wordnet_grounder: Groun
     judged = status(wordnet_grounder.ground("any decaf coffee?", on))
     assert judged["maker-1"] == "excluded"
     assert judged["jar-1"] != "excluded"
+
+
+LAUNDRY = objects_scene("""
+  - {id: hat-1, category: hat, position: [0.0, 0.3, 0.05]}
+  - {id: socks-1, category: socks, position: [0.1, 0.3, 0.01]}
+  - {id: stick-1, category: usb stick, position: [0.2, 0.3, 0.01]}
+  - {id: glass-1, category: hourglass, position: [0.3, 0.3, 0.1]}
+""")
+
+
+def test_reasons_take_the_article_english_does(grounder: Grounder) -> None:
+    """A plural takes no article ('a hat is not socks', not 'a socks'), nor a count of one
+    ('socks: socks-1', not '1 socks'); 'a USB stick' and 'an hourglass' go by the sound."""
+    found = grounder.ground("the socks", LAUNDRY)
+    reasons = {v.id: v.reason for v in found.verdicts}
+    assert reasons["hat-1"] == "a hat is not socks"
+    assert reasons["stick-1"] == "a usb stick is not socks"
+    assert reasons["glass-1"] == "an hourglass is not socks"
+    assert not any(r.startswith("1 socks") for r in reasons.values())

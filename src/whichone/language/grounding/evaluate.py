@@ -12,7 +12,7 @@ from __future__ import annotations
 from whichone.features.levels import DEFAULT_TOLERANCE
 from whichone.language.grounding.concepts import CONCEPTS, HEAD_CONCEPTS, PACKAGE_HEADS
 from whichone.language.grounding.knowledge import Verdict, key_forms, same_category
-from whichone.language.grounding.outcome import Outcome, article, join_words, plural, the_said
+from whichone.language.grounding.outcome import Outcome, article, is_plural, join_words, plural, the_said
 from whichone.language.grounding.place_filters import PlaceFilters
 from whichone.language.grounding.query import (
     RELATIVE_KINDS,
@@ -82,7 +82,8 @@ class Evaluator(ValueFilters, PlaceFilters):
             ids = [o.id for o in self.scene.objects if o.category in head.categories or o.id in kinds]
             cats = join_words([c if len(ids) == 1 else plural(c) for c in head.categories] or [head.said])
             listed = f": {join_words(ids)}" if len(ids) <= 6 else ""
-            out = Outcome(everything, [f"{len(ids)} {cats}{listed}"])
+            plural_one = len(ids) == 1 and all(is_plural(c) for c in head.categories)  # not '1 grapes'
+            out = Outcome(everything, [f"{'' if plural_one else f'{len(ids)} '}{cats}{listed}"])
             out.keep(ids, lambda i: f"{self.thing(i)} is not {article(head.said)}")
             return out
         if head.kind == "concept":

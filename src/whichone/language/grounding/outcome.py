@@ -56,8 +56,27 @@ def plural(word: str) -> str:
 
 
 def article(noun: str) -> str:
-    """'an apple', 'a cup'; plurals and mass nouns read well enough with the article."""
-    return f"{'an' if noun[:1].lower() in 'aeiou' else 'a'} {noun}"
+    """'an apple', 'a cup', 'a USB stick', 'an hour'; a plural takes none ('grapes')."""
+    if is_plural(noun):
+        return noun
+    lowered = noun.lower()
+    vowel = lowered[:1] in "aeiou" and not lowered.startswith(_YOU_SOUNDS)
+    return f"{'an' if vowel or lowered.startswith(_SILENT_H) else 'a'} {noun}"
+
+
+_YOU_SOUNDS = ("uni", "usa", "use", "usb", "usu", "ute", "uti", "uk", "eu", "ewe", "one", "once", "ure", "uro")
+"""Vowel letters said as a consonant ('a USB stick', 'a utensil', 'a one-cup kettle')."""
+_SILENT_H = ("hour", "honest", "honour", "honor", "heir")
+"""An 'h' not said ('an hour glass')."""
+
+
+def is_plural(noun: str) -> bool:
+    """Whether a category reads as a plural ('grapes', 'wet wipes', 'glasses'), not a
+    singular ending in s ('hummus', 'glass', 'atlas', 'iris')."""
+    last = noun.lower().rsplit(" ", 1)[-1]
+    if last in IRREGULAR_PLURALS:
+        return True
+    return last.endswith("s") and not last.endswith(("ss", "us", "is", "as"))
 
 
 def the_said(said: str) -> str:
