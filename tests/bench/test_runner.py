@@ -199,7 +199,7 @@ def test_where_nothing_fits_a_free_user_asked_anyway_says_none_of_those() -> Non
     from whichone.bench.episodes import Episode
     from whichone.bench.robot import Ask, Finish
     from whichone.bench.scoring import play
-    from whichone.bench.users import FreeUser
+    from whichone.bench.users import FreeUser, NoAnswer, OptionsUser, UserAnswer
     from whichone.features.question import IsObject, Option, Question, ValueIn
 
     scene = load_scene(EXAMPLES / "four-cups.yaml")
@@ -219,13 +219,18 @@ def test_where_nothing_fits_a_free_user_asked_anyway_says_none_of_those() -> Non
                                Option("another part of the table", frozenset(ids[2:]),
                                       ValueIn("place", ("middle",)))))
 
+    other = Question(feature="attr:color", text="Which colour: red or another colour?",
+                     options=(Option("red", frozenset(ids[2:]), ValueIn("attr:color", ("red",))),
+                              Option("another colour", frozenset(ids[:2]), ValueIn("attr:color", ("blue",)))))
+    asked = (colours, pointing, places, other)
+
     class AsksThenGivesUp:
         def __init__(self) -> None:
             self.heard: list[str] = []
 
         def turn(self) -> Ask | Finish:
-            if len(self.heard) < 3:
-                return Ask((colours, pointing, places)[len(self.heard)])
+            if len(self.heard) < len(asked):
+                return Ask(asked[len(self.heard)])
             return Finish((), True, ())
 
         def answer(self, option: int | None, text: str) -> None:
@@ -233,6 +238,11 @@ def test_where_nothing_fits_a_free_user_asked_anyway_says_none_of_those() -> Non
 
     session = AsksThenGivesUp()
     outcome = play(Episode(scene, 0, None), session, FreeUser(seed=3), "objects")
-    assert outcome.success and outcome.questions == 3
-    assert session.heard[0] == session.heard[2] == "none of those"
+    assert outcome.success and outcome.questions == 4
+    assert session.heard[0] == session.heard[2] == session.heard[3] == "none of those"
     assert session.heard[1].startswith(("no", "not"))
+    # picking among options, the person says "another one" where the robot points, and has
+    # no answer where every option is a candidate
+    picks = OptionsUser()
+    assert picks.answer_nothing(pointing) == UserAnswer(1, "another one", 1)
+    assert isinstance(picks.answer_nothing(colours), NoAnswer)

@@ -149,9 +149,10 @@ class _Mapper:
         return keys
 
     def compound_head(self, obj: SceneObject) -> list[str]:
-        """"coffee mug" gives "mug"; a one-word category gives nothing."""
+        """"coffee mug" gives "mug"; a one-word category gives nothing, and so does "pack of
+        pens", whose head is not its last word."""
         words = lemma(obj.category, self.wordnet).split()
-        return [words[-1]] if len(words) > 1 else []
+        return [words[-1]] if len(words) > 1 and "of" not in words else []
 
     def bare_noun(self, obj: SceneObject) -> list[str]:
         """A one-word category ("mug"); a compound gives nothing."""

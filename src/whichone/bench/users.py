@@ -6,9 +6,9 @@ mean is the one whose words are true of their target, never the option's meaning
 When no option's words hold the target, or several do, the labels have failed the person:
 `OptionsUser` gives up with `LABEL_MISFIT`, `FreeUser` says "none of those".
 
-Where nothing fits the request, a person asked anyway says so in words ("none of those",
-or "no" to "is it this one?"): `FreeUser` does; `OptionsUser`, who can only pick one of a
-planned tree's options, has no answer (`NOTHING_TO_PICK`).
+Where nothing fits the request, a person asked anyway says so ("none of those", or "no" to
+"is it this one?"): `FreeUser` does; `OptionsUser` picks "another one" where the robot
+points, and otherwise, its options all being candidates, has no answer (`NOTHING_TO_PICK`).
 
 `FreeUser` answers in its own words (seeded): the target's category or value, its place
 in its own terms ("the 3rd from the left", "the one in the 2nd row from the front", "one
@@ -132,6 +132,20 @@ def _in_play_for(target: SceneObject, ids: Sequence[str], scene: Scene) -> str |
     return next((i for i in scene.holders(target.id) if i in ids), None)
 
 
+def _no_option(question: Question) -> int | None:
+    """The "no" of a yes-or-no question: "another one" where the robot points, or the "not
+    ..." / "another ..." option of a two-way "is it ...?" question; None for other questions
+    ("red or another colour?" is no yes-or-no question)."""
+    for index, option in enumerate(question.options):
+        if isinstance(option.meaning, IsObject) and not option.meaning.holds:
+            return index
+    if len(question.options) == 2 and question.text.lower().startswith("is it"):
+        for index, option in enumerate(question.options):
+            if option.label.startswith(("not ", "another ")):
+                return index
+    return None
+
+
 class OptionsUser:
     """Answers with the label of the option whose words hold the target."""
 
@@ -146,8 +160,12 @@ class OptionsUser:
         return UserAnswer(option=index, text=question.options[index].label, meant=index)
 
     def answer_nothing(self, question: Question) -> UserAnswer | NoAnswer:
-        """A planned tree's options are all candidates: none of them is "none"."""
-        return NoAnswer(NOTHING_TO_PICK)
+        """ "Another one" to "is it this one?"; other options are all candidates, and none of
+        them is "none"."""
+        index = _no_option(question)
+        if index is None:
+            return NoAnswer(NOTHING_TO_PICK)
+        return UserAnswer(option=index, text=question.options[index].label, meant=index)
 
 
 _ENDS = {  # feature -> (phrases for the target at the low end, at the high end, in the middle)
@@ -212,10 +230,8 @@ class FreeUser:
         return UserAnswer(option=None, text=self.rng.choice(_WRAP).format(phrase), meant=index)
 
     def answer_nothing(self, question: Question) -> UserAnswer | NoAnswer:
-        """ "No" to a yes-or-no question (two options, the other "not ..." or "another ..."),
-        else "none of those" ("another part of the table" among three is not a no)."""
-        if len(question.options) == 2 and any(o.label.startswith(("not ", "another "))
-                                               for o in question.options):
+        """ "No" to a yes-or-no question ("is it this one?"), else "none of those"."""
+        if _no_option(question) is not None:
             return UserAnswer(option=None, text=self.rng.choice(_NO), meant=None)
         return UserAnswer(option=None, text=NONE_OF_THOSE, meant=None)
 

@@ -39,6 +39,24 @@ def test_but_before_a_preposition_adds_to_the_description(grounder: Grounder, re
     assert kept(grounder.ground("a drink, but not the juice", DRINKS)) == {"can-1", "can-2", "bottle-2"}
 
 
+def test_a_single_word_after_an_exclusion_is_no_part_of_it(grounder: Grounder) -> None:
+    """'something to drink, not the vodka, juice': the vodka stays left out."""
+    found = kept(grounder.ground("something to drink, not the vodka, juice", DRINKS))
+    assert "bottle-2" not in found and found
+
+
+@pytest.mark.parametrize(("request_", "left_out"), [
+    ("anything fizzy but Coke", "can-2"),
+    ("something fizzy but the La Croix", "can-1"),
+    ("a drink but vodka", "bottle-2"),
+    ("something cold but orange juice", "bottle-1"),
+])
+def test_a_name_after_but_is_left_out(grounder: Grounder, request_: str, left_out: str) -> None:
+    """'but' before a brand or a thing's name leaves it out, after a describing word too."""
+    found = kept(grounder.ground(request_, DRINKS))
+    assert left_out not in found and found
+
+
 @pytest.mark.parametrize(("request_", "wanted"), [
     ("Is there any vodka up there?", {"bottle-2"}),
     ("any vodka back there", {"bottle-2"}),

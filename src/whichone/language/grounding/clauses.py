@@ -82,10 +82,9 @@ def split(text: str) -> list[str]:
 
 
 def continues_a_list(said: list[str]) -> bool:
-    """'black or navy', 'navy': after a piece that leaves out, a short piece of single words
-    that ends the list ('not the white, black or navy') belongs to it."""
-    if len(said) == 1:
-        return said[0] not in FILLERS and said[0] not in VAGUE_STARTS
+    """'black or navy': after a piece that leaves out, a short piece of single words joined
+    by 'or' that ends the list ('not the white, black or navy') belongs to it. A single word
+    does not: 'something to drink, not the water, Pepsi' asks for the Pepsi."""
     return len(said) == 3 and said[1] in {"or", "and", "nor"} and not set(said) & (FILLERS - {"no"}) \
         and said[0] not in VAGUE_STARTS
 

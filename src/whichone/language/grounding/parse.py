@@ -120,7 +120,9 @@ class RequestParser(PostmodReader):
         if after in NEGATIONS or after in DETERMINERS or longest(words, at, EXCLUSIONS) > 1:
             return False  # 'but not the red', 'but no apples'
         preposition = longest(words, at + 1, PREPOSITIONS) > 0 and after not in {"of", "to", "for"}
-        return preposition or (self._is_modifier(words[at - 1]) and self._is_modifier(after))
+        # 'fizzy but Coke', 'cold but water': a name after 'but' is the thing left out
+        describes = self._is_modifier(after) and not self._names_a_thing(after)
+        return preposition or (self._is_modifier(words[at - 1]) and describes)
 
     def _names_a_thing(self, word: str) -> bool:
         """Whether a word names a thing household knowledge or the scene knows ('hazelnut')."""
