@@ -143,7 +143,7 @@ def test_a_preposition_that_ends_a_relative_clause_points_at_the_thing(
 def test_a_use_that_ends_in_a_place_asks_for_the_ground_not_the_tool(grounder: Grounder, request_: str,
                                                                      wanted: set[str]) -> None:
     # a thing to write on is no pen; a thing to drink out of is no drink: neither is left out
-    assert wanted <= kept(grounder.ground(request_, STUDIO))
+    assert kept(grounder.ground(request_, STUDIO)) == wanted
     assert kept(grounder.ground("something I can write with", STUDIO)) == {"pencil-1"}
 
 

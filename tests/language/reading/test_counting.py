@@ -22,7 +22,7 @@ def test_numbers_sharing_a_unit_are_amounts_not_counts() -> None:
 
 def test_a_count_then_a_singular_unit_then_a_plural_counts_the_plural() -> None:
     reading = read("4 pint glasses and 3 pound coins.")
-    assert sum(categories(reading).values()) == 7
+    assert categories(reading) == Counter({"glass": 4, "pound coin": 3})
 
 
 def test_a_thing_on_each_of_a_group_is_one_per_member() -> None:
