@@ -158,10 +158,7 @@ def test_a_compound_maps_onto_its_head_noun_either_way_once_the_names_are_done()
 
 
 def test_two_compounds_with_the_same_head_do_not_pair() -> None:
-    """A "travel mug" read is not the truth's "coffee mug": neither is the bare head; nor is
-    a "pen" the truth's "pack of pens"."""
+    """A "travel mug" read is not the truth's "coffee mug": neither is the bare head."""
     robot = scene(obj("m", "travel mug", 0.0))
     truth = scene(obj("m1", "coffee mug", 0.0))
     assert not map_objects(robot, truth, wordnet=False).pairs
-    assert not map_objects(scene(obj("p", "pen", 0.0)), scene(obj("p1", "pack of pens", 0.0)),
-                           wordnet=False).pairs

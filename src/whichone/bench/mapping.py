@@ -149,10 +149,10 @@ class _Mapper:
         return keys
 
     def compound_head(self, obj: SceneObject) -> list[str]:
-        """"coffee mug" gives "mug"; a one-word category gives nothing, and so does "pack of
-        pens", whose head is not its last word."""
+        """"coffee mug" gives "mug"; a one-word category gives nothing. "ball of wool" gives
+        "wool", its other name, as the container stage pairs "a bottle of water" by either."""
         words = lemma(obj.category, self.wordnet).split()
-        return [words[-1]] if len(words) > 1 and "of" not in words else []
+        return [words[-1]] if len(words) > 1 else []
 
     def bare_noun(self, obj: SceneObject) -> list[str]:
         """A one-word category ("mug"); a compound gives nothing."""
