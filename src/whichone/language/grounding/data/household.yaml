@@ -41,7 +41,7 @@ properties:
     negatives: [unsweetened, sugar-free, diet, savory, savoury]
     nouns: [sugar, sweetness, sweetener]
     markers: [sweet, sweetened]
-    anti_markers: [unsweetened, sugar-free, sugar free, sugarless, zero sugar, no sugar, no added sugar, diet]
+    anti_markers: [unsweetened, sugar-free, sugar free, sugarless, zero sugar, no sugar, no added sugar, diet, zero]
     source: general
   salty:
     consumable: true
