@@ -109,6 +109,7 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
         time_budget=settings.time_budget,
         avoid=read.assumed_features | placement_features(read.scene) if read else frozenset(),
         max_candidates=settings.max_candidates,
+        unsure=frozenset(grounding.unsure),
     )
     return GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
 

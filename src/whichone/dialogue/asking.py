@@ -59,7 +59,8 @@ class Asking:
     def _planned(self, state: SessionState, loaded: Loaded, basis: Sequence[str],
                  excluded: Sequence[str]) -> Question | None:
         plan = self.plans.plan(loaded.scene, loaded.key, basis, excluded, state.max_options,
-                               state.planner, self.config.time_budget, self.config.max_candidates)
+                               state.planner, self.config.time_budget, self.config.max_candidates,
+                               state.unsure)
         node = node_for(plan, state.remaining)
         if (node is None or node.question is None) and list(basis) != state.remaining:
             state.basis = list(state.remaining)  # the basis no longer holds what is left
@@ -83,7 +84,7 @@ class Asking:
         if len(state.remaining) > 1:
             plan = self.plans.plan(loaded.scene, loaded.key, state.basis, state.excluded,
                                    state.max_options, state.planner, self.config.time_budget,
-                                   self.config.max_candidates)
+                                   self.config.max_candidates, state.unsure)
             if node_for(plan, state.remaining) is None:
                 state.basis = list(state.remaining)
 

@@ -73,7 +73,7 @@ class DialogueProblem(Problem):
 
 
 class PlanCache:
-    """Plans by (scene key, candidates, excluded, options, planner), least recently used out."""
+    """Plans by (scene key, candidates, excluded, options, planner, unsure), least recently used out."""
 
     def __init__(self, size: int = 256) -> None:
         self.size = size
@@ -83,18 +83,21 @@ class PlanCache:
     def plan(
         self, scene: Scene, scene_key: str, candidates: Sequence[str], excluded: Iterable[str],
         max_options: int, planner: str, time_budget: float = 2.0,
-        max_candidates: int = DEFAULT_MAX_CANDIDATES,
+        max_candidates: int = DEFAULT_MAX_CANDIDATES, unsure: Iterable[str] = (),
     ) -> Plan:
+        """`unsure` are the candidates grounding could not judge: less likely meant."""
         ordered = tuple(candidates)
         banned = frozenset(excluded)
-        key = (scene_key, ordered, tuple(sorted(banned)), max_options, planner)
+        doubted = frozenset(unsure) & frozenset(ordered)
+        key = (scene_key, ordered, tuple(sorted(banned)), max_options, planner, tuple(sorted(doubted)))
         with self._lock:
             cached = self._plans.get(key)
             if cached is not None:
                 self._plans.move_to_end(key)
                 return cached
         problem = DialogueProblem(scene=scene, candidates=ordered, max_options=max_options,
-                                  time_budget=time_budget, excluded=banned, max_candidates=max_candidates)
+                                  time_budget=time_budget, excluded=banned, max_candidates=max_candidates,
+                                  unsure=doubted)
         plan = make(planner).plan(problem)
         with self._lock:
             self._plans[key] = plan

@@ -10,6 +10,7 @@ import inspect
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any, Protocol
 
 from whichone.errors import RequestError, UnknownNameError
@@ -23,6 +24,11 @@ DEFAULT_MAX_CANDIDATES = 5000
 """Most candidates one plan is made for. A plan over n look-alikes that only pointing can
 tell apart holds n^2/2 ids; past this many, planning is refused as an input error rather
 than left to run out of time or memory."""
+
+UNSURE_WEIGHT = Fraction(1, 2)
+"""How likely a candidate grounding kept unjudged (`unsure`) is meant, against one that
+fits (weight 1): the optimal planner minimises questions weighted so. Most requests that
+keep both mean one that fits; chosen on the train batches (see the README's planner notes)."""
 
 
 @dataclass(frozen=True)
@@ -39,9 +45,24 @@ class Problem:
     """Features not to ask about: in text mode, those whose per-object values the reader
     assumed (which cups are blue was not said), so an answer could not be trusted."""
     max_candidates: int = DEFAULT_MAX_CANDIDATES
+    unsure: frozenset[str] = frozenset()
+    """Candidates grounding kept without judging them: thought less likely meant than
+    those that fit, by `unsure_weight`."""
+    unsure_weight: Fraction = UNSURE_WEIGHT
 
     def __post_init__(self) -> None:
         check_candidate_count(len(self.candidates), self.max_candidates)
+        if not 0 < self.unsure_weight <= 1:
+            raise RequestError(f"unsure_weight must be above 0 and at most 1, got {self.unsure_weight}")
+
+    def leaf_weights(self, space: QuestionSpace) -> tuple[int, int, int]:
+        """(mask of the unsure candidates in `space`, integer weight of one that fits, of
+        one unsure): integers, so weighted costs compare exactly."""
+        unsure_mask = sum(1 << i for i, c in enumerate(space.ids) if c in self.unsure)
+        if not unsure_mask or self.unsure_weight == 1:
+            return 0, 1, 1
+        weight = Fraction(self.unsure_weight)
+        return unsure_mask, weight.denominator, weight.numerator
 
     def space(self, families: Iterable[str] = ALL_FAMILIES) -> QuestionSpace:
         context = FeatureContext(self.scene, tolerance=self.tolerance)
@@ -133,14 +154,15 @@ def build_tree(space: QuestionSpace, choose: Chooser, mask: int | None = None) -
     return built[root]
 
 
-def tree_cost(choose: Chooser, mask: int) -> int:
-    """Total depth over all leaves of the tree `choose` defines (expected x n)."""
+def tree_cost(choose: Chooser, mask: int, weigh: Callable[[int], int] = int.bit_count) -> int:
+    """Total depth over all leaves of the tree `choose` defines (expected x n), each leaf
+    counted `weigh` times (default: once)."""
     total = 0
     stack = [mask]
     while stack:
         current = stack.pop()
         if current & (current - 1):
-            total += current.bit_count()
+            total += weigh(current)
             stack.extend(choose(current).parts)
     return total
 

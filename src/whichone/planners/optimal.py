@@ -1,11 +1,14 @@
 """Optimal: the tree with the fewest expected questions, found exactly.
 
-Cost of a candidate set S = the total depth of its leaves (expected questions x |S|,
-every candidate equally likely). Memoised branch and bound over candidate sets:
+Cost of a candidate set S = the total depth of its leaves, each weighted by how likely
+it is meant (expected questions x the total weight): a candidate grounding kept unsure
+weighs less than one that fits (`Problem.unsure_weight`), every other one the same.
+Memoised branch and bound over candidate sets:
 
-- lower bound: the least total depth any tree with at most k-way questions can have
-  for |S| leaves (a complete k-ary tree), so a split whose children's bounds already
-  reach the best cost found is never explored, and a set that meets its bound stops;
+- lower bound: the least weighted depth any tree with at most k-way questions can have
+  for the leaves of S (a complete k-ary tree when all weigh the same, else k-ary Huffman
+  over their weights), so a split whose children's bounds already reach the best cost
+  found is never explored, and a set that meets its bound stops;
 - splits are tried most balanced first, so the first tree found is already good.
 
 Among trees of equal cost it keeps, at every node, the most natural question. Past the
@@ -15,14 +18,14 @@ and returns the best of that and of every baseline tree, saying it is not proven
 
 from __future__ import annotations
 
+import heapq
 import time
 from collections.abc import Generator, Iterable
 from functools import cache
 
-from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split
+from whichone.features.space import ALL_FAMILIES, FAMILY_RANK, QuestionSpace, Split
 from whichone.planners.attr import attr_chooser
 from whichone.planners.base import Chooser, Problem, SplitPlanner, register, tree_cost
-from whichone.planners.enumeration import pointing_chooser
 from whichone.planners.greedy import greedy_chooser
 
 
@@ -38,6 +41,24 @@ def min_total_depth(n: int, k: int) -> int:
     return n * depth - (capacity - n) // (k - 1)
 
 
+@cache
+def min_weighted_depth(fits: int, unsure: int, fit_weight: int, unsure_weight: int, k: int) -> int:
+    """Least weighted leaf depth of a tree with at most k children per node over `fits`
+    leaves of one weight and `unsure` of another: k-ary Huffman, zero-weight leaves
+    padding the count so that every merge takes k."""
+    n = fits + unsure
+    if n <= 1:
+        return 0
+    heap = [fit_weight] * fits + [unsure_weight] * unsure + [0] * (-(n - 1) % (k - 1))
+    heapq.heapify(heap)
+    total = 0
+    while len(heap) > 1:
+        merged = sum(heapq.heappop(heap) for _ in range(min(k, len(heap))))
+        total += merged
+        heapq.heappush(heap, merged)
+    return total
+
+
 Step = Generator[tuple[int, int], int, int]
 """A search step: yields (mask, limit) for each sub-set to cost, receives its cost."""
 
@@ -51,20 +72,44 @@ class ExactSearch:
 
     CHECK_EVERY = 128
 
-    def __init__(self, space: QuestionSpace, deadline: float) -> None:
+    def __init__(self, space: QuestionSpace, deadline: float, unsure_mask: int = 0,
+                 fit_weight: int = 1, unsure_weight: int = 1) -> None:
         self.space = space
+        self.unsure_mask = unsure_mask if fit_weight != unsure_weight else 0
+        self.fit_weight, self.unsure_weight = fit_weight, unsure_weight
         self.k = space.max_options
         self.deadline = deadline
         self.exact: dict[int, tuple[int, Split]] = {}
         self.lower: dict[int, int] = {}
         self._ordered: dict[int, tuple[int, list[tuple[int, Split]]]] = {}
         self.chains: set[int] = set()  # sets where only pointing is left: costed in closed form
-        self._point = pointing_chooser(space)
+        self._point = heaviest_first(space, self.unsure_mask)
         self._ticks = 0
         self._bounds = [min_total_depth(n, self.k) for n in range(space.n + 1)]
+        self._lightest = min(fit_weight, unsure_weight) if self.unsure_mask else 1
+
+    def weight(self, mask: int) -> int:
+        """The total weight of the candidates in `mask` (their count when all weigh 1)."""
+        if not self.unsure_mask:
+            return mask.bit_count()
+        unsure = (mask & self.unsure_mask).bit_count()
+        return self.fit_weight * (mask.bit_count() - unsure) + self.unsure_weight * unsure
 
     def bound(self, mask: int) -> int:
-        return self._bounds[mask.bit_count()]
+        if not self.unsure_mask:
+            return self._bounds[mask.bit_count()]
+        unsure = (mask & self.unsure_mask).bit_count()
+        return min_weighted_depth(mask.bit_count() - unsure, unsure, self.fit_weight,
+                                  self.unsure_weight, self.k)
+
+    def chain_cost(self, mask: int) -> int:
+        """The cost of pointing at one candidate after another, heaviest first."""
+        n = mask.bit_count()
+        if not self.unsure_mask:
+            return n * (n + 1) // 2 - 1
+        weights = sorted((self.weight(1 << i) for i in range(self.space.n) if mask >> i & 1),
+                         reverse=True)
+        return sum(w * min(m, n - 1) for m, w in enumerate(weights, 1))
 
     def ordered_splits(self, mask: int, limit: int) -> list[tuple[int, Split]]:
         """Splits whose bound is below `limit`, with their bounds, most promising first.
@@ -75,13 +120,15 @@ class ExactSearch:
         cached = self._ordered.get(mask)
         if cached is not None and cached[0] >= limit:
             return cached[1]
-        n = mask.bit_count()
-        bounds = self._bounds
+        # The space prunes by counts; scaled by the lightest weight they bound the weighted
+        # cost from below, so it keeps every split the weighted bound would.
+        below = -(-limit // self._lightest)
+        weight = self.weight(mask)
         scored = []
-        for split in self.space.splits(mask, bounds, limit):
-            total = n
+        for split in self.space.splits(mask, self._bounds, below):
+            total = weight
             for part in split.parts:
-                total += bounds[part.bit_count()]
+                total += self.bound(part)
             scored.append((total, split))
         scored.sort(key=lambda item: (item[0], item[1].rank))
         self._ordered[mask] = (limit, scored)
@@ -94,9 +141,9 @@ class ExactSearch:
             return known
         return self._drive(self._search(mask, limit))
 
-    def children_cost(self, split: Split, n: int, split_bound: int, limit: int) -> int:
-        """n + the children's exact costs if that stays below `limit`, else >= limit."""
-        return self._drive(self._children(split, n, split_bound, limit))
+    def children_cost(self, split: Split, weight: int, split_bound: int, limit: int) -> int:
+        """weight + the children's exact costs if that stays below `limit`, else >= limit."""
+        return self._drive(self._children(split, weight, split_bound, limit))
 
     def _settled(self, mask: int, limit: int) -> int | None:
         """The answer for `mask` without searching it (a leaf, memoised, or bound), else None."""
@@ -141,16 +188,16 @@ class ExactSearch:
         if (ordered and all(split.feature.startswith("point:") for _, split in ordered)
                 and self.space.only_pointing(mask)):
             # Every tree is a chain of "is it this one?": n + (n-1) + ... + 2 questions in
-            # all, whichever order. Known exactly, so no search goes down a deep chain.
-            n = mask.bit_count()
-            self.exact[mask] = (n * (n + 1) // 2 - 1, self._point(mask))
+            # all, whichever order (weighted: heaviest first). Known exactly, so no search
+            # goes down a deep chain.
+            self.exact[mask] = (self.chain_cost(mask), self._point(mask))
             self.chains.add(mask)
             return self.exact[mask][0]
         best, best_split = limit, None
         for split_bound, split in ordered:
             if split_bound >= best:
                 break
-            total = yield from self._children(split, mask.bit_count(), split_bound, best)
+            total = yield from self._children(split, self.weight(mask), split_bound, best)
             if total < best:
                 best, best_split = total, split
                 if best == floor:
@@ -161,9 +208,9 @@ class ExactSearch:
         self.exact[mask] = (best, best_split)
         return best
 
-    def _children(self, split: Split, n: int, split_bound: int, limit: int) -> Step:
-        total = n
-        remaining = split_bound - n  # sum of the children's lower bounds not yet replaced
+    def _children(self, split: Split, weight: int, split_bound: int, limit: int) -> Step:
+        total = weight
+        remaining = split_bound - weight  # sum of the children's lower bounds not yet replaced
         for part in sorted(split.parts, key=int.bit_count, reverse=True):
             remaining -= self.bound(part)
             total += yield (part, limit - total - remaining)
@@ -182,14 +229,14 @@ class ExactSearch:
             optimum, chosen = known
             if mask in self.chains:
                 return chosen
-            n = mask.bit_count()
+            weight = self.weight(mask)
             try:
                 for split_bound, split in sorted(self.ordered_splits(mask, optimum + 1),
                                                  key=lambda i: i[1].rank):
                     if split is chosen:
                         break
                     if split_bound <= optimum and self.children_cost(
-                        split, n, split_bound, optimum + 1
+                        split, weight, split_bound, optimum + 1
                     ) == optimum:
                         return split
             except OutOfTime:
@@ -209,12 +256,13 @@ class OptimalPlanner(SplitPlanner):
 
     def prepare(self, space: QuestionSpace, problem: Problem) -> tuple[Chooser, bool, list[str]]:
         greedy = greedy_chooser(space)
-        search = ExactSearch(space, time.perf_counter() + problem.time_budget)
+        search = ExactSearch(space, time.perf_counter() + problem.time_budget,
+                             *problem.leaf_weights(space))
         # No greedy tree as first upper bound: bound-ordered depth-first search finds a
         # good tree at once, and building the greedy one cost more than it saved.
         n = space.n
         try:
-            search.cost(space.full, n * (n + 1))
+            search.cost(space.full, search.weight(space.full) * (n + 1))
         except OutOfTime:
             return self._fallback(space, search, greedy, problem)
         natural = search.natural_chooser(greedy)
@@ -228,13 +276,25 @@ class OptimalPlanner(SplitPlanner):
         choices = [search.natural_chooser(greedy), greedy]
         if "pointing" in self.families:  # the baselines' trees, within this planner's families
             choices.append(attr_chooser(problem.space(ATTR_FAMILIES & self.families)))
-            choices.append(pointing_chooser(space))
-        costs = [tree_cost(choose, space.full) for choose in choices]
+            choices.append(search._point)
+        costs = [tree_cost(choose, space.full, search.weight) for choose in choices]
         best = min(range(len(choices)), key=lambda i: costs[i])
         proven = costs[best] == search.bound(space.full)
         note = (f"exact search stopped at the {problem.time_budget:g} s budget; the tree was "
                 "completed greedily and is not proven optimal")
         return choices[best], proven, [] if proven else [note]
+
+
+def heaviest_first(space: QuestionSpace, unsure_mask: int) -> Chooser:
+    """Pointing that asks about a candidate that fits before any unsure one."""
+    rank = (FAMILY_RANK["pointing"], 0, 0, 2)
+
+    def choose(mask: int) -> Split:
+        among = mask & ~unsure_mask or mask
+        bit = among & -among
+        return Split(f"point:{space.ids[bit.bit_length() - 1]}", (bit, mask ^ bit), (True, False), 0, rank)
+
+    return choose
 
 
 ATTR_FAMILIES = frozenset({"basic_color", "region", "pointing"})
