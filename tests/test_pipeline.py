@@ -85,3 +85,26 @@ def test_a_thing_read_as_not_in_a_state_is_never_the_one_in_that_state() -> None
     # asked for 'not empty', the cup said to be so fits; the other may be: both stay
     assert set(_read_and_plan("A red cup and a blue cup. The red cup is not empty.",
                               "the cup that is not empty")) == {"cup-1", "cup-2"}
+
+
+DRINKS: Scene = parse_scene("""
+name: drinks
+description: a bottle of water, a cola, a juice and a tonic
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: water-1, category: water, position: [0.1, 0.1, 0]}
+  - {id: cola-1, category: cola, position: [0.3, 0.1, 0]}
+  - {id: juice-1, category: juice, position: [0.5, 0.1, 0]}
+  - {id: tonic-1, category: tonic, position: [0.7, 0.1, 0]}
+""", source="<test>")
+
+
+def test_the_plan_asks_the_candidates_that_fit_before_one_grounding_is_unsure_of() -> None:
+    grounded = plan_for(DRINKS, "a cold drink", PlanSettings(max_options=3))
+    unsure = set(grounded.grounding.unsure)
+    fits = set(grounded.grounding.candidates) - unsure
+    assert unsure and fits  # whether the water is hot it cannot tell; the others fit
+    depths = grounded.plan.depths
+    assert max(depths[c] for c in fits) <= min(depths[c] for c in unsure)
+    assert sorted(depths[c] for c in fits) == [1, 1, 2]  # all equally likely would put the water first
