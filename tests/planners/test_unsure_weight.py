@@ -17,6 +17,7 @@ from whichone.errors import RequestError
 from whichone.features.space import QuestionSpace
 from whichone.generate import generate_scene
 from whichone.planners import Plan, Problem, make
+from whichone.planners.base import UNSURE_WEIGHT
 from whichone.planners.optimal import min_total_depth, min_weighted_depth
 
 
@@ -83,7 +84,8 @@ def test_the_dialogue_plans_weigh_unsure_candidates() -> None:
     scene = generate_scene(4, 8, "mixed")  # a scene where the weighting changes the tree
     candidates = scene.requests[0].targets
     unsure = candidates[1::2]
-    weight = {c: 1 if c in unsure else 2 for c in candidates}
+    ratio = UNSURE_WEIGHT  # the default the dialogue plans with
+    weight = {c: ratio.numerator if c in unsure else ratio.denominator for c in candidates}
     plans = PlanCache()
     weighed = plans.plan(scene, "s", candidates, (), 2, "optimal", unsure=unsure)
     best = weighted_brute_force(Problem(scene, candidates, max_options=2).space(), weight)

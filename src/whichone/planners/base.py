@@ -25,10 +25,11 @@ DEFAULT_MAX_CANDIDATES = 5000
 tell apart holds n^2/2 ids; past this many, planning is refused as an input error rather
 than left to run out of time or memory."""
 
-UNSURE_WEIGHT = Fraction(1, 2)
+UNSURE_WEIGHT = Fraction(1, 4)
 """How likely a candidate grounding kept unjudged (`unsure`) is meant, against one that
-fits (weight 1): the optimal planner minimises questions weighted so. Most requests that
-keep both mean one that fits; chosen on the train batches (see the README's planner notes)."""
+fits (weight 1): the optimal planner minimises questions weighted so. Requests that keep
+both far more often mean one that fits; chosen on the train batches (1/2 and 1/8 were
+measured too: 1/8 gained nothing more)."""
 
 
 @dataclass(frozen=True)
