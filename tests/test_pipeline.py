@@ -122,3 +122,26 @@ def test_an_assumed_value_leaves_each_object_that_may_have_it_a_candidate() -> N
     assert "assumed" in grounding.reason
     # a value the text gave no glass still fits none
     assert plan_for(GLASSES, "a glass of milk", PlanSettings(), read=read).grounding.candidates == ()
+
+
+DRINKS: Scene = parse_scene("""
+name: drinks
+description: a bottle of water, a cola, a juice and a tonic
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: water-1, category: water, position: [0.1, 0.1, 0]}
+  - {id: cola-1, category: cola, position: [0.3, 0.1, 0]}
+  - {id: juice-1, category: juice, position: [0.5, 0.1, 0]}
+  - {id: tonic-1, category: tonic, position: [0.7, 0.1, 0]}
+""", source="<test>")
+
+
+def test_the_plan_asks_the_candidates_that_fit_before_one_grounding_is_unsure_of() -> None:
+    grounded = plan_for(DRINKS, "a cold drink", PlanSettings(max_options=3))
+    unsure = set(grounded.grounding.unsure)
+    fits = set(grounded.grounding.candidates) - unsure
+    assert unsure and fits  # whether the water is hot it cannot tell; the others fit
+    depths = grounded.plan.depths
+    assert max(depths[c] for c in fits) <= min(depths[c] for c in unsure)
+    assert sorted(depths[c] for c in fits) == [1, 1, 2]  # all equally likely would put the water first
