@@ -141,7 +141,7 @@ class _Mapper:
 
     def head_keys(self, obj: SceneObject) -> list[str]:
         """"orange juice" gives "juice|orange"; so does a "juice" whose colour is orange."""
-        words = lemma(obj.category, self.wordnet).split()
+        words = self.words(obj)
         if not words:
             return []
         keys = [f"{words[-1]}|{' '.join(words[:-1])}"] if len(words) > 1 else []
@@ -151,13 +151,17 @@ class _Mapper:
     def compound_head(self, obj: SceneObject) -> list[str]:
         """"coffee mug" gives "mug"; a one-word category gives nothing. "ball of wool" gives
         "wool", its other name, as the container stage pairs "a bottle of water" by either."""
-        words = lemma(obj.category, self.wordnet).split()
+        words = self.words(obj)
         return [words[-1]] if len(words) > 1 else []
 
     def bare_noun(self, obj: SceneObject) -> list[str]:
         """A one-word category ("mug"); a compound gives nothing."""
-        words = lemma(obj.category, self.wordnet).split()
+        words = self.words(obj)
         return words if len(words) == 1 else []
+
+    def words(self, obj: SceneObject) -> list[str]:
+        """The words of an object's category, the last in the singular."""
+        return lemma(obj.category, self.wordnet).split()
 
     def free_robot(self) -> list[SceneObject]:
         return [o for o in self.robot.objects if o.id not in self.pairs]

@@ -43,6 +43,8 @@ if TYPE_CHECKING:
 
 LABEL_MISFIT = "label does not denote the target"
 NOTHING_TO_PICK = "asked a question although nothing fits"
+NO_LABELS = ("not ", "another ")
+"""How the "no" option of a yes-or-no question starts ("another one", "not on the plate")."""
 
 
 @dataclass(frozen=True)
@@ -141,7 +143,7 @@ def _no_option(question: Question) -> int | None:
             return index
     if len(question.options) == 2 and question.text.lower().startswith("is it"):
         for index, option in enumerate(question.options):
-            if option.label.startswith(("not ", "another ")):
+            if option.label.startswith(NO_LABELS):
                 return index
     return None
 
@@ -222,7 +224,7 @@ class FreeUser:
         if about is None:  # words it cannot read: it can only repeat the label
             return UserAnswer(option=None, text=question.options[index].label, meant=index)
         if about.kind in ("pointing", "relation"):
-            yes = not question.options[index].label.startswith(("not ", "another "))
+            yes = not question.options[index].label.startswith(NO_LABELS)
             return UserAnswer(option=None, text=self.rng.choice(_YES if yes else _NO), meant=index)
         phrase = self._phrase(about, question, index, in_play, target, context)
         if self.rng.random() < self.EXTRA_RATE:

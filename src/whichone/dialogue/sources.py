@@ -18,7 +18,7 @@ from whichone.errors import NotAvailableError
 from whichone.features.space import placement_features
 from whichone.language.reading import ReadScene
 from whichone.llm.backend import Backend
-from whichone.pipeline import ground_read, reader_refusal
+from whichone.pipeline import GroundsRequests, ground_read, reader_refusal
 from whichone.scene import Scene
 
 
@@ -48,10 +48,8 @@ class GroundResult(Protocol):
     def reason(self) -> str: ...
 
 
-class RequestGrounder(Protocol):
-    """Finds the objects of a scene that satisfy a request."""
-
-    def ground(self, request: str, scene: Scene) -> GroundResult: ...
+RequestGrounder = GroundsRequests[GroundResult]
+"""Finds the objects of a scene that satisfy a request (the pipeline's grounder protocol)."""
 
 
 @dataclass(frozen=True)

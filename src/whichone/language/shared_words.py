@@ -28,7 +28,7 @@ def _entries(name: str) -> tuple[tuple[tuple[str, ...], frozenset[str]], ...]:
 def shared(name: str, tag: str | None = None) -> tuple[str, ...]:
     """Every form in the shared list `name`, in file order; with `tag`, of its lines so tagged.
 
-    A missing list or a line without words raises: a data file is part of the package."""
+    A missing list raises: a data file is part of the package."""
     return tuple(form for forms, tags in _entries(name) if tag is None or tag in tags for form in forms)
 
 

@@ -10,11 +10,14 @@ from whichone.features.space import FAMILY_RANK, QuestionSpace, Split
 from whichone.planners.base import Chooser, Problem, SplitPlanner, register
 
 
-def pointing_chooser(space: QuestionSpace) -> Chooser:
+def pointing_chooser(space: QuestionSpace, last: int = 0) -> Chooser:
+    """'Is it this one?', one candidate after another in id order; those in the mask `last`
+    (the optimal planner's unsure ones, less likely meant) only once no other is left."""
     rank = (FAMILY_RANK["pointing"], 0, 0, 2)
 
     def choose(mask: int) -> Split:
-        bit = mask & -mask
+        among = mask & ~last or mask
+        bit = among & -among
         index = bit.bit_length() - 1
         return Split(f"point:{space.ids[index]}", (bit, mask ^ bit), (True, False), 0, rank)
 

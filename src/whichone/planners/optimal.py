@@ -23,9 +23,10 @@ import time
 from collections.abc import Generator, Iterable
 from functools import cache
 
-from whichone.features.space import ALL_FAMILIES, FAMILY_RANK, QuestionSpace, Split
+from whichone.features.space import ALL_FAMILIES, QuestionSpace, Split
 from whichone.planners.attr import attr_chooser
 from whichone.planners.base import Chooser, Problem, SplitPlanner, register, tree_cost
+from whichone.planners.enumeration import pointing_chooser
 from whichone.planners.greedy import greedy_chooser
 
 
@@ -83,7 +84,7 @@ class ExactSearch:
         self.lower: dict[int, int] = {}
         self._ordered: dict[int, tuple[int, list[tuple[int, Split]]]] = {}
         self.chains: set[int] = set()  # sets where only pointing is left: costed in closed form
-        self._point = heaviest_first(space, self.unsure_mask)
+        self.point = pointing_chooser(space, last=self.unsure_mask)  # heaviest first
         self._ticks = 0
         self._bounds = [min_total_depth(n, self.k) for n in range(space.n + 1)]
         self._lightest = min(fit_weight, unsure_weight) if self.unsure_mask else 1
@@ -190,7 +191,7 @@ class ExactSearch:
             # Every tree is a chain of "is it this one?": n + (n-1) + ... + 2 questions in
             # all, whichever order (weighted: heaviest first). Known exactly, so no search
             # goes down a deep chain.
-            self.exact[mask] = (self.chain_cost(mask), self._point(mask))
+            self.exact[mask] = (self.chain_cost(mask), self.point(mask))
             self.chains.add(mask)
             return self.exact[mask][0]
         best, best_split = limit, None
@@ -276,25 +277,13 @@ class OptimalPlanner(SplitPlanner):
         choices = [search.natural_chooser(greedy), greedy]
         if "pointing" in self.families:  # the baselines' trees, within this planner's families
             choices.append(attr_chooser(problem.space(ATTR_FAMILIES & self.families)))
-            choices.append(search._point)
+            choices.append(search.point)
         costs = [tree_cost(choose, space.full, search.weight) for choose in choices]
         best = min(range(len(choices)), key=lambda i: costs[i])
         proven = costs[best] == search.bound(space.full)
         note = (f"exact search stopped at the {problem.time_budget:g} s budget; the tree was "
                 "completed greedily and is not proven optimal")
         return choices[best], proven, [] if proven else [note]
-
-
-def heaviest_first(space: QuestionSpace, unsure_mask: int) -> Chooser:
-    """Pointing that asks about a candidate that fits before any unsure one."""
-    rank = (FAMILY_RANK["pointing"], 0, 0, 2)
-
-    def choose(mask: int) -> Split:
-        among = mask & ~unsure_mask or mask
-        bit = among & -among
-        return Split(f"point:{space.ids[bit.bit_length() - 1]}", (bit, mask ^ bit), (True, False), 0, rank)
-
-    return choose
 
 
 ATTR_FAMILIES = frozenset({"basic_color", "region", "pointing"})

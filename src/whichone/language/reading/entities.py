@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
-from whichone.language.reading.senses import first_lexnames, known_noun
+from whichone.language.reading.senses import first_lexnames, known_noun, names_a_kind_of
 
 
 @dataclass
@@ -108,9 +108,7 @@ def _counted_kind(np: NounPhrase, head: str) -> bool:
         return bool(np.attrs)
     if " " in np.head or np.attrs:
         return False
-    senses = first_lexnames(np.head)[:1]
-    return known_noun(f"{np.head} {head.rsplit(' ', 1)[-1]}") or not senses \
-        or senses[0] not in ("noun.artifact", "noun.food", "noun.plant", "noun.object", "noun.substance")
+    return names_a_kind_of(np.head, head)
 
 
 def copy_attribute(source: Draft, target: Draft, key: str) -> None:

@@ -12,6 +12,7 @@ lists alone decide.
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from functools import lru_cache
 
 from whichone.language.reading.wordlists import words
@@ -152,6 +153,18 @@ _CONTAINER_SENSES = frozenset({"container.n.01", "vessel.n.03", "receptacle.n.01
 
 def is_thing(noun: str) -> bool:
     return kind_of(noun) == "thing"
+
+
+def names_a_kind_of(word: str, thing: str, everyday: Collection[str] = ()) -> bool:
+    """Whether `word`, said of things of the category `thing`, says which kind of it ('two
+    screwdrivers: one flathead, one Phillips'): it makes a compound with the thing's head
+    that WordNet lists ('Phillips screwdriver'), or names nothing made, eaten or grown on its
+    own (WordNet files 'flathead' as a fish). A word in `everyday` is a thing of its own
+    ('saw' listed for tools is a saw) unless it makes such a compound."""
+    if known_noun(f"{word} {thing.rsplit(' ', 1)[-1]}"):
+        return True
+    senses = first_lexnames(word)[:1]
+    return word not in everyday and (not senses or senses[0] not in PHYSICAL - {"noun.animal"})
 
 
 @lru_cache(maxsize=8192)

@@ -21,7 +21,14 @@ from whichone.language.reading.events import tells_a_story
 from whichone.language.reading.mentions import said_before
 from whichone.language.reading.parse import Token
 from whichone.language.reading.referents import Referents
-from whichone.language.reading.senses import first_lexnames, is_container, is_thing, kind_of, wordnet
+from whichone.language.reading.senses import (
+    first_lexnames,
+    is_container,
+    is_thing,
+    kind_of,
+    names_a_kind_of,
+    wordnet,
+)
 from whichone.language.reading.wordlists import words
 
 
@@ -386,19 +393,9 @@ def _sub_kind(word: str, category: str) -> bool:
     """'Phillips', 'flathead' listed for screwdrivers: a word that names a kind of the group's
     thing ('Phillips screwdriver' in WordNet), or no everyday thing on its own (WordNet files
     'flathead' as a fish), so a kind of the listed thing; 'saw' listed for tools is a saw."""
-    if not category or " " in word:
+    if not category or " " in word or wordnet() is None:
         return False
-    net = wordnet()
-    if net is None:
-        return False
-    head = category.rsplit(" ", 1)[-1]
-    if net.senses(f"{word} {head}"):
-        return True
-    senses = net.senses(word)
-    return word not in words("household") and (not senses or senses[0].lexname not in PHYSICAL_THINGS)
-
-
-PHYSICAL_THINGS = frozenset({"noun.artifact", "noun.food", "noun.plant", "noun.object", "noun.substance"})
+    return names_a_kind_of(word, category, everyday=words("household"))
 
 
 def _how_it_sits(token: Token) -> bool:
