@@ -16,7 +16,7 @@ from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import parse_number
 from whichone.language.reading.drafts import Book, Draft, Part
 from whichone.language.reading.parse import Token
-from whichone.language.reading.wordlists import pairs
+from whichone.language.reading.wordlists import lines, pairs
 
 ORDINALS = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
@@ -86,18 +86,32 @@ _EXCEPT_FILLERS = frozenset({"the", "one", "for", ",", "which", "that", "this", 
 _SIDES = frozenset({"left", "right"})
 
 
+_ALL_OF_THEM = frozenset({"all", "of", "them", "are", "is", "were", "was"})
+
+
+def _all_of_them(tokens: list[Token], k: int) -> tuple[tuple[str, str], int] | None:
+    """'(they are) all red' right before the exception word at `k`: the value the rest take and
+    where the phrase starts; None where no 'all' and value come before."""
+    if k == 0 or (before := w.attribute_of(tokens[k - 1].text)) is None:
+        return None
+    start = k - 1
+    while start > 0 and tokens[start - 1].text in _ALL_OF_THEM:
+        start -= 1
+    if "all" not in {t.text for t in tokens[start : k - 1]}:
+        return None
+    return before, start
+
+
 def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
     """'all red except the last one, which is blue', 'all blue except the second from the left
     which is white': the rest take the first value, the one named the second."""
     at = next((k for k, t in enumerate(tokens) if t.text == "except" and k not in facts.used), None)
-    if at is None or at == 0 or facts.indexed:
+    if at is None or facts.indexed:
         return
-    before = w.attribute_of(tokens[at - 1].text)
-    start = at - 1
-    while start > 0 and tokens[start - 1].text in ("all", "of", "them", "are", "is"):
-        start -= 1
-    if before is None or "all" not in {t.text for t in tokens[start:at]}:
+    opening = _all_of_them(tokens, at)
+    if opening is None:
         return
+    before, start = opening
     j = at + 1
     places: list[int] = []
     side = None
@@ -126,8 +140,7 @@ def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
     facts.used.update(range(start, end))
 
 
-_EXCEPT_WORDS = (("except", "for"), ("except",), ("apart", "from"), ("but",), ("save", "for"), ("save",),
-                 ("other", "than"), ("besides",))  # fmt: skip
+_EXCEPT_WORDS = tuple(tuple(phrase.split()) for phrase in lines("except_words"))
 _WHICH = frozenset({"which", "that", "who"})
 _ONES = frozenset({"one", "ones"})
 
@@ -149,14 +162,10 @@ def _counted_exception(tokens: list[Token], facts: OrdinalFacts) -> None:
         after = _except_at(tokens, k)
         if after == k or k in facts.used:
             continue
-        before = w.attribute_of(tokens[k - 1].text)
-        start = k - 1
-        while start > 0 and tokens[start - 1].text in ("all", "of", "them", "are", "is", "were", "was"):
-            start -= 1
-        if before is None or "all" not in {t.text for t in tokens[start : k - 1]}:
+        opening = _all_of_them(tokens, k)
+        if opening is None or after >= len(tokens):
             continue
-        if after >= len(tokens):
-            continue
+        before, start = opening
         word = tokens[after].text
         count = 1 if word in ("a", "an", "one") else parse_number(word) if tokens[after].pos == "NUM" else None
         if not count:
