@@ -46,7 +46,7 @@ def state_values() -> dict[str, str]:
 
 def state_of(text: str) -> str | None:
     """The state a phrase says ('switched on' -> 'on', 'not used' -> 'not used'), or None."""
-    said = state_values().get(text)
+    said = state_values().get(text) or (text if text in closure_states() else None)
     if said is None and text.startswith("not ") and text[4:].isalpha():
         said = text  # a negated state, merged by `_negated`
     return said
@@ -138,10 +138,12 @@ def made_of(material: str, head: str) -> bool:
 
 
 def merge_states(tokens: list[Token]) -> list[Token]:
-    """`tokens` with each state phrase as one adjective token, a material said after its
-    noun ('cups from paper') as an adjective before it, and two foods joined before a food
-    ('sour cream and onion crisps') as one flavour."""
-    merged = _rewrite(_rewrite(_rewrite(tokens, _colour_word), _material_first), _state_token)
+    """`tokens` with each state phrase as one adjective token (a closure said with how it sits,
+    'with the lid off', among them), a material said after its noun ('cups from paper') as an
+    adjective before it, and two foods joined before a food ('sour cream and onion crisps') as
+    one flavour."""
+    merged = _rewrite(_rewrite(_rewrite(tokens, _colour_word), _material_first), _closure_state)
+    merged = _rewrite(merged, _state_token)
     return _rewrite(merged, _flavour_pair)
 
 
@@ -235,6 +237,66 @@ def _state_token(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | 
     text = value if tokens[k].text == "not" else text
     first, last = tokens[k], tokens[k + n - 1]
     return n, [replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod")], 0
+
+
+_CLOSURE_LEADS = frozenset({"the", "its", "their", "his", "her", "my", "your", "our", "a", "an"})
+_NOT_AFTER_CLOSURE = frozenset({"NOUN", "PROPN", "DET", "NUM"})
+
+
+@cache
+def _closure_states() -> dict[str, str]:
+    """How a closure sits ('off') -> the state it gives its thing ('* off', '*' the closure)."""
+    out: dict[str, str] = {}
+    for line in lines("closure_states"):
+        said, _, state = line.partition("=")
+        out[said.strip()] = " ".join(state.split())
+    return out
+
+
+@cache
+def closure_states() -> frozenset[str]:
+    """Every state a closure gives its thing ('lid off', 'no cap', 'cork missing')."""
+    made = {state.replace("*", name) for name in words("closures") for state in _closure_states().values()}
+    return frozenset(made | {f"no {name}" for name in words("closures")})
+
+
+def _closure_at(tokens: list[Token], k: int) -> tuple[int, str] | None:
+    """(words, closure in the singular) of a closure named at `k` ('lid', 'screw caps'), or None."""
+    for n in (2, 1):
+        said = " ".join(w.singular(t.text) if i == n - 1 else t.text for i, t in enumerate(tokens[k : k + n]))
+        if len(tokens) >= k + n and said in words("closures"):
+            return n, said
+    return None
+
+
+def _closure_state(tokens: list[Token], k: int) -> tuple[int, list[Token], int] | None:
+    """'(with) the lid open', 'cap missing', '(with) no lid', 'without its cork' at `k`: how the
+    thing's closure sits is a state of the thing ('open', 'cap missing', 'no lid'), and the
+    closure no thing of its own. 'With its lid on' is left alone: a lid on a pot is a thing on it
+    (it blocks what is in the pot); so is 'the lid off' (`_data/closure_states.txt`)."""
+    j, negated = k, False
+    if tokens[j].text in ("with", "without"):
+        negated, j = tokens[j].text == "without", j + 1
+    if j < len(tokens) and tokens[j].text == "no":
+        negated, j = True, j + 1
+    elif j < len(tokens) and tokens[j].text in _CLOSURE_LEADS:
+        j += 1
+    closure = _closure_at(tokens, j) if j < len(tokens) else None
+    if closure is None:
+        return None
+    n, name = closure
+    end = j + n
+    if negated:
+        state = f"no {name}"
+    else:
+        state = _closure_states().get(tokens[end].text if end < len(tokens) else "", "")
+        if not state or (name.endswith("top") and "*" not in state):
+            return None  # "the lid on": a lid on the thing; "from the top down": a direction
+        state, end = state.replace("*", name), end + 1
+    if end < len(tokens) and tokens[end].pos in _NOT_AFTER_CLOSURE:
+        return None  # "the lid off the pot", "no lid ring": more than a state of the thing
+    first, last = tokens[k], tokens[end - 1]
+    return end - k, [replace(first, text=state, end=last.end, pos="ADJ", tag="JJ", lemma=state, dep="amod")], 0
 
 
 _COLOUR_WORDS = frozenset({"colour", "color", "coloured", "colored", "colours", "colors"})
