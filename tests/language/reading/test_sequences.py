@@ -152,3 +152,19 @@ def test_counted_flavours_after_a_plural_share_out_its_objects() -> None:
     assert Counter(o.attributes.get("flavor") for o in reading.scene.objects) == Counter(
         {"strawberry": 2, "vanilla": 3}
     )
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "expected"),
+    [
+        ("A stack of two crates, blue at the bottom and red on top.", "crate", ["blue", "red"]),
+        ("Two plastic crates stacked, blue underneath and red on top.", "crate", ["blue", "red"]),
+        ("Two shoeboxes in a stack, white beneath and black on top.", "shoebox", ["white", "black"]),
+    ],
+)
+def test_two_values_each_at_its_own_place_are_two_objects_in_order(
+    text: str, category: str, expected: list[str]
+) -> None:
+    reading = read(text)
+    assert values(along(reading, category, "z"), "color") == expected
+    assert not reading.unread

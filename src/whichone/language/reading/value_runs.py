@@ -14,6 +14,8 @@ _COUNT_WORDS = frozenset({"a", "an", "one"})
 PLACE_PREPS = frozenset({"at", "on", "in"})
 START_PLACES = frozenset({"bottom", "left", "front", "base"})
 END_PLACES = frozenset({"top", "right", "back", "end"})
+UNDER_WORDS = frozenset({"underneath", "beneath", "below", "under"})
+"""A place said alone after a value: at the bottom of the arrangement."""
 _SKIP_AFTER_VALUE = frozenset({"again", "too"})
 _BEFORE_RUN = frozenset({"alternating", "between", "either", "both", "or"})
 
@@ -65,6 +67,8 @@ def _item(
         m = j + 1 + (j + 1 < len(tokens) and tokens[j + 1].text == "the")
         if m < len(tokens) and tokens[m].text in START_PLACES | END_PLACES | {"middle"}:
             place, j = tokens[m].text, m + 1
+    elif j < len(tokens) and tokens[j].text in UNDER_WORDS:
+        place, j = "bottom", j + 1  # "blue underneath and red on top"
     while j < len(tokens) and tokens[j].text in _SKIP_AFTER_VALUE:
         j += 1
     following = tokens[j] if j < len(tokens) else None
@@ -130,7 +134,8 @@ def read_runs(tokens: list[Token], facts: SequenceFacts) -> None:
             continue
         lead = k > 0 and (tokens[k - 1].text == ":" or facts.backward is not None)
         plus = _plus_between(tokens, spans[0][1] - 1, spans[1][0])
-        pair = len(items) == 2 and not commas and not lead and not plus
+        placed = items[0][2] is not None and items[1][2] not in (None, items[0][2])
+        pair = len(items) == 2 and not commas and not lead and not plus and not placed
         last = spans[-1][1]
         counted_flavours = items[0][1][0] == "flavor" and k > 1 and tokens[k - 1].text == "," \
             and tokens[k - 2].tag == "NNS" and items[0][0] > 1 and items[1][0] > 1  # fmt: skip
