@@ -83,3 +83,23 @@ def test_all_but_a_count_gives_the_count_the_other_value(
     assert _values(reading, category, key) == Counter(expected)
     assert f"attr:{key}" in reading.assumed_features  # which ones was not said
     assert not any("except" in u or "apart" in u or "but" in u for u in reading.unread)
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "expected"),
+    [
+        ("Four candles in a row, all red apart from the second, which is white.", "candle",
+         ["red", "white", "red", "red"]),
+        ("Four candles in a row, all red but the last one, which is pale blue.", "candle",
+         ["red", "red", "red", "pale blue"]),
+        ("Four bottles of nail polish in a row, all dark purple except the second, which is gold.", "bottle",
+         ["dark purple", "gold", "dark purple", "dark purple"]),
+    ],
+)  # fmt: skip
+def test_any_exception_word_and_a_shaded_colour_set_a_place_apart(
+    text: str, category: str, expected: list[str]
+) -> None:
+    reading = read(text)
+    row = sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: o.position[0])
+    assert [o.attributes.get("color") for o in row] == expected
+    assert not reading.unread

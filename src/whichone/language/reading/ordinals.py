@@ -52,6 +52,9 @@ def _adjectives(tokens: list[Token], k: int) -> tuple[dict[str, str], int]:
     found: dict[str, str] = {}
     while k < len(tokens):
         attribute = w.attribute_of(tokens[k].text)
+        if tokens[k].text in w.COLOR_SHADES and k + 1 < len(tokens) and tokens[k + 1].text in w.COLORS:
+            attribute = ("color", f"{tokens[k].text} {tokens[k + 1].text}")  # "dark purple"
+            k += 1
         if attribute is not None:
             found.setdefault(*attribute)
         elif tokens[k].text not in ("and", ","):
@@ -95,24 +98,27 @@ def _all_of_them(tokens: list[Token], k: int) -> tuple[tuple[str, str], int] | N
     if k == 0 or (before := w.attribute_of(tokens[k - 1].text)) is None:
         return None
     start = k - 1
+    if before[0] == "color" and k > 1 and tokens[k - 2].text in w.COLOR_SHADES:
+        before, start = ("color", f"{tokens[k - 2].text} {before[1]}"), k - 2  # "all dark purple except"
     while start > 0 and tokens[start - 1].text in _ALL_OF_THEM:
         start -= 1
-    if "all" not in {t.text for t in tokens[start : k - 1]}:
+    if "all" not in {t.text for t in tokens[start:k]}:
         return None
     return before, start
 
 
 def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
-    """'all red except the last one, which is blue', 'all blue except the second from the left
-    which is white': the rest take the first value, the one named the second."""
-    at = next((k for k, t in enumerate(tokens) if t.text == "except" and k not in facts.used), None)
-    if at is None or facts.indexed:
+    """'all red except the last one, which is blue', 'all blue apart from the second from the left
+    which is white' (any word of `_data/except_words.txt`): the rest take the first value, the
+    one named the second."""
+    if facts.indexed:
         return
-    opening = _all_of_them(tokens, at)
-    if opening is None:
+    at = next((k for k in range(1, len(tokens)) if k not in facts.used and _except_at(tokens, k) > k
+               and _all_of_them(tokens, k) is not None), None)  # fmt: skip
+    if at is None:
         return
-    before, start = opening
-    j = at + 1
+    before, start = _all_of_them(tokens, at) or (("", ""), 0)
+    j = _except_at(tokens, at)
     places: list[int] = []
     side = None
     while j < len(tokens):
