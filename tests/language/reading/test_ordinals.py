@@ -103,3 +103,26 @@ def test_any_exception_word_and_a_shaded_colour_set_a_place_apart(
     row = sorted((o for o in reading.scene.objects if o.category == category), key=lambda o: o.position[0])
     assert [o.attributes.get("color") for o in row] == expected
     assert not reading.unread
+
+
+@pytest.mark.parametrize(
+    ("text", "category", "axis", "expected"),
+    [
+        ("A pile of four plates, all white except the bottom one, which is blue.", "plate", 2,
+         ["blue", "white", "white", "white"]),
+        ("A stack of three bowls, all red except the top one, which is green.", "bowl", 2,
+         ["red", "red", "green"]),
+        ("Four mugs in a row, all red except the one on the left, which is white.", "mug", 0,
+         ["white", "red", "red", "red"]),
+        ("A pile of four saucers, all white except the one right at the bottom, which is the blue one.",
+         "saucer", 2, ["blue", "white", "white", "white"]),
+    ],
+)  # fmt: skip
+def test_an_end_of_the_arrangement_names_the_exception(
+    text: str, category: str, axis: int, expected: list[str]
+) -> None:
+    reading = read(text)
+    things = [o for o in reading.scene.objects if o.category == category]
+    ordered = sorted(things, key=lambda o: o.position[axis])
+    assert [o.attributes.get("color") for o in ordered] == expected
+    assert not reading.unread

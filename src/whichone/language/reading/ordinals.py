@@ -86,7 +86,9 @@ def _skip_noun(tokens: list[Token], j: int) -> int:
 
 _EXCEPT_FILLERS = frozenset({"the", "one", "for", ",", "which", "that", "this", "who", "and", "it", "of",
                              "them"})
-_SIDES = frozenset({"left", "right"})
+_ENDS = {"bottom": 1, "base": 1, "left": 1, "front": 1, "top": -1, "right": -1, "back": -1}
+"""An end of an arrangement, in its order (bottom to top, left to right, front to back): the
+first (1) or the last (-1) of it."""
 
 
 _ALL_OF_THEM = frozenset({"all", "of", "them", "are", "is", "were", "was"})
@@ -109,8 +111,9 @@ def _all_of_them(tokens: list[Token], k: int) -> tuple[tuple[str, str], int] | N
 
 def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
     """'all red except the last one, which is blue', 'all blue apart from the second from the left
-    which is white' (any word of `_data/except_words.txt`): the rest take the first value, the
-    one named the second."""
+    which is white' (any word of `_data/except_words.txt`), 'all white except the bottom one':
+    the rest take the first value, the one named the second. An end of the arrangement alone
+    names its first or last member (`_ENDS`)."""
     if facts.indexed:
         return
     at = next((k for k in range(1, len(tokens)) if k not in facts.used and _except_at(tokens, k) > k
@@ -127,19 +130,24 @@ def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
             places.append(ORDINALS[word])
         elif word.isdigit() and text and text[tokens[j].start - 1] == "#":
             places.append(int(word))
-        elif word in ("from", "on", "at") and j + 1 < len(tokens):
+        elif word in ("from", "on", "at", "in") and j + 1 < len(tokens):
             skip = 1 + (tokens[j + 1].text == "the" and j + 2 < len(tokens))
-            nxt = tokens[j + skip].text
-            if nxt in _SIDES:
-                side = nxt
+            if tokens[j + skip].text in _ENDS:
+                side = tokens[j + skip].text  # "the second from the left", "the one at the bottom"
                 j += skip
-        elif word not in _EXCEPT_FILLERS and word not in _SIDES and word not in _COPULA:
+        elif word in _ENDS:
+            side = word  # "the bottom one", "the one right at the top": 'right' is said again
+        elif word not in _EXCEPT_FILLERS and word not in _COPULA:
             break
         j += 1
+    if not places and side is not None:
+        places = [_ENDS[side]]  # "all white except the bottom one": the first of a stack
+    elif side is not None:
+        facts.from_right = _ENDS[side] < 0 and -1 not in places  # "the second from the top"
     said, end = _adjectives(tokens, j)
     if not places or not said or next(iter(said)) != before[0]:
         return
-    facts.from_right = side == "right" and -1 not in places
+    end += end < len(tokens) and tokens[end].text in _ONES  # "which is the blue one"
     facts.rest.update([before])
     for place in places:
         facts.indexed.setdefault(place, {}).update(said)
