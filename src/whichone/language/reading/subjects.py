@@ -1,13 +1,15 @@
 """The subject rules of the rules reader: which groups a clause's noun phrases open or name
 ('four cups', 'the cup', 'two screwdrivers (one flathead, one Phillips)'), and when a phrase names
 no thing on the table (a place, a person, a part, what happened). A mixin of the reading in
-`rules`, over the reference rules of `referents`."""
+`rules`, over the listed-contents rules of `listed_contents` (and through them the reference
+rules of `referents`); `asides` tells the phrases that name a part or a picture."""
 
 from __future__ import annotations
 
 from whichone.language.reading import words as w
+from whichone.language.reading.asides import absolute_part, detached, pictured
 from whichone.language.reading.chunk_types import COVERS, Chunk, NounPhrase
-from whichone.language.reading.drafts import LAYOUT_NOUNS, Draft, Part
+from whichone.language.reading.drafts import LAYOUT_NOUNS, Part
 from whichone.language.reading.entities import (
     TABLE,
     Entity,
@@ -18,12 +20,9 @@ from whichone.language.reading.entities import (
     table,
 )
 from whichone.language.reading.events import tells_a_story
+from whichone.language.reading.listed_contents import ListedContents
 from whichone.language.reading.mentions import said_before
-from whichone.language.reading.parse import Token
-from whichone.language.reading.referents import Referents
 from whichone.language.reading.senses import (
-    first_lexnames,
-    is_container,
     is_thing,
     kind_of,
     names_a_kind_of,
@@ -32,7 +31,7 @@ from whichone.language.reading.senses import (
 from whichone.language.reading.wordlists import words
 
 
-class Subjects(Referents):
+class Subjects(ListedContents):
     """The subject rules, over the reading's state."""
 
     in_with: bool
@@ -93,96 +92,6 @@ class Subjects(Referents):
         if self.direction:
             self.book.chain(drafts, "row", self.direction)
         return listed, rest
-
-    def listed_contents(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'a row of six spice jars. From left to right: paprika, cumin, ...': a bare food or stuff
-        listed along a counted row of containers is what the next of them holds, not a thing."""
-        focus = self.focus()
-        head = np.head or ""
-        if focus is None or not focus.count or focus.category is None or not is_container(focus.category) \
-                or np.count is not None or np.definite or not np.bare or not head or same_kind(head, focus) \
-                or not (self.listing or self.direction) \
-                or first_lexnames(head)[:1] not in _STUFF:  # fmt: skip
-            return None
-        if sum(p.count or 0 for p in focus.parts) >= focus.count:
-            return None
-        if self.direction:
-            focus.direction = self.direction
-        part = Part(count=1, attrs={**np.attrs, "contents": head}, span=span, listed=True)
-        return self._ref(Entity([focus], self.book.add_part(focus, part)))
-
-    def ones_kind(self, np: NounPhrase, focus: Draft) -> str | None:
-        """What 'two brown ones' are: the focus's kind, unless fewer of it were said ('a box of six
-        eggs, two brown ones'): then the latest kind said with that many."""
-        if np.count and np.count > 1 and (focus.count or 1) < np.count:
-            for draft in reversed(self.book.drafts):
-                if draft.category and not draft.dropped and (draft.count or 0) >= np.count:
-                    return draft.category
-        return focus.category
-
-    def next_listed(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
-        """'jars in a row: jam, jam, honey': after one listed item, the next is what the next container
-        holds, not more of what the last one holds (`row_contents`)."""
-        subject, group = self.subject, self.part_group
-        if subject is None or subject.part is None or group is None or subject.single is not group \
-                or not group.parts[subject.part].listed:  # fmt: skip
-            return None
-        return self.listed_contents(np, span)
-
-    def detached(self, np: NounPhrase) -> bool:
-        """A part that comes off its thing ('three shipping labels in a row', 'my sparkly sticker'), or
-        a depiction of something ('a picture of a cup'), said on its own: a thing, not a part of one;
-        'a jar with a label', 'its sticker' are parts."""
-        head = w.singular(np.head or "").rsplit(" ", 1)[-1]
-        return not self.in_with and not np.possessive and (np.shows or head in words("detachables"))
-
-    def absolute_part(self, np: NounPhrase, span: tuple[int, int]) -> bool:
-        """'Drill on its side, battery attached', 'lamp, bulb lit', 'pipette, tip pointing left':
-        after a comma, a bare noun with a participle (or a word of how it sits: 'screen up', 'lid
-        off') and little more to its clause is an absolute phrase, a part of the thing before it and
-        how that part is. Placed somewhere ('a bowl, spoon resting in it'), it is a thing."""
-        head = np.head or ""
-        if not np.bare or np.plural or not head or not self.text[: span[0]].rstrip().endswith(","):
-            return False
-        said = [t for t in self.sentence if span[0] <= t.start < span[1]]
-        rest = [t for t in self.sentence if t.start >= span[1]]
-        end = next((i for i, t in enumerate(rest) if t.text in (",", ";", ":")), len(rest))
-        clause = rest[:end]
-        if len(said) > 1 and _how_it_sits(said[-1]):
-            clause = [said[-1], *clause]  # "tip pointing": the parser joined the participle to the noun
-        if not clause or not _how_it_sits(clause[0]) or len(clause) > 3:
-            return False
-        if clause[0].start >= span[1] and self.text[span[1] : clause[0].start].strip():
-            return False  # "small towel (folded)": said of the towel itself, in brackets
-        if clause[0].tag in ("IN", "RP") and len(clause) > 1:
-            return False  # "knife on the board": where it is, not how a part sits ('lid on')
-        if clause[0].text in words("absolute_states"):
-            return True
-        placed = clause[0].lemma in words("placing_verbs") or (len(clause) > 1 and clause[1].tag == "IN")
-        return not placed  # "pipette lying flat", "spoon resting in it", "fork placed beside it": a thing
-
-
-    def pictured(self, np: NounPhrase, span: tuple[int, int]) -> bool:
-        """'A mug with a fox printed on it', 'a tin that has roses painted on the lid', 'a cup with a
-        parrot on the front': a living thing put on a thing, or on its face, is a picture on it. Said
-        only 'on it', it is really there ('a plate with a crab on it', 'a cushion with the cat on
-        it'), and a toy is owned or named so ('with my toy horse on it')."""
-        head = np.head or ""
-        after = [x.strip(",.;:!?") for x in self.text[span[1] :].lower().split()[:4]]
-        made = bool(after) and after[0] in words("picture_verbs")
-        if made:
-            after = after[1:]
-        if len(after) < 2 or after[0] != "on" or np.possessive or np.owned:
-            return False
-        named = w.singular(after[2]) if len(after) > 2 and after[1] == "the" else ""
-        on_a_face = bool(named) and named in words("picture_surfaces")  # "a parrot on the front"
-        surface = on_a_face or (made and (after[1] in ("it", "them", "its", "their")
-                                          or (bool(named) and kind_of(named) != "place")))
-        living = ("noun.animal", "noun.person", *(("noun.plant",) if made else ()))
-        senses = first_lexnames(head.rsplit(" ", 1)[-1])  # "a cartoon fox printed on it": a fox
-        everyday = w.singular(head) in words("household") or "noun.food" in senses[:2]  # a mouse, an egg
-        return surface and not everyday and senses[:1] in tuple((k,) for k in living) \
-            and not any(t in words("likenesses") for t in head.split())
 
     def _others_left(self, count: int | None) -> bool:
         """'the other two': whether the group in focus has that many objects not yet said of."""
@@ -252,10 +161,10 @@ class Subjects(Referents):
             whole_group = whole.single
             index = self.book.add_part(whole_group, Part(count=np.count, attrs=dict(np.attrs), span=span))
             return self._ref(Entity([whole_group], index))
-        if self.absolute_part(np, span):
+        if absolute_part(np, span, self.text, self.sentence):
             self.book.unread.append(f"{self.book.phrase(span)} (a part said with how it sits, not a thing)")
             return None  # "drill on its side, battery attached", "pipette, tip pointing left"
-        if self.in_with and self.pictured(np, span):
+        if self.in_with and pictured(np, span, self.text):
             self.book.unread.append(f"{self.book.phrase(span)} (a picture on a thing, not a thing of its own)")
             return None  # "a mug with a fox on it", "it has roses painted on the lid"
         cover = (np.head or "") in COVERS | words("sleeves")
@@ -341,7 +250,7 @@ class Subjects(Referents):
         if np.head is not None and np.owned and np.count is None and np.head in words("pets"):
             self.book.unread.append(f"{self.book.phrase(span)} (a pet, not a thing on the table)")
             return None  # "Biscuit is our dog", "a drawing of our cat"
-        if np.head is not None and not np.one and not is_thing(np.head) and not self.detached(np):
+        if np.head is not None and not np.one and not is_thing(np.head) and not detached(np, self.in_with):
             why = kind_of(np.head)
             if why == "person" and (np.count or 0) > 1:
                 self.people[w.singular(np.head)] = np.count or 0  # "a table for two persons": each one has
@@ -398,17 +307,5 @@ def _sub_kind(word: str, category: str) -> bool:
     return names_a_kind_of(word, category, everyday=words("household"))
 
 
-def _how_it_sits(token: Token) -> bool:
-    """A participle by the parse ('attached', 'cracked', 'resting'), a verb's -ed or -ing form the
-    parser took for something else ('bulb lit' as a name), or a word of how a part sits ('up')."""
-    if token.text in words("absolute_states") or token.tag in ("VBN", "VBD", "VBG"):
-        return True
-    net = wordnet()
-    return token.text.endswith(("ed", "ing")) and net is not None and net.known_as(token.text, "v") \
-        and not net.known_as(token.text, "n")  # fmt: skip
-
-
-_STUFF = (("noun.food",), ("noun.substance",), ("noun.plant",))
-"""What a container holds, by WordNet's first sense: food, a substance, a plant ('paprika', 'basil')."""
 def _article(word: str) -> str:
     return "an" if word[:1] in "aeiou" else "a"
