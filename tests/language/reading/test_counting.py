@@ -58,3 +58,53 @@ def test_a_thing_said_with_where_it_is_placed_is_an_object() -> None:
 def test_kinds_listed_for_a_counted_group_are_its_members() -> None:
     reading = read("A hammer. Two screwdrivers behind the hammer: flathead on the left, Phillips on the right.")
     assert categories(reading) == Counter({"hammer": 1, "screwdriver": 2})
+
+
+def test_so_many_in_each_of_groups_whose_count_was_not_said() -> None:
+    assert categories(read("Two rows of cupcakes, four in each.")) == Counter({"cupcake": 8})
+    reading = read("Two piles of plates stand about thirty centimetres apart, four in each.")
+    assert categories(reading) == Counter({"plate": 8})
+    reading = read("Two stacks of books with three in each.")
+    assert categories(reading) == Counter({"book": 6})
+    assert all(o.inside is None for o in reading.scene.objects)
+
+
+def test_uncounted_plurals_alone_are_two_of_each_by_assumption() -> None:
+    reading = read("Some plates.")
+    assert categories(reading) == Counter({"plate": 2})
+    assert any("read as two" in said for said in reading.assumptions)
+    assert categories(read("plates and cups")) == Counter({"plate": 2, "cup": 2})
+    assert categories(read("A few forks.")) == Counter({"fork": 2})
+
+
+def test_a_set_said_in_the_plural_without_a_count_is_one_object() -> None:
+    reading = read("A mug, my gardening gloves and my keys.")
+    assert categories(reading) == Counter({"mug": 1, "gardening gloves": 1, "keys": 1})
+    assert any("one set" in said for said in reading.assumptions)
+    assert categories(read("Two gloves and a mug.")) == Counter({"glove": 2, "mug": 1})
+
+
+def test_its_before_adjectives_alone_is_it_is() -> None:
+    reading = read("theres the teapot its white. and a cup its blue.")
+    assert categories(reading) == Counter({"teapot": 1, "cup": 1})
+    colors = {o.category: o.attributes.get("color") for o in reading.scene.objects}
+    assert colors == {"teapot": "white", "cup": "blue"}
+    assert categories(read("A box with its lid open.")) == Counter({"box": 1})
+
+
+def test_a_lid_said_off_is_no_object_until_said_to_lie_somewhere() -> None:
+    reading = read("A jar of jam with the lid off and a knife in it.")
+    assert categories(reading) == Counter({"jar": 1, "knife": 1})
+    assert categories(read("Jar of lollipops at the back, lid off.")) == Counter({"jar": 1})
+    reading = read("A jar of jam with its lid off; the lid is lying beside it.")
+    assert categories(reading) == Counter({"jar": 1, "lid": 1})
+    assert categories(read("A pot with its lid on.")) == Counter({"pot": 1, "lid": 1})
+
+
+def test_a_shared_plural_head_after_a_determiner_a_pair_or_a_colon() -> None:
+    assert categories(read("Left of the board: salt and pepper shakers.")) == Counter({"board": 1, "shaker": 2})
+    assert categories(read("A jug, and the salt and pepper shakers.")) == Counter({"jug": 1, "shaker": 2})
+    reading = read("A couple of napkin rings and a pair of salt and pepper shakers.")
+    assert categories(reading) == Counter({"napkin ring": 2, "shaker": 2})
+    kinds = {o.attributes.get("kind") for o in reading.scene.objects if o.category == "shaker"}
+    assert kinds == {"salt", "pepper"}

@@ -96,7 +96,7 @@ class Chunker(FixedPhrases):
         elif word in ("left", "right", "front", "back", "top", "bottom", "middle") and self.i == 0 \
                 and self.word(1) in ARRANGEMENT_NOUNS:  # "Left tower, from the bottom up: ..."
             np.definite, k = True, 0
-        elif word in ("a", "an", "another", "single") and self.number() is None:
+        elif word in ("a", "an", "another", "single") and self.number() is None and self.word(1) != "few":
             np.count, k = 1, 1 + (word != "single" and self.word(1) in ("single", "lone", "solitary"))
         elif (m := self.measure(0)) and self.measured_noun(m) and not self.counted_before_unit(m):
             np.count, k = 1, m  # "250 g block of butter": one block, its weight said
@@ -155,6 +155,10 @@ class Chunker(FixedPhrases):
                 and np.position is None:  # fmt: skip
             self.i = start
             return False
+        if word == "its" and np.head is None and not np.one and np.count is None and np.position is None \
+                and self.i > start + 1:  # fmt: skip
+            self.its_is(start, np)  # "the teapot its white": no noun follows, so 'its' is "it's"
+            return True
         if pairs and np.head:
             last = np.head.rsplit(" ", 1)[-1]
             if w.plural(last) in w.PAIRED_NOUNS or last in w.PAIRED_NOUNS:  # a pair of scissors is one object
@@ -165,6 +169,14 @@ class Chunker(FixedPhrases):
         self.out.append(Chunk("np", self.t[start].start, self.t[self.i - 1].end, np=np))
         self.after_head(np)
         return True
+
+    def its_is(self, start: int, np: NounPhrase) -> None:
+        """A possessive needs a noun: 'its' before adjectives alone ('its yellow', 'its really
+        heavy') is "it's" written without its apostrophe, the pronoun and what it is."""
+        self.out.append(Chunk("pron", self.t[start].start, self.t[start].end, word="it"))
+        np.definite = np.possessive = False
+        np.bare = True
+        self.out.append(Chunk("np", self.t[start + 1].start, self.t[self.i - 1].end, np=np))
 
     def _bare_noun_ok(self) -> bool:
         word = self.word()

@@ -7,6 +7,10 @@ from __future__ import annotations
 
 from whichone.language.reading import words as w
 from whichone.language.reading.drafts import END, Book, Draft, Part, is_paired, phrase_of
+from whichone.language.reading.wordlists import words as words_of
+
+NOT_SAID = "(how many was not said)"
+"""What the reading says of a group whose count it could not read."""
 
 
 def settle_count(book: Book, draft: Draft) -> None:
@@ -32,9 +36,15 @@ def settle_count(book: Book, draft: Draft) -> None:
             draft.count = 1
             if not is_paired(draft.category):
                 book.assumptions.append(f"'{draft.category}' is read as one object: how many was not said")
+        elif draft.category and one_set(draft.category):
+            words = draft.category.split()
+            draft.category = " ".join([*words[:-1], w.plural(w.singular(words[-1]))])
+            draft.count = 1
+            book.assumptions.append(f"'{draft.category}' is read as one set (a pair, a bunch): how many "
+                                    "was not said")  # fmt: skip
         else:
-            book.unread.append(f"{phrase_of(book, draft)} (how many was not said)")
-            draft.dropped = True
+            book.unread.append(f"{phrase_of(book, draft)} {NOT_SAID}")
+            draft.dropped = draft.uncounted = True
             return
     for part in parts:
         if part.rest:
@@ -68,6 +78,11 @@ def settle_count(book: Book, draft: Draft) -> None:
         book.unread.extend(f"{book.phrase(p.span)} (how many was not said)" for p in parts if p.count is None)
         draft.parts = [p for p in parts if p.count is not None]
     _fill_between(draft)
+
+
+def one_set(category: str) -> bool:
+    """'my gloves', 'the car keys': a plural of a thing used as one set (a pair, a bunch) is one object."""
+    return w.singular(category.rsplit(" ", 1)[-1]) in words_of("sets")
 
 
 def _fill_between(draft: Draft) -> None:

@@ -65,6 +65,7 @@ class Draft:
     direction: str | None = None
     mass: bool = False
     dropped: bool = False
+    uncounted: bool = False  # dropped because how many was not said ("some plates")
     in_part: Part | None = None  # it is inside the objects of this part of its container group
     alternating: tuple[str, tuple[str, ...]] | None = None  # "alternating short and tall": size, values
     owner: str | None = None  # whose it was said to be ("her plate")
@@ -126,7 +127,7 @@ class Book:
             if count is None and (not np.plural or paired) and not np.vague and (np.definite or np.bare):
                 draft.count, draft.one_by_default = 1, True
             if np.vague:
-                draft.dropped = True
+                draft.dropped = draft.uncounted = True
             self.drafts.append(draft)
             made.append(draft)
             if np.contents is not None and np.contents.head:

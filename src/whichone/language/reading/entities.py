@@ -106,7 +106,7 @@ def _counted_kind(np: NounPhrase, head: str) -> bool:
         return False
     if np.head is None:
         return bool(np.attrs)
-    if " " in np.head or np.attrs:
+    if " " in np.head or np.attrs or np.kinds:  # "a salt shaker": a thing named in full, not a kind word
         return False
     return names_a_kind_of(np.head, head)
 

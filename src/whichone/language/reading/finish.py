@@ -13,10 +13,11 @@ from typing import get_args
 from whichone.errors import DescriptionError
 from whichone.language.reading import words as w
 from whichone.language.reading.compounds import counted_name
-from whichone.language.reading.counts import settle_count
+from whichone.language.reading.counts import NOT_SAID, settle_count
 from whichone.language.reading.drafts import LAYOUT_NOUNS, Book, Draft, Part, ordered, phrase_of
 from whichone.language.reading.groups import MAX_COUNT, GroupAttribute, GroupRelation, Layer, ObjectGroup, Place
 from whichone.language.reading.members import alternate, split
+from whichone.language.reading.senses import is_thing
 
 _PLACES = frozenset(get_args(Place))
 
@@ -42,9 +43,28 @@ def finish(book: Book) -> list[ObjectGroup]:
             settle_count(book, draft)
             if draft.dropped and draft.mass and draft.attrs:
                 uncounted.append(draft)
+    if not any(not d.dropped for d in book.drafts):
+        _at_least_two(book, [d for d in book.drafts if d.uncounted])
     kept = [d for d in book.drafts if not d.dropped]
     _said_of_the_kind(uncounted, kept)
     return [_group(book, d, kept) for d in kept]
+
+
+def _at_least_two(book: Book, drafts: list[Draft]) -> None:
+    """'Some plates.', 'plates and cups': where the only things named are plurals not counted,
+    each is at least two of them, the fewest a plural says; the assumption says so. (Beside
+    counted things, an uncounted plural is more often a heading, contents or a part.)"""
+    for draft in drafts:
+        words = (draft.category or "").split()
+        if not words or not is_thing(w.singular(words[-1])):
+            continue
+        said = f"{phrase_of(book, draft)} {NOT_SAID}"
+        if said in book.unread:
+            book.unread.remove(said)
+        draft.dropped, draft.count = False, 2
+        draft.category = " ".join([*words[:-1], w.singular(words[-1])])
+        book.assumptions.append(f"'{phrase_of(book, draft)}': how many was not said; read as two, the fewest "
+                                "a plural says")  # fmt: skip
 
 
 def _said_of_the_kind(uncounted: list[Draft], kept: list[Draft]) -> None:

@@ -185,8 +185,8 @@ class Holding:
         if objects is None:
             self.unread(chunks[k : k + 1])
             return k + 1
-        if objects.drafts == subject.drafts:  # "with a three by three base": said of the subject itself
-            return k + 1
+        if subject.drafts and {id(d) for d in subject.drafts} <= {id(d) for d in objects.drafts}:
+            return k + 1  # "with a 3 by 3 base", "two stacks of books with three in each": the subject
         k += 1
         objects, k, listed = self._with_list(objects, chunks, k)
         if k + 1 < len(chunks) and _said_after(chunks[k]) and chunks[k + 1].kind == "rel":

@@ -40,10 +40,12 @@ class Referents(Predicates):
             group.dropped = True
 
     def share_plural_head(self, phrases: list[Chunk]) -> None:
-        """'salt and pepper shakers': two shakers, one of each kind; the first noun borrows the head."""
+        """'salt and pepper shakers' (also 'the ...', 'a pair of ...'): two shakers, one of each kind;
+        the first noun borrows the head."""
         for first, second in pairwise(phrases):
             a, b = first.np, second.np
-            if a is None or b is None or not (a.bare and b.bare) or a.count is not None or b.count is not None \
+            if a is None or b is None or not b.bare or a.count not in (None, 2) or a.vague \
+                    or b.count is not None or a.possessive \
                     or a.plural or not b.plural or a.head is None or b.head is None or " " in a.head \
                     or len(b.head.split()) + bool(b.kinds) != 2 \
                     or self.text[first.end : second.start].strip() != "and":

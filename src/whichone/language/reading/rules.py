@@ -115,6 +115,7 @@ class _Reading(Subjects):
             used = facts.used | lines.used | listed.used
             refs_before = len(self.refs)
             chunks = describe_appositives(chunk_sentence([t for i, t in enumerate(sentence) if i not in used]))
+            self.share_plural_head([c for c in chunks if c.kind == "np"])  # before a colon's list splits them
             self.part_group = None
             self.direction = None
             self.subject = None

@@ -177,6 +177,9 @@ class Subjects(ListedContents):
             return None  # "my laptop with the lid up": how it is, not a thing of its own
         if np.one and np.definite:
             return self.the_one(np, span)  # "the blue one is open"; "the right one": None
+        if np.head is None and not np.one and np.each and np.count and not np.definite \
+                and (family := self.counted_family(np)) is not None:  # fmt: skip
+            return family  # "two rows of cupcakes, four in each": four cupcakes in each row
         if np.head is None or np.one:
             focus = self.focus()
             if focus is None:
@@ -205,11 +208,8 @@ class Subjects(ListedContents):
                 and np.count in (None, 1) and not np.units:  # fmt: skip
             return self.arrangement_ref(np, span)
         if np.each and np.count and not np.definite:
-            family = [d for d in self.book.latest_family() if d.count is None and same_kind(np.head or "", d)]
-            if family:
-                for draft in family:
-                    draft.count = np.count
-                return self._ref(Entity(family))
+            if (family := self.counted_family(np)) is not None:
+                return family
             if (each := self.one_in_each(np, span)) is not None:
                 return each
         again = np.bare and np.count is None and not self.listing and not np.arrangement \
@@ -285,6 +285,17 @@ class Subjects(ListedContents):
                 part.contents.append(inside)
             return self._ref(Entity([group], self.book.add_part(group, part)))
         return self._ref(Entity(self.book.new_groups(np, span)))
+
+    def counted_family(self, np: NounPhrase) -> Entity | None:
+        """'Two piles of plates, four (plates) in each': how many are in each of the groups the
+        latest 'two piles of' opened, while their count is not said; a noun said must be theirs."""
+        family = [d for d in self.book.latest_family()
+                  if d.count is None and (np.head is None or same_kind(np.head, d))]  # fmt: skip
+        if not family:
+            return None
+        for draft in family:
+            draft.count = np.count
+        return self._ref(Entity(family))
 
     def one_in_each(self, np: NounPhrase, span: tuple[int, int]) -> Entity | None:
         """'Three cups, a spoon in each': so many things in (or on) each of the group in focus."""
