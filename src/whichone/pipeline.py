@@ -82,6 +82,7 @@ KIND = "kind"
 
 
 _Found = TypeVar("_Found", covariant=True)
+_Grounded = TypeVar("_Grounded")
 
 
 class GroundsRequests(Protocol[_Found]):
@@ -121,7 +122,13 @@ def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene
     the reader may have left a value of the kind unread ("the other one" is broken).
     """
     seen = grounding_scene(read)
-    found = grounder.ground(request, seen)
+    found = _with_assumed(grounder, request, read, seen, grounder.ground(request, seen))
+    return _with_unread(grounder, request, seen, found)
+
+
+def _with_assumed(grounder: GroundsRequests[_Grounded], request: str, read: ReadScene, seen: Scene,
+                  found: _Grounded) -> _Grounded:
+    """`found`, with each object kept that fits under a value the reader assumed of its kind."""
     from whichone.language.grounding import Grounding, ObjectVerdict
 
     if seen is read.scene or not isinstance(found, Grounding):
@@ -146,7 +153,31 @@ def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene
     said = (found.reason, *dict.fromkeys(may.values()))
     reason = "; ".join(r for r in said if r and not r.startswith("nothing fits"))
     widened = replace(found, candidates=candidates, verdicts=verdicts, reason=reason, confident=False)
-    return cast(_Found, widened)
+    return cast(_Grounded, widened)
+
+
+def _with_unread(grounder: GroundsRequests[_Grounded], request: str, seen: Scene,
+                 found: _Grounded) -> _Grounded:
+    """Where nothing fits, the containers that may hold what the request names, which the
+    description mentions and the reader did not read as an object (`whichone.unread_holders`)."""
+    from whichone.language.grounding import Grounding, ObjectVerdict, RulesGrounder
+    from whichone.unread_holders import unread_holders
+
+    if not isinstance(found, Grounding) or found.candidates:
+        return found
+    rules = grounder if isinstance(grounder, RulesGrounder) else getattr(grounder, "fallback", None)
+    if not isinstance(rules, RulesGrounder):
+        return found
+    nouns = [p.head.said for p in rules.parse(request, seen).phrases if p.head.kind == "noun"]
+    may = unread_holders(seen, nouns)
+    if not may:
+        return found
+    candidates = tuple(o.id for o in seen.objects if o.id in may)
+    verdicts = tuple(ObjectVerdict(v.id, "unsure", may[v.id]) if v.id in may else v for v in found.verdicts)
+    said = (found.reason.removeprefix("nothing fits").removeprefix(": "), *dict.fromkeys(may.values()))
+    reason = "; ".join(r for r in said if r)
+    widened = replace(found, candidates=candidates, verdicts=verdicts, reason=reason, confident=False)
+    return cast(_Grounded, widened)
 
 
 def _assumed(read: Scene, seen: Scene) -> list[_Assumed]:
