@@ -42,6 +42,8 @@ class Part:
     rest: bool = False  # "the others"
     contents: list[Draft] = field(default_factory=list)  # "a red pot of soup": the soup
     listed: bool = False  # one item of a list of the group's members ("three mugs: a red one, ...")
+    within: int | None = None  # index of the part it is in ("Desk: 8 clips in a dish, ...")
+    relations: list[tuple[str, Draft]] = field(default_factory=list)  # of a member of another kind
 
 
 @dataclass(eq=False)

@@ -96,6 +96,10 @@ class Holding:
             self.unread(chunks[k : k + 1])
             return k + 1
         rest = [c for c in rest if c.kind != "filler"]
+        if rest and (on_top(self.text, rest[0]) or (rest[0].kind == "rel" and rest[0].target is None
+                                                    and self.text[rest[0].start : rest[0].end].lower()
+                                                    in INSIDE)):  # fmt: skip
+            rest = rest[1:]  # "has a sandwich and an apple inside": in it, as 'has' said
         if (
             len(rest) >= 3
             and rest[0].kind == "pron"
@@ -106,7 +110,7 @@ class Holding:
                 copy_attribute(group, objects.single, w.ATTRIBUTE_NOUNS[rest[2].word])
             rest = rest[3:]
         self.subject = objects
-        self.part_group = objects.single
+        self.part_group = None  # "a bowl has three apples and a pear": the pear is no part of the apples
         self.predicate(objects, rest)
         return len(chunks)
 
@@ -196,6 +200,16 @@ class Holding:
                 and (objects.single.count or 0) > 1:  # fmt: skip
             self.arrange(objects, chunks[k])  # "a tray with twelve muffins in three rows": the muffins' rows
             k += 1
+        near = owner is not None and not any(c.kind == "np" and owner.span[1] <= c.start < chunks[k - 1].start
+                                             for c in chunks)  # fmt: skip
+        if k < len(chunks) and owner is not None and near and on_top(self.text, chunks[k]):
+            self.relate(objects, "on", Entity([owner]))  # "a red block with a white one on top"
+            return k + 1
+        if k + 1 < len(chunks) and owner is not None and near and chunks[k].kind == "rel" \
+                and chunks[k].word == "on" and chunks[k].target is None \
+                and on_top(self.text, chunks[k + 1]):  # fmt: skip
+            self.relate(objects, "on", Entity([owner]))  # "with a saucer perched on top"
+            return k + 2
         if k < len(chunks) and chunks[k].kind == "rel":
             relation = chunks[k]
             target_chunk = relation.target
@@ -221,8 +235,8 @@ class Holding:
         elif head in COVERS or (head not in PARTS_OF_THINGS and (owner.category or "").rsplit(" ", 1)[-1]
                               in words("supports") and (np.count or 0) >= 1 and k >= len(chunks)):  # fmt: skip
             self.relate(objects, "on", Entity([owner]))  # "a tray with six buns": on it, no other place said
-        elif owner.category in CONTAINERS and head not in PARTS_OF_THINGS:
-            self.relate(objects, "in", Entity([owner]))
+        elif _holds(owner.category or "", head) and head not in PARTS_OF_THINGS:
+            self.relate(objects, "in", Entity([owner]))  # "an egg carton with twelve eggs": in it
         elif head not in PARTS_OF_THINGS and is_thing(head) and (np.count or 0) >= 1:
             self.relate(objects, "next_to", Entity([owner]))  # "a stack of card with a ruler lying along it"
         else:
@@ -231,6 +245,31 @@ class Holding:
             )
             self.book.drop(objects.drafts)
         return k
+
+
+INSIDE = frozenset({"inside", "within", "in there", "inside it"})
+"""Said last, with nothing after: in the thing said before ('a basket, six lemons inside')."""
+
+
+def on_top(text: str, chunk: Chunk) -> bool:
+    """'on top' said alone ('a saucer on top'): on the thing said before; not 'at the top' (of a
+    stack) nor 'on top of the box'."""
+    return chunk.kind == "pos" and chunk.word == "top" \
+        and text[chunk.start : chunk.end].lower().split() in (["on", "top"], ["top"])  # fmt: skip
+
+
+def _holds_things(category: str) -> bool:
+    """A container by its head word or by WordNet ('a pencil cup', 'an egg carton', 'a tote'):
+    what it is said to be 'with', and no other place is said, is in it."""
+    return bool(category) and (category.rsplit(" ", 1)[-1] in CONTAINERS or is_container(category))
+
+
+def _holds(category: str, head: str) -> bool:
+    """A container with things that are no containers themselves holds them ('an egg carton with
+    twelve eggs'); 'a jug with four glasses' is a set, the glasses beside it."""
+    if category in CONTAINERS:
+        return True
+    return _holds_things(category) and not is_container(head)
 
 
 def _said_after(chunk: Chunk) -> bool:

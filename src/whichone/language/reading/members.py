@@ -56,13 +56,23 @@ def split(book: Book, draft: Draft) -> None:
 
 
 def _rest_on_parts(draft: Draft, member_of: dict[int, Draft]) -> set[Draft]:
-    """Members said to lie on another listed member ('Dessert: 16 cupcakes sit on a tray'):
-    they rest on it, outside the row the others are listed in. A stack's parts lie on one
-    another by its chain already."""
+    """Members said to lie on or in another listed member ('Dessert: 16 cupcakes sit on a tray',
+    'Desk: 8 clips in a dish'), or on or in another thing: they rest there, outside the row the
+    others are listed in. A stack's parts lie on one another by its chain already."""
     if draft.arrangement in ("stack", "pile", "pyramid"):
+        for part in draft.parts:
+            member_of[id(part)].relations.extend(part.relations)
         return set()
     resting: set[Draft] = set()
     for part in draft.parts:
+        member = member_of[id(part)]
+        member.relations.extend(part.relations)
+        if any(kind in ("in", "on") for kind, _ in part.relations):
+            resting.add(member)  # "Desk: a mug, 8 clips in the tin": in it, not in the row
+        held_by = draft.parts[part.within] if part.within is not None else None
+        if held_by is not None and held_by is not part:
+            member.relations.append(("in", member_of[id(held_by)]))
+            resting.add(member)
         after = part.after
         base_part = draft.parts[after] if after is not None and 0 <= after < len(draft.parts) else None
         if base_part is not None and base_part is not part:

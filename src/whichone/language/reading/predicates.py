@@ -15,11 +15,11 @@ from whichone.language.reading.entities import (
     same_kind,
     table,
 )
-from whichone.language.reading.holding import Holding
+from whichone.language.reading.holding import INSIDE, Holding, on_top
 from whichone.language.reading.negation import NEGATIONS, negate_rest, negation
 from whichone.language.reading.parse import Token
 from whichone.language.reading.piles import split_into
-from whichone.language.reading.senses import elsewhere
+from whichone.language.reading.senses import elsewhere, is_container
 from whichone.language.reading.wordlists import words
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
@@ -50,8 +50,15 @@ class Predicates(Holding):
             elif kind == "rel":
                 target_chunk = chunk.target
                 if target_chunk is None:
+                    if k + 1 < len(chunks) and on_top(self.text, chunks[k + 1]) and chunk.word == "on" \
+                            and self.on_or_in_it(subject, "on", chunk):  # fmt: skip
+                        k += 2  # "a saucer perched on top"
+                        continue
                     if k + 1 >= len(chunks) or chunks[k + 1].kind not in ("np", "pron", "table"):
-                        self.unread([chunk])
+                        alone = self.text[chunk.start : chunk.end].lower() in INSIDE and all(
+                            c.kind == "filler" for c in chunks[k + 1 :])  # fmt: skip
+                        if not (alone and self.on_or_in_it(subject, chunk.word, chunk)):
+                            self.unread([chunk])
                         k += 1
                         continue
                     k += 1
@@ -68,6 +75,8 @@ class Predicates(Holding):
                 self.alternate(subject, chunk)
             elif kind == "start":
                 k = self.start(subject, chunks, k)
+            elif kind == "pos" and on_top(self.text, chunk) and self.on_or_in_it(subject, "on", chunk):
+                pass  # "a plate, a saucer on top"
             elif kind == "pos":
                 self.position(subject, chunk)
             elif kind == "dir":
@@ -323,6 +332,9 @@ class Predicates(Holding):
         if kind == "on" and subject.part is not None and group is not None and target.part is None \
                 and group in target.drafts:  # fmt: skip
             return
+        if subject.part is not None and group is not None and self.member_related(group.parts[subject.part],
+                                                                                  kind, target):  # fmt: skip
+            return
         anchors = target.drafts
         if not anchors:
             return
@@ -342,6 +354,42 @@ class Predicates(Holding):
                 draft.relations.append((kind, anchor))
                 if kind in ("in", "on") and target.part is not None and len(anchors) == 1:
                     draft.in_part = anchor.parts[target.part]  # "in the big bowl (of two) are ..."
+
+    def on_or_in_it(self, subject: Entity, kind: str, chunk: Chunk) -> bool:
+        """'A wire basket, 6 lemons inside', 'a plate, and a saucer on top': 'inside' or 'on top'
+        with nothing after it is in or on it, the thing said before the subject. A member of a group
+        ('the blue one on top' of a stack) is placed in its group instead."""
+        if kind not in ("in", "on") or subject.part is not None or not subject.drafts or subject.table:
+            return False
+        if len(subject.drafts) > 1:  # "a stack of plates and a saucer on top": on the one listed before
+            subject, it = Entity(subject.drafts[-1:]), Entity(subject.drafts[-2:-1])
+        else:
+            found = self.resolve(Chunk("pron", chunk.start, chunk.end, word="it"), exclude=subject)
+            if found is None or found.table or not found.drafts or found.drafts[-1] in subject.drafts:
+                return False
+            it = found
+        holder = it.single
+        if kind == "in" and holder is not None and not is_container(holder.category or ""):
+            outer = next((t for k, t in holder.relations if k == "in"), None)
+            it = Entity([outer]) if outer is not None else it  # "has a sandwich and an apple inside": the box
+        self.relate(subject, kind, self.covered(it) if kind == "in" else it)
+        return True
+
+    def member_related(self, part: Part, kind: str, target: Entity) -> bool:
+        """'Desk inventory: 8 paper clips in a small dish, a stapler next to the mug': a listed member
+        of another kind than its heading's is a thing of its own, and so is where it is."""
+        if part.category is None or not target.drafts:
+            return False
+        anchor = target.drafts[len(target.drafts) // 2] if kind in _HORIZONTAL else target.drafts[-1]
+        if anchor in self.book.drafts and any(p is part for p in anchor.parts):
+            if kind != "in" or target.part is None or anchor.parts[target.part] is part:
+                return False
+            part.within = target.part  # in another member of the same list
+            return True
+        if kind == "between":
+            kind = "right_of"
+        part.relations.append((kind, anchor))
+        return True
 
     def position(self, subject: Entity, chunk: Chunk) -> None:
         group = subject.single

@@ -212,7 +212,7 @@ class _Reading(Subjects):
         first = chunks[0]
         if self.trailing_adjectives(chunks):
             return
-        if first.kind in ("with", "alt", "start", "arr") and self.subject is not None:
+        if first.kind in ("with", "alt", "start", "arr", "hold") and self.subject is not None:
             self.predicate(self.subject, chunks)
         elif first.kind == "rel" and (first.target is not None or len(chunks) > 1):
             self.fronted_relation(chunks)
