@@ -387,3 +387,30 @@ def test_full_of_something_says_what_it_holds_not_a_state() -> None:
     jug = next(o for o in reading.scene.objects if o.category == "jug")
     assert dict(crate.attributes) == {"contents": "onions"}
     assert jug.attributes.get("state") == "half full" and jug.attributes.get("contents") == "milk"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "A small crate. Next to it, a bottle lying on its side.",
+        "A cushion, and a thick book lying on its back.",
+    ],
+)  # fmt: skip
+def test_lying_on_its_side_is_how_it_lies_not_on_what(text: str) -> None:
+    """'lying on its side': how the thing lies; it rests on nothing said before."""
+    reading = read(text)
+    mover = reading.scene.objects[-1]
+    assert mover.category in ("bottle", "book")
+    assert mover.rests_on == () and mover.inside is None
+
+
+def test_a_place_right_after_the_last_of_a_comma_list_is_its_own() -> None:
+    """'a ruler, two erasers, a stapler and ten pins in a tin': only the pins are in the tin;
+    with a verb ('... are on the tray') or without commas ('pens and pencils in a mug'), all are."""
+    reading = read("A ruler, two erasers, a stapler and ten pins in a tin.")
+    kind = {o.id: o.category for o in reading.scene.objects}
+    inside = {o.category: kind.get(o.inside or "") for o in reading.scene.objects}
+    assert inside == {"ruler": None, "eraser": None, "stapler": None, "pin": "tin", "tin": None}
+    reading = read("A cup, a bowl and a jug are on the tray.")
+    tray = next(o.id for o in reading.scene.objects if o.category == "tray")
+    assert all(o.rests_on == (tray,) for o in reading.scene.objects if o.category != "tray")

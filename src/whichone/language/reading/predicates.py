@@ -7,6 +7,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
+from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import COVERS, Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
 from whichone.language.reading.entities import (
@@ -19,7 +20,7 @@ from whichone.language.reading.holding import INSIDE, Holding, on_top
 from whichone.language.reading.negation import NEGATIONS, negate_rest, negation
 from whichone.language.reading.parse import Token
 from whichone.language.reading.piles import split_into
-from whichone.language.reading.senses import elsewhere, is_container
+from whichone.language.reading.senses import elsewhere, is_container, kind_of
 from whichone.language.reading.wordlists import words
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
@@ -49,6 +50,9 @@ class Predicates(Holding):
                 self.arrange(subject, chunk)
             elif kind == "rel":
                 target_chunk = chunk.target
+                if target_chunk is None and self.own_side(chunks, k):
+                    k += 3  # "the glue gun is lying on its side": how it lies, not on what
+                    continue
                 if target_chunk is None:
                     if k + 1 < len(chunks) and on_top(self.text, chunks[k + 1]) and chunk.word == "on" \
                             and self.on_or_in_it(subject, "on", chunk):  # fmt: skip
@@ -70,7 +74,8 @@ class Predicates(Holding):
                 if target is None:
                     self.unread([chunk, target_chunk])
                 else:
-                    self.relate(subject, chunk.word, self.covered(target) if chunk.word == "in" else target)
+                    self.relate(self.last_listed(subject, chunk), chunk.word,
+                                self.covered(target) if chunk.word == "in" else target)  # fmt: skip
             elif kind == "alt":
                 self.alternate(subject, chunk)
             elif kind == "start":
@@ -354,6 +359,29 @@ class Predicates(Holding):
                 draft.relations.append((kind, anchor))
                 if kind in ("in", "on") and target.part is not None and len(anchors) == 1:
                     draft.in_part = anchor.parts[target.part]  # "in the big bowl (of two) are ..."
+
+    def last_listed(self, subject: Entity, relation: Chunk) -> Entity:
+        """'pens, 4 pencils, scissors and six clips in a dish': a place said right after the last
+        item of a list set off by commas, with no verb between, is that item's; 'pens and pencils
+        in a mug' and 'a cup, a bowl and a jug are on the tray' place them all."""
+        if len(subject.drafts) < 2 or subject.part is not None:
+            return subject
+        first, last = subject.drafts[0], subject.drafts[-1]
+        if last.span[1] > relation.start or self.text[last.span[1] : relation.start].strip() \
+                or "," not in self.text[first.span[1] : last.span[0]]:  # fmt: skip
+            return subject
+        return Entity([last])
+
+    def own_side(self, chunks: list[Chunk], k: int) -> bool:
+        """'lying on its side', 'stood on their ends', 'face down on its front': a relation to a
+        possessive and a word for a side or part of no thing of its own says how the subject lies."""
+        if k + 2 >= len(chunks) or chunks[k + 1].kind != "pron" \
+                or chunks[k + 2].kind not in ("other", "pos", "np"):  # fmt: skip
+            return False
+        if self.text[chunks[k + 1].start : chunks[k + 1].end].lower() not in ("its", "their", "his", "her"):
+            return False
+        said = self.text[chunks[k + 2].start : chunks[k + 2].end].lower().split()
+        return len(said) == 1 and kind_of(w.singular(said[0])) in ("place", "part")
 
     def on_or_in_it(self, subject: Entity, kind: str, chunk: Chunk) -> bool:
         """'A wire basket, 6 lemons inside', 'a plate, and a saucer on top': 'inside' or 'on top'
