@@ -112,3 +112,15 @@ def test_a_heading_lists_things_and_where_each_is() -> None:
     pins = [o for o in reading.scene.objects if o.category == "pin"]
     assert len(pins) == 5 and {kind.get(o.inside or "") for o in pins} == {"tin"}
     assert sorted(set(kind.values())) == ["pin", "scissors", "tin"]
+
+
+def test_in_a_lid_is_in_what_the_lid_covers() -> None:
+    """'a casserole with its lid on, and inside it are three dumplings': 'it' is the lid, and what
+    is inside is in the casserole; nothing is inside a thing that holds nothing ('a fork, two
+    grapes inside')."""
+    _on, inside = _where("A casserole with its lid on, and inside it are three dumplings.", "dumpling")
+    assert inside == {"casserole"}
+    _on, inside = _where("A frying pan with its lid on. Two sausages inside.", "sausage")
+    assert inside == {"frying pan"}
+    _on, inside = _where("A fork. Two grapes inside.", "grape")
+    assert inside == {None}

@@ -258,7 +258,7 @@ def on_top(text: str, chunk: Chunk) -> bool:
         and text[chunk.start : chunk.end].lower().split() in (["on", "top"], ["top"])  # fmt: skip
 
 
-def _holds_things(category: str) -> bool:
+def holds_things(category: str) -> bool:
     """A container by its head word or by WordNet ('a pencil cup', 'an egg carton', 'a tote'):
     what it is said to be 'with', and no other place is said, is in it."""
     return bool(category) and (category.rsplit(" ", 1)[-1] in CONTAINERS or is_container(category))
@@ -269,7 +269,7 @@ def _holds(category: str, head: str) -> bool:
     twelve eggs'); 'a jug with four glasses' is a set, the glasses beside it."""
     if category in CONTAINERS:
         return True
-    return _holds_things(category) and not is_container(head)
+    return holds_things(category) and not is_container(head)
 
 
 def _said_after(chunk: Chunk) -> bool:

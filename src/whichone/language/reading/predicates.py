@@ -16,11 +16,11 @@ from whichone.language.reading.entities import (
     same_kind,
     table,
 )
-from whichone.language.reading.holding import INSIDE, Holding, on_top
+from whichone.language.reading.holding import INSIDE, Holding, holds_things, on_top
 from whichone.language.reading.negation import NEGATIONS, negate_rest, negation
 from whichone.language.reading.parse import Token
 from whichone.language.reading.piles import split_into
-from whichone.language.reading.senses import elsewhere, is_container, kind_of
+from whichone.language.reading.senses import elsewhere, kind_of
 from whichone.language.reading.wordlists import words
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
@@ -329,6 +329,8 @@ class Predicates(Holding):
     def relate(self, subject: Entity, kind: str, target: Entity) -> None:
         if target.table:
             return
+        if kind == "in":
+            target = self.covered(target)  # "a pot with its lid on, and inside it four potatoes": in the pot
         group = subject.single
         if kind == "on" and subject.part is not None and group is not None and target.drafts == [group]:
             part = group.parts[subject.part]
@@ -396,11 +398,15 @@ class Predicates(Holding):
             if found is None or found.table or not found.drafts or found.drafts[-1] in subject.drafts:
                 return False
             it = found
+        lidded = kind == "in" and self.covered(it) is not it  # what has a lid on it holds things
+        it = self.covered(it) if kind == "in" else it
         holder = it.single
-        if kind == "in" and holder is not None and not is_container(holder.category or ""):
+        if kind == "in" and holder is not None and not lidded and not holds_things(holder.category or ""):
             outer = next((t for k, t in holder.relations if k == "in"), None)
-            it = Entity([outer]) if outer is not None else it  # "has a sandwich and an apple inside": the box
-        self.relate(subject, kind, self.covered(it) if kind == "in" else it)
+            if outer is None:
+                return False  # "a knife, three eggs inside": inside nothing said
+            it = Entity([outer])  # "has a sandwich and an apple inside": in the box
+        self.relate(subject, kind, it)
         return True
 
     def member_related(self, part: Part, kind: str, target: Entity) -> bool:
