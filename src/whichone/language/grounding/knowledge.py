@@ -19,6 +19,7 @@ from whichone.language.grounding.object_words import (
     list_keys,
     same_category,
 )
+from whichone.language.grounding.wordlists import mapping
 from whichone.language.grounding.wordnet_senses import (
     REQUEST_LEXNAMES,
     domain_sense,
@@ -33,8 +34,7 @@ from whichone.scene import Scene, SceneObject
 
 __all__ = ["Knowledge", "ObjectWords", "Verdict", "key_forms", "same_category"]
 
-_DOMAIN_GROUPS = {"noun.food": "food", "noun.artifact": "thing",
-                  "noun.plant": "living", "noun.animal": "living"}
+_DOMAIN_GROUPS = mapping("domain_groups")
 """WordNet domains whose members are never kinds of each other's: a food is no tool. Not
 substances: WordNet files a gel as a substance and a lotion as an artifact."""
 

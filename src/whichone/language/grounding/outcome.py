@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
+from whichone.language.grounding.wordlists import lines
 from whichone.language.lexicon import IRREGULAR_PLURALS
 
 
@@ -64,9 +65,9 @@ def article(noun: str) -> str:
     return f"{'an' if vowel or lowered.startswith(_SILENT_H) else 'a'} {noun}"
 
 
-_YOU_SOUNDS = ("uni", "usa", "use", "usb", "usu", "ute", "uti", "uk", "eu", "ewe", "one", "once", "ure", "uro")
+_YOU_SOUNDS = lines("you_sounds")
 """Vowel letters said as a consonant ('a USB stick', 'a utensil', 'a one-cup kettle')."""
-_SILENT_H = ("hour", "honest", "honour", "honor", "heir")
+_SILENT_H = lines("silent_h")
 """An 'h' not said ('an hour glass')."""
 
 
