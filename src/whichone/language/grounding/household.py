@@ -47,6 +47,11 @@ class PropertyEntry(_Strict):
     """The file lists what has it: a thing it knows that is not said to have it lacks it."""
     wordnet_anchors: tuple[str, ...] = ()
     """Synsets above which WordNet puts things that have it (none: WordNet cannot say yes)."""
+    ambient: bool = False
+    """A temperature: a thing that is neither food nor drink is at room temperature, so it
+    lacks it unless the scene or the file says otherwise, or it is one of `may_have`."""
+    may_have: tuple[str, ...] = ()
+    """Kinds of things that may have it without the scene saying (a kettle may be hot)."""
     source: SourceKind
 
 
@@ -110,6 +115,9 @@ class HouseholdFile(_Strict):
             for part in prop_entry.any_of:
                 if part not in self.properties:
                     raise ValueError(f"properties.{name}.any_of: {part!r} is not in properties")
+            for kind in prop_entry.may_have:
+                if kind not in self.things:
+                    raise ValueError(f"properties.{name}.may_have: {kind!r} is not in things")
         for n, need in enumerate(self.needs):
             for want in need.want:
                 if want not in self.properties:

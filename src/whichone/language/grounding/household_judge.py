@@ -95,8 +95,11 @@ class HouseholdJudge(Naming):
         if False in said and not self._holds_unknown(obj, scene, concept):
             return Verdict(False, "household")
         entry = self.household.data.properties.get(concept.name)
-        if entry is not None and entry.closed and self._known_as_itself(obj, scene) \
+        if entry is not None and entry.ambient and names and self._room_temperature(names, entry.may_have) \
                 and not self._holds_unknown(obj, scene):
+            return Verdict(False, "household")  # a box of plasters is neither hot nor cold
+        if entry is not None and entry.closed and self._known_as_itself(obj, scene) \
+                and not self._may_have(names, entry.may_have) and not self._holds_unknown(obj, scene):
             return Verdict(False, "household")  # a lamp is known, and not among what moisturises
         return self._lacked_above(obj, scene, concept) if not names else None
 
@@ -113,10 +116,26 @@ class HouseholdJudge(Naming):
             return None
         said = self.household.has(above, concept.name)
         entry = self.household.data.properties.get(concept.name)
-        lacks = said is False or (said is None and entry is not None and entry.closed)  # the file lists all
+        lacks = said is False or (said is None and entry is not None and entry.closed
+                                  and not self._may_have([above], entry.may_have))  # the file lists all
         if concept.consumable:
             lacks = lacks or all(self.household.has(above, p) is False for p in ("edible", "drinkable"))
+        if entry is not None and entry.ambient:
+            lacks = lacks or (said is None and self._room_temperature([above], entry.may_have))
         return Verdict(False, "wordnet") if lacks else None
+
+    def _room_temperature(self, names: list[str], may_have: Iterable[str]) -> bool:
+        """Whether things known by `names` are at room temperature: none is food or drink,
+        and none is a kind that may be hot or cold without the scene saying (a kettle)."""
+        return not self._may_have(names, may_have) and all(
+            self.household.has(n, "edible") is not True and self.household.has(n, "drinkable") is not True
+            for n in names
+        )
+
+    def _may_have(self, names: list[str], may_have: Iterable[str]) -> bool:
+        """Whether one of `names` is a kind the file says may have a property unsaid."""
+        kinds = set(may_have)
+        return bool(kinds) and any(kinds & set(self.household.kinds(n)) for n in names)
 
     def household_above(self, phrase: str) -> str | None:
         """The household entry nearest above `phrase`'s WordNet sense (its own sense, or its

@@ -133,7 +133,7 @@ class Vocabulary:
             value_key(v) for o in scene.objects for k, v in o.categorical().items() if k.lower() in NAME_KEYS
         )
         ids = {o.id.lower(): (o.id, o.category) for o in scene.objects}
-        return Vocabulary(categories, values | first_words(names), ids, names)
+        return Vocabulary(categories, values | first_words(names) | name_forms(names), ids, names)
 
 
 def first_words(names: frozenset[str]) -> frozenset[str]:
@@ -149,6 +149,25 @@ def first_words(names: frozenset[str]) -> frozenset[str]:
                 and first not in MATERIAL_ADJECTIVES and first not in STATE_ADJECTIVES and first not in _PLAIN:
             out.add(first)
     return frozenset(out)
+
+
+def name_forms(names: frozenset[str]) -> frozenset[str]:
+    """Other ways a brand is said: in the plural for its things ('the Crayolas', 'my Ray-Bans'),
+    and, for a brand led by an article or a saint's title ('San Pellegrino', 'La Croix'), by
+    the rest of its name."""
+    out = set()
+    for name in names:
+        words = name.split()
+        last = words[-1]
+        if (last.isalpha() or "-" in last) and not last.endswith("s") and len(last) > 2:
+            out.add(" ".join([*words[:-1], last + "s"]))
+        if len(words) > 1 and words[0] in _LEADS and len(" ".join(words[1:])) > 3:
+            out.add(" ".join(words[1:]))
+    return frozenset(out)
+
+
+_LEADS = frozenset(("san", "santa", "st", "saint", "le", "la", "el", "los", "las", "les", "il", "the"))
+"""Words that lead a brand and are left off when it is said ('Pellegrino', 'Croix')."""
 
 
 _PLAIN = frozenset(("sweet", "diet", "light", "fresh", "extra", "super", "mini", "classic", "original", "pure",

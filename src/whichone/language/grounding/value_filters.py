@@ -8,7 +8,7 @@ from whichone.language.grounding.concepts import ADJECTIVE_CONCEPTS, CONCEPTS, C
 from whichone.language.grounding.evaluator_base import EvaluatorBase
 from whichone.language.grounding.object_words import denied_value
 from whichone.language.grounding.outcome import Outcome, join_words, plural
-from whichone.language.grounding.query import ValueMod, first_words, value_key
+from whichone.language.grounding.query import NAME_KEYS, ValueMod, first_words, name_forms, value_key
 from whichone.language.lexicon import ATTRIBUTE_KINDS, MATERIAL_ADJECTIVES
 from whichone.language.reading.wordlists import lines
 from whichone.scene import SceneObject
@@ -24,6 +24,8 @@ class ValueFilters(EvaluatorBase):
         said = {o.id: {k: v for k, v in o.categorical().items() if denied_value(value_key(v)) is None}
                 for o in objs}
         matches = [o.id for o in objs if wanted in {value_key(v) for v in said[o.id].values()}
+                   or any(k.lower() in NAME_KEYS and wanted in name_forms(frozenset((value_key(v),)))
+                          for k, v in said[o.id].items())  # 'the Crayolas', 'the Pellegrino'
                    or any(value_key(v).endswith(f" {wanted}") for v in said[o.id].values())
                    or any(value_key(v).startswith(f"{wanted} ") for k, v in said[o.id].items()
                           if k.lower() in CONTENT_KEYS

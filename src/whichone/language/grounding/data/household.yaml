@@ -66,9 +66,10 @@ properties:
   hot:
     noun: hot
     adjectives: [hot, warm, heated, steaming, boiling]
-    negatives: [cold, iced, chilled, cool]
     markers: [hot, warm, steaming, heated, boiling, simmering, sizzling, lit, burning, toasty, piping]
     anti_markers: [cold, iced, chilled, frozen, cool]
+    ambient: true
+    may_have: [appliance, heat source, pot, pan, kettle]
     source: general
   cold:
     noun: cold
@@ -76,6 +77,7 @@ properties:
     negatives: [warm]
     markers: [cold, chilled, iced, frozen, cool, icy, refrigerated, ice-cold]
     anti_markers: [hot, warm, steaming]
+    ambient: true
     source: general
   alcoholic:
     consumable: true
@@ -145,6 +147,9 @@ properties:
     noun: fragrant
     adjectives: [fragrant, scented, perfumed, aromatic]
     markers: [scented, fragrant, perfumed]
+    anti_markers: [unscented, fragrance-free]
+    closed: true
+    may_have: [food, drink, candle]
     source: general
   sticky:
     noun: sticky
@@ -338,7 +343,7 @@ things:
   oat milk: {is: [milk], lacks: [dairy], source: general}
   soy milk: {is: [milk], lacks: [dairy], source: general}
   almond milk: {is: [milk], lacks: [dairy], source: general}
-  hot drink: {is: [drink], has: [hot], source: general}
+  hot drink: {is: [drink], has: [hot], lacks: [cold], source: general}
   coffee: {is: [hot drink], has: [caffeinated, bitter], lacks: [alcoholic, carbonated], source: general}
   espresso: {is: [coffee], source: general}
   latte: {is: [coffee], source: general}
@@ -371,7 +376,7 @@ things:
   cocoa: {is: [hot chocolate], source: wordnet}
   broth: {is: [hot drink], lacks: [sweet, caffeinated], source: general}
   alcoholic drink: {is: [drink], has: [alcoholic], lacks: [caffeinated, dairy], source: general}
-  beer: {is: [alcoholic drink], has: [carbonated], lacks: [spicy, salty], source: general}
+  beer: {is: [alcoholic drink], has: [carbonated], lacks: [spicy, salty, sweet], source: general}
   lager: {is: [beer], source: general}
   light beer: {is: [beer], source: general}
   stout: {is: [beer], source: general}
@@ -407,7 +412,7 @@ things:
   tonic: {is: [tonic water], source: general}
   irish cream: {is: [liqueur], has: [dairy], source: general}
   liqueur: {is: [alcoholic drink], has: [sweet], source: general}
-  spirit: {is: [alcoholic drink], lacks: [carbonated, salty, sour], source: general}
+  spirit: {is: [alcoholic drink], lacks: [carbonated, salty, sour, sweet], source: general}
   # -- food -----------------------------------------------------------------------------
   food: {has: [edible], lacks: [drinkable, writing, cutting, cleaning, sharp], source: general}
   fruit: {is: [food], has: [sweet], lacks: [caffeinated, alcoholic, carbonated, spicy, salty, dairy], source: general}
@@ -570,11 +575,18 @@ things:
   egg: {is: [food], lacks: [sweet], source: general}
   flour: {is: [food], lacks: [sweet], source: general}
   butter: {is: [spread], has: [dairy], lacks: [sweet], source: general}
-  soup: {is: [food], has: [hot], source: general}
+  soup: {is: [food], has: [hot], lacks: [cold, sweet], source: general}
+  ice: {has: [cold], lacks: [hot, edible, drinkable, alcoholic, caffeinated, sweet, carbonated, spicy, salty, dairy], source: general}
+  ice cubes: {is: [ice], source: general}
+  protein shake: {is: [drink], lacks: [alcoholic, caffeinated, carbonated, hot], source: general}
   pizza: {is: [food], source: general}
   pasta: {is: [food], source: general}
   noodles: {is: [food], source: general}
-  instant noodles: {is: [noodles], source: general}
+  instant noodles: {is: [noodles], lacks: [sweet], source: general}
+  instant ramen: {is: [instant noodles], source: general}
+  ramen: {is: [noodles], source: general}
+  baked beans: {is: [food], lacks: [crunchy], source: general}
+  hummus: {is: [food], lacks: [crunchy], source: general}
   rice: {is: [food], source: general}
   salad: {is: [food], source: general}
   cereal: {is: [food], has: [crunchy], source: general}
@@ -682,6 +694,7 @@ things:
   notepad: {is: [office supply], lacks: [writing, cutting, sharp], source: general}
   paper: {is: [office supply], lacks: [writing, sharp], source: general}
   sticky notes: {is: [office supply], has: [sticky], lacks: [writing], source: general}
+  sticky note pad: {is: [sticky notes], source: general}
   label: {is: [office supply], has: [sticky], lacks: [writing], source: general}
   labels: {is: [label], source: general}
   post-it: {is: [office supply], has: [sticky], lacks: [writing], source: general}
@@ -693,7 +706,7 @@ things:
   tape roll: {is: [tape], source: general}
   glue: {is: [office supply], has: [sticky], lacks: [writing, cutting, sharp], source: general}
   glue stick: {is: [glue], source: general}
-  glue gun: {is: [office supply], has: [sticky], source: general}
+  glue gun: {is: [office supply, heat source], has: [sticky], source: general}
   air freshener: {has: [fragrant], lacks: [edible, drinkable, writing, cutting], source: general}
   scented candle: {is: [candle], has: [fragrant], source: general}
   incense: {has: [fragrant], lacks: [edible, drinkable, writing, cutting], source: general}
@@ -797,11 +810,11 @@ things:
   hand soap: {is: [soap], source: general}
   dish soap: {is: [soap], source: general}
   washing-up liquid: {is: [soap], source: general}
-  detergent: {is: [cleaning supply], source: general}
+  detergent: {is: [cleaning supply], has: [fragrant], source: general}
   laundry detergent: {is: [detergent], source: general}
   dishwasher pods: {is: [detergent], source: general}
   dishwasher tablets: {is: [detergent], source: general}
-  fabric softener: {lacks: [edible, drinkable, writing, cutting, sharp], source: general}
+  fabric softener: {has: [fragrant], lacks: [edible, drinkable, writing, cutting, sharp], source: general}
   dryer sheets: {is: [fabric softener], source: general}
   hand sanitizer: {is: [cleaning supply], source: general}
   sanitizer: {is: [cleaning supply], source: general}
@@ -817,7 +830,7 @@ things:
   comb: {is: [toiletry], lacks: [cleaning], source: general}
   hairbrush: {is: [toiletry], lacks: [cleaning], source: general}
   deodorant: {is: [toiletry], has: [fragrant], source: general}
-  lotion: {is: [toiletry], has: [moisturising, soft], source: general}
+  lotion: {is: [toiletry], has: [moisturising, soft, fragrant], source: general}
   hand cream: {is: [lotion], has: [moisturising], source: general}
   sunscreen: {is: [toiletry], has: [moisturising], source: general}
   lip balm: {is: [toiletry], has: [moisturising], source: general}
@@ -846,6 +859,17 @@ things:
   hair clip: {is: [toiletry], source: general}
   bobby pins: {is: [hair clip], source: general}
   insect repellent: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  insecticide: {lacks: [edible, drinkable, writing, cutting, cleaning, soft], source: general}
+  neem oil: {is: [insecticide], source: general}
+  soil: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant, soft], source: general}
+  potting soil: {is: [soil], source: general}
+  compost: {is: [soil], source: general}
+  fertilizer: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant, soft], source: general}
+  plant food: {is: [fertilizer], source: general}
+  garden tool: {is: [tool], source: general}
+  trowel: {is: [garden tool], lacks: [cutting], source: general}
+  pruners: {is: [garden tool], has: [sharp, cutting], source: general}
+  secateurs: {same: [pruners], source: general}
   bug spray: {is: [insect repellent], source: general}
   mosquito repellent: {is: [insect repellent], source: general}
   dry shampoo: {is: [toiletry], source: general}
@@ -874,7 +898,7 @@ things:
   straw: {is: [tableware], source: general}
   bottle opener: {is: [kitchen tool], source: general}
   bar tool: {is: [kitchen tool], source: general}
-  jigger: {is: [bar tool], source: general}
+  jigger: {is: [bar tool, measuring cup], source: general}
   cocktail shaker: {is: [bar tool, container], source: general}
   muddler: {is: [bar tool], source: general}
   bar spoon: {is: [bar tool, spoon], source: general}
@@ -901,6 +925,8 @@ things:
   kettle: {is: [container], source: general}
   teapot: {is: [container], has: [fragile], source: general}
   jug: {is: [container], source: general}
+  pitcher: {is: [jug], source: general}
+  french press: {is: [container], source: general}
   jar: {is: [container], source: general}
   vase: {is: [container], has: [fragile], source: general}
   bottle: {is: [container], source: general}
@@ -919,7 +945,7 @@ things:
   tray: {is: [tableware], source: general}
   coaster: {is: [tableware], source: general}
   placemat: {is: [tableware], source: general}
-  lighter: {lacks: [edible, drinkable, writing, cutting], source: general}
+  lighter: {is: [heat source], lacks: [edible, drinkable, writing, cutting], source: general}
   matches: {lacks: [edible, drinkable, writing, cutting], source: general}
   kitchen utensil: {is: [kitchen tool], source: wordnet}
   measuring cup: {is: [kitchen utensil], source: general}
@@ -946,6 +972,8 @@ things:
   vapour rub: {is: [vaporub], source: general}
   pills: {is: [medicine], source: general}
   tablets: {same: [pills], source: general}
+  muscle rub: {is: [medicine], has: [minty], lacks: [edible], source: general}
+  infant pain reliever: {is: [painkiller], source: general}
   capsules: {same: [pills], source: general}
   allergy pills: {is: [allergy medicine, pills], source: general}
   allergy tablets: {is: [allergy pills], source: general}
@@ -1046,10 +1074,19 @@ things:
   aluminium foil: {is: [kitchen tool], source: general}
   cling film: {is: [kitchen tool], source: general}
   stove: {is: [appliance], has: [hot], source: general}  # a heat source: among what may burn you
+  heat source: {lacks: [edible, drinkable, cleaning], source: general}  # may be hot; the scene says when
+  bunsen burner: {is: [heat source], lacks: [writing, cutting, soft], source: general}
+  hot plate: {is: [appliance], source: general}
+  clothes iron: {is: [appliance], source: general}
   camping stove: {is: [stove], source: general}
   portable stove: {is: [stove], source: general}
   appliance: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant, soft], source: general}
   toaster: {is: [appliance], source: general}
+  coffee maker: {is: [appliance], source: general}
+  coffee machine: {same: [coffee maker], source: general}
+  sewing machine: {is: [appliance], source: general}
+  kitchen timer: {is: [device], source: general}
+  timer: {is: [device], source: general}
   microwave: {is: [appliance], source: general}
   blender: {is: [appliance], source: general}
   grill: {is: [appliance], source: general}
@@ -1081,7 +1118,7 @@ things:
   lamp: {is: [device, light], source: general}
   light: {lacks: [cleaning], source: general}
   lantern: {is: [lamp], source: general}
-  candle: {is: [light], lacks: [edible, drinkable, writing, cutting], source: general}
+  candle: {is: [light, heat source], lacks: [edible, drinkable, writing, cutting], source: general}
   torchlight: {same: [flashlight], source: general}
   battery: {is: [device], source: general}
   batteries: {is: [battery], source: general}
@@ -1100,7 +1137,7 @@ things:
   clock: {is: [device], source: general}
   alarm clock: {is: [clock], source: general}
   watch: {is: [device], source: general}
-  soldering iron: {is: [tool], source: general}
+  soldering iron: {is: [tool, heat source], source: general}
   solder: {is: [tool], source: general}
   tyre gauge: {is: [tool], source: general}
   tire gauge: {same: [tyre gauge], source: general}
@@ -1167,7 +1204,7 @@ things:
   face mask: {is: [protective gear], source: general}
   eye drops: {is: [medicine], source: general}
   first aid kit: {is: [first aid supply], source: general}
-  ice pack: {is: [first aid supply], has: [cold], source: general}
+  ice pack: {is: [first aid supply], has: [cold], lacks: [hot], source: general}
   cold pack: {same: [ice pack], source: general}
   anti-itch cream: {is: [first aid cream], source: general}
   hydrocortisone cream: {is: [anti-itch cream], source: general}
@@ -1188,6 +1225,9 @@ things:
   binder clip: {is: [office supply], source: general}
   clip: {is: [office supply], source: general}
   lubricant: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  circuit board: {lacks: [edible, drinkable, writing, cutting, cleaning, soft, fragrant], source: general}
+  bungee cord: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant], source: general}
+  padlock: {lacks: [edible, drinkable, writing, cutting, cleaning, sharp, fragrant, soft], source: general}
   chain oil: {is: [lubricant], source: general}
   machine oil: {is: [lubricant], source: general}
   bike oil: {is: [lubricant], source: general}
@@ -1231,7 +1271,11 @@ things:
   modelling clay: {is: [craft supply], lacks: [writing, cutting, sharp], source: general}
   play-doh: {is: [modelling clay], has: [soft], source: general}
   playdough: {is: [modelling clay], source: general}
-  hair dryer: {is: [toiletry], source: general}
+  hair dryer: {is: [toiletry, heat source], source: general}
+  hairdryer: {same: [hair dryer], source: general}
+  hair straightener: {is: [toiletry, heat source], source: general}
+  flat iron: {same: [hair straightener], source: general}
+  curling iron: {is: [toiletry, heat source], source: general}
   nail polish remover: {is: [toiletry], source: general}
   protractor: {is: [office supply], source: general}
   # -- workshop -----------------------------------------------------------------------
@@ -1278,6 +1322,16 @@ things:
   pacifier: {is: [baby supply], lacks: [edible, drinkable, writing, cutting], source: general}
   dummy: {same: [pacifier], source: general}
   baby supply: {lacks: [edible, drinkable, writing, cutting, cleaning], source: general}
+  diaper: {is: [baby supply], lacks: [sharp, fragrant], source: general}
+  diapers: {is: [diaper], source: general}
+  nappy: {same: [diaper], source: general}
+  nappies: {is: [diaper], source: general}
+  diaper cream: {is: [ointment], lacks: [edible, fragrant], source: general}
+  nappy cream: {same: [diaper cream], source: general}
+  rash cream: {is: [ointment], source: general}
+  baby powder: {is: [toiletry, baby supply], has: [fragrant, soft], source: general}
+  formula: {is: [milk], has: [edible], source: general}  # a baby's food as well as its drink
+  baby formula: {is: [formula], source: general}
   cleanser: {is: [toiletry], has: [cleaning], source: general}
   face wash: {is: [cleanser], source: general}
   face cleanser: {is: [cleanser], source: general}
@@ -1296,6 +1350,7 @@ things:
   egg carton: {is: [carton], source: general}
   # -- lab glassware: containers ---------------------------------------------------------
   glassware: {has: [fragile], lacks: [edible, drinkable, writing, cutting], source: general}
+  pipette: {is: [glassware], source: general}
   beaker: {is: [container, glassware], has: [fragile], source: general}
   erlenmeyer flask: {is: [flask, glassware], has: [fragile], source: general}
   test tube: {is: [container, glassware], has: [fragile], source: general}
@@ -1494,6 +1549,18 @@ brands:
   texas instruments: {is: [calculator], source: general}
   casio: {is: [calculator], source: general}
   swingline: {is: [stapler], source: general}
+  pampers: {is: [diaper], source: general}
+  huggies: {is: [diaper], source: general}
+  desitin: {is: [diaper cream], source: general}
+  sudocrem: {is: [diaper cream], source: general}
+  splenda: {is: [sweetener], source: general}
+  keurig: {is: [coffee maker], source: general}
+  maruchan: {is: [instant noodles], source: general}
+  cup noodles: {is: [instant noodles], source: general}
+  miracle-gro: {is: [plant food], source: general}
+  bengay: {is: [muscle rub], source: general}
+  icy hot: {is: [muscle rub], source: general}
+  cheerios: {is: [cereal], source: general}
 
 # materials: name -> the materials it is a kind of ("anything made of clay" fits terracotta).
 materials:
