@@ -8,7 +8,9 @@
 #             (decaf coffee lacks caffeine although coffee has it).
 # brands:     brand -> the same fields; a brand is what its product is (pepsi is a cola).
 # properties: name -> how requests say it (adjectives, nouns after "with", negatives),
-#             which object words mark it, and how reasons name it.
+#             which object words mark it, and how reasons name it. `closed`: the file lists
+#             what has it; `ambient`: a temperature, which a thing that is neither food nor
+#             drink lacks unless said; `may_have`: kinds that may have it unsaid (a kettle).
 # needs:      words of a need ("I'm thirsty") -> the properties that meet it (any of them).
 version: 1
 
