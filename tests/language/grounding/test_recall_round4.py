@@ -385,8 +385,9 @@ TOOLS_IN_BAR = {"opener-1", "knife-1", "ruler-1"}
         ("need something to pop the cap off this beer", {"opener-1", "knife-1"}, set()),  # a knife prises a cap
         ("find me something to halve these strawberries with", {"knife-1"}, set()),
         ("I need something to rule a straight line with", {"ruler-1"}, set()),
-        # what may smell (drinks, the tape) stays unsure; the file says tools do not
-        ("something that smells lovely", {"perfume-1"}, {"gin-1", "tonic-1", "glass-1", "cup-1", "tape-1"}),
+        # what may smell (drinks) stays unsure; the file lists what is fragrant, and medical
+        # tape, which it knows, is not
+        ("something that smells lovely", {"perfume-1"}, {"gin-1", "tonic-1", "glass-1", "cup-1"}),
         ("something to drink, just not that cold tea", {"gin-1", "glass-1", "tonic-1"}, set()),
         ("something sticky to hold the gauze down", {"tape-1"}, set()),
     ],
