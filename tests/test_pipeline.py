@@ -138,7 +138,7 @@ objects:
 
 
 def test_the_plan_asks_the_candidates_that_fit_before_one_grounding_is_unsure_of() -> None:
-    grounded = plan_for(DRINKS, "a cold drink", PlanSettings(max_options=3))
+    grounded = plan_for(DRINKS, "a drink that is not hot", PlanSettings(max_options=3))
     unsure = set(grounded.grounding.unsure)
     fits = set(grounded.grounding.candidates) - unsure
     assert unsure and fits  # whether the water is hot it cannot tell; the others fit
