@@ -8,7 +8,7 @@ import pytest
 
 from whichone.language.grounding import wordlists as grounding_lists
 from whichone.language.reading import wordlists as reading_lists
-from whichone.language.shared_words import expand, shared
+from whichone.language.shared_words import expand, package_lines, shared
 
 
 def test_both_readers_read_the_one_furniture_list() -> None:
@@ -38,3 +38,13 @@ def test_an_include_line_names_a_shared_list_and_a_missing_one_is_an_error() -> 
     assert expand("@portions packed") == shared("portions", "packed")
     with pytest.raises(FileNotFoundError):
         expand("@no-such-list")
+
+
+def test_both_packages_read_their_lists_through_the_one_reader() -> None:
+    for package, module in (("reading", reading_lists), ("grounding", grounding_lists)):
+        assert module.lines("portions") == package_lines(f"whichone.language.{package}", "portions")
+    many = reading_lists.lines("household")  # a list of single words, many to a line
+    assert many == package_lines("whichone.language.reading", "household", per_word=True)
+    assert all(" " not in word for word in many)
+    with pytest.raises(FileNotFoundError):
+        package_lines("whichone.language.reading", "no-such-list")

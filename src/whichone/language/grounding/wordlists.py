@@ -6,23 +6,13 @@ Kept as data so that a list can grow by a whole class of words without touching 
 from __future__ import annotations
 
 from functools import cache
-from importlib import resources
 
-from whichone.language.shared_words import expand
+from whichone.language.shared_words import package_lines
 
 
-@cache
 def lines(name: str) -> tuple[str, ...]:
     """The entries of `_data/<name>.txt`, in file order, lower case, spaces normalised."""
-    text = resources.files("whichone.language.grounding").joinpath("_data", f"{name}.txt").read_text("utf-8")
-    out: list[str] = []
-    for line in text.splitlines():
-        entry = " ".join(line.split("#", 1)[0].lower().split())
-        if (included := expand(entry)) is not None:
-            out.extend(included)  # "@portions packed": a list both readers share
-        elif entry:
-            out.append(entry)
-    return tuple(out)
+    return package_lines("whichone.language.grounding", name)
 
 
 @cache

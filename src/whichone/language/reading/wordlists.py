@@ -4,28 +4,16 @@
 from __future__ import annotations
 
 from functools import cache
-from importlib import resources
 
-from whichone.language.shared_words import expand
+from whichone.language.shared_words import package_lines
 
 _WORD_PER_ITEM = frozenset({"household"})
 """Lists of single words, many to a line."""
 
 
-@cache
 def lines(name: str) -> tuple[str, ...]:
     """The entries of `_data/<name>.txt`, in file order, lower case."""
-    text = resources.files("whichone.language.reading").joinpath("_data", f"{name}.txt").read_text("utf-8")
-    out: list[str] = []
-    for line in text.splitlines():
-        entry = line.split("#", 1)[0].strip().lower()
-        if (included := expand(entry)) is not None:
-            out.extend(included)  # "@furniture": a list both readers share
-        elif entry and name in _WORD_PER_ITEM:
-            out.extend(entry.split())
-        elif entry:
-            out.append(entry)
-    return tuple(out)
+    return package_lines("whichone.language.reading", name, per_word=name in _WORD_PER_ITEM)
 
 
 @cache
