@@ -33,7 +33,7 @@ from whichone.language.reading.chunk_types import (
 from whichone.language.reading.compounds import kind_before_head, name_compound
 from whichone.language.reading.parse import Token
 from whichone.language.reading.phrases import FixedPhrases
-from whichone.language.reading.senses import kind_of, noun_only
+from whichone.language.reading.senses import kind_of, noun_only, shaker_of
 from whichone.language.reading.sequences import names_a_time
 from whichone.language.reading.wordlists import words as words_of
 
@@ -343,6 +343,8 @@ class Chunker(FixedPhrases):
             np.head = form[0]
         if (full := full_name(np.head)) is not None:  # "my teddy": a teddy bear
             np.head = full
+        if np.count is None and not np.plural and not np.attrs and (shaker := shaker_of(np.head)) is not None:
+            np.head = shaker  # "the salt and pepper": a seasoning not counted is its shaker, not "a red pepper"
 
 
 def chunk_sentence(toks: list[Token]) -> list[Chunk]:

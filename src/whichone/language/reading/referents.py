@@ -12,7 +12,7 @@ from whichone.language.reading.chunk_types import Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
 from whichone.language.reading.entities import TABLE, Entity, is_plural, names_kind, position_index, same_kind
 from whichone.language.reading.predicates import Predicates
-from whichone.language.reading.senses import known_noun
+from whichone.language.reading.senses import known_noun, shaker_of
 from whichone.language.reading.wordlists import words
 
 _LAYERS = frozenset({"top", "bottom", "middle"})
@@ -44,13 +44,13 @@ class Referents(Predicates):
         for first, second in pairwise(phrases):
             a, b = first.np, second.np
             if a is None or b is None or not (a.bare and b.bare) or a.count is not None or b.count is not None \
-                    or a.plural or not b.plural or a.head is None or b.head is None or " " in a.head \
-                    or len(b.head.split()) + bool(b.kinds) != 2 \
+                    or a.plural or not b.plural or a.head is None or b.head is None \
+                    or len(b.head.split()) + bool(b.kinds) != 2 or not _borrows(a.head, b.head) \
                     or self.text[first.end : second.start].strip() != "and":
                 continue  # fmt: skip
             # "vinegar bottles": said as two nouns, or already named by its head with its kind
             kind, head = b.head.split() if " " in b.head else (b.kinds.pop(), b.head)
-            a.head, a.kinds, a.bare = w.singular(head), [*a.kinds, a.head], False
+            a.head, a.kinds, a.bare = w.singular(head), [*a.kinds, a.head.split()[0]], False
             b.head, b.kinds, b.plural, b.count = w.singular(head), [*b.kinds, kind], False, 1
             a.count = 1
 
@@ -196,7 +196,10 @@ class Referents(Predicates):
 
     def _by_other_name(self, head: str) -> Draft | None:
         """'a can of Coke ... the Coke', 'a cup of coffee ... coffee', 'a salt shaker ... the salt': a
-        thing said again by its brand, by what it holds, or by the first word of its compound."""
+        thing said again by its brand, by what it holds, or by the first word of its compound ('a pepper
+        grinder ... pepper': the seasoning, read as its shaker where nothing was said before)."""
+        first = head.split()[0] if head.split() else ""
+        saids = (head, first) if first and shaker_of(first) == head else (head,)
         for draft in reversed(self.book.drafts):
             if draft.category is None or draft.dropped:
                 continue
@@ -204,7 +207,8 @@ class Referents(Predicates):
             words = draft.category.split()
             if len(words) > 1 and known_noun(words[0]):
                 names.append(words[0])
-            if any(name and (names_kind(head, name) or names_kind(name, head)) for name in names):
+            if any(name and (names_kind(said, name) or names_kind(name, said))
+                   for name in names for said in saids):  # fmt: skip
                 return draft
         return None
 
@@ -320,3 +324,10 @@ class Referents(Predicates):
         for draft in self.book.drafts[mark:]:
             if draft.count == 1 and not draft.dropped and not draft.parts:
                 draft.count, draft.one_by_default = count, False
+
+
+def _borrows(first: str, second: str) -> bool:
+    """Whether a noun said before 'and <noun> <plural head>' takes that head: one word ('salt and
+    pepper shakers'), or a seasoning already read as its shaker; not a compound ('wine glass')."""
+    said = first.split()
+    return len(said) == 1 or (shaker_of(said[0]) == first and said[-1] == w.singular(second.split()[-1]))

@@ -202,6 +202,22 @@ def depicts(noun: str) -> bool:
 
 
 @lru_cache(maxsize=4096)
+def shaker_of(noun: str) -> str | None:
+    """'<noun> shaker' where WordNet files that under a shaker ('salt shaker', 'pepper shaker'), or
+    None: a seasoning said alone as a thing on a table is the shaker it is served in ('the salt
+    and pepper'), never the loose substance."""
+    net = wordnet()
+    if net is None or not noun.isalpha():
+        return None
+    name = f"{noun} shaker"
+    under = (net.hypernyms(s.name) for s in net.senses(name))
+    return name if any(_SHAKERS & set(names) for names in under) else None
+
+
+_SHAKERS = frozenset({"shaker.n.03"})
+
+
+@lru_cache(maxsize=4096)
 def purpose_compound(gerund: str, noun: str) -> bool:
     """Whether '<gerund> <noun>' names a made thing by what it is for ('reading glasses', 'a
     spinning top', 'a sewing box'): the gerund names an activity (WordNet's first sense an act,
