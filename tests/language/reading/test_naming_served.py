@@ -24,3 +24,8 @@ def test_seasonings_said_before_a_shared_plural_head_are_shakers_of_their_kind()
     assert categories(reading) == Counter({"plate": 1, "shaker": 2})
     kinds = sorted(str(o.attributes.get("kind")) for o in reading.scene.objects if o.category == "shaker")
     assert kinds == ["pepper", "salt"]
+
+
+def test_a_bare_location_word_before_a_noun_keeps_the_compound_a_made_place_says_where() -> None:
+    reading = read("A row of four place cards next to a lab notebook.")
+    assert categories(reading) == Counter({"place card": 4, "notebook": 1})

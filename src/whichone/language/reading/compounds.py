@@ -14,7 +14,8 @@ the pair under its head ("an adjustable wrench" is a wrench; "a graduated cylind
 cylinder). Any other made-up compound keeps its words ("glue gun",
 "label printer"): its head alone would name something else, or people name it by the
 whole, unless its modifier names a place or a person, which says where or whose it is ("a lab
-notebook", "a library book", "kid scissors" are a notebook, a book, scissors). A toy is never
+notebook", "a library book", "kid scissors" are a notebook, a book, scissors; a bare location
+word says no such thing: "a place card" keeps its words). A toy is never
 named by its head ("a toy car" is no car).
 """
 
@@ -88,9 +89,15 @@ def named_by_head(modifier: str, head: str) -> bool:
     act = first_lexnames(modifier)[:1] == ("noun.act",) or _mostly_a_verb(modifier)
     if modifier in TOY_WORDS or act or purpose_compound(modifier, head):
         return False  # "a measuring jug", "a wash bottle": named for what is done with it
-    if kind_of(modifier) == "place" or first_lexnames(modifier)[:1] == ("noun.person",):
+    if _a_made_place(modifier) or first_lexnames(modifier)[:1] == ("noun.person",):
         return True  # "a lab notebook", "a library book", "kid scissors": where or whose, not what it is
     return (head in CONTAINERS or is_container(head)) and not _a_box(head)
+
+
+def _a_made_place(noun: str) -> bool:
+    """Whether a noun before a head says where the thing is used: a place, but not a bare location
+    word (WordNet's first sense a location: 'a place card', 'a corner shelf' keep their words)."""
+    return kind_of(noun) == "place" and first_lexnames(noun)[:1] != ("noun.location",)
 
 
 @lru_cache(maxsize=4096)
