@@ -29,3 +29,14 @@ def test_seasonings_said_before_a_shared_plural_head_are_shakers_of_their_kind()
 def test_a_bare_location_word_before_a_noun_keeps_the_compound_a_made_place_says_where() -> None:
     reading = read("A row of four place cards next to a lab notebook.")
     assert categories(reading) == Counter({"place card": 4, "notebook": 1})
+
+
+def test_two_foods_said_after_a_packed_food_are_its_flavour_not_two_things() -> None:
+    reading = read("Two bags of crisps: salt and vinegar and cheese and onion.")
+    assert categories(reading) == Counter({"bag": 2})
+    flavours = sorted(str(o.attributes.get("flavor")) for o in reading.scene.objects)
+    assert flavours == ["cheese and onion", "salt and vinegar"]
+    reading = read("A tube of Pringles, sour cream and onion, next to a loaf, cheese and butter.")
+    assert categories(reading) == Counter({"tube": 1, "loaf": 1, "cheese": 1, "butter": 1})
+    reading = read("Two tubes of Pringles, one sour cream and onion and one original.")
+    assert categories(reading) == Counter({"tube": 2})

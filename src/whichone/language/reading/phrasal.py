@@ -183,17 +183,43 @@ def _flavour_pair(tokens: list[Token], k: int) -> tuple[int, list[Token], int] |
         return None
     right = _food_words(tokens, j + 1)
     end = j + 1 + right
-    if not right or end >= len(tokens):
+    if not right:
         return None
-    product = tokens[end]
-    food = product.pos == "NOUN" and "noun.food" in {first_lexnames(n)[:1][0] for n in {product.text,
-                                                    w.singular(product.text)} if first_lexnames(n)}
-    if not (food or (product.pos == "PROPN" and product.capital)):
+    product = tokens[end] if end < len(tokens) else None
+    if product is None or product.text in _PAIR_ENDS:
+        if not _flavour_of_said_food(tokens, k):
+            return None
+    elif not (_a_food(product) or (product.pos == "PROPN" and product.capital)):
         return None
     text = " ".join(t.text for t in tokens[k:end]).replace(" & ", " and ")
     first, last = tokens[k], tokens[end - 1]
     return end - k, [replace(first, text=text, end=last.end, pos="ADJ", tag="JJ", lemma=text, dep="amod",
                              head=first.head)], 0
+
+
+_PAIR_ENDS = frozenset({",", ";", ".", ")", "and", "&"})
+
+
+def _a_food(token: Token) -> bool:
+    forms = {token.text, w.singular(token.text)}
+    return token.pos == "NOUN" and "noun.food" in {first_lexnames(n)[:1][0] for n in forms if first_lexnames(n)}
+
+
+def _flavour_of_said_food(tokens: list[Token], k: int) -> bool:
+    """Whether two foods at `k` that end their phrase are the flavour of a packed food said just
+    before: after 'one' ('two tubes of Pringles, one sour cream and onion'), after a brand or a
+    plural food and a comma or colon ('a tube of Pringles, sour cream and onion', 'two bags of
+    crisps: salt and vinegar and cheese and onion'), or after such a flavour and 'and'."""
+    before = tokens[k - 1].text if k > 0 else ""
+    if before == "one":
+        return True
+    if before in (",", ":", "(") and k > 1:
+        said = tokens[k - 2]
+        return (said.pos == "PROPN" and said.capital) or (said.plural_noun and _a_food(said))
+    if before in ("and", "&") and k > 3 and tokens[k - 3].text in ("and", "&"):
+        return _food_words(tokens, k - 2) == 1 and _food_words(tokens, k - 4) == 1 \
+            and _flavour_of_said_food(tokens, k - 4)  # fmt: skip
+    return False
 
 
 # A rewrite at `k`: (tokens it replaces, the tokens put in their place, which of those the
