@@ -38,6 +38,8 @@ def test_two_foods_said_after_a_packed_food_are_its_flavour_not_two_things() -> 
     assert flavours == ["cheese and onion", "salt and vinegar"]
     reading = read("A tube of Pringles, sour cream and onion, next to a loaf, cheese and butter.")
     assert categories(reading) == Counter({"tube": 1, "loaf": 1, "cheese": 1, "butter": 1})
+    reading = read("A bowl of apples, cheese and ham.")  # a list goes on after a comma
+    assert categories(reading)["cheese"] == 1
     reading = read("Two tubes of Pringles, one sour cream and onion and one original.")
     assert categories(reading) == Counter({"tube": 2})
 

@@ -201,6 +201,7 @@ _PAIR_ENDS = frozenset({",", ";", ".", ")", "and", "&"})
 
 
 def _a_food(token: Token) -> bool:
+    """A noun whose first sense is a food ('crisps', 'tortillas')."""
     forms = {token.text, w.singular(token.text)}
     return token.pos == "NOUN" and "noun.food" in {first_lexnames(n)[:1][0] for n in forms if first_lexnames(n)}
 
@@ -208,14 +209,15 @@ def _a_food(token: Token) -> bool:
 def _flavour_of_said_food(tokens: list[Token], k: int) -> bool:
     """Whether two foods at `k` that end their phrase are the flavour of a packed food said just
     before: after 'one' ('two tubes of Pringles, one sour cream and onion'), after a brand or a
-    plural food and a comma or colon ('a tube of Pringles, sour cream and onion', 'two bags of
-    crisps: salt and vinegar and cheese and onion'), or after such a flavour and 'and'."""
+    plural food and a colon ('a tube of Pringles, sour cream and onion', 'two bags of crisps: salt
+    and vinegar and cheese and onion'), or after such a flavour and 'and'; a list goes on after a
+    comma ('apples, cheese and ham')."""
     before = tokens[k - 1].text if k > 0 else ""
     if before == "one":
         return True
     if before in (",", ":", "(") and k > 1:
         said = tokens[k - 2]
-        return (said.pos == "PROPN" and said.capital) or (said.plural_noun and _a_food(said))
+        return (said.pos == "PROPN" and said.capital) or (before == ":" and said.plural_noun and _a_food(said))
     if before in ("and", "&") and k > 3 and tokens[k - 3].text in ("and", "&"):
         return _food_words(tokens, k - 2) == 1 and _food_words(tokens, k - 4) == 1 \
             and _flavour_of_said_food(tokens, k - 4)  # fmt: skip
