@@ -42,9 +42,3 @@ def test_two_foods_said_after_a_packed_food_are_its_flavour_not_two_things() -> 
     assert categories(reading)["cheese"] == 1
     reading = read("Two tubes of Pringles, one sour cream and onion and one original.")
     assert categories(reading) == Counter({"tube": 2})
-
-
-def test_a_noun_english_writes_with_a_hyphen_is_named_with_it_and_its_capital_is_no_brand() -> None:
-    reading = read("Three T-shirts, two yo-yos and a pom-pom, next to a night light.")
-    assert categories(reading) == Counter({"t-shirt": 3, "yo-yo": 2, "pom-pom": 1, "night light": 1})
-    assert all("brand" not in o.attributes for o in reading.scene.objects)

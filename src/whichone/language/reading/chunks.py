@@ -33,7 +33,7 @@ from whichone.language.reading.chunk_types import (
 from whichone.language.reading.compounds import kind_before_head, name_compound
 from whichone.language.reading.parse import Token
 from whichone.language.reading.phrases import FixedPhrases
-from whichone.language.reading.senses import kind_of, known_noun, noun_only, shaker_of
+from whichone.language.reading.senses import kind_of, noun_only, shaker_of
 from whichone.language.reading.sequences import names_a_time
 from whichone.language.reading.wordlists import words as words_of
 
@@ -292,7 +292,6 @@ class Chunker(FixedPhrases):
                     and self.nounish(1)
                     and np.count is not None
                     and not names_a_standard(word)  # "two USB sticks": the standard is the name's
-                    and not known_noun(f"{word}-{self.word(1)}")  # "three T-shirts": one noun, hyphened
                 ):
                     if names_a_time(word):
                         np.unknown.append(word)  # "ten Christmas baubles": a season, not a brand

@@ -175,9 +175,6 @@ def name_compound(words: list[str], tokens: list[Token] | None = None) -> Naming
         return naming
     if len(words) == 2 and vessel_for_food(*words):
         return Naming(words[1:], kinds=words[:1])  # "a coffee mug": a mug, of kind coffee
-    if len(words) > 1 and tokens is not None and len(tokens) == len(words) \
-            and all(t.hyphened for t in tokens[1:]) and known_noun("-".join(words)):  # fmt: skip
-        return Naming(["-".join(words)])  # "a T-shirt", "a yo-yo": one noun, named as written
     if len(words) < 2 or lexical(words) or words[0] in TOY_WORDS:  # a toy car is no car
         return Naming(list(words))
     suffix = next((k for k in range(1, len(words) - 1) if lexical(words[k:])), len(words) - 1)

@@ -41,7 +41,6 @@ class Token:
     lemma: str = ""
     dep: str = ""
     head: int = -1
-    hyphened: bool = False  # written joined to the word before by a hyphen ('T-shirt'), read as two
 
     @property
     def plural_noun(self) -> bool:
@@ -139,7 +138,6 @@ def parse(text: str) -> list[list[Token]]:
                 else t.text.lower().removesuffix("'s"),
                 t.idx, t.idx + len(t.text), t.text[0].isupper(), t.pos_,
                 t.tag_, t.lemma_.lower(), t.dep_, position.get(t.head.i, -1),
-                t.idx > 1 and text[t.idx - 1] == "-" and text[t.idx - 2].isalpha(),
             )
             for t in sentence
         ]))  # fmt: skip
