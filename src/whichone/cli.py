@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 from whichone.bench import cli as bench_cli
 from whichone.dialogue import commands as chat_cli
 from whichone.errors import SCENE_FORMAT_HINT, InputError, RequestError, SceneError
-from whichone.pipeline import GroundedPlan, PlanSettings, plan_for, plan_from_text, plan_targets
+from whichone.pipeline import GroundedPlan, PlanSettings, asking_first, plan_for, plan_from_text, plan_targets
 from whichone.planners import Plan, registered
 from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 from whichone.render.dot import write_dot
@@ -233,7 +233,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
             request_text, description = said, scene.description
         elif args.grounding is not None:  # objects as from perception: the request is grounded on them
             request_text = said
-            grounded = plan_for(scene, request_text, _settings(args), _backend(args))
+            backend = _backend(args)
+            grounded = plan_for(scene, request_text, _settings(args), backend)
+            grounded = asking_first(grounded, request_text, _settings(args), backend)
             _print_plan(grounded.plan, request_text, args, grounded)
             return 0
         else:
@@ -241,7 +243,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
             plan = plan_request(scene, request, args, _backend(args))
             _print_plan(plan, request.text, args, None)
             return 0
-    grounded = _text_plan(description, request_text, args, _backend(args))
+    backend = _backend(args)
+    grounded = asking_first(_text_plan(description, request_text, args, backend), request_text,
+                            _settings(args), backend)
     _print_plan(grounded.plan, request_text, args, grounded)
     return 0
 

@@ -190,7 +190,13 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
 
     grounder = make_grounder(settings.grounder, backend)
     grounding = ground_read(grounder, request, read) if read else grounder.ground(request, scene)
-    problem = Problem(
+    problem = _problem(scene, grounding, request, settings, read)
+    return GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
+
+
+def _problem(scene: Scene, grounding: Grounding, request: str, settings: PlanSettings,
+             read: ReadScene | None) -> Problem:
+    return Problem(
         scene=scene,
         candidates=grounding.candidates,
         max_options=settings.max_options,
@@ -200,7 +206,20 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
         max_candidates=settings.max_candidates,
         unsure=frozenset(grounding.unsure),
     )
-    return GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
+
+
+def asking_first(grounded: GroundedPlan, request: str, settings: PlanSettings,
+                 backend: Backend | None = None) -> GroundedPlan:
+    """The plan as the dialogue runs it: a lone candidate grounding could not judge is asked
+    about before it is delivered ("Is it this one?"), and a no goes on over what grounding
+    left out (`whichone.planners.confirm`). The plan a person reads; the benchmark's robot
+    starts its dialogue from `plan_for`'s candidates, and the dialogue asks it itself."""
+    from whichone.planners.confirm import asks_first
+
+    problem = _problem(grounded.scene, grounded.grounding, request, settings, grounded.read)
+    left_out = getattr(grounded.grounding, "excluded", ())
+    plan = asks_first(grounded.plan, problem, left_out, build_planner(settings.planner, backend))
+    return grounded if plan is grounded.plan else replace(grounded, plan=plan)
 
 
 def build_planner(name: str, backend: Backend | None = None) -> Planner:

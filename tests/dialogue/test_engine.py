@@ -71,8 +71,9 @@ def test_unknown_candidates_are_refused(scene_named: Callable[[str], Scene]) -> 
         Engine().start(scene, "a cup", ["cup-1", "cup-9"])
 
 
-def test_restart_offer_after_repeated_dead_ends_needs_a_yes(session_for: Callable[..., Session]) -> None:
-    session = session_for("four-cups")
+def test_restart_offer_after_repeated_dead_ends_needs_a_yes(scene_named: Callable[[str], Scene]) -> None:
+    scene = scene_named("four-cups")  # text mode: "none of those" refuses nothing for good there
+    session = Session(Engine().start(scene, "bring me a cup", scene.requests[0].targets, mode="text"))
     session.answer("blue")
     session.answer("none of those")  # first it brings back what the earlier answer ruled out
     assert session.turns[-1].kind == "brought_back" and len(session.state.remaining) == 2

@@ -13,7 +13,7 @@ from whichone.language.grounding import make_grounder
 from whichone.scene import Scene
 from whichone.scene_io import parse_scene
 
-SCENE: Scene = parse_scene("""
+SCENE_TEXT = """
 name: recovery
 description: drinks and snacks
 requests:
@@ -25,7 +25,8 @@ objects:
   - {id: water-1, category: bottle, contents: water, position: [0.0, 0.4, 0.1], color: clear}
   - {id: apple-1, category: apple, position: [0.1, 0.4, 0.04], color: red}
   - {id: pear-1, category: pear, position: [0.2, 0.4, 0.04], color: green}
-""", source="<test>")
+"""
+SCENE: Scene = parse_scene(SCENE_TEXT, source="<test>")
 
 
 def start(candidates: list[str], held_back: list[str]) -> tuple[Engine, SessionState]:
@@ -71,16 +72,32 @@ def test_a_single_object_brought_back_is_asked_about_before_it_is_delivered() ->
     assert state.status == "done" and state.delivered == "water-1"
 
 
-def test_no_to_the_one_brought_back_brings_back_what_answers_ruled_out_then_gives_up() -> None:
-    engine, state = start(["pepsi-1", "redbull-1"], ["water-1"])
+def _only(*ids: str) -> Scene:
+    """The scene with only `ids` on the table."""
+    lines = [line for line in SCENE_TEXT.splitlines() if "{id:" not in line or line.split(",")[0][9:] in ids]
+    return parse_scene("\n".join(lines), source="<test>")
+
+
+def test_no_to_the_one_brought_back_when_the_rest_was_refused_says_it_is_not_here() -> None:
+    """The cans were refused ("none of those" to which brand) and the water pointed at and
+    refused: everything on the table has had a no, so nothing comes back again."""
+    engine = Engine()
+    scene = _only("pepsi-1", "redbull-1", "water-1")
+    state = engine.start(scene, "something with caffeine", ["pepsi-1", "redbull-1"], held_back=["water-1"])
+    assert engine.question(state) is not None and not engine.question(state).feature.startswith("axis")
     state = engine.answer(state, "none of those")
-    state = engine.answer(state, "no")  # not the water either: the cans come back, once
-    assert state.status == "asking" and set(state.remaining) == {"pepsi-1", "redbull-1"}
-    assert "water-1" in state.rejected and state.delivered is None
-    state = engine.answer(state, "none of those")  # nothing is left to bring back: it asks another way
-    assert state.status == "asking" and state.delivered is None and state.failures == 1
-    assert state.remaining == ["pepsi-1", "redbull-1"] and state.rejected == ["water-1"]
-    assert state.turns[-1].kind == "none_of_these" and "the only ones I see" in state.message
+    assert state.remaining == ["water-1"] and "pointing at water-1" in state.message
+    state = engine.answer(state, "no")
+    assert state.status == "nothing_fits" and state.delivered is None and "water-1" in state.rejected
+
+
+def test_no_to_the_one_brought_back_brings_back_what_answers_ruled_out() -> None:
+    engine, state = start(["pepsi-1", "fanta-1", "redbull-1"], ["water-1"])
+    state = engine.answer(state, "not the blue one")  # an answer that rules out, not a refusal
+    state = engine.answer(state, "none of those")
+    assert state.turns[-1].kind == "brought_back"
+    state = engine.answer(state, "no")  # not the others, nor the water: the pepsi comes back
+    assert state.status == "asking" and state.remaining == ["pepsi-1"] and state.delivered is None
 
 
 def test_a_no_to_an_object_pointed_at_is_never_undone_by_none_of_those() -> None:
@@ -144,3 +161,34 @@ def test_a_kind_the_person_named_is_not_asked_about_again() -> None:
     state = engine.answer(state, "the apple")
     assert state.status == "done" and state.delivered == "apple-1"
     assert sum(1 for t in state.turns if t.kind != "brought_back") == 0
+
+
+ROWS: Scene = parse_scene("""
+name: rows-of-cups
+description: six cups in three rows
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: cup-1, category: cup, position: [-0.1, 0.2, 0.05], color: red}
+  - {id: cup-2, category: cup, position: [0.1, 0.2, 0.05], color: red}
+  - {id: cup-3, category: cup, position: [-0.1, 0.4, 0.05], color: red}
+  - {id: cup-4, category: cup, position: [0.1, 0.4, 0.05], color: red}
+  - {id: cup-5, category: cup, position: [-0.1, 0.6, 0.05], color: red}
+  - {id: cup-6, category: cup, position: [0.1, 0.6, 0.05], color: blue}
+""", source="<test>")
+
+
+def test_none_of_those_about_places_asks_what_it_is_then_says_it_is_not_here() -> None:
+    """Rows may be counted otherwise, so a 'none of those' to 'which row?' turns the robot to
+    what the thing is (its colour), not another place; a no to every colour it sees is a no
+    to every object on the table, and the robot says so instead of asking on."""
+    engine = Engine()
+    state = engine.start(ROWS, "a cup", [o.id for o in ROWS.objects])
+    asked = engine.question(state)
+    assert asked is not None and asked.feature.startswith("axis:")
+    state = engine.answer(state, "none of those")
+    asked = engine.question(state)
+    assert state.status == "asking" and asked is not None and asked.feature == "attr:color"
+    state = engine.answer(state, "none of those")
+    assert state.status == "nothing_fits" and state.delivered is None and len(state.turns) == 2
+    assert "no to everything" in state.message

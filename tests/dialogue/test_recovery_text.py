@@ -6,7 +6,9 @@ candidates but in none of the places the robot named says "none of those": the r
 stops asking about that part of the layout and asks another way; only a second "none of
 those" brings back what grounding left out. In objects mode the layout is seen, so the
 first one brings them back. In any mode, options refused are not named again over fewer
-candidates, and saying no to each object pointed at does not hide a run of dead ends.
+candidates; in text mode (where nothing refused is refused for good, the options having
+named a picture read from words), saying no to each object pointed at does not hide a run
+of dead ends.
 """
 
 from __future__ import annotations
@@ -145,7 +147,7 @@ def test_after_an_earlier_none_of_those_the_candidates_are_doubted_not_the_layou
 
 def test_saying_no_to_each_object_pointed_at_does_not_end_a_run_of_dead_ends() -> None:
     engine = Engine()
-    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects])
+    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects], mode="text")
     state = engine.answer(state, "none of those")  # nothing to bring back: a dead end
     assert state.failures == 1
     asked = engine.question(state)
@@ -158,7 +160,7 @@ def test_saying_no_to_each_object_pointed_at_does_not_end_a_run_of_dead_ends() -
 
 def test_a_restart_is_offered_once_then_the_robot_says_it_cannot_find_it() -> None:
     engine = Engine()
-    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects])
+    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects], mode="text")
     state = engine.answer(state, "none of those")
     state = engine.answer(state, "no, another one")
     state = engine.answer(state, "none of those")
@@ -178,7 +180,7 @@ def test_a_restart_is_offered_once_then_the_robot_says_it_cannot_find_it() -> No
 
 def test_a_no_to_an_object_pointed_at_still_holds_after_a_restart() -> None:
     engine = Engine()
-    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects])
+    state = engine.start(MIXED, "something", [o.id for o in MIXED.objects], mode="text")
     state = engine.answer(state, "none of those")
     pointed = engine.question(state)
     assert pointed is not None and pointed.feature.startswith("point:")

@@ -177,14 +177,20 @@ class Engine:
                 exclude(state, loaded, *features)
                 turn.note = recovery.DOUBTED
                 reply = _DOUBTED_LAYOUT
-            elif brought := len(recovery.bring_back(state, loaded.scene)):
+            elif brought := len(recovery.bring_back(state, loaded.scene, turn)):
                 turn.kind = "brought_back"
                 turn.note = f"brought back {', '.join(state.remaining)}"
                 them = "it" if brought == 1 else f"these {brought}"
                 reply = recovery.BROUGHT_BACK.format(them=them)
+            elif recovery.all_refused(state, loaded.scene, turn):  # objects mode: no to all it sees
+                turn.note = "every object that could be meant was refused"
+                state.status = "nothing_fits"
+                state.message = recovery.NOT_HERE
             else:
                 state.failures += 1
                 reply = phrasing.none_of_these([o.label for o in asked.options] if asked else [])
+                if recovery.placed_nowhere(state, asked):  # ask what it is, not where
+                    exclude(state, loaded, *recovery.place_features(loaded.scene))
         elif kind == "unclear":
             reply = phrasing.unclear(text, reading.unread)
             if reading.note:

@@ -7,6 +7,15 @@ them. A question that has had its answer is never asked again in the same words 
 same candidates: after "none of those" once, after a reply it could not use twice (the
 person already rephrased it once). When no other question is left, the robot ends
 saying it cannot find what is meant instead of going round in circles.
+
+In objects mode the options name what the robot sees, so "none of those" to a question
+about what things are (their kind, brand, colour...) refuses every object its options
+held: those never come back (as an object said no to when pointed at), and once every
+object that could be meant is refused the robot says it is not here, rather than ask
+about every feature in turn. Rows and places are another matter: a person may count them
+otherwise, so "none of those" there, with nothing left to bring back, turns the robot to
+asking what the thing is. In text mode the robot's picture was read from words and may
+be wrong (two piles read as one, a tin read as a jar): there nothing is refused for good.
 """
 
 from __future__ import annotations
@@ -20,8 +29,9 @@ from whichone.dialogue.mentions import Vocabulary, find_phrase
 from whichone.dialogue.resolve import Resolution, Step
 from whichone.dialogue.state import SessionState, TurnRecord
 from whichone.dialogue.words import OTHER_THING, tokens
-from whichone.features.question import IsObject, Option, Question, point_ranks
+from whichone.features.question import Question
 from whichone.features.values import FeatureContext
+from whichone.planners.confirm import is_this_one
 from whichone.scene import Scene
 
 Signature = tuple[str, tuple[tuple[str, tuple[str, ...]], ...]]
@@ -29,6 +39,8 @@ Signature = tuple[str, tuple[tuple[str, tuple[str, ...]], ...]]
 
 BROUGHT_BACK = "Then it must be one I had left out; let me look at {them} again."
 """What the robot says when what it had left out comes back."""
+NOT_HERE = "Then I don't think it is here: you have said no to everything I see that could be it."
+"""What the robot says when the person has refused every object that could be meant."""
 NAMED_ASIDE = "named what was set aside"
 """The note of a turn whose answer named a kind the candidates had lost."""
 
@@ -80,6 +92,49 @@ def spent(turns: Sequence[TurnRecord]) -> frozenset[Signature]:
             if seen[sig] >= 2:
                 out.add(sig)
     return frozenset(out)
+
+
+def refused(state: SessionState, answering: TurnRecord | None = None) -> frozenset[str]:
+    """Objects mode: what the person has refused, answering 'none of those' (or naming a kind
+    set aside) to a question about what things are whose options held it; `answering` is
+    the turn being answered. Not by a question about where things are (`is_about_places`),
+    nor by a no to an object pointed at: that is `rejected`, and refuses only the one.
+    Kept over a restart, as spent questions are. In text mode nothing is refused for good:
+    the options may have named a picture misread from the description."""
+    if state.mode != "objects":
+        return frozenset()
+    turns = [*state.turns, *([answering] if answering is not None else [])]
+    return frozenset(i for turn in turns if turn.kind in SPENT_AT_ONCE and turn.feature is not None
+                     and not is_about_places(turn.feature) for o in turn.options for i in o.members)
+
+
+def is_about_places(feature: str) -> bool:
+    """Whether a question's feature is where things are (rows, layers, what rests on what,
+    parts of the table) or a gesture at one of them, not what they are."""
+    kind = feature.partition(":")[0]
+    return kind in LAYOUT_KINDS or kind == "point"
+
+
+def placed_nowhere(state: SessionState, asked: Question | None) -> bool:
+    """Objects mode: 'none of those' to a question about where things are, with nothing left
+    to bring back. The person may count rows or see parts of the table otherwise: the
+    robot asks what the thing is instead (`place_features`), which they cannot misplace."""
+    return state.mode == "objects" and asked is not None and is_about_places(asked.feature) \
+        and not asked.feature.startswith("point:")
+
+
+def place_features(scene: Scene) -> list[str]:
+    """Every feature about where the objects of `scene` are."""
+    return sorted({f for group in LAYOUT_GROUPS for f in layout_features(scene, next(iter(group)))})
+
+
+def all_refused(state: SessionState, scene: Scene, answering: TurnRecord) -> bool:
+    """Whether the person has refused every object the robot sees (objects mode): each said
+    no to when pointed at or held by the options of a question about what things are that
+    they answered 'none of those'. Then the thing is not here. Candidates that a caller
+    chose among more objects are not all there is: there the robot asks another way."""
+    said_no = refused(state, answering)
+    return bool(said_no) and all(o.id in said_no or o.id in state.rejected for o in scene.objects)
 
 
 def means_other(state: SessionState, reading: Interpretation, text: str) -> bool:
@@ -138,12 +193,13 @@ def stop_asking_layout(state: SessionState, scene: Scene, asked: Question) -> li
     return features
 
 
-def bring_back(state: SessionState, scene: Scene) -> list[str]:
+def bring_back(state: SessionState, scene: Scene, answering: TurnRecord | None = None) -> list[str]:
     """The target is none of the candidates left: bring back what grounding left out, else
     (once) what earlier answers ruled out, as the candidates. The ids that came back. An
-    object the person said no to when pointed at never comes back: a gesture is not misread."""
+    object the person said no to when pointed at never comes back: a gesture is not misread;
+    nor, in objects mode, one they refused by saying 'none of those' (`refused`)."""
     left = set(state.remaining)
-    rejected = set(state.rejected)
+    rejected = set(state.rejected) | refused(state, answering)
     back = [i for i in state.held_back if i not in left and i not in rejected]
     if back:
         state.held_back = []
@@ -256,10 +312,4 @@ def confirmation(state: SessionState, scene: Scene, context: FeatureContext) -> 
     target = state.confirm
     if target is None or target not in state.remaining:
         return None
-    objects = [scene.get(i) for i in state.remaining]
-    ranks = point_ranks(objects, context)[state.remaining.index(target)]
-    position = scene.get(target).position
-    others = frozenset(i for i in state.remaining if i != target)
-    options = (Option("this one", frozenset({target}), IsObject(target, position, True, ranks)),
-               Option("another one", others, IsObject(target, position, False, ranks)))
-    return Question(feature=f"point:{target}", text=f"Is it this one? (pointing at {target})", options=options)
+    return is_this_one(scene, target, state.remaining, context)
