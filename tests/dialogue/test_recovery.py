@@ -192,3 +192,45 @@ def test_none_of_those_about_places_asks_what_it_is_then_says_it_is_not_here() -
     state = engine.answer(state, "none of those")
     assert state.status == "nothing_fits" and state.delivered is None and len(state.turns) == 2
     assert "no to everything" in state.message
+
+
+SHELF: Scene = parse_scene("""
+name: shelf
+description: two cans, and behind them jars, a mug and a bowl in three rows
+requests:
+  - {text: placeholder, targets: []}
+objects:
+  - {id: cola-1, category: can, brand: cola, position: [-0.1, 0.1, 0.06]}
+  - {id: lemonade-1, category: can, brand: lemonade, position: [0.1, 0.1, 0.06]}
+  - {id: jar-1, category: jar, position: [-0.1, 0.3, 0.05]}
+  - {id: jar-2, category: jar, position: [0.1, 0.3, 0.05]}
+  - {id: jar-3, category: jar, position: [-0.1, 0.5, 0.05]}
+  - {id: jar-4, category: jar, position: [0.1, 0.5, 0.05]}
+  - {id: mug-1, category: mug, position: [-0.1, 0.7, 0.05]}
+  - {id: bowl-1, category: bowl, position: [0.1, 0.7, 0.03]}
+""", source="<test>")
+LEFT_OUT = ["jar-1", "jar-2", "jar-3", "jar-4", "mug-1", "bowl-1"]
+
+
+def test_over_what_was_left_out_it_first_asks_what_the_thing_is() -> None:
+    """Rows would split what came back as well, but a 'none of those' to a row proves
+    nothing; to 'which do you mean' it says the thing is not on the table."""
+    engine = Engine()
+    state = engine.start(SHELF, "a fizzy drink", ["cola-1", "lemonade-1"], held_back=LEFT_OUT)
+    state = engine.answer(state, "none of those")
+    assert state.remaining == LEFT_OUT and state.turns[-1].kind == "brought_back"
+    asked = engine.question(state)
+    assert asked is not None and asked.feature == "category"
+    state = engine.answer(state, "none of those")
+    assert state.status == "nothing_fits" and len(state.turns) == 2
+
+
+def test_the_kind_asked_first_still_finds_what_was_left_out() -> None:
+    engine = Engine()
+    state = engine.start(SHELF, "a fizzy drink", ["cola-1", "lemonade-1"], held_back=LEFT_OUT)
+    state = engine.answer(state, "none of those")
+    state = engine.answer(state, "the jar")
+    for answer in ("the front row", "the one on the left"):
+        if state.status == "asking":
+            state = engine.answer(state, answer)
+    assert state.status == "done" and state.delivered == "jar-1"

@@ -44,8 +44,10 @@ class Asking:
         if confirm is not None and not recovery.is_spent(confirm, spent) \
                 and confirm.feature not in state.excluded:
             return confirm
-        question = self._planned(state, loaded, state.basis, state.excluded)
         excluded = list(state.excluded)
+        if recovery.asks_what_first(state, loaded.scene):  # back from what was left out
+            excluded = sorted({*excluded, *recovery.place_features(loaded.scene)})
+        question = self._planned(state, loaded, state.basis, excluded)
         while question is not None and recovery.is_spent(question, spent):
             if question.feature in excluded:  # the planner has nothing else (pointing stays)
                 return None

@@ -123,6 +123,20 @@ def placed_nowhere(state: SessionState, asked: Question | None) -> bool:
         and not asked.feature.startswith("point:")
 
 
+def asks_what_first(state: SessionState, scene: Scene) -> bool:
+    """Objects mode: whether the next question, the first over what 'none of those' brought
+    back, asks what the thing is rather than where (when the objects back are of several
+    kinds). The person has a kind of thing in mind (their request named one), so "which do
+    you mean: a bag, butter or something else?" finds it as well as a row would, and its
+    'none of those' refuses every object it names (`refused`): a thing that is not on the
+    table is found missing after one question over what was left out, not one per feature."""
+    if state.mode != "objects" or not state.turns or state.turns[-1].kind != "brought_back":
+        return False
+    if state.turns[-1].note.startswith(NAMED_ASIDE):
+        return False
+    return len({scene.get(i).category for i in state.remaining}) > 1
+
+
 def place_features(scene: Scene) -> list[str]:
     """Every feature about where the objects of `scene` are."""
     return sorted({f for group in LAYOUT_GROUPS for f in layout_features(scene, next(iter(group)))})
