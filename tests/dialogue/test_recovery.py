@@ -234,15 +234,3 @@ def test_the_kind_asked_first_still_finds_what_was_left_out() -> None:
         if state.status == "asking":
             state = engine.answer(state, answer)
     assert state.status == "done" and state.delivered == "jar-1"
-
-
-def test_a_no_to_the_one_unsure_object_kept_asks_what_the_thing_is_then_ends() -> None:
-    engine = Engine()
-    state = engine.start(SHELF, "a fizzy drink", ["cola-1"], held_back=["lemonade-1", *LEFT_OUT],
-                         unsure=["cola-1"])
-    assert "pointing at cola-1" in state.message
-    state = engine.answer(state, "no, another one")
-    asked = engine.question(state)
-    assert asked is not None and asked.feature == "category" and "cola-1" not in state.remaining
-    state = engine.answer(state, "none of those")
-    assert state.status == "nothing_fits" and len(state.turns) == 2

@@ -125,19 +125,16 @@ def placed_nowhere(state: SessionState, asked: Question | None) -> bool:
 
 def asks_what_first(state: SessionState, scene: Scene) -> bool:
     """Objects mode: whether the next question, the first over what 'none of those' brought
-    back (or a no to the one object grounding kept, unsure of it, left), asks what the thing
-    is rather than where (when those objects are of several kinds). The person has a kind
-    of thing in mind (their request named one), so "which do you mean: a bag, butter or
-    something else?" finds it as well as a row would, and its 'none of those' refuses every
-    object it names (`refused`): a thing that is not on the table is found missing after
-    one question over what was left out, not one per feature."""
-    if state.mode != "objects" or not state.turns:
+    back, asks what the thing is rather than where (when the objects back are of several
+    kinds). The person has a kind of thing in mind (their request named one), so "which do
+    you mean: a bag, butter or something else?" finds it as well as a row would, and its
+    'none of those' refuses every object it names (`refused`): a thing that is not on the
+    table is found missing after one question over what was left out, not one per feature."""
+    if state.mode != "objects" or not state.turns or state.turns[-1].kind != "brought_back":
         return False
-    last = state.turns[-1]
-    back = last.kind == "brought_back" and not last.note.startswith(NAMED_ASIDE)
-    pointed = pointed_rejection(last)  # at the start, to the one object grounding kept unsure
-    lone = len(state.turns) == 1 and pointed is not None and state.unsure == [pointed]
-    return (back or lone) and len({scene.get(i).category for i in state.remaining}) > 1
+    if state.turns[-1].note.startswith(NAMED_ASIDE):
+        return False
+    return len({scene.get(i).category for i in state.remaining}) > 1
 
 
 def place_features(scene: Scene) -> list[str]:
