@@ -19,32 +19,23 @@ from dataclasses import dataclass
 from typing import Literal
 
 from whichone.language.grounding.request_words import POINTERS
-from whichone.language.lexicon import LEAD_VERBS, tokens, words
+from whichone.language.grounding.wordlists import sequences, words
+from whichone.language.lexicon import LEAD_VERBS, tokens
 
 Role = Literal["asks", "states", "purpose", "filler", "indifferent", "warning", "reference"]
 
 _BREAKS = re.compile(r"\s+[-\u2013\u2014]+\s+|[,;:?!]+|\.(?:\s|$)|\u2026")
 """Punctuation that ends a clause, and a dash with spaces around it ('stand - careful')."""
-SUBORDINATORS = (("so", "that"), ("so",), ("because",), ("cause",), ("'cause",), ("since",), ("while",),
-                 ("before",), ("after",), ("until",), ("in", "case"), ("as", "soon", "as"))  # fmt: skip
+SUBORDINATORS = sequences("subordinators")
 """Words that open a clause of the speaker's own ('so I can wash it', 'while I solder')."""
-CLAUSE_SUBJECTS = words("i we you it they he she that this my our there i'm im")
+CLAUSE_SUBJECTS = words("clause_subjects")
 """What follows a subordinating word when it opens a clause (not 'before the exam')."""
-FILLERS = words(
-    "um umm uh uhh er erm hmm hm oh ah ugh argh ooh oops whoops damn darn gosh blimey phew well ok okay "
-    "ow ouch yikes eek oi dang eh "
-    "sorry thanks thank you please yeah yes yep no nope hey "
-    "hi so right alright quick quickly now cheers ta would could can will you if pretty pls "
-    "obviously though even actually honestly naturally"
-)
+FILLERS = words("fillers")
 """Words of a clause that asks nothing by itself ('um', 'would you', 'thanks')."""
-INDIFFERENCE = words(
-    "does do did not matter mind care either whichever whatever one is 's it fine ok okay works i really "
-    "any will both which"
-)
-INDIFFERENCE_CORE = words("matter mind care whichever whatever fine works")
-WARNINGS = (("careful",), ("be", "careful"), ("watch", "out"), ("mind", "out"), ("caution",))
-PARTICLES = words("over up across along back here there please to me us now again")
+INDIFFERENCE = words("indifference")
+INDIFFERENCE_CORE = words("indifference_core")
+WARNINGS = sequences("warnings")
+PARTICLES = words("clause_particles")
 
 
 @dataclass(frozen=True)
@@ -89,12 +80,12 @@ def continues_a_list(said: list[str]) -> bool:
         and said[0] not in VAGUE_STARTS
 
 
-NARROWING_STARTS = words("but not except excluding without apart other no preferably ideally only")
+NARROWING_STARTS = words("narrowing_starts")
 """Words that open a piece which narrows the thing just named, not a clause of its own."""
-VAGUE_STARTS = words("anything something any one")
-HEDGES = words("just only maybe perhaps though so well um uh")
+VAGUE_STARTS = words("vague_starts")
+HEDGES = words("hedges")
 """Words before a narrowing piece that do not change it ('just not the coffee')."""
-REFINING_HEADS = words("one ones kind sort type")
+REFINING_HEADS = words("refining_heads")
 
 
 def _bare_noun_phrase(said: str) -> bool:
