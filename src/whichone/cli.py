@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 from whichone.bench import cli as bench_cli
 from whichone.dialogue import commands as chat_cli
 from whichone.errors import SCENE_FORMAT_HINT, InputError, RequestError, SceneError
-from whichone.pipeline import GroundedPlan, PlanSettings, asking_first, plan_for, plan_from_text, plan_targets
+from whichone.pipeline import GroundedPlan, PlanSettings, plan_for, plan_from_text, plan_targets
 from whichone.planners import Plan, registered
 from whichone.planners.base import DEFAULT_MAX_CANDIDATES
 from whichone.render.dot import write_dot
@@ -235,7 +235,6 @@ def cmd_plan(args: argparse.Namespace) -> int:
             request_text = said
             backend = _backend(args)
             grounded = plan_for(scene, request_text, _settings(args), backend)
-            grounded = asking_first(grounded, request_text, _settings(args), backend)
             _print_plan(grounded.plan, request_text, args, grounded)
             return 0
         else:
@@ -244,8 +243,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
             _print_plan(plan, request.text, args, None)
             return 0
     backend = _backend(args)
-    grounded = asking_first(_text_plan(description, request_text, args, backend), request_text,
-                            _settings(args), backend)
+    grounded = _text_plan(description, request_text, args, backend)
     _print_plan(grounded.plan, request_text, args, grounded)
     return 0
 

@@ -215,14 +215,17 @@ def _names_food(modifier: str) -> bool:
 
 
 def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backend | None = None,
-             read: ReadScene | None = None) -> GroundedPlan:
-    """Ground `request` on `scene`'s objects and plan over the candidates found."""
+             read: ReadScene | None = None, confirm: bool = True) -> GroundedPlan:
+    """Ground `request` on `scene`'s objects and plan over the candidates found. With `confirm`
+    (the default), a lone candidate grounding could not judge is asked about before it is handed
+    over (`asking_first`); the benchmark's robot passes False, as its dialogue asks that itself."""
     from whichone.language.grounding import make_grounder
 
     grounder = make_grounder(settings.grounder, backend)
     grounding = ground_read(grounder, request, read) if read else grounder.ground(request, scene)
     problem = _problem(scene, grounding, request, settings, read)
-    return GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
+    grounded = GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
+    return asking_first(grounded, request, settings, backend) if confirm else grounded
 
 
 def _problem(scene: Scene, grounding: Grounding, request: str, settings: PlanSettings,
@@ -243,8 +246,8 @@ def asking_first(grounded: GroundedPlan, request: str, settings: PlanSettings,
                  backend: Backend | None = None) -> GroundedPlan:
     """The plan as the dialogue runs it: a lone candidate grounding could not judge is asked
     about before it is delivered ("Is it this one?"), and a no goes on over what grounding
-    left out (`whichone.planners.confirm`). The plan a person reads; the benchmark's robot
-    starts its dialogue from `plan_for`'s candidates, and the dialogue asks it itself."""
+    left out (`whichone.planners.confirm`). The plan a person reads, which `plan_for` and
+    `plan_from_text` return."""
     from whichone.planners.confirm import asks_first
 
     problem = _problem(grounded.scene, grounded.grounding, request, settings, grounded.read)

@@ -7,7 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from whichone.pipeline import PlanSettings, asking_first, plan_for
+from whichone.pipeline import PlanSettings, asking_first, plan_for, plan_from_text
 from whichone.planners import Problem, make
 from whichone.planners.confirm import asks_first
 from whichone.scene_io import parse_scene
@@ -49,12 +49,21 @@ def test_one_that_fits_or_nothing_left_out_is_delivered_as_planned() -> None:
 
 def test_the_grounded_plan_asks_before_handing_over_what_grounding_could_not_judge() -> None:
     settings = PlanSettings(grounder="rules")
-    grounded = plan_for(KITCHEN, "some flour please", settings)
-    assert grounded.grounding.unsure == ("eggs-1",) and grounded.plan.root is not None
-    assert grounded.plan.root.is_leaf  # the plan as grounding gave it: delivered unasked
-    asked = asking_first(grounded, "some flour please", settings)
-    assert asked.plan.root is not None and asked.plan.root.question is not None
-    assert asked.plan.root.question.feature == "point:eggs-1"
+    raw = plan_for(KITCHEN, "some flour please", settings, confirm=False)
+    assert raw.grounding.unsure == ("eggs-1",) and raw.plan.root is not None
+    assert raw.plan.root.is_leaf  # the plan as grounding gave it (the bench's dialogue asks itself)
+    for asked in (asking_first(raw, "some flour please", settings),
+                  plan_for(KITCHEN, "some flour please", settings)):
+        assert asked.plan.root is not None and asked.plan.root.question is not None  # the library's default
+        assert asked.plan.root.question.feature == "point:eggs-1"
+
+
+def test_the_text_plan_asks_before_handing_over_what_grounding_could_not_judge() -> None:
+    grounded = plan_from_text("A big pot with the lid, inside is soup.", "the soup",
+                              PlanSettings(grounder="rules"))
+    root = grounded.plan.root
+    assert grounded.grounding.unsure and grounded.grounding.candidates == grounded.grounding.unsure
+    assert root is not None and root.question is not None and root.question.feature.startswith("point:")
 
 
 def _plan(path: Path, *more: str) -> subprocess.CompletedProcess[str]:

@@ -138,7 +138,7 @@ def robot_plan(scene: Scene, request_index: int, planner: str, config: BenchConf
         raise InputError("--grounding oracle works in objects mode only")
     else:
         view = objects_view(scene) if read is None else read.scene
-        grounded = plan_for(view, request.text, settings_for(planner, config), backend, read)
+        grounded = plan_for(view, request.text, settings_for(planner, config), backend, read, confirm=False)
         plan, reason = grounded.plan, grounded.grounding.reason
         held_back = tuple(getattr(grounded.grounding, "excluded", ()))
         unsure = tuple(getattr(grounded.grounding, "unsure", ()))

@@ -124,3 +124,23 @@ def test_a_brand_said_in_the_plural_or_without_its_lead_word_names_its_thing(
     judged = status(grounder.ground(request_text, ART_BOX))
     assert judged[meant] == "fits"
     assert all(s == "excluded" for i, s in judged.items() if i != meant)
+
+
+@pytest.mark.parametrize("which", ["grounder", "wordnet_grounder"])
+def test_a_vessel_whose_contents_are_not_said_may_be_hot_or_cold(which: str,
+                                                                  request: pytest.FixtureRequest) -> None:
+    """A mug, a teapot or a glass may hold a hot or a cold drink the scene does not name, and a
+    cooler keeps things cold: unsure, never left out; tweezers still are. With WordNet or without."""
+    grounder: Grounder = request.getfixturevalue(which)
+    table = objects_scene("""
+  - {id: mug-1, category: mug, position: [-0.3, 0.4, 0.05]}
+  - {id: teapot-1, category: teapot, position: [-0.1, 0.4, 0.1]}
+  - {id: glass-1, category: glass, position: [0.1, 0.4, 0.06]}
+  - {id: cooler-1, category: cooler, position: [0.3, 0.4, 0.2]}
+  - {id: tweezers-1, category: tweezers, position: [0.5, 0.4, 0.01]}
+""")
+    hot = status(grounder.ground("something hot", table))
+    assert hot["mug-1"] == hot["teapot-1"] == hot["glass-1"] == "unsure"
+    cold = status(grounder.ground("something cold", table))
+    assert cold["mug-1"] == cold["glass-1"] == cold["cooler-1"] == "unsure"
+    assert hot["tweezers-1"] == cold["tweezers-1"] == "excluded"

@@ -126,3 +126,15 @@ def test_an_end_of_the_arrangement_names_the_exception(
     ordered = sorted(things, key=lambda o: o.position[axis])
     assert [o.attributes.get("color") for o in ordered] == expected
     assert not reading.unread
+
+
+def test_an_end_that_is_not_an_end_of_the_named_arrangement_names_no_member() -> None:
+    """'The top' of a row and 'the right' of a stack are no ends of them: no one member takes
+    the value (each keeps it possible and the robot asks), where 'the bottom one' of a stack does."""
+    for said in ("Four cups in a row, all white except the one at the top, which is blue.",
+                 "A stack of four books, all green except the one on the right, which is red."):
+        colours = [o.attributes.get("color") for o in read(said).scene.objects]
+        assert len(set(colours)) == 1, (said, colours)
+    said = "A stack of four books, all green except the bottom one, which is red."
+    colours = [o.attributes.get("color") for o in read(said).scene.objects]
+    assert colours == ["red", "green", "green", "green"]

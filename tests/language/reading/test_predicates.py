@@ -411,6 +411,12 @@ def test_a_place_right_after_the_last_of_a_comma_list_is_its_own() -> None:
     kind = {o.id: o.category for o in reading.scene.objects}
     inside = {o.category: kind.get(o.inside or "") for o in reading.scene.objects}
     assert inside == {"ruler": None, "eraser": None, "stapler": None, "pin": "tin", "tin": None}
+    for said in ("A pen, a pencil and an eraser in a pencil case, and a ruler.",
+                 "Apples, oranges and pears in a bowl."):
+        reading = read(said)  # a list of single things, or of things not counted: all of it is in there
+        holder = next(o.id for o in reading.scene.objects if o.category in ("pencil case", "bowl"))
+        held = {o.category for o in reading.scene.objects if o.inside == holder}
+        assert held == {"pen", "pencil", "eraser"} or held == {"apples", "oranges", "pears"}, (said, held)
     reading = read("A cup, a bowl and a jug are on the tray.")
     tray = next(o.id for o in reading.scene.objects if o.category == "tray")
     assert all(o.rests_on == (tray,) for o in reading.scene.objects if o.category != "tray")

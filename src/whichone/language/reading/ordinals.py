@@ -91,6 +91,23 @@ _ENDS = {"bottom": 1, "base": 1, "left": 1, "front": 1, "top": -1, "right": -1, 
 first (1) or the last (-1) of it."""
 
 
+_AXES = {
+    "vertical": (frozenset({"stack", "stacked", "pile", "piled", "tower", "layer", "layers"}),
+                 frozenset({"bottom", "base", "top"})),
+    "across": (frozenset({"row", "rows", "line", "lined"}), frozenset({"left", "right"})),
+    "deep": (frozenset({"column", "columns"}), frozenset({"front", "back"})),
+}
+"""The arrangements a sentence may name, and the ends each one has."""
+
+
+def _along(tokens: list[Token], side: str) -> bool:
+    """Whether `side` is an end of the arrangement the sentence names ('the top' of a stack, not
+    of a row); True where it names none (said in an earlier sentence)."""
+    said = {t.text for t in tokens}
+    named = [ends for nouns, ends in _AXES.values() if said & nouns]
+    return not named or any(side in ends for ends in named)
+
+
 _ALL_OF_THEM = frozenset({"all", "of", "them", "are", "is", "were", "was"})
 
 
@@ -140,6 +157,8 @@ def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
         elif word not in _EXCEPT_FILLERS and word not in _COPULA:
             break
         j += 1
+    if side is not None and not _along(tokens, side):
+        return  # "four cups in a row, all white except the one at the top": no end of a row
     if not places and side is not None:
         places = [_ENDS[side]]  # "all white except the bottom one": the first of a stack
     elif side is not None:

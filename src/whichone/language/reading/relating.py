@@ -85,12 +85,15 @@ class Relating(Holding):
                     draft.in_part = anchor.parts[target.part]  # "in the big bowl (of two) are ..."
 
     def last_listed(self, subject: Entity, relation: Chunk) -> Entity:
-        """'pens, 4 pencils, scissors and six clips in a dish': a place said right after the last
-        item of a list set off by commas, with no verb between, is that item's; 'pens and pencils
+        """'a ruler, two erasers and ten pins in a tin': a place said right after the last item of
+        a list set off by commas, with no verb between, is that item's when that item is a counted
+        handful of small things and every item was counted; 'pens and pencils
         in a mug' and 'a cup, a bowl and a jug are on the tray' place them all."""
         if len(subject.drafts) < 2 or subject.part is not None:
             return subject
         first, last = subject.drafts[0], subject.drafts[-1]
+        if (last.count or 0) < 2 or any(d.count is None for d in subject.drafts):
+            return subject  # "a pen, a pencil and an eraser in a case", "apples and pears in a bowl": all
         if last.span[1] > relation.start or self.text[last.span[1] : relation.start].strip() \
                 or "," not in self.text[first.span[1] : last.span[0]]:  # fmt: skip
             return subject

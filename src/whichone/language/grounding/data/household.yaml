@@ -71,7 +71,7 @@ properties:
     markers: [hot, warm, steaming, heated, boiling, simmering, sizzling, lit, burning, toasty, piping]
     anti_markers: [cold, iced, chilled, frozen, cool]
     ambient: true
-    may_have: [appliance, heat source, pot, pan, kettle]
+    may_have: [appliance, heat source, pot, pan, kettle, tableware, teapot, jug, pitcher, thermos, flask]
     source: general
   cold:
     noun: cold
@@ -80,6 +80,7 @@ properties:
     markers: [cold, chilled, iced, frozen, cool, icy, refrigerated, ice-cold]
     anti_markers: [hot, warm, steaming]
     ambient: true
+    may_have: [tableware, jug, pitcher, thermos, flask, bottle, can, cooler, ice pack]
     source: general
   alcoholic:
     consumable: true
@@ -936,6 +937,7 @@ things:
   box: {is: [container], source: general}
   carton: {is: [container], source: general}
   thermos: {is: [container], source: general}
+  cooler: {is: [container], source: general}
   flask: {is: [container], source: general}
   lunchbox: {is: [box], source: general}
   shoebox: {is: [box], source: general}
