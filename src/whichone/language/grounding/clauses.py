@@ -18,9 +18,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
-from whichone.language.grounding.request_words import POINTERS
+from whichone.language.grounding.lead_in import MOVE_VERBS
+from whichone.language.grounding.request_words import POINTERS, POSSESSIVES
 from whichone.language.grounding.wordlists import sequences, words
-from whichone.language.lexicon import LEAD_VERBS, tokens
+from whichone.language.lexicon import DETERMINERS, LEAD_VERBS, tokens
 
 Role = Literal["asks", "states", "purpose", "filler", "indifferent", "warning", "reference"]
 
@@ -30,12 +31,18 @@ SUBORDINATORS = sequences("subordinators")
 """Words that open a clause of the speaker's own ('so I can wash it', 'while I solder')."""
 CLAUSE_SUBJECTS = words("clause_subjects")
 """What follows a subordinating word when it opens a clause (not 'before the exam')."""
+COORDINATED_SUBJECTS = frozenset(("i", "we", "it", "they", "he", "she", "i'm", "im", "i'll", "i've", "i'd"))
+"""After 'and' or 'but', a personal pronoun opens a clause ('... and it needs a rinse');
+'that' or 'my' may start a second thing ('a fork and that knife')."""
 FILLERS = words("fillers")
 """Words of a clause that asks nothing by itself ('um', 'would you', 'thanks')."""
 INDIFFERENCE = words("indifference")
 INDIFFERENCE_CORE = words("indifference_core")
 WARNINGS = sequences("warnings")
 PARTICLES = words("clause_particles")
+PLACING_VERBS = words("placing_verbs") | MOVE_VERBS
+"""'stick it in the drawer', 'slide that over': verbs that move the thing a pronoun points at."""
+DESTINATIONS = words("destinations")
 
 
 @dataclass(frozen=True)
@@ -127,6 +134,9 @@ def _at_subordinators(piece: str) -> list[str]:
     said = piece.split()
     lower = [w.lower().strip("'\"") for w in said]
     for i in range(1, len(said)):
+        if lower[i] in {"and", "but"} and i + 2 < len(said) and lower[i + 1] in COORDINATED_SUBJECTS:
+            # 'I just used that toothbrush and it needs a rinse': a clause of its own
+            return [" ".join(said[:i]), *_at_subordinators(" ".join(said[i + 1 :]))]
         for sub in SUBORDINATORS:
             n = len(sub)
             if tuple(lower[i : i + n]) == sub and i + n < len(said) and lower[i + n] in CLAUSE_SUBJECTS:
@@ -159,12 +169,27 @@ def is_purpose(said: list[str]) -> bool:
 
 
 def is_reference(said: list[str]) -> bool:
-    """'pass it over', 'hand them here': a verb and a pronoun for what was named before."""
+    """'pass it over', 'hand them here', 'stick it in the drawer': a verb and a pronoun for
+    what was named before; where it is to go or come from ('to the grill') says nothing of it."""
     if said[:1] == ["where"]:  # 'where is it?', 'where'd they go?'
         said = [w for w in said[1:] if w not in {"is", "'s", "are", "'re", "did", "'d", "go", "gone", "went"}]
+    said = _before_destination(said)
+    if len(said) > 2 and said[0] in {"can", "could", "may", "might"} and said[1] in {"i", "we"}:
+        said = said[2:]  # 'can I have it back?'
     rest = [w for w in said if w not in PARTICLES and w not in LEAD_VERBS and w not in FILLERS
-            and w not in {"can", "could", "would", "will", "you", "for"}]
+            and w not in PLACING_VERBS and w not in {"can", "could", "would", "will", "you", "for"}]
     return bool(rest) and all(w in POINTERS for w in rest)
+
+
+def _before_destination(said: list[str]) -> list[str]:
+    """'bring it over to the grill' -> 'bring it over': the words before a preposition of place
+    that follows a pronoun pointing back and comes before the place ('the', 'my'); 'take it off
+    completely' ends in no place."""
+    for at in range(1, len(said) - 1):
+        if said[at] in DESTINATIONS and any(w in POINTERS for w in said[:at]) \
+                and said[at + 1] in DETERMINERS | POSSESSIVES:
+            return said[:at]
+    return said
 
 
 def roles(text: str, states: Callable[[list[str], str], bool] | None = None) -> list[Clause]:

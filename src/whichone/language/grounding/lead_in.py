@@ -6,7 +6,7 @@ Each shape is one branch of `strip_lead_in`; the words live in `_data/`."""
 from __future__ import annotations
 
 from whichone.language.grounding.request_words import EXCLUSIONS, PREPOSITION_WORDS, longest
-from whichone.language.grounding.wordlists import lines, sequences, words
+from whichone.language.grounding.wordlists import lines, mapping, sequences, words
 from whichone.language.lexicon import (
     COPULAS,
     DETERMINERS,
@@ -62,7 +62,11 @@ DO_AUX, DO_PERSONS, DO_VERBS = words("do_aux"), words("do_persons"), words("do_v
 HAVE_PERSONS = words("have_persons")
 SEEN_AUX, SEEN_ASKERS, SEEN_VERBS = words("seen_aux"), words("seen_askers"), words("seen_verbs")
 PERMISSION_MODALS, THIRD_PERSONS = words("permission_modals"), words("third_persons")
+DIMENSION_WORDS = frozenset(mapping("dimensions")) | frozenset(f"{k}s" for k in mapping("dimensions"))
 WHICH_VERBS = words("which_verbs")
+TIME_UNITS = words("time_units")
+TIMES_SAID = lines("times_said")
+AGO_COUNTS = frozenset(("a", "an", "one", "two", "three", "few", "couple", "of", "several", "some", "the"))
 
 
 def _after_adverbs(words_: list[str], at: int) -> str:
@@ -101,9 +105,28 @@ def _drop_taken_from(words_: list[str]) -> list[str]:
 
 def plain_times(words_: list[str]) -> list[str]:
     """'a bit of wine still in it', 'that iron that is still plugged in': 'still' or 'already'
-    before a preposition or a participle says when, not that a drink is not fizzy."""
-    return [w for i, w in enumerate(words_)
+    before a preposition or a participle says when, not that a drink is not fizzy; 'a minute
+    ago', 'earlier', 'last night' say when a thing was used, not which it is."""
+    kept = [w for i, w in enumerate(words_)
             if not (w in ADVERBS_OF_TIME and 0 < i < len(words_) - 1 and _starts_a_when(words_[i + 1]))]
+    return _without_when(kept)
+
+
+def _without_when(words_: list[str]) -> list[str]:
+    """The words less the phrases of time past ('a minute ago', 'two days ago', 'earlier')."""
+    out: list[str] = []
+    i = 0
+    while i < len(words_):
+        if i > 0 and (n := longest(words_, i, TIMES_SAID)) and words_[i - 1] not in DETERMINERS:
+            i += n
+        elif words_[i] in TIME_UNITS and words_[i + 1 : i + 2] == ["ago"] and out:
+            while out and out[-1] in AGO_COUNTS:
+                out.pop()  # 'a few minutes ago': the count goes with the time
+            i += 2
+        else:
+            out.append(words_[i])
+            i += 1
+    return out if out else words_
 
 
 def _starts_a_when(word: str) -> bool:
@@ -115,6 +138,30 @@ def plain_positions(words_: list[str]) -> list[str]:
     return [w for i, w in enumerate(words_)
             if not (w == "very" and i + 1 < len(words_) and (words_[i + 1] in POSITION_WORDS
                                                               or words_[i + 1] in MIDDLE_WORDS))]
+
+
+POSITION_DEGREES = words("position_degrees")
+RETURN_FOLLOWERS = words("return_followers")
+POINTING_PRONOUNS = frozenset(("that", "this", "these", "those"))
+
+
+def plain_returns(words_: list[str]) -> list[str]:
+    """'pass it back to me', 'hand me back my glass', 'can I have it back?': 'back' after a
+    verb, a pronoun or a noun means return, not the one at the back. A determiner, a
+    preposition, a side word or a word of degree before it ('the back', 'at the back',
+    'furthest back'), or a word after it that it places ('the back one', 'back left', 'the
+    back row'), makes it a place; 'that' before it is a pronoun ('slide that back over')."""
+    places = (DETERMINERS - POINTING_PRONOUNS) | PREPOSITION_WORDS | SIDE_LEADS | POSITION_DEGREES \
+        | frozenset(POSITION_WORDS)
+    out: list[str] = []
+    for i, word in enumerate(words_):
+        before = words_[i - 1] if i else ""
+        after = words_[i + 1] if i + 1 < len(words_) else ""
+        placed = after in RETURN_FOLLOWERS or after in POSITION_WORDS or after in DIMENSION_WORDS
+        if word == "back" and len(words_) > 1 and before not in places and not placed:
+            continue
+        out.append(word)
+    return out
 
 
 def strip_lead_in(words_: list[str]) -> list[str]:
@@ -170,6 +217,8 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             out, changed = out[which:], True  # "which of these is a spirit?", "which one's flammable?"
         elif len(out) > 2 and tuple(out[:2]) in ASKING_ANY:
             out, changed = out[1:], True  # "is anything on here still hot?"
+        elif len(out) > 1 and out[0] == "whose":
+            out, changed = _whose(out[1:]), True  # "whose coffee is that?": the coffee
         elif len(out) > 2 and out[0] in PERMISSION_MODALS and out[1] in THIRD_PERSONS:
             out, changed = out[2:], True  # "can he have a milk-bone?"
             while out and out[0] in PERMISSION_VERBS:
@@ -183,6 +232,14 @@ def strip_lead_in(words_: list[str]) -> list[str]:
             if len(out) > size and out[-size:] == tail.split():
                 out, changed = out[:-size], True
     return out
+
+
+def _whose(words_: list[str]) -> list[str]:
+    """'(whose) coffee is that', '(whose) keys are these': asking whose a thing is names the
+    thing; the copula and the pronoun after it only point at it."""
+    if len(words_) > 2 and words_[-2] in COPULAS and words_[-1] in POINTING_PRONOUNS | {"it", "them"}:
+        return words_[:-2]
+    return words_
 
 
 def _what_for(words_: list[str]) -> list[str]:

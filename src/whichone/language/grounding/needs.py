@@ -185,17 +185,20 @@ def informative(phrase: NounPhrase, knowledge: Knowledge) -> bool:
 
 
 def apply_needs(
-    text: str, phrases: tuple[NounPhrase, ...], knowledge: Knowledge, head: Callable[[list[str]], Head]
+    text: str, phrases: tuple[NounPhrase, ...], knowledge: Knowledge, head: Callable[[list[str]], Head],
+    *, pointed: bool = False,
 ) -> tuple[NounPhrase, ...]:
     """The parsed phrases, with a need read in where the words name nothing known.
 
     A need replaces a parse that names nothing ("I'm thirsty"); it joins one that only
     describes ("something sweet to spread": sweet things, or things to spread with); a
     statement it cannot read at all leaves one `unknown` phrase (every object unsure).
+    `pointed`: another clause points at the thing these words are about ('I just buttered
+    that, slide it over'), so what the speaker says of it describes it and states no need.
     """
     said = tokens(text)
     known = any(informative(p, knowledge) for p in phrases)
-    stated = statement(said, text)
+    stated = statement(said, text) and not pointed
     if not stated and known and not _unread_need(said, text, phrases, knowledge):
         return phrases
     needed = need_phrases(said, head, text, knowledge)

@@ -14,8 +14,9 @@ from whichone.language.grounding import clauses, dependency
 from whichone.language.grounding.concepts import PROPERTY_NOUNS
 from whichone.language.grounding.flavours import as_had
 from whichone.language.grounding.knowledge import Knowledge
-from whichone.language.grounding.lead_in import plain_positions, plain_times, strip_lead_in
+from whichone.language.grounding.lead_in import plain_positions, plain_returns, plain_times, strip_lead_in
 from whichone.language.grounding.needs import apply_needs, informative, statement
+from whichone.language.grounding.pointing import pointed_subjects
 from whichone.language.grounding.postmods import NEED_VERBS, PostmodReader
 from whichone.language.grounding.query import (
     ConceptMod,
@@ -50,7 +51,7 @@ class RequestParser(PostmodReader):
         """The request's clauses that ask for a thing are read; the rest is talk around it
         (`clauses`). Where no clause names a thing, the whole text is read as before, so a
         need stated in any clause ("I spilled a bit") is found."""
-        found = _pointed_subjects(clauses.roles(text, _says_how_things_are))
+        found = pointed_subjects(clauses.roles(text, _says_how_things_are))
         asks = [c.text for c in found if c.role == "asks"]
         if len(found) > 1 and asks:
             read = _appositions([(c, self._phrases(c)) for c in asks])
@@ -66,12 +67,21 @@ class RequestParser(PostmodReader):
         if len(found) > 1 and said and len(said) < len(found):
             # 'I need to protect my eyes while I solder': the main clauses say the need; a clause
             # that asks is read first ('could I get some cutlery? mine just fell on the floor').
-            for main in dict.fromkeys(m for m in (" , ".join(asks), " , ".join(said)) if m):
-                phrases = apply_needs(main, self._phrases(main), self.knowledge, self._noun_head)
+            # Each clause is read by itself ('whose coffee is that? it can't stay on the bench':
+            # joined, one runs into the next); the need is looked for in them all.
+            for parts in dict.fromkeys(tuple(m) for m in (asks, said) if m):
+                main = " , ".join(parts)
+                phrases = apply_needs(main, self._clause_phrases(parts) or self._phrases(main), self.knowledge,
+                                      self._noun_head)
                 if any(_names_something(p, self.knowledge) or p.head.kind == "noun" for p in phrases):
                     return Query(text, phrases)
         whole = found[0].text if len(found) == 1 else text  # 'a snack, anything but chocolate' joined
-        phrases = apply_needs(text, self._phrases(whole), self.knowledge, self._noun_head)
+        needed, pointed = text, len(found) > 1 and any(c.role == "reference" for c in found)
+        if pointed:
+            # 'that thing ticking away is driving me nuts, stick it in the drawer': what moves the
+            # thing pointed at says nothing of it, and is no need ('stick' is no call for glue)
+            whole = needed = " , ".join(c.text for c in found if c.role in ("asks", "states")) or text
+        phrases = apply_needs(needed, self._phrases(whole), self.knowledge, self._noun_head, pointed=pointed)
         unread = [w for p in phrases for w in p.unresolved]
         if not asks and any(c.role == "states" for c in found) and unread \
                 and not any(self._category_at(unread, i) for i in range(len(unread))) \
@@ -81,9 +91,16 @@ class RequestParser(PostmodReader):
             return Query(text, (NounPhrase(text, Head(text.strip(), "unknown")),))
         return Query(text, phrases)
 
+    def _clause_phrases(self, parts: tuple[str, ...]) -> tuple[NounPhrase, ...]:
+        """The phrases of the clauses that name a thing, each read by itself; () where more than
+        one clause is given and none names a thing."""
+        if len(parts) < 2:
+            return ()
+        return tuple(p for part in parts for p in self._phrases(part) if _names_something(p, self.knowledge))
+
     def _phrases(self, text: str) -> tuple[NounPhrase, ...]:
         """The noun phrases of one clause, split at 'or' where an alternative starts."""
-        words = plain_times(plain_positions(strip_lead_in(tokens(text))))
+        words = plain_times(plain_positions(strip_lead_in(plain_returns(tokens(text)))))
         words = as_had(_doses(words), self._names_a_thing)
         if len(words) > 2 and _acts_on(words):
             words = ["something", "to", *words]  # 'I need to open this box': a thing to open it with
@@ -170,44 +187,6 @@ class RequestParser(PostmodReader):
         if side is not None:
             mods = [replace(m, side=side) if isinstance(m, RankMod) and m.side is None else m for m in mods]
         return NounPhrase(said, head, tuple(mods), tuple(unresolved + more))
-
-
-def _pointed_subjects(found: list[clauses.Clause]) -> list[clauses.Clause]:
-    """'that plate's got the raw meat on it, bring it over', 'that coffee's mine, can you
-    pass it?': where a clause points back ('bring it'), the thing is the subject of the
-    statement beside it, and what the statement says of it describes it."""
-    if not any(c.role == "reference" for c in found):
-        return found
-    out = []
-    for i, clause in enumerate(found):
-        before_pointer = i + 1 < len(found) and found[i + 1].role == "reference"  # 'it' points back
-        pointed = before_pointer and clause.role in ("asks", "states")
-        said = _as_described(tokens(clause.text)) if pointed else None
-        out.append(clauses.Clause(" ".join(said), "asks") if said else clause)
-    return out
-
-
-def _as_described(words: list[str]) -> list[str] | None:
-    """['that', 'plate', "'s", 'got', 'meat', ...] -> ['that', 'plate', 'with', 'meat', ...];
-    a possessive predicate ('is mine') says nothing the scene shows."""
-    if len(words) < 3 or words[0] not in POINTING_DETERMINERS:
-        return None
-    at = next((j for j in range(2, len(words)) if words[j] in STATEMENT_VERBS), -1)
-    if at < 0 or any(w in STATEMENT_VERBS or w in DETERMINERS for w in words[1:at]):
-        return None
-    subject, rest = words[:at], words[at + 1 :]
-    if rest[:1] == ["got"]:
-        rest = rest[1:]
-    if not rest or rest[0] in OWNERS:
-        return subject
-    if words[at] in {"has", "have"} or words[at + 1 : at + 2] == ["got"]:
-        return [*subject, "with", *rest]
-    return [*subject, "that", "is", *rest]
-
-
-POINTING_DETERMINERS = frozenset(("that", "this", "these", "those", "the", "my", "your"))
-STATEMENT_VERBS = frozenset(("'s", "is", "are", "'re", "has", "have", "was", "were"))
-OWNERS = frozenset(("mine", "yours", "his", "hers", "ours", "theirs"))
 
 
 def _appositions(read: list[tuple[str, tuple[NounPhrase, ...]]]) -> list[tuple[str, tuple[NounPhrase, ...]]]:

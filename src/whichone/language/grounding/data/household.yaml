@@ -290,7 +290,7 @@ needs:
   - {words: [open], kinds: [bottle opener, can opener, corkscrew, knife, scissors, letter opener, box cutter, utility knife], source: general}
   - {words: [hot, overheated, "cool down", "cool off"], want: [cold], source: general}
   - {words: ["sweet tooth", sugar], want: [sweet], source: general}
-  - {words: [cleaned, washed, "a wash", "a clean", "washing", "cleaning"], want: [dirty], source: general, after: [need, needs, needed, wants]}
+  - {words: [cleaned, washed, "a wash", "a clean", "washing", "cleaning", rinsed, "a rinse", rinsing, wiped, "a wipe", wiping, scrubbed, "a scrub", scrubbing, "washing up", "a wipe down", "wiping down"], want: [dirty], source: general, after: [need, needs, needed, wants]}
 
 things:
   # -- drinks ---------------------------------------------------------------------------
