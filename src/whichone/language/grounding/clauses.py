@@ -31,9 +31,6 @@ SUBORDINATORS = sequences("subordinators")
 """Words that open a clause of the speaker's own ('so I can wash it', 'while I solder')."""
 CLAUSE_SUBJECTS = words("clause_subjects")
 """What follows a subordinating word when it opens a clause (not 'before the exam')."""
-COORDINATED_SUBJECTS = frozenset(("i", "we", "it", "they", "he", "she", "i'm", "im", "i'll", "i've", "i'd"))
-"""After 'and' or 'but', a personal pronoun opens a clause ('... and it needs a rinse');
-'that' or 'my' may start a second thing ('a fork and that knife')."""
 FILLERS = words("fillers")
 """Words of a clause that asks nothing by itself ('um', 'would you', 'thanks')."""
 INDIFFERENCE = words("indifference")
@@ -134,9 +131,6 @@ def _at_subordinators(piece: str) -> list[str]:
     said = piece.split()
     lower = [w.lower().strip("'\"") for w in said]
     for i in range(1, len(said)):
-        if lower[i] in {"and", "but"} and i + 2 < len(said) and lower[i + 1] in COORDINATED_SUBJECTS:
-            # 'I just used that toothbrush and it needs a rinse': a clause of its own
-            return [" ".join(said[:i]), *_at_subordinators(" ".join(said[i + 1 :]))]
         for sub in SUBORDINATORS:
             n = len(sub)
             if tuple(lower[i : i + n]) == sub and i + n < len(said) and lower[i + n] in CLAUSE_SUBJECTS:
