@@ -82,6 +82,7 @@ KIND = "kind"
 
 
 _Found = TypeVar("_Found", covariant=True)
+_Grounded = TypeVar("_Grounded")
 
 
 class GroundsRequests(Protocol[_Found]):
@@ -121,7 +122,13 @@ def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene
     the reader may have left a value of the kind unread ("the other one" is broken).
     """
     seen = grounding_scene(read)
-    found = grounder.ground(request, seen)
+    found = _with_assumed(grounder, request, read, seen, grounder.ground(request, seen))
+    return _with_unread(grounder, request, seen, found)
+
+
+def _with_assumed(grounder: GroundsRequests[_Grounded], request: str, read: ReadScene, seen: Scene,
+                  found: _Grounded) -> _Grounded:
+    """`found`, with each object kept that fits under a value the reader assumed of its kind."""
     from whichone.language.grounding import Grounding, ObjectVerdict
 
     if seen is read.scene or not isinstance(found, Grounding):
@@ -146,7 +153,31 @@ def ground_read(grounder: GroundsRequests[_Found], request: str, read: ReadScene
     said = (found.reason, *dict.fromkeys(may.values()))
     reason = "; ".join(r for r in said if r and not r.startswith("nothing fits"))
     widened = replace(found, candidates=candidates, verdicts=verdicts, reason=reason, confident=False)
-    return cast(_Found, widened)
+    return cast(_Grounded, widened)
+
+
+def _with_unread(grounder: GroundsRequests[_Grounded], request: str, seen: Scene,
+                 found: _Grounded) -> _Grounded:
+    """Where nothing fits, the containers that may hold what the request names, which the
+    description mentions and the reader did not read as an object (`whichone.unread_holders`)."""
+    from whichone.language.grounding import Grounding, ObjectVerdict, RulesGrounder
+    from whichone.unread_holders import unread_holders
+
+    if not isinstance(found, Grounding) or found.candidates:
+        return found
+    rules = grounder if isinstance(grounder, RulesGrounder) else getattr(grounder, "fallback", None)
+    if not isinstance(rules, RulesGrounder):
+        return found
+    nouns = [p.head.said for p in rules.parse(request, seen).phrases if p.head.kind == "noun"]
+    may = unread_holders(seen, nouns)
+    if not may:
+        return found
+    candidates = tuple(o.id for o in seen.objects if o.id in may)
+    verdicts = tuple(ObjectVerdict(v.id, "unsure", may[v.id]) if v.id in may else v for v in found.verdicts)
+    said = (found.reason.removeprefix("nothing fits").removeprefix(": "), *dict.fromkeys(may.values()))
+    reason = "; ".join(r for r in said if r)
+    widened = replace(found, candidates=candidates, verdicts=verdicts, reason=reason, confident=False)
+    return cast(_Grounded, widened)
 
 
 def _assumed(read: Scene, seen: Scene) -> list[_Assumed]:
@@ -190,7 +221,13 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
 
     grounder = make_grounder(settings.grounder, backend)
     grounding = ground_read(grounder, request, read) if read else grounder.ground(request, scene)
-    problem = Problem(
+    problem = _problem(scene, grounding, request, settings, read)
+    return GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
+
+
+def _problem(scene: Scene, grounding: Grounding, request: str, settings: PlanSettings,
+             read: ReadScene | None) -> Problem:
+    return Problem(
         scene=scene,
         candidates=grounding.candidates,
         max_options=settings.max_options,
@@ -200,7 +237,20 @@ def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backen
         max_candidates=settings.max_candidates,
         unsure=frozenset(grounding.unsure),
     )
-    return GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
+
+
+def asking_first(grounded: GroundedPlan, request: str, settings: PlanSettings,
+                 backend: Backend | None = None) -> GroundedPlan:
+    """The plan as the dialogue runs it: a lone candidate grounding could not judge is asked
+    about before it is delivered ("Is it this one?"), and a no goes on over what grounding
+    left out (`whichone.planners.confirm`). The plan a person reads; the benchmark's robot
+    starts its dialogue from `plan_for`'s candidates, and the dialogue asks it itself."""
+    from whichone.planners.confirm import asks_first
+
+    problem = _problem(grounded.scene, grounded.grounding, request, settings, grounded.read)
+    left_out = getattr(grounded.grounding, "excluded", ())
+    plan = asks_first(grounded.plan, problem, left_out, build_planner(settings.planner, backend))
+    return grounded if plan is grounded.plan else replace(grounded, plan=plan)
 
 
 def build_planner(name: str, backend: Backend | None = None) -> Planner:

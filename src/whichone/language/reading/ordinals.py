@@ -16,7 +16,7 @@ from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import parse_number
 from whichone.language.reading.drafts import Book, Draft, Part
 from whichone.language.reading.parse import Token
-from whichone.language.reading.wordlists import pairs
+from whichone.language.reading.wordlists import lines, pairs
 
 ORDINALS = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "eighth": 8,
@@ -52,6 +52,9 @@ def _adjectives(tokens: list[Token], k: int) -> tuple[dict[str, str], int]:
     found: dict[str, str] = {}
     while k < len(tokens):
         attribute = w.attribute_of(tokens[k].text)
+        if tokens[k].text in w.COLOR_SHADES and k + 1 < len(tokens) and tokens[k + 1].text in w.COLORS:
+            attribute = ("color", f"{tokens[k].text} {tokens[k + 1].text}")  # "dark purple"
+            k += 1
         if attribute is not None:
             found.setdefault(*attribute)
         elif tokens[k].text not in ("and", ","):
@@ -83,22 +86,42 @@ def _skip_noun(tokens: list[Token], j: int) -> int:
 
 _EXCEPT_FILLERS = frozenset({"the", "one", "for", ",", "which", "that", "this", "who", "and", "it", "of",
                              "them"})
-_SIDES = frozenset({"left", "right"})
+_ENDS = {"bottom": 1, "base": 1, "left": 1, "front": 1, "top": -1, "right": -1, "back": -1}
+"""An end of an arrangement, in its order (bottom to top, left to right, front to back): the
+first (1) or the last (-1) of it."""
+
+
+_ALL_OF_THEM = frozenset({"all", "of", "them", "are", "is", "were", "was"})
+
+
+def _all_of_them(tokens: list[Token], k: int) -> tuple[tuple[str, str], int] | None:
+    """'(they are) all red' right before the exception word at `k`: the value the rest take and
+    where the phrase starts; None where no 'all' and value come before."""
+    if k == 0 or (before := w.attribute_of(tokens[k - 1].text)) is None:
+        return None
+    start = k - 1
+    if before[0] == "color" and k > 1 and tokens[k - 2].text in w.COLOR_SHADES:
+        before, start = ("color", f"{tokens[k - 2].text} {before[1]}"), k - 2  # "all dark purple except"
+    while start > 0 and tokens[start - 1].text in _ALL_OF_THEM:
+        start -= 1
+    if "all" not in {t.text for t in tokens[start:k]}:
+        return None
+    return before, start
 
 
 def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
-    """'all red except the last one, which is blue', 'all blue except the second from the left
-    which is white': the rest take the first value, the one named the second."""
-    at = next((k for k, t in enumerate(tokens) if t.text == "except" and k not in facts.used), None)
-    if at is None or at == 0 or facts.indexed:
+    """'all red except the last one, which is blue', 'all blue apart from the second from the left
+    which is white' (any word of `_data/except_words.txt`), 'all white except the bottom one':
+    the rest take the first value, the one named the second. An end of the arrangement alone
+    names its first or last member (`_ENDS`)."""
+    if facts.indexed:
         return
-    before = w.attribute_of(tokens[at - 1].text)
-    start = at - 1
-    while start > 0 and tokens[start - 1].text in ("all", "of", "them", "are", "is"):
-        start -= 1
-    if before is None or "all" not in {t.text for t in tokens[start:at]}:
+    at = next((k for k in range(1, len(tokens)) if k not in facts.used and _except_at(tokens, k) > k
+               and _all_of_them(tokens, k) is not None), None)  # fmt: skip
+    if at is None:
         return
-    j = at + 1
+    before, start = _all_of_them(tokens, at) or (("", ""), 0)
+    j = _except_at(tokens, at)
     places: list[int] = []
     side = None
     while j < len(tokens):
@@ -107,27 +130,31 @@ def _exception(tokens: list[Token], facts: OrdinalFacts, text: str) -> None:
             places.append(ORDINALS[word])
         elif word.isdigit() and text and text[tokens[j].start - 1] == "#":
             places.append(int(word))
-        elif word in ("from", "on", "at") and j + 1 < len(tokens):
+        elif word in ("from", "on", "at", "in") and j + 1 < len(tokens):
             skip = 1 + (tokens[j + 1].text == "the" and j + 2 < len(tokens))
-            nxt = tokens[j + skip].text
-            if nxt in _SIDES:
-                side = nxt
+            if tokens[j + skip].text in _ENDS:
+                side = tokens[j + skip].text  # "the second from the left", "the one at the bottom"
                 j += skip
-        elif word not in _EXCEPT_FILLERS and word not in _SIDES and word not in _COPULA:
+        elif word in _ENDS:
+            side = word  # "the bottom one", "the one right at the top": 'right' is said again
+        elif word not in _EXCEPT_FILLERS and word not in _COPULA:
             break
         j += 1
+    if not places and side is not None:
+        places = [_ENDS[side]]  # "all white except the bottom one": the first of a stack
+    elif side is not None:
+        facts.from_right = _ENDS[side] < 0 and -1 not in places  # "the second from the top"
     said, end = _adjectives(tokens, j)
     if not places or not said or next(iter(said)) != before[0]:
         return
-    facts.from_right = side == "right" and -1 not in places
+    end += end < len(tokens) and tokens[end].text in _ONES  # "which is the blue one"
     facts.rest.update([before])
     for place in places:
         facts.indexed.setdefault(place, {}).update(said)
     facts.used.update(range(start, end))
 
 
-_EXCEPT_WORDS = (("except", "for"), ("except",), ("apart", "from"), ("but",), ("save", "for"), ("save",),
-                 ("other", "than"), ("besides",))  # fmt: skip
+_EXCEPT_WORDS = tuple(tuple(phrase.split()) for phrase in lines("except_words"))
 _WHICH = frozenset({"which", "that", "who"})
 _ONES = frozenset({"one", "ones"})
 
@@ -149,14 +176,10 @@ def _counted_exception(tokens: list[Token], facts: OrdinalFacts) -> None:
         after = _except_at(tokens, k)
         if after == k or k in facts.used:
             continue
-        before = w.attribute_of(tokens[k - 1].text)
-        start = k - 1
-        while start > 0 and tokens[start - 1].text in ("all", "of", "them", "are", "is", "were", "was"):
-            start -= 1
-        if before is None or "all" not in {t.text for t in tokens[start : k - 1]}:
+        opening = _all_of_them(tokens, k)
+        if opening is None or after >= len(tokens):
             continue
-        if after >= len(tokens):
-            continue
+        before, start = opening
         word = tokens[after].text
         count = 1 if word in ("a", "an", "one") else parse_number(word) if tokens[after].pos == "NUM" else None
         if not count:

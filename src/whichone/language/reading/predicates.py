@@ -7,6 +7,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
+from whichone.language.reading import words as w
 from whichone.language.reading.chunk_types import COVERS, Chunk, NounPhrase
 from whichone.language.reading.drafts import Draft, Part
 from whichone.language.reading.entities import (
@@ -15,11 +16,11 @@ from whichone.language.reading.entities import (
     same_kind,
     table,
 )
-from whichone.language.reading.holding import Holding
+from whichone.language.reading.holding import INSIDE, Holding, holds_things, on_top
 from whichone.language.reading.negation import NEGATIONS, negate_rest, negation
 from whichone.language.reading.parse import Token
 from whichone.language.reading.piles import split_into
-from whichone.language.reading.senses import elsewhere
+from whichone.language.reading.senses import elsewhere, kind_of
 from whichone.language.reading.wordlists import words
 
 _HORIZONTAL = ("next_to", "left_of", "right_of", "behind", "in_front_of")
@@ -49,9 +50,19 @@ class Predicates(Holding):
                 self.arrange(subject, chunk)
             elif kind == "rel":
                 target_chunk = chunk.target
+                if target_chunk is None and self.own_side(chunks, k):
+                    k += 3  # "the glue gun is lying on its side": how it lies, not on what
+                    continue
                 if target_chunk is None:
+                    if k + 1 < len(chunks) and on_top(self.text, chunks[k + 1]) and chunk.word == "on" \
+                            and self.on_or_in_it(subject, "on", chunk):  # fmt: skip
+                        k += 2  # "a saucer perched on top"
+                        continue
                     if k + 1 >= len(chunks) or chunks[k + 1].kind not in ("np", "pron", "table"):
-                        self.unread([chunk])
+                        alone = self.text[chunk.start : chunk.end].lower() in INSIDE and all(
+                            c.kind == "filler" for c in chunks[k + 1 :])  # fmt: skip
+                        if not (alone and self.on_or_in_it(subject, chunk.word, chunk)):
+                            self.unread([chunk])
                         k += 1
                         continue
                     k += 1
@@ -63,11 +74,14 @@ class Predicates(Holding):
                 if target is None:
                     self.unread([chunk, target_chunk])
                 else:
-                    self.relate(subject, chunk.word, self.covered(target) if chunk.word == "in" else target)
+                    self.relate(self.last_listed(subject, chunk), chunk.word,
+                                self.covered(target) if chunk.word == "in" else target)  # fmt: skip
             elif kind == "alt":
                 self.alternate(subject, chunk)
             elif kind == "start":
                 k = self.start(subject, chunks, k)
+            elif kind == "pos" and on_top(self.text, chunk) and self.on_or_in_it(subject, "on", chunk):
+                pass  # "a plate, a saucer on top"
             elif kind == "pos":
                 self.position(subject, chunk)
             elif kind == "dir":
@@ -315,6 +329,8 @@ class Predicates(Holding):
     def relate(self, subject: Entity, kind: str, target: Entity) -> None:
         if target.table:
             return
+        if kind == "in":
+            target = self.covered(target)  # "a pot with its lid on, and inside it four potatoes": in the pot
         group = subject.single
         if kind == "on" and subject.part is not None and group is not None and target.drafts == [group]:
             part = group.parts[subject.part]
@@ -322,6 +338,9 @@ class Predicates(Holding):
             return
         if kind == "on" and subject.part is not None and group is not None and target.part is None \
                 and group in target.drafts:  # fmt: skip
+            return
+        if subject.part is not None and group is not None and self.member_related(group.parts[subject.part],
+                                                                                  kind, target):  # fmt: skip
             return
         anchors = target.drafts
         if not anchors:
@@ -342,6 +361,69 @@ class Predicates(Holding):
                 draft.relations.append((kind, anchor))
                 if kind in ("in", "on") and target.part is not None and len(anchors) == 1:
                     draft.in_part = anchor.parts[target.part]  # "in the big bowl (of two) are ..."
+
+    def last_listed(self, subject: Entity, relation: Chunk) -> Entity:
+        """'pens, 4 pencils, scissors and six clips in a dish': a place said right after the last
+        item of a list set off by commas, with no verb between, is that item's; 'pens and pencils
+        in a mug' and 'a cup, a bowl and a jug are on the tray' place them all."""
+        if len(subject.drafts) < 2 or subject.part is not None:
+            return subject
+        first, last = subject.drafts[0], subject.drafts[-1]
+        if last.span[1] > relation.start or self.text[last.span[1] : relation.start].strip() \
+                or "," not in self.text[first.span[1] : last.span[0]]:  # fmt: skip
+            return subject
+        return Entity([last])
+
+    def own_side(self, chunks: list[Chunk], k: int) -> bool:
+        """'lying on its side', 'stood on their ends', 'face down on its front': a relation to a
+        possessive and a word for a side or part of no thing of its own says how the subject lies."""
+        if k + 2 >= len(chunks) or chunks[k + 1].kind != "pron" \
+                or chunks[k + 2].kind not in ("other", "pos", "np"):  # fmt: skip
+            return False
+        if self.text[chunks[k + 1].start : chunks[k + 1].end].lower() not in ("its", "their", "his", "her"):
+            return False
+        said = self.text[chunks[k + 2].start : chunks[k + 2].end].lower().split()
+        return len(said) == 1 and kind_of(w.singular(said[0])) in ("place", "part")
+
+    def on_or_in_it(self, subject: Entity, kind: str, chunk: Chunk) -> bool:
+        """'A wire basket, 6 lemons inside', 'a plate, and a saucer on top': 'inside' or 'on top'
+        with nothing after it is in or on it, the thing said before the subject. A member of a group
+        ('the blue one on top' of a stack) is placed in its group instead."""
+        if kind not in ("in", "on") or subject.part is not None or not subject.drafts or subject.table:
+            return False
+        if len(subject.drafts) > 1:  # "a stack of plates and a saucer on top": on the one listed before
+            subject, it = Entity(subject.drafts[-1:]), Entity(subject.drafts[-2:-1])
+        else:
+            found = self.resolve(Chunk("pron", chunk.start, chunk.end, word="it"), exclude=subject)
+            if found is None or found.table or not found.drafts or found.drafts[-1] in subject.drafts:
+                return False
+            it = found
+        lidded = kind == "in" and self.covered(it) is not it  # what has a lid on it holds things
+        it = self.covered(it) if kind == "in" else it
+        holder = it.single
+        if kind == "in" and holder is not None and not lidded and not holds_things(holder.category or ""):
+            outer = next((t for k, t in holder.relations if k == "in"), None)
+            if outer is None:
+                return False  # "a knife, three eggs inside": inside nothing said
+            it = Entity([outer])  # "has a sandwich and an apple inside": in the box
+        self.relate(subject, kind, it)
+        return True
+
+    def member_related(self, part: Part, kind: str, target: Entity) -> bool:
+        """'Desk inventory: 8 paper clips in a small dish, a stapler next to the mug': a listed member
+        of another kind than its heading's is a thing of its own, and so is where it is."""
+        if part.category is None or not target.drafts:
+            return False
+        anchor = target.drafts[len(target.drafts) // 2] if kind in _HORIZONTAL else target.drafts[-1]
+        if anchor in self.book.drafts and any(p is part for p in anchor.parts):
+            if kind != "in" or target.part is None or anchor.parts[target.part] is part:
+                return False
+            part.within = target.part  # in another member of the same list
+            return True
+        if kind == "between":
+            kind = "right_of"
+        part.relations.append((kind, anchor))
+        return True
 
     def position(self, subject: Entity, chunk: Chunk) -> None:
         group = subject.single
