@@ -106,7 +106,8 @@ def test_needing_a_rinse_wipe_or_scrub_means_dirty(grounder: Grounder, request_:
 
 def test_what_the_speaker_did_to_a_named_thing_names_it(grounder: Grounder) -> None:
     """'I just used that toothbrush, can you put it away': the toothbrush, not a drink."""
-    assert kept(grounder.ground("I just used that toothbrush, can you put it away", TABLE)) == {"brush-1", "brush-2"}
+    found = kept(grounder.ground("I just used that toothbrush, can you put it away", TABLE))
+    assert found == {"brush-1", "brush-2"}
 
 
 def test_the_clause_beside_a_pointer_becomes_the_asking_one() -> None:
