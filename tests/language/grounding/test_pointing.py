@@ -1,6 +1,6 @@
 """Requests whose thing is pointed at from another clause, and the words around it that say
 nothing of which thing it is: where it is to go ('bring it over to the couch'), 'back' as
-return, 'whose X is that', time past ('a few minutes ago'), and what the speaker did to it.
+return, 'whose X is that', and what the speaker did to it.
 Scenes and sentences written here, not taken from any benchmark."""
 
 from __future__ import annotations
@@ -72,25 +72,6 @@ def test_back_is_a_place_only_after_a_determiner_preposition_or_degree(said: str
 ])
 def test_asking_whose_a_thing_is_names_the_thing(grounder: Grounder, request_: str, wanted: set[str]) -> None:
     assert kept(grounder.ground(request_, TABLE)) == wanted
-
-
-@pytest.mark.parametrize(("said", "left"), [
-    ("the mug i used a few minutes ago", "the mug i used"),
-    ("the keys i had two days ago", "the keys i had"),
-    ("the tongs i used earlier today", "the tongs i used"),
-    ("the pen i was using last night", "the pen i was using"),
-])
-def test_time_past_says_when_not_which(said: str, left: str) -> None:
-    from whichone.language.grounding.lead_in import plain_times
-
-    assert plain_times(tokens(said)) == tokens(left)
-
-
-def test_a_time_word_after_a_determiner_is_kept() -> None:
-    """'the earlier one' picks a thing by time: a determiner before it keeps the word."""
-    from whichone.language.grounding.lead_in import plain_times
-
-    assert "earlier" in plain_times(tokens("pass me the earlier one"))
 
 
 @pytest.mark.parametrize(("request_", "dirty", "clean"), [

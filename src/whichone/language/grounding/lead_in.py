@@ -64,9 +64,6 @@ SEEN_AUX, SEEN_ASKERS, SEEN_VERBS = words("seen_aux"), words("seen_askers"), wor
 PERMISSION_MODALS, THIRD_PERSONS = words("permission_modals"), words("third_persons")
 DIMENSION_WORDS = frozenset(mapping("dimensions")) | frozenset(f"{k}s" for k in mapping("dimensions"))
 WHICH_VERBS = words("which_verbs")
-TIME_UNITS = words("time_units")
-TIMES_SAID = lines("times_said")
-AGO_COUNTS = frozenset(("a", "an", "one", "two", "three", "few", "couple", "of", "several", "some", "the"))
 
 
 def _after_adverbs(words_: list[str], at: int) -> str:
@@ -105,28 +102,9 @@ def _drop_taken_from(words_: list[str]) -> list[str]:
 
 def plain_times(words_: list[str]) -> list[str]:
     """'a bit of wine still in it', 'that iron that is still plugged in': 'still' or 'already'
-    before a preposition or a participle says when, not that a drink is not fizzy; 'a minute
-    ago', 'earlier', 'last night' say when a thing was used, not which it is."""
-    kept = [w for i, w in enumerate(words_)
+    before a preposition or a participle says when, not that a drink is not fizzy."""
+    return [w for i, w in enumerate(words_)
             if not (w in ADVERBS_OF_TIME and 0 < i < len(words_) - 1 and _starts_a_when(words_[i + 1]))]
-    return _without_when(kept)
-
-
-def _without_when(words_: list[str]) -> list[str]:
-    """The words less the phrases of time past ('a minute ago', 'two days ago', 'earlier')."""
-    out: list[str] = []
-    i = 0
-    while i < len(words_):
-        if i > 0 and (n := longest(words_, i, TIMES_SAID)) and words_[i - 1] not in DETERMINERS:
-            i += n
-        elif words_[i] in TIME_UNITS and words_[i + 1 : i + 2] == ["ago"] and out:
-            while out and out[-1] in AGO_COUNTS:
-                out.pop()  # 'a few minutes ago': the count goes with the time
-            i += 2
-        else:
-            out.append(words_[i])
-            i += 1
-    return out if out else words_
 
 
 def _starts_a_when(word: str) -> bool:
