@@ -217,15 +217,21 @@ def _names_food(modifier: str) -> bool:
 def plan_for(scene: Scene, request: str, settings: PlanSettings, backend: Backend | None = None,
              read: ReadScene | None = None, confirm: bool = True) -> GroundedPlan:
     """Ground `request` on `scene`'s objects and plan over the candidates found. With `confirm`
-    (the default), a lone candidate grounding could not judge is asked about before it is handed
-    over (`asking_first`); the benchmark's robot passes False, as its dialogue asks that itself."""
+    (the default), the plan is the one the dialogue runs: a lone candidate grounding could not
+    judge is asked about before it is delivered ("Is it this one?"), and a no goes on over what
+    grounding left out (`whichone.planners.confirm`). The benchmark's robot passes False, as its
+    dialogue asks that itself."""
     from whichone.language.grounding import make_grounder
+    from whichone.planners.confirm import asks_first
 
     grounder = make_grounder(settings.grounder, backend)
     grounding = ground_read(grounder, request, read) if read else grounder.ground(request, scene)
     problem = _problem(scene, grounding, request, settings, read)
-    grounded = GroundedPlan(scene, grounding, build_planner(settings.planner, backend).plan(problem), read)
-    return asking_first(grounded, request, settings, backend) if confirm else grounded
+    planner = build_planner(settings.planner, backend)
+    plan = planner.plan(problem)
+    if confirm:
+        plan = asks_first(plan, problem, getattr(grounding, "excluded", ()), planner)
+    return GroundedPlan(scene, grounding, plan, read)
 
 
 def _problem(scene: Scene, grounding: Grounding, request: str, settings: PlanSettings,
@@ -240,20 +246,6 @@ def _problem(scene: Scene, grounding: Grounding, request: str, settings: PlanSet
         max_candidates=settings.max_candidates,
         unsure=frozenset(grounding.unsure),
     )
-
-
-def asking_first(grounded: GroundedPlan, request: str, settings: PlanSettings,
-                 backend: Backend | None = None) -> GroundedPlan:
-    """The plan as the dialogue runs it: a lone candidate grounding could not judge is asked
-    about before it is delivered ("Is it this one?"), and a no goes on over what grounding
-    left out (`whichone.planners.confirm`). The plan a person reads, which `plan_for` and
-    `plan_from_text` return."""
-    from whichone.planners.confirm import asks_first
-
-    problem = _problem(grounded.scene, grounded.grounding, request, settings, grounded.read)
-    left_out = getattr(grounded.grounding, "excluded", ())
-    plan = asks_first(grounded.plan, problem, left_out, build_planner(settings.planner, backend))
-    return grounded if plan is grounded.plan else replace(grounded, plan=plan)
 
 
 def build_planner(name: str, backend: Backend | None = None) -> Planner:

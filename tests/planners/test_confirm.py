@@ -7,7 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from whichone.pipeline import PlanSettings, asking_first, plan_for, plan_from_text
+from whichone.pipeline import PlanSettings, plan_for, plan_from_text
 from whichone.planners import Problem, make
 from whichone.planners.confirm import asks_first
 from whichone.scene_io import parse_scene
@@ -52,10 +52,9 @@ def test_the_grounded_plan_asks_before_handing_over_what_grounding_could_not_jud
     raw = plan_for(KITCHEN, "some flour please", settings, confirm=False)
     assert raw.grounding.unsure == ("eggs-1",) and raw.plan.root is not None
     assert raw.plan.root.is_leaf  # the plan as grounding gave it (the bench's dialogue asks itself)
-    for asked in (asking_first(raw, "some flour please", settings),
-                  plan_for(KITCHEN, "some flour please", settings)):
-        assert asked.plan.root is not None and asked.plan.root.question is not None  # the library's default
-        assert asked.plan.root.question.feature == "point:eggs-1"
+    asked = plan_for(KITCHEN, "some flour please", settings)
+    assert asked.plan.root is not None and asked.plan.root.question is not None  # the library's default
+    assert asked.plan.root.question.feature == "point:eggs-1"
 
 
 def test_the_text_plan_asks_before_handing_over_what_grounding_could_not_judge() -> None:
